@@ -1,0 +1,387 @@
+"""Drone and solar-cell catalogs: bundled data, schema checks and conversion to SI.
+
+A catalog is a CSV file whose first lines are metadata comments ``# key: value`` (at least
+``catalog`` and ``version``), followed by a header row whose column names carry their unit
+(``battery_capacity_mAh``, ``speed_kmh``, ...). :func:`load_drones` and :func:`load_cells`
+check every cell against a schema (type, range, required or optional, unique ids), convert the
+values once to SI units and return a :class:`pandas.DataFrame` with the fixed columns listed in
+their docstrings. Any violation raises :class:`optim.errors.InputError` naming the file, the line
+and the column.
+
+The bundled catalogs transcribe Tables 1 and 2 of [1]; masses come from its Tables 4-7 and
+prices from its Tables 8-9. Every row has a ``source`` column saying where each figure comes
+from.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+from optim.errors import InputError
+
+# --- unit conversions (applied once, at load) -------------------------------------------
+MAH_TO_COULOMB = 3.6  # 1 mAh = 3.6 C
+WH_TO_J = 3600.0
+MIN_TO_S = 60.0
+KMH_TO_MS = 1.0 / 3.6
+MM_TO_M = 1e-3
+W_PER_100CM2_TO_W_PER_M2 = 100.0  # 100 cm^2 = 0.01 m^2
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column of a catalog schema."""
+
+    name: str
+    kind: str  # "int", "float" or "str"
+    required: bool = True  # a value must be present in every row
+    low: float | None = None  # exclusive lower bound unless low_inclusive
+    low_inclusive: bool = False
+    high: float | None = None
+    description: str = ""
+
+    def allowed(self):
+        if self.kind == "str":
+            return "text"
+        parts = ["an integer" if self.kind == "int" else "a number"]
+        if self.low is not None:
+            parts.append(f"{'>=' if self.low_inclusive else '>'} {self.low:g}")
+        if self.high is not None:
+            parts.append(f"<= {self.high:g}")
+        return " ".join(parts)
+
+
+DRONE_SCHEMA = (
+    Column("drone_id", "int", low=0, description="unique id (the paper's ID for bundled rows)"),
+    Column("model", "str", description="vendor and model"),
+    Column("battery_capacity_mAh", "float", low=0, high=1e6),
+    Column("battery_voltage_V", "float", low=0, high=1000),
+    Column("flight_time_min", "float", low=0, high=1e4, description="maximum flight time"),
+    Column("speed_kmh", "float", required=False, low=0, high=1000, description="maximum flight speed"),
+    Column("mass_kg", "float", required=False, low=0, high=1000, description="take-off mass without payload"),
+    Column("price_usd", "float", required=False, low=0, low_inclusive=True, high=1e7,
+           description="drone price without the charging system"),
+    Column("max_takeoff_mass_kg", "float", required=False, low=0, high=1000),
+    Column("max_payload_kg", "float", required=False, low=0, low_inclusive=True, high=1000,
+           description="published lift limit"),
+    Column("battery_mass_kg", "float", required=False, low=0, high=1000, description="stock battery mass"),
+    Column("source", "str", description="where each figure of the row comes from"),
+)
+
+CELL_SCHEMA = (
+    Column("cell_id", "int", low=0),
+    Column("length_mm", "float", low=0, high=1e4),
+    Column("width_mm", "float", low=0, high=1e4),
+    Column("thickness_mm", "float", required=False, low=0, high=1e3),
+    Column("power_per_100cm2_W", "float", low=0, high=100,
+           description="power per 100 cm^2 at 1000 W/m^2 (Table 2 of [1], rounded)"),
+    Column("rated_power_W", "float", required=False, low=0, high=1e4,
+           description="exact rated power of one cell; takes precedence over the rounded density"),
+    Column("areal_density_kg_m2", "float", required=False, low=0, high=100),
+    Column("price_usd_per_cm2", "float", required=False, low=0, low_inclusive=True, high=1e4),
+    Column("source", "str"),
+)
+
+OPTIONAL_DRONE_COLUMNS = tuple(c.name for c in DRONE_SCHEMA if not c.required)
+
+
+def catalog_dir():
+    """Folder of the bundled catalogs, in an installed wheel or in the source checkout.
+
+    Returns
+    -------
+    pathlib.Path
+        ``optim/catalogs`` inside an installed wheel, else ``catalogs/`` of the checkout.
+    """
+    packaged = resources.files("optim") / "catalogs"
+    if packaged.is_dir():
+        return Path(str(packaged))
+    return Path(__file__).resolve().parent.parent / "catalogs"
+
+
+def _read_catalog(path, schema, kind):
+    """Parse and check one catalog file; returns (columns dict of lists, metadata, line numbers)."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such {kind} catalog file") from None
+    except IsADirectoryError:
+        raise InputError(f"{path}: is a folder, expected a {kind} catalog CSV file") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    try:
+        text = raw.decode("utf-8-sig")  # a UTF-8 byte-order mark (Excel) is accepted
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: not UTF-8 text (byte {exc.start}); save the catalog as UTF-8 CSV") from None
+    if "\x00" in text:
+        raise InputError(f"{path}: contains NUL bytes; expected a UTF-8 CSV text file")
+
+    lines = text.splitlines()
+    meta = {}
+    first = 0
+    for first, line in enumerate(lines):
+        stripped = line.strip()
+        if not stripped:
+            continue
+        if not stripped.startswith("#"):
+            break
+        key, sep, value = stripped.lstrip("#").partition(":")
+        if sep:
+            meta[key.strip()] = value.strip()
+    else:
+        first = len(lines)
+    body = lines[first:]
+    if not body or not any(l.strip() for l in body):
+        raise InputError(f"{path}: empty {kind} catalog (no header row); expected columns: "
+                         + ", ".join(c.name for c in schema if c.required))
+    for key in ("catalog", "version"):
+        if key not in meta:
+            raise InputError(f"{path}: metadata line '# {key}: ...' missing before the header "
+                             f"(a catalog carries '# catalog: {kind}' and '# version: ...')")
+    if meta["catalog"] != kind:
+        raise InputError(f"{path}: metadata says '# catalog: {meta['catalog']}', expected '{kind}'")
+
+    reader = csv.reader(io.StringIO("\n".join(body)), strict=True)
+    try:
+        rows = list(reader)
+    except csv.Error as exc:
+        raise InputError(f"{path}: malformed CSV ({exc})") from None
+    header = [h.strip() for h in rows[0]]
+    header_line = first + 1
+    known = {c.name: c for c in schema}
+    if len(header) == 1 and any(d in header[0] for d in ";\t|"):
+        raise InputError(f"{path}:{header_line}: header is one column '{header[0][:40]}'; "
+                         "the delimiter must be a comma")
+    seen = set()
+    for name in header:
+        if name in seen:
+            raise InputError(f"{path}:{header_line}: column '{name}' appears twice")
+        seen.add(name)
+        if name not in known:
+            hint = _closest(name, known)
+            raise InputError(f"{path}:{header_line}: unknown column '{name}'"
+                             + (f" (did you mean '{hint}'?)" if hint else "")
+                             + "; allowed: " + ", ".join(known))
+    missing = [c.name for c in schema if c.required and c.name not in header]
+    if missing:
+        raise InputError(f"{path}:{header_line}: missing required column(s) " + ", ".join(missing))
+
+    columns = {c.name: [] for c in schema}
+    line_numbers = []
+    data_rows = 0
+    for offset, row in enumerate(rows[1:], start=1):
+        lineno = header_line + offset
+        if not any(cell.strip() for cell in row):
+            continue
+        if row[0].lstrip().startswith("#"):
+            continue
+        if len(row) != len(header):
+            raise InputError(f"{path}:{lineno}: {len(row)} fields, the header has {len(header)}")
+        data_rows += 1
+        line_numbers.append(lineno)
+        values = dict(zip(header, row))
+        for col in schema:
+            cell = values.get(col.name, "").strip()
+            columns[col.name].append(_parse(path, lineno, col, cell))
+    if data_rows == 0:
+        raise InputError(f"{path}: the {kind} catalog has a header but no rows")
+    return columns, meta, line_numbers
+
+
+def _closest(name, known):
+    import difflib
+
+    match = difflib.get_close_matches(name, list(known), n=1, cutoff=0.6)
+    return match[0] if match else None
+
+
+def _parse(path, lineno, col, cell):
+    where = f"{path}:{lineno}: column {col.name}"
+    if cell == "" or cell == "-":
+        if col.required:
+            raise InputError(f"{where}: value missing; allowed: {col.allowed()}")
+        return None if col.kind == "str" else math.nan
+    if col.kind == "str":
+        return cell
+    try:
+        value = float(cell)
+    except ValueError:
+        raise InputError(f"{where}: '{cell}' is not a number; allowed: {col.allowed()}") from None
+    if not math.isfinite(value):
+        raise InputError(f"{where}: '{cell}' is not finite; allowed: {col.allowed()}")
+    if col.kind == "int":
+        if value != int(value):
+            raise InputError(f"{where}: '{cell}' is not an integer; allowed: {col.allowed()}")
+        value = int(value)
+    if col.low is not None and (value < col.low if col.low_inclusive else value <= col.low):
+        raise InputError(f"{where}: {cell} is out of range; allowed: {col.allowed()}")
+    if col.high is not None and value > col.high:
+        raise InputError(f"{where}: {cell} is out of range; allowed: {col.allowed()}")
+    return value
+
+
+def _check_unique(path, columns, lines, key):
+    seen = {}
+    for value, lineno in zip(columns[key], lines):
+        if value in seen:
+            raise InputError(f"{path}:{lineno}: column {key}: duplicate id {value} (first on line {seen[value]})")
+        seen[value] = lineno
+
+
+def load_drones(path=None):
+    """Load and check a drone catalog, converting it to SI units.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        CSV file; the bundled ``catalogs/drones.csv`` (Table 1 of [1]) by default.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per drone, in file order, with columns
+
+        ``drone_id`` [-], ``model`` [-], ``battery_capacity_mAh`` [mAh],
+        ``battery_voltage`` [V], ``battery_energy`` [J] (E_0 = C_b U_b, [1] Eq. 4),
+        ``battery_energy_Wh`` [Wh], ``flight_time`` [s], ``speed`` [m/s] (NaN where unknown),
+        ``flight_range`` [m] (s = v t_f, [1] Table 1; NaN where the speed is unknown),
+        ``mass`` [kg], ``price_usd`` [USD], ``max_takeoff_mass`` [kg], ``max_payload`` [kg],
+        ``battery_mass`` [kg] (NaN where unknown), ``source`` [-].
+
+        ``frame.attrs["catalog"]`` holds the file's metadata (name, version, date, path).
+    """
+    import numpy as np
+    import pandas as pd
+
+    path = Path(path) if path is not None else catalog_dir() / "drones.csv"
+    cols, meta, lines = _read_catalog(path, DRONE_SCHEMA, "drones")
+    _check_unique(path, cols, lines, "drone_id")
+    f = lambda name: np.asarray(cols[name], dtype=float)  # noqa: E731
+    capacity = f("battery_capacity_mAh")
+    voltage = f("battery_voltage_V")
+    energy = capacity * MAH_TO_COULOMB * voltage
+    speed = f("speed_kmh") * KMH_TO_MS
+    flight_time = f("flight_time_min") * MIN_TO_S
+    frame = pd.DataFrame({
+        "drone_id": np.asarray(cols["drone_id"], dtype=np.int64),
+        "model": pd.array(cols["model"], dtype="str"),
+        "battery_capacity_mAh": capacity,
+        "battery_voltage": voltage,
+        "battery_energy": energy,
+        "battery_energy_Wh": energy / WH_TO_J,
+        "flight_time": flight_time,
+        "speed": speed,
+        "flight_range": speed * flight_time,
+        "mass": f("mass_kg"),
+        "price_usd": f("price_usd"),
+        "max_takeoff_mass": f("max_takeoff_mass_kg"),
+        "max_payload": f("max_payload_kg"),
+        "battery_mass": f("battery_mass_kg"),
+        "source": pd.array(cols["source"], dtype="str"),
+    })
+    frame.attrs["catalog"] = {"name": "drones", "version": meta["version"],
+                              "date": meta.get("date", ""), "path": str(path)}
+    return frame
+
+
+def load_cells(path=None):
+    """Load and check a solar-cell catalog, converting it to SI units.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        CSV file; the bundled ``catalogs/cells.csv`` (Table 2 of [1]) by default.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per cell with columns ``cell_id`` [-], ``length`` [m], ``width`` [m],
+        ``cell_area`` [m^2], ``cell_area_cm2`` [cm2], ``power_per_area`` [W/m^2] (at the
+        1000 W/m^2 reference), ``power_per_100cm2_W`` [W] (the printed figure),
+        ``rated_power`` [W] (NaN where unknown), ``areal_density`` [kg/m^2],
+        ``price_per_area`` [USD/m^2], ``source`` [-].
+
+    Notes
+    -----
+    Where ``rated_power_W`` is given, the power per area is ``rated_power / (length width)``:
+    Table 2 of [1] rounds cell 25 to 1.64 W/100 cm^2, but its Table 3 is reproduced only with
+    0.25 W / 15.21 cm^2 = 1.6437 W/100 cm^2 (seed note 1).
+    """
+    import numpy as np
+    import pandas as pd
+
+    path = Path(path) if path is not None else catalog_dir() / "cells.csv"
+    cols, meta, lines = _read_catalog(path, CELL_SCHEMA, "cells")
+    _check_unique(path, cols, lines, "cell_id")
+    f = lambda name: np.asarray(cols[name], dtype=float)  # noqa: E731
+    length = f("length_mm") * MM_TO_M
+    width = f("width_mm") * MM_TO_M
+    area = length * width
+    rated = f("rated_power_W")
+    printed = f("power_per_100cm2_W") * W_PER_100CM2_TO_W_PER_M2
+    power_per_area = np.where(np.isfinite(rated), rated / area, printed)
+    frame = pd.DataFrame({
+        "cell_id": np.asarray(cols["cell_id"], dtype=np.int64),
+        "length": length,
+        "width": width,
+        "cell_area": area,
+        "cell_area_cm2": area * 1e4,
+        "power_per_area": power_per_area,
+        "power_per_100cm2_W": f("power_per_100cm2_W"),
+        "rated_power": rated,
+        "areal_density": f("areal_density_kg_m2"),
+        "price_per_area": f("price_usd_per_cm2") * 1e4,
+        "source": pd.array(cols["source"], dtype="str"),
+    })
+    frame.attrs["catalog"] = {"name": "cells", "version": meta["version"],
+                              "date": meta.get("date", ""), "path": str(path)}
+    return frame
+
+
+@lru_cache(maxsize=8)
+def _cached(kind, path):
+    return load_drones(path) if kind == "drones" else load_cells(path)
+
+
+def drones(path=None):
+    """Cached :func:`load_drones` (returns a copy)."""
+    return _cached("drones", None if path is None else str(path)).copy()
+
+
+def cells(path=None):
+    """Cached :func:`load_cells` (returns a copy)."""
+    return _cached("cells", None if path is None else str(path)).copy()
+
+
+def find_cell(cells_frame, cell_id):
+    """Row of ``cell_id`` in a cell catalog, or an :class:`InputError` listing the ids."""
+    match = cells_frame[cells_frame["cell_id"] == int(cell_id)]
+    if match.empty:
+        ids = cells_frame["cell_id"].tolist()
+        raise InputError(f"--cell {cell_id}: no such cell; allowed: {min(ids)}-{max(ids)}"
+                         if ids == list(range(min(ids), max(ids) + 1))
+                         else f"--cell {cell_id}: no such cell; allowed: {', '.join(map(str, ids))}")
+    return match.iloc[0]
+
+
+def find_drone(drones_frame, key):
+    """Row of a drone given its id or (case-insensitive) model name."""
+    text = str(key).strip()
+    if text.isdigit():
+        match = drones_frame[drones_frame["drone_id"] == int(text)]
+    else:
+        match = drones_frame[drones_frame["model"].str.lower() == text.lower()]
+    if match.empty:
+        raise InputError(f"--drone {key}: no such drone id or model in the catalog")
+    return match.iloc[0]
