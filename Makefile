@@ -16,7 +16,8 @@ $(STAMP): pyproject.toml
 	@touch $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/optim study demo
+	$(VENV)/bin/optim study selection-paper
+	$(VENV)/bin/optim rank --distance 100 --cell 25 --hops paper
 
 test: $(STAMP)
 	$(PY) -m pytest -q

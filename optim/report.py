@@ -39,7 +39,7 @@ def emit(frame, fmt, *, stream=None, floatfmt="{:.2f}", title=None):
     if fmt == "json":
         stream.write(to_json(records(frame)) + "\n")
     elif fmt == "csv":
-        frame.to_csv(stream, index=False)
+        frame.to_csv(stream, index=False, float_format="%.10g")
     else:
         if title:
             stream.write(title + "\n")

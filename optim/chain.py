@@ -1,0 +1,431 @@
+"""The datasheet chain model of the selection paper [1], Eqs. (1)-(11).
+
+A relay chain of length D is built by n drones that leapfrog forward from a base station
+(Fig. 2 of [1]); each lands after a flight of range s = v t_f and recharges from its solar panel
+before it flies again. Every function here is pure, takes SI arrays and broadcasts, so a whole
+drones x cells x distances x payloads grid is one call (see :func:`chain_grid`).
+
+Two statements of [1] contradict its own tables; each is a named rule (seed notes 2 and 3):
+
+``hops="ceil"`` (default)
+    n = ceil(D / s), Eq. (2). Used by Tables 6-9 of [1].
+``hops="paper"``
+    n = floor(D / s) + 1: for drones whose range divides D exactly, Table 3 of [1] counts one
+    charging cycle more than Eq. (2). Use it to reproduce Tables 3-5 to the printed digit.
+
+``payload_model="speed"`` (default)
+    With a payload the flight time is kept and the speed is reduced by m_d / (m_d + m_p), so
+    the D / v term of Eq. (3) grows. This is the only reading that reproduces the TJT values
+    printed in Tables 6 and 7 of [1], hence the default.
+``payload_model="time"``
+    The speed is kept and the flight time is reduced, as the text of Section 4 of [1] says
+    (following Dorling et al.). The hop count n_p of Eq. (10) is the same under both readings;
+    only the D / v term of Eq. (3) differs.
+
+Both hop rules use a ceiling that is robust to floating-point noise: a quotient within
+``1e-9`` (relative) of an integer counts as that integer, so that e.g. 23.33... km x 0.5 / 0.7
+covers 100 km in exactly 6 hops.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
+   Range Data Acquisition Chain", Sensors 21 (2021) 2772.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.errors import InputError
+
+HOP_RULES = ("ceil", "paper")
+PAYLOAD_MODELS = ("speed", "time")
+
+#: Panel area the paper normalises every cell to (Table 2 of [1]) [m^2]: 100 cm^2.
+PAPER_PANEL_AREA = 0.01
+#: Charging-system cost the paper assumes (Section 4 of [1], Tables 8-9) [USD].
+PAPER_CHARGING_SYSTEM_COST = 100.0
+#: Relative distance to an integer below which D / s counts as that integer [-].
+INTEGER_TOLERANCE = 1e-9
+
+
+def _check_choice(name, value, allowed):
+    if value not in allowed:
+        raise InputError(f"{name} '{value}': allowed: {'|'.join(allowed)}")
+
+
+def flight_range(speed, flight_time):
+    """Range of one flight, s = v t_f ([1], Section 3 and the last column of Table 1).
+
+    Parameters
+    ----------
+    speed : array_like
+        Flight speed v [m/s].
+    flight_time : array_like
+        Flight time t_f [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Range s [m].
+    """
+    return np.asarray(speed, dtype=float) * np.asarray(flight_time, dtype=float)
+
+
+def robust_ceil(quotient, tolerance=INTEGER_TOLERANCE):
+    """Ceiling that treats values within ``tolerance`` (relative) of an integer as integers.
+
+    Parameters
+    ----------
+    quotient : array_like
+        Values to round up [-].
+    tolerance : float
+        Relative distance to the nearest integer below which that integer is taken [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ceil(quotient) with floating-point noise removed [-].
+    """
+    q = np.asarray(quotient, dtype=float)
+    nearest = np.rint(q)
+    near = np.abs(q - nearest) <= tolerance * np.maximum(1.0, np.abs(nearest))
+    return np.where(near, nearest, np.ceil(q))
+
+
+def hop_count(distance, hop_length, rule="ceil"):
+    """Number of drones n needed to cover ``distance`` ([1] Eq. 2, or Table 3's rule).
+
+    Parameters
+    ----------
+    distance : array_like
+        Chain length D [m].
+    hop_length : array_like
+        Length of one hop, the flight range s = v t_f [m].
+    rule : {"ceil", "paper"}
+        ``"ceil"``: n = ceil(D / s) (Eq. 2). ``"paper"``: n = floor(D / s) + 1, the rule that
+        reproduces Table 3 of [1] where s divides D exactly (seed note 2).
+
+    Returns
+    -------
+    numpy.ndarray
+        Hop count n [-] (float array; NaN where the hop length is NaN).
+
+    Notes
+    -----
+    .. math:: n = \\left\\lceil \\frac{D}{v t_f} \\right\\rceil \\qquad (2)
+    """
+    _check_choice("hops rule", rule, HOP_RULES)
+    q = np.asarray(distance, dtype=float) / np.asarray(hop_length, dtype=float)
+    if rule == "ceil":
+        return robust_ceil(q)
+    # floor(q) + 1 with the same noise handling as robust_ceil
+    nearest = np.rint(q)
+    near = np.abs(q - nearest) <= INTEGER_TOLERANCE * np.maximum(1.0, np.abs(nearest))
+    return np.where(near, nearest, np.floor(q)) + 1.0
+
+
+def panel_power(power_per_area, panel_area=PAPER_PANEL_AREA, irradiance_ratio=1.0):
+    """Charging power of a panel, P_c ([1] Eq. 4 with Table 2's normalisation).
+
+    Parameters
+    ----------
+    power_per_area : array_like
+        Cell power per area at the 1000 W/m^2 reference [W/m^2] (Table 2 of [1] gives it per
+        100 cm^2; the catalog loader converts).
+    panel_area : array_like
+        Panel area [m^2]; the paper's 100 cm^2 (0.01 m^2) by default.
+    irradiance_ratio : array_like
+        Irradiance relative to the reference [-]; 1 is the paper's endless sunshine.
+
+    Returns
+    -------
+    numpy.ndarray
+        Panel power [W].
+    """
+    return np.asarray(power_per_area, dtype=float) * panel_area * irradiance_ratio
+
+
+def charge_time(battery_energy, charging_power):
+    """Time for one full recharge, t_c = C_b U_b / P_c ([1] Eq. 4).
+
+    Parameters
+    ----------
+    battery_energy : array_like
+        Battery energy E_0 = C_b U_b [J].
+    charging_power : array_like
+        Panel power P_c [W].
+
+    Returns
+    -------
+    numpy.ndarray
+        Charge time t_c [s].
+
+    Notes
+    -----
+    .. math:: t_c = \\frac{C_b U_b}{P_c} \\qquad (4)
+    """
+    return np.asarray(battery_energy, dtype=float) / np.asarray(charging_power, dtype=float)
+
+
+def total_journey_time(distance, speed, hops, charge_time):
+    """Total journey time of building the chain, TJT ([1] Eq. 3).
+
+    Parameters
+    ----------
+    distance : array_like
+        Chain length D [m].
+    speed : array_like
+        Flight speed v [m/s].
+    hops : array_like
+        Number of drones n [-].
+    charge_time : array_like
+        Charge time t_c of one battery [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        TJT [s].
+
+    Notes
+    -----
+    .. math:: TJT = \\frac{D}{v} + (n - 1) t_c \\qquad (3)
+    """
+    return (np.asarray(distance, dtype=float) / np.asarray(speed, dtype=float)
+            + (np.asarray(hops, dtype=float) - 1.0) * np.asarray(charge_time, dtype=float))
+
+
+def payload_range_ratio(drone_mass, payload_mass):
+    """Flight range with payload over range without, s_1 / s_0 ([1] Eq. 8).
+
+    Parameters
+    ----------
+    drone_mass : array_like
+        Take-off mass of the drone without payload m_d [kg].
+    payload_mass : array_like
+        Payload m_p [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        s_1 / s_0 [-].
+
+    Notes
+    -----
+    .. math:: \\frac{s_1}{s_0} = \\frac{m_d}{m_d + m_p} \\qquad (8)
+
+    [1] applies Eq. (8) whatever the drone's lift limit; the chain model marks a design
+    infeasible where a known lift limit is exceeded instead.
+    """
+    m_d = np.asarray(drone_mass, dtype=float)
+    return m_d / (m_d + np.asarray(payload_mass, dtype=float))
+
+
+def range_reduction(drone_mass, payload_mass):
+    """Relative flight-range reduction R_d caused by a payload ([1] Eq. 9).
+
+    Parameters
+    ----------
+    drone_mass : array_like
+        Drone mass m_d [kg].
+    payload_mass : array_like
+        Payload m_p [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        R_d as a fraction [-] (the paper prints it in percent).
+
+    Notes
+    -----
+    .. math:: R_d = 1 - \\frac{1}{1 + m_p / m_d} \\qquad (9)
+    """
+    return 1.0 - 1.0 / (1.0 + np.asarray(payload_mass, dtype=float) / np.asarray(drone_mass, dtype=float))
+
+
+def payload_flight(speed, flight_time, ratio, model="speed"):
+    """Speed and flight time with a payload under the chosen reading of [1] Section 4.
+
+    Parameters
+    ----------
+    speed : array_like
+        Speed without payload v_0 [m/s].
+    flight_time : array_like
+        Flight time without payload t_0 [s].
+    ratio : array_like
+        s_1 / s_0 from :func:`payload_range_ratio` [-].
+    model : {"speed", "time"}
+        Which factor the ratio shortens (see the module docstring).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (speed v_1 [m/s], flight time t_1 [s]) with v_1 t_1 = ratio v_0 t_0 ([1] Eq. 7).
+    """
+    _check_choice("payload model", model, PAYLOAD_MODELS)
+    v0 = np.asarray(speed, dtype=float)
+    t0 = np.asarray(flight_time, dtype=float)
+    r = np.asarray(ratio, dtype=float)
+    if model == "speed":
+        return v0 * r, t0 * np.ones_like(r)
+    return v0 * np.ones_like(r), t0 * r
+
+
+def chain_cost(hops, drone_price, charging_system_cost=PAPER_CHARGING_SYSTEM_COST):
+    """Cost of the chain, c = n c_0 ([1] Eq. 11).
+
+    Parameters
+    ----------
+    hops : array_like
+        Number of drones n [-].
+    drone_price : array_like
+        Price of one drone without charging system [USD]; NaN where unknown.
+    charging_system_cost : array_like
+        Cost of one charging system incl. its solar cells [USD]; 100 USD in [1].
+
+    Returns
+    -------
+    numpy.ndarray
+        Chain cost c [USD] (NaN where the price is unknown).
+
+    Notes
+    -----
+    .. math:: c = n c_0, \\quad c_0 = \\text{drone price} + \\text{charging system} \\qquad (11)
+    """
+    return np.asarray(hops, dtype=float) * (np.asarray(drone_price, dtype=float) + charging_system_cost)
+
+
+#: Columns of :func:`chain_grid`, in order, with units.
+CHAIN_COLUMNS = {
+    "drone_id": "[-] catalog id",
+    "model": "[-] vendor and model",
+    "cell_id": "[-] cell id",
+    "distance": "[m] chain length D",
+    "payload": "[kg] payload m_p per drone",
+    "range_ratio": "[-] s_1/s_0 (Eq. 8), 1 without payload",
+    "speed": "[m/s] flight speed used in the D/v term",
+    "flight_time": "[s] flight time of one hop",
+    "hop_length": "[m] range of one flight (with payload)",
+    "hops": "[-] number of drones n (Eq. 2 or 10)",
+    "charging_power": "[W] panel power P_c",
+    "charge_time": "[s] t_c (Eq. 4)",
+    "tjt": "[s] total journey time (Eq. 3)",
+    "cost_usd": "[USD] chain cost (Eq. 11), NaN where the price is unknown",
+    "status": "[-] ok | skipped | infeasible",
+    "reason": "[-] why a design is skipped or infeasible ('' when ok)",
+}
+
+
+def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_model="speed",
+               panel_area=PAPER_PANEL_AREA, charging_system_cost=PAPER_CHARGING_SYSTEM_COST,
+               max_hop_length=None):
+    """Evaluate the chain model on the full grid drones x cells x distances x payloads.
+
+    Parameters
+    ----------
+    drones : pandas.DataFrame
+        Drone catalog from :func:`optim.catalog.load_drones` (SI columns).
+    cells : pandas.DataFrame
+        Cell catalog from :func:`optim.catalog.load_cells`.
+    distance : float or array_like
+        Chain length(s) D [m].
+    payload : float or array_like
+        Payload mass(es) m_p per drone [kg].
+    hops : {"ceil", "paper"}
+        Hop-count rule, see :func:`hop_count`.
+    payload_model : {"speed", "time"}
+        Reading of Section 4 of [1], see :func:`payload_flight`.
+    panel_area : float
+        Panel area per drone [m^2]; 100 cm^2 as in [1] by default.
+    charging_system_cost : float
+        Charging-system cost per drone [USD].
+    max_hop_length : float, optional
+        Upper bound on the hop length, e.g. a radio range [m]; None for none.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (drone, cell, distance, payload), drone-major, with the columns of
+        :data:`CHAIN_COLUMNS`. Drones without a speed are ``skipped`` (Table 1 has gaps); with
+        a payload, drones without a mass are ``skipped`` (Eq. 8 needs it); a payload above a
+        known lift limit or take-off mass limit is ``infeasible``.
+    """
+    import pandas as pd
+
+    distance = np.atleast_1d(np.asarray(distance, dtype=float))
+    payload = np.atleast_1d(np.asarray(payload, dtype=float))
+    if np.any(~np.isfinite(distance) | (distance <= 0)):
+        raise InputError("--distance: allowed: a finite length > 0")
+    if np.any(~np.isfinite(payload) | (payload < 0)):
+        raise InputError("--payload: allowed: a finite mass >= 0")
+    nd, nc, nD, nP = len(drones), len(cells), distance.size, payload.size
+    shape = (nd, nc, nD, nP)
+
+    def grid(values, axis):
+        v = np.asarray(values)
+        s = [1, 1, 1, 1]
+        s[axis] = v.size
+        return np.broadcast_to(v.reshape(s), shape)
+
+    speed0 = grid(drones["speed"].to_numpy(float), 0)
+    time0 = grid(drones["flight_time"].to_numpy(float), 0)
+    mass = grid(drones["mass"].to_numpy(float), 0)
+    energy = grid(drones["battery_energy"].to_numpy(float), 0)
+    price = grid(drones["price_usd"].to_numpy(float), 0)
+    lift = grid(drones["max_payload"].to_numpy(float), 0)
+    mtow = grid(drones["max_takeoff_mass"].to_numpy(float), 0)
+    ppa = grid(cells["power_per_area"].to_numpy(float), 1)
+    D = grid(distance, 2)
+    m_p = grid(payload, 3)
+
+    loaded = m_p > 0
+    ratio = np.where(loaded, payload_range_ratio(mass, m_p), 1.0)
+    speed, ftime = payload_flight(speed0, time0, ratio, payload_model)
+    hop_length = flight_range(speed, ftime)
+    if max_hop_length is not None:
+        hop_length = np.minimum(hop_length, max_hop_length)
+    n = hop_count(D, hop_length, hops)
+    p_c = panel_power(ppa, panel_area)
+    t_c = charge_time(energy, p_c)
+    tjt = total_journey_time(D, speed, n, t_c)
+    cost = chain_cost(n, price, charging_system_cost)
+
+    reason = np.full(shape, "", dtype=object)
+    status = np.full(shape, "ok", dtype=object)
+    no_speed = ~np.isfinite(speed0)
+    no_mass = loaded & ~np.isfinite(mass)
+    over_lift = loaded & np.isfinite(lift) & (m_p > lift)
+    over_mtow = np.isfinite(mtow) & np.isfinite(mass) & (mass + m_p > mtow)
+    for mask, text, st in (
+        (over_mtow, "take-off mass with payload above the known limit", "infeasible"),
+        (over_lift, "payload above the known lift limit (Eq. 8 would still give a range)", "infeasible"),
+        (no_mass, "mass unknown: Eq. 8 needs the take-off mass to reduce the range", "skipped"),
+        (no_speed, "max speed not given (Table 1 gap): range unknown", "skipped"),
+    ):
+        reason = np.where(mask, text, reason)
+        status = np.where(mask, st, status)
+    skipped = status == "skipped"
+    for arr in (n, t_c, tjt, cost, hop_length, speed):
+        arr[skipped] = np.nan
+
+    flat = lambda a: np.asarray(a).reshape(-1)  # noqa: E731
+    frame = pd.DataFrame({
+        "drone_id": flat(grid(drones["drone_id"].to_numpy(), 0)),
+        "model": flat(grid(drones["model"].to_numpy(object), 0)),
+        "cell_id": flat(grid(cells["cell_id"].to_numpy(), 1)),
+        "distance": flat(D),
+        "payload": flat(m_p),
+        "range_ratio": flat(ratio),
+        "speed": flat(speed),
+        "flight_time": flat(ftime),
+        "hop_length": flat(hop_length),
+        "hops": flat(n),
+        "charging_power": flat(p_c),
+        "charge_time": flat(t_c),
+        "tjt": flat(tjt),
+        "cost_usd": flat(cost),
+        "status": flat(status),
+        "reason": flat(reason),
+    })
+    frame["model"] = frame["model"].astype("str")
+    return frame

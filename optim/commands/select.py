@@ -1,0 +1,58 @@
+"""``optim select``: the 7-step selection method of the selection paper, end to end."""
+
+from __future__ import annotations
+
+from optim.commands._common import add_catalogs, non_negative, positive
+
+
+def register(sub):
+    p = sub.add_parser(
+        "select", help="the paper's 7-step method: best cell, TJT, time limit, payload, cost, recommendation",
+        description="Run the 7-step selection method of the selection paper (Section 4) and print "
+                    "each step's outcome.",
+    )
+    p.add_argument("--distance", type=positive, default=100.0, metavar="KM", help="chain length (default 100 km)")
+    p.add_argument("--payload", type=non_negative, default=0.0, metavar="KG", help="payload per drone (default 0)")
+    p.add_argument("--max-tjt", type=positive, default=30.0, metavar="H",
+                   help="time limit (default 30 h, the paper's arbitrary limit)")
+    p.add_argument("--budget", type=positive, metavar="USD", help="budget for the chain")
+    p.add_argument("--hops", choices=("ceil", "paper"), default="ceil", help="hop-count rule (default ceil)")
+    p.add_argument("--payload-model", choices=("speed", "time"), default="speed", help="payload reading (default speed)")
+    p.add_argument("--charging-cost", type=non_negative, default=100.0, metavar="USD", help="charging system per drone")
+    add_catalogs(p)
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format (default table)")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    from optim import catalog, report
+    from optim.ranking import select
+
+    result = select(
+        catalog.drones(args.drones), catalog.cells(args.cells), args.distance * 1e3, args.payload,
+        max_tjt=args.max_tjt * 3600.0, budget=args.budget, hops=args.hops,
+        payload_model=args.payload_model, charging_system_cost=args.charging_cost,
+    )
+    if args.format == "json":
+        doc = {
+            "inputs": result.inputs,
+            "steps": [
+                {"step": 1, "best_cell": result.best_cell},
+                {"step": 2, "ranking": report.records(result.no_payload)},
+                {"step": 3, "within_limit": result.within_limit_no_payload},
+                {"step": 4, "ranking": report.records(result.with_payload)},
+                {"step": 5, "within_limit": result.within_limit_with_payload},
+                {"step": 6, "costs": report.records(result.costs)},
+                {"step": 7, "recommendation": result.recommendation},
+            ],
+            "messages": result.messages,
+        }
+        print(report.to_json(doc))
+        return 0
+    for line in result.messages:
+        print(line)
+    if len(result.costs):
+        print()
+        report.emit(result.costs[["cost_rank", "drone", "hops", "tjt_h", "cost_usd", "within_budget"]],
+                    "table", title="Step 6 cost ranking:")
+    return 0

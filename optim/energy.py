@@ -1,0 +1,763 @@
+"""Battery energy and the energy left for communication E_A2G of [1], with its derivatives.
+
+Mission profiles
+----------------
+``profile="round-trip"`` (the paper's): climb to H (Stage 1), fly D horizontally (Stage 2),
+spend E_A2G, fly D back (Stage 3) and descend (Stage 4). Stage 4 is counted as the mirror
+of Stage 1 (accelerate, cruise, decelerate with thrusts m(a+g), m g, m(g-a)), which is what
+the closed form of [1], Eq. 7 integrates (seed note 7); hence the factor 2 on both legs.
+
+``profile="one-way"``: climb once and fly one horizontal leg; E_A2G is the energy left on
+arrival (a relay-chain hop). The descent is not counted. Every energy is then half of the
+round-trip one.
+
+Every function broadcasts over numpy arrays of all its numeric arguments. The total mass is
+m = m0 + m_b; derivatives with respect to m_b equal those with respect to m.
+
+Validity: the vertical profile needs 0 < a < g (the deceleration thrust m(g - a) must stay
+positive) and H >= V_v^2 / a (room for the acceleration and deceleration phases). The
+functions compute the formulas as given; :class:`optim.battery.Mission` checks the domain.
+
+References
+----------
+.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
+   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+.. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With
+   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.propulsion import (
+    GRAVITY,
+    Rotor,
+    blade_profile_power,
+    hover_power,
+    level_flight_power,
+    vertical_flight_power,
+)
+
+#: 1 Wh/kg in J/kg.
+WH_PER_KG = 3600.0
+#: Energy density of LiPo cells used by [1] (150 Wh/kg) [J/kg].
+PAPER_ENERGY_DENSITY = 150.0 * WH_PER_KG
+#: DC-DC conversion efficiency used by [1] [-].
+PAPER_EFFICIENCY = 0.9
+
+#: Number of climbs and of horizontal legs counted by each mission profile.
+PROFILES = {"round-trip": 2, "one-way": 1}
+
+
+def profile_legs(profile):
+    """Number of vertical and of horizontal legs a mission profile counts.
+
+    Parameters
+    ----------
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+
+    Returns
+    -------
+    int
+        2 for ``"round-trip"`` ([1], Eq. 6), 1 for ``"one-way"`` [-].
+    """
+    try:
+        return PROFILES[profile]
+    except KeyError:
+        raise ValueError(f"profile: '{profile}' unknown; allowed: {', '.join(PROFILES)}") from None
+
+
+def _rotor(rotor):
+    return Rotor() if rotor is None else rotor
+
+
+def _f(x):
+    return np.asarray(x, dtype=float)
+
+
+# --------------------------------------------------------------------------------------
+# Eq. 1
+# --------------------------------------------------------------------------------------
+def battery_energy(battery_mass, energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY):
+    """Usable battery energy E_b ([1], Eq. 1).
+
+    Parameters
+    ----------
+    battery_mass : array_like
+        Battery mass m_b [kg].
+    energy_density : array_like
+        Specific energy rho_e of the cells [J/kg] (150 Wh/kg = 540 kJ/kg in [1]).
+    efficiency : array_like
+        DC-DC conversion efficiency eta_DC-DC [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_b [J].
+
+    Notes
+    -----
+    .. math:: E_b = \\rho_e \\cdot 3600 \\cdot m_b \\cdot \\eta_{DC-DC}
+
+    with rho_e in Wh/kg; here the energy density is already in J/kg.
+    """
+    return _f(energy_density) * _f(battery_mass) * _f(efficiency)
+
+
+# --------------------------------------------------------------------------------------
+# Vertical flight, Eq. 7 (closed form) and quadrature of Eq. 3
+# --------------------------------------------------------------------------------------
+def _vertical_stage_terms(m, H, vv, a, r, g):
+    """Terms of one climb (Stage 1) and their first two derivatives in m."""
+    rho_a = r.air_density * r.disc_area
+    tv = H / vv + vv / a  # total time of one stage
+    tc = H / vv - vv / a  # cruise time
+    c = r.induced_power_correction * g ** 1.5 / np.sqrt(2.0 * rho_a)
+    p2 = blade_profile_power(r) + c * m ** 1.5
+    dp2 = 1.5 * c * np.sqrt(m)
+    d2p2 = 0.75 * c / np.sqrt(m)
+
+    def zeta(alpha):
+        z = np.sqrt(vv ** 2 + 2.0 * m * alpha / rho_a)
+        dz = alpha / (rho_a * z)
+        d2z = -alpha ** 2 / (rho_a ** 2 * z ** 3)
+        return z, dz, d2z
+
+    # constant-speed phase, thrust m g
+    z0, dz0, d2z0 = zeta(g)
+    e = p2 * tv + 0.5 * m * g * z0 * tc + 0.5 * m * g * H
+    de = dp2 * tv + 0.5 * g * tc * (z0 + m * dz0) + 0.5 * g * H
+    d2e = d2p2 * tv + 0.5 * g * tc * (2.0 * dz0 + m * d2z0)
+    # acceleration (alpha = a + g) and deceleration (alpha = g - a) phases
+    for alpha in (a + g, g - a):
+        z, dz, d2z = zeta(alpha)
+        xi = np.sqrt(2.0 * m * alpha / rho_a)
+        lam = np.log((vv + z) / xi)
+        dlam = dz / (vv + z) - 0.5 / m
+        d2lam = d2z / (vv + z) - (dz / (vv + z)) ** 2 + 0.5 / m ** 2
+        k1 = alpha * vv / (4.0 * a)
+        k2 = alpha ** 2 / (2.0 * a * rho_a)
+        e = e + k1 * m * z + k2 * m ** 2 * lam
+        de = de + k1 * (z + m * dz) + k2 * (2.0 * m * lam + m ** 2 * dlam)
+        d2e = d2e + k1 * (2.0 * dz + m * d2z) + k2 * (2.0 * lam + 4.0 * m * dlam + m ** 2 * d2lam)
+    return e, de, d2e
+
+
+def vertical_energy(mass, height, climb_speed=4.0, acceleration=2.0, rotor=None,
+                    profile="round-trip", gravity=GRAVITY):
+    """Propulsion energy of the vertical flights E_vF in closed form ([1], Eq. 7).
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass m = m0 + m_b [kg].
+    height : array_like
+        Flight height H [m].
+    climb_speed : array_like
+        Vertical cruise speed V_v [m/s].
+    acceleration : array_like
+        Magnitude a of the vertical acceleration and deceleration, 0 < a < g [m/s^2].
+    rotor : Rotor, optional
+        Rotor parameters ([2], Table I by default) [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile: two mirrored stages (Stages 1 and 4) or one climb [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_vF [J].
+
+    Notes
+    -----
+    For the round trip,
+
+    .. math::
+        E_{vF} = 2P_2\\left(\\frac{H}{V_v} + \\frac{V_v}{a}\\right)
+        + m g \\sqrt{V_v^2 + \\frac{2mg}{\\rho A}} \\left(\\frac{H}{V_v} - \\frac{V_v}{a}\\right)
+        + m g H
+        + \\sum_{\\alpha \\in \\{a+g,\\, g-a\\}} m\\alpha\\left(\\frac{V_v}{2a}\\zeta_\\alpha
+        + \\frac{m\\alpha}{a\\rho A}\\ln\\frac{V_v + \\zeta_\\alpha}{\\xi_\\alpha}\\right)
+
+    with :math:`\\zeta_\\alpha = \\sqrt{V_v^2 + 2m\\alpha/(\\rho A)}`,
+    :math:`\\xi_\\alpha = \\sqrt{2m\\alpha/(\\rho A)}`. It is Eq. 3 integrated over an
+    acceleration (V_v/a), a cruise (H/V_v - V_v/a) and a deceleration (V_v/a) phase.
+    """
+    r = _rotor(rotor)
+    e, _, _ = _vertical_stage_terms(_f(mass), _f(height), _f(climb_speed), _f(acceleration), r, gravity)
+    return profile_legs(profile) * e
+
+
+def vertical_energy_quadrature(mass, height, climb_speed=4.0, acceleration=2.0, rotor=None,
+                               profile="round-trip", gravity=GRAVITY, nodes=64):
+    """E_vF by Gauss-Legendre quadrature of Eq. 3 over the vertical profile ([1], Eqs. 3, 6).
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass m [kg].
+    height : array_like
+        Flight height H [m].
+    climb_speed : array_like
+        Vertical cruise speed V_v [m/s].
+    acceleration : array_like
+        Magnitude a of the vertical acceleration, 0 < a < g [m/s^2].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+    nodes : int
+        Gauss-Legendre nodes per phase [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_vF [J].
+
+    Notes
+    -----
+    One stage is integrated in time:
+
+    .. math:: \\int_0^{V_v/a} P_v(a t, a)\\,dt + P_v(V_v, 0)\\left(\\frac{H}{V_v}-\\frac{V_v}{a}\\right)
+              + \\int_0^{V_v/a} P_v(V_v - a t, -a)\\,dt
+
+    evaluating :func:`optim.propulsion.vertical_flight_power` at the nodes; the cruise phase
+    uses the same rule over its duration. The integrands are analytic on the intervals, so
+    the rule converges geometrically.
+    """
+    r = _rotor(rotor)
+    m, H, vv, a = np.broadcast_arrays(_f(mass), _f(height), _f(climb_speed), _f(acceleration))
+    x, w = np.polynomial.legendre.leggauss(int(nodes))
+    m_, H_, vv_, a_ = (arr[..., None] for arr in (m, H, vv, a))
+    ta = vv_ / a_
+    tc = H_ / vv_ - vv_ / a_
+    s = 0.5 * (x + 1.0)  # nodes mapped to [0, 1]
+    half_w = 0.5 * w
+    accel = vertical_flight_power(a_ * ta * s, a_, m_, r, gravity)
+    cruise = vertical_flight_power(vv_ + 0.0 * s, 0.0, m_, r, gravity)
+    decel = vertical_flight_power(vv_ - a_ * ta * s, -a_, m_, r, gravity)
+    stage = (ta * (accel * half_w).sum(-1)[..., None]
+             + tc * (cruise * half_w).sum(-1)[..., None]
+             + ta * (decel * half_w).sum(-1)[..., None])[..., 0]
+    return profile_legs(profile) * stage
+
+
+# --------------------------------------------------------------------------------------
+# Horizontal flight, Eq. 7 and Eq. 10
+# --------------------------------------------------------------------------------------
+def _horizontal_leg_terms(m, D, V, r, g):
+    """Energy of one horizontal leg and its first two derivatives in m."""
+    rho_a = r.air_density * r.disc_area
+    w = m * g / rho_a  # 2 v0^2
+    dw = g / rho_a
+    s2 = np.sqrt(w ** 2 + V ** 4)  # varsigma_2 = sqrt(4 v0^4 + V^4)
+    ds2 = w * dw / s2
+    d2s2 = dw ** 2 / s2 - w * dw * ds2 / s2 ** 2
+    u = w / np.sqrt(s2 + V ** 2)  # sqrt(varsigma_2 - V^2), cancellation-free
+    du = ds2 / (2.0 * u)
+    d2u = d2s2 / (2.0 * u) - ds2 * du / (2.0 * u ** 2)
+    ci = (1.0 + r.induced_power_correction) * g / np.sqrt(2.0)
+    base = blade_profile_power(r) * (1.0 + 3.0 * V ** 2 / r.tip_speed ** 2) \
+        + 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * V ** 3
+    t = D / V
+    e = t * (base + ci * m * u)
+    de = t * ci * (u + m * du)
+    d2e = t * ci * (2.0 * du + m * d2u)
+    return e, de, d2e
+
+
+def horizontal_energy(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
+    """Propulsion energy of the horizontal flights E_hF ([1], Eq. 7).
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass m [kg].
+    distance : array_like
+        Horizontal distance D of one leg [m].
+    speed : array_like
+        Horizontal speed V (mean speed V-bar in [1]) [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_hF [J].
+
+    Notes
+    -----
+    .. math:: E_{hF} = 2\\left[P_0\\left(1 + \\frac{3V^2}{U_{tip}^2}\\right) + P_1\\varsigma_1
+              + \\frac{d_0\\rho s A V^3}{2}\\right]\\frac{D}{V}
+
+    (factor 1 instead of 2 for the one-way profile), evaluated as
+    :math:`P_1\\varsigma_1 = (1+k)\\frac{mg}{\\sqrt2}\\sqrt{\\varsigma_2 - V^2}` with
+    :math:`\\varsigma_2 = \\sqrt{4v_0^4 + V^4}`.
+    """
+    r = _rotor(rotor)
+    e, _, _ = _horizontal_leg_terms(_f(mass), _f(distance), _f(speed), r, gravity)
+    return profile_legs(profile) * e
+
+
+def horizontal_energy_from_power(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
+    """E_hF as the level-flight power of Eq. 2 times the flight time D / V ([1], Eqs. 2, 6).
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass m [kg].
+    distance : array_like
+        Horizontal distance D of one leg [m].
+    speed : array_like
+        Horizontal speed V [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_hF [J]; equals :func:`horizontal_energy` (an independent evaluation).
+    """
+    v = _f(speed)
+    return profile_legs(profile) * level_flight_power(v, mass, rotor, gravity) * _f(distance) / v
+
+
+def horizontal_energy_approx(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
+    """Approximate E_hF with varsigma_1 ~ v0 / V ([1], Eq. 10).
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass m [kg].
+    distance : array_like
+        Horizontal distance D of one leg [m].
+    speed : array_like
+        Horizontal speed V [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_hF approximation [J]; larger than the exact value.
+
+    Notes
+    -----
+    .. math:: E_{hF} \\approx \\frac{2P_0D}{V}\\left(1 + \\frac{3V^2}{U_{tip}^2}\\right)
+              + \\frac{(1+k)m^2g^2D}{\\rho A V^2} + d_0\\rho s A V^2 D
+    """
+    r = _rotor(rotor)
+    m, D, V = _f(mass), _f(distance), _f(speed)
+    rho_a = r.air_density * r.disc_area
+    leg = (blade_profile_power(r) * D / V * (1.0 + 3.0 * V ** 2 / r.tip_speed ** 2)
+           + (1.0 + r.induced_power_correction) * m ** 2 * gravity ** 2 * D / (2.0 * rho_a * V ** 2)
+           + 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * V ** 2 * D)
+    return profile_legs(profile) * leg
+
+
+# --------------------------------------------------------------------------------------
+# Approximate vertical energy, Eqs. 11-12
+# --------------------------------------------------------------------------------------
+def vertical_energy_approx(mass, height, climb_speed=4.0, rotor=None, profile="round-trip", gravity=GRAVITY):
+    """Approximate E_vF flying the whole height at the mean vertical speed ([1], Eq. 11).
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass m [kg].
+    height : array_like
+        Flight height H [m].
+    climb_speed : array_like
+        Mean vertical speed V-bar_v; [1] sets it to V_v [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_vF approximation [J].
+
+    Notes
+    -----
+    .. math:: E_{vF} \\approx \\left(2P_2 + mg\\bar V_v + mg\\sqrt{\\bar V_v^2
+              + \\frac{2mg}{\\rho A}}\\right)\\frac{H}{\\bar V_v}
+    """
+    r = _rotor(rotor)
+    m, H, vv = _f(mass), _f(height), _f(climb_speed)
+    rho_a = r.air_density * r.disc_area
+    p2 = blade_profile_power(r) + r.induced_power_correction * (m * gravity) ** 1.5 / np.sqrt(2.0 * rho_a)
+    leg = (p2 + 0.5 * m * gravity * vv + 0.5 * m * gravity * np.sqrt(vv ** 2 + 2.0 * m * gravity / rho_a)) * H / vv
+    return profile_legs(profile) * leg
+
+
+def vertical_energy_taylor(airframe_mass, height, climb_speed=4.0, rotor=None, profile="round-trip",
+                           gravity=GRAVITY, printed_second_derivative=False):
+    """Taylor coefficients h(0), h'(0), h''(0) of Eq. 11 at m_b = 0 ([1], Eq. 12).
+
+    Parameters
+    ----------
+    airframe_mass : array_like
+        Mass without battery m0 [kg].
+    height : array_like
+        Flight height H [m].
+    climb_speed : array_like
+        Mean vertical speed V-bar_v (= V_v in [1]) [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile (the one-way values are half the printed ones) [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+    printed_second_derivative : bool
+        Use h''(0) as printed in [1] (with the sign error described below) [-].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        h(0) [J], h'(0) [J/kg], h''(0) [J/kg^2].
+
+    Notes
+    -----
+    With :math:`\\zeta_3 = \\sqrt{\\bar V_v^2 + 2m_0g/(\\rho A)}`:
+
+    .. math::
+        h(0) = \\left(\\frac{\\delta}{4}\\rho sA\\Omega^3R^3 + 2k\\sqrt{\\frac{(m_0g)^3}{2\\rho A}}
+               + m_0g\\bar V_v + m_0g\\zeta_3\\right)\\frac{H}{\\bar V_v}
+
+        h'(0) = \\frac{3kgH}{2\\bar V_v}\\sqrt{\\frac{2m_0g}{\\rho A}} + gH + \\frac{gH\\zeta_3}{\\bar V_v}
+                + \\frac{m_0g^2H}{\\bar V_v\\rho A\\zeta_3}
+
+        h''(0) = \\frac{3kgH}{4\\bar V_v}\\sqrt{\\frac{2g}{m_0\\rho A}} + \\frac{2g^2H}{\\bar V_v\\rho A\\zeta_3}
+                 - \\frac{m_0g^3H}{\\bar V_v\\rho^2A^2\\zeta_3^3}
+
+    [1] prints the last term of h''(0) with a ``+`` sign. Differentiating
+    :math:`m_0 g^2 H/(\\bar V_v\\rho A\\zeta_3)` gives
+    :math:`g^2H/(\\bar V_v\\rho A\\zeta_3) - m_0g^3H/(\\bar V_v\\rho^2A^2\\zeta_3^3)`, so the sign is
+    ``-``; ``printed_second_derivative=True`` reproduces the printed coefficient.
+    """
+    r = _rotor(rotor)
+    m0, H, vv = _f(airframe_mass), _f(height), _f(climb_speed)
+    g = gravity
+    k = r.induced_power_correction
+    rho_a = r.air_density * r.disc_area
+    z3 = np.sqrt(vv ** 2 + 2.0 * m0 * g / rho_a)
+    h0 = (2.0 * blade_profile_power(r) + 2.0 * k * np.sqrt((m0 * g) ** 3 / (2.0 * rho_a))
+          + m0 * g * vv + m0 * g * z3) * H / vv
+    h1 = (3.0 * k * g * H / (2.0 * vv) * np.sqrt(2.0 * m0 * g / rho_a) + g * H + g * H * z3 / vv
+          + m0 * g ** 2 * H / (vv * rho_a * z3))
+    sign = 1.0 if printed_second_derivative else -1.0
+    h2 = (3.0 * k * g * H / (4.0 * vv) * np.sqrt(2.0 * g / (m0 * rho_a)) + 2.0 * g ** 2 * H / (vv * rho_a * z3)
+          + sign * m0 * g ** 3 * H / (vv * rho_a ** 2 * z3 ** 3))
+    half = profile_legs(profile) / 2.0
+    return half * h0, half * h1, half * h2
+
+
+# --------------------------------------------------------------------------------------
+# E_A2G, Eqs. 6-9
+# --------------------------------------------------------------------------------------
+def _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                     energy_density, efficiency, rotor, profile, gravity):
+    r = _rotor(rotor)
+    m = _f(airframe_mass) + _f(battery_mass)
+    legs = profile_legs(profile)
+    ev, dev, d2ev = _vertical_stage_terms(m, _f(height), _f(climb_speed), _f(acceleration), r, gravity)
+    eh, deh, d2eh = _horizontal_leg_terms(m, _f(distance), _f(speed), r, gravity)
+    de_b = _f(energy_density) * _f(efficiency)
+    e = de_b * _f(battery_mass) - legs * (ev + eh)
+    de = de_b - legs * (dev + deh)
+    d2e = -legs * (d2ev + d2eh)
+    return e, de, d2e
+
+
+def available_energy(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
+                     acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY,
+                     rotor=None, profile="round-trip", gravity=GRAVITY):
+    """Energy available for communication E_A2G ([1], Eqs. 6-7).
+
+    Parameters
+    ----------
+    battery_mass : array_like
+        Battery mass m_b [kg].
+    height : array_like
+        Flight height H [m].
+    airframe_mass : array_like
+        Mass without battery m0 (airframe, payload, communication system) [kg].
+    distance : array_like
+        Horizontal distance D of one leg [m].
+    speed : array_like
+        Horizontal speed V [m/s].
+    climb_speed : array_like
+        Vertical cruise speed V_v [m/s].
+    acceleration : array_like
+        Vertical acceleration magnitude a, 0 < a < g [m/s^2].
+    energy_density : array_like
+        Specific energy of the battery rho_e [J/kg].
+    efficiency : array_like
+        DC-DC conversion efficiency [-].
+    rotor : Rotor, optional
+        Rotor parameters ([2], Table I by default) [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_A2G [J]; negative when the battery cannot even fly the mission.
+
+    Notes
+    -----
+    .. math:: E_{A2G} = E_b(m_b) - E_{vF}(m) - E_{hF}(m), \\quad m = m_0 + m_b
+    """
+    return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                            energy_density, efficiency, rotor, profile, gravity)[0]
+
+
+def available_energy_derivative(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
+                                climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
+                                efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
+                                gravity=GRAVITY):
+    """First derivative g(m_b) = dE_A2G/dm_b ([1], Eq. 8, corrected).
+
+    Parameters
+    ----------
+    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
+energy_density, efficiency, rotor, profile, gravity
+        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        dE_A2G/dm_b [J/kg].
+
+    Notes
+    -----
+    .. math:: \\frac{\\partial E_{A2G}}{\\partial m_b} = \\rho_e\\eta_{DC-DC}
+              - \\frac{\\partial E_{vF}}{\\partial m_b} - \\frac{\\partial E_{hF}}{\\partial m_b}
+
+    The printed dE_vF/dm_b of [1] contains the term
+    :math:`\\frac{V_v}{2}(\\zeta_1 - \\zeta_2) - \\frac{V_v g}{2a}(\\zeta_1 + \\zeta_2)`. The
+    derivative of :math:`m(a+g)\\frac{V_v}{2a}\\zeta_1 + m(g-a)\\frac{V_v}{2a}\\zeta_2` contributes
+    :math:`\\frac{V_v}{2a}[(a+g)\\zeta_1 + (g-a)\\zeta_2]
+    = \\frac{V_v}{2}(\\zeta_1 - \\zeta_2) + \\frac{V_v g}{2a}(\\zeta_1 + \\zeta_2)`: the second
+    sign must be ``+``. This function implements the correct derivative (checked against
+    automatic differentiation in the tests). The other printed terms, and dE_hF/dm_b, are
+    right.
+    """
+    return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                            energy_density, efficiency, rotor, profile, gravity)[1]
+
+
+def available_energy_second_derivative(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
+                                       climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
+                                       efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
+                                       gravity=GRAVITY):
+    """Second derivative d^2E_A2G/dm_b^2 ([1], Eq. 9).
+
+    Parameters
+    ----------
+    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
+energy_density, efficiency, rotor, profile, gravity
+        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        d^2E_A2G/dm_b^2 [J/kg^2].
+
+    Notes
+    -----
+    .. math:: \\frac{\\partial^2 E_{A2G}}{\\partial m_b^2} = -\\left(\\frac{\\partial^2 E_{vF}}{\\partial m_b^2}
+              + \\frac{\\partial^2 E_{hF}}{\\partial m_b^2}\\right)
+    """
+    return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                            energy_density, efficiency, rotor, profile, gravity)[2]
+
+
+def available_energy_with_derivatives(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
+                                      climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
+                                      efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
+                                      gravity=GRAVITY):
+    """E_A2G and its first two derivatives in one evaluation ([1], Eqs. 7-9).
+
+    Parameters
+    ----------
+    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
+energy_density, efficiency, rotor, profile, gravity
+        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        E_A2G [J], dE_A2G/dm_b [J/kg], d^2E_A2G/dm_b^2 [J/kg^2].
+    """
+    return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                            energy_density, efficiency, rotor, profile, gravity)
+
+
+# --------------------------------------------------------------------------------------
+# Quadratic approximation, Eqs. 13-14
+# --------------------------------------------------------------------------------------
+def quadratic_coefficients(height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
+                           energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY, rotor=None,
+                           profile="round-trip", gravity=GRAVITY, printed_second_derivative=False):
+    """Coefficients of the quadratic approximation E_A2G ~ c2 m_b^2 + c1 m_b + c0 ([1], Eq. 13).
+
+    Parameters
+    ----------
+    height : array_like
+        Flight height H [m].
+    airframe_mass : array_like
+        Mass without battery m0 [kg].
+    distance : array_like
+        Horizontal distance D of one leg [m].
+    speed : array_like
+        Horizontal speed V [m/s].
+    climb_speed : array_like
+        Mean vertical speed V-bar_v (= V_v in [1]) [m/s].
+    energy_density : array_like
+        Specific energy rho_e [J/kg].
+    efficiency : array_like
+        DC-DC conversion efficiency [-].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+    printed_second_derivative : bool
+        Use h''(0) as printed in [1] (see :func:`vertical_energy_taylor`) [-].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        c2 [J/kg^2] (< 0), c1 [J/kg], c0 [J].
+
+    Notes
+    -----
+    For the round trip, with :math:`\\Phi = (1+k)g^2D/(\\rho A V^2)`:
+
+    .. math::
+        E_{A2G} \\approx -\\left(\\tfrac12 h''(0) + \\Phi\\right)m_b^2
+        + \\left(\\rho_e\\eta_{DC-DC} - h'(0) - 2\\Phi m_0\\right)m_b
+        - \\frac{2P_0D}{V}\\left(1 + \\frac{3V^2}{U_{tip}^2}\\right) - \\Phi m_0^2 - h(0)
+        - d_0\\rho sAV^2D
+
+    The one-way profile halves every propulsion term.
+    """
+    r = _rotor(rotor)
+    m0, D, V = _f(airframe_mass), _f(distance), _f(speed)
+    half = profile_legs(profile) / 2.0
+    h0, h1, h2 = vertical_energy_taylor(m0, height, climb_speed, r, profile, gravity, printed_second_derivative)
+    rho_a = r.air_density * r.disc_area
+    phi = (1.0 + r.induced_power_correction) * gravity ** 2 * D / (rho_a * V ** 2)
+    c2 = -(0.5 * h2 + half * phi)
+    c1 = _f(energy_density) * _f(efficiency) - h1 - 2.0 * half * phi * m0
+    c0 = -(half * (2.0 * blade_profile_power(r) * D / V * (1.0 + 3.0 * V ** 2 / r.tip_speed ** 2)
+                   + phi * m0 ** 2
+                   + r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * V ** 2 * D)
+           + h0)
+    return c2, c1, c0
+
+
+def available_energy_quadratic(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
+                               climb_speed=4.0, energy_density=PAPER_ENERGY_DENSITY,
+                               efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
+                               gravity=GRAVITY, printed_second_derivative=False):
+    """Quadratic approximation of E_A2G ([1], Eq. 13).
+
+    Parameters
+    ----------
+    battery_mass : array_like
+        Battery mass m_b [kg].
+    height, airframe_mass, distance, speed, climb_speed, energy_density, efficiency, rotor, \
+profile, gravity, printed_second_derivative
+        As in :func:`quadratic_coefficients` [m, kg, m, m/s, m/s, J/kg, -, -, -, m/s^2, -].
+
+    Returns
+    -------
+    numpy.ndarray
+        Approximate E_A2G [J].
+
+    Notes
+    -----
+    .. math:: E_{A2G} \\approx c_2 m_b^2 + c_1 m_b + c_0
+    """
+    c2, c1, c0 = quadratic_coefficients(height, airframe_mass, distance, speed, climb_speed, energy_density,
+                                        efficiency, rotor, profile, gravity, printed_second_derivative)
+    mb = _f(battery_mass)
+    return (c2 * mb + c1) * mb + c0
+
+
+def approximate_optimum_battery_mass(height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
+                                     energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY,
+                                     rotor=None, profile="round-trip", gravity=GRAVITY,
+                                     printed_second_derivative=False):
+    """Closed-form approximate optimum m_b* ([1], Eq. 14), not clipped to the bounds.
+
+    Parameters
+    ----------
+    height, airframe_mass, distance, speed, climb_speed, energy_density, efficiency, rotor, \
+profile, gravity, printed_second_derivative
+        As in :func:`quadratic_coefficients` [m, kg, m, m/s, m/s, J/kg, -, -, -, m/s^2, -].
+
+    Returns
+    -------
+    numpy.ndarray
+        m_b* [kg] (may lie outside [0, m_b,max]).
+
+    Notes
+    -----
+    .. math:: m_b^* \\approx \\frac{\\rho_e\\eta_{DC-DC} - h'(0) - 2\\Phi m_0}{h''(0) + 2\\Phi}
+
+    (printed as "n_b^*" in the extracted text of [1]).
+    """
+    c2, c1, _ = quadratic_coefficients(height, airframe_mass, distance, speed, climb_speed, energy_density,
+                                       efficiency, rotor, profile, gravity, printed_second_derivative)
+    return -c1 / (2.0 * c2)
+
+
+# --------------------------------------------------------------------------------------
+# Hover time
+# --------------------------------------------------------------------------------------
+def hover_time(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
+               acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY,
+               rotor=None, profile="round-trip", gravity=GRAVITY):
+    """Time the UAV can hover on E_A2G ([1], Fig. 2(c)).
+
+    Parameters
+    ----------
+    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
+energy_density, efficiency, rotor, profile, gravity
+        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        E_A2G / P(0) with m = m0 + m_b [s]; negative where E_A2G < 0.
+    """
+    e = available_energy(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                         energy_density, efficiency, rotor, profile, gravity)
+    return e / hover_power(_f(airframe_mass) + _f(battery_mass), rotor, gravity)

@@ -1,0 +1,123 @@
+"""Catalog data (Tables 1-2 of the selection paper) and the loader's schema checks."""
+
+import math
+
+import numpy as np
+import pytest
+
+from optim import catalog
+from optim.errors import InputError
+
+# Table 1 of [1] prints the range s = v t_f rounded to 0.01 km; it is not stored in the catalog
+# but checked here against speed x time (drone id -> printed range).
+TABLE1_RANGE_KM = {
+    3: 4.00, 6: 5.25, 10: 2.70, 13: 5.00, 15: 3.60, 17: 2.38, 20: 2.67, 22: 6.67, 23: 5.13, 24: 39.60,
+    25: 5.00, 26: 3.60, 27: 11.00, 28: 15.83, 29: 16.00, 30: 4.50, 32: 3.00, 33: 4.67, 34: 13.07,
+    35: 23.33, 36: 17.92, 37: 27.08, 38: 13.33, 39: 9.00, 40: 22.67, 41: 9.00, 42: 23.00, 43: 29.50,
+    44: 36.00, 45: 35.75, 46: 34.80, 47: 12.08, 48: 23.33, 49: 28.17, 50: 46.67, 51: 36.00, 52: 41.85,
+    53: 43.33, 54: 52.67,
+}
+
+
+def test_all_54_drones_and_25_cells(drones, cells):
+    assert len(drones) == 54 and drones["drone_id"].tolist() == list(range(1, 55))
+    assert len(cells) == 25 and cells["cell_id"].tolist() == list(range(1, 26))
+    assert drones.attrs["catalog"]["version"] and cells.attrs["catalog"]["version"]
+    assert (drones["source"].str.len() > 0).all() and (cells["source"].str.len() > 0).all()
+
+
+def test_table1_range_column_equals_speed_times_time(drones):
+    with_speed = drones[np.isfinite(drones["speed"])]
+    assert set(with_speed["drone_id"]) == set(TABLE1_RANGE_KM)  # the 39 drones of Table 3
+    for row in with_speed.itertuples():
+        # printed to 0.01 km: the rounded value must be the printed one
+        assert abs(row.flight_range / 1e3 - TABLE1_RANGE_KM[row.drone_id]) <= 0.005 + 1e-9, row.model
+
+
+def test_units_converted_once_at_load(drones):
+    mantis = drones[drones["model"] == "Yuneec Mantis Q"].iloc[0]
+    assert mantis["battery_energy"] == pytest.approx(2.8 * 3.7 * 3600)  # 2800 mAh x 3.7 V in J
+    assert mantis["battery_energy_Wh"] == pytest.approx(10.36)
+    assert mantis["speed"] == pytest.approx(20.0)  # 72 km/h
+    assert mantis["flight_time"] == pytest.approx(33 * 60)
+    assert mantis["mass"] == pytest.approx(0.48)  # Table 4
+    assert mantis["price_usd"] == pytest.approx(500)  # Table 8 c0 600 minus the 100 USD charging system
+
+
+def test_cell25_exact_power_and_rounded_printed_figure(cells):
+    c25 = cells[cells["cell_id"] == 25].iloc[0]
+    # seed note 1: 0.25 W on 39 x 39 mm, Table 2 prints the rounded 1.64 W / 100 cm^2
+    assert c25["power_per_area"] == pytest.approx(0.25 / 15.21e-4, rel=1e-12)
+    assert round(c25["power_per_area"] / 100, 2) == c25["power_per_100cm2_W"] == 1.64
+    others = cells[cells["cell_id"] != 25]
+    assert np.allclose(others["power_per_area"], others["power_per_100cm2_W"] * 100)
+
+
+def test_masses_and_prices_only_from_the_paper(drones):
+    known_mass = dict(zip(drones.loc[drones["mass"].notna(), "model"], drones.loc[drones["mass"].notna(), "mass"]))
+    assert known_mass == pytest.approx({
+        "Overmax OV-X-Bee Drone 2.4": 0.1, "Hubsan X4 H107D": 0.035, "DJI Ryze Tello": 0.08,
+        "Yuneec Mantis Q": 0.48, "Yuneec Breeze": 0.385, "Overmax X-Bee Drone 8.0": 0.52,
+        "Syma X8 PRO": 0.76, "Hubsan H501A": 0.5, "Yuneec Typhoon Q500": 1.7,
+    })
+    priced = drones[drones["price_usd"].notna()]
+    assert set(priced["model"]) == {"Yuneec Mantis Q", "Overmax OV-X-Bee Drone 2.4", "Hubsan X4 H107D",
+                                    "Hubsan H501A", "Overmax X-Bee Drone 8.0"}
+    assert all("price:" in s for s in priced["source"])
+
+
+def test_catalog_dir_is_the_checkout_folder(root):
+    assert catalog.catalog_dir() == root / "catalogs"
+
+
+def _write(tmp_path, text, name="d.csv"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+HEADER = "# catalog: drones\n# version: 1\n"
+COLS = "drone_id,model,battery_capacity_mAh,battery_voltage_V,flight_time_min,speed_kmh,source\n"
+
+
+@pytest.mark.parametrize("body, message", [
+    ("drone_id,model,battery_voltage_V,flight_time_min,source\n1,a,3.7,10,x\n", "missing required column(s) battery_capacity_mAh"),
+    (COLS + "1,a,abc,3.7,10,30,x\n", "d.csv:4: column battery_capacity_mAh: 'abc' is not a number"),
+    (COLS + "1,a,-5,3.7,10,30,x\n", "d.csv:4: column battery_capacity_mAh: -5 is out of range"),
+    (COLS + "1,a,nan,3.7,10,30,x\n", "column battery_capacity_mAh: 'nan' is not finite"),
+    (COLS + "1,a,100,3.7,10,30,x\n1,b,100,3.7,10,30,x\n", "d.csv:5: column drone_id: duplicate id 1 (first on line 4)"),
+    (COLS, "has a header but no rows"),
+    ("", "empty drones catalog (no header row)"),
+    ("drone_id,model\n", "metadata line '# catalog: ...' missing"),
+    (COLS.replace("speed_kmh", "speed_ms") + "1,a,100,3.7,10,30,x\n", "unknown column 'speed_ms'"),
+    (COLS + "1,a,100,3.7,,30,x\n", "column flight_time_min: value missing"),
+    (COLS + "1,a,100,3.7,10,30\n", "d.csv:4: 6 fields, the header has 7"),
+])
+def test_bad_catalogs_name_line_and_column(tmp_path, body, message):
+    raw = body.startswith("drone_id,model\n") or not body
+    path = _write(tmp_path, body if raw else HEADER + body)
+    with pytest.raises(InputError) as err:
+        catalog.load_drones(path)
+    text = str(err.value)
+    assert "\n" not in text and str(path) in text
+    assert message in text, text
+
+
+def test_row_numbers_are_file_lines(tmp_path):
+    path = _write(tmp_path, HEADER + COLS + "1,a,100,3.7,10,30,x\n2,b,100,3.7,-1,30,x\n")
+    with pytest.raises(InputError, match=r"d\.csv:5: column flight_time_min: -1 is out of range"):
+        catalog.load_drones(path)
+
+
+def test_missing_file_and_empty_file(tmp_path):
+    with pytest.raises(InputError, match="no such drones catalog file"):
+        catalog.load_drones(tmp_path / "none.csv")
+    with pytest.raises(InputError, match="empty cells catalog"):
+        catalog.load_cells(_write(tmp_path, "# catalog: cells\n# version: 1\n", "c.csv"))
+
+
+def test_user_catalog_round_trip(tmp_path):
+    path = _write(tmp_path, HEADER + COLS + "7,My drone,1000,7.4,20,36,datasheet\n")
+    frame = catalog.load_drones(path)
+    assert frame.loc[0, "flight_range"] == pytest.approx(10.0 * 1200)
+    assert math.isnan(frame.loc[0, "mass"])
