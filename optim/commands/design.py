@@ -1,0 +1,102 @@
+"""``optim design``: the best designs for one scenario (drone, cell, panel, hops, battery)."""
+
+from __future__ import annotations
+
+import argparse
+
+from optim.commands._common import add_catalogs, add_format, non_negative, positive, positive_int
+
+
+def resize_range(text):
+    """LO:HI battery mass range as fractions of the stock battery."""
+    lo, sep, hi = text.partition(":")
+    try:
+        lo, hi = float(lo), float(hi)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers, e.g. 0.5:2)") from None
+    if not sep or not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
+        raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 <= LO <= HI, HI > 0 and finite")
+    return lo, hi
+
+
+def register(sub):
+    p = sub.add_parser(
+        "design", help="best designs for one scenario: drone x cell x panel x hops with optimal battery mass",
+        description="Enumerate drone x cell x panel area x hop count and solve the battery mass exactly "
+                    "for each; print the best designs and the constraint that binds.",
+    )
+    p.add_argument("--distance", type=positive, default=100.0, metavar="KM", help="chain length (default 100 km)")
+    p.add_argument("--payload", type=non_negative, default=0.0, metavar="KG", help="payload per node (default 0)")
+    p.add_argument("--max-tjt", type=positive, metavar="H", help="time limit on the TJT")
+    p.add_argument("--budget", type=positive, metavar="USD", help="limit on the chain cost")
+    p.add_argument("--min-energy", type=non_negative, default=0.0, metavar="KJ",
+                   help="least energy left for communication per node (default 0: the hop must close)")
+    p.add_argument("--objective", choices=("energy", "tjt", "cost"), default="tjt",
+                   help="maximise E_A2G, or minimise TJT (default) or cost")
+    p.add_argument("--resize-battery", type=resize_range, metavar="LO:HI",
+                   help="battery mass range as fractions of the stock battery (default: stock battery)")
+    p.add_argument("--max-hops", type=positive_int, metavar="N", help="upper bound on the number of drones")
+    p.add_argument("--panel-area", type=positive, nargs="+", default=[100.0], metavar="CM2",
+                   help="panel areas to try (default 100 cm2)")
+    p.add_argument("--panel-tiles", type=positive_int, nargs="+", metavar="N",
+                   help="alternatively: numbers of cells per panel to try")
+    p.add_argument("--exponent", type=float, choices=(1.0, 1.5), default=1.0,
+                   help="mass exponent of the datasheet power model (1 = Eq. 8 of the selection paper; 1.5 = momentum theory)")
+    p.add_argument("--profile", choices=("chain-hop", "round-trip"), default="chain-hop", help="mission profile")
+    p.add_argument("--height", type=non_negative, default=0.0, metavar="M", help="climb height (default 0)")
+    p.add_argument("--reserve", type=non_negative, default=0.0, metavar="FRACTION", help="battery reserve fraction")
+    p.add_argument("--charging-cost", type=non_negative, default=100.0, metavar="USD", help="charging system per node")
+    p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH", help="battery cost per Wh")
+    p.add_argument("--rotorcraft", action="store_true",
+                   help="also consider the rotorcraft entries (the battery paper's reference UAV)")
+    p.add_argument("--top", type=positive_int, default=10, metavar="K", help="designs to print (default 10)")
+    add_catalogs(p)
+    add_format(p)
+    p.set_defaults(run=run)
+
+
+COLUMNS = ["rank", "drone", "cell_id", "panel_area_cm2", "hops", "battery_mass_kg", "tjt_h", "cost_usd",
+           "e_a2g_J", "mass_margin_kg", "binding"]
+
+
+def run(args):
+    import sys
+
+    from optim import catalog, report, search
+
+    scenario = search.Scenario(
+        distance=args.distance * 1e3, payload=args.payload,
+        max_tjt=None if args.max_tjt is None else args.max_tjt * 3600.0, budget=args.budget,
+        min_e_a2g=args.min_energy * 1e3, objective=args.objective, resize=args.resize_battery,
+        max_hops=args.max_hops, panel_areas=tuple(a * 1e-4 for a in args.panel_area),
+        panel_tiles=None if args.panel_tiles is None else tuple(args.panel_tiles), exponent=args.exponent,
+        profile=args.profile, height=args.height, reserve=args.reserve, charging_system_cost=args.charging_cost,
+        battery_cost_per_Wh=args.battery_cost,
+    )
+    drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
+    rotorcraft = None
+    if args.rotorcraft:
+        from optim.propulsion import load_rotorcraft
+
+        rotorcraft = load_rotorcraft()
+    result = search.evaluate(drones, cells, scenario, rotorcraft)
+    if len(result.best) == 0:
+        lines = search.explain_infeasible(drones, cells, scenario, rotorcraft)
+        if args.format == "json":
+            print("[]")
+            for line in lines:
+                print(line, file=sys.stderr)
+        else:
+            print("No design is feasible.")
+            for line in lines:
+                print(line)
+        return 1
+    top = result.best.head(args.top)
+    if args.format in ("json", "csv"):
+        report.emit(top, args.format)
+        return 0
+    title = (f"Best designs by {args.objective} for D = {args.distance:g} km, payload {args.payload:g} kg "
+             f"({len(result.designs)} designs evaluated, {len(result.best)} feasible, "
+             f"{len(result.skipped)} drones skipped for missing data)")
+    report.emit(top[COLUMNS], "table", title=title, floatfmt="{:.4g}")
+    return 0

@@ -1,0 +1,198 @@
+"""The joint design search: the papers' winners, binding constraints and proofs of optimality."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from optim import chain, search
+from optim.ranking import best_cell, rank_drones
+
+
+def test_objective_tjt_gives_table3_winner(drones, cells):
+    best = search.evaluate(drones, cells, search.Scenario(objective="tjt")).best.iloc[0]
+    assert best["drone"] == "Yuneec Mantis Q" and best["cell_id"] == 25 and best["hops"] == 3
+    assert round(best["tjt_h"], 2) == 13.99 and best["binding"] == "stock"
+
+
+@pytest.mark.parametrize("payload, cost", [(0.0, 1800.0), (0.2, 2400.0)])
+def test_objective_cost_gives_table8_and_table9_winners(drones, cells, payload, cost):
+    best = search.evaluate(drones, cells, search.Scenario(objective="cost", payload=payload)).best.iloc[0]
+    assert best["drone"] == "Yuneec Mantis Q" and best["cost_usd"] == cost and best["cell_id"] == 25
+
+
+def test_stock_battery_reproduces_chain_model_for_every_drone(drones, cells):
+    """At stock battery, no payload, datasheet speed the node flies exactly the datasheet time:
+    the smallest feasible n is Eq. (2) and the TJT is Eq. (3), for all 39 drones."""
+    cell = cells[cells["cell_id"] == 25]
+    res = search.evaluate(drones, cell, search.Scenario(objective="tjt", max_hops=200))
+    per_drone = res.best.sort_values("hops").groupby("drone").first()
+    ref = rank_drones(drones, best_cell(cells), 100e3).set_index("drone")
+    ref = ref[ref["status"] != "skipped"]
+    assert set(per_drone.index) == set(ref.index) and len(ref) == 39
+    assert (per_drone.loc[ref.index, "hops"].to_numpy() == ref["hops"].to_numpy()).all()
+    assert np.allclose(per_drone.loc[ref.index, "tjt_h"], ref["tjt_h"], rtol=1e-12)
+
+
+def test_payload_uses_eq8_hops(drones, cells):
+    res = search.evaluate(drones, cells[cells["cell_id"] == 25], search.Scenario(objective="tjt", payload=0.2,
+                                                                                  max_hops=400))
+    first = res.best.sort_values("hops").groupby("drone").first()
+    ref = rank_drones(drones, best_cell(cells), 100e3, 0.2).set_index("drone")
+    ref = ref[ref["status"] != "skipped"]
+    assert (first.loc[ref.index, "hops"].to_numpy() == ref["hops"].to_numpy()).all()
+
+
+def test_resize_with_tjt_limit_sits_on_the_limit(drones, cells):
+    sc = search.Scenario(objective="energy", max_tjt=20 * 3600.0, resize=(0.5, 2.0))
+    best = search.evaluate(drones, cells, sc).best.iloc[0]
+    assert best["binding"] == "max-tjt"
+    assert best["tjt_h"] == pytest.approx(20.0, rel=1e-9)
+    assert 0.5 < best["battery_ratio"] < 2.0
+
+
+def test_interior_optimum_of_the_reference_uav_has_zero_derivative(drones, cells):
+    """Zeng's rotor entry: the one-way E_A2G is strictly concave, its optimum is interior."""
+    from optim import energy
+    from optim.propulsion import reference_uav
+
+    uav = reference_uav()
+    sc = search.Scenario(distance=80e3, objective="energy", max_tjt=5000 * 3600.0, max_hops=1, height=100.0)
+    res = search.evaluate(drones.iloc[:0], cells[cells["cell_id"] == 25], sc, {"reference-uav": uav})
+    row = res.best.iloc[0]
+    assert row["model_kind"] == "rotor" and row["binding"] == "interior"
+    de = energy.available_energy_derivative(row["battery_mass_kg"], 100.0, uav.airframe_mass, 80e3 / row["hops"],
+                                            25.0, rotor=uav.rotor, profile="one-way")
+    assert abs(de) < 1e-3  # J/kg, against a slope scale of rho_e eta = 486 kJ/kg
+    e = energy.available_energy(row["battery_mass_kg"], 100.0, uav.airframe_mass, 80e3 / row["hops"], 25.0,
+                                rotor=uav.rotor, profile="one-way")
+    assert row["e_a2g_J"] == pytest.approx(float(e), rel=1e-12)
+
+
+def test_unbounded_energy_question_is_refused(drones, cells):
+    from optim.errors import InputError
+
+    with pytest.raises(InputError, match="unbounded in the number of drones"):
+        search.evaluate(drones, cells, search.Scenario(objective="energy"))
+
+
+def test_infeasible_explained(drones, cells):
+    lines = search.explain_infeasible(drones, cells, search.Scenario(objective="tjt", max_tjt=5 * 3600.0))
+    assert lines == ["--max-tjt excludes everything: it would have to be at least 13.99 h (Yuneec Mantis Q, 3 drones)"]
+
+
+def test_row_order_does_not_change_the_answer(drones, cells):
+    sc = search.Scenario(objective="energy", max_tjt=60 * 3600.0, resize=(0.5, 1.5), payload=0.1, exponent=1.5)
+    a = search.evaluate(drones, cells, sc).best.iloc[:5]
+    b = search.evaluate(drones.iloc[::-1], cells.iloc[::-1], sc).best.iloc[:5]
+    cols = ["drone", "cell_id", "hops", "battery_mass_kg", "e_a2g_J"]
+    pd.testing.assert_frame_equal(a[cols].reset_index(drop=True), b[cols].reset_index(drop=True))
+
+
+# ------------------------------------------------------------------------------------------
+# proofs of optimality on random small instances
+# ------------------------------------------------------------------------------------------
+def _random_instances(drones, cells, count, seed):
+    rng = np.random.default_rng(seed)
+    with_mass = drones[drones["mass"].notna()]
+    for _ in range(count):
+        d = with_mass.iloc[rng.choice(len(with_mass), size=2, replace=False)]
+        c = cells.iloc[rng.choice(len(cells), size=1)]
+        lo = rng.uniform(0.2, 1.0)
+        sc = search.Scenario(
+            distance=rng.uniform(5e3, 60e3), payload=float(rng.choice([0.0, 0.05, 0.1, 0.2])),
+            max_tjt=rng.uniform(5, 200) * 3600.0, budget=None, objective=str(rng.choice(["energy", "tjt"])),
+            resize=(lo, lo + rng.uniform(0.1, 2.5)), exponent=float(rng.choice([1.0, 1.5])), max_hops=8,
+            min_e_a2g=float(rng.choice([0.0, 200.0])), battery_cost_per_Wh=0.0,
+        )
+        yield d, c, sc
+
+
+def _independent_energy(mb, d, sc, n):
+    """E_A2G re-derived from the model contract, not from optim.node."""
+    stock = d["battery_energy"] / sc.energy_density
+    mass = d["mass"] + sc.payload + (mb - stock)
+    power = d["battery_energy"] / d["flight_time"] * (mass / d["mass"]) ** sc.exponent
+    return d["battery_energy"] * mb / stock - power * (sc.distance / n) / d["speed"]
+
+
+def _grid_best(d, cell, sc, n, points=4001):
+    stock = d["battery_energy"] / sc.energy_density
+    mb = np.linspace(sc.resize[0] * stock, sc.resize[1] * stock, points)
+    e = _independent_energy(mb, d, sc, n)
+    tc = d["battery_energy"] * mb / stock / (cell["power_per_area"] * 0.01)
+    tjt = sc.distance / d["speed"] + (n - 1) * tc
+    ok = (e >= sc.min_e_a2g) & (tjt <= sc.max_tjt)
+    if not ok.any():
+        return None
+    if sc.objective == "energy":
+        return e[ok].max(), mb[ok][np.argmax(e[ok])], (mb[1] - mb[0])
+    return tjt[ok].min(), mb[ok][np.argmin(tjt[ok])], (mb[1] - mb[0])
+
+
+def test_search_equals_brute_force_grid_on_200_instances(drones, cells):
+    checked = 0
+    for d_rows, c_rows, sc in _random_instances(drones, cells, 200, seed=7):
+        res = search.evaluate(d_rows, c_rows, sc)
+        cell = c_rows.iloc[0]
+        grid_best = None
+        for _, d in d_rows.iterrows():
+            for n in range(1, sc.max_hops + 1):
+                g = _grid_best(d, cell, sc, n)
+                if g is None:
+                    continue
+                better = grid_best is None or (g[0] > grid_best[0] if sc.objective == "energy" else g[0] < grid_best[0])
+                if better:
+                    grid_best = g
+        if grid_best is None:
+            assert len(res.best) == 0
+            continue
+        assert len(res.best) > 0
+        top = res.best.iloc[0]
+        if sc.objective == "energy":
+            value, step = top["e_a2g_J"], grid_best[2]
+            assert value >= grid_best[0] - 1e-6 * abs(grid_best[0])  # never beaten by the grid
+            # and the grid comes within its resolution (slope x step) of the exact optimum
+            assert value - grid_best[0] <= 2 * step * d_rows["battery_energy"].max() / (d_rows["battery_energy"].min() / sc.energy_density) + 1e-6
+        else:
+            assert top["tjt_h"] * 3600.0 <= grid_best[0] * (1 + 1e-9)
+        checked += 1
+    assert checked >= 150
+
+
+def test_inner_battery_solve_equals_ipopt(drones, cells):
+    """The inner 1-D solve equals CasADi/IPOPT on the same problem to 1e-6 kg."""
+    import casadi
+
+    from optim.solvers import ipopt_solver, solve_nlp
+
+    x = casadi.SX.sym("mb")
+    par = casadi.SX.sym("p", 9)
+    e0, stock, mref, pref, extra, hop, speed, alpha, ppanel = [par[i] for i in range(9)]
+    mass = mref + extra + x - stock
+    e_a2g = e0 * x / stock - pref * (mass / mref) ** alpha * hop / speed
+    tjt_term = e0 * x / stock / ppanel  # charge time
+    solver = ipopt_solver(x, -e_a2g / e0, parameters=par, constraints=casadi.vertcat(e_a2g / e0, tjt_term),
+                          options={"ipopt.tol": 1e-12, "ipopt.bound_relax_factor": 0.0, "ipopt.max_iter": 500})
+    compared = 0
+    worst = 0.0
+    for d_rows, c_rows, sc in _random_instances(drones, cells, 120, seed=11):
+        if sc.objective != "energy":
+            continue
+        res = search.evaluate(d_rows, c_rows, sc)
+        for _, row in res.designs[res.designs["feasible"]].iterrows():
+            d = d_rows.set_index("model").loc[row["drone"]]
+            st = d["battery_energy"] / sc.energy_density
+            n = row["hops"]
+            ppanel = c_rows.iloc[0]["power_per_area"] * 0.01
+            p = [d["battery_energy"], st, d["mass"], d["battery_energy"] / d["flight_time"], sc.payload,
+                 sc.distance / n, d["speed"], sc.exponent, ppanel]
+            tc_max = (sc.max_tjt - sc.distance / d["speed"]) / (n - 1) if n > 1 else 1e30
+            out = solve_nlp(solver, x0=[st * sum(sc.resize) / 2], lbx=[sc.resize[0] * st], ubx=[sc.resize[1] * st],
+                            p=p, lbg=[sc.min_e_a2g / d["battery_energy"], -1e30], ubg=[1e30, tc_max])
+            assert out.success, out.status
+            worst = max(worst, abs(out.x[0] - row["battery_mass_kg"]))
+            compared += 1
+    assert compared >= 200
+    assert worst <= 1e-6, worst
