@@ -1,0 +1,45 @@
+"""optim design: JSON fields, infeasibility report and bad input."""
+
+import json
+
+import pytest
+
+
+def test_design_json_fields(cli):
+    status, out, err = cli("design", "--objective", "cost", "--format", "json", "--top", "3")
+    assert status == 0
+    rows = json.loads(out)
+    for key in ("drone", "cell_id", "panel_area_cm2", "hops", "battery_mass_kg", "tjt_h", "cost_usd", "e_a2g_J",
+                "binding"):
+        assert key in rows[0]
+    assert rows[0]["drone"] == "Yuneec Mantis Q" and rows[0]["cost_usd"] == 1800
+
+
+def test_design_resize_tjt_binding(cli):
+    status, out, _ = cli("design", "--objective", "energy", "--max-tjt", "20", "--resize-battery", "0.5:2",
+                         "--format", "json", "--top", "1")
+    row = json.loads(out)[0]
+    assert row["binding"] == "max-tjt" and row["tjt_h"] == pytest.approx(20.0, rel=1e-9)
+
+
+def test_design_nothing_feasible_says_which_limit(cli):
+    status, out, _ = cli("design", "--max-tjt", "5")
+    assert status == 1
+    assert "--max-tjt excludes everything: it would have to be at least 13.99 h" in out
+    status, out, _ = cli("design", "--budget", "500", "--objective", "cost")
+    assert status == 1 and "--budget excludes everything: it would have to be at least 1800 USD" in out
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["design", "--resize-battery", "2:1"], "0 <= LO <= HI"),
+    (["design", "--resize-battery", "a:b"], "is not LO:HI"),
+    (["design", "--objective", "energy"], "unbounded in the number of drones"),
+    (["design", "--distance", "0"], "out of range"),
+    (["design", "--payload", "-1"], "out of range"),
+    (["design", "--cells", "/nonexistent.csv"], "no such cells catalog file"),
+    (["design", "--reserve", "1.5"], "--reserve 1.5: allowed"),
+])
+def test_design_bad_input(cli, argv, needle):
+    status, out, err = cli(*argv)
+    assert status == 2 and out == "" and needle in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
