@@ -1,0 +1,679 @@
+"""Solar charging of a landed drone: constant sun, clear sky for a site, or a measured series.
+
+The selection paper [1] charges every battery under "a hypothetical endless sunshine" (Section 3,
+Eq. 4): the panel delivers its rated power P_c at all times. This module keeps that model as the
+default special case and adds the real sun:
+
+constant sun (:class:`ConstantIrradiance`)
+    The plane-of-array irradiance is a constant G (1000 W/m^2, the cells' rating reference, by
+    default), so the charging power is ``power_per_area x area x G / 1000`` (Eq. 4 of [1]).
+clear sky (:class:`ClearSkyIrradiance`)
+    For a :class:`Site` (latitude, longitude, altitude) the solar position and the clear-sky
+    irradiance come from pvlib [2]: the Ineichen-Perez model [3] with pvlib's shipped monthly
+    Linke turbidity (default), or the data-free Haurwitz or simplified Solis models. The
+    plane-of-array irradiance of a panel with tilt and azimuth (flat by default) is the
+    isotropic-sky transposition of ``pvlib.irradiance.get_total_irradiance``.
+measured series (:class:`SeriesIrradiance`, :func:`read_irradiance_csv`)
+    A user CSV of plane-of-array (or, for a flat panel, global horizontal) irradiance on a
+    regular time grid, continued periodically beyond its end.
+
+Cell efficiency is taken from the catalog: a cell rated ``power_per_area`` at the 1000 W/m^2
+reference delivers ``power_per_area x POA / 1000`` per square metre; an optional charge
+efficiency (charger and battery) multiplies it. A :class:`PowerProfile` is an irradiance profile
+times that constant "power scale" [m^2] = power_per_area x area x efficiency / 1000; the scale
+may be an array, so one irradiance profile serves a whole array of designs.
+
+Integration. The irradiance is sampled on a fine grid (``step``, 60 s by default). On each
+grid step the power is taken constant and equal to the trapezoidal mean of the step's end
+values, so the cumulative energy H(t) is piecewise linear and exactly the trapezoidal integral
+at the grid points. :func:`charge_end_time` inverts H with :func:`numpy.searchsorted` and a
+linear interpolation inside the step, vectorised over energies, start times and power scales.
+The charge ends at the first instant the energy is reached; at night the power is zero, H is
+flat and charging simply pauses until sunrise. The clear-sky profile is computed lazily, in
+whole-day blocks, for as many days as a charge needs (and kept for later calls).
+
+Times. Inside the module time is in seconds [s] since a profile's ``start`` instant. A start
+instant is an ISO-8601 string or timestamp; without a timezone it is taken as UTC.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
+   Range Data Acquisition Chain", Sensors 21 (2021) 2772.
+.. [2] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, "pvlib python: a python package for
+   modeling solar energy systems", J. Open Source Softw. 3(29) (2018) 884.
+.. [3] P. Ineichen, R. Perez, "A new airmass independent formulation for the Linke turbidity
+   coefficient", Solar Energy 73 (2002) 151-157.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from optim.errors import InputError
+
+#: Irradiance at which cells are rated (standard test conditions) [W/m^2].
+REFERENCE_IRRADIANCE = 1000.0
+#: Default grid step of the sampled profiles [s].
+PROFILE_STEP = 60.0
+#: Seconds per day [s].
+DAY = 86400.0
+#: Clear-sky models accepted by :class:`Site`.
+CLEAR_SKY_MODELS = ("ineichen", "haurwitz", "simplified_solis")
+#: Longest charge the lazily extended clear-sky profile searches before giving up [s].
+MAX_HORIZON = 400 * DAY
+
+
+def parse_time(text, name="--start"):
+    """Parse an ISO-8601 instant; a value without timezone is taken as UTC.
+
+    Parameters
+    ----------
+    text : str or datetime-like
+        The instant, e.g. ``"2025-03-20T05:30:00+01:00"`` [-].
+    name : str
+        Option name used in the error message [-].
+
+    Returns
+    -------
+    pandas.Timestamp
+        The instant in UTC [-].
+    """
+    import pandas as pd
+
+    try:
+        stamp = pd.Timestamp(text)
+    except (ValueError, TypeError) as exc:
+        raise InputError(f"{name} '{text}': not an ISO-8601 date-time ({exc})".splitlines()[0]) from None
+    if stamp is pd.NaT or (isinstance(stamp, float) and math.isnan(stamp)):
+        raise InputError(f"{name} '{text}': not an ISO-8601 date-time")
+    return stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
+
+
+@dataclass(frozen=True)
+class Site:
+    """A place on Earth and a panel orientation for clear-sky charging.
+
+    Parameters
+    ----------
+    latitude : float
+        Latitude, north positive, in [-90, 90] [deg].
+    longitude : float
+        Longitude, east positive, in [-180, 180] [deg].
+    altitude : float
+        Altitude above sea level [m].
+    model : {"ineichen", "haurwitz", "simplified_solis"}
+        Clear-sky model: Ineichen-Perez [3] with pvlib's Linke turbidity climatology, or one of
+        the two data-free models [-].
+    tilt : float
+        Panel tilt from horizontal, 0 = flat, in [0, 180] [deg].
+    azimuth : float
+        Panel azimuth, 180 = facing south, in [0, 360] [deg].
+    albedo : float
+        Ground reflectance for the ground-reflected part of a tilted panel's irradiance [-].
+    """
+
+    latitude: float
+    longitude: float
+    altitude: float = 0.0
+    model: str = "ineichen"
+    tilt: float = 0.0
+    azimuth: float = 180.0
+    albedo: float = 0.25
+
+    def __post_init__(self):
+        checks = (
+            ("latitude", self.latitude, -90.0, 90.0),
+            ("longitude", self.longitude, -180.0, 180.0),
+            ("altitude", self.altitude, -500.0, 9000.0),
+            ("tilt", self.tilt, 0.0, 180.0),
+            ("azimuth", self.azimuth, 0.0, 360.0),
+            ("albedo", self.albedo, 0.0, 1.0),
+        )
+        for name, value, low, high in checks:
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and low <= value <= high):
+                raise InputError(f"site {name} {value}: allowed: a number in [{low:g}, {high:g}]")
+        if self.model not in CLEAR_SKY_MODELS:
+            raise InputError(f"clear-sky model '{self.model}': allowed: {'|'.join(CLEAR_SKY_MODELS)}")
+
+
+def parse_site(text, **kwargs):
+    """Parse ``"LAT,LON[,ALT]"`` into a :class:`Site`.
+
+    Parameters
+    ----------
+    text : str
+        Latitude [deg], longitude [deg] and optional altitude [m], comma separated.
+    **kwargs
+        Further :class:`Site` fields (model, tilt, azimuth, albedo).
+
+    Returns
+    -------
+    Site
+        The validated site [-].
+    """
+    parts = [p.strip() for p in str(text).split(",")]
+    if len(parts) not in (2, 3):
+        raise InputError(f"--site '{text}': allowed: LAT,LON or LAT,LON,ALT (degrees, metres)")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        raise InputError(f"--site '{text}': allowed: LAT,LON or LAT,LON,ALT (numbers)") from None
+    try:
+        return Site(*values, **kwargs)
+    except InputError as exc:
+        raise InputError(f"--site '{text}': {exc}") from None
+
+
+def clear_sky_irradiance(site, times):
+    """Clear-sky and plane-of-array irradiance of a site at given instants (pvlib [2]).
+
+    Parameters
+    ----------
+    site : Site
+        Location, clear-sky model and panel orientation [-].
+    times : pandas.DatetimeIndex
+        Timezone-aware instants [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by ``times`` with columns ``zenith`` [deg] (apparent), ``azimuth`` [deg],
+        ``ghi``, ``dni``, ``dhi`` and ``poa`` [W/m^2]; irradiance is zero at night.
+    """
+    import pandas as pd
+    import pvlib
+
+    location = pvlib.location.Location(site.latitude, site.longitude, altitude=site.altitude)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", category=pd.errors.Pandas4Warning)
+        position = location.get_solarposition(times)
+        if site.model == "ineichen":
+            sky = location.get_clearsky(times, model="ineichen", solar_position=position)
+        elif site.model == "simplified_solis":
+            sky = location.get_clearsky(times, model="simplified_solis", solar_position=position)
+        else:
+            ghi = location.get_clearsky(times, model="haurwitz", solar_position=position)["ghi"]
+            split = pvlib.irradiance.erbs(ghi, position["apparent_zenith"], times)
+            sky = pd.DataFrame({"ghi": ghi, "dni": split["dni"], "dhi": split["dhi"]})
+        sky = sky.fillna(0.0).clip(lower=0.0)
+        if site.tilt == 0.0:
+            poa = sky["ghi"].to_numpy(float)
+        else:
+            total = pvlib.irradiance.get_total_irradiance(
+                site.tilt, site.azimuth, position["apparent_zenith"], position["azimuth"],
+                sky["dni"], sky["ghi"], sky["dhi"], albedo=site.albedo, model="isotropic")
+            poa = total["poa_global"].fillna(0.0).clip(lower=0.0).to_numpy(float)
+    up = position["apparent_zenith"].to_numpy(float) < 90.0
+    return pd.DataFrame({
+        "zenith": position["apparent_zenith"].to_numpy(float),
+        "azimuth": position["azimuth"].to_numpy(float),
+        "ghi": np.where(up, sky["ghi"].to_numpy(float), 0.0),
+        "dni": np.where(up, sky["dni"].to_numpy(float), 0.0),
+        "dhi": np.where(up, sky["dhi"].to_numpy(float), 0.0),
+        "poa": np.where(up, poa, 0.0),
+    }, index=times)
+
+
+class IrradianceProfile:
+    """Plane-of-array irradiance over time since ``start``; base class of the three sun models.
+
+    Subclasses provide :meth:`irradiance` [W/m^2], :meth:`cumulative` H(t) [J/m^2] and its
+    inverse :meth:`inverse_cumulative` [s]. ``start`` is a UTC :class:`pandas.Timestamp` or
+    None (constant sun has no calendar).
+    """
+
+    start = None
+    #: Largest irradiance the profile reaches [W/m^2].
+    peak = REFERENCE_IRRADIANCE
+    #: True where the profile can be dark (night shading in charts) [-].
+    has_night = False
+
+    def irradiance(self, t):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def cumulative(self, t):  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def inverse_cumulative(self, h):  # pragma: no cover - interface
+        raise NotImplementedError
+
+
+class ConstantIrradiance(IrradianceProfile):
+    """Endless sunshine of [1] (Section 3): a constant irradiance.
+
+    Parameters
+    ----------
+    irradiance : float
+        Plane-of-array irradiance G > 0 [W/m^2]; 1000 W/m^2 (the rating reference) by default.
+    """
+
+    def __init__(self, irradiance=REFERENCE_IRRADIANCE):
+        if not (math.isfinite(irradiance) and irradiance > 0):
+            raise InputError(f"constant irradiance {irradiance}: allowed: a finite number > 0 W/m2")
+        self.value = float(irradiance)
+        self.peak = self.value
+
+    def irradiance(self, t):
+        """Irradiance at times ``t`` [s] since start; returns [W/m^2]."""
+        return np.full(np.shape(t), self.value)
+
+    def cumulative(self, t):
+        """H(t) = G t [J/m^2] for times ``t`` [s]."""
+        return self.value * np.asarray(t, dtype=float)
+
+    def inverse_cumulative(self, h):
+        """Time [s] at which H reaches ``h`` [J/m^2]."""
+        return np.asarray(h, dtype=float) / self.value
+
+
+class _GridIrradiance(IrradianceProfile):
+    """Irradiance sampled every ``step`` seconds from ``start``; piecewise-constant power per step."""
+
+    has_night = True
+
+    def _set_grid(self, values):
+        self.values = np.asarray(values, dtype=float)
+        step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
+        self.grid_cumulative = np.concatenate(([0.0], np.cumsum(step_energy)))
+        self.peak = float(self.values.max())
+
+    def _locate(self, t):
+        t = np.asarray(t, dtype=float)
+        index = np.clip(np.floor(t / self.step).astype(np.int64), 0, self.values.size - 2)
+        return t, index
+
+    def _cumulative_on_grid(self, t):
+        t, i = self._locate(t)
+        rate = (self.grid_cumulative[i + 1] - self.grid_cumulative[i]) / self.step
+        return self.grid_cumulative[i] + rate * (t - i * self.step)
+
+    def _inverse_on_grid(self, h):
+        h = np.asarray(h, dtype=float)
+        c = self.grid_cumulative
+        j = np.clip(np.searchsorted(c, h, side="left"), 1, c.size - 1)
+        rise = c[j] - c[j - 1]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            frac = np.where(rise > 0, (h - c[j - 1]) / rise, 1.0)
+        return np.where(h <= 0, 0.0, (j - 1 + np.clip(frac, 0.0, 1.0)) * self.step)
+
+    def irradiance(self, t):
+        """Irradiance at times ``t`` [s] since start (linear between samples); returns [W/m^2]."""
+        t = np.asarray(t, dtype=float)
+        self._ensure(float(np.max(t)) if t.size else 0.0)
+        grid = np.arange(self.values.size) * self.step
+        return np.interp(t, grid, self.values)
+
+    def _ensure(self, t_end):
+        """Make the grid cover [0, t_end] (lazy extension); the base grid is fixed."""
+
+
+class ClearSkyIrradiance(_GridIrradiance):
+    """Clear-sky plane-of-array irradiance of a :class:`Site` from ``start`` on (pvlib [2]).
+
+    Parameters
+    ----------
+    site : Site
+        Location, clear-sky model and panel orientation [-].
+    start : str or pandas.Timestamp
+        Time origin t = 0 (ISO-8601; UTC if no timezone) [-].
+    step : float
+        Sampling step of the grid [s]; 60 s by default.
+
+    Notes
+    -----
+    The grid is computed in whole-day blocks when a query reaches beyond it and kept, so a
+    profile serves any number of charges and multi-day charges cost one pvlib call per block.
+    """
+
+    def __init__(self, site, start, step=PROFILE_STEP):
+        if not isinstance(site, Site):
+            raise InputError("clear sky needs a Site(latitude, longitude, altitude)")
+        if not (math.isfinite(step) and 0 < step <= 3600):
+            raise InputError(f"profile step {step}: allowed: a number in (0, 3600] s")
+        self.site = site
+        self.start = parse_time(start)
+        self.step = float(step)
+        self._days = 0
+        self._set_grid(np.zeros(1))
+        self._extend(2)
+
+    def _extend(self, days):
+        import pandas as pd
+
+        per_day = int(round(DAY / self.step))
+        first = self.values.size if self._days else 0
+        count = self._days * per_day + days * per_day + 1 - first
+        times = self.start + pd.to_timedelta((first + np.arange(count)) * self.step, unit="s")
+        poa = clear_sky_irradiance(self.site, pd.DatetimeIndex(times))["poa"].to_numpy(float)
+        values = poa if not self._days else np.concatenate((self.values, poa))
+        self._days += days
+        self._set_grid(values)
+
+    def _ensure(self, t_end):
+        while (self.values.size - 1) * self.step < t_end:
+            if (self.values.size - 1) * self.step >= MAX_HORIZON:
+                raise InputError(f"clear sky at {self.site.latitude:g}, {self.site.longitude:g}: "
+                                 f"the charge does not finish within {MAX_HORIZON / DAY:.0f} days")
+            self._extend(max(self._days, 2))
+
+    def cumulative(self, t):
+        """H(t) [J/m^2] for times ``t`` [s] since start."""
+        t = np.asarray(t, dtype=float)
+        if t.size:
+            self._ensure(float(np.max(t)))
+        return self._cumulative_on_grid(t)
+
+    def inverse_cumulative(self, h):
+        """First time [s] at which H reaches ``h`` [J/m^2] (extends the grid as needed)."""
+        h = np.asarray(h, dtype=float)
+        target = float(np.max(h)) if h.size else 0.0
+        while self.grid_cumulative[-1] < target:
+            before = self.grid_cumulative[-1]
+            if (self.values.size - 1) * self.step >= MAX_HORIZON:
+                raise InputError(
+                    f"clear sky at {self.site.latitude:g}, {self.site.longitude:g} from "
+                    f"{self.start.isoformat()}: the charge does not finish within "
+                    f"{MAX_HORIZON / DAY:.0f} days ({before / 3.6e3:.3g} Wh/m2 available)")
+            self._extend(max(self._days, 2))
+        return self._inverse_on_grid(h)
+
+
+class SeriesIrradiance(_GridIrradiance):
+    """A measured irradiance series on a regular grid, continued periodically.
+
+    Parameters
+    ----------
+    times : pandas.DatetimeIndex
+        Regularly spaced, increasing, timezone-aware sample instants [-].
+    values : array_like
+        Plane-of-array irradiance at ``times``, finite and >= 0 [W/m^2].
+    start : str or pandas.Timestamp, optional
+        Time origin t = 0; the first sample by default [-].
+
+    Notes
+    -----
+    The series repeats with period ``len(times) x step`` (the step from the last sample back
+    to the first is part of the period), so a series of whole days describes any later day.
+    """
+
+    def __init__(self, times, values, start=None):
+        import pandas as pd
+
+        times = pd.DatetimeIndex(times)
+        values = np.asarray(values, dtype=float)
+        if values.size < 2 or values.size != len(times):
+            raise InputError("irradiance series: need at least two samples with one value each")
+        seconds = (times - times[0]).total_seconds().to_numpy(float)
+        step = np.diff(seconds)
+        if np.any(step <= 0) or np.ptp(step) > 1e-6 * step[0]:
+            raise InputError("irradiance series: samples must be increasing and regularly spaced")
+        self.step = float(step[0])
+        self.period = self.step * values.size
+        self.series_start = times[0].tz_convert("UTC") if times.tz is not None else times[0].tz_localize("UTC")
+        self.start = self.series_start if start is None else parse_time(start)
+        self.offset = (self.start - self.series_start).total_seconds()
+        self._set_grid(np.concatenate((values, values[:1])))
+        self.period_energy = float(self.grid_cumulative[-1])
+        self._h_offset = self._periodic_cumulative(self.offset)
+
+    def _periodic_cumulative(self, u):
+        u = np.asarray(u, dtype=float)
+        cycles = np.floor(u / self.period)
+        return cycles * self.period_energy + self._cumulative_on_grid(u - cycles * self.period)
+
+    def irradiance(self, t):
+        """Irradiance at times ``t`` [s] since start; returns [W/m^2]."""
+        u = np.asarray(t, dtype=float) + self.offset
+        u = u - np.floor(u / self.period) * self.period
+        grid = np.arange(self.values.size) * self.step
+        return np.interp(u, grid, self.values)
+
+    def cumulative(self, t):
+        """H(t) [J/m^2] for times ``t`` [s] since start."""
+        return self._periodic_cumulative(np.asarray(t, dtype=float) + self.offset) - self._h_offset
+
+    def inverse_cumulative(self, h):
+        """First time [s] at which H reaches ``h`` [J/m^2]."""
+        if self.period_energy <= 0:
+            raise InputError("irradiance series: zero energy over the whole series, no charge can finish")
+        g = np.asarray(h, dtype=float) + self._h_offset
+        # remainder in (0, E_period]: an exact multiple is reached within the previous cycle
+        cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, 0.0)
+        rem = g - cycles * self.period_energy
+        u = cycles * self.period + self._inverse_on_grid(rem)
+        return u - self.offset
+
+
+def read_irradiance_csv(path, start=None):
+    """Read a measured irradiance series and check it.
+
+    Parameters
+    ----------
+    path : str or Path
+        CSV file with a ``time`` column (ISO-8601, with offset; UTC if none) and one irradiance
+        column: ``poa_W_m2`` (plane of array) or ``ghi_W_m2`` (global horizontal, taken as the
+        irradiance of a flat panel) [-].
+    start : str or pandas.Timestamp, optional
+        Time origin of the returned profile; the first sample by default [-].
+
+    Returns
+    -------
+    SeriesIrradiance
+        The profile, continued periodically beyond the last sample [-].
+
+    Raises
+    ------
+    InputError
+        One line naming file, row and column for: a missing column, an unparsable time, times
+        not strictly increasing (unsorted or duplicate), irregular spacing (a gap), a negative
+        or non-finite irradiance.
+    """
+    import csv
+
+    import pandas as pd
+
+    path = Path(path)
+    try:
+        with path.open(newline="", encoding="utf-8") as handle:
+            rows = [r for r in csv.reader(line for line in handle if not line.lstrip().startswith("#"))]
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    rows = [r for r in rows if any(c.strip() for c in r)]
+    if not rows:
+        raise InputError(f"{path}: empty irradiance file; expected columns time and poa_W_m2 or ghi_W_m2")
+    header = [c.strip() for c in rows[0]]
+    if "time" not in header:
+        raise InputError(f"{path}: no 'time' column; expected columns time and poa_W_m2 or ghi_W_m2")
+    column = next((c for c in ("poa_W_m2", "ghi_W_m2") if c in header), None)
+    if column is None:
+        raise InputError(f"{path}: no irradiance column; allowed: poa_W_m2 or ghi_W_m2")
+    it, iv = header.index("time"), header.index(column)
+    times, values = [], []
+    for number, row in enumerate(rows[1:], start=2):
+        if len(row) <= max(it, iv):
+            raise InputError(f"{path}: row {number}: missing values")
+        try:
+            stamp = pd.Timestamp(row[it].strip())
+            if stamp is pd.NaT:
+                raise ValueError
+        except (ValueError, TypeError):
+            raise InputError(f"{path}: row {number}, column time: '{row[it]}' is not an ISO-8601 date-time") from None
+        stamp = stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
+        try:
+            value = float(row[iv])
+        except ValueError:
+            raise InputError(f"{path}: row {number}, column {column}: '{row[iv]}' is not a number") from None
+        if not math.isfinite(value) or value < 0:
+            raise InputError(f"{path}: row {number}, column {column}: {row[iv].strip()}; allowed: a finite irradiance >= 0")
+        if times:
+            if stamp <= times[-1]:
+                what = "duplicate" if stamp == times[-1] else "earlier than the row before (unsorted)"
+                raise InputError(f"{path}: row {number}, column time: {row[it].strip()} is {what}")
+            step = (stamp - times[-1]).total_seconds()
+            if len(times) >= 2:
+                first = (times[1] - times[0]).total_seconds()
+                if abs(step - first) > 1e-6 * first:
+                    raise InputError(f"{path}: row {number}, column time: {row[it].strip()} leaves a gap "
+                                     f"({step:g} s after the row before, the series steps {first:g} s)")
+        times.append(stamp)
+        values.append(value)
+    if len(times) < 2:
+        raise InputError(f"{path}: need at least two rows of irradiance")
+    return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start)
+
+
+class PowerProfile:
+    """Charging power of a panel under an irradiance profile.
+
+    Parameters
+    ----------
+    irradiance : IrradianceProfile
+        The sun [-].
+    power_per_area : array_like
+        Cell power per area at 1000 W/m^2 (catalog column ``power_per_area``) [W/m^2].
+    panel_area : array_like
+        Panel area [m^2]; the paper's 100 cm^2 by default.
+    charge_efficiency : array_like
+        Fraction of the panel power stored in the battery, in (0, 1] [-].
+
+    Notes
+    -----
+    P(t) = power_per_area x panel_area x charge_efficiency x POA(t) / 1000 ([1] Eq. 4 with
+    Table 2's rating); ``scale`` = P / POA [m^2] may be an array (one entry per design).
+    """
+
+    def __init__(self, irradiance, power_per_area, panel_area=0.01, charge_efficiency=1.0):
+        self.irradiance = irradiance
+        ppa = np.asarray(power_per_area, dtype=float)
+        area = np.asarray(panel_area, dtype=float)
+        eff = np.asarray(charge_efficiency, dtype=float)
+        for name, value in (("power per area", ppa), ("panel area", area)):
+            if np.any(~np.isfinite(value) | (value <= 0)):
+                raise InputError(f"{name}: allowed: a finite number > 0")
+        if np.any(~np.isfinite(eff) | (eff <= 0) | (eff > 1)):
+            raise InputError("charge efficiency: allowed: a number in (0, 1]")
+        self.scale = ppa * area * eff / REFERENCE_IRRADIANCE
+
+    @property
+    def start(self):
+        """Time origin of the profile (UTC timestamp or None) [-]."""
+        return self.irradiance.start
+
+    @property
+    def peak_power(self):
+        """Largest charging power [W]."""
+        return self.scale * self.irradiance.peak
+
+    def power(self, t):
+        """Charging power at times ``t`` [s] since start; returns [W]."""
+        return self.scale * self.irradiance.irradiance(t)
+
+    def energy(self, t0, t1):
+        """Energy charged between ``t0`` and ``t1`` [s]; returns [J]."""
+        return self.scale * (self.irradiance.cumulative(t1) - self.irradiance.cumulative(t0))
+
+
+def constant_power_profile(power_per_area, panel_area=0.01, irradiance=REFERENCE_IRRADIANCE,
+                           charge_efficiency=1.0):
+    """The paper's endless sunshine as a :class:`PowerProfile` ([1] Eq. 4).
+
+    Parameters
+    ----------
+    power_per_area : array_like
+        Cell power per area at 1000 W/m^2 [W/m^2].
+    panel_area : array_like
+        Panel area [m^2].
+    irradiance : float
+        Constant plane-of-array irradiance [W/m^2].
+    charge_efficiency : array_like
+        Charge efficiency [-].
+
+    Returns
+    -------
+    PowerProfile
+        Constant power power_per_area x area x efficiency x irradiance / 1000 [-].
+    """
+    return PowerProfile(ConstantIrradiance(irradiance), power_per_area, panel_area, charge_efficiency)
+
+
+def charge_end_time(energy, start, power_profile):
+    """Time at which a panel has accumulated ``energy`` when it starts charging at ``start``.
+
+    Parameters
+    ----------
+    energy : array_like
+        Energy to accumulate, >= 0 [J].
+    start : array_like
+        Start of the charge, seconds since the profile's start [s].
+    power_profile : PowerProfile
+        Charging power over time; its ``scale`` broadcasts with ``energy`` and ``start`` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        End of the charge [s] (same time origin), broadcast over the three inputs. Under constant
+        sun it is start + energy / P ([1] Eq. 4); under a real sun charging pauses at night.
+
+    Notes
+    -----
+    With H the cumulative irradiance (module docstring), the end time t solves
+    scale x (H(t) - H(start)) = energy; H is inverted with ``numpy.searchsorted``.
+    """
+    energy = np.asarray(energy, dtype=float)
+    start = np.asarray(start, dtype=float)
+    if np.any(~np.isfinite(energy) | (energy < 0)):
+        raise InputError("charge energy: allowed: a finite energy >= 0 J")
+    if np.any(~np.isfinite(start) | (start < 0)):
+        raise InputError("charge start: allowed: a finite time >= 0 s since the profile start")
+    profile = power_profile.irradiance
+    energy, start, scale = np.broadcast_arrays(energy, start, power_profile.scale)
+    h_start = profile.cumulative(start)
+    end = profile.inverse_cumulative(h_start + energy / scale)
+    return np.where(energy > 0, np.maximum(end, start), start)
+
+
+def daily_energy(site, date, power_per_area, panel_area=0.01, charge_efficiency=1.0,
+                 timezone="UTC", step=PROFILE_STEP):
+    """Clear-sky energy a panel collects over one calendar day at a site.
+
+    Parameters
+    ----------
+    site : Site
+        Location, clear-sky model and panel orientation [-].
+    date : str or array_like of str
+        Calendar day(s), e.g. ``"2025-06-21"`` [-].
+    power_per_area : float
+        Cell power per area at 1000 W/m^2 [W/m^2].
+    panel_area : float
+        Panel area [m^2].
+    charge_efficiency : float
+        Charge efficiency [-].
+    timezone : str
+        Timezone whose midnight starts the day [-]; UTC by default.
+    step : float
+        Grid step [s].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Energy over the day(s) [J] (trapezoidal integral on the grid).
+    """
+    import pandas as pd
+
+    dates = np.atleast_1d(np.asarray(date, dtype=object))
+    out = np.empty(dates.size)
+    for k, day in enumerate(dates):
+        try:
+            midnight = pd.Timestamp(str(day)).normalize()
+        except ValueError:
+            raise InputError(f"date '{day}': not an ISO-8601 date") from None
+        midnight = midnight.tz_localize(timezone) if midnight.tzinfo is None else midnight
+        profile = PowerProfile(ClearSkyIrradiance(site, midnight, step=step), power_per_area,
+                               panel_area, charge_efficiency)
+        out[k] = float(profile.energy(0.0, DAY))
+    return out if np.ndim(date) else float(out[0])

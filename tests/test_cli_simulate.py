@@ -1,0 +1,96 @@
+"""``optim simulate`` on the command line: output, Gantt file, and one-line errors with status 2."""
+
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+BASE = ["simulate", "--drone", "Yuneec Mantis Q", "--cell", "25", "--distance", "100"]
+
+
+def test_json_has_makespan_eq3_hops_and_schedule(cli, tmp_path):
+    status, out, err = cli(*BASE, "--format", "json", "--gantt", tmp_path / "g.png")
+    assert status == 0, err
+    data = json.loads(out)
+    assert data["hops"] == 3
+    assert data["makespan_h"] == pytest.approx(data["closed_form_tjt_h"], abs=1e-9)
+    assert {"drone", "kind", "start_s", "end_s", "from_m", "to_m"} <= set(data["schedule"][0])
+    assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_k1_clear_sky_table(cli):
+    status, out, err = cli("simulate", "--drone", "3", "--cell", "25", "--distance", "40", "--airborne", "1",
+                           "--sun", "clear-sky", "--site", "69.65,18.96,10", "--start", "2025-03-15T05:09+00:00")
+    assert status == 0, err
+    assert "Schedule" in out and "makespan_h" in out
+
+
+def test_series_sun(cli, tmp_path):
+    t0 = pd.Timestamp("2025-06-21T00:00Z")
+    rows = ["time,ghi_W_m2"] + [f"{(t0 + pd.Timedelta(hours=k)).isoformat()},{800 if 6 <= k < 18 else 0}"
+                                for k in range(24)]
+    (tmp_path / "sun.csv").write_text("\n".join(rows) + "\n")
+    status, out, err = cli(*BASE, "--irradiance-csv", tmp_path / "sun.csv", "--format", "json")
+    assert status == 0, err
+    assert json.loads(out)["makespan_h"] > json.loads(out)["closed_form_tjt_h"]
+
+
+def bad_series(tmp_path, kind):
+    t0 = pd.Timestamp("2025-06-21T00:00Z")
+    hours = list(range(6))
+    if kind == "gap":
+        hours[4:] = [5, 6]
+    values = [0, 100, 200, -3 if kind == "negative" else 300, 200, 100]
+    rows = ["time,poa_W_m2"] + [f"{(t0 + pd.Timedelta(hours=h)).isoformat()},{v}" for h, v in zip(hours, values)]
+    path = tmp_path / f"{kind}.csv"
+    path.write_text("\n".join(rows) + "\n")
+    return path
+
+
+@pytest.mark.parametrize("extra, needle", [
+    (["--sun", "clear-sky", "--site", "91,18.96", "--start", "2025-03-15T05:00"], "latitude"),
+    (["--sun", "clear-sky", "--site=-90.01,0", "--start", "2025-03-15T05:00"], "latitude"),
+    (["--sun", "clear-sky", "--site", "69.65,18.96", "--start", "2025-03-32T05:00"], "ISO-8601"),
+    (["--sun", "clear-sky", "--site", "69.65,18.96", "--start", "next tuesday"], "ISO-8601"),
+    (["--airborne", "0"], "--airborne"),
+    (["--airborne", "-2"], "--airborne"),
+    (["--cell", "99"], "no such cell"),
+    (["--sun", "clear-sky"], "--site"),
+])
+def test_bad_input_one_line_exit_2_nothing_written(cli, tmp_path, extra, needle):
+    gantt = tmp_path / "never.png"
+    status, out, err = cli(*BASE, *extra, "--gantt", gantt)
+    assert status == 2
+    assert err.count("\n") == 1 and err.startswith("optim simulate: error:") and "Traceback" not in err
+    if needle:
+        assert needle in err
+    assert not gantt.exists() and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("kind, needle", [("gap", "gap"), ("negative", "poa_W_m2")])
+def test_bad_series_one_line_exit_2(cli, tmp_path, kind, needle):
+    path = bad_series(tmp_path, kind)
+    status, out, err = cli(*BASE, "--irradiance-csv", path, "--gantt", tmp_path / "g.png")
+    assert status == 2 and err.count("\n") == 1 and needle in err and path.name in err and "row" in err
+    assert not (tmp_path / "g.png").exists()
+
+
+def test_unknown_drone_and_drone_without_speed(cli):
+    status, _, err = cli("simulate", "--drone", "No Such Drone", "--cell", "25", "--distance", "100")
+    assert status == 2 and "no such drone" in err
+    status, _, err = cli("simulate", "--drone", "1", "--cell", "25", "--distance", "100")
+    assert status == 2 and "no speed" in err
+
+
+def test_payload_with_unknown_mass_is_explained(cli, drones):
+    no_mass = drones[drones["mass"].isna() & drones["speed"].notna()].iloc[0]
+    status, _, err = cli("simulate", "--drone", int(no_mass["drone_id"]), "--cell", "25", "--distance", "100",
+                         "--payload", "0.2")
+    assert status == 2 and "mass" in err and err.count("\n") == 1
+
+
+def test_subprocess_exit_status_and_no_traceback():
+    proc = subprocess.run([sys.executable, "-m", "optim", *BASE, "--airborne", "0"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1

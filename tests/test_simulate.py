@@ -1,0 +1,196 @@
+"""Discrete-event simulation of the chain protocol (Fig. 2 of the selection paper) vs Eq. 3."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from optim import catalog, chain, simulate, solar
+from optim.errors import InputError
+
+
+@pytest.fixture(scope="module")
+def setup():
+    drones = catalog.load_drones()
+    drones = drones[drones["speed"].notna()].reset_index(drop=True)
+    cell = catalog.find_cell(catalog.load_cells(), 25)
+    return drones, float(chain.panel_power(cell["power_per_area"])), float(cell["power_per_area"])
+
+
+@pytest.mark.parametrize("rule", ["ceil", "paper"])
+def test_unlimited_airspace_reproduces_eq3_for_every_catalog_drone(setup, rule):
+    drones, power, _ = setup
+    assert len(drones) == 39
+    for _, d in drones.iterrows():
+        result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, hops=rule)
+        n = chain.hop_count(100e3, d["flight_range"], rule)
+        eq3 = float(chain.total_journey_time(100e3, d["speed"], n, chain.charge_time(d["battery_energy"], power)))
+        assert result.hops == int(n)
+        assert abs(result.makespan - eq3) / 3600.0 < 1e-9, d["model"]
+        assert abs(result.closed_form_tjt - eq3) / 3600.0 < 1e-9
+        assert result.flights == n * (n + 1) / 2
+        assert (result.schedule["kind"] == "fly").sum() == result.flights
+
+
+@pytest.mark.parametrize("rule", ["ceil", "paper"])
+def test_one_airborne_is_never_faster_and_matches_the_regime_rule(setup, rule):
+    drones, power, _ = setup
+    excess = []
+    for _, d in drones.iterrows():
+        t_c = d["battery_energy"] / power
+        one = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power,
+                                      hops=rule, airborne_limit=1)
+        bound = float(simulate.single_airborne_makespan(100e3, d["speed"], d["flight_time"], t_c, rule))
+        diff = one.makespan - one.closed_form_tjt
+        excess.append(diff)
+        assert diff >= -1e-9 * 3600
+        assert one.makespan >= bound - 1e-6
+        # Eq. 3 is exact iff the n - 1 follower flights of a step fit into one charge
+        fits = t_c >= (one.hops - 1) * d["flight_time"]
+        assert (abs(diff) < 1e-9 * 3600) == fits, d["model"]
+        if fits:
+            assert abs(bound - one.closed_form_tjt) < 1e-9 * 3600
+    assert max(excess) > 3600.0  # some drones do differ (by hours)
+
+
+def test_single_airborne_closed_form_is_attained_on_known_cases(setup):
+    drones, power, _ = setup
+    # independent hand derivation for Overmax OV-X-Bee (id 3): n = 25, f = 8 min, t_c = 47.27 min
+    d = catalog.find_drone(drones, 3)
+    f, t_c = d["flight_time"], d["battery_energy"] / power
+    lead = 0.0
+    for k in range(1, 25):
+        lead = max(lead + f + t_c, (k + k * (k + 1) / 2) * f)
+    by_hand = lead + (100e3 - 24 * d["flight_range"]) / d["speed"]
+    one = simulate.simulate_chain(100e3, d["speed"], f, d["battery_energy"], power, airborne_limit=1)
+    assert by_hand == pytest.approx(float(simulate.single_airborne_makespan(100e3, d["speed"], f, t_c)), rel=1e-12)
+    assert one.makespan == pytest.approx(by_hand, rel=1e-12)
+    # the last lead steps are airspace-bound: every flight but the lead's last before it
+    assert by_hand == pytest.approx((25 * 26 / 2 - 1) * f + (100e3 - 24 * d["flight_range"]) / d["speed"], rel=1e-12)
+
+
+def check_consistent(result, battery_energy, flight_range):
+    """Every interval of a schedule obeys the physics and the protocol."""
+    s = result.schedule
+    assert list(s.columns) == list(simulate.SCHEDULE_COLUMNS)
+    assert set(s["kind"]) <= {"fly", "charge", "wait"}
+    tol = 1e-9 * battery_energy
+    assert (s["end_s"] >= s["start_s"]).all()
+    fly = s[s["kind"] == "fly"]
+    need = battery_energy * (fly["to_m"] - fly["from_m"]) / flight_range
+    assert (fly["energy_start_J"] >= need - tol).all()
+    np.testing.assert_allclose(fly["energy_end_J"], fly["energy_start_J"] - need, atol=tol * 10)
+    assert (fly["to_m"] >= fly["from_m"]).all()
+    rest = s[s["kind"] != "fly"]
+    assert (rest["from_m"] == rest["to_m"]).all()
+    charge = s[s["kind"] == "charge"]
+    assert (charge["energy_end_J"] >= charge["energy_start_J"] - tol).all()
+    assert (s["energy_end_J"] <= battery_energy + tol).all() and (s["energy_start_J"] >= -tol).all()
+    for _, g in s.groupby("drone"):
+        g = g.sort_values(["start_s", "end_s"])
+        assert (g["start_s"].to_numpy()[1:] >= g["end_s"].to_numpy()[:-1] - 1e-6).all()  # no overlap
+        np.testing.assert_allclose(g["from_m"].to_numpy()[1:], g["to_m"].to_numpy()[:-1])  # continuous
+        np.testing.assert_allclose(g["energy_start_J"].to_numpy()[1:], g["energy_end_J"].to_numpy()[:-1],
+                                   atol=tol * 10)
+    # never more than K airborne (sweep over take-off and landing instants)
+    times = np.concatenate((fly["start_s"], fly["end_s"]))
+    delta = np.concatenate((np.ones(len(fly)), -np.ones(len(fly))))
+    order = np.lexsort((delta, times))  # landings before take-offs at the same instant
+    assert np.cumsum(delta[order]).max() <= result.airborne_limit
+    # the grounded chain is connected at every instant an interval starts or ends
+    for t in np.unique(np.concatenate((s["start_s"], s["end_s"]))):
+        grounded = s[(s["kind"] != "fly") & (s["start_s"] <= t) & (s["end_s"] >= t)]
+        positions = np.sort(np.concatenate(([0.0], grounded["from_m"].unique())))
+        assert np.all(np.diff(positions) <= result.radio_range * (1 + 1e-9))
+    assert s["end_s"].max() == pytest.approx(result.makespan)
+    final = s.sort_values("end_s").groupby("drone").tail(1).set_index("drone")["to_m"].sort_index()
+    np.testing.assert_allclose(final.to_numpy(), np.concatenate(([result.slots[-1]], result.slots[-2:0:-1])))
+
+
+@pytest.mark.parametrize("drone_id, limit, sun", [
+    (3, 1, "constant"), (3, 2, "constant"), (13, None, "constant"), (24, 1, "clear"), (20, 3, "clear"),
+])
+def test_schedules_are_physically_consistent(setup, drone_id, limit, sun):
+    drones, power, ppa = setup
+    d = catalog.find_drone(drones, drone_id)
+    if sun == "clear":
+        profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(52.4, 13.05), "2025-06-21T03:00Z"), ppa)
+    else:
+        profile = power
+    distance = 60e3 if drone_id == 20 else 100e3
+    result = simulate.simulate_chain(distance, d["speed"], d["flight_time"], d["battery_energy"], profile,
+                                     airborne_limit=limit)
+    check_consistent(result, d["battery_energy"], d["flight_range"])
+
+
+def test_departure_energy_hop_and_shorter_radio_range_are_consistent(setup):
+    drones, power, ppa = setup
+    d = catalog.find_drone(drones, 24)
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(60.0, 10.0), "2025-09-01T04:00Z"), ppa)
+    result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile,
+                                     radio_range=25e3, departure_energy="hop", airborne_limit=2)
+    assert result.slot_spacing == 25e3 and result.hops == 4
+    check_consistent(result, d["battery_energy"], d["flight_range"])
+    full = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile,
+                                   radio_range=25e3, airborne_limit=2)
+    assert result.makespan <= full.makespan
+
+
+def test_journey_time_vectorised_equals_simulation_under_real_sun(setup):
+    drones, power, ppa = setup
+    sub = drones[drones["drone_id"].isin([3, 13, 24])]
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(69.65, 18.96), "2025-03-15T05:00Z"), ppa)
+    tjt = simulate.journey_time(100e3, sub["speed"], sub["flight_time"], sub["battery_energy"], profile)
+    for value, (_, d) in zip(tjt, sub.iterrows()):
+        sim = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile)
+        assert value == pytest.approx(sim.makespan, rel=1e-9)
+    constant = simulate.journey_time(100e3, drones["speed"], drones["flight_time"], drones["battery_energy"],
+                                     solar.constant_power_profile(ppa))
+    n = chain.hop_count(100e3, drones["flight_range"])
+    np.testing.assert_allclose(constant, chain.total_journey_time(100e3, drones["speed"], n,
+                                                                  drones["battery_energy"] / power), rtol=1e-12)
+
+
+_SUNS = {}
+
+
+@settings(max_examples=30, deadline=None)
+@given(index=st.integers(0, 38), lat=st.sampled_from([-45.0, 0.0, 30.0, 52.4, 65.0]),
+       hour=st.integers(0, 23), distance_km=st.floats(5.0, 120.0))
+def test_real_sun_tjt_never_below_constant_sun_at_the_same_peak(setup, index, lat, hour, distance_km):
+    drones, _, ppa = setup
+    d = drones.iloc[index]
+    if lat not in _SUNS:
+        _SUNS[lat] = solar.ClearSkyIrradiance(solar.Site(lat, 10.0), "2025-03-20T00:00Z")
+    sun = _SUNS[lat]
+    real = solar.PowerProfile(sun, ppa)
+    start = hour * 3600.0
+    tjt_real = float(simulate.journey_time(distance_km * 1e3, d["speed"], d["flight_time"], d["battery_energy"],
+                                           real, start=start))
+    constant = solar.constant_power_profile(ppa, irradiance=sun.peak)
+    tjt_constant = float(simulate.journey_time(distance_km * 1e3, d["speed"], d["flight_time"],
+                                               d["battery_energy"], constant))
+    assert tjt_real >= tjt_constant * (1 - 1e-12)
+
+
+def test_bad_inputs_raise_input_errors(setup):
+    drones, power, _ = setup
+    d = catalog.find_drone(drones, 24)
+    with pytest.raises(InputError):
+        simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, airborne_limit=0)
+    with pytest.raises(InputError):
+        simulate.simulate_chain(-1.0, d["speed"], d["flight_time"], d["battery_energy"], power)
+    with pytest.raises(InputError):
+        simulate.simulate_chain(100e3, np.nan, d["flight_time"], d["battery_energy"], power)
+
+
+def test_gantt_chart_is_written(tmp_path, setup):
+    drones, power, ppa = setup
+    d = catalog.find_drone(drones, 24)
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(69.65, 18.96), "2025-03-15T05:00Z"), ppa)
+    result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile)
+    path = simulate.gantt_chart(result, tmp_path / "g.png")
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert list(tmp_path.iterdir()) == [path]
+    assert isinstance(result.schedule, pd.DataFrame)

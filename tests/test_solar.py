@@ -1,0 +1,172 @@
+"""Solar charging: constant sun, clear sky vs pvlib, irradiance series, charge-end inversion."""
+
+import warnings
+
+import numpy as np
+import pandas as pd
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from optim import solar
+from optim.errors import InputError
+
+CELL25 = 0.25 / 15.21e-4  # W/m^2 at 1000 W/m^2 (seed note 1)
+
+
+def pvlib_daily_energy(lat, lon, day, ppa, area):
+    """Independent reference: pvlib clear-sky GHI on a 20-s grid, trapezoid over the UTC day."""
+    import pvlib
+
+    times = pd.date_range(pd.Timestamp(day, tz="UTC"), periods=4321, freq="20s")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", category=pd.errors.Pandas4Warning)
+        ghi = pvlib.location.Location(lat, lon, altitude=0.0).get_clearsky(times, model="ineichen")["ghi"].to_numpy()
+    return np.trapezoid(ghi, dx=20.0) * ppa * area / 1000.0
+
+
+@pytest.mark.parametrize("day", ["2025-06-21", "2025-12-21"])
+def test_daily_energy_matches_pvlib_at_52_4_north(day):
+    site = solar.Site(52.4, 13.05)
+    ours = solar.daily_energy(site, day, CELL25, 0.01)
+    reference = pvlib_daily_energy(52.4, 13.05, day, CELL25, 0.01)
+    assert reference > 0
+    assert abs(ours - reference) / reference < 0.02
+    assert abs(ours - reference) / reference < 1e-3  # the 1-min grid is far better than 2 %
+
+
+def test_june_day_beats_december_day():
+    site = solar.Site(52.4, 13.05)
+    june, december = solar.daily_energy(site, ["2025-06-21", "2025-12-21"], CELL25)
+    assert june > 5 * december > 0
+
+
+def test_constant_sun_is_eq4():
+    profile = solar.constant_power_profile(CELL25, 0.01)
+    energy = np.array([0.0, 1.0, 3600.0, 5e4])
+    end = solar.charge_end_time(energy, 100.0, profile)
+    np.testing.assert_allclose(end - 100.0, energy / (CELL25 * 0.01), rtol=1e-12)
+
+
+def test_charge_pauses_at_night_and_continues_next_day():
+    site = solar.Site(52.4, 13.05)
+    start = pd.Timestamp("2025-06-21T00:00Z")
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(site, start), CELL25)
+    day = solar.daily_energy(site, "2025-06-21", CELL25)
+    end = float(solar.charge_end_time(1.5 * day, 0.0, profile))
+    assert 86400.0 < end < 2 * 86400.0
+    assert float(profile.power(end)) > 0  # it ends in daylight
+    np.testing.assert_allclose(float(profile.energy(0.0, end)), 1.5 * day, rtol=1e-9)
+    # a start at night ends at the same time as a start at midnight when no energy arrives between
+    t_dark = 60.0
+    assert float(profile.power(t_dark)) == 0.0
+    np.testing.assert_allclose(float(solar.charge_end_time(1.5 * day, t_dark, profile)), end, rtol=1e-12)
+
+
+def test_charge_end_time_is_vectorised_and_inverts_the_energy():
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(40.0, -3.7), "2025-04-01T06:00Z"),
+                                 np.array([50.0, 120.0, CELL25]))
+    energy = np.array([1e3, 2e4, 1.5e5])
+    start = np.array([0.0, 3600.0, 7200.0])
+    end = solar.charge_end_time(energy, start, profile)
+    assert end.shape == (3,)
+    for k in range(3):
+        single = solar.PowerProfile(profile.irradiance, profile.scale[k] * 1000.0, 1.0)
+        np.testing.assert_allclose(float(single.energy(start[k], end[k])), energy[k], rtol=1e-9)
+    assert np.all(end > start)
+
+
+@settings(max_examples=30, deadline=None)
+@given(energy=st.floats(0.0, 4e5), start_h=st.floats(0.0, 72.0), lat=st.floats(-60.0, 60.0))
+def test_real_sun_charge_never_faster_than_constant_sun_at_peak(energy, start_h, lat):
+    irr = _profile(lat)
+    real = solar.PowerProfile(irr, CELL25)
+    constant = solar.constant_power_profile(CELL25, irradiance=irr.peak)
+    t0 = start_h * 3600.0
+    assert float(solar.charge_end_time(energy, t0, real)) >= float(solar.charge_end_time(energy, t0, constant)) - 1e-6
+
+
+_PROFILES = {}
+
+
+def _profile(lat):
+    key = round(lat / 15.0) * 15.0
+    if key not in _PROFILES:
+        _PROFILES[key] = solar.ClearSkyIrradiance(solar.Site(key, 10.0), "2025-03-20T00:00Z")
+    return _PROFILES[key]
+
+
+@pytest.mark.parametrize("model", ["haurwitz", "simplified_solis"])
+def test_data_free_models_are_close_to_ineichen(model):
+    ineichen = solar.daily_energy(solar.Site(52.4, 13.05), "2025-06-21", CELL25)
+    other = solar.daily_energy(solar.Site(52.4, 13.05, model=model), "2025-06-21", CELL25)
+    assert 0.75 < other / ineichen < 1.3
+
+
+def test_tilted_panel_gains_in_winter():
+    flat = solar.daily_energy(solar.Site(52.4, 13.05), "2025-12-21", CELL25)
+    tilted = solar.daily_energy(solar.Site(52.4, 13.05, tilt=60.0, azimuth=180.0), "2025-12-21", CELL25)
+    assert tilted > 1.3 * flat
+
+
+@pytest.mark.parametrize("text", ["91,10", "-90.5,0", "45,181", "45", "a,b", "45,10,1e6"])
+def test_bad_sites_are_one_line_errors(text):
+    with pytest.raises(InputError) as info:
+        solar.parse_site(text)
+    assert "\n" not in str(info.value)
+
+
+def test_parse_time_assumes_utc_and_converts_offsets():
+    assert solar.parse_time("2025-03-20T06:00") == pd.Timestamp("2025-03-20T06:00Z")
+    assert solar.parse_time("2025-03-20T07:00+01:00") == pd.Timestamp("2025-03-20T06:00Z")
+    with pytest.raises(InputError):
+        solar.parse_time("2025-13-40")
+    with pytest.raises(InputError):
+        solar.parse_time("yesterday-ish")
+
+
+def write_series(path, values, step_min=10, start="2025-06-21T00:00:00+00:00", column="poa_W_m2", times=None):
+    t0 = pd.Timestamp(start)
+    if times is None:
+        times = [t0 + pd.Timedelta(minutes=step_min * k) for k in range(len(values))]
+    lines = [f"time,{column}"] + [f"{t.isoformat()},{v}" for t, v in zip(times, values)]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def test_series_profile_integrates_and_repeats(tmp_path):
+    values = [0.0] * 36 + [500.0] * 72 + [0.0] * 36  # one day of 10-min steps
+    profile = solar.PowerProfile(solar.read_irradiance_csv(write_series(tmp_path / "s.csv", values)), CELL25)
+    day = float(profile.energy(0.0, 86400.0))
+    np.testing.assert_allclose(day, CELL25 * 0.01 * 0.5 * (72 * 600.0), rtol=1e-12)
+    end = float(solar.charge_end_time(2.5 * day, 0.0, profile))
+    assert 2 * 86400.0 < end < 3 * 86400.0
+    np.testing.assert_allclose(float(profile.energy(0.0, end)), 2.5 * day, rtol=1e-9)
+
+
+@pytest.mark.parametrize("case, needle", [
+    ("gap", "gap"), ("negative", "allowed: a finite irradiance >= 0"), ("nan", "finite"),
+    ("duplicate", "duplicate"), ("unsorted", "unsorted"), ("badtime", "not an ISO-8601"),
+])
+def test_bad_series_name_file_row_and_column(tmp_path, case, needle):
+    t0 = pd.Timestamp("2025-06-21T00:00Z")
+    times = [t0 + pd.Timedelta(minutes=10 * k) for k in range(6)]
+    values = [0, 10, 20, 30, 40, 50]
+    if case == "gap":
+        times[4] = times[4] + pd.Timedelta(minutes=10)
+        times[5] = times[5] + pd.Timedelta(minutes=10)
+    elif case == "negative":
+        values[3] = -5
+    elif case == "nan":
+        values[3] = "nan"
+    elif case == "duplicate":
+        times[3] = times[2]
+    elif case == "unsorted":
+        times[2] = times[0] - pd.Timedelta(minutes=10)
+    path = write_series(tmp_path / "bad.csv", values, times=times)
+    if case == "badtime":
+        path.write_text(path.read_text().replace(times[2].isoformat(), "noon"))
+    with pytest.raises(InputError) as info:
+        solar.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and needle in message and "bad.csv" in message and "row" in message
