@@ -1,0 +1,78 @@
+"""``optim battery`` command line."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from optim import battery as b
+
+
+def test_default_json_matches_library(cli):
+    status, out, err = cli("battery", "--format", "json")
+    assert status == 0 and err == ""
+    rows = json.loads(out)
+    assert [r["height_m"] for r in rows] == [100.0, 300.0, 500.0]
+    for key in ("height_m", "battery_mass_kg", "e_a2g_J", "hover_time_s", "throughput_bits_per_Hz", "method",
+                "status", "at_bound"):
+        assert key in rows[0]
+    ref = b.bisection(b.Mission(height=np.array([100.0, 300.0, 500.0])))
+    np.testing.assert_allclose([r["battery_mass_kg"] for r in rows], ref.battery_mass, rtol=1e-12)
+    np.testing.assert_allclose([r["e_a2g_J"] for r in rows], ref.e_a2g, rtol=1e-12)
+    assert all(r["method"] == "bisection" and r["status"] == "optimal" and r["at_bound"] == "" for r in rows)
+
+
+def test_methods_objectives_and_formats(cli):
+    status, out, _ = cli("battery", "--height", "300", "--method", "ipopt", "--objective", "throughput",
+                         "--units", "paper", "--format", "json")
+    assert status == 0
+    assert json.loads(out)[0]["battery_mass_kg"] == pytest.approx(15.1221, abs=1e-3)
+    status, out, _ = cli("battery", "--height", "300", "--method", "qp", "--format", "csv")
+    assert status == 0 and out.splitlines()[0].startswith("height_m,battery_mass_kg")
+    status, out, _ = cli("battery", "--speed", "30", "--format", "json")
+    assert all(r["at_bound"] == "upper" and r["battery_mass_kg"] == 20.0 for r in json.loads(out))
+    status, out, _ = cli("battery", "--speed", "15", "--method", "approx", "--format", "json")
+    assert all(r["status"] == "infeasible" and r["e_a2g_J"] < 0 for r in json.loads(out))
+    status, out, _ = cli("battery", "--objective", "hover-time")
+    assert status == 0 and "hover-time" in out
+
+
+BAD = [
+    (["--airframe-mass", "0"], "--airframe-mass"),
+    (["--airframe-mass", "-1"], "--airframe-mass"),
+    (["--max-battery-mass", "0"], "--max-battery-mass"),
+    (["--height", "100", "-5"], "--height"),
+    (["--distance", "0"], "--distance"),
+    (["--speed", "-25"], "--speed"),
+    (["--climb-speed", "0"], "--climb-speed"),
+    (["--accel", "0"], "--accel"),
+    (["--accel", "9.8"], "--accel"),
+    (["--accel", "12"], "--accel"),
+    (["--height", "5"], "no cruise phase"),
+    (["--energy-density", "0"], "--energy-density"),
+    (["--energy-density", "1500"], "--energy-density"),
+    (["--dc-efficiency", "1.5"], "--dc-efficiency"),
+    (["--dc-efficiency", "0"], "--dc-efficiency"),
+    (["--speed", "nan"], "--speed"),
+    (["--method", "qp", "--objective", "throughput"], "--method qp"),
+    (["--speed", "fast"], "--speed"),
+    (["--objective", "range"], "--objective"),
+]
+
+
+@pytest.mark.parametrize("argv,needle", BAD)
+def test_bad_input_one_line_exit_2(cli, argv, needle):
+    status, out, err = cli("battery", *argv)
+    assert status == 2
+    assert out == ""
+    assert len(err.strip().splitlines()) == 1 and needle in err
+    assert "Traceback" not in err
+
+
+def test_bad_input_subprocess():
+    proc = subprocess.run([sys.executable, "-m", "optim", "battery", "--accel", "10"], capture_output=True, text=True)
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+    assert "m(g - a) would vanish" in proc.stderr

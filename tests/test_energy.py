@@ -1,0 +1,174 @@
+"""Energy model of the battery-weight paper: Eq. 7 against quadrature, Eq. 8-9 against CasADi AD."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from optim import energy as en
+from optim import propulsion as pr
+from optim.battery import casadi_available_energy
+
+G = 9.8
+ED = 150 * 3600.0
+
+
+def _grid():
+    rows = []
+    for m, h, vv, a in itertools.product([2.0, 8.0, 15.0, 30.0], [50.0, 300.0, 600.0], [1.0, 4.0, 8.0],
+                                         [0.5, 2.0, 5.0]):
+        if h >= vv ** 2 / a:
+            rows.append((m, h, vv, a))
+    return np.array(rows).T
+
+
+def test_closed_form_vertical_energy_equals_quadrature_of_eq3():
+    m, h, vv, a = _grid()
+    closed = en.vertical_energy(m, h, vv, a)
+    quad = en.vertical_energy_quadrature(m, h, vv, a)
+    rel = np.abs(closed / quad - 1)
+    assert rel.max() < 1e-9, rel.max()
+    assert len(m) > 80
+
+
+def test_vertical_energy_against_scipy_quad():
+    from scipy.integrate import quad
+
+    m, h, vv, a = 12.0, 250.0, 4.0, 2.0
+    t = vv / a
+    acc = quad(lambda s: float(pr.vertical_flight_power(a * s, a, m)), 0, t, epsabs=0, epsrel=1e-13)[0]
+    dec = quad(lambda s: float(pr.vertical_flight_power(vv - a * s, -a, m)), 0, t, epsabs=0, epsrel=1e-13)[0]
+    cruise = float(pr.vertical_flight_power(vv, 0.0, m)) * (h / vv - vv / a)
+    expected = 2 * (acc + cruise + dec)
+    assert float(en.vertical_energy(m, h, vv, a)) == pytest.approx(expected, rel=1e-11)
+    assert float(en.vertical_energy(m, h, vv, a, profile="one-way")) == pytest.approx(expected / 2, rel=1e-11)
+
+
+def test_horizontal_energy_two_evaluations_agree_and_approximation_is_larger():
+    m = np.linspace(3.0, 30.0, 10)[:, None]
+    v = np.array([10.0, 15.0, 25.0, 35.0])
+    exact = en.horizontal_energy(m, 40e3, v)
+    np.testing.assert_allclose(exact, en.horizontal_energy_from_power(m, 40e3, v), rtol=1e-12)
+    assert np.all(en.horizontal_energy_approx(m, 40e3, v) > exact)  # [1] after Eq. 10
+
+
+def _casadi_grid():
+    m_b, h, vv, a = [], [], [], []
+    for mb_, (m0_, h_, vv_, a_) in itertools.product([0.0, 5.0, 20.0], zip(*_grid())):
+        if m0_ <= 15:
+            m_b.append(mb_); h.append(h_); vv.append(vv_); a.append(a_)
+    m0 = np.tile([2.0, 5.5, 10.0], len(h) // 3 + 1)[: len(h)]
+    d = np.tile([10e3, 40e3, 60e3, 25e3], len(h) // 4 + 1)[: len(h)]
+    v = np.tile([10.0, 25.0, 30.0, 17.0, 4.0], len(h) // 5 + 1)[: len(h)]
+    return np.array(m_b), np.array(h), m0, d, v, np.array(vv), np.array(a)
+
+
+def _ad(mb, h, m0, d, v, vv, a, profile="round-trip"):
+    import casadi as ca
+
+    x = ca.SX.sym("mb")
+    e = casadi_available_energy(x, h, m0, d, v, vv, a, ED, 0.9, profile=profile)
+    f = ca.Function("f", [x], [e, ca.jacobian(e, x), ca.hessian(e, x)[0]])
+    return [float(val) for val in f(mb)]
+
+
+@pytest.mark.parametrize("profile", ["round-trip", "one-way"])
+def test_derivatives_match_casadi_automatic_differentiation(profile):
+    args = _casadi_grid()
+    ours = en.available_energy_with_derivatives(*args[:2], airframe_mass=args[2], distance=args[3], speed=args[4],
+                                                climb_speed=args[5], acceleration=args[6], energy_density=ED,
+                                                efficiency=0.9, profile=profile)
+    ad = np.array([_ad(*row, profile=profile) for row in zip(*args)]).T
+    assert len(args[0]) > 150
+    np.testing.assert_allclose(ours[0], ad[0], rtol=1e-11)  # same E_A2G expression
+    rel1 = np.abs(ours[1] - ad[1]) / np.abs(ad[1])
+    rel2 = np.abs(ours[2] - ad[2]) / np.abs(ad[2])
+    assert rel1.max() < 1e-8, rel1.max()
+    assert rel2.max() < 1e-8, rel2.max()
+
+
+def test_printed_eq8_sign_is_wrong():
+    # Eq. 8 as printed has -(Vv g / 2a)(zeta1 + zeta2); the AD derivative needs +.
+    mb, h, m0, d, v, vv, a = 10.0, 300.0, 5.5, 40e3, 25.0, 4.0, 2.0
+    m = m0 + mb
+    rho_a = 1.225 * 0.503
+    z1 = np.sqrt(vv ** 2 + 2 * m * (a + G) / rho_a)
+    z2 = np.sqrt(vv ** 2 + 2 * m * (G - a) / rho_a)
+    correct = float(en.available_energy_derivative(mb, h, m0, d, v, vv, a))
+    ad = _ad(mb, h, m0, d, v, vv, a)[1]
+    printed = correct + 2 * vv * G / (2 * a) * (z1 + z2)  # dE_vF/dm_b smaller by 2 (Vv g/2a)(z1+z2)
+    assert correct == pytest.approx(ad, rel=1e-10)
+    assert abs(printed - ad) == pytest.approx(vv * G / a * (z1 + z2), rel=1e-6)  # ~880 J/kg here
+    assert abs(printed - ad) > 800.0
+
+
+def test_taylor_coefficients_match_ad_of_eq11():
+    import casadi as ca
+
+    r = pr.Rotor()
+    for m0, h, vv in [(5.5, 300.0, 4.0), (2.0, 50.0, 1.0), (10.0, 600.0, 8.0)]:
+        x = ca.SX.sym("mb")
+        m = m0 + x
+        p2 = pr.blade_profile_power(r) + 0.1 * ca.sqrt((m * G) ** 3 / (2 * 1.225 * 0.503))
+        e11 = (2 * p2 + m * G * vv + m * G * ca.sqrt(vv ** 2 + 2 * m * G / (1.225 * 0.503))) * h / vv
+        f = ca.Function("f", [x], [e11, ca.jacobian(e11, x), ca.hessian(e11, x)[0]])
+        ad = [float(val) for val in f(0.0)]
+        h0, h1, h2 = en.vertical_energy_taylor(m0, h, vv)
+        assert float(en.vertical_energy_approx(m0, h, vv)) == pytest.approx(ad[0], rel=1e-13)
+        assert [float(h0), float(h1), float(h2)] == pytest.approx(ad, rel=1e-11)
+        printed = float(en.vertical_energy_taylor(m0, h, vv, printed_second_derivative=True)[2])
+        assert abs(printed - ad[2]) / ad[2] > 0.05  # the printed + sign is wrong
+
+
+def test_quadratic_model_is_eq10_plus_eq12():
+    mb = np.linspace(0, 20, 41)
+    for h in (100.0, 300.0, 500.0):
+        h0, h1, h2 = en.vertical_energy_taylor(5.5, h, 4.0)
+        expected = (en.battery_energy(mb) - (h0 + h1 * mb + 0.5 * h2 * mb ** 2)
+                    - en.horizontal_energy_approx(5.5 + mb, 40e3, 25.0))
+        np.testing.assert_allclose(en.available_energy_quadratic(mb, h), expected, rtol=1e-12)
+        one_way = (en.battery_energy(mb) - 0.5 * (h0 + h1 * mb + 0.5 * h2 * mb ** 2)
+                   - en.horizontal_energy_approx(5.5 + mb, 40e3, 25.0, profile="one-way"))
+        np.testing.assert_allclose(en.available_energy_quadratic(mb, h, profile="one-way"), one_way, rtol=1e-12)
+
+
+def test_eq14_is_the_maximiser_of_eq13():
+    mb = np.linspace(0, 20, 200001)
+    for h in (100.0, 300.0, 500.0):
+        grid = mb[np.argmax(en.available_energy_quadratic(mb, h))]
+        assert float(en.approximate_optimum_battery_mass(h)) == pytest.approx(grid, abs=1e-4)
+
+
+def test_second_derivative_negative_for_paper_parameters():
+    # [1] after Eq. 9: d2E/dmb2 < 0 for mb in [0, 20] kg with 150 Wh/kg and Zeng's Table I
+    mb = np.linspace(0, 20, 2001)[:, None]
+    h = np.array([100.0, 300.0, 500.0])
+    d2 = en.available_energy_second_derivative(mb, h)
+    assert np.all(d2 < 0)
+    assert d2.max() < -1.5e4  # J/kg^2: clearly concave, not marginally
+
+
+def test_one_way_profile_halves_propulsion():
+    mb = np.array([0.0, 7.0, 15.0])
+    rt = en.available_energy(mb, 300.0)
+    ow = en.available_energy(mb, 300.0, profile="one-way")
+    eb = en.battery_energy(mb)
+    np.testing.assert_allclose(eb - ow, 0.5 * (eb - rt), rtol=1e-13)
+    with pytest.raises(ValueError, match="profile"):
+        en.profile_legs("there-and-back")
+
+
+def test_battery_energy_and_hover_time():
+    assert float(en.battery_energy(1.0)) == pytest.approx(150 * 3600 * 0.9)
+    mb = np.array([5.0, 12.0])
+    np.testing.assert_allclose(en.hover_time(mb, 300.0), en.available_energy(mb, 300.0) / pr.hover_power(5.5 + mb))
+
+
+def test_broadcasting_over_every_parameter():
+    shape = (2, 3, 1, 1)
+    e = en.available_energy(np.array([5.0, 10.0])[:, None, None, None], np.array([100.0, 300.0, 500.0])[:, None, None],
+                            airframe_mass=np.array([2.0, 5.5])[:, None], distance=np.array([20e3, 40e3]),
+                            speed=25.0, climb_speed=np.array([3.0, 4.0])[:, None], acceleration=2.0,
+                            energy_density=ED, efficiency=0.9)
+    assert e.shape == (2, 3, 2, 2) and np.all(np.isfinite(e))
+    assert shape[:2] == e.shape[:2]
