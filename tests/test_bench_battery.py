@@ -1,4 +1,4 @@
-"""The battery benchmark runs and meets its targets at the small size."""
+"""The battery benchmark runs at the small size and its answers agree (speed is for make bench, not tests)."""
 
 import importlib.util
 
@@ -16,4 +16,3 @@ def test_bench_small(root):
     bis = rows[0]
     dm = float(bis["note"].split("max |dm_b| = ")[1].split(" kg")[0])
     assert dm <= 1e-6
-    assert bis["ratio"] >= 1000  # the target; measured ~1700-2700x at this size
