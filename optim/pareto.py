@@ -41,9 +41,11 @@ For ``k >= 2`` and large ``N`` an exact pre-filter runs first. A pivot is a row 
 strided sample (the candidates minimise weighted sums of per-column ranks; the one dominating
 most sample rows is taken). Every row strictly worse than the pivot in *every* objective is
 dominated by a real row and is discarded in one vectorised pass, ``O(N k)``; rows equal to the
-pivot in some objective are kept, so no front row or duplicate of one is ever discarded. The
-pass repeats on the survivors while it removes a worthwhile share. On uniform random data only a
-few thousand of ``10**7`` rows survive to be sorted.
+pivot in some objective are kept, so no front row or duplicate of one is ever discarded. For
+``k = 2`` a pass may instead test each row against a staircase of pivots (the sample's front),
+binned on the first objective so that each row meets one pivot, again by strict comparison with
+a real row. The cheaper pass, by an estimate on the sample, repeats on the survivors while it
+saves work. On uniform random data only a few thousand of ``10**7`` rows survive to be sorted.
 
 Fronts combine as a reduction, ``front(A | B) = front(front(A) | front(B))``, which
 :func:`merge_fronts` applies to chunked sweeps.
@@ -64,13 +66,19 @@ __all__ = ["merge_fronts", "nondominated_mask", "pareto_front"]
 
 # Below this many rows the pre-filter is not worth its passes.
 _PREFILTER_MIN_ROWS = 20_000
-# Rows in the strided sample used to choose a pivot.
+# Rows in the strided sample used to choose pivots.
 _SAMPLE_ROWS = 8192
-# Stop pre-filtering once a pass is expected to remove less than this share of the rows.
-_PREFILTER_MIN_GAIN = 0.08
 _PREFILTER_MAX_PASSES = 12
-# Rows per pass of the pre-filter (keeps temporaries in cache).
-_CHUNK_ROWS = 1 << 16
+# Relative costs per row of a one-pivot pass, of a staircase pass and of sorting a survivor.
+_COST_PIVOT_PASS = 1.0
+_COST_STAIRCASE_PASS = 5.0
+_COST_SURVIVOR = 40.0
+# A pass must save at least this share of the cost of sorting every current row.
+_PREFILTER_MIN_SAVING = 0.05
+# Rows per chunk of a pre-filter pass (keeps temporaries in cache).
+_CHUNK_ROWS = 1 << 17
+# Rows from which a pass is split over two threads.
+_THREAD_MIN_ROWS = 1 << 21
 # Bound on the boolean temporaries of the k > 3 comparison [elements].
 _BLOCK_ELEMENTS = 1 << 21
 
@@ -97,37 +105,112 @@ def _signs(sense, n_objectives):
     return signs
 
 
-def _keep_not_strictly_dominated(values, pivot, signs):
-    """Boolean mask of rows of ``values`` not strictly worse than ``pivot`` in every column."""
-    n_rows, n_objectives = values.shape
-    keep = np.empty(n_rows, dtype=bool)
-    scratch = np.empty(min(n_rows, _CHUNK_ROWS), dtype=bool)
-    for start in range(0, n_rows, _CHUNK_ROWS):
-        stop = min(start + _CHUNK_ROWS, n_rows)
-        out = keep[start:stop]
-        tmp = scratch[: stop - start]
-        for column in range(n_objectives):
-            compare = np.less_equal if signs[column] > 0 else np.greater_equal
-            if column == 0:
-                compare(values[start:stop, column], pivot[column], out=out)
-            else:
-                compare(values[start:stop, column], pivot[column], out=tmp)
-                np.logical_or(out, tmp, out=out)
-    return keep
+def _chunked(survivors_of_chunk, n_rows):
+    """Concatenate ``survivors_of_chunk(start, stop)`` over chunks, on two threads when large."""
+
+    def run(low, high):
+        parts = [
+            survivors_of_chunk(start, min(start + _CHUNK_ROWS, high))
+            for start in range(low, high, _CHUNK_ROWS)
+        ]
+        return np.concatenate(parts) if parts else np.empty(0, dtype=np.intp)
+
+    if n_rows < _THREAD_MIN_ROWS or _cpu_count() < 2:
+        return run(0, n_rows)
+    from concurrent.futures import ThreadPoolExecutor
+
+    middle = (n_rows // 2 // _CHUNK_ROWS) * _CHUNK_ROWS
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        upper = pool.submit(run, middle, n_rows)
+        lower = run(0, middle)
+        return np.concatenate([lower, upper.result()])
 
 
-def _choose_pivot(values, signs):
-    """A real row of ``values`` that strictly dominates many rows, and the share it dominates.
+def _cpu_count():
+    """CPUs this process may run on."""
+    import os
 
-    Returns ``(None, 0.0)`` when the sample holds no usable row.
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count() or 1
+
+
+def _survivors_of_pivot(values, pivot, signs):
+    """Ascending rows of ``values`` not strictly worse than the row ``pivot`` in every column."""
+    n_objectives = values.shape[1]
+    compares = [np.less_equal if sign > 0 else np.greater_equal for sign in signs]
+
+    def survivors_of_chunk(start, stop):
+        keep = compares[0](values[start:stop, 0], pivot[0])
+        for column in range(1, n_objectives):
+            keep |= compares[column](values[start:stop, column], pivot[column])
+        rows = np.flatnonzero(keep)
+        rows += start
+        return rows
+
+    return _chunked(survivors_of_chunk, len(values))
+
+
+def _staircase_tables(front):
+    """Bin layout and per-bin dominating points of a 2-D minimisation staircase.
+
+    ``front`` holds non-dominated points sorted by the first column. Returns ``None`` when the
+    staircase cannot be binned (fewer than two distinct finite first values).
     """
-    n_rows, n_objectives = values.shape
-    step = max(1, n_rows // _SAMPLE_ROWS)
-    sample = values[::step] * signs
-    sample = sample[~np.isnan(sample).any(axis=1)]
-    n_sample = len(sample)
-    if n_sample == 0:
-        return None, 0.0
+    front = front[np.isfinite(front).all(axis=1)]
+    if len(front) < 2 or not front[-1, 0] > front[0, 0]:
+        return None
+    n_bins = min(4 * len(front), 1 << 14)
+    origin = front[0, 0]
+    width = (front[-1, 0] - origin) / (n_bins - 1)
+    if not (np.isfinite(width) and width > 0 and np.isfinite(1.0 / width)):
+        return None
+    edges = origin + np.arange(n_bins) * width
+    # The point with the largest first value not above the bin's left edge has the smallest
+    # second value among the points to the left of the bin.
+    owner = np.searchsorted(front[:, 0], edges, side="right") - 1
+    owner = np.maximum(owner, 0)
+    return origin, 1.0 / width, n_bins, front[owner, 0].copy(), front[owner, 1].copy()
+
+
+def _survivors_of_staircase(values, tables, signs):
+    """Ascending rows of 2-D ``values`` not strictly worse in both columns than a staircase point.
+
+    Each row is tested against the point of its bin; the test is a strict comparison with a real
+    point, so the rounding of the bin index only affects how many rows are removed.
+    """
+    origin, scale, n_bins, bin_x, bin_y = tables
+    sign_x, sign_y = signs
+    bin_x = bin_x * sign_x
+    bin_y = bin_y * sign_y
+    origin = origin * sign_x
+    scale = scale * sign_x
+    worse_x = np.greater if sign_x > 0 else np.less
+    worse_y = np.greater if sign_y > 0 else np.less
+    last_bin = float(n_bins - 1)
+
+    def survivors_of_chunk(start, stop):
+        x = values[start:stop, 0]
+        y = values[start:stop, 1]
+        with np.errstate(over="ignore", invalid="ignore"):
+            position = x - origin
+            position *= scale
+        np.fmax(position, 0.0, out=position)
+        np.fmin(position, last_bin, out=position)
+        bins = position.astype(np.intp)
+        dominated = worse_x(x, bin_x[bins])
+        dominated &= worse_y(y, bin_y[bins])
+        rows = np.flatnonzero(~dominated)
+        rows += start
+        return rows
+
+    return _chunked(survivors_of_chunk, len(values))
+
+
+def _rank_candidates(sample):
+    """Rows of a minimisation sample minimising weighted sums of per-column ranks."""
+    n_sample, n_objectives = sample.shape
     ranks = np.empty(sample.shape)
     positions = np.arange(n_sample, dtype=float)
     for column in range(n_objectives):
@@ -135,33 +218,64 @@ def _choose_pivot(values, signs):
     weights = [np.ones(n_objectives)]
     for column in range(n_objectives):
         for factor in (0.25, 0.5, 2.0, 4.0):
-            w = np.ones(n_objectives)
-            w[column] = factor
-            weights.append(w)
+            weight = np.ones(n_objectives)
+            weight[column] = factor
+            weights.append(weight)
     scores = ranks @ np.array(weights).T
-    candidates = sample[np.unique(np.argmin(scores, axis=0))]
+    return sample[np.unique(np.argmin(scores, axis=0))]
+
+
+def _strictly_dominated_share(candidates, sample):
+    """For each candidate row, the share of sample rows strictly worse in every column."""
     counts = (sample[None, :, :] > candidates[:, None, :]).all(axis=2).sum(axis=1)
-    best = int(np.argmax(counts))
-    return candidates[best] * signs, counts[best] / n_sample
+    return counts / len(sample)
+
+
+def _prefilter_pass(current, signs):
+    """Survivors (ascending rows) of the cheapest worthwhile pass over ``current``, or ``None``."""
+    n_rows, n_objectives = current.shape
+    step = max(1, n_rows // _SAMPLE_ROWS)
+    sample = current[::step] * signs
+    sample = sample[~np.isnan(sample).any(axis=1)]
+    if len(sample) == 0:
+        return None
+    tables = None
+    if n_objectives == 2:
+        front = sample[_front_2d(sample[:, 0].copy(), sample[:, 1].copy(), True)]
+        front = front[np.argsort(front[:, 0], kind="stable")]
+        chosen = np.unique(np.linspace(0, len(front) - 1, min(len(front), 64)).astype(np.intp))
+        candidates = front[chosen]
+        tables = _staircase_tables(front)
+    else:
+        candidates = _rank_candidates(sample)
+    shares = _strictly_dominated_share(candidates, sample)
+    best = int(np.argmax(shares))
+    cost_pivot = _COST_PIVOT_PASS + _COST_SURVIVOR * (1.0 - shares[best])
+    cost_staircase = np.inf
+    if tables is not None:
+        kept = len(_survivors_of_staircase(sample, tables, np.ones(2)))
+        cost_staircase = _COST_STAIRCASE_PASS + _COST_SURVIVOR * kept / len(sample)
+    if min(cost_pivot, cost_staircase) > _COST_SURVIVOR * (1.0 - _PREFILTER_MIN_SAVING):
+        return None
+    if cost_staircase < cost_pivot:
+        return _survivors_of_staircase(current, tables, signs)
+    return _survivors_of_pivot(current, candidates[best] * signs, signs)
 
 
 def _prefilter(values, signs):
     """Indices (ascending) of the rows that may be on the front; NaN rows excluded."""
-    n_rows = len(values)
     index = None
     current = values
     for _ in range(_PREFILTER_MAX_PASSES):
         if len(current) < _PREFILTER_MIN_ROWS:
             break
-        pivot, share = _choose_pivot(current, signs)
-        if pivot is None or share < _PREFILTER_MIN_GAIN:
+        survivors = _prefilter_pass(current, signs)
+        if survivors is None:
             break
-        survivors = np.flatnonzero(_keep_not_strictly_dominated(current, pivot, signs))
         index = survivors if index is None else index[survivors]
         current = values[index]
     if index is None:
-        index = np.arange(n_rows)
-        current = values
+        index = np.arange(len(values))
     finite = ~np.isnan(current).any(axis=1)
     if not finite.all():
         index = index[finite]
