@@ -124,6 +124,15 @@ class Scenario:
         Irradiance over the 1000 W/m^2 reference [-] (1: the paper's endless sunshine).
     hops_rule : str
         ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.chain`).
+    sun : str
+        ``constant`` (the paper's endless sunshine at ``irradiance_ratio`` x 1000 W/m^2) or
+        ``clear-sky`` (pvlib clear sky at ``site`` from ``start``; charging pauses at night).
+    site : tuple or None
+        (latitude [deg], longitude [deg], altitude [m]) for ``clear-sky``.
+    start : str or None
+        ISO-8601 time the first drone leaves the base station, for ``clear-sky``.
+    charge_efficiency : float
+        Fraction of the panel power stored in the battery [-].
     """
 
     distance: float = 100e3
@@ -151,6 +160,10 @@ class Scenario:
     rotor_speed: float = 25.0
     irradiance_ratio: float = 1.0
     hops_rule: str = "ceil"
+    sun: str = "constant"
+    site: tuple | None = None
+    start: str | None = None
+    charge_efficiency: float = 1.0
 
     def check(self):
         """Raise :class:`InputError` for values out of range; return self."""
@@ -188,6 +201,12 @@ class Scenario:
             raise InputError("--panel-area/--panel-tiles: allowed: one or more values > 0")
         if self.hops_rule not in chain.HOP_RULES:
             raise InputError(f"--hops '{self.hops_rule}': allowed: ceil|paper")
+        if self.sun not in ("constant", "clear-sky"):
+            raise InputError(f"--sun '{self.sun}': allowed: constant|clear-sky")
+        if self.sun == "clear-sky" and (self.site is None or self.start is None):
+            raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
+        if not 0 < self.charge_efficiency <= 1:
+            raise InputError(f"--charge-efficiency {self.charge_efficiency}: allowed: 0 < value <= 1")
         return self
 
 
@@ -352,6 +371,47 @@ def _rotor_energy(mb, p, idx, s, rotor, legs):
         ev = dev = 0.0
     rate = s.energy_density * s.dc_efficiency * (1.0 - s.reserve)
     return rate * mb - legs * (ev + eh), rate - legs * (dev + deh)
+
+
+class _SunTJT:
+    """TJT under a real sun: the lead's schedule of n flights and n-1 full recharges.
+
+    Eq. (3) of [1] is this schedule under a constant sun; here each recharge of E_b(m_b) ends
+    when the panel has gathered that energy from the clear-sky profile (charging pauses at
+    night), see :func:`optim.solar.charge_end_time`.
+    """
+
+    def __init__(self, p, n, scenario, em):
+        from optim import solar
+
+        lat, lon, *alt = scenario.site
+        site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0)
+        self.irradiance = solar.ClearSkyIrradiance(site, scenario.start)
+        self.profile = solar.PowerProfile(self.irradiance, p["charging_power"] / p["panel_area"]
+                                          / scenario.irradiance_ratio, p["panel_area"], scenario.charge_efficiency)
+        self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
+
+    def __call__(self, mb, rows=None):
+        """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all)."""
+        from optim import solar
+
+        rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
+        out = np.full(len(self.n), np.nan)
+        if rows.size == 0:
+            return out
+        n = self.n[rows]
+        e_b = self.em.battery_energy(np.broadcast_to(mb, (len(self.n),)))[rows]
+        profile = solar.PowerProfile.__new__(solar.PowerProfile)
+        profile.irradiance, profile.scale = self.irradiance, self.profile.scale[rows]
+        flight = self.D / n / self.p["speed"][rows]
+        t = np.zeros(len(n))
+        for k in range(1, int(n.max()) + 1):
+            t = t + np.where(k <= n, flight, 0.0)
+            charging = k < n
+            if charging.any():
+                t = solar.charge_end_time(np.where(charging, e_b, 0.0), t, profile)
+        out[rows] = t
+        return out
 
 
 def _bisect(fun, lo, hi, iterations=80):
@@ -598,10 +658,30 @@ def _solve(p, scenario, n):
         binding = np.where(~np.isnan(a) & (a > lo + span), "min-energy", lower_name)
     if scenario.resize is None:
         binding = np.where(p["kind"] == 0, "stock", binding)
+    real_sun_late = np.zeros(len(n), dtype=bool)
+    if scenario.sun == "clear-sky":
+        sun = _SunTJT(p, n, scenario, em)
+        if scenario.max_tjt is not None:
+            # the real-sun TJT grows with the battery energy: lower the battery to meet the limit
+            late = sun(mb) > scenario.max_tjt
+            if scenario.objective == "energy":
+                floor_mb = np.where(np.isnan(a), lo, a)
+                can = late & (sun(floor_mb, np.flatnonzero(late)) <= scenario.max_tjt)
+                if can.any():
+                    rows = np.flatnonzero(can)
+                    fixed = _bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0),
+                                    np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0), 60)
+                    mb = np.where(can, fixed, mb)
+                    binding = np.where(can, "max-tjt", binding)
+                late = late & ~can
+            real_sun_late = late
     e, _ = em(mb)
     e_b = em.battery_energy(mb)
     t_c = e_b / p["charging_power"]
     tjt = chain.total_journey_time(D, p["speed"], n, t_c)
+    if scenario.sun == "clear-sky":
+        tjt = sun(mb)
+        t_c = np.full(len(n), np.nan)  # no single charge time under a real sun
     cost = n * (p["node_cost"] + scenario.battery_cost_per_Wh * e_b / 3600.0)
 
     reason = np.full(len(n), "", dtype=object)
@@ -611,6 +691,7 @@ def _solve(p, scenario, n):
         (~box_ok & (upper_name == "mtow"), "take-off mass above MTOW"),
         (~box_ok & (upper_name == "budget"), "cost above --budget"),
         (~box_ok & (upper_name == "max-tjt"), "TJT above --max-tjt"),
+        (real_sun_late, "TJT under the real sun above --max-tjt"),
         (~energy_ok & (target > 0), "E_A2G below --min-energy"),
         (~energy_ok & (target <= 0), "hop too long: the battery cannot fly it"),
     ]

@@ -196,3 +196,25 @@ def test_inner_battery_solve_equals_ipopt(drones, cells):
             compared += 1
     assert compared >= 200
     assert worst <= 1e-6, worst
+
+
+def test_clear_sky_tjt_never_below_constant_sun_and_limit_binds(drones, cells):
+    base = dict(objective="energy", max_tjt=200 * 3600.0, resize=(0.5, 2.0))
+    sun = dict(sun="clear-sky", site=(69.65, 18.96, 0.0), start="2025-03-15T05:09:00+00:00")
+    const = search.evaluate(drones, cells, search.Scenario(**base)).best.iloc[0]
+    real = search.evaluate(drones, cells, search.Scenario(**base, **sun)).best.iloc[0]
+    assert real["drone"] == "Yuneec Mantis Q" and real["binding"] == "max-tjt"
+    assert real["tjt_h"] == pytest.approx(200.0, rel=1e-6)
+    # less sun: the battery that fits the same limit is smaller, so less energy is left
+    assert real["battery_mass_kg"] < const["battery_mass_kg"] and real["e_a2g_J"] < const["e_a2g_J"]
+    stock = search.evaluate(drones, cells, search.Scenario(objective="tjt", **sun)).best
+    stock_const = search.evaluate(drones, cells, search.Scenario(objective="tjt")).best
+    merged = stock.merge(stock_const, on=["drone", "cell_id", "hops"], suffixes=("_real", "_const"))
+    assert len(merged) > 0 and (merged["tjt_h_real"] >= merged["tjt_h_const"] - 1e-9).all()
+
+
+def test_clear_sky_needs_site_and_start():
+    from optim.errors import InputError
+
+    with pytest.raises(InputError, match="needs --site"):
+        search.Scenario(sun="clear-sky").check()

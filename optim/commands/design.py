@@ -49,6 +49,17 @@ def register(sub):
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH", help="battery cost per Wh")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
+    p.add_argument("--sun", choices=("constant", "clear-sky"), default="constant",
+                   help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from --start")
+    p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for --sun clear-sky (degrees, metres)")
+    p.add_argument("--start", metavar="ISO-DATETIME", help="departure of the first drone for --sun clear-sky (UTC if no zone)")
+    p.add_argument("--charge-efficiency", type=positive, default=1.0, metavar="FRACTION",
+                   help="fraction of the panel power stored (default 1)")
+    p.add_argument("--tjt", choices=("closed-form", "simulated"), default="closed-form",
+                   help="closed-form: Eq. 3, or the lead's schedule under --sun clear-sky (default); simulated: also "
+                        "simulate the printed designs by the Fig. 2 protocol with --airborne drones in the air")
+    p.add_argument("--airborne", type=positive_int, default=1, metavar="K",
+                   help="drones airborne at once in --tjt simulated (default 1, as the paper)")
     p.add_argument("--top", type=positive_int, default=10, metavar="K", help="designs to print (default 10)")
     add_catalogs(p)
     add_format(p)
@@ -71,7 +82,8 @@ def run(args):
         max_hops=args.max_hops, panel_areas=tuple(a * 1e-4 for a in args.panel_area),
         panel_tiles=None if args.panel_tiles is None else tuple(args.panel_tiles), exponent=args.exponent,
         profile=args.profile, height=args.height, reserve=args.reserve, charging_system_cost=args.charging_cost,
-        battery_cost_per_Wh=args.battery_cost,
+        battery_cost_per_Wh=args.battery_cost, sun=args.sun, site=_site(args), start=_start(args),
+        charge_efficiency=args.charge_efficiency,
     )
     drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
     rotorcraft = None
@@ -91,12 +103,80 @@ def run(args):
             for line in lines:
                 print(line)
         return 1
-    top = result.best.head(args.top)
+    top = result.best.head(args.top).copy()
+    columns = list(COLUMNS)
+    if args.tjt == "simulated":
+        top["tjt_simulated_h"] = simulated_tjt(top, drones, cells, scenario, args.airborne, rotorcraft)
+        columns.insert(columns.index("tjt_h") + 1, "tjt_simulated_h")
     if args.format in ("json", "csv"):
         report.emit(top, args.format)
         return 0
     title = (f"Best designs by {args.objective} for D = {args.distance:g} km, payload {args.payload:g} kg "
              f"({len(result.designs)} designs evaluated, {len(result.best)} feasible, "
              f"{len(result.skipped)} drones skipped for missing data)")
-    report.emit(top[COLUMNS], "table", title=title, floatfmt="{:.4g}")
+    report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
+    if args.tjt == "simulated":
+        print(f"tjt_simulated_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne; "
+              "the simulator recharges only the energy each hop used, Eq. 3 a full battery; the ranking uses tjt_h")
     return 0
+
+
+def _site(args):
+    from optim.errors import InputError
+
+    if args.sun == "constant":
+        if args.site or args.start:
+            raise InputError("--site/--start: only with --sun clear-sky")
+        return None
+    if not args.site or not args.start:
+        raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
+    from optim.solar import parse_site
+
+    site = parse_site(args.site)
+    return (site.latitude, site.longitude, site.altitude)
+
+
+def _start(args):
+    if args.sun == "constant":
+        return None
+    from optim.solar import parse_time
+
+    return parse_time(args.start).isoformat()
+
+
+def simulated_tjt(designs, drones, cells, scenario, airborne, rotorcraft=None):
+    """Makespan of the Fig. 2 protocol for each design row, with ``airborne`` drones in the air [h].
+
+    Each design is simulated with its own battery energy E_b, its endurance E_b / P(m) at the
+    datasheet speed, hops of D / n (the radio range of the simulator set to the hop length) and
+    its panel power under the scenario's sun.
+    """
+    import numpy as np
+
+    from optim import node, simulate, solar
+
+    out = []
+    by_model = drones.set_index("model")
+    for row in designs.itertuples(index=False):
+        if row.model_kind != "datasheet":
+            out.append(np.nan)
+            continue
+        d = by_model.loc[row.drone]
+        stock = d["battery_mass"] if np.isfinite(d["battery_mass"]) else d["battery_energy"] / scenario.energy_density
+        e_b = row.battery_energy_Wh * 3600.0
+        mass_ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
+        power = node.calibrated_power(mass_ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
+        cell = cells[cells["cell_id"] == row.cell_id].iloc[0]
+        area = row.panel_area_cm2 * 1e-4
+        if scenario.sun == "clear-sky":
+            lat, lon, alt = scenario.site
+            irradiance = solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start)
+            profile = solar.PowerProfile(irradiance, cell["power_per_area"], area, scenario.charge_efficiency)
+        else:
+            profile = solar.PowerProfile(solar.ConstantIrradiance(1000.0 * scenario.irradiance_ratio),
+                                         cell["power_per_area"], area, scenario.charge_efficiency)
+        result = simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
+                                         airborne_limit=airborne, radio_range=scenario.distance / row.hops)
+        out.append(result.makespan / 3600.0)
+        del stock
+    return out
