@@ -215,7 +215,7 @@ def figure10(path):
         if x <= 2:
             ax.plot(x * 100, range_reduction(m_d, PAYLOAD) * 100, "o")
             ax.annotate(f"{name}, 0.2 kg", (x * 100, range_reduction(m_d, PAYLOAD) * 100),
-                        textcoords="offset points", xytext=(6, -12), fontsize=8)
+                        textcoords="offset points", xytext=(6, -12) if x < 1.5 else (-150, -14), fontsize=8)
     ax.set_xlabel("payload / drone mass  m_p / m_d [%]")
     ax.set_ylabel("flight range reduction R_d [%]")
     ax.set_title("Eq. (9): R_d = 1 − 1 / (1 + m_p / m_d)")
