@@ -18,6 +18,7 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(VENV)/bin/optim study selection-paper
 	$(VENV)/bin/optim rank --distance 100 --cell 25 --hops paper
+	$(VENV)/bin/optim study cost-vs-tjt
 
 test: $(STAMP)
 	$(PY) -m pytest -q

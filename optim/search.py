@@ -572,7 +572,7 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
             raise InputError(f"--objective {scenario.objective}: the number of drones is unbounded with a battery "
                              "range starting at 0; give --max-hops")
         bound = np.where(np.isnan(bound), first, bound)
-        n_max = np.where(np.isinf(n_max), np.maximum(bound, first - 1), n_max)
+        n_max = np.where(np.isinf(n_max), np.maximum(bound, first), n_max)  # every row keeps its smallest n
     n_max = np.where(np.isfinite(n_min), n_max, 0)
     n_min = np.where(np.isfinite(n_min), n_min, 1)
     counts = np.maximum(n_max - n_min + 1, 0).astype(np.int64)

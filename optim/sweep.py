@@ -1,0 +1,1072 @@
+"""Chunked, resumable design-space sweeps and their Pareto fronts.
+
+A sweep is described by a TOML spec (read with :mod:`tomllib`; data only, nothing in it is
+executed)::
+
+    [grid]                      # scenario axes: the scenarios are their Cartesian product
+    distance_km = [50, 100]     # chain length D (> 0), required
+    payload_kg = [0, 0.2]       # payload per node (>= 0); default [0]
+    max_tjt_h = [200]           # time limit (> 0); omit for no limit
+    budget_usd = [5000]         # cost limit (> 0); omit for no limit
+    min_energy_kJ = [0]         # least E_A2G per node (>= 0); default [0]
+    panel_area_cm2 = [100]      # panel area (> 0); default [100]
+
+    [model]                     # options shared by every scenario (all optional)
+    objective = "tjt"           # energy | tjt | cost
+    resize = [0.5, 2.0]         # battery range LO, HI as fractions of the stock battery; omit: stock
+    exponent = 1                # 1 | 1.5
+    profile = "chain-hop"       # chain-hop | round-trip
+    height_m = 0                # climb height (>= 0)
+    max_hops = 60               # bound on the number of drones (integer >= 1)
+    battery_cost_per_Wh = 0     # (>= 0)
+    charging_cost_usd = 100     # charging system per node (>= 0)
+    hops = "ceil"               # ceil | paper
+    reserve = 0                 # battery fraction kept in reserve, 0 <= reserve < 1
+    irradiance_ratio = 1        # (> 0)
+
+    [catalogs]                  # all optional
+    drones = "bundled"          # or a CSV path relative to the spec file
+    cells = "bundled"
+    drone_ids = [1, 2, 3]       # subsets of the catalogs
+    cell_ids = [25]
+
+    [run]
+    chunk_size = 8              # scenarios per chunk (integer >= 1)
+
+The scenarios are ordered as the product of the axes in the order above (the last axis varies
+fastest) and numbered ``scenario_id = 0, 1, ...``; at most :data:`MAX_SCENARIOS` of them. Work
+is split into chunks of ``chunk_size`` consecutive scenarios. :func:`run_chunk` is a pure
+function of (spec, chunk index), so another engine can map chunks to tasks; fronts combine as a
+reduction (:func:`optim.pareto.merge_fronts`).
+
+Output folder of :func:`run_sweep`:
+
+- ``manifest.json``: the spec, its hash, catalogs, version, status, timings, counts, chunks
+  (written first, so an interrupted sweep can be resumed);
+- ``chunks/chunk-NNNNN.parquet`` and ``chunks/front-NNNNN.parquet``: each chunk's designs and
+  local fronts;
+- ``designs.parquet``: every design of every scenario (:data:`SWEEP_COLUMNS`), chunks in order;
+- ``pareto.csv``: per scenario the non-dominated feasible designs of two fronts (column
+  ``front``): ``tjt-cost`` (min tjt_h, min cost_usd) and ``tjt-cost-energy`` (min tjt_h,
+  min cost_usd, max e_a2g_J). Designs whose cost is unknown are left out of both;
+- ``fronts_cost_tjt.png`` and ``fronts_energy_tjt.png``: one panel per scenario.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import re
+import sys
+import time
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from optim.errors import InputError
+
+#: Largest number of scenarios a spec may define [-].
+MAX_SCENARIOS = 10_000
+#: Largest chunk size [-].
+MAX_CHUNK_SIZE = 10_000
+#: Most scenario panels drawn in the sweep's figures (the first ones by scenario_id) [-].
+MAX_PANELS = 24
+#: Most background design points drawn per panel [-].
+MAX_CLOUD_POINTS = 5000
+#: Float format of pareto.csv [-].
+FLOAT_FORMAT = "%.10g"
+#: Fronts written to pareto.csv: name -> objectives.
+FRONTS = {
+    "tjt-cost": {"tjt_h": "min", "cost_usd": "min"},
+    "tjt-cost-energy": {"tjt_h": "min", "cost_usd": "min", "e_a2g_J": "max"},
+}
+MANIFEST_FORMAT = "optim-sweep/1"
+
+# axis -> (Scenario field, factor to SI, default values, zero allowed)
+AXES = {
+    "distance_km": ("distance", 1e3, None, False),
+    "payload_kg": ("payload", 1.0, (0.0,), True),
+    "max_tjt_h": ("max_tjt", 3600.0, (None,), False),
+    "budget_usd": ("budget", 1.0, (None,), False),
+    "min_energy_kJ": ("min_e_a2g", 1e3, (0.0,), True),
+    "panel_area_cm2": ("panel_areas", 1e-4, (100.0,), False),
+}
+MODEL_KEYS = ("objective", "resize", "exponent", "profile", "height_m", "max_hops", "battery_cost_per_Wh",
+              "charging_cost_usd", "hops", "reserve", "irradiance_ratio")
+CATALOG_KEYS = ("drones", "cells", "drone_ids", "cell_ids")
+RUN_KEYS = ("chunk_size",)
+TABLES = {"grid": tuple(AXES), "model": MODEL_KEYS, "catalogs": CATALOG_KEYS, "run": RUN_KEYS}
+
+#: Columns of designs.parquet: the scenario, then :data:`optim.search.DESIGN_COLUMNS`.
+SWEEP_COLUMNS = {
+    "scenario_id": "[-] position in the product of the grids",
+    "design_id": "[-] stable id: s<scenario>-d<drone>-c<cell>-a<panel cm2>-n<hops> ('' for a failed scenario)",
+    "distance_km": "[km] chain length D",
+    "payload_kg": "[kg] payload per node",
+    "max_tjt_h": "[h] time limit (NaN: none)",
+    "budget_usd": "[USD] cost limit (NaN: none)",
+    "min_energy_kJ": "[kJ] least E_A2G per node",
+    "scenario_panel_area_cm2": "[cm2] panel area of the scenario",
+}
+#: Status values of a row standing for a whole scenario without designs.
+SCENARIO_STATUSES = {"error": "the question is rejected (e.g. unbounded)", "failed": "the solver raised",
+                     "empty": "no drone has the data the question needs"}
+
+
+# ------------------------------------------------------------------------------------------
+# the spec
+# ------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Spec:
+    """A validated sweep spec.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+        The spec file [-].
+    grid : dict
+        Axis name -> tuple of values in the spec's units (None: no limit) [-].
+    model : dict
+        Options of :class:`optim.search.Scenario` shared by every scenario (SI) [-].
+    drones_path, cells_path : str or None
+        Catalog files (None: bundled) [-].
+    drone_ids, cell_ids : tuple of int or None
+        Catalog subsets [-].
+    chunk_size : int
+        Scenarios per chunk [-].
+    canonical : dict
+        The normalised spec content the hash is computed over [-].
+    sha256 : str
+        SHA-256 of the canonical content (JSON, sorted keys) [-].
+    """
+
+    path: Path
+    grid: dict
+    model: dict
+    drones_path: str | None
+    cells_path: str | None
+    drone_ids: tuple | None
+    cell_ids: tuple | None
+    chunk_size: int
+    canonical: dict
+    sha256: str
+
+    @property
+    def n_scenarios(self):
+        """Number of scenarios [-]."""
+        return math.prod(len(v) for v in self.grid.values())
+
+    @property
+    def n_chunks(self):
+        """Number of chunks [-]."""
+        return -(-self.n_scenarios // self.chunk_size)
+
+    def scenario_values(self):
+        """The grid points in scenario order: list of dicts axis -> value (spec units) [-]."""
+        axes = list(self.grid)
+        return [dict(zip(axes, combo)) for combo in itertools.product(*(self.grid[a] for a in axes))]
+
+    def scenario(self, values):
+        """The :class:`optim.search.Scenario` of one grid point.
+
+        Parameters
+        ----------
+        values : dict
+            Axis -> value in spec units, as from :meth:`scenario_values` [-].
+
+        Returns
+        -------
+        optim.search.Scenario
+            The question, SI units [-].
+        """
+        from optim.search import Scenario
+
+        kw = dict(self.model)
+        for axis, value in values.items():
+            name, factor = AXES[axis][0], AXES[axis][1]
+            si = None if value is None else value * factor
+            kw[name] = (si,) if name == "panel_areas" else si
+        return Scenario(**kw)
+
+    def chunk_range(self, index):
+        """(first, stop) scenario ids of chunk ``index`` [-]."""
+        first = index * self.chunk_size
+        return first, min(first + self.chunk_size, self.n_scenarios)
+
+
+def _line_of(text, table, key):
+    """1-based line of ``key =`` inside ``[table]`` (or of the table header when key is None)."""
+    current = None
+    header = re.compile(r"^\s*\[\s*([A-Za-z0-9_.\-\"']+)\s*\]")
+    for number, line in enumerate(text.splitlines(), 1):
+        m = header.match(line)
+        if m:
+            current = m.group(1).strip("\"'")
+            if key is None and current == table:
+                return number
+            continue
+        if key is not None and current == table and re.match(rf"^\s*[\"']?{re.escape(key)}[\"']?\s*=", line):
+            return number
+    return 1
+
+
+class _Checker:
+    def __init__(self, path, text):
+        self.path, self.text = path, text
+
+    def fail(self, table, key, message):
+        line = _line_of(self.text, table, key)
+        where = f"[{table}]" if key is None else f"[{table}] {key}"
+        raise InputError(f"{self.path}:{line}: {where}: {message}")
+
+    @staticmethod
+    def is_number(v):
+        return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+    def number(self, table, key, v, *, zero=False, low=None, integer=False):
+        if integer:
+            if not isinstance(v, int) or isinstance(v, bool):
+                self.fail(table, key, f"got {v!r}; allowed: an integer")
+        elif not self.is_number(v):
+            self.fail(table, key, f"got {v!r} ({type(v).__name__}); allowed: a number")
+        if not math.isfinite(v):
+            self.fail(table, key, f"got {v!r}; allowed: a finite number")
+        if low is not None:
+            if v < low:
+                self.fail(table, key, f"got {v!r}; allowed: >= {low}")
+        elif (v < 0) if zero else (v <= 0):
+            self.fail(table, key, f"got {v!r}; allowed: a number {'>=' if zero else '>'} 0")
+        return float(v) if not integer else int(v)
+
+    def choice(self, table, key, v, allowed):
+        if not isinstance(v, str) or v not in allowed:
+            self.fail(table, key, f"got {v!r}; allowed: {' | '.join(allowed)}")
+        return v
+
+    def id_list(self, table, key, v):
+        if not isinstance(v, list) or not v:
+            self.fail(table, key, f"got {v!r}; allowed: a non-empty list of integers")
+        for item in v:
+            self.number(table, key, item, integer=True, low=0)
+        if len(set(v)) != len(v):
+            self.fail(table, key, "a value is repeated")
+        return tuple(int(i) for i in v)
+
+
+def load_spec(path):
+    """Read and validate a sweep spec (see the module docstring for the format).
+
+    Parameters
+    ----------
+    path : str or Path
+        TOML spec file [-].
+
+    Returns
+    -------
+    Spec
+        The validated spec [-].
+
+    Raises
+    ------
+    InputError
+        One line naming the file, the line and the key: unreadable file, bad TOML, unknown
+        table or key, wrong type, empty grid, out-of-range value, LO > HI, too many scenarios,
+        a missing catalog file, catalog ids not in the catalog.
+    """
+    from optim import catalog, chain, node, search
+
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such spec file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read the spec ({exc})") from None
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: not valid TOML: {exc}") from None
+    ck = _Checker(path, text)
+
+    for table, content in raw.items():
+        if table not in TABLES:
+            line = _line_of(text, table, None)
+            raise InputError(f"{path}:{line}: [{table}]: unknown table; allowed: {', '.join(TABLES)}")
+        if not isinstance(content, dict):
+            ck.fail(table, None, "must be a table [" + table + "]")
+        for key in content:
+            if key not in TABLES[table]:
+                ck.fail(table, key, f"unknown key; allowed: {', '.join(TABLES[table])}")
+    if "grid" not in raw or "distance_km" not in raw["grid"]:
+        raise InputError(f"{path}:1: [grid] distance_km: missing; a sweep needs at least one chain length")
+
+    grid = {}
+    for axis, (_, _, default, zero) in AXES.items():
+        if axis not in raw["grid"]:
+            grid[axis] = default
+            continue
+        values = raw["grid"][axis]
+        if not isinstance(values, list):
+            ck.fail("grid", axis, f"got {values!r}; allowed: a list of numbers, e.g. {axis} = [1, 2]")
+        if not values:
+            ck.fail("grid", axis, "empty grid; give at least one value (omit the key for its default)")
+        checked = tuple(ck.number("grid", axis, v, zero=zero) for v in values)
+        if len(set(checked)) != len(checked):
+            ck.fail("grid", axis, "a value is repeated")
+        grid[axis] = checked
+    count = math.prod(len(v) for v in grid.values())
+    if count > MAX_SCENARIOS:
+        line = _line_of(text, "grid", None)
+        raise InputError(f"{path}:{line}: [grid]: {count} scenarios (product of the grid sizes); allowed: at most "
+                         f"{MAX_SCENARIOS}")
+
+    m = raw.get("model", {})
+    model = {}
+    if "objective" in m:
+        model["objective"] = ck.choice("model", "objective", m["objective"], search.OBJECTIVES)
+    if "resize" in m:
+        r = m["resize"]
+        if not isinstance(r, list) or len(r) != 2:
+            ck.fail("model", "resize", f"got {r!r}; allowed: [LO, HI], fractions of the stock battery")
+        lo = ck.number("model", "resize", r[0], zero=True)
+        hi = ck.number("model", "resize", r[1])
+        if lo > hi:
+            ck.fail("model", "resize", f"LO {lo:g} > HI {hi:g}; allowed: [LO, HI] with 0 <= LO <= HI")
+        model["resize"] = (lo, hi)
+    if "exponent" in m:
+        e = ck.number("model", "exponent", m["exponent"])
+        if e not in node.EXPONENTS:
+            ck.fail("model", "exponent", f"got {e:g}; allowed: 1 | 1.5")
+        model["exponent"] = e
+    if "profile" in m:
+        model["profile"] = ck.choice("model", "profile", m["profile"], tuple(node.PROFILES))
+    if "height_m" in m:
+        model["height"] = ck.number("model", "height_m", m["height_m"], zero=True)
+    if "max_hops" in m:
+        model["max_hops"] = ck.number("model", "max_hops", m["max_hops"], integer=True, low=1)
+    if "battery_cost_per_Wh" in m:
+        model["battery_cost_per_Wh"] = ck.number("model", "battery_cost_per_Wh", m["battery_cost_per_Wh"], zero=True)
+    if "charging_cost_usd" in m:
+        model["charging_system_cost"] = ck.number("model", "charging_cost_usd", m["charging_cost_usd"], zero=True)
+    if "hops" in m:
+        model["hops_rule"] = ck.choice("model", "hops", m["hops"], chain.HOP_RULES)
+    if "reserve" in m:
+        res = ck.number("model", "reserve", m["reserve"], zero=True)
+        if res >= 1:
+            ck.fail("model", "reserve", f"got {res:g}; allowed: 0 <= reserve < 1")
+        model["reserve"] = res
+    if "irradiance_ratio" in m:
+        model["irradiance_ratio"] = ck.number("model", "irradiance_ratio", m["irradiance_ratio"])
+
+    c = raw.get("catalogs", {})
+    paths = {}
+    for kind in ("drones", "cells"):
+        value = c.get(kind, "bundled")
+        if not isinstance(value, str) or not value:
+            ck.fail("catalogs", kind, f"got {value!r}; allowed: \"bundled\" or a CSV path relative to the spec")
+        if value == "bundled":
+            paths[kind] = None
+            continue
+        p = Path(value)
+        p = p if p.is_absolute() else (path.parent / p)
+        if not p.is_file():
+            ck.fail("catalogs", kind, f"catalog file {p} not found")
+        paths[kind] = str(p.resolve())
+    ids = {k: (ck.id_list("catalogs", k, c[k]) if k in c else None) for k in ("drone_ids", "cell_ids")}
+    drones_frame = catalog.drones(paths["drones"])
+    cells_frame = catalog.cells(paths["cells"])
+    for key, frame, column in (("drone_ids", drones_frame, "drone_id"), ("cell_ids", cells_frame, "cell_id")):
+        if ids[key] is not None:
+            missing = sorted(set(ids[key]) - set(frame[column].tolist()))
+            if missing:
+                ck.fail("catalogs", key, f"ids {missing} not in the catalog")
+
+    run = raw.get("run", {})
+    chunk_size = 8
+    if "chunk_size" in run:
+        chunk_size = ck.number("run", "chunk_size", run["chunk_size"], integer=True, low=1)
+        if chunk_size > MAX_CHUNK_SIZE:
+            ck.fail("run", "chunk_size", f"got {chunk_size}; allowed: at most {MAX_CHUNK_SIZE}")
+
+    canonical = {
+        "format": MANIFEST_FORMAT,
+        "grid": {a: list(v) for a, v in grid.items()},
+        "model": {k: (list(v) if isinstance(v, tuple) else v) for k, v in sorted(model.items())},
+        "catalogs": {
+            "drones": {"sha256": _file_sha256(drones_frame.attrs["catalog"]["path"]),
+                       "version": drones_frame.attrs["catalog"]["version"], "bundled": paths["drones"] is None},
+            "cells": {"sha256": _file_sha256(cells_frame.attrs["catalog"]["path"]),
+                      "version": cells_frame.attrs["catalog"]["version"], "bundled": paths["cells"] is None},
+            "drone_ids": None if ids["drone_ids"] is None else list(ids["drone_ids"]),
+            "cell_ids": None if ids["cell_ids"] is None else list(ids["cell_ids"]),
+        },
+        "run": {"chunk_size": chunk_size},
+    }
+    digest = hashlib.sha256(json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+    spec = Spec(path=path, grid=grid, model=model, drones_path=paths["drones"], cells_path=paths["cells"],
+                drone_ids=ids["drone_ids"], cell_ids=ids["cell_ids"], chunk_size=chunk_size,
+                canonical=canonical, sha256=digest)
+    for values in spec.scenario_values()[:1]:
+        try:
+            spec.scenario(values).check()
+        except InputError as exc:
+            raise InputError(f"{path}: {exc}") from None
+    return spec
+
+
+def _file_sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _catalogs(spec):
+    from optim import catalog
+
+    d = catalog.drones(spec.drones_path)
+    c = catalog.cells(spec.cells_path)
+    if spec.drone_ids is not None:
+        d = d[d["drone_id"].isin(spec.drone_ids)].reset_index(drop=True)
+    if spec.cell_ids is not None:
+        c = c[c["cell_id"].isin(spec.cell_ids)].reset_index(drop=True)
+    return d, c
+
+
+# ------------------------------------------------------------------------------------------
+# one chunk
+# ------------------------------------------------------------------------------------------
+def _schema():
+    import pyarrow as pa
+
+    from optim.search import DESIGN_COLUMNS
+
+    types = {"scenario_id": pa.int64(), "design_id": pa.string(), "distance_km": pa.float64(),
+             "payload_kg": pa.float64(), "max_tjt_h": pa.float64(), "budget_usd": pa.float64(),
+             "min_energy_kJ": pa.float64(), "scenario_panel_area_cm2": pa.float64()}
+    ints = {"drone_id", "cell_id", "hops"}
+    strings = {"drone", "model_kind", "binding", "status", "reason"}
+    for name in DESIGN_COLUMNS:
+        types[name] = (pa.int64() if name in ints else pa.string() if name in strings
+                       else pa.bool_() if name == "feasible" else pa.float64())
+    return pa.schema(list(types.items()))
+
+
+def _columns():
+    from optim.search import DESIGN_COLUMNS
+
+    return list(SWEEP_COLUMNS) + list(DESIGN_COLUMNS)
+
+
+def _typed(frame):
+    """Fix the dtypes of a sweep table (nullable integers for failed-scenario rows)."""
+    import pandas as pd
+
+    frame = frame.reindex(columns=_columns())
+    out = {}
+    for field in _schema():
+        s = frame[field.name]
+        kind = str(field.type)
+        if kind == "int64":
+            out[field.name] = pd.array(s, dtype="Int64") if field.name not in ("scenario_id",) else s.astype("int64")
+        elif kind == "string":
+            out[field.name] = s.astype(object).where(s.notna(), "").astype("str")
+        elif kind == "bool":
+            out[field.name] = s.fillna(False).astype(bool)
+        else:
+            out[field.name] = pd.to_numeric(s, errors="coerce").astype("float64")
+    return pd.DataFrame(out)
+
+
+def _scenario_columns(scenario_id, values):
+    return {
+        "scenario_id": scenario_id,
+        "distance_km": values["distance_km"],
+        "payload_kg": values["payload_kg"],
+        "max_tjt_h": math.nan if values["max_tjt_h"] is None else values["max_tjt_h"],
+        "budget_usd": math.nan if values["budget_usd"] is None else values["budget_usd"],
+        "min_energy_kJ": values["min_energy_kJ"],
+        "scenario_panel_area_cm2": values["panel_area_cm2"],
+    }
+
+
+def evaluate_scenario(spec, scenario_id, drones=None, cells=None):
+    """Every design of one scenario, with the scenario columns and design ids.
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    scenario_id : int
+        Position in the product of the grids [-].
+    drones, cells : pandas.DataFrame, optional
+        The (subset) catalogs; loaded from the spec when omitted [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        :data:`SWEEP_COLUMNS` + :data:`optim.search.DESIGN_COLUMNS`. A scenario that cannot be
+        evaluated is one row with ``status`` error | failed | empty and the message in
+        ``reason`` [-].
+    """
+    import pandas as pd
+
+    from optim import search
+
+    if drones is None or cells is None:
+        drones, cells = _catalogs(spec)
+    values = spec.scenario_values()[scenario_id]
+    head = _scenario_columns(scenario_id, values)
+    try:
+        result = search.evaluate(drones, cells, spec.scenario(values))
+        frame = result.designs
+        status, message = "empty", "; ".join(result.notes) or "no designs"
+    except InputError as exc:
+        frame, status, message = None, "error", str(exc)
+    except Exception as exc:  # noqa: BLE001 - any solver failure is recorded and the sweep goes on
+        frame, status, message = None, "failed", f"{type(exc).__name__}: {exc}"
+    if frame is None or len(frame) == 0:
+        row = dict(head, design_id="", status=status, reason=message, feasible=False)
+        return _typed(pd.DataFrame([row]))
+    frame = frame.reset_index(drop=True)
+    for name, value in reversed(list(head.items())):
+        frame.insert(0, name, value)
+    frame.insert(1, "design_id", [
+        f"s{scenario_id:05d}-d{d}-c{c}-a{a:g}-n{n}"
+        for d, c, a, n in zip(frame["drone_id"], frame["cell_id"], frame["panel_area_cm2"].round(6), frame["hops"])])
+    return _typed(frame)
+
+
+def scenario_fronts(designs):
+    """Per-scenario fronts of a sweep table (feasible designs with a known cost only).
+
+    Parameters
+    ----------
+    designs : pandas.DataFrame
+        Rows of :func:`evaluate_scenario` for one or more scenarios [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``front`` (a key of :data:`FRONTS`) followed by the design columns, sorted by front,
+        scenario_id, then the objectives and design_id [-].
+    """
+    import pandas as pd
+
+    from optim.pareto import pareto_front
+
+    ok = designs[designs["feasible"] & designs["cost_usd"].notna()]
+    parts = []
+    for name, objectives in FRONTS.items():
+        for _, group in ok.groupby("scenario_id", sort=True):
+            f = pareto_front(group, objectives).copy()
+            f.insert(0, "front", name)
+            parts.append(f)
+    if not parts:
+        return _sort_front(pd.DataFrame(columns=["front"] + _columns()).pipe(_front_typed))
+    return _sort_front(_front_typed(pd.concat(parts, ignore_index=True)))
+
+
+def _front_typed(frame):
+    import pandas as pd
+
+    typed = _typed(frame.drop(columns=["front"]))
+    typed.insert(0, "front", pd.array(frame["front"].astype(object), dtype="str"))
+    return typed
+
+
+def _sort_front(frame):
+    frame = frame.assign(_neg_e=-frame["e_a2g_J"])
+    frame = frame.sort_values(["front", "scenario_id", "tjt_h", "cost_usd", "_neg_e", "design_id"], kind="mergesort")
+    return frame.drop(columns="_neg_e").reset_index(drop=True)
+
+
+def run_chunk(spec, chunk_index):
+    """Evaluate one chunk of scenarios (a pure function of its arguments).
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    chunk_index : int
+        Chunk number, 0 <= chunk_index < spec.n_chunks [-].
+
+    Returns
+    -------
+    tuple of pandas.DataFrame
+        (designs of the chunk's scenarios in scenario order, their local fronts) [-].
+    """
+    import pandas as pd
+
+    drones, cells = _catalogs(spec)
+    first, stop = spec.chunk_range(chunk_index)
+    designs = pd.concat([evaluate_scenario(spec, s, drones, cells) for s in range(first, stop)], ignore_index=True)
+    designs = _typed(designs)
+    return designs, scenario_fronts(designs)
+
+
+def merge(fronts):
+    """Reduce chunk fronts into the sweep's fronts with :func:`optim.pareto.merge_fronts`.
+
+    Parameters
+    ----------
+    fronts : list of pandas.DataFrame
+        Outputs of :func:`run_chunk` (second item) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per front and scenario the non-dominated rows, sorted as :func:`scenario_fronts` [-].
+    """
+    import pandas as pd
+
+    from optim.pareto import merge_fronts
+
+    union = pd.concat(fronts, ignore_index=True)
+    parts = [union.iloc[:0]]
+    for (name, _), group in union.groupby(["front", "scenario_id"], sort=True):
+        parts.append(merge_fronts([group], FRONTS[name], key="design_id"))
+    return _sort_front(_front_typed(pd.concat(parts, ignore_index=True)))
+
+
+# ------------------------------------------------------------------------------------------
+# files
+# ------------------------------------------------------------------------------------------
+def _chunk_paths(out_dir, index):
+    folder = Path(out_dir) / "chunks"
+    return folder / f"chunk-{index:05d}.parquet", folder / f"front-{index:05d}.parquet"
+
+
+def _write_parquet(path, frame, spec, index):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from optim.io import atomic_path
+
+    schema = _schema()
+    if "front" in frame.columns:
+        schema = pa.schema([pa.field("front", pa.string())] + list(schema))
+    meta = {b"optim_sweep_sha256": spec.sha256.encode(), b"optim_chunk": str(index).encode(),
+            b"optim_rows": str(len(frame)).encode()}
+    table = pa.Table.from_pandas(frame, schema=schema, preserve_index=False).replace_schema_metadata(meta)
+    with atomic_path(path) as tmp:
+        pq.write_table(table, tmp)
+
+
+def _read_chunk(path, spec, index):
+    """A chunk file's table when it is complete and of this sweep, else None."""
+    import pyarrow.parquet as pq
+
+    try:
+        table = pq.read_table(path)
+    except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
+        return None
+    meta = table.schema.metadata or {}
+    if (meta.get(b"optim_sweep_sha256") != spec.sha256.encode() or meta.get(b"optim_chunk") != str(index).encode()
+            or meta.get(b"optim_rows") != str(table.num_rows).encode()):
+        return None
+    return table.to_pandas(types_mapper=_types_mapper)
+
+
+def _types_mapper(arrow_type):
+    import pandas as pd
+    import pyarrow as pa
+
+    if arrow_type == pa.int64():
+        return pd.Int64Dtype()
+    return None
+
+
+def _read_manifest(out_dir):
+    path = Path(out_dir) / "manifest.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError):
+        return {"sha256": None}
+
+
+def check_out_dir(spec, out_dir, resume=False):
+    """Refuse an output folder that cannot take this sweep.
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    out_dir : str or Path
+        Output folder [-].
+    resume : bool
+        Continue an interrupted (or re-check a complete) run of the same sweep [-].
+
+    Raises
+    ------
+    InputError
+        The folder is a file, is not empty and holds no sweep, holds a different sweep, or holds
+        this sweep and ``resume`` is False.
+    """
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: exists and is not a folder")
+    if not out.exists() or not any(out.iterdir()):
+        return
+    manifest = _read_manifest(out)
+    if manifest is None:
+        raise InputError(f"{out}: not empty and holds no sweep (no manifest.json); use another --out")
+    if manifest.get("sha256") != spec.sha256:
+        raise InputError(f"{out}: holds a different sweep (spec sha256 {str(manifest.get('sha256'))[:12]}, this spec "
+                         f"{spec.sha256[:12]}); use another --out or empty it")
+    if not resume:
+        state = "a complete run" if manifest.get("status") == "complete" else "an interrupted run"
+        raise InputError(f"{out}: already holds {state} of this sweep; use --resume or another --out")
+
+
+class _Progress:
+    """Progress over chunks: a line per chunk on a terminal, one final line otherwise."""
+
+    def __init__(self, total, enabled, stream=None):
+        self.total, self.stream = total, stream or sys.stderr
+        self.enabled = enabled
+        self.tty = enabled and hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.start = time.perf_counter()
+
+    def step(self, done, designs, reused):
+        if self.tty:
+            width = 30
+            filled = int(width * done / max(self.total, 1))
+            self.stream.write(f"\rsweep [{'#' * filled}{'.' * (width - filled)}] {done}/{self.total} chunks, "
+                              f"{designs} designs ({reused} kept), {time.perf_counter() - self.start:.1f} s")
+            self.stream.flush()
+
+    def close(self, designs, reused):
+        if self.tty:
+            self.stream.write("\n")
+        if self.enabled:
+            self.stream.write(f"sweep: {self.total} chunks ({reused} kept from an earlier run), {designs} designs, "
+                              f"{time.perf_counter() - self.start:.1f} s\n")
+            self.stream.flush()
+
+
+def run_sweep(spec, out_dir, resume=False, progress=True, figures=True):
+    """Run (or resume) a sweep into a folder.
+
+    Parameters
+    ----------
+    spec : Spec
+        The validated sweep (:func:`load_spec`) [-].
+    out_dir : str or Path
+        Output folder; created if needed [-].
+    resume : bool
+        Keep the valid chunks of an earlier run of the same sweep and compute the rest [-].
+    progress : bool
+        Report progress on stderr [-].
+    figures : bool
+        Draw the PNG figures [-].
+
+    Returns
+    -------
+    dict
+        The manifest written to ``manifest.json`` [-].
+
+    Raises
+    ------
+    InputError
+        See :func:`check_out_dir`.
+    """
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    import optim
+    from optim.io import atomic_path, write_text
+
+    t0 = time.perf_counter()
+    out = Path(out_dir)
+    check_out_dir(spec, out, resume)
+    drones, cells = _catalogs(spec)
+    manifest = {
+        "format": MANIFEST_FORMAT,
+        "status": "running",
+        "sha256": spec.sha256,
+        "spec_file": str(spec.path),
+        "spec": spec.canonical,
+        "optim_version": optim.__version__,
+        "catalogs": {"drones": dict(drones.attrs.get("catalog", {})), "cells": dict(cells.attrs.get("catalog", {}))},
+        "engine": "local",
+    }
+    write_text(out / "manifest.json", json.dumps(manifest, indent=2) + "\n")
+
+    meter = _Progress(spec.n_chunks, progress)
+    chunks, fronts, kept, n_designs = [], [], 0, 0
+    t_chunks = time.perf_counter()
+    for index in range(spec.n_chunks):
+        designs_path, front_path = _chunk_paths(out, index)
+        designs = front = None
+        if resume:
+            front = _read_chunk(front_path, spec, index)
+            designs = _read_chunk(designs_path, spec, index) if front is not None else None
+        if designs is None:
+            designs, front = run_chunk(spec, index)
+            _write_parquet(front_path, front, spec, index)
+            _write_parquet(designs_path, designs, spec, index)
+            reused = False
+        else:
+            kept += 1
+            reused = True
+        first, stop = spec.chunk_range(index)
+        n_designs += len(designs)
+        chunks.append({"index": index, "file": f"chunks/{designs_path.name}", "front_file": f"chunks/{front_path.name}",
+                       "scenarios": [first, stop - 1], "rows": len(designs), "kept": reused})
+        fronts.append(front)
+        meter.step(index + 1, n_designs, kept)
+    t_chunks = time.perf_counter() - t_chunks
+
+    front = merge(fronts)
+    writer_schema = _schema().with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
+    status_counts = {}
+    with atomic_path(out / "designs.parquet") as tmp:
+        with pq.ParquetWriter(tmp, writer_schema) as writer:
+            for item in chunks:
+                table = pq.read_table(out / item["file"]).replace_schema_metadata(writer_schema.metadata)
+                writer.write_table(table)
+                for value, count in zip(*_value_counts(table.column("status"))):
+                    status_counts[value] = status_counts.get(value, 0) + count
+    with atomic_path(out / "pareto.csv") as tmp:
+        front.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+    figure_files = []
+    if figures:
+        designs_all = pd.read_parquet(out / "designs.parquet", columns=[
+            "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone", "hops", "cell_id", "panel_area_cm2"])
+        figure_files = plot_fronts(spec, front, designs_all, out)
+    values = spec.scenario_values()
+    failed = {}
+    for item in chunks:
+        table = pq.read_table(out / item["file"], columns=["scenario_id", "status", "reason"])
+        frame = table.to_pandas()
+        bad = frame[frame["status"].isin(list(SCENARIO_STATUSES))]
+        for sid, status, reason in zip(bad["scenario_id"], bad["status"], bad["reason"]):
+            failed[int(sid)] = {"status": status, "reason": reason, "values": values[int(sid)]}
+    total = time.perf_counter() - t0
+    manifest.update({
+        "status": "complete",
+        "counts": {
+            "scenarios": spec.n_scenarios,
+            "chunks": spec.n_chunks,
+            "chunks_kept": kept,
+            "designs_rows": n_designs,
+            "rows_by_status": dict(sorted(status_counts.items())),
+            "pareto_rows": {name: int((front["front"] == name).sum()) for name in FRONTS},
+            "scenarios_not_evaluated": len(failed),
+        },
+        "scenarios_not_evaluated": {str(k): v for k, v in sorted(failed.items())},
+        "fronts": {name: {"objectives": objectives,
+                          "rule": "per scenario, feasible designs with a known cost only (unknown-price drones are "
+                                  "excluded from the cost fronts)"} for name, objectives in FRONTS.items()},
+        "timings_s": {"chunks": round(t_chunks, 3), "total": round(total, 3),
+                      "designs_per_s": round(n_designs / t_chunks, 1) if t_chunks > 0 and kept == 0 else None},
+        "files": ["designs.parquet", "pareto.csv", *figure_files],
+        "chunks": chunks,
+    })
+    write_text(out / "manifest.json", json.dumps(manifest, indent=2) + "\n")
+    meter.close(n_designs, kept)
+    return manifest
+
+
+def _value_counts(column):
+    import pyarrow.compute as pc
+
+    counts = pc.value_counts(column)
+    return counts.field("values").to_pylist(), counts.field("counts").to_pylist()
+
+
+# ------------------------------------------------------------------------------------------
+# the paper's designs and the figures
+# ------------------------------------------------------------------------------------------
+#: Designs of Tables 8 and 9 of the selection paper (D = 100 km, cell 25, 100 cm^2 panel):
+#: (table, payload [kg], drone, hops, printed cost [USD]).
+PAPER_DESIGNS = (
+    ("8", 0.0, "Yuneec Mantis Q", 3, 1800.0),
+    ("8", 0.0, "Overmax OV-X-Bee Drone 2.4", 25, 3700.0),
+    ("8", 0.0, "Hubsan X4 H107D", 20, 5000.0),
+    ("9", 0.2, "Yuneec Mantis Q", 4, 2400.0),
+    ("9", 0.2, "Hubsan H501A", 6, 2400.0),
+    ("9", 0.2, "Overmax X-Bee Drone 8.0", 9, 2700.0),
+)
+PAPER_DISTANCE_KM = 100.0
+PAPER_CELL_ID = 25
+PAPER_PANEL_AREA_CM2 = 100.0
+
+
+def paper_designs(payload_kg, model=None, drones=None, cells=None):
+    """The paper's Table 8/9 designs at one payload, with TJT and cost computed by the toolkit.
+
+    Parameters
+    ----------
+    payload_kg : float
+        0 (Table 8) or 0.2 (Table 9) [kg].
+    model : dict, optional
+        Options of :class:`optim.search.Scenario` (as ``Spec.model``) [-].
+    drones, cells : pandas.DataFrame, optional
+        Catalogs (bundled by default) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``table`` [-], ``drone`` [-], ``hops`` [-], ``cost_usd_printed`` [USD],
+        ``cost_usd`` [USD], ``tjt_h`` [h] (NaN where the toolkit finds the design infeasible) [-].
+    """
+    import pandas as pd
+
+    from optim import catalog, search
+
+    rows = [r for r in PAPER_DESIGNS if abs(r[1] - payload_kg) < 1e-12]
+    if not rows:
+        return pd.DataFrame(columns=["table", "drone", "hops", "cost_usd_printed", "cost_usd", "tjt_h"])
+    drones = catalog.drones() if drones is None else drones
+    cells = catalog.cells() if cells is None else cells
+    model = {k: v for k, v in (model or {}).items() if k not in ("max_hops", "max_tjt", "budget", "objective")}
+    out = []
+    for table, payload, name, hops, printed in rows:
+        d = drones[drones["model"] == name]
+        c = cells[cells["cell_id"] == PAPER_CELL_ID]
+        tjt = cost = math.nan
+        if len(d) and len(c):
+            scenario = search.Scenario(distance=PAPER_DISTANCE_KM * 1e3, payload=payload, objective="tjt",
+                                       max_hops=hops, panel_areas=(PAPER_PANEL_AREA_CM2 * 1e-4,), **model)
+            try:
+                res = search.evaluate(d, c, scenario).designs
+                hit = res[(res["hops"] == hops) & res["feasible"]]
+                if len(hit):
+                    tjt, cost = float(hit["tjt_h"].iloc[0]), float(hit["cost_usd"].iloc[0])
+            except InputError:
+                pass
+        out.append({"table": table, "drone": name, "hops": hops, "cost_usd_printed": printed,
+                    "cost_usd": cost, "tjt_h": tjt})
+    return pd.DataFrame(out)
+
+
+def _paper_marks(spec, values):
+    """Payload of the paper's table the scenario matches, or None."""
+    if abs(values["distance_km"] - PAPER_DISTANCE_KM) > 1e-9 or values["panel_area_cm2"] != PAPER_PANEL_AREA_CM2:
+        return None
+    if spec.cell_ids is not None and PAPER_CELL_ID not in spec.cell_ids:
+        return None
+    for payload in (0.0, 0.2):
+        if abs(values["payload_kg"] - payload) < 1e-12:
+            return payload
+    return None
+
+
+def _title(values):
+    parts = [f"D {values['distance_km']:g} km", f"payload {values['payload_kg']:g} kg"]
+    if values["max_tjt_h"] is not None:
+        parts.append(f"TJT <= {values['max_tjt_h']:g} h")
+    if values["budget_usd"] is not None:
+        parts.append(f"<= {values['budget_usd']:g} USD")
+    if values["min_energy_kJ"]:
+        parts.append(f"E >= {values['min_energy_kJ']:g} kJ")
+    if values["panel_area_cm2"] != 100.0:
+        parts.append(f"{values['panel_area_cm2']:g} cm2")
+    return ", ".join(parts)
+
+
+def plot_fronts(spec, front, designs, out_dir):
+    """Draw the per-scenario fronts (cost vs TJT, E_A2G vs TJT).
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    front : pandas.DataFrame
+        The sweep's fronts (pareto.csv content) [-].
+    designs : pandas.DataFrame
+        Feasible and infeasible designs (columns scenario_id, feasible, tjt_h, cost_usd,
+        e_a2g_J) [-].
+    out_dir : Path
+        Output folder [-].
+
+    Returns
+    -------
+    list of str
+        Files written, relative to ``out_dir`` [-].
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from optim.io import save_figure
+
+    values = spec.scenario_values()
+    ids = list(range(min(len(values), MAX_PANELS)))
+    cols = min(4, len(ids))
+    rows = -(-len(ids) // cols)
+    ok = designs[designs["feasible"].astype(bool)]
+    drones, cells = _catalogs(spec)
+    marks = {p: paper_designs(p, spec.model, drones) for p in (0.0, 0.2)}
+    files = []
+    for name, ycol, ylabel in (("fronts_cost_tjt.png", "cost_usd", "chain cost [USD]"),
+                               ("fronts_energy_tjt.png", "e_a2g_J", "E_A2G per node [kJ]")):
+        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+        kind = "tjt-cost" if ycol == "cost_usd" else "tjt-cost-energy"
+        scale = 1e-3 if ycol == "e_a2g_J" else 1.0
+        for ax, sid in zip(axes.flat, ids):
+            mine = ok[ok["scenario_id"] == sid]
+            f = front[(front["front"] == kind) & (front["scenario_id"] == sid)].sort_values("tjt_h")
+            if len(mine) > MAX_CLOUD_POINTS:  # a deterministic thinning of the background cloud
+                mine = mine.iloc[::-(-len(mine) // MAX_CLOUD_POINTS)]
+            if len(mine):
+                ax.scatter(mine["tjt_h"], mine[ycol] * scale, s=4, color="0.8", label="feasible designs",
+                           rasterized=True)
+            if len(f):
+                style = dict(color="C0", marker="o", ms=4, lw=1.5, label=f"front ({kind})")
+                if ycol == "cost_usd":
+                    ax.step(f["tjt_h"], f[ycol], where="post", **style)
+                else:
+                    ax.plot(f["tjt_h"], f[ycol] * scale, ls="none", **style)
+            paper = _paper_marks(spec, values[sid])
+            if paper is not None and ycol == "cost_usd":
+                m = marks[paper].dropna(subset=["tjt_h"])
+                ax.scatter(m["tjt_h"], m["cost_usd_printed"], marker="*", s=120, color="C3", zorder=5,
+                           label=f"paper Table {'8' if paper == 0 else '9'}")
+                for r in m.itertuples():
+                    ax.annotate(f"{r.drone} n={r.hops}", (r.tjt_h, r.cost_usd_printed), fontsize=6,
+                                xytext=(4, 4), textcoords="offset points")
+            if len(mine) == 0:
+                ax.text(0.5, 0.5, "no feasible design", ha="center", va="center", transform=ax.transAxes)
+            elif ycol == "cost_usd":
+                ax.set_xscale("log")
+                ax.set_yscale("log")
+            else:
+                ax.set_xscale("log")
+            ax.set_title(_title(values[sid]), fontsize=8)
+            ax.set_xlabel("TJT [h]", fontsize=8)
+            ax.set_ylabel(ylabel, fontsize=8)
+            ax.tick_params(labelsize=7)
+            _plain_log_ticks(ax)
+            ax.grid(True, which="both", alpha=0.3)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=6, loc="best")
+        for ax in list(axes.flat)[len(ids):]:
+            ax.set_visible(False)
+        shown = "" if len(ids) == len(values) else f" (first {len(ids)} of {len(values)} scenarios)"
+        fig.suptitle(f"{'Cost' if ycol == 'cost_usd' else 'E_A2G'} versus TJT per scenario{shown}", fontsize=10)
+        fig.tight_layout()
+        save_figure(Path(out_dir) / name, fig, dpi=110)
+        plt.close(fig)
+        files.append(name)
+    return files
+
+
+def _plain_log_ticks(ax):
+    """Plain-number major tick labels and no minor labels on log axes."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    fmt = FuncFormatter(lambda v, _: f"{v:g}")
+    for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+        if scale == "log":
+            axis.set_major_formatter(fmt)
+            axis.set_minor_formatter(NullFormatter())

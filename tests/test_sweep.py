@@ -1,0 +1,229 @@
+"""optim sweep: spec validation, chunked outputs, fronts, resume and refusals."""
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from optim import sweep
+from optim.errors import InputError
+
+ROOT = Path(__file__).resolve().parents[1]
+SMALL = ROOT / "studies" / "specs" / "small.toml"
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return sweep.load_spec(SMALL)
+
+
+@pytest.fixture(scope="module")
+def clean(spec, tmp_path_factory):
+    out = tmp_path_factory.mktemp("clean") / "run"
+    manifest = sweep.run_sweep(spec, out, progress=False)
+    return out, manifest
+
+
+def test_files_and_manifest(clean, spec):
+    out, manifest = clean
+    for name in ("designs.parquet", "pareto.csv", "manifest.json", "fronts_cost_tjt.png", "fronts_energy_tjt.png"):
+        assert (out / name).stat().st_size > 0, name
+    for i in range(spec.n_chunks):
+        assert (out / "chunks" / f"chunk-{i:05d}.parquet").is_file()
+        assert (out / "chunks" / f"front-{i:05d}.parquet").is_file()
+    on_disk = json.loads((out / "manifest.json").read_text())
+    assert on_disk["status"] == "complete"
+    assert on_disk["sha256"] == spec.sha256 and len(spec.sha256) == 64
+    assert on_disk["optim_version"]
+    assert on_disk["catalogs"]["drones"]["version"] and on_disk["catalogs"]["cells"]["version"]
+    assert [c["index"] for c in on_disk["chunks"]] == list(range(spec.n_chunks))
+    assert "unknown-price" in json.dumps(on_disk["fronts"])
+
+
+def test_row_count_is_the_sum_of_evaluated_designs(clean, spec):
+    out, manifest = clean
+    designs = pd.read_parquet(out / "designs.parquet")
+    expected = sum(len(sweep.evaluate_scenario(spec, s)) for s in range(spec.n_scenarios))
+    assert len(designs) == expected == manifest["counts"]["designs_rows"]
+    assert list(designs["scenario_id"].unique()) == list(range(spec.n_scenarios))
+    assert designs["design_id"].is_unique
+    assert list(designs.columns) == list(sweep.SWEEP_COLUMNS) + list(__import__("optim.search").search.DESIGN_COLUMNS)
+
+
+def _dominates(a, b):
+    return bool(np.all(a <= b) and np.any(a < b))
+
+
+@pytest.mark.parametrize("front_name", list(sweep.FRONTS))
+def test_pareto_rows_nondominated_and_rest_dominated(clean, front_name):
+    out, _ = clean
+    designs = pd.read_parquet(out / "designs.parquet")
+    front = pd.read_csv(out / "pareto.csv")
+    objectives = sweep.FRONTS[front_name]
+    signs = np.array([1.0 if s == "min" else -1.0 for s in objectives.values()])
+    cols = list(objectives)
+    front = front[front["front"] == front_name]
+    assert len(front) > 0
+    for sid, group in designs.groupby("scenario_id"):
+        ok = group[group["feasible"] & group["cost_usd"].notna()]
+        f = front[front["scenario_id"] == sid]
+        fv = f[cols].to_numpy(float) * signs
+        for i in range(len(fv)):
+            assert not any(_dominates(fv[j], fv[i]) for j in range(len(fv)) if j != i)
+        rest = ok[~ok["design_id"].isin(f["design_id"])]
+        rv = rest[cols].to_numpy(float) * signs
+        # CSV round-trip at %.10g: compare with a relative tolerance
+        fv_lo = fv - 1e-9 * np.abs(fv)
+        for row in rv:
+            assert np.any(np.all(fv_lo <= row, axis=1) & np.any(fv < row - 1e-12 * np.abs(row), axis=1)), row
+        assert f["design_id"].isin(ok["design_id"]).all()
+    assert front["cost_usd"].notna().all()
+
+
+def test_pareto_sorted_and_fixed_format(clean):
+    out, _ = clean
+    text = (out / "pareto.csv").read_text()
+    assert "\r" not in text
+    front = pd.read_csv(out / "pareto.csv")
+    key = front.assign(neg=-front["e_a2g_J"])[["front", "scenario_id", "tjt_h", "cost_usd", "neg", "design_id"]]
+    assert key.equals(key.sort_values(list(key.columns), kind="mergesort"))
+
+
+def test_resume_after_deleting_chunks_and_outputs_is_byte_identical(clean, spec, tmp_path):
+    out, _ = clean
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy)
+    for name in ("pareto.csv", "designs.parquet", "fronts_cost_tjt.png"):
+        (copy / name).unlink()
+    (copy / "chunks" / "chunk-00001.parquet").unlink()
+    (copy / "chunks" / "front-00003.parquet").write_bytes(b"truncated")
+    manifest = sweep.run_sweep(spec, copy, resume=True, progress=False, figures=False)
+    assert manifest["counts"]["chunks_kept"] == spec.n_chunks - 2
+    assert (copy / "pareto.csv").read_bytes() == (out / "pareto.csv").read_bytes()
+    pd.testing.assert_frame_equal(pd.read_parquet(copy / "designs.parquet"), pd.read_parquet(out / "designs.parquet"))
+
+
+def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
+    out, _ = clean
+    target = tmp_path / "killed"
+    original = sweep.run_chunk
+    calls = []
+
+    def dying(s, index):
+        calls.append(index)
+        if index == 2:
+            raise KeyboardInterrupt
+        return original(s, index)
+
+    monkeypatch.setattr(sweep, "run_chunk", dying)
+    with pytest.raises(KeyboardInterrupt):
+        sweep.run_sweep(spec, target, progress=False, figures=False)
+    assert json.loads((target / "manifest.json").read_text())["status"] == "running"
+    assert not (target / "pareto.csv").exists()
+    assert not (target / "chunks" / "chunk-00002.parquet").exists()
+    with pytest.raises(InputError, match="--resume"):
+        sweep.run_sweep(spec, target, progress=False)
+    monkeypatch.setattr(sweep, "run_chunk", original)
+    manifest = sweep.run_sweep(spec, target, resume=True, progress=False, figures=False)
+    assert manifest["counts"]["chunks_kept"] == 2
+    assert (target / "pareto.csv").read_bytes() == (out / "pareto.csv").read_bytes()
+
+
+def test_failed_scenario_recorded_and_sweep_goes_on(tmp_path, cli):
+    text = SMALL.read_text().replace("max_tjt_h = [300]\n", "").replace('objective = "tjt"', 'objective = "energy"')
+    path = tmp_path / "unbounded.toml"
+    path.write_text(text)
+    status, out, err = cli("sweep", path, "--out", tmp_path / "o", "--quiet")
+    assert status == 0, err
+    designs = pd.read_parquet(tmp_path / "o" / "designs.parquet")
+    assert (designs["status"] == "error").sum() == 4
+    assert designs["reason"].str.contains("unbounded").all()
+    manifest = json.loads((tmp_path / "o" / "manifest.json").read_text())
+    assert manifest["counts"]["scenarios_not_evaluated"] == 4
+
+
+BAD = [
+    ("unknown key", ("chunk_size = 1", "chunk_size = 1\nchunks = 3"), "[run] chunks: unknown key", "chunks ="),
+    ("unknown table", ("[run]", "[runs]"), "[runs]: unknown table", "[runs]"),
+    ("wrong type", ("distance_km = [50, 100]", 'distance_km = [50, "100"]'), "[grid] distance_km", "distance_km ="),
+    ("not a list", ("payload_kg = [0, 0.2]", "payload_kg = 0.2"), "[grid] payload_kg", "payload_kg ="),
+    ("empty grid", ("payload_kg = [0, 0.2]", "payload_kg = []"), "empty grid", "payload_kg ="),
+    ("negative", ("distance_km = [50, 100]", "distance_km = [-50, 100]"), "> 0", "distance_km ="),
+    ("lo > hi", ('objective = "tjt"', 'objective = "tjt"\nresize = [2.0, 0.5]'), "LO 2 > HI 0.5", "resize ="),
+    ("missing catalog", ("drone_ids", 'drones = "nowhere.csv"\ndrone_ids'), "[catalogs] drones: catalog file", "drones ="),
+    ("bad choice", ('objective = "tjt"', 'objective = "fast"'), "[model] objective", "objective ="),
+    ("too many", ("distance_km = [50, 100]", "distance_km = [" + ", ".join(str(i) for i in range(1, 6000)) + "]"),
+     "scenarios", "[grid]"),
+    ("bad toml", ("[grid]", "[grid"), "not valid TOML", None),
+    ("unknown id", ("cell_ids = [1, 25]", "cell_ids = [1, 999]"), "[999] not in the catalog", "cell_ids ="),
+    ("chunk zero", ("chunk_size = 1", "chunk_size = 0"), "[run] chunk_size", "chunk_size ="),
+]
+
+
+@pytest.mark.parametrize("case", BAD, ids=[c[0] for c in BAD])
+def test_bad_specs_one_line_exit_2_nothing_written(case, tmp_path, cli):
+    _, (old, new), needle, line = case
+    text = SMALL.read_text()
+    assert old in text
+    path = tmp_path / "bad.toml"
+    path.write_text(text.replace(old, new, 1))
+    target = tmp_path / "out"
+    status, out, err = cli("sweep", path, "--out", target)
+    assert status == 2
+    assert err.count("\n") == 1 and err.startswith("optim sweep: error: ")
+    assert needle in err, err
+    assert str(path) in err
+    if line is not None:
+        number = next(i for i, t in enumerate(path.read_text().splitlines(), 1) if t.startswith(line))
+        assert f"{path}:{number}:" in err, err
+    assert not target.exists()
+    assert out == ""
+
+
+def test_refuses_a_folder_with_a_different_sweep(clean, tmp_path, cli):
+    out, _ = clean
+    other = tmp_path / "other.toml"
+    other.write_text(SMALL.read_text().replace("payload_kg = [0, 0.2]", "payload_kg = [0]"))
+    before = sorted(p.name for p in out.iterdir())
+    stamp = (out / "pareto.csv").stat().st_mtime_ns
+    for extra in ((), ("--resume",)):
+        status, _, err = cli("sweep", other, "--out", out, *extra)
+        assert status == 2 and err.count("\n") == 1 and "different sweep" in err, err
+    status, _, err = cli("sweep", SMALL, "--out", out)
+    assert status == 2 and err.count("\n") == 1 and "use --resume or another --out" in err
+    assert sorted(p.name for p in out.iterdir()) == before
+    assert (out / "pareto.csv").stat().st_mtime_ns == stamp
+    stray = tmp_path / "stray"
+    stray.mkdir()
+    (stray / "notes.txt").write_text("x")
+    status, _, err = cli("sweep", SMALL, "--out", stray)
+    assert status == 2 and "holds no sweep" in err
+
+
+def test_spec_hash_is_canonical(tmp_path):
+    text = SMALL.read_text()
+    shuffled = tmp_path / "spec.toml"
+    shuffled.write_text("# a comment\n" + text.replace("payload_kg = [0, 0.2]", "payload_kg = [0.0, 0.2]"))
+    assert sweep.load_spec(shuffled).sha256 == sweep.load_spec(SMALL).sha256
+    changed = tmp_path / "changed.toml"
+    changed.write_text(text.replace("chunk_size = 1", "chunk_size = 2"))
+    assert sweep.load_spec(changed).sha256 != sweep.load_spec(SMALL).sha256
+
+
+def test_run_chunk_is_pure_and_fronts_merge(spec):
+    a_designs, a_front = sweep.run_chunk(spec, 1)
+    b_designs, b_front = sweep.run_chunk(spec, 1)
+    pd.testing.assert_frame_equal(a_designs, b_designs)
+    fronts = [sweep.run_chunk(spec, i)[1] for i in range(spec.n_chunks)]
+    merged = sweep.merge(fronts[::-1])
+    assert merged.equals(sweep.merge(fronts))
+    assert set(merged["scenario_id"]) == set(range(spec.n_scenarios))
+
+
+def test_progress_quiet_when_not_a_tty(spec, tmp_path, capsys):
+    sweep.run_sweep(spec, tmp_path / "p", progress=True, figures=False)
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("sweep: ")
