@@ -50,6 +50,7 @@ DESIGN_COLUMNS = {
     "panel_area_cm2": "[cm2] panel area",
     "hops": "[-] number of drones n",
     "hop_length_km": "[km] D / n",
+    "hop_limit": "[-] flight | radio: which bound sets the smallest hop count of this drone, cell and panel",
     "battery_mass_kg": "[kg] chosen battery mass",
     "battery_ratio": "[-] battery mass over the stock battery (NaN for rotor entries)",
     "battery_energy_Wh": "[Wh] E_b of the chosen battery",
@@ -133,6 +134,8 @@ class Scenario:
         ISO-8601 time the first drone leaves the base station, for ``clear-sky``.
     charge_efficiency : float
         Fraction of the panel power stored in the battery [-].
+    radio_range : float or None
+        Longest hop the radio link closes [m] (None: flight range only, as in the papers).
     """
 
     distance: float = 100e3
@@ -164,6 +167,7 @@ class Scenario:
     site: tuple | None = None
     start: str | None = None
     charge_efficiency: float = 1.0
+    radio_range: float | None = None
 
     def check(self):
         """Raise :class:`InputError` for values out of range; return self."""
@@ -205,6 +209,8 @@ class Scenario:
             raise InputError(f"--sun '{self.sun}': allowed: constant|clear-sky")
         if self.sun == "clear-sky" and (self.site is None or self.start is None):
             raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
+        if self.radio_range is not None:
+            pos("--radio-range-km", self.radio_range)
         if not 0 < self.charge_efficiency <= 1:
             raise InputError(f"--charge-efficiency {self.charge_efficiency}: allowed: 0 < value <= 1")
         return self
@@ -480,6 +486,12 @@ def _hop_range(p, scenario, energy_model):
     longest = np.where(ok_big, D, _bisect(margin, small, big, 100))
     n_min = np.where(ok_big, 1.0, chain.hop_count(D, longest, scenario.hops_rule))
     n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
+    p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
+    if scenario.radio_range is not None:
+        n_radio = chain.hop_count(D, scenario.radio_range, "ceil")
+        radio_binds = np.isfinite(n_min) & (n_radio > n_min)
+        p["hop_limit"][radio_binds] = "radio"
+        n_min = np.where(np.isfinite(n_min), np.maximum(n_min, n_radio), n_min)
     # upper bound from the limits (battery at its lightest, which is the cheapest and fastest)
     e_lo = energy_model.battery_energy(lo)
     speed = p["speed"]
@@ -719,6 +731,7 @@ def _frame(p, sol, n, scenario):
         "panel_area_cm2": p["panel_area"] * 1e4,
         "hops": n.astype(np.int64),
         "hop_length_km": scenario.distance / n / 1e3,
+        "hop_limit": np.asarray(p["hop_limit"], dtype=object),
         "battery_mass_kg": sol["battery_mass"],
         "battery_ratio": sol["battery_mass"] / stock,
         "battery_energy_Wh": sol["battery_energy"] / 3600.0,

@@ -218,3 +218,15 @@ def test_clear_sky_needs_site_and_start():
 
     with pytest.raises(InputError, match="needs --site"):
         search.Scenario(sun="clear-sky").check()
+
+
+def test_radio_range_bounds_the_hop_count(drones, cells):
+    res = search.evaluate(drones, cells[cells["cell_id"] == 25], search.Scenario(objective="tjt", radio_range=5e3,
+                                                                                  max_hops=400))
+    first = res.best.sort_values("hops").groupby("drone").first()
+    mantis = first.loc["Yuneec Mantis Q"]
+    assert mantis["hops"] == 20 and mantis["hop_limit"] == "radio"
+    assert mantis["tjt_h"] == pytest.approx(100 / 72 + 19 * 10.36 / 1.6437, rel=1e-3)
+    hubsan = first.loc["Hubsan X4 H107D"]  # 5.25 km range: 20 hops either way
+    assert hubsan["hops"] == 20 and hubsan["hop_limit"] == "flight"
+    assert (first["hops"] >= 20).all()

@@ -60,13 +60,15 @@ def register(sub):
                         "simulate the printed designs by the Fig. 2 protocol with --airborne drones in the air")
     p.add_argument("--airborne", type=positive_int, default=1, metavar="K",
                    help="drones airborne at once in --tjt simulated (default 1, as the paper)")
+    p.add_argument("--radio-range-km", type=positive, metavar="R",
+                   help="longest hop the radio closes (default: flight range only, as the papers)")
     p.add_argument("--top", type=positive_int, default=10, metavar="K", help="designs to print (default 10)")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
 
 
-COLUMNS = ["rank", "drone", "cell_id", "panel_area_cm2", "hops", "battery_mass_kg", "tjt_h", "cost_usd",
+COLUMNS = ["rank", "drone", "cell_id", "panel_area_cm2", "hops", "hop_limit", "battery_mass_kg", "tjt_h", "cost_usd",
            "e_a2g_J", "mass_margin_kg", "binding"]
 
 
@@ -84,6 +86,7 @@ def run(args):
         profile=args.profile, height=args.height, reserve=args.reserve, charging_system_cost=args.charging_cost,
         battery_cost_per_Wh=args.battery_cost, sun=args.sun, site=_site(args), start=_start(args),
         charge_efficiency=args.charge_efficiency,
+        radio_range=None if args.radio_range_km is None else args.radio_range_km * 1e3,
     )
     drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
     rotorcraft = None
