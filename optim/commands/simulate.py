@@ -21,7 +21,8 @@ def register(sub):
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
                    help="a payload shortens the speed (default) or the flight time")
     p.add_argument("--hops", choices=("ceil", "paper"), default="ceil", help="hop-count rule (default ceil, Eq. 2)")
-    p.add_argument("--airborne", type=int, metavar="K", help="most drones airborne at once (default: no limit)")
+    p.add_argument("--airborne", type=int, default=1, metavar="K",
+                   help="most drones airborne at once (default 1, as in the paper; K >= the hop count removes the limit)")
     p.add_argument("--radio-range-km", type=positive, metavar="R", help="radio range (default: the flight range)")
     p.add_argument("--departure-energy", choices=("full", "hop"), default="full",
                    help="a drone leaves with a full battery (default) or the hop's energy")
