@@ -230,3 +230,44 @@ def test_radio_range_bounds_the_hop_count(drones, cells):
     hubsan = first.loc["Hubsan X4 H107D"]  # 5.25 km range: 20 hops either way
     assert hubsan["hops"] == 20 and hubsan["hop_limit"] == "flight"
     assert (first["hops"] >= 20).all()
+
+
+def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
+    """Exhaustive IPOPT over every discrete choice (drone x cell x n) finds the search's optimum."""
+    import casadi
+
+    from optim.solvers import ipopt_solver, solve_nlp
+
+    x = casadi.SX.sym("mb")
+    par = casadi.SX.sym("p", 9)
+    e0, stock, mref, pref, extra, hop, speed, alpha, ppanel = [par[i] for i in range(9)]
+    e_a2g = e0 * x / stock - pref * ((mref + extra + x - stock) / mref) ** alpha * hop / speed
+    solver = ipopt_solver(x, -e_a2g / e0, parameters=par, constraints=casadi.vertcat(e_a2g / e0, e0 * x / stock / ppanel),
+                          options={"ipopt.tol": 1e-12, "ipopt.bound_relax_factor": 0.0, "ipopt.max_iter": 500})
+    instances = 0
+    for d_rows, c_rows, sc in _random_instances(drones, cells, 440, seed=23):
+        if sc.objective != "energy":
+            continue
+        res = search.evaluate(d_rows, c_rows, sc)
+        best_ipopt = -np.inf
+        cell = c_rows.iloc[0]
+        for _, d in d_rows.iterrows():
+            st = d["battery_energy"] / sc.energy_density
+            for n in range(1, sc.max_hops + 1):
+                tc_max = (sc.max_tjt - sc.distance / d["speed"]) / (n - 1) if n > 1 else 1e30
+                if tc_max < 0:
+                    continue
+                p = [d["battery_energy"], st, d["mass"], d["battery_energy"] / d["flight_time"], sc.payload,
+                     sc.distance / n, d["speed"], sc.exponent, cell["power_per_area"] * 0.01]
+                out = solve_nlp(solver, x0=[st * sum(sc.resize) / 2], lbx=[sc.resize[0] * st],
+                                ubx=[sc.resize[1] * st], p=p, lbg=[sc.min_e_a2g / d["battery_energy"], -1e30],
+                                ubg=[1e30, tc_max])
+                if out.success:  # infeasible choices: IPOPT reports Infeasible_Problem_Detected
+                    best_ipopt = max(best_ipopt, -out.objective * d["battery_energy"])
+        if not np.isfinite(best_ipopt):
+            assert len(res.best) == 0
+            continue
+        assert len(res.best) > 0
+        assert res.best.iloc[0]["e_a2g_J"] == pytest.approx(best_ipopt, rel=1e-7, abs=1e-6)
+        instances += 1
+    assert instances >= 200
