@@ -93,7 +93,7 @@ def test_row_order_does_not_change_the_answer(drones, cells):
 # ------------------------------------------------------------------------------------------
 # proofs of optimality on random small instances
 # ------------------------------------------------------------------------------------------
-def _random_instances(drones, cells, count, seed):
+def _random_instances(drones, cells, count, seed, objective=None):
     rng = np.random.default_rng(seed)
     with_mass = drones[drones["mass"].notna()]
     for _ in range(count):
@@ -102,7 +102,8 @@ def _random_instances(drones, cells, count, seed):
         lo = rng.uniform(0.2, 1.0)
         sc = search.Scenario(
             distance=rng.uniform(5e3, 60e3), payload=float(rng.choice([0.0, 0.05, 0.1, 0.2])),
-            max_tjt=rng.uniform(5, 200) * 3600.0, budget=None, objective=str(rng.choice(["energy", "tjt"])),
+            max_tjt=rng.uniform(5, 200) * 3600.0, budget=None,
+            objective=objective or str(rng.choice(["energy", "tjt"])),
             resize=(lo, lo + rng.uniform(0.1, 2.5)), exponent=float(rng.choice([1.0, 1.5])), max_hops=8,
             min_e_a2g=float(rng.choice([0.0, 200.0])), battery_cost_per_Wh=0.0,
         )
@@ -245,7 +246,7 @@ def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
     solver = ipopt_solver(x, -e_a2g / e0, parameters=par, constraints=casadi.vertcat(e_a2g / e0, e0 * x / stock / ppanel),
                           options={"ipopt.tol": 1e-12, "ipopt.bound_relax_factor": 0.0, "ipopt.max_iter": 500})
     instances = 0
-    for d_rows, c_rows, sc in _random_instances(drones, cells, 440, seed=23):
+    for d_rows, c_rows, sc in _random_instances(drones, cells, 260, seed=23, objective="energy"):
         if sc.objective != "energy":
             continue
         res = search.evaluate(d_rows, c_rows, sc)
