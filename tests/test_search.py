@@ -246,7 +246,7 @@ def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
     solver = ipopt_solver(x, -e_a2g / e0, parameters=par, constraints=casadi.vertcat(e_a2g / e0, e0 * x / stock / ppanel),
                           options={"ipopt.tol": 1e-12, "ipopt.bound_relax_factor": 0.0, "ipopt.max_iter": 500})
     instances = 0
-    for d_rows, c_rows, sc in _random_instances(drones, cells, 260, seed=23, objective="energy"):
+    for d_rows, c_rows, sc in _random_instances(drones, cells, 300, seed=23, objective="energy"):
         if sc.objective != "energy":
             continue
         res = search.evaluate(d_rows, c_rows, sc)
