@@ -26,6 +26,12 @@ Both hop rules use a ceiling that is robust to floating-point noise: a quotient 
 ``1e-9`` (relative) of an integer counts as that integer, so that e.g. 23.33... km x 0.5 / 0.7
 covers 100 km in exactly 6 hops.
 
+Radio bound: [1] sizes a hop by flight range alone. :func:`chain_grid` can bound it by a fixed
+radio range (``max_hop_length``) or by the link budget of a radio module (``radio``, see
+:func:`optim.link.radio_range_for`) for relays that land or hover; the hop is then
+min(flight range, radio range), Eq. (3) keeps its form with that hop count, and the column
+``hop_limit`` names the binding bound. Without a radio bound every result is as before.
+
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
@@ -118,7 +124,9 @@ def hop_count(distance, hop_length, rule="ceil"):
     _check_choice("hops rule", rule, HOP_RULES)
     q = np.asarray(distance, dtype=float) / np.asarray(hop_length, dtype=float)
     if rule == "ceil":
-        return robust_ceil(q)
+        # at least one drone for any D > 0: robust_ceil alone rounds D/s <= 1e-9 down to 0
+        n = robust_ceil(q)
+        return np.where(q > 0, np.maximum(n, 1.0), n)
     # floor(q) + 1 with the same noise handling as robust_ceil
     nearest = np.rint(q)
     near = np.abs(q - nearest) <= INTEGER_TOLERANCE * np.maximum(1.0, np.abs(nearest))
@@ -313,12 +321,27 @@ CHAIN_COLUMNS = {
     "cost_usd": "[USD] chain cost (Eq. 11), NaN where the price is unknown",
     "status": "[-] ok | skipped | infeasible",
     "reason": "[-] why a design is skipped or infeasible ('' when ok)",
+    "hop_limit": "[-] flight | radio: the bound that sets the hop length",
+}
+
+#: Extra columns of :func:`chain_grid` when a radio bound is on (``max_hop_length`` or ``radio``).
+RADIO_CHAIN_COLUMNS = {
+    "flight_range": "[m] range of one flight (with payload), before the radio bound",
+    "radio_range": "[m] largest hop the radio allows (fixed, or the link budget capped by the horizon)",
+    "horizon_limited": "[-] True where the radio horizon, not the link budget, sets radio_range",
+    "throughput_bps": "[bit/s] slowest hop's Shannon rate x relay factor (NaN without a radio budget)",
+}
+#: Extra columns of :func:`chain_grid` for hovering relays (``relay="hover"``).
+HOVER_CHAIN_COLUMNS = {
+    "hover_power": "[W] hover power proxy E_0/t_f (+ transmit power with a radio)",
+    "hover_endurance": "[s] how long a fully charged relay hovers",
 }
 
 
 def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_model="speed",
                panel_area=PAPER_PANEL_AREA, charging_system_cost=PAPER_CHARGING_SYSTEM_COST,
-               max_hop_length=None):
+               max_hop_length=None, radio=None, relay="ground", antenna_height=0.3, hover_height=100.0,
+               relay_factor=0.5, link_model=None, earth_radius_factor=4.0 / 3.0):
     """Evaluate the chain model on the full grid drones x cells x distances x payloads.
 
     Parameters
@@ -340,15 +363,39 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     charging_system_cost : float
         Charging-system cost per drone [USD].
     max_hop_length : float, optional
-        Upper bound on the hop length, e.g. a radio range [m]; None for none.
+        Fixed radio range, an upper bound on the hop length [m]; None for none.
+    radio : optim.link.RadioParameters or str, optional
+        Radio (or module name, ``"default"``) whose link budget bounds the hop length
+        (:func:`optim.link.radio_range_for`); None (default) for no link budget [-].
+    relay : {"ground", "hover"}
+        Relays land to charge (two-ray link between antennas ``antenna_height`` above the
+        ground) or hover at ``hover_height`` (air-to-ground link; hover power and endurance
+        reported) [-].
+    antenna_height : float
+        Antenna height of a landed node [m].
+    hover_height : float
+        Height of a hovering relay [m].
+    relay_factor : float
+        Half-duplex relay factor of the throughput, in (0, 1] [-].
+    link_model : str, optional
+        Path-loss model overriding the placement's (see :data:`optim.link.LINK_MODELS`) [-].
+    earth_radius_factor : float
+        k of the radio horizon, 4/3 by default [-].
 
     Returns
     -------
     pandas.DataFrame
         One row per (drone, cell, distance, payload), drone-major, with the columns of
-        :data:`CHAIN_COLUMNS`. Drones without a speed are ``skipped`` (Table 1 has gaps); with
-        a payload, drones without a mass are ``skipped`` (Eq. 8 needs it); a payload above a
-        known lift limit or take-off mass limit is ``infeasible``.
+        :data:`CHAIN_COLUMNS`; with a radio bound also :data:`RADIO_CHAIN_COLUMNS`, and for
+        hovering relays :data:`HOVER_CHAIN_COLUMNS`. Drones without a speed are ``skipped``
+        (Table 1 has gaps); with a payload, drones without a mass are ``skipped`` (Eq. 8 needs
+        it); a payload above a known lift limit or take-off mass limit is ``infeasible``.
+
+    Notes
+    -----
+    The hop length is min(flight range, radio range); ``hop_limit`` is ``radio`` where the
+    radio range is strictly shorter, else ``flight``. Eq. (3) keeps its form with that hop
+    count. The throughput uses the longest hop, min(hop length, D).
     """
     import pandas as pd
 
@@ -358,6 +405,27 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
         raise InputError("--distance: allowed: a finite length > 0")
     if np.any(~np.isfinite(payload) | (payload < 0)):
         raise InputError("--payload: allowed: a finite mass >= 0")
+    radio_on = max_hop_length is not None or radio is not None
+    bound = np.inf
+    if max_hop_length is not None:
+        if not (np.isfinite(max_hop_length) and max_hop_length > 0):
+            raise InputError(f"radio range: got {max_hop_length:g} m, allowed: a finite length > 0")
+        bound = float(max_hop_length)
+    horizon_limited = np.zeros((), dtype=bool)
+    if radio is not None or relay != "ground":
+        from optim import link
+
+        model, ht, hr = link.relay_geometry(relay, antenna_height, hover_height)
+        link.check_heights(**{"antenna height": antenna_height, "hover height": hover_height})
+        model = link_model or model
+    if radio is not None:
+        radio = link.radio_module(radio)
+        budget = link.link_range(radio, model, ht, hr, earth_radius_factor=earth_radius_factor)
+        if not float(budget.distance) > 0:
+            raise InputError(f"radio range 0 m: the link of {radio.name} ({model}, antennas at {ht:g} m and "
+                             f"{hr:g} m) closes at no hop distance")
+        horizon_limited = np.asarray(budget.horizon_limited & (budget.distance < bound))
+        bound = min(bound, float(budget.distance))
     nd, nc, nD, nP = len(drones), len(cells), distance.size, payload.size
     shape = (nd, nc, nD, nP)
 
@@ -382,8 +450,10 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     ratio = np.where(loaded, payload_range_ratio(mass, m_p), 1.0)
     speed, ftime = payload_flight(speed0, time0, ratio, payload_model)
     hop_length = flight_range(speed, ftime)
-    if max_hop_length is not None:
-        hop_length = np.minimum(hop_length, max_hop_length)
+    free_range = hop_length
+    if radio_on:
+        hop_length = np.minimum(hop_length, bound)
+    limit = np.where(bound < free_range, "radio", "flight").astype(object)
     n = hop_count(D, hop_length, hops)
     p_c = panel_power(ppa, panel_area)
     t_c = charge_time(energy, p_c)
@@ -405,7 +475,20 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
         reason = np.where(mask, text, reason)
         status = np.where(mask, st, status)
     skipped = status == "skipped"
-    for arr in (n, t_c, tjt, cost, hop_length, speed):
+    throughput = np.full(shape, np.nan)
+    if radio is not None:
+        from optim.relay import chain_throughput
+
+        throughput = chain_throughput(np.minimum(hop_length, D), n, radio, relay, antenna_height, hover_height,
+                                      relay_factor, model=link_model)
+    if relay != "ground":
+        from optim.relay import datasheet_hover_power, hover_endurance
+
+        p_hover = datasheet_hover_power(energy, ftime)
+        t_hover = hover_endurance(energy, p_hover, None if radio is None else radio.transmit_power_dBm)
+        if radio is not None:
+            p_hover = energy / t_hover
+    for arr in (n, t_c, tjt, cost, hop_length, speed, throughput):
         arr[skipped] = np.nan
 
     flat = lambda a: np.asarray(a).reshape(-1)  # noqa: E731
@@ -426,6 +509,15 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
         "cost_usd": flat(cost),
         "status": flat(status),
         "reason": flat(reason),
+        "hop_limit": flat(np.broadcast_to(limit, shape)),
     })
+    if radio_on:
+        frame["flight_range"] = flat(np.where(skipped, np.nan, free_range))
+        frame["radio_range"] = bound
+        frame["horizon_limited"] = bool(horizon_limited)
+        frame["throughput_bps"] = flat(throughput)
+    if relay != "ground":
+        frame["hover_power"] = flat(np.where(skipped, np.nan, p_hover))
+        frame["hover_endurance"] = flat(np.where(skipped, np.nan, t_hover))
     frame["model"] = frame["model"].astype("str")
     return frame

@@ -20,8 +20,12 @@ from optim.errors import InputError
 #: Columns of :func:`rank_drones` (units in the names; see the README).
 RANK_COLUMNS = (
     "rank", "drone_id", "drone", "hops", "range_km", "speed_kmh", "flight_time_min",
-    "battery_Wh", "charge_time_h", "tjt_h", "cost_usd", "feasible", "status", "reason",
+    "battery_Wh", "charge_time_h", "tjt_h", "cost_usd", "feasible", "status", "reason", "hop_limit",
 )
+#: Columns added by :func:`rank_drones` when a radio bound is on.
+RADIO_RANK_COLUMNS = ("flight_range_km", "radio_range_km", "horizon_limited", "throughput_bps")
+#: Columns added by :func:`rank_drones` for hovering relays.
+HOVER_RANK_COLUMNS = ("hover_power_W", "hover_endurance_h")
 
 
 def best_cell(cells):
@@ -43,7 +47,8 @@ def best_cell(cells):
 
 def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=None, sort="tjt",
                 hops="ceil", payload_model="speed", panel_area=chain.PAPER_PANEL_AREA,
-                charging_system_cost=chain.PAPER_CHARGING_SYSTEM_COST, max_hop_length=None):
+                charging_system_cost=chain.PAPER_CHARGING_SYSTEM_COST, max_hop_length=None, radio=None,
+                relay="ground", antenna_height=0.3, hover_height=100.0, relay_factor=0.5, link_model=None):
     """Rank every drone of a catalog for one cell, chain length and payload.
 
     Parameters
@@ -69,13 +74,21 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     charging_system_cost : float
         Charging system per drone [USD].
     max_hop_length : float, optional
-        Upper bound on the hop length [m] (e.g. a radio range).
+        Fixed radio range bounding the hop length [m].
+    radio : optim.link.RadioParameters or str, optional
+        Radio whose link budget bounds the hop length; None (default) for none [-].
+    relay, antenna_height, hover_height, relay_factor, link_model
+        Relay placement ``"ground"``/``"hover"`` [-], antenna height of landed nodes [m],
+        height of hovering relays [m], half-duplex relay factor [-] and path-loss model [-]
+        (see :func:`optim.chain.chain_grid`).
 
     Returns
     -------
     pandas.DataFrame
-        Columns :data:`RANK_COLUMNS`; ``rank`` is 1.. for evaluated drones and missing
-        (``<NA>``) for skipped ones, which are listed last with their reason.
+        Columns :data:`RANK_COLUMNS` (``hop_limit`` is ``flight`` when no radio bound is on),
+        then :data:`RADIO_RANK_COLUMNS` with a radio bound and :data:`HOVER_RANK_COLUMNS` for
+        hovering relays; ``rank`` is 1.. for evaluated drones and missing (``<NA>``) for
+        skipped ones, which are listed last with their reason.
     """
     import pandas as pd
 
@@ -84,7 +97,9 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     grid = chain.chain_grid(drones, cell.to_frame().T.astype({"cell_id": int, "power_per_area": float}),
                             distance, payload, hops=hops, payload_model=payload_model,
                             panel_area=panel_area, charging_system_cost=charging_system_cost,
-                            max_hop_length=max_hop_length)
+                            max_hop_length=max_hop_length, radio=radio, relay=relay,
+                            antenna_height=antenna_height, hover_height=hover_height,
+                            relay_factor=relay_factor, link_model=link_model)
     out = pd.DataFrame({
         "drone_id": grid["drone_id"].to_numpy(),
         "drone": grid["model"].to_numpy(),
@@ -98,7 +113,19 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
         "cost_usd": grid["cost_usd"].to_numpy(),
         "status": grid["status"].to_numpy(object),
         "reason": grid["reason"].to_numpy(object),
+        "hop_limit": grid["hop_limit"].to_numpy(object),
     })
+    extra = []
+    if "radio_range" in grid:
+        out["flight_range_km"] = grid["flight_range"].to_numpy() / 1e3
+        out["radio_range_km"] = grid["radio_range"].to_numpy() / 1e3
+        out["horizon_limited"] = grid["horizon_limited"].to_numpy()
+        out["throughput_bps"] = grid["throughput_bps"].to_numpy()
+        extra += list(RADIO_RANK_COLUMNS)
+    if "hover_endurance" in grid:
+        out["hover_power_W"] = grid["hover_power"].to_numpy()
+        out["hover_endurance_h"] = grid["hover_endurance"].to_numpy() / 3600.0
+        extra += list(HOVER_RANK_COLUMNS)
     evaluated = out["status"] != "skipped"
     reasons = out["reason"].to_numpy(object).copy()
     feasible = (out["status"] == "ok").to_numpy().copy()
@@ -134,7 +161,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     out.loc[ranks < 0, "rank"] = pd.NA
     out["hops"] = pd.array(np.where(np.isfinite(out["hops"]), out["hops"], 0).astype(int), dtype="Int64")
     out.loc[out["status"] == "skipped", "hops"] = pd.NA
-    return out[list(RANK_COLUMNS)]
+    return out[list(RANK_COLUMNS) + extra]
 
 
 @dataclass
