@@ -43,3 +43,18 @@ def test_design_bad_input(cli, argv, needle):
     status, out, err = cli(*argv)
     assert status == 2 and out == "" and needle in err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_design_radio_bound_and_hovering_relays(cli):
+    from optim import link
+
+    status, out, _ = cli("design", "--radio", "default", "--format", "json", "--top", "1")
+    ground = json.loads(out)[0]
+    reach = float(link.radio_range_for("default", "ground", 0.3))
+    assert ground["hop_limit"] == "radio" and ground["hops"] == int(-(-100e3 // reach))
+    status, out, _ = cli("design", "--radio", "default", "--relay", "hover", "--format", "json", "--top", "1")
+    hover = json.loads(out)[0]
+    assert hover["hops"] < ground["hops"] and hover["tjt_h"] < ground["tjt_h"]
+    assert 0 < hover["hover_endurance_h"] < 1.0  # minutes, on the energy left on arrival
+    status, out, err = cli("design", "--radio", "default", "--radio-range-km", "5")
+    assert status == 2 and "give one of them" in err

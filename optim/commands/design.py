@@ -62,6 +62,12 @@ def register(sub):
                    help="drones airborne at once in --tjt simulated (default 1, as the paper)")
     p.add_argument("--radio-range-km", type=positive, metavar="R",
                    help="longest hop the radio closes (default: flight range only, as the papers)")
+    p.add_argument("--radio", metavar="MODULE",
+                   help="bound the hop by the link budget of a radio module ('default': Digi XBee-PRO 900HP)")
+    p.add_argument("--relay", choices=("ground", "hover"), default="ground",
+                   help="with --radio: relays landed (antenna near the ground, default) or hovering at --hover-height")
+    p.add_argument("--antenna-height", type=non_negative, default=0.3, metavar="M", help="antenna height of a landed node")
+    p.add_argument("--hover-height", type=positive, default=100.0, metavar="M", help="height of a hovering relay")
     p.add_argument("--top", type=positive_int, default=10, metavar="K", help="designs to print (default 10)")
     add_catalogs(p)
     add_format(p)
@@ -86,7 +92,7 @@ def run(args):
         profile=args.profile, height=args.height, reserve=args.reserve, charging_system_cost=args.charging_cost,
         battery_cost_per_Wh=args.battery_cost, sun=args.sun, site=_site(args), start=_start(args),
         charge_efficiency=args.charge_efficiency,
-        radio_range=None if args.radio_range_km is None else args.radio_range_km * 1e3,
+        radio_range=_radio_range(args),
     )
     drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
     rotorcraft = None
@@ -111,6 +117,9 @@ def run(args):
     if args.tjt == "simulated":
         top["tjt_simulated_h"] = simulated_tjt(top, drones, cells, scenario, args.airborne, rotorcraft)
         columns.insert(columns.index("tjt_h") + 1, "tjt_simulated_h")
+    if args.radio and args.relay == "hover":
+        top["hover_endurance_h"] = hover_endurance(top, drones, scenario)
+        columns.append("hover_endurance_h")
     if args.format in ("json", "csv"):
         report.emit(top, args.format)
         return 0
@@ -122,6 +131,44 @@ def run(args):
         print(f"tjt_simulated_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne; "
               "the simulator recharges only the energy each hop used, Eq. 3 a full battery; the ranking uses tjt_h")
     return 0
+
+
+def hover_endurance(designs, drones, scenario):
+    """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
+
+    The hover power of a datasheet drone is its calibrated power at the design's mass (the
+    datasheet's E_0 / t_f at the datasheet mass, :func:`optim.relay.datasheet_hover_power`);
+    a hovering relay cannot recharge while airborne.
+    """
+    import numpy as np
+
+    from optim import node
+
+    by_model = drones.set_index("model")
+    out = []
+    for row in designs.itertuples(index=False):
+        if row.model_kind != "datasheet":
+            out.append(np.nan)
+            continue
+        d = by_model.loc[row.drone]
+        ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
+        power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
+        out.append(float(row.e_a2g_J / power / 3600.0))
+    return out
+
+
+def _radio_range(args):
+    from optim.errors import InputError
+
+    if args.radio_range_km is not None and args.radio:
+        raise InputError("--radio-range-km and --radio: give one of them")
+    if args.radio_range_km is not None:
+        return args.radio_range_km * 1e3
+    if not args.radio:
+        return None
+    from optim import link
+
+    return float(link.radio_range_for(args.radio, args.relay, args.antenna_height, args.hover_height))
 
 
 def _site(args):
