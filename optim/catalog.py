@@ -62,7 +62,7 @@ class Column:
 
 
 DRONE_SCHEMA = (
-    Column("drone_id", "int", low=0, description="unique id (the paper's ID for bundled rows)"),
+    Column("drone_id", "int", low=0, high=1e9, description="unique id (the paper's ID for bundled rows)"),
     Column("model", "str", description="vendor and model"),
     Column("battery_capacity_mAh", "float", low=0, high=1e6),
     Column("battery_voltage_V", "float", low=0, high=1000),
@@ -79,7 +79,7 @@ DRONE_SCHEMA = (
 )
 
 CELL_SCHEMA = (
-    Column("cell_id", "int", low=0),
+    Column("cell_id", "int", low=0, high=1e9),
     Column("length_mm", "float", low=0, high=1e4),
     Column("width_mm", "float", low=0, high=1e4),
     Column("thickness_mm", "float", required=False, low=0, high=1e3),
@@ -115,7 +115,7 @@ def _read_catalog(path, schema, kind):
     try:
         raw = path.read_bytes()
     except FileNotFoundError:
-        raise InputError(f"{path}: no such {kind} catalog file") from None
+        raise InputError(f"{path}: no such {kind} catalog file; expected an existing UTF-8 CSV file") from None
     except IsADirectoryError:
         raise InputError(f"{path}: is a folder, expected a {kind} catalog CSV file") from None
     except OSError as exc:
@@ -148,7 +148,7 @@ def _read_catalog(path, schema, kind):
     for key in ("catalog", "version"):
         if key not in meta:
             raise InputError(f"{path}: metadata line '# {key}: ...' missing before the header "
-                             f"(a catalog carries '# catalog: {kind}' and '# version: ...')")
+                             f"(expected: a catalog carries '# catalog: {kind}' and '# version: ...')")
     if meta["catalog"] != kind:
         raise InputError(f"{path}: metadata says '# catalog: {meta['catalog']}', expected '{kind}'")
 
@@ -156,7 +156,7 @@ def _read_catalog(path, schema, kind):
     try:
         rows = list(reader)
     except csv.Error as exc:
-        raise InputError(f"{path}: malformed CSV ({exc})") from None
+        raise InputError(f"{path}: malformed CSV ({exc}); expected comma-separated fields, quotes closed") from None
     header = [h.strip() for h in rows[0]]
     header_line = first + 1
     known = {c.name: c for c in schema}
@@ -166,16 +166,17 @@ def _read_catalog(path, schema, kind):
     seen = set()
     for name in header:
         if name in seen:
-            raise InputError(f"{path}:{header_line}: column '{name}' appears twice")
+            raise InputError(f"{path}:{header_line}: column '{_shown(name)}' appears twice; allowed: each column once")
         seen.add(name)
         if name not in known:
             hint = _closest(name, known)
-            raise InputError(f"{path}:{header_line}: unknown column '{name}'"
+            raise InputError(f"{path}:{header_line}: unknown column '{_shown(name)}'"
                              + (f" (did you mean '{hint}'?)" if hint else "")
                              + "; allowed: " + ", ".join(known))
     missing = [c.name for c in schema if c.required and c.name not in header]
     if missing:
-        raise InputError(f"{path}:{header_line}: missing required column(s) " + ", ".join(missing))
+        raise InputError(f"{path}:{header_line}: missing required column(s) " + ", ".join(missing)
+                         + "; required: " + ", ".join(c.name for c in schema if c.required))
 
     columns = {c.name: [] for c in schema}
     line_numbers = []
@@ -187,7 +188,8 @@ def _read_catalog(path, schema, kind):
         if row[0].lstrip().startswith("#"):
             continue
         if len(row) != len(header):
-            raise InputError(f"{path}:{lineno}: {len(row)} fields, the header has {len(header)}")
+            raise InputError(f"{path}:{lineno}: {len(row)} fields, the header has {len(header)}; expected "
+                             f"{len(header)} fields (quote text that contains a comma)")
         data_rows += 1
         line_numbers.append(lineno)
         values = dict(zip(header, row))
@@ -195,7 +197,7 @@ def _read_catalog(path, schema, kind):
             cell = values.get(col.name, "").strip()
             columns[col.name].append(_parse(path, lineno, col, cell))
     if data_rows == 0:
-        raise InputError(f"{path}: the {kind} catalog has a header but no rows")
+        raise InputError(f"{path}: the {kind} catalog has a header but no rows; expected at least one data row")
     return columns, meta, line_numbers
 
 
@@ -204,6 +206,11 @@ def _closest(name, known):
 
     match = difflib.get_close_matches(name, list(known), n=1, cutoff=0.6)
     return match[0] if match else None
+
+
+def _shown(cell, limit=40):
+    """A cell as quoted in a message: at most ``limit`` characters."""
+    return cell if len(cell) <= limit else cell[:limit] + "..."
 
 
 def _parse(path, lineno, col, cell):
@@ -217,17 +224,17 @@ def _parse(path, lineno, col, cell):
     try:
         value = float(cell)
     except ValueError:
-        raise InputError(f"{where}: '{cell}' is not a number; allowed: {col.allowed()}") from None
+        raise InputError(f"{where}: '{_shown(cell)}' is not a number; allowed: {col.allowed()}") from None
     if not math.isfinite(value):
-        raise InputError(f"{where}: '{cell}' is not finite; allowed: {col.allowed()}")
+        raise InputError(f"{where}: '{_shown(cell)}' is not finite; allowed: {col.allowed()}")
     if col.kind == "int":
         if value != int(value):
-            raise InputError(f"{where}: '{cell}' is not an integer; allowed: {col.allowed()}")
+            raise InputError(f"{where}: '{_shown(cell)}' is not an integer; allowed: {col.allowed()}")
         value = int(value)
     if col.low is not None and (value < col.low if col.low_inclusive else value <= col.low):
-        raise InputError(f"{where}: {cell} is out of range; allowed: {col.allowed()}")
+        raise InputError(f"{where}: {_shown(cell)} is out of range; allowed: {col.allowed()}")
     if col.high is not None and value > col.high:
-        raise InputError(f"{where}: {cell} is out of range; allowed: {col.allowed()}")
+        raise InputError(f"{where}: {_shown(cell)} is out of range; allowed: {col.allowed()}")
     return value
 
 
@@ -235,7 +242,8 @@ def _check_unique(path, columns, lines, key):
     seen = {}
     for value, lineno in zip(columns[key], lines):
         if value in seen:
-            raise InputError(f"{path}:{lineno}: column {key}: duplicate id {value} (first on line {seen[value]})")
+            raise InputError(f"{path}:{lineno}: column {key}: duplicate id {value} (first on line {seen[value]}); "
+                             "allowed: each id once")
         seen[value] = lineno
 
 
@@ -350,18 +358,30 @@ def load_cells(path=None):
 
 
 @lru_cache(maxsize=8)
-def _cached(kind, path):
+def _cached(kind, path, digest):
     return load_drones(path) if kind == "drones" else load_cells(path)
 
 
+def _cached_copy(kind, path):
+    """The cached catalog of ``path``, keyed on the file's content so that an edited file is reloaded."""
+    import hashlib
+
+    target = Path(path) if path is not None else catalog_dir() / f"{kind}.csv"
+    try:
+        digest = hashlib.sha256(target.read_bytes()).hexdigest()
+    except OSError:  # missing, a folder, unreadable: the loader raises the InputError
+        return load_drones(path) if kind == "drones" else load_cells(path)
+    return _cached(kind, None if path is None else str(path), digest).copy()
+
+
 def drones(path=None):
-    """Cached :func:`load_drones` (returns a copy)."""
-    return _cached("drones", None if path is None else str(path)).copy()
+    """Cached :func:`load_drones` (returns a copy; a changed file is read again)."""
+    return _cached_copy("drones", path)
 
 
 def cells(path=None):
-    """Cached :func:`load_cells` (returns a copy)."""
-    return _cached("cells", None if path is None else str(path)).copy()
+    """Cached :func:`load_cells` (returns a copy; a changed file is read again)."""
+    return _cached_copy("cells", path)
 
 
 def find_cell(cells_frame, cell_id):
