@@ -23,6 +23,11 @@ executed)::
     hops = "ceil"               # ceil | paper
     reserve = 0                 # battery fraction kept in reserve, 0 <= reserve < 1
     irradiance_ratio = 1        # (> 0)
+    sun = "constant"            # constant | clear-sky (pvlib clear sky at site from start)
+    site = [48.1, 11.6]         # [lat, lon] or [lat, lon, alt] [deg, deg, m]; needed by clear-sky
+    start = "2026-06-21T06:00:00+00:00"  # ISO-8601 departure time; needed by clear-sky
+    charge_efficiency = 1       # fraction of the panel power stored, 0 < value <= 1
+    radio_range_km = 5          # longest hop the radio closes (> 0); omit: flight range only
 
     [catalogs]                  # all optional
     drones = "bundled"          # or a CSV path relative to the spec file
@@ -32,12 +37,23 @@ executed)::
 
     [run]
     chunk_size = 8              # scenarios per chunk (integer >= 1)
+    kernel = "search"           # search | chain (see below)
+
+Kernels. ``search`` (default) evaluates each scenario with :func:`optim.search.evaluate` (battery
+optimum, every hop count; the model options above). ``chain`` is the closed-form chain model of
+the selection paper, vectorised in :mod:`optim.fastchain`: stock batteries, one design per
+(scenario, drone, cell) with the smallest hop count, model options ``hops``,
+``charging_cost_usd``, ``irradiance_ratio``, ``max_hops`` and ``radio_range_km`` only, no
+``min_energy_kJ`` axis, up to :data:`MAX_CHAIN_SCENARIOS` scenarios. Its ``designs.parquet``
+holds :data:`CHAIN_COLUMNS`, its ``pareto.csv`` the ``tjt-cost`` front (:data:`CHAIN_FRONT_COLUMNS`)
+and it draws no figures.
 
 The scenarios are ordered as the product of the axes in the order above (the last axis varies
 fastest) and numbered ``scenario_id = 0, 1, ...``; at most :data:`MAX_SCENARIOS` of them. Work
 is split into chunks of ``chunk_size`` consecutive scenarios. :func:`run_chunk` is a pure
-function of (spec, chunk index), so another engine can map chunks to tasks; fronts combine as a
-reduction (:func:`optim.pareto.merge_fronts`).
+function of (spec, chunk index), so chunks map to tasks: :func:`run_sweep` runs them in process
+(``engine="local"``) or on a Dask cluster (``engine="dask"``), and fronts combine as a reduction
+(:func:`merge`, the front of the union of fronts), so every engine writes the same bytes.
 
 Output folder of :func:`run_sweep`:
 
@@ -69,6 +85,14 @@ from optim.errors import InputError
 
 #: Largest number of scenarios a spec may define [-].
 MAX_SCENARIOS = 10_000
+#: Largest number of scenarios of a spec with ``kernel = "chain"`` [-].
+MAX_CHAIN_SCENARIOS = 1_000_000
+#: Sweep kernels (``[run] kernel``).
+KERNELS = ("search", "chain")
+#: Model keys the chain kernel uses (the others belong to the search model).
+CHAIN_MODEL_KEYS = ("hops", "charging_cost_usd", "irradiance_ratio", "max_hops", "radio_range_km")
+#: Sun models of ``[model] sun``.
+SUNS = ("constant", "clear-sky")
 #: Largest chunk size [-].
 MAX_CHUNK_SIZE = 10_000
 #: Most scenario panels drawn in the sweep's figures (the first ones by scenario_id) [-].
@@ -94,9 +118,10 @@ AXES = {
     "panel_area_cm2": ("panel_areas", 1e-4, (100.0,), False),
 }
 MODEL_KEYS = ("objective", "resize", "exponent", "profile", "height_m", "max_hops", "battery_cost_per_Wh",
-              "charging_cost_usd", "hops", "reserve", "irradiance_ratio")
+              "charging_cost_usd", "hops", "reserve", "irradiance_ratio", "sun", "site", "start",
+              "charge_efficiency", "radio_range_km")
 CATALOG_KEYS = ("drones", "cells", "drone_ids", "cell_ids")
-RUN_KEYS = ("chunk_size",)
+RUN_KEYS = ("chunk_size", "kernel")
 TABLES = {"grid": tuple(AXES), "model": MODEL_KEYS, "catalogs": CATALOG_KEYS, "run": RUN_KEYS}
 
 #: Columns of designs.parquet: the scenario, then :data:`optim.search.DESIGN_COLUMNS`.
@@ -136,6 +161,8 @@ class Spec:
         Catalog subsets [-].
     chunk_size : int
         Scenarios per chunk [-].
+    kernel : str
+        ``search`` or ``chain`` (see the module docstring) [-].
     canonical : dict
         The normalised spec content the hash is computed over [-].
     sha256 : str
@@ -152,6 +179,12 @@ class Spec:
     chunk_size: int
     canonical: dict
     sha256: str
+    kernel: str = "search"
+
+    @property
+    def shape(self):
+        """Sizes of the grid axes, in scenario order [-]."""
+        return tuple(len(v) for v in self.grid.values())
 
     @property
     def n_scenarios(self):
@@ -316,11 +349,21 @@ def load_spec(path):
         if len(set(checked)) != len(checked):
             ck.fail("grid", axis, "a value is repeated")
         grid[axis] = checked
+    kernel = "search"
+    if "kernel" in raw.get("run", {}):
+        kernel = ck.choice("run", "kernel", raw["run"]["kernel"], KERNELS)
+    limit = MAX_CHAIN_SCENARIOS if kernel == "chain" else MAX_SCENARIOS
     count = math.prod(len(v) for v in grid.values())
-    if count > MAX_SCENARIOS:
+    if count > limit:
         line = _line_of(text, "grid", None)
         raise InputError(f"{path}:{line}: [grid]: {count} scenarios (product of the grid sizes); allowed: at most "
-                         f"{MAX_SCENARIOS}")
+                         f"{limit} with kernel {kernel}")
+    if kernel == "chain":
+        for key in raw.get("model", {}):
+            if key not in CHAIN_MODEL_KEYS:
+                ck.fail("model", key, f"not used by kernel chain; allowed: {', '.join(CHAIN_MODEL_KEYS)}")
+        if grid["min_energy_kJ"] != (0.0,):
+            ck.fail("grid", "min_energy_kJ", "not used by kernel chain (the stock battery model has no E_A2G)")
 
     m = raw.get("model", {})
     model = {}
@@ -359,6 +402,39 @@ def load_spec(path):
         model["reserve"] = res
     if "irradiance_ratio" in m:
         model["irradiance_ratio"] = ck.number("model", "irradiance_ratio", m["irradiance_ratio"])
+    if "sun" in m:
+        model["sun"] = ck.choice("model", "sun", m["sun"], SUNS)
+    if "site" in m:
+        site = m["site"]
+        if not isinstance(site, list) or len(site) not in (2, 3) or not all(ck.is_number(v) for v in site):
+            ck.fail("model", "site", f"got {site!r}; allowed: [lat, lon] or [lat, lon, alt] (deg, deg, m)")
+        lat, lon = (ck.number("model", "site", v, low=-1e308) for v in site[:2])
+        if not (-90 <= lat <= 90 and -180 <= lon <= 180):
+            ck.fail("model", "site", f"got {site!r}; allowed: -90 <= lat <= 90, -180 <= lon <= 180")
+        alt = ck.number("model", "site", site[2], low=-1e308) if len(site) == 3 else 0.0
+        model["site"] = (lat, lon, alt)
+    if "start" in m:
+        import datetime
+
+        start = m["start"]
+        if isinstance(start, datetime.datetime):
+            start = start.isoformat()
+        if not isinstance(start, str):
+            ck.fail("model", "start", f"got {start!r}; allowed: an ISO-8601 time, e.g. \"2026-06-21T06:00:00+00:00\"")
+        try:
+            datetime.datetime.fromisoformat(start)
+        except ValueError:
+            ck.fail("model", "start", f"got {start!r}; allowed: an ISO-8601 time, e.g. \"2026-06-21T06:00:00+00:00\"")
+        model["start"] = start
+    if "charge_efficiency" in m:
+        eff = ck.number("model", "charge_efficiency", m["charge_efficiency"])
+        if eff > 1:
+            ck.fail("model", "charge_efficiency", f"got {eff:g}; allowed: 0 < value <= 1")
+        model["charge_efficiency"] = eff
+    if "radio_range_km" in m:
+        model["radio_range"] = ck.number("model", "radio_range_km", m["radio_range_km"]) * 1e3
+    if model.get("sun") == "clear-sky" and ("site" not in model or "start" not in model):
+        ck.fail("model", "sun", "clear-sky needs site = [lat, lon] and start = \"ISO-8601\"")
 
     c = raw.get("catalogs", {})
     paths = {}
@@ -402,13 +478,13 @@ def load_spec(path):
             "drone_ids": None if ids["drone_ids"] is None else list(ids["drone_ids"]),
             "cell_ids": None if ids["cell_ids"] is None else list(ids["cell_ids"]),
         },
-        "run": {"chunk_size": chunk_size},
+        "run": {"chunk_size": chunk_size, **({"kernel": kernel} if kernel != "search" else {})},
     }
     digest = hashlib.sha256(json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
     spec = Spec(path=path, grid=grid, model=model, drones_path=paths["drones"], cells_path=paths["cells"],
                 drone_ids=ids["drone_ids"], cell_ids=ids["cell_ids"], chunk_size=chunk_size,
-                canonical=canonical, sha256=digest)
-    for values in spec.scenario_values()[:1]:
+                canonical=canonical, sha256=digest, kernel=kernel)
+    for values in [dict(zip(grid, (v[0] for v in grid.values())))]:
         try:
             spec.scenario(values).check()
         except InputError as exc:
@@ -596,16 +672,213 @@ def run_chunk(spec, chunk_index):
 
     Returns
     -------
-    tuple of pandas.DataFrame
-        (designs of the chunk's scenarios in scenario order, their local fronts) [-].
+    tuple
+        (designs of the chunk's scenarios in scenario order, their local fronts): two
+        pandas.DataFrame for the search kernel; a pyarrow.Table (:data:`CHAIN_COLUMNS`) and a
+        pandas.DataFrame (:data:`CHAIN_FRONT_COLUMNS`) for the chain kernel [-].
     """
     import pandas as pd
 
+    if spec.kernel == "chain":
+        return run_chain_chunk(spec, chunk_index)
     drones, cells = _catalogs(spec)
     first, stop = spec.chunk_range(chunk_index)
     designs = pd.concat([evaluate_scenario(spec, s, drones, cells) for s in range(first, stop)], ignore_index=True)
     designs = _typed(designs)
     return designs, scenario_fronts(designs)
+
+
+# ------------------------------------------------------------------------------------------
+# the chain kernel
+# ------------------------------------------------------------------------------------------
+#: Columns of designs.parquet with ``kernel = "chain"``: one row per (scenario, drone, cell).
+CHAIN_COLUMNS = {
+    "scenario_id": "[-] position in the product of the grids",
+    "drone_id": "[-] catalog id",
+    "cell_id": "[-] solar cell id",
+    "hops": "[-] number of drones n (null where skipped)",
+    "tjt_h": "[h] total journey time D/v + (n-1) t_c (NaN where skipped)",
+    "cost_usd": "[USD] chain cost n (price + charging system) (NaN where the price is unknown)",
+    "feasible": "[-] status ok, within the time limit, the budget and max_hops",
+    "status": "[-] ok | infeasible (payload over a known limit) | skipped (datasheet gap)",
+}
+#: Columns of pareto.csv with ``kernel = "chain"`` (front ``tjt-cost`` only).
+CHAIN_FRONT_COLUMNS = {
+    "front": "[-] tjt-cost",
+    "scenario_id": "[-] position in the product of the grids",
+    "design_id": "[-] s<scenario>-d<drone>-c<cell>-a<panel cm2>-n<hops>",
+    "distance_km": "[km] chain length D",
+    "payload_kg": "[kg] payload per node",
+    "max_tjt_h": "[h] time limit (NaN: none)",
+    "budget_usd": "[USD] cost limit (NaN: none)",
+    "panel_area_cm2": "[cm2] panel area",
+    "drone_id": "[-] catalog id",
+    "drone": "[-] model",
+    "cell_id": "[-] solar cell id",
+    "hops": "[-] number of drones n",
+    "tjt_h": "[h] total journey time",
+    "cost_usd": "[USD] chain cost",
+}
+
+
+def _chain_schema():
+    import pyarrow as pa
+
+    return pa.schema([("scenario_id", pa.int64()), ("drone_id", pa.int32()), ("cell_id", pa.int32()),
+                      ("hops", pa.int32()), ("tjt_h", pa.float64()), ("cost_usd", pa.float64()),
+                      ("feasible", pa.bool_()), ("status", pa.dictionary(pa.int8(), pa.string()))])
+
+
+def _chain_front_schema():
+    import pyarrow as pa
+
+    types = {"front": pa.string(), "scenario_id": pa.int64(), "design_id": pa.string(), "drone_id": pa.int64(),
+             "drone": pa.string(), "cell_id": pa.int64(), "hops": pa.int64()}
+    return pa.schema([(k, types.get(k, pa.float64())) for k in CHAIN_FRONT_COLUMNS])
+
+
+def chain_scenarios(spec, first, stop):
+    """The scenarios ``first`` to ``stop - 1`` of a spec as :class:`optim.fastchain.Scenarios` (SI).
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    first, stop : int
+        Scenario id range [-].
+
+    Returns
+    -------
+    tuple
+        (optim.fastchain.Scenarios, dict axis -> numpy.ndarray of the spec values, NaN for
+        no limit) [-].
+    """
+    import numpy as np
+
+    from optim import fastchain
+
+    index = np.unravel_index(np.arange(first, stop), spec.shape)
+    values = {}
+    for axis, idx in zip(spec.grid, index):
+        column = np.array([np.nan if v is None else v for v in spec.grid[axis]], dtype=float)
+        values[axis] = column[idx]
+    si = {a: values[a] * AXES[a][1] for a in values}
+    sc = fastchain.Scenarios(distance=si["distance_km"], payload=si["payload_kg"],
+                             max_tjt=np.where(np.isnan(si["max_tjt_h"]), np.inf, si["max_tjt_h"]),
+                             budget=np.where(np.isnan(si["budget_usd"]), np.inf, si["budget_usd"]),
+                             panel_area=si["panel_area_cm2"])
+    return sc, values
+
+
+def chain_options(spec):
+    """:class:`optim.fastchain.Options` of a spec's model [-]."""
+    from optim import fastchain
+
+    keys = {"hops_rule", "charging_system_cost", "irradiance_ratio", "max_hops", "radio_range"}
+    return fastchain.Options(**{k: v for k, v in spec.model.items() if k in keys})
+
+
+def run_chain_chunk(spec, chunk_index):
+    """One chunk of a ``kernel = "chain"`` sweep: every design and the local fronts.
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    chunk_index : int
+        Chunk number [-].
+
+    Returns
+    -------
+    tuple
+        (pyarrow.Table of :data:`CHAIN_COLUMNS`, pandas.DataFrame of
+        :data:`CHAIN_FRONT_COLUMNS` sorted as :func:`merge_chain`) [-].
+    """
+    import numpy as np
+    import pyarrow as pa
+
+    from optim import fastchain
+
+    drones, cells = _catalogs(spec)
+    cat = fastchain.Catalog.from_frames(drones, cells)
+    first, stop = spec.chunk_range(chunk_index)
+    sc, values = chain_scenarios(spec, first, stop)
+    res = fastchain.evaluate(cat, sc, chain_options(spec))
+    nd, nc = cat.drone_id.size, cat.cell_id.size
+    shape = res["tjt"].shape
+    hops = res["hops"]
+    hop_ints = np.where(np.isnan(hops), 0, hops).astype(np.int32)
+    status_codes = np.broadcast_to(res["status"][:, :, None], shape).reshape(-1)
+    columns = [
+        pa.array(np.repeat(np.arange(first, stop, dtype=np.int64), nd * nc)),
+        pa.array(np.tile(np.repeat(cat.drone_id.astype(np.int32), nc), len(sc))),
+        pa.array(np.tile(cat.cell_id.astype(np.int32), len(sc) * nd)),
+        pa.array(np.broadcast_to(hop_ints[:, :, None], shape).reshape(-1),
+                 mask=np.broadcast_to(np.isnan(hops)[:, :, None], shape).reshape(-1)),
+        pa.array(res["tjt"].reshape(-1) / 3600.0),
+        pa.array(np.broadcast_to(res["cost"][:, :, None], shape).reshape(-1)),
+        pa.array(res["feasible"].reshape(-1)),
+        pa.DictionaryArray.from_arrays(pa.array(status_codes), pa.array(list(fastchain.STATUS_NAMES))),
+    ]
+    designs = pa.Table.from_arrays(columns, schema=_chain_schema())
+    s, d, c = fastchain.front_designs(res)
+    return designs, _chain_front_frame(spec, cat, values, first, s, d, c, res["tjt"][s, d, c] / 3600.0,
+                                       res["cost"][s, d], hops[s, d])
+
+
+def _chain_front_frame(spec, cat, values, first, s, d, c, tjt_h, cost, hops):
+    import pandas as pd
+
+    area = values["panel_area_cm2"][s]
+    sid = s + first
+    frame = pd.DataFrame({
+        "front": pd.array(["tjt-cost"] * len(s), dtype="str"),
+        "scenario_id": sid.astype("int64"),
+        "design_id": pd.array([f"s{i:05d}-d{a}-c{b}-a{round(x, 6):g}-n{int(n)}" for i, a, b, x, n in
+                               zip(sid, cat.drone_id[d], cat.cell_id[c], area, hops)], dtype="str"),
+        "distance_km": values["distance_km"][s], "payload_kg": values["payload_kg"][s],
+        "max_tjt_h": values["max_tjt_h"][s], "budget_usd": values["budget_usd"][s], "panel_area_cm2": area,
+        "drone_id": cat.drone_id[d].astype("int64"), "drone": pd.array(cat.drone[d].astype(str), dtype="str"),
+        "cell_id": cat.cell_id[c].astype("int64"), "hops": hops.astype("int64"), "tjt_h": tjt_h, "cost_usd": cost,
+    })
+    return _sort_chain_front(frame)
+
+
+def _sort_chain_front(frame):
+    return frame.sort_values(["scenario_id", "tjt_h", "cost_usd", "design_id"], kind="mergesort").reset_index(drop=True)
+
+
+def merge_chain(fronts):
+    """Reduce chain-kernel fronts: per scenario the (tjt, cost) front of the union of the rows.
+
+    Parameters
+    ----------
+    fronts : list of pandas.DataFrame
+        Fronts of :func:`run_chain_chunk` or earlier merges [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        :data:`CHAIN_FRONT_COLUMNS`, sorted by scenario_id, tjt_h, cost_usd, design_id; every
+        non-dominated row kept (ties included), each design once [-].
+    """
+    import numpy as np
+    import pandas as pd
+
+    union = pd.concat(fronts, ignore_index=True).drop_duplicates("design_id")
+    union = _sort_chain_front(union)
+    if len(union) == 0:
+        return union
+    sid = union["scenario_id"].to_numpy()
+    t = union["tjt_h"].to_numpy()
+    c = union["cost_usd"].to_numpy()
+    before = union.groupby("scenario_id", sort=False)["cost_usd"].cummin().groupby(union["scenario_id"]).shift(
+        1, fill_value=np.inf).to_numpy()
+    same = np.zeros(len(union), dtype=bool)
+    same[1:] = (sid[1:] == sid[:-1]) & (t[1:] == t[:-1]) & (c[1:] == c[:-1])
+    keep = (c < before) & ~same
+    lead = np.maximum.accumulate(np.where(same, 0, np.arange(len(union))))
+    return union[keep[lead]].reset_index(drop=True)
 
 
 def merge(fronts):
@@ -646,14 +919,68 @@ def _write_parquet(path, frame, spec, index):
 
     from optim.io import atomic_path
 
-    schema = _schema()
-    if "front" in frame.columns:
-        schema = pa.schema([pa.field("front", pa.string())] + list(schema))
+    if isinstance(frame, pa.Table):
+        table = frame
+    elif spec.kernel == "chain":
+        table = pa.Table.from_pandas(frame, schema=_chain_front_schema(), preserve_index=False)
+    else:
+        schema = _schema()
+        if "front" in frame.columns:
+            schema = pa.schema([pa.field("front", pa.string())] + list(schema))
+        table = pa.Table.from_pandas(frame, schema=schema, preserve_index=False)
     meta = {b"optim_sweep_sha256": spec.sha256.encode(), b"optim_chunk": str(index).encode(),
-            b"optim_rows": str(len(frame)).encode()}
-    table = pa.Table.from_pandas(frame, schema=schema, preserve_index=False).replace_schema_metadata(meta)
+            b"optim_rows": str(table.num_rows).encode()}
+    table = table.replace_schema_metadata(meta)
     with atomic_path(path) as tmp:
         pq.write_table(table, tmp)
+
+
+def _chunk_rows(path, spec, index):
+    """Rows of a chunk file when it is complete and of this sweep (footer only), else None."""
+    import pyarrow.parquet as pq
+
+    try:
+        meta = pq.ParquetFile(path).metadata
+    except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
+        return None
+    kv = meta.metadata or {}
+    if (kv.get(b"optim_sweep_sha256") != spec.sha256.encode() or kv.get(b"optim_chunk") != str(index).encode()
+            or kv.get(b"optim_rows") != str(meta.num_rows).encode()):
+        return None
+    return meta.num_rows
+
+
+def chunk_task(spec, out_dir, index):
+    """Compute one chunk and write its two files (the unit of work of every engine).
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    out_dir : str or Path
+        Output folder of the sweep (shared by every worker) [-].
+    index : int
+        Chunk number [-].
+
+    Returns
+    -------
+    tuple
+        (index, rows of the designs file, the chunk's local front as a pandas.DataFrame) [-].
+    """
+    designs, front = run_chunk(spec, index)
+    designs_path, front_path = _chunk_paths(out_dir, index)
+    _write_parquet(front_path, front, spec, index)
+    _write_parquet(designs_path, designs, spec, index)
+    return index, (designs.num_rows if hasattr(designs, "num_rows") else len(designs)), front
+
+
+def merge_any(spec, fronts):
+    """:func:`merge_chain` or :func:`merge` of fronts, by the spec's kernel [-]."""
+    return merge_chain(fronts) if spec.kernel == "chain" else merge(fronts)
+
+
+def _merge_pair(spec, *fronts):
+    return merge_any(spec, list(fronts))
 
 
 def _read_chunk(path, spec, index):
@@ -750,7 +1077,56 @@ class _Progress:
             self.stream.flush()
 
 
-def run_sweep(spec, out_dir, resume=False, progress=True, figures=True):
+#: Sweep engines of :func:`run_sweep`.
+ENGINES = ("local", "dask")
+
+
+def _dask_client(workers, scheduler, stack):
+    """A dask.distributed Client: a quiet LocalCluster of ``workers`` processes, or ``scheduler``."""
+    import logging
+    import os
+
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        return stack.enter_context(Client(scheduler, timeout="30s"))
+    cluster = stack.enter_context(LocalCluster(
+        n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
+        silence_logs=logging.ERROR))
+    return stack.enter_context(Client(cluster))
+
+
+def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
+    """Chunks as tasks on a Dask cluster; their fronts reduced pairwise on the cluster.
+
+    Returns the merged front of the computed chunks (None when ``todo`` is empty).
+    """
+    import contextlib
+
+    if not todo:
+        return None
+    with contextlib.ExitStack() as stack:
+        from dask.distributed import as_completed
+
+        client = _dask_client(workers, scheduler, stack)
+        futures = [client.submit(chunk_task, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
+                                 pure=False) for index in todo]
+        for future in as_completed(futures):
+            index, rows, _ = future.result()
+            on_done(index, rows)
+        level = [client.submit(_front_of, future, pure=False) for future in futures]
+        while len(level) > 1:  # a deterministic pairwise tree in chunk order
+            level = [client.submit(_merge_pair, spec, *level[k:k + 2], pure=False) if k + 1 < len(level)
+                     else level[k] for k in range(0, len(level), 2)]
+        return level[0].result() if level else None
+
+
+def _front_of(result):
+    return result[2]
+
+
+def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="local", workers=None,
+              scheduler=None):
     """Run (or resume) a sweep into a folder.
 
     Parameters
@@ -764,7 +1140,15 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True):
     progress : bool
         Report progress on stderr [-].
     figures : bool
-        Draw the PNG figures [-].
+        Draw the PNG figures (search kernel only) [-].
+    engine : {"local", "dask"}
+        Run the chunks in this process, or as tasks on a Dask cluster (every worker writes its
+        chunk files into ``out_dir``, so a real cluster needs it on a shared file system).
+        Outputs are byte-identical whatever the engine, worker count or completion order [-].
+    workers : int, optional
+        Worker processes of the LocalCluster the dask engine starts (default: the CPU count) [-].
+    scheduler : str, optional
+        Address of a running Dask scheduler (e.g. ``tcp://host:8786``) to use instead [-].
 
     Returns
     -------
@@ -795,37 +1179,54 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True):
         "spec": spec.canonical,
         "optim_version": optim.__version__,
         "catalogs": {"drones": dict(drones.attrs.get("catalog", {})), "cells": dict(cells.attrs.get("catalog", {}))},
-        "engine": "local",
+        "engine": engine,
     }
     write_text(out / "manifest.json", json.dumps(manifest, indent=2) + "\n")
 
+    for stale in out.rglob(".*.tmp"):  # left by a run killed while writing (atomic writes never rename them)
+        stale.unlink(missing_ok=True)
     meter = _Progress(spec.n_chunks, progress)
-    chunks, fronts, kept, n_designs = [], [], 0, 0
+    rows_of, kept_of, fronts = {}, {}, {}
     t_chunks = time.perf_counter()
+    todo = []
     for index in range(spec.n_chunks):
         designs_path, front_path = _chunk_paths(out, index)
-        designs = front = None
-        if resume:
-            front = _read_chunk(front_path, spec, index)
-            designs = _read_chunk(designs_path, spec, index) if front is not None else None
-        if designs is None:
-            designs, front = run_chunk(spec, index)
-            _write_parquet(front_path, front, spec, index)
-            _write_parquet(designs_path, designs, spec, index)
-            reused = False
+        rows = front = None
+        if resume and _chunk_rows(front_path, spec, index) is not None:
+            rows = _chunk_rows(designs_path, spec, index)
+            front = _read_chunk(front_path, spec, index) if rows is not None else None
+        if front is None:
+            todo.append(index)
         else:
-            kept += 1
-            reused = True
-        first, stop = spec.chunk_range(index)
-        n_designs += len(designs)
-        chunks.append({"index": index, "file": f"chunks/{designs_path.name}", "front_file": f"chunks/{front_path.name}",
-                       "scenarios": [first, stop - 1], "rows": len(designs), "kept": reused})
-        fronts.append(front)
-        meter.step(index + 1, n_designs, kept)
-    t_chunks = time.perf_counter() - t_chunks
+            rows_of[index], kept_of[index], fronts[index] = rows, True, front
+    kept = len(kept_of)
+    state = {"done": kept, "designs": sum(rows_of.values())}
 
-    front = merge(fronts)
-    writer_schema = _schema().with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
+    def done(index, rows):
+        rows_of[index], kept_of[index] = rows, False
+        state["done"] += 1
+        state["designs"] += rows
+        meter.step(state["done"], state["designs"], kept)
+
+    if engine == "dask":
+        computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
+        parts = [fronts[i] for i in sorted(fronts)] + ([computed] if computed is not None else [])
+    else:
+        for index in todo:
+            _, rows, fronts[index] = chunk_task(spec, out, index)
+            done(index, rows)
+        parts = [fronts[i] for i in sorted(fronts)]
+    t_chunks = time.perf_counter() - t_chunks
+    n_designs = sum(rows_of.values())
+    chunks = []
+    for index in range(spec.n_chunks):
+        designs_path, front_path = _chunk_paths(out, index)
+        first, stop = spec.chunk_range(index)
+        chunks.append({"index": index, "file": f"chunks/{designs_path.name}", "front_file": f"chunks/{front_path.name}",
+                       "scenarios": [first, stop - 1], "rows": rows_of[index], "kept": kept_of[index]})
+
+    front = merge_any(spec, parts)
+    writer_schema = (_chain_schema() if spec.kernel == "chain" else _schema()).with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
     status_counts = {}
     with atomic_path(out / "designs.parquet") as tmp:
         with pq.ParquetWriter(tmp, writer_schema) as writer:
@@ -837,13 +1238,13 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True):
     with atomic_path(out / "pareto.csv") as tmp:
         front.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
     figure_files = []
-    if figures:
+    if figures and spec.kernel == "search":
         designs_all = pd.read_parquet(out / "designs.parquet", columns=[
             "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone", "hops", "cell_id", "panel_area_cm2"])
         figure_files = plot_fronts(spec, front, designs_all, out)
-    values = spec.scenario_values()
     failed = {}
-    for item in chunks:
+    values = spec.scenario_values() if spec.kernel == "search" else []
+    for item in (chunks if spec.kernel == "search" else []):
         table = pq.read_table(out / item["file"], columns=["scenario_id", "status", "reason"])
         frame = table.to_pandas()
         bad = frame[frame["status"].isin(list(SCENARIO_STATUSES))]
@@ -858,13 +1259,15 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True):
             "chunks_kept": kept,
             "designs_rows": n_designs,
             "rows_by_status": dict(sorted(status_counts.items())),
-            "pareto_rows": {name: int((front["front"] == name).sum()) for name in FRONTS},
+            "pareto_rows": {name: int((front["front"] == name).sum()) for name in
+                            (FRONTS if spec.kernel == "search" else ("tjt-cost",))},
             "scenarios_not_evaluated": len(failed),
         },
         "scenarios_not_evaluated": {str(k): v for k, v in sorted(failed.items())},
         "fronts": {name: {"objectives": objectives,
                           "rule": "per scenario, feasible designs with a known cost only (unknown-price drones are "
-                                  "excluded from the cost fronts)"} for name, objectives in FRONTS.items()},
+                                  "excluded from the cost fronts)"} for name, objectives in FRONTS.items()
+                   if spec.kernel == "search" or name == "tjt-cost"},
         "timings_s": {"chunks": round(t_chunks, 3), "total": round(total, 3),
                       "designs_per_s": round(n_designs / t_chunks, 1) if t_chunks > 0 and kept == 0 else None},
         "files": ["designs.parquet", "pareto.csv", *figure_files],
@@ -941,7 +1344,7 @@ def paper_designs(payload_kg, model=None, drones=None, cells=None):
                 hit = res[(res["hops"] == hops) & res["feasible"]]
                 if len(hit):
                     tjt, cost = float(hit["tjt_h"].iloc[0]), float(hit["cost_usd"].iloc[0])
-            except InputError:
+            except Exception:  # noqa: BLE001 - a mark that cannot be computed stays NaN; the sweep is done
                 pass
         out.append({"table": table, "drone": name, "hops": hops, "cost_usd_printed": printed,
                     "cost_usd": cost, "tjt_h": tjt})

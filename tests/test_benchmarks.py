@@ -1,4 +1,4 @@
-"""The benchmark runner itself runs at a tiny size so it cannot rot."""
+"""The benchmark runner and every benchmark module run at a tiny size so they cannot rot."""
 
 import json
 import subprocess
@@ -7,10 +7,21 @@ import sys
 
 def test_benchmarks_run_small(root, tmp_path):
     out = tmp_path / "bench.json"
-    proc = subprocess.run([sys.executable, str(root / "benchmarks" / "run.py"), "--small", "--only", "bench_s",
-                           "--out", str(out)], capture_output=True, text=True, timeout=600)
+    proc = subprocess.run([sys.executable, str(root / "benchmarks" / "run.py"), "--small", "--out", str(out)],
+                          capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
-    rows = json.loads(out.read_text())["rows"]
+    doc = json.loads(out.read_text())
+    assert doc["small"] is True
+    rows = doc["rows"]
+    modules = {r["module"] for r in rows}
+    expected = {p.stem for p in (root / "benchmarks").glob("bench_*.py")}
+    assert modules == expected and {"bench_sweep", "bench_scaling"} <= modules
     names = {r["name"] for r in rows}
-    assert {"optim --help start-up", "design search, bundled catalogs, one scenario"} <= names
-    assert all(r["toolkit_s"] > 0 and r["baseline_s"] > 0 for r in rows)
+    assert {"optim --help start-up", "design search, bundled catalogs, one scenario",
+            "chain sweep (evaluation + feasibility + front) vs numpy a*b+c", "chain sweep vs plain Python loop",
+            "dask engine scaling, 1 vs 2 workers"} <= names
+    assert any(n.startswith("peak memory, ") for n in names)
+    for r in rows:
+        assert r["toolkit_s"] > 0 and r["baseline_s"] > 0 and r["ratio"] > 0 and r["n"] > 0, r
+    for name in names:
+        assert name in proc.stdout  # the printed table

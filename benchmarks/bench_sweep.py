@@ -1,0 +1,189 @@
+"""Benchmark: the chain sweep (evaluation + feasibility + front) and sweeps run from a spec.
+
+Rows (times: median of several runs, ``time.perf_counter``, same process unless said):
+
+- ``chain sweep vs numpy a*b+c``: :func:`optim.fastchain.sweep_front` over 4,000 scenarios x 54
+  drones x 25 cells = 5.4e6 designs (blocks of 2^18 designs) against ``a*b+c`` on three float64
+  arrays of the same length (the memory-bandwidth limit). ratio = toolkit / baseline, target <= 3.
+- ``chain sweep vs Python loop``: the same kernel against a plain Python loop (the same model
+  with :mod:`math`, design by design, then a sort-and-scan front per scenario) over the first 74 scenarios
+  (99,900 designs), scaled per design; both fronts are checked equal first. ratio = speed-up,
+  target >= 100.
+- ``large.toml from the spec``: ``optim sweep studies/specs/large.toml`` (1.4e7 designs, every
+  file written) in a subprocess, against the in-memory kernel on the same designs.
+- ``peak memory, 1e8-design sweep``: ``optim sweep`` of a 1.03e8-design chain spec in a
+  subprocess, peak resident set size (``resource.getrusage(RUSAGE_CHILDREN).ru_maxrss`` of a
+  fresh child per run) against the same sweep with 1/7 of the scenarios, same chunk size.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+LARGE = ROOT / "studies" / "specs" / "large.toml"
+
+
+def _median(fn, repeats):
+    times, out = [], None
+    for _ in range(repeats):
+        t = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times), out
+
+
+def _scenarios(n, seed=2026):
+    import numpy as np
+
+    from optim import fastchain
+
+    rng = np.random.default_rng(seed)
+    return fastchain.Scenarios(distance=rng.uniform(10e3, 300e3, n), payload=rng.choice([0.0, 0.1, 0.2, 0.3], n),
+                               max_tjt=np.full(n, 1000 * 3600.0), budget=rng.choice([np.inf, 5000.0, 20000.0], n),
+                               panel_area=rng.choice([0.005, 0.01, 0.02], n))
+
+
+def python_loop(cat, sc, opts):
+    """The chain model and its per-scenario (tjt, cost) fronts, one design at a time.
+
+    Returns the set of (scenario, drone index, cell index) on the fronts [-].
+    """
+    front = set()
+    for s in range(len(sc)):
+        D, m_p = float(sc.distance[s]), float(sc.payload[s])
+        max_tjt, budget, area = float(sc.max_tjt[s]), float(sc.budget[s]), float(sc.panel_area[s])
+        points = []
+        for d in range(cat.drone_id.size):
+            for c in range(cat.cell_id.size):  # one design at a time: the whole model per design
+                v0, t0, m = float(cat.speed[d]), float(cat.flight_time[d]), float(cat.mass[d])
+                lift, mtow = float(cat.lift[d]), float(cat.mtow[d])
+                if not math.isfinite(v0) or (m_p > 0 and not math.isfinite(m)):
+                    continue  # skipped: no range
+                over = (math.isfinite(mtow) and math.isfinite(m) and m + m_p > mtow) or (
+                    m_p > 0 and math.isfinite(lift) and m_p > lift)
+                v = v0 * (m / (m + m_p) if m_p > 0 else 1.0)
+                q = D / (v * t0)
+                near = round(q)
+                n = float(near) if abs(q - near) <= 1e-9 * max(1.0, abs(near)) else float(math.ceil(q))
+                cost = n * (float(cat.price[d]) + opts.charging_system_cost)
+                p_c = float(cat.power_per_area[c]) * area * opts.irradiance_ratio
+                tjt = D / v + (n - 1.0) * (float(cat.energy[d]) / p_c)
+                feasible = (not over and not cost > budget and (opts.max_hops is None or n <= opts.max_hops)
+                            and tjt <= max_tjt)
+                if feasible and math.isfinite(cost):
+                    points.append((tjt, cost, d, c))
+        points.sort()
+        best, last = math.inf, None
+        for tjt, cost, d, c in points:
+            if cost < best or (last is not None and (tjt, cost) == last[:2] and last[2]):
+                front.add((s, d, c))
+                last = (tjt, cost, True)
+            else:
+                last = (tjt, cost, False)
+            best = min(best, cost)
+    return front
+
+
+def _chain_spec(folder, n_areas):
+    """A copy of large.toml with ``n_areas`` panel areas (10, 20, ... cm^2) instead of 4 [-]."""
+    areas = [10 * (k + 1) for k in range(n_areas)]
+    text = LARGE.read_text().replace("panel_area_cm2 = [50, 100, 200, 400]", f"panel_area_cm2 = {areas}")
+    path = Path(folder) / f"chain-{n_areas}-areas.toml"
+    path.write_text(text)
+    return path
+
+
+def _sweep_child(spec, out):
+    """Wall time [s] and peak RSS [MiB] of ``optim sweep SPEC --out OUT`` in a fresh child."""
+    code = ("import resource, subprocess, sys, time; t = time.perf_counter(); "
+            "subprocess.run([sys.executable, '-m', 'optim', 'sweep', sys.argv[1], '--out', sys.argv[2], '--quiet'], "
+            "check=True); print(time.perf_counter() - t, "
+            "resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024)")
+    out_text = subprocess.run([sys.executable, "-c", code, str(spec), str(out)], check=True, capture_output=True,
+                              text=True).stdout
+    wall, rss = out_text.split()
+    return float(wall), float(rss)
+
+
+def _tiny_spec(folder, scenarios_per_axis):
+    path = Path(folder) / f"tiny-{scenarios_per_axis}.toml"
+    d = [10 * (k + 1) for k in range(scenarios_per_axis)]
+    path.write_text(f'[grid]\ndistance_km = {d}\npayload_kg = [0, 0.2]\nmax_tjt_h = [500]\n\n'
+                    f'[run]\nchunk_size = 4\nkernel = "chain"\n')
+    return path
+
+
+def run(small=False):
+    import numpy as np
+
+    from optim import catalog, fastchain, sweep
+
+    cat = fastchain.Catalog.from_frames(catalog.drones(), catalog.cells())
+    opts = fastchain.Options()
+    per = cat.designs_per_scenario
+    n_sc = 40 if small else 4000
+    repeats = 3 if small else 7
+    sc = _scenarios(n_sc)
+    fastchain.sweep_front(cat, sc, opts)
+    t_kernel, res = _median(lambda: fastchain.sweep_front(cat, sc, opts), repeats)
+    n = res["designs"]
+    rng = np.random.default_rng(1)
+    a, b, c = rng.random(n), rng.random(n), rng.random(n)
+    t_numpy, _ = _median(lambda: a * b + c, repeats)
+    del a, b, c
+    rows = [{"name": "chain sweep (evaluation + feasibility + front) vs numpy a*b+c", "toolkit_s": t_kernel,
+             "baseline": "numpy a*b+c, float64 arrays of the same length", "baseline_s": t_numpy,
+             "ratio": t_kernel / t_numpy, "n": n,
+             "note": f"ratio = toolkit/baseline, target <= 3: {t_kernel / t_numpy:.2f}x; "
+                     f"{n / t_kernel / 1e6:.0f} M designs/s, {res['feasible']} feasible, {res['scenario'].size} on fronts"}]
+
+    n_loop = 2 if small else 74
+    sub = sc.block(0, n_loop)
+    t_loop, loop_front = _median(lambda: python_loop(cat, sub, opts), 1 if small else 3)
+    mine = fastchain.sweep_front(cat, sub, opts)
+    if set(zip(mine["scenario"].tolist(), mine["drone"].tolist(), mine["cell"].tolist())) != loop_front:
+        raise AssertionError("the Python loop and the kernel disagree on the fronts")
+    loop_scaled = t_loop / (n_loop * per) * n
+    rows.append({"name": "chain sweep vs plain Python loop", "toolkit_s": t_kernel,
+                 "baseline": f"Python loop over {n_loop * per} designs, scaled to {n}", "baseline_s": loop_scaled,
+                 "ratio": loop_scaled / t_kernel, "n": n,
+                 "note": f"ratio = speed-up, target >= 100: {loop_scaled / t_kernel:.0f}x "
+                         f"(loop {n_loop * per / t_loop:.3g} designs/s); fronts checked equal"})
+
+    with tempfile.TemporaryDirectory() as tmp:
+        spec_path = _tiny_spec(tmp, 3) if small else LARGE
+        spec = sweep.load_spec(spec_path)
+        designs = spec.n_scenarios * per
+        times = []
+        for k in range(1 if small else 3):
+            times.append(_sweep_child(spec_path, Path(tmp) / f"large-{k}")[0])
+        t_spec = statistics.median(times)
+        all_sc = sweep.chain_scenarios(spec, 0, spec.n_scenarios)[0]
+        t_mem, _ = _median(lambda: fastchain.sweep_front(cat, all_sc, sweep.chain_options(spec)), 3)
+        rows.append({"name": f"{spec_path.name} from the spec (optim sweep, all files)", "toolkit_s": t_spec,
+                     "baseline": "the kernel in memory on the same designs", "baseline_s": t_mem,
+                     "ratio": t_spec / t_mem, "n": designs,
+                     "note": f"{designs:.3g} designs, {designs / t_spec / 1e6:.2f} M designs/s end to end incl. "
+                             "interpreter start-up, parquet chunks, designs.parquet, pareto.csv"})
+
+        if small:
+            big_path, ref_path = _tiny_spec(tmp, 6), _tiny_spec(tmp, 2)
+        else:
+            big_path, ref_path = _chain_spec(tmp, 29), LARGE
+        big, ref = sweep.load_spec(big_path), sweep.load_spec(ref_path)
+        t_big, rss_big = _sweep_child(big_path, Path(tmp) / "big")
+        t_ref, rss_ref = _sweep_child(ref_path, Path(tmp) / "ref")
+        n_big, n_ref = big.n_scenarios * per, ref.n_scenarios * per
+        rows.append({"name": f"peak memory, {n_big:.3g}-design sweep", "toolkit_s": t_big,
+                     "baseline": f"same chunk size, {n_ref:.3g} designs", "baseline_s": t_ref,
+                     "ratio": rss_big / rss_ref, "n": n_big,
+                     "note": f"peak RSS {rss_big:.0f} MiB vs {rss_ref:.0f} MiB ({n_big / n_ref:.1f}x the designs; "
+                             f"ratio = RSS ratio); chunk {big.chunk_size} scenarios = {big.chunk_size * per} designs"})
+    return rows
