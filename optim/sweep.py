@@ -1198,7 +1198,10 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="
         if front is None:
             todo.append(index)
         else:
-            rows_of[index], kept_of[index], fronts[index] = rows, True, front
+            rows_of[index], kept_of[index] = rows, True
+            if engine == "dask":
+                fronts[index] = front
+            del front
     kept = len(kept_of)
     state = {"done": kept, "designs": sum(rows_of.values())}
 
@@ -1212,10 +1215,10 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="
         computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
         parts = [fronts[i] for i in sorted(fronts)] + ([computed] if computed is not None else [])
     else:
-        for index in todo:
-            _, rows, fronts[index] = chunk_task(spec, out, index)
+        for index in todo:  # the fronts stay in their chunk files: memory is bounded by one chunk
+            _, rows, _ = chunk_task(spec, out, index)
             done(index, rows)
-        parts = [fronts[i] for i in sorted(fronts)]
+        parts = None
     t_chunks = time.perf_counter() - t_chunks
     n_designs = sum(rows_of.values())
     chunks = []
@@ -1225,7 +1228,7 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="
         chunks.append({"index": index, "file": f"chunks/{designs_path.name}", "front_file": f"chunks/{front_path.name}",
                        "scenarios": [first, stop - 1], "rows": rows_of[index], "kept": kept_of[index]})
 
-    front = merge_any(spec, parts)
+    front_names = tuple(FRONTS) if spec.kernel == "search" else ("tjt-cost",)
     writer_schema = (_chain_schema() if spec.kernel == "chain" else _schema()).with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
     status_counts = {}
     with atomic_path(out / "designs.parquet") as tmp:
@@ -1235,10 +1238,17 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="
                 writer.write_table(table)
                 for value, count in zip(*_value_counts(table.column("status"))):
                     status_counts[value] = status_counts.get(value, 0) + count
-    with atomic_path(out / "pareto.csv") as tmp:
-        front.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+    if parts is None:
+        pareto_rows = _stream_fronts(spec, out, front_names)
+    else:
+        front = merge_any(spec, parts)
+        with atomic_path(out / "pareto.csv") as tmp:
+            front.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+        pareto_rows = {name: int((front["front"] == name).sum()) for name in front_names}
+        del front, parts
     figure_files = []
     if figures and spec.kernel == "search":
+        front = pd.read_csv(out / "pareto.csv")
         designs_all = pd.read_parquet(out / "designs.parquet", columns=[
             "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone", "hops", "cell_id", "panel_area_cm2"])
         figure_files = plot_fronts(spec, front, designs_all, out)
@@ -1259,8 +1269,7 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="
             "chunks_kept": kept,
             "designs_rows": n_designs,
             "rows_by_status": dict(sorted(status_counts.items())),
-            "pareto_rows": {name: int((front["front"] == name).sum()) for name in
-                            (FRONTS if spec.kernel == "search" else ("tjt-cost",))},
+            "pareto_rows": pareto_rows,
             "scenarios_not_evaluated": len(failed),
         },
         "scenarios_not_evaluated": {str(k): v for k, v in sorted(failed.items())},
@@ -1276,6 +1285,37 @@ def run_sweep(spec, out_dir, resume=False, progress=True, figures=True, engine="
     write_text(out / "manifest.json", json.dumps(manifest, indent=2) + "\n")
     meter.close(n_designs, kept)
     return manifest
+
+
+def _stream_fronts(spec, out, front_names):
+    """Write ``pareto.csv`` from the chunk front files, one chunk in memory at a time.
+
+    Chunks split the scenarios cleanly, so the front of a scenario is its chunk's front; the
+    file is ordered by front, then scenario, exactly as :func:`merge` sorts the union, and is
+    byte-identical to writing the merged front at once.
+
+    Returns
+    -------
+    dict
+        Rows per front name [-].
+    """
+    from optim.io import atomic_path
+
+    counts = {name: 0 for name in front_names}
+    header = True
+    with atomic_path(out / "pareto.csv") as tmp:
+        with open(tmp, "w", encoding="utf-8", newline="") as handle:
+            for name in front_names:
+                for index in range(spec.n_chunks):
+                    chunk = _read_chunk(_chunk_paths(out, index)[1], spec, index)
+                    merged = merge_any(spec, [chunk])
+                    part = merged[merged["front"] == name]
+                    if header or len(part):
+                        part.to_csv(handle, index=False, header=header, float_format=FLOAT_FORMAT,
+                                    lineterminator="\n")
+                        header = False
+                    counts[name] += len(part)
+    return counts
 
 
 def _value_counts(column):
