@@ -107,5 +107,7 @@ def run(args):
         title += f", radio range {args.radio_range_km:g} km"
     if args.radio is not None:
         title += f", radio {args.radio} ({args.relay} relays)"
+    if args.format == "table" and not (table["reason"].astype(str) != "").any():
+        table = table.drop(columns="reason")  # nothing to explain: keep the table narrow
     report.emit(table, args.format, title=title)
     return 0
