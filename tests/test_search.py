@@ -272,3 +272,20 @@ def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
         assert res.best.iloc[0]["e_a2g_J"] == pytest.approx(best_ipopt, rel=1e-7, abs=1e-6)
         instances += 1
     assert instances >= 200
+
+
+def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones, cells):
+    subset = drones[drones["drone_id"].isin([3, 13, 24, 28, 35])]
+    c = cells[cells["cell_id"].isin([20, 25])]
+    sc = search.Scenario(objective="tjt", max_hops=14, distance=40e3)
+    res = search.evaluate(subset, c, sc)
+    top, examined = search.rank_simulated(res.best, subset, c, sc, airborne=1, top=4)
+    rows = res.best.copy()
+    rows["_speed"] = subset.set_index("model").loc[rows["drone"], "speed"].to_numpy(float)
+    every = [search.simulated_makespan(r, subset, c, sc, 1) for r in rows.itertuples(index=False)]
+    bound = search.simulated_lower_bound(rows, c, sc)
+    assert (np.asarray(every) >= bound - 1e-6).all()  # the bound holds for every design
+    order = np.lexsort((np.arange(len(every)), every))[:4]
+    assert np.allclose(top["tjt_simulated_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
+    assert examined < len(rows)  # the bound pruned
+    assert (top["tjt_simulated_h"].diff().dropna() >= 0).all()

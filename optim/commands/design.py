@@ -112,11 +112,15 @@ def run(args):
             for line in lines:
                 print(line)
         return 1
-    top = result.best.head(args.top).copy()
     columns = list(COLUMNS)
     if args.tjt == "simulated":
-        top["tjt_simulated_h"] = simulated_tjt(top, drones, cells, scenario, args.airborne, rotorcraft)
+        top, examined = search.rank_simulated(result.best, drones, cells, scenario, args.airborne, args.top)
         columns.insert(columns.index("tjt_h") + 1, "tjt_simulated_h")
+        if len(top) == 0:
+            print(f"No design meets --max-tjt with the simulated makespan ({examined} simulated).")
+            return 1
+    else:
+        top = result.best.head(args.top).copy()
     if args.radio and args.relay == "hover":
         top["hover_endurance_h"] = hover_endurance(top, drones, scenario)
         columns.append("hover_endurance_h")
@@ -128,8 +132,10 @@ def run(args):
              f"{len(result.skipped)} drones skipped for missing data)")
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
     if args.tjt == "simulated":
-        print(f"tjt_simulated_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne; "
-              "the simulator recharges only the energy each hop used, Eq. 3 a full battery; the ranking uses tjt_h")
+        print(f"tjt_simulated_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
+              f"({examined} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
+              "battery" + ("; ranked by tjt_simulated_h" if args.objective == "tjt" else
+                           "; designs whose simulated makespan exceeds --max-tjt are dropped"))
     return 0
 
 
@@ -192,41 +198,3 @@ def _start(args):
     from optim.solar import parse_time
 
     return parse_time(args.start).isoformat()
-
-
-def simulated_tjt(designs, drones, cells, scenario, airborne, rotorcraft=None):
-    """Makespan of the Fig. 2 protocol for each design row, with ``airborne`` drones in the air [h].
-
-    Each design is simulated with its own battery energy E_b, its endurance E_b / P(m) at the
-    datasheet speed, hops of D / n (the radio range of the simulator set to the hop length) and
-    its panel power under the scenario's sun.
-    """
-    import numpy as np
-
-    from optim import node, simulate, solar
-
-    out = []
-    by_model = drones.set_index("model")
-    for row in designs.itertuples(index=False):
-        if row.model_kind != "datasheet":
-            out.append(np.nan)
-            continue
-        d = by_model.loc[row.drone]
-        stock = d["battery_mass"] if np.isfinite(d["battery_mass"]) else d["battery_energy"] / scenario.energy_density
-        e_b = row.battery_energy_Wh * 3600.0
-        mass_ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
-        power = node.calibrated_power(mass_ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
-        cell = cells[cells["cell_id"] == row.cell_id].iloc[0]
-        area = row.panel_area_cm2 * 1e-4
-        if scenario.sun == "clear-sky":
-            lat, lon, alt = scenario.site
-            irradiance = solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start)
-            profile = solar.PowerProfile(irradiance, cell["power_per_area"], area, scenario.charge_efficiency)
-        else:
-            profile = solar.PowerProfile(solar.ConstantIrradiance(1000.0 * scenario.irradiance_ratio),
-                                         cell["power_per_area"], area, scenario.charge_efficiency)
-        result = simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
-                                         airborne_limit=airborne, radio_range=scenario.distance / row.hops)
-        out.append(result.makespan / 3600.0)
-        del stock
-    return out
