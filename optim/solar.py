@@ -47,6 +47,8 @@ References
 
 from __future__ import annotations
 
+import abc
+
 import math
 import warnings
 from dataclasses import dataclass
@@ -219,7 +221,7 @@ def clear_sky_irradiance(site, times):
     }, index=times)
 
 
-class IrradianceProfile:
+class IrradianceProfile(abc.ABC):
     """Plane-of-array irradiance over time since ``start``; base class of the three sun models.
 
     Subclasses provide :meth:`irradiance` [W/m^2], :meth:`cumulative` H(t) [J/m^2] and its
@@ -233,14 +235,17 @@ class IrradianceProfile:
     #: True where the profile can be dark (night shading in charts) [-].
     has_night = False
 
-    def irradiance(self, t):  # pragma: no cover - interface
-        raise NotImplementedError
+    @abc.abstractmethod
+    def irradiance(self, t):
+        """Irradiance at times ``t`` [s] since start; returns [W/m^2]."""
 
-    def cumulative(self, t):  # pragma: no cover - interface
-        raise NotImplementedError
+    @abc.abstractmethod
+    def cumulative(self, t):
+        """Cumulative irradiance H(t) [J/m^2] since start."""
 
-    def inverse_cumulative(self, h):  # pragma: no cover - interface
-        raise NotImplementedError
+    @abc.abstractmethod
+    def inverse_cumulative(self, h):
+        """Time [s] at which the cumulative irradiance reaches ``h`` [J/m^2]."""
 
 
 class ConstantIrradiance(IrradianceProfile):
