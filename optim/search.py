@@ -641,13 +641,12 @@ def _solve(p, scenario, n):
     lower_name[p["kind"] == 1] = "battery-min"
     # for the stock battery, lower == upper; keep within float noise
     box_ok = lower <= upper + 1e-12 * np.maximum(1.0, np.abs(upper))
-    upper = np.maximum(upper, lower) if scenario.resize is None else upper
     hi = np.where(box_ok, np.minimum(np.maximum(upper, lower), hi0), lower)
     lo = lower
 
     # concave E_A2G on [lo, hi]: maximiser, then the interval where E_A2G >= min_e_a2g
     x_star = _argmax(em, lo, hi)
-    e_star, de_star = em(x_star)
+    e_star = em(x_star)[0]
     target = scenario.min_e_a2g
     tol = ENERGY_TOLERANCE * np.maximum(1.0, np.abs(em.battery_energy(np.maximum(hi, 1e-12))))
     energy_ok = e_star >= target - tol
