@@ -18,6 +18,7 @@ Rows (times: median of several runs, ``time.perf_counter``, same process unless 
 
 from __future__ import annotations
 
+import json
 import math
 import statistics
 import subprocess
@@ -112,6 +113,35 @@ def _sweep_child(spec, out):
     return float(wall), float(rss)
 
 
+def _kill_and_resume(spec_path, folder, spec, t_clean):
+    """SIGKILL ``optim sweep`` once a third of its chunks exist, ``--resume``, compare with a clean run."""
+    import signal
+
+    clean, killed = folder / "large-0", folder / "killed"
+    argv = [sys.executable, "-m", "optim", "sweep", str(spec_path), "--out", str(killed), "--quiet"]
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    target = max(1, spec.n_chunks // 3)
+    deadline = time.monotonic() + 600
+    while proc.poll() is None and time.monotonic() < deadline:
+        if len(list((killed / "chunks").glob("front-*.parquet"))) >= target if (killed / "chunks").is_dir() else False:
+            break
+        time.sleep(0.005)
+    was_running = proc.poll() is None
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    t = time.perf_counter()
+    subprocess.run(argv + ["--resume"], check=True, capture_output=True)
+    t_resume = time.perf_counter() - t
+    same = (killed / "pareto.csv").read_bytes() == (clean / "pareto.csv").read_bytes()
+    if not same:
+        raise AssertionError("pareto.csv after kill + resume differs from the clean run")
+    kept = json.loads((killed / "manifest.json").read_text())["counts"]["chunks_kept"]
+    return {"name": f"{spec_path.name}: SIGKILL after {target} of {spec.n_chunks} chunks, then --resume",
+            "toolkit_s": t_resume, "baseline": "clean run", "baseline_s": t_clean, "ratio": t_resume / t_clean,
+            "n": spec.n_scenarios, "note": f"killed while running: {was_running}; {kept} chunks kept; pareto.csv "
+                                            "byte-identical to the clean run"}
+
+
 def _tiny_spec(folder, scenarios_per_axis):
     path = Path(folder) / f"tiny-{scenarios_per_axis}.toml"
     d = [10 * (k + 1) for k in range(scenarios_per_axis)]
@@ -172,6 +202,8 @@ def run(small=False):
                      "ratio": t_spec / t_mem, "n": designs,
                      "note": f"{designs:.3g} designs, {designs / t_spec / 1e6:.2f} M designs/s end to end incl. "
                              "interpreter start-up, parquet chunks, designs.parquet, pareto.csv"})
+
+        rows.append(_kill_and_resume(spec_path, Path(tmp), spec, t_spec))
 
         if small:
             big_path, ref_path = _tiny_spec(tmp, 6), _tiny_spec(tmp, 2)
