@@ -15,8 +15,11 @@ settings of the battery paper's section IV.
 
 from __future__ import annotations
 
-import statistics
-import time
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 
 def _missions(n, seed=2026):
@@ -27,16 +30,6 @@ def _missions(n, seed=2026):
     rng = np.random.default_rng(seed)
     return Mission(height=rng.uniform(50.0, 600.0, n), distance=rng.uniform(10e3, 60e3, n),
                    speed=rng.uniform(10.0, 30.0, n), airframe_mass=rng.uniform(2.0, 10.0, n))
-
-
-def _median_time(fn, repeats):
-    times = []
-    result = None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        result = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), result
 
 
 def run(small=False):
@@ -64,8 +57,8 @@ def run(small=False):
         "height", "airframe_mass", "distance", "speed", "climb_speed", "acceleration", "energy_density",
         "efficiency", "min_battery_mass", "max_battery_mass")})
 
-    t_vec, vec = _median_time(lambda: battery.bisection(missions), repeats)
-    t_ipopt, ref = _median_time(lambda: battery.ipopt(first), repeats)
+    t_vec, vec = median_time(lambda: battery.bisection(missions), repeats)
+    t_ipopt, ref = median_time(lambda: battery.ipopt(first), repeats)
     dm = np.abs(vec.battery_mass[:n_solver] - ref.battery_mass)
     bounds = int(np.count_nonzero(vec.at_bound != ""))
     rows = [{
@@ -79,8 +72,8 @@ def run(small=False):
                  f"{bounds} of {n_vec} optima at a bound; {np.count_nonzero(ref.status != 'optimal') - np.count_nonzero(ref.status == 'infeasible')} IPOPT failures"),
     }]
 
-    t_eq14, eq14 = _median_time(lambda: battery.approx(missions), repeats)
-    t_qp, qp = _median_time(lambda: battery.qp(first), repeats)
+    t_eq14, eq14 = median_time(lambda: battery.approx(missions), repeats)
+    t_qp, qp = median_time(lambda: battery.qp(first), repeats)
     dq = np.abs(eq14.battery_mass[:n_solver] - qp.battery_mass)
     rows.append({
         "name": "battery-approx",

@@ -17,18 +17,11 @@ paretoset's time grows with the front size, so on the large front it is timed on
 
 from __future__ import annotations
 
-import statistics
-import time
+import sys
+from pathlib import Path
 
-
-def _median_time(fn, repeats):
-    times = []
-    result = None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        result = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), result
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 
 def _uniform(n, seed=2026):
@@ -55,14 +48,14 @@ def _rows(name, points, repeats, repeats_paretoset, note):
 
     from optim.pareto import nondominated_mask
 
-    toolkit_s, mask = _median_time(lambda: nondominated_mask(points), repeats)
+    toolkit_s, mask = median_time(lambda: nondominated_mask(points), repeats)
     baselines = [
         ("moocore", lambda: moocore.is_nondominated(points, keep_weakly=True), repeats),
         ("paretoset", lambda: paretoset(points, distinct=False), repeats_paretoset),
     ]
     rows = []
     for baseline, fn, count in baselines:
-        baseline_s, expected = _median_time(fn, count)
+        baseline_s, expected = median_time(fn, count)
         if not np.array_equal(np.asarray(expected, dtype=bool), mask):
             raise AssertionError(f"{name}: toolkit and {baseline} fronts differ")
         rows.append({

@@ -27,17 +27,13 @@ import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
+
 ROOT = Path(__file__).resolve().parents[1]
 LARGE = ROOT / "studies" / "specs" / "large.toml"
 
 
-def _median(fn, repeats):
-    times, out = [], None
-    for _ in range(repeats):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times), out
 
 
 def _scenarios(n, seed=2026):
@@ -162,11 +158,11 @@ def run(small=False):
     repeats = 3 if small else 7
     sc = _scenarios(n_sc)
     fastchain.sweep_front(cat, sc, opts)
-    t_kernel, res = _median(lambda: fastchain.sweep_front(cat, sc, opts), repeats)
+    t_kernel, res = median_time(lambda: fastchain.sweep_front(cat, sc, opts), repeats)
     n = res["designs"]
     rng = np.random.default_rng(1)
     a, b, c = rng.random(n), rng.random(n), rng.random(n)
-    t_numpy, _ = _median(lambda: a * b + c, repeats)
+    t_numpy, _ = median_time(lambda: a * b + c, repeats)
     del a, b, c
     rows = [{"name": "chain sweep (evaluation + feasibility + front) vs numpy a*b+c", "toolkit_s": t_kernel,
              "baseline": "numpy a*b+c, float64 arrays of the same length", "baseline_s": t_numpy,
@@ -176,7 +172,7 @@ def run(small=False):
 
     n_loop = 2 if small else 74
     sub = sc.block(0, n_loop)
-    t_loop, loop_front = _median(lambda: python_loop(cat, sub, opts), 1 if small else 3)
+    t_loop, loop_front = median_time(lambda: python_loop(cat, sub, opts), 1 if small else 3)
     mine = fastchain.sweep_front(cat, sub, opts)
     if set(zip(mine["scenario"].tolist(), mine["drone"].tolist(), mine["cell"].tolist())) != loop_front:
         raise AssertionError("the Python loop and the kernel disagree on the fronts")
@@ -196,7 +192,7 @@ def run(small=False):
             times.append(_sweep_child(spec_path, Path(tmp) / f"large-{k}")[0])
         t_spec = statistics.median(times)
         all_sc = sweep.chain_scenarios(spec, 0, spec.n_scenarios)[0]
-        t_mem, _ = _median(lambda: fastchain.sweep_front(cat, all_sc, sweep.chain_options(spec)), 3)
+        t_mem, _ = median_time(lambda: fastchain.sweep_front(cat, all_sc, sweep.chain_options(spec)), 3)
         rows.append({"name": f"{spec_path.name} from the spec (optim sweep, all files)", "toolkit_s": t_spec,
                      "baseline": "the kernel in memory on the same designs", "baseline_s": t_mem,
                      "ratio": t_spec / t_mem, "n": designs,
