@@ -4,7 +4,7 @@
 "n", "note"}``; times are per instance (median of several runs), ``ratio`` is
 baseline_s / toolkit_s.
 
-- ``battery-bisection``: :func:`optim.battery.bisection` (Algorithm 1 + Newton polish) over
+- ``battery-bisection``: :func:`optim.design.battery.bisection` (Algorithm 1 + Newton polish) over
   10^6 random missions (10^4 with ``small``) against CasADi/IPOPT on the exact model, one
   instance at a time, on the first 200 (10) of them; the note gives max |delta m_b|.
 - ``battery-approx``: Eq. 14 vectorised against the cvxpy/Clarabel QP of Eq. 13 per instance.
@@ -25,7 +25,7 @@ from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 def _missions(n, seed=2026):
     import numpy as np
 
-    from optim.battery import Mission
+    from optim.design.battery import Mission
 
     rng = np.random.default_rng(seed)
     return Mission(height=rng.uniform(50.0, 600.0, n), distance=rng.uniform(10e3, 60e3, n),
@@ -47,7 +47,7 @@ def run(small=False):
     """
     import numpy as np
 
-    from optim import battery
+    from optim.design import battery
 
     n_vec = 10_000 if small else 1_000_000
     n_solver = 10 if small else 200

@@ -5,7 +5,7 @@
 process), ``ratio`` is baseline_s / toolkit_s. Every library's mask is checked equal to the
 toolkit's before a row is reported.
 
-- ``pareto-uniform``: :func:`optim.pareto.nondominated_mask` on 10^7 uniform random points in
+- ``pareto-uniform``: :func:`optim.design.pareto.nondominated_mask` on 10^7 uniform random points in
   the unit square (10^5 with ``small``), seed 2026; the front has a few dozen points.
 - ``pareto-large-front``: 10^6 points (10^4) whose front is 40,000 (400) points on the convex
   curve y = (1 - x)^2, the others a random front point plus a uniform offset in [0, 0.05]^2.
@@ -46,7 +46,7 @@ def _rows(name, points, repeats, repeats_paretoset, note):
     import numpy as np
     from paretoset import paretoset
 
-    from optim.pareto import nondominated_mask
+    from optim.design.pareto import nondominated_mask
 
     toolkit_s, mask = median_time(lambda: nondominated_mask(points), repeats)
     baselines = [

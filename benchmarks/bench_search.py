@@ -8,7 +8,9 @@ from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 
 def run(small=False):
-    from optim import catalog, chain, search
+    from optim import catalog
+    from optim.model import chain
+    from optim.design import search
 
     drones, cells = catalog.drones(), catalog.cells()
     sc = search.Scenario(objective="energy", max_tjt=60 * 3600.0, resize=(0.5, 2.0), payload=0.1, exponent=1.5)

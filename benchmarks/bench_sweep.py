@@ -2,7 +2,7 @@
 
 Rows (times: median of several runs, ``time.perf_counter``, same process unless said):
 
-- ``chain sweep vs numpy a*b+c``: :func:`optim.fastchain.sweep_front` over 4,000 scenarios x 54
+- ``chain sweep vs numpy a*b+c``: :func:`optim.design.fastchain.sweep_front` over 4,000 scenarios x 54
   drones x 25 cells = 5.4e6 designs (blocks of 2^18 designs) against ``a*b+c`` on three float64
   arrays of the same length (the memory-bandwidth limit). ratio = toolkit / baseline, target <= 3.
 - ``chain sweep vs Python loop``: the same kernel against a plain Python loop (the same model
@@ -39,7 +39,7 @@ LARGE = ROOT / "studies" / "specs" / "large.toml"
 def _scenarios(n, seed=2026):
     import numpy as np
 
-    from optim import fastchain
+    from optim.design import fastchain
 
     rng = np.random.default_rng(seed)
     return fastchain.Scenarios(distance=rng.uniform(10e3, 300e3, n), payload=rng.choice([0.0, 0.1, 0.2, 0.3], n),
@@ -149,7 +149,8 @@ def _tiny_spec(folder, scenarios_per_axis):
 def run(small=False):
     import numpy as np
 
-    from optim import catalog, fastchain, sweep
+    from optim import catalog, sweep
+    from optim.design import fastchain
 
     cat = fastchain.Catalog.from_frames(catalog.drones(), catalog.cells())
     opts = fastchain.Options()

@@ -1,16 +1,13 @@
 """optim: design relay chains of small solar-recharging drones.
 
-The package is organised one module per domain:
+The package reads bottom-up, one layer importing only the layers below it:
 
-- :mod:`optim.catalog`    drone and solar-cell catalogs (schema-checked at load)
-- :mod:`optim.chain`      the datasheet chain model of [1] (range, hops, charge time, TJT, cost)
-- :mod:`optim.propulsion` rotary-wing power models of [2] (Zeng's model) and datasheet calibration
-- :mod:`optim.energy`     battery energy and the energy left for communication E_A2G of [2]
-- :mod:`optim.link`       path loss and achievable rate
-- :mod:`optim.battery`    solvers for the battery mass that maximises E_A2G
-- :mod:`optim.search`     the joint discrete/continuous design search
-- :mod:`optim.pareto`     non-dominated sets
-- :mod:`optim.sweep`      chunked, resumable design-space sweeps
+- :mod:`optim.model`   pure physics in SI units: the chain model of [1], propulsion and energy of [2],
+  links and radios, the sun, the chain-building schedule
+- :mod:`optim.design`  design questions over the catalogs: ranking, selection, battery solvers, the
+  joint search, Pareto fronts
+- :mod:`optim.sweep`   chunked, resumable design-space sweeps
+- :mod:`optim.cli`     the command line (the only place that speaks in flags and tables)
 
 References
 ----------

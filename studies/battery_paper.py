@@ -33,7 +33,9 @@ def _curves(masses):
     """Long table of Fig. 2: one row per (height, model, battery mass)."""
     import pandas as pd
 
-    from optim import energy, link, propulsion
+    from optim.model import energy
+    from optim.model import link
+    from optim.model import propulsion
 
     rows = []
     for h in HEIGHTS:
@@ -59,7 +61,7 @@ def _optima():
     """Optimum masses of Fig. 2 for every objective, model and reading."""
     import numpy as np
 
-    from optim import battery
+    from optim.design import battery
 
     mission = battery.Mission(height=np.array(HEIGHTS))
     out = {}
@@ -74,7 +76,8 @@ def _fig3_table(small):
     import numpy as np
     import pandas as pd
 
-    from optim import battery, energy
+    from optim.design import battery
+    from optim.model import energy
 
     n = 15 if small else 60
     rows = []
@@ -192,7 +195,8 @@ def _plot_fig3(table, path):
 def _comparison(optima):
     import numpy as np
 
-    from optim import battery, energy
+    from optim.design import battery
+    from optim.model import energy
 
     def om(objective, units, method, i):
         return float(optima[(objective, units, method)].battery_mass[i])

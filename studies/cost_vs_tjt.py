@@ -74,7 +74,7 @@ def best_per_drone(designs):
         hops [-], tjt_h [h], cost_usd [USD], e_a2g_J [J], on_front [-] (non-dominated in
         (min tjt_h, min cost_usd) among these rows), sorted by scenario and TJT [-].
     """
-    from optim.pareto import nondominated_mask
+    from optim.design.pareto import nondominated_mask
 
     ok = designs[designs["feasible"] & designs["cost_usd"].notna()]
     ok = ok.sort_values(["scenario_id", "drone", "tjt_h", "cost_usd", "cell_id", "hops"], kind="mergesort")

@@ -1,6 +1,6 @@
 """Study: does the simulated chain-building protocol of [1] (Fig. 2) reproduce Eq. 3?
 
-Compares the discrete-event makespan of :func:`optim.simulate.simulate_chain` with Eq. 3 of [1],
+Compares the discrete-event makespan of :func:`optim.model.schedule.simulate_chain` with Eq. 3 of [1],
 TJT = D / v + (n - 1) t_c, over the whole drone catalog at D = 100 km (cell 25, constant sun) with
 no airspace limit and with one drone airborne (K = 1, the paper's assumption), and over a grid of
 chain lengths for a few drones; then ranks the catalog under the real sun of northern Norway in
@@ -32,7 +32,7 @@ def _dawn(site, day):
     import numpy as np
     import pandas as pd
 
-    from optim import solar
+    from optim.model import solar
 
     times = pd.date_range(pd.Timestamp(day, tz="UTC"), periods=1441, freq="1min")
     sky = solar.clear_sky_irradiance(site, times)
@@ -61,9 +61,11 @@ def main(out=None, small=False):
     import numpy as np
     import pandas as pd
 
-    from optim import catalog, chain, solar
+    from optim import catalog
+    from optim.model import chain
+    from optim.model import solar
     from optim.io import save_figure, write_csv, write_text
-    from optim.simulate import gantt_chart, journey_time, simulate_chain, single_airborne_makespan
+    from optim.model.schedule import gantt_chart, journey_time, simulate_chain, single_airborne_makespan
 
     out = pathlib.Path(out) if out is not None else OUT
     drones = catalog.load_drones()

@@ -41,7 +41,7 @@ def rankings(drones, cell):
     """Flight-only, landed-relay and hovering-relay rankings side by side (one row per drone)."""
     import pandas as pd
 
-    from optim.ranking import rank_drones
+    from optim.design.ranking import rank_drones
 
     cases = {
         "flight": rank_drones(drones, cell, D, hops=HOPS),
@@ -74,7 +74,7 @@ def link_ranges():
     """Radio range of each model, placement and module (the horizon caps landed free space)."""
     import pandas as pd
 
-    from optim import link
+    from optim.model import link
 
     rows = []
     for key in link.RADIO_MODULES:
@@ -149,7 +149,8 @@ def main(out=None, small=False):
     pathlib.Path
         The output folder [-].
     """
-    from optim import catalog, io, link
+    from optim import catalog, io
+    from optim.model import link
 
     out = Path(out) if out is not None else HERE / "output" / "radio_links"
     drones, cells = catalog.drones(), catalog.cells()

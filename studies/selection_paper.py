@@ -42,7 +42,7 @@ def table3(drones, cell):
     import numpy as np
     import pandas as pd
 
-    from optim.ranking import rank_drones
+    from optim.design.ranking import rank_drones
 
     paper = rank_drones(drones, cell, D, hops="paper")
     paper = paper[paper["status"] != "skipped"].reset_index(drop=True)
@@ -93,7 +93,7 @@ def _with_mass_rows(rank_frame, table, quantities):
 
 def tables_4_to_7(drones, cell):
     """Tables 4-5 (no payload, Table 3's rule) and 6-7 (0.2 kg, Eq. 2 with the speed reading)."""
-    from optim.ranking import rank_drones
+    from optim.design.ranking import rank_drones
 
     mass = drones.set_index("model")["mass"]
     base = rank_drones(drones, cell, D, hops="paper")
@@ -130,7 +130,7 @@ def tables_8_9(drones, cell):
     """Tables 8 and 9: n (Eq. 2 / Eq. 10), c0 and c = n c0 (Eq. 11)."""
     import pandas as pd
 
-    from optim.ranking import rank_drones
+    from optim.design.ranking import rank_drones
 
     pub = published()
     price = drones.set_index("model")["price_usd"]
@@ -155,7 +155,7 @@ def section4_examples(drones):
     """The 100 km reduced to 71, 33 and 15 km by 0.2 kg (Section 4 of [1], Eq. 9)."""
     import pandas as pd
 
-    from optim.chain import range_reduction
+    from optim.model.chain import range_reduction
 
     pub = published()
     sel = pub[pub["table"] == "section4"]
@@ -178,7 +178,7 @@ def figure5(drones, cells, path):
     from matplotlib.colors import LogNorm
 
     from optim import io
-    from optim.chain import chain_grid
+    from optim.model.chain import chain_grid
 
     grid = chain_grid(drones, cells, D, hops="paper")
     ok = grid[grid["status"] == "ok"]
@@ -205,7 +205,7 @@ def figure10(path):
     import numpy as np
 
     from optim import io
-    from optim.chain import range_reduction
+    from optim.model.chain import range_reduction
 
     ratio = np.linspace(0.0, 2.0, 401)
     fig, ax = plt.subplots(figsize=(6.5, 4.2), layout="constrained")
@@ -240,7 +240,7 @@ def main(out=None, small=False):
         The output folder.
     """
     from optim import catalog, io
-    from optim.ranking import best_cell
+    from optim.design.ranking import best_cell
 
     out = Path(out) if out is not None else HERE / "output" / "selection_paper"
     drones, cells = catalog.drones(), catalog.cells()

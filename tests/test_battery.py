@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from optim import battery as b
-from optim import energy as en
+from optim.design import battery as b
+from optim.model import energy as en
 from optim.errors import InputError
 
 
@@ -78,7 +78,8 @@ def test_ratio_objectives_agree_with_ipopt(random_missions, objective, units):
     assert feasible.sum() > 100
     assert np.abs(ours.battery_mass - ref.battery_mass)[feasible].max() <= 1e-6
     # the value is the objective at the mass, and neighbouring masses are not better
-    from optim import link, propulsion
+    from optim.model import link
+    from optim.model import propulsion
 
     def objective_at(m):
         e = en.available_energy(m, **sub.energy_kwargs())
@@ -215,7 +216,7 @@ def test_solver_helpers_record_failures():
     import casadi as ca
     import cvxpy as cp
 
-    from optim.solvers import ipopt_solver, solve_cvxpy, solve_nlp
+    from optim.design.solvers import ipopt_solver, solve_cvxpy, solve_nlp
 
     x = ca.SX.sym("x")
     s = ipopt_solver(x, (x - 3) ** 4 + ca.exp(x), options={"ipopt.max_iter": 1})

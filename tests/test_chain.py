@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from optim import chain
-from optim.ranking import best_cell, rank_drones
+from optim.model import chain
+from optim.design.ranking import best_cell, rank_drones
 
 D = 100e3
 

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from optim import battery as b
+from optim.design import battery as b
 
 
 def test_default_json_matches_library(cli):

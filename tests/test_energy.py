@@ -5,9 +5,9 @@ import itertools
 import numpy as np
 import pytest
 
-from optim import energy as en
-from optim import propulsion as pr
-from optim.battery import casadi_available_energy
+from optim.model import energy as en
+from optim.model import propulsion as pr
+from optim.design.battery import casadi_available_energy
 
 G = 9.8
 ED = 150 * 3600.0

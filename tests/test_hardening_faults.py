@@ -28,7 +28,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from optim import search, sweep
+from optim import sweep
+from optim.design import search
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEC = """[grid]

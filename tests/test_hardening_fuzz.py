@@ -11,7 +11,8 @@ import math
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from optim import catalog, propulsion, sweep
+from optim import catalog, sweep
+from optim.model import propulsion
 from optim.errors import InputError
 
 SETTINGS = dict(deadline=None, derandomize=True,

@@ -15,8 +15,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from optim import battery, catalog, chain, energy, search
-from optim.pareto import nondominated_mask
+from optim import catalog
+from optim.design import battery
+from optim.model import chain
+from optim.model import energy
+from optim.design import search
+from optim.design.pareto import nondominated_mask
 
 DRONES = catalog.load_drones()
 CELLS = catalog.load_cells()

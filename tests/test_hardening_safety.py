@@ -15,7 +15,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from optim import catalog, propulsion, sweep
+from optim import catalog, sweep
+from optim.model import propulsion
 from optim.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[1]

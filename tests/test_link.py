@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from optim import link
+from optim.model import link
 
 
 def test_path_loss_by_hand_suburban_theta0():

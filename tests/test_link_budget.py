@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from optim import link
+from optim.model import link
 from optim.errors import InputError
 
 C = 299_792_458.0

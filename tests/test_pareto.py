@@ -1,4 +1,4 @@
-"""Tests of optim.pareto against a brute force, against moocore, and by properties."""
+"""Tests of optim.design.pareto against a brute force, against moocore, and by properties."""
 
 import itertools
 
@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from optim.pareto import merge_fronts, nondominated_mask, pareto_front
+from optim.design.pareto import merge_fronts, nondominated_mask, pareto_front
 
 
 def _minimisation_form(points, sense):

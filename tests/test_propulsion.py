@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from optim import propulsion as pr
+from optim.model import propulsion as pr
 from optim.errors import InputError
 
 G = 9.8
@@ -75,7 +75,7 @@ def test_load_rotorcraft_errors(tmp_path):
     bad.write_text('catalog = "rotorcraft"\nversion = "1"\n[x]\nairframe_mass_kg = 1.0\nsource = "s"\n')
     with pytest.raises(InputError, match=r"\[x\] missing key\(s\) air_density_kg_m3"):
         pr.load_rotorcraft(bad)
-    text = (pr.load_rotorcraft.__globals__["Path"](pr.__file__).parent.parent / "catalogs" / "rotorcraft.toml").read_text()
+    text = (__import__("optim.catalog").catalog.catalog_dir() / "rotorcraft.toml").read_text()
     bad.write_text(text.replace("rotor_radius_m = 0.4", "rotor_radius_m = -0.4"))
     with pytest.raises(InputError, match="rotor_radius_m: -0.4 is out of range"):
         pr.load_rotorcraft(bad)

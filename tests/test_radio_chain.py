@@ -5,8 +5,9 @@ import json
 import numpy as np
 import pytest
 
-from optim import chain, link
-from optim.ranking import best_cell, rank_drones
+from optim.model import chain
+from optim.model import link
+from optim.design.ranking import best_cell, rank_drones
 
 
 def _exact_ceil(distance_km, hop_km):
@@ -47,7 +48,7 @@ def test_rank_radio_range_5km_gives_eq2_and_eq3(cli, drones):
 def test_radio_off_leaves_the_ranking_unchanged(cli, drones, cells):
     cell = best_cell(cells)
     base = rank_drones(drones, cell, 100e3)
-    assert list(base.columns) == list(__import__("optim.ranking").ranking.RANK_COLUMNS)
+    assert list(base.columns) == list(__import__("optim.design.ranking").design.ranking.RANK_COLUMNS)
     assert set(base["hop_limit"]) == {"flight"}
     far = rank_drones(drones, cell, 100e3, max_hop_length=1e9)
     cols = [c for c in base.columns if c != "hop_limit"]
@@ -109,7 +110,8 @@ def test_hovering_relays_longer_hops_and_endurance(drones, cells):
 
 
 def test_hover_endurance_and_rotor_power():
-    from optim import propulsion, relay
+    from optim.model import propulsion
+    from optim.model import relay
 
     assert float(relay.hover_endurance(3600.0, 10.0)) == 360.0
     assert float(relay.hover_endurance(3600.0, 10.0 - 10 ** -0.6, 24.0)) == pytest.approx(360.0, rel=1e-12)

@@ -6,8 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from optim import chain, search
-from optim.ranking import best_cell, rank_drones
+from optim.model import chain
+from optim.design import search
+from optim.design.ranking import best_cell, rank_drones
 
 
 def test_objective_tjt_gives_table3_winner(drones, cells):
@@ -54,8 +55,8 @@ def test_resize_with_tjt_limit_sits_on_the_limit(drones, cells):
 
 def test_interior_optimum_of_the_reference_uav_has_zero_derivative(drones, cells):
     """Zeng's rotor entry: the one-way E_A2G is strictly concave, its optimum is interior."""
-    from optim import energy
-    from optim.propulsion import reference_uav
+    from optim.model import energy
+    from optim.model.propulsion import reference_uav
 
     uav = reference_uav()
     sc = search.Scenario(distance=80e3, objective="energy", max_tjt=5000 * 3600.0, max_hops=1, height=100.0)
@@ -111,7 +112,7 @@ def _random_instances(drones, cells, count, seed, objective=None):
 
 
 def _independent_energy(mb, d, sc, n):
-    """E_A2G re-derived from the model contract, not from optim.node."""
+    """E_A2G re-derived from the model contract, not from optim.model.node."""
     stock = d["battery_energy"] / sc.energy_density
     mass = d["mass"] + sc.payload + (mb - stock)
     power = d["battery_energy"] / d["flight_time"] * (mass / d["mass"]) ** sc.exponent
@@ -166,7 +167,7 @@ def test_inner_battery_solve_equals_ipopt(drones, cells):
     """The inner 1-D solve equals CasADi/IPOPT on the same problem to 1e-6 kg."""
     import casadi
 
-    from optim.solvers import ipopt_solver, solve_nlp
+    from optim.design.solvers import ipopt_solver, solve_nlp
 
     x = casadi.SX.sym("mb")
     par = casadi.SX.sym("p", 9)
@@ -237,7 +238,7 @@ def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
     """Exhaustive IPOPT over every discrete choice (drone x cell x n) finds the search's optimum."""
     import casadi
 
-    from optim.solvers import ipopt_solver, solve_nlp
+    from optim.design.solvers import ipopt_solver, solve_nlp
 
     x = casadi.SX.sym("mb")
     par = casadi.SX.sym("p", 9)

@@ -6,7 +6,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from optim import catalog, chain, simulate, solar
+from optim import catalog
+from optim.model import chain
+from optim.model import schedule as simulate
+from optim.model import solar
 from optim.errors import InputError
 
 

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from optim import solar
+from optim.model import solar
 from optim.errors import InputError
 
 CELL25 = 0.25 / 15.21e-4  # W/m^2 at 1000 W/m^2 (seed note 1)

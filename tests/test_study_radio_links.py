@@ -16,7 +16,7 @@ def _load(root):
 
 
 def test_study_writes_its_outputs_only_in_its_folder(root, tmp_path):
-    from optim import link
+    from optim.model import link
 
     out = _load(root).main(out=tmp_path / "rl", small=True)
     names = {p.name for p in out.iterdir()}

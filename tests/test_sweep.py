@@ -50,7 +50,7 @@ def test_row_count_is_the_sum_of_evaluated_designs(clean, spec):
     assert len(designs) == expected == manifest["counts"]["designs_rows"]
     assert list(designs["scenario_id"].unique()) == list(range(spec.n_scenarios))
     assert designs["design_id"].is_unique
-    assert list(designs.columns) == list(sweep.SWEEP_COLUMNS) + list(__import__("optim.search").search.DESIGN_COLUMNS)
+    assert list(designs.columns) == list(sweep.SWEEP_COLUMNS) + list(__import__("optim.design.search").design.search.DESIGN_COLUMNS)
 
 
 def _dominates(a, b):

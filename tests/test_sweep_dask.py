@@ -8,9 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from optim import chain, fastchain, sweep
+from optim import sweep
+from optim.model import chain
+from optim.design import fastchain
 from optim.errors import InputError
-from optim.pareto import nondominated_mask
+from optim.design.pareto import nondominated_mask
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "studies" / "specs" / "small.toml"

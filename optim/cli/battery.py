@@ -16,7 +16,7 @@ HELP = "optimum battery mass for E_A2G, hover time or throughput (battery-weight
 
 
 def register(subparsers):
-    from optim.commands._common import add_format
+    from optim.cli._common import add_format
 
     p = subparsers.add_parser(
         "battery", help=HELP, description=HELP + ". Masses in kg, heights in m, distance in km.",
@@ -92,8 +92,11 @@ def run(args):
     import numpy as np
     import pandas as pd
 
-    from optim import battery, energy, link, propulsion
-    from optim.report import emit
+    from optim.design import battery
+    from optim.model import energy
+    from optim.model import link
+    from optim.model import propulsion
+    from optim.cli.tables import emit
 
     heights = np.asarray(args.height, dtype=float)
     mission = battery.Mission(

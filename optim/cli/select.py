@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from optim.commands._common import add_catalogs, non_negative, positive
+from optim.cli._common import add_catalogs, non_negative, positive
 
 
 def register(sub):
@@ -25,8 +25,9 @@ def register(sub):
 
 
 def run(args):
-    from optim import catalog, report
-    from optim.ranking import select
+    from optim import catalog
+    from optim.cli import tables as report
+    from optim.design.ranking import select
 
     result = select(
         catalog.drones(args.drones), catalog.cells(args.cells), args.distance * 1e3, args.payload,

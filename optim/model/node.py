@@ -13,7 +13,7 @@ Two propulsion models (``../shared/MODEL.md`` §3):
     scales with its mass from there: E_b(m_b) = E_0 m_b / m_b0. A climb to height H costs
     ``P(m) H / V_v + m g H`` (hover-power proxy during the climb time plus potential energy).
 ``rotor`` (entries with rotor parameters, e.g. the battery paper's reference UAV)
-    Zeng's rotary-wing model and the vertical profile of [2] (:mod:`optim.energy`), with
+    Zeng's rotary-wing model and the vertical profile of [2] (:mod:`optim.model.energy`), with
     E_b(m_b) = rho_e m_b eta_DC (Eq. 1 of [2]).
 
 Mission profiles: ``chain-hop`` (one way: the energy left on arrival after one hop is E_A2G) and

@@ -11,7 +11,7 @@ Methods:
 
 - :func:`bisection`: Algorithm 1 of [1] vectorised over arrays of missions, with the
   paper's bound rule, followed by a safeguarded Newton polish (default) on the analytic
-  derivatives of :mod:`optim.energy`.
+  derivatives of :mod:`optim.model.energy`.
 - :func:`approx`: Eq. 14 clipped to the bounds (the quadratic model Eq. 13).
 - :func:`ipopt`: CasADi + IPOPT on the exact model, one instance at a time.
 - :func:`qp`: cvxpy + Clarabel on the quadratic model Eq. 13, built once with parameters
@@ -45,9 +45,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from optim import energy as _energy
+from optim.model import energy as _energy
 from optim.errors import InputError, check_positive
-from optim.propulsion import GRAVITY, Rotor
+from optim.model.propulsion import GRAVITY, Rotor
 
 OBJECTIVES = ("energy", "hover-time", "throughput")
 METHODS = ("bisection", "approx", "ipopt", "qp")
@@ -85,7 +85,7 @@ class Mission:
     rotor : Rotor
         Rotor parameters ([2], Table I by default) [-].
     profile : {"round-trip", "one-way"}
-        Mission profile (see :mod:`optim.energy`) [-].
+        Mission profile (see :mod:`optim.model.energy`) [-].
     gravity : float
         Gravitational acceleration g [m/s^2].
 
@@ -146,14 +146,14 @@ class Mission:
         return self.height.size
 
     def energy_kwargs(self):
-        """Keyword arguments of :func:`optim.energy.available_energy` (without ``battery_mass``) [-]."""
+        """Keyword arguments of :func:`optim.model.energy.available_energy` (without ``battery_mass``) [-]."""
         return dict(height=self.height, airframe_mass=self.airframe_mass, distance=self.distance,
                     speed=self.speed, climb_speed=self.climb_speed, acceleration=self.acceleration,
                     energy_density=self.energy_density, efficiency=self.efficiency, rotor=self.rotor,
                     profile=self.profile, gravity=self.gravity)
 
     def quadratic_kwargs(self):
-        """Keyword arguments of :func:`optim.energy.quadratic_coefficients` [-]."""
+        """Keyword arguments of :func:`optim.model.energy.quadratic_coefficients` [-]."""
         kw = self.energy_kwargs()
         del kw["acceleration"]
         return kw
@@ -235,7 +235,7 @@ class BatteryOptimum:
 class _ExactModel:
     """E_A2G of [1], Eq. 7 and its first two derivatives, evaluated with precomputed constants.
 
-    Same formulas as :func:`optim.energy.available_energy_with_derivatives` (a test checks
+    Same formulas as :func:`optim.model.energy.available_energy_with_derivatives` (a test checks
     they agree), arranged so that each evaluation costs a few square roots and two logarithms.
     """
 
@@ -361,7 +361,7 @@ def _flat(mission):
 
 def _objective_constants(mission, objective, link, units):
     """(c, s): objective = s E / (c + P(0)) for the ratio objectives (flat arrays)."""
-    from optim import link as _link
+    from optim.model import link as _link
 
     n = mission.size
     if objective in ("energy", "hover-time"):
@@ -576,7 +576,7 @@ def bisection(mission, *, objective="energy", link=None, units="si", tolerance=1
         Problem parameters (arrays broadcast to many instances) [-].
     objective : {"energy", "hover-time", "throughput"}
         What to maximise [-].
-    link : optim.link.LinkParameters, optional
+    link : optim.model.link.LinkParameters, optional
         Radio settings for the throughput objective [-].
     units : {"si", "paper"}
         Reading of the transmit-power term of Eq. 5 [-].
@@ -612,13 +612,13 @@ def approx(mission, *, objective="energy", link=None, units="si", printed_second
     objective : {"energy", "hover-time", "throughput"}
         What to maximise; the ratio objectives use the quadratic E_A2G of Eq. 13 with the
         exact P(0) and the bracketed root of :func:`bisection` [-].
-    link : optim.link.LinkParameters, optional
+    link : optim.model.link.LinkParameters, optional
         Radio settings [-].
     units : {"si", "paper"}
         Reading of Eq. 5 [-].
     printed_second_derivative : bool
         Use h''(0) as printed in [1] (sign error, see
-        :func:`optim.energy.vertical_energy_taylor`) [-].
+        :func:`optim.model.energy.vertical_energy_taylor`) [-].
 
     Returns
     -------
@@ -652,7 +652,7 @@ def casadi_available_energy(battery_mass, height, airframe_mass, distance, speed
     ----------
     battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
 energy_density, efficiency : casadi.SX or float
-        As in :func:`optim.energy.available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -].
+        As in :func:`optim.model.energy.available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -].
     rotor : Rotor, optional
         Rotor parameters [-].
     profile : {"round-trip", "one-way"}
@@ -698,7 +698,7 @@ class _IpoptProblem:
     def __init__(self, mission, objective, tolerance):
         import casadi as ca
 
-        from optim.solvers import ipopt_solver
+        from optim.design.solvers import ipopt_solver
 
         mb = ca.SX.sym("battery_mass")
         p = ca.SX.sym("p", 10)
@@ -729,7 +729,7 @@ def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12
         Problem parameters [-].
     objective : {"energy", "hover-time", "throughput"}
         What to maximise; the ratio objectives are maximised directly over [L_m, R_m] [-].
-    link : optim.link.LinkParameters, optional
+    link : optim.model.link.LinkParameters, optional
         Radio settings [-].
     units : {"si", "paper"}
         Reading of Eq. 5 [-].
@@ -742,7 +742,7 @@ def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12
         With ``method="ipopt"``; a failed solve gives NaN and IPOPT's return status.
         ``at_bound`` marks solutions within 1e-7 kg of a bound.
     """
-    from optim.solvers import solve_nlp
+    from optim.design.solvers import solve_nlp
 
     _check(objective, units)
     problem = _IpoptProblem(mission, objective, tolerance)
@@ -808,7 +808,7 @@ def qp(mission):
     q = -c2 / S >= 0 and l = c1 / S (S = -2 c2 > 0 normalises the coefficients), is built once
     with :class:`cvxpy.Parameter` objects (DPP) and re-solved for each instance.
     """
-    from optim.solvers import solve_cvxpy
+    from optim.design.solvers import solve_cvxpy
 
     c2, c1, c0 = (c.ravel() for c in _energy.quadratic_coefficients(**mission.quadratic_kwargs()))
     qp_problem = _QpProblem()
@@ -852,7 +852,7 @@ def optimise(mission, *, method="bisection", objective="energy", link=None, unit
         Method [-].
     objective : {"energy", "hover-time", "throughput"}
         What to maximise (``qp`` supports ``"energy"`` only) [-].
-    link : optim.link.LinkParameters, optional
+    link : optim.model.link.LinkParameters, optional
         Radio settings [-].
     units : {"si", "paper"}
         Reading of Eq. 5 [-].
@@ -976,7 +976,7 @@ def gp(required_energy, mission):
     mass reaches E_req >= 0. A lower bound L_m = 0 is replaced by 1e-9 kg (a GP variable is
     positive).
     """
-    from optim.solvers import solve_cvxpy
+    from optim.design.solvers import solve_cvxpy
 
     req = np.asarray(required_energy, dtype=float)
     mission = mission.broadcast(np.broadcast_shapes(req.shape, mission.shape))

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from optim.commands._common import add_catalogs, add_format, fraction, non_negative, positive
+from optim.cli._common import add_catalogs, add_format, fraction, non_negative, positive
 
 
 def register(sub):
@@ -60,7 +60,7 @@ _RADIO_OVERRIDES = (("fade_margin_db", "fade_margin_dB", 1.0), ("required_snr_db
 
 
 def radio_options(args):
-    """Keyword arguments of :func:`optim.ranking.rank_drones` for the radio options [-]."""
+    """Keyword arguments of :func:`optim.design.ranking.rank_drones` for the radio options [-]."""
     import dataclasses
 
     from optim.errors import InputError
@@ -73,7 +73,7 @@ def radio_options(args):
             raise InputError(f"--{given[0].replace('_', '-')} applies to the link budget: add --radio MODULE|default")
         return {"max_hop_length": None if args.radio_range_km is None else args.radio_range_km * 1e3,
                 "relay": args.relay, "hover_height": args.hover_height or 100.0}
-    from optim import link
+    from optim.model import link
 
     radio = link.radio_module(args.radio)
     changes = {field: getattr(args, name) * scale for name, field, scale in _RADIO_OVERRIDES
@@ -88,8 +88,9 @@ def radio_options(args):
 
 
 def run(args):
-    from optim import catalog, report
-    from optim.ranking import best_cell, rank_drones
+    from optim import catalog
+    from optim.cli import tables as report
+    from optim.design.ranking import best_cell, rank_drones
 
     drones = catalog.drones(args.drones)
     cells = catalog.cells(args.cells)

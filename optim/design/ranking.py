@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from optim import chain
+from optim.model import chain
 from optim.errors import InputError
 
 #: Columns of :func:`rank_drones` (units in the names; see the README).
@@ -68,19 +68,19 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     sort : {"tjt", "cost"}
         Ranking key; feasible drones first, drones with an unknown key last.
     hops, payload_model : str
-        Named rules of :mod:`optim.chain`.
+        Named rules of :mod:`optim.model.chain`.
     panel_area : float
         Panel area [m^2].
     charging_system_cost : float
         Charging system per drone [USD].
     max_hop_length : float, optional
         Fixed radio range bounding the hop length [m].
-    radio : optim.link.RadioParameters or str, optional
+    radio : optim.model.link.RadioParameters or str, optional
         Radio whose link budget bounds the hop length; None (default) for none [-].
     relay, antenna_height, hover_height, relay_factor, link_model
         Relay placement ``"ground"``/``"hover"`` [-], antenna height of landed nodes [m],
         height of hovering relays [m], half-duplex relay factor [-] and path-loss model [-]
-        (see :func:`optim.chain.chain_grid`).
+        (see :func:`optim.model.chain.chain_grid`).
 
     Returns
     -------
@@ -218,7 +218,7 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
     budget : float, optional
         Budget for the chain [USD].
     hops, payload_model : str
-        Named rules of :mod:`optim.chain`.
+        Named rules of :mod:`optim.model.chain`.
     charging_system_cost : float
         Charging system per drone [USD].
 

@@ -39,9 +39,9 @@ executed)::
     chunk_size = 8              # scenarios per chunk (integer >= 1)
     kernel = "search"           # search | chain (see below)
 
-Kernels. ``search`` (default) evaluates each scenario with :func:`optim.search.evaluate` (battery
+Kernels. ``search`` (default) evaluates each scenario with :func:`optim.design.search.evaluate` (battery
 optimum, every hop count; the model options above). ``chain`` is the closed-form chain model of
-the selection paper, vectorised in :mod:`optim.fastchain`: stock batteries, one design per
+the selection paper, vectorised in :mod:`optim.design.fastchain`: stock batteries, one design per
 (scenario, drone, cell) with the smallest hop count, model options ``hops``,
 ``charging_cost_usd``, ``irradiance_ratio``, ``max_hops`` and ``radio_range_km`` only, no
 ``min_energy_kJ`` axis, up to :data:`MAX_CHAIN_SCENARIOS` scenarios. Its ``designs.parquet``
@@ -124,7 +124,7 @@ CATALOG_KEYS = ("drones", "cells", "drone_ids", "cell_ids")
 RUN_KEYS = ("chunk_size", "kernel")
 TABLES = {"grid": tuple(AXES), "model": MODEL_KEYS, "catalogs": CATALOG_KEYS, "run": RUN_KEYS}
 
-#: Columns of designs.parquet: the scenario, then :data:`optim.search.DESIGN_COLUMNS`.
+#: Columns of designs.parquet: the scenario, then :data:`optim.design.search.DESIGN_COLUMNS`.
 SWEEP_COLUMNS = {
     "scenario_id": "[-] position in the product of the grids",
     "design_id": "[-] stable id: s<scenario>-d<drone>-c<cell>-a<panel cm2>-n<hops> ('' for a failed scenario)",
@@ -154,7 +154,7 @@ class Spec:
     grid : dict
         Axis name -> tuple of values in the spec's units (None: no limit) [-].
     model : dict
-        Options of :class:`optim.search.Scenario` shared by every scenario (SI) [-].
+        Options of :class:`optim.design.search.Scenario` shared by every scenario (SI) [-].
     drones_path, cells_path : str or None
         Catalog files (None: bundled) [-].
     drone_ids, cell_ids : tuple of int or None
@@ -202,7 +202,7 @@ class Spec:
         return [dict(zip(axes, combo)) for combo in itertools.product(*(self.grid[a] for a in axes))]
 
     def scenario(self, values):
-        """The :class:`optim.search.Scenario` of one grid point.
+        """The :class:`optim.design.search.Scenario` of one grid point.
 
         Parameters
         ----------
@@ -211,10 +211,10 @@ class Spec:
 
         Returns
         -------
-        optim.search.Scenario
+        optim.design.search.Scenario
             The question, SI units [-].
         """
-        from optim.search import Scenario
+        from optim.design.search import Scenario
 
         kw = dict(self.model)
         for axis, value in values.items():
@@ -308,7 +308,10 @@ def load_spec(path):
         table or key, wrong type, empty grid, out-of-range value, LO > HI, too many scenarios,
         a missing catalog file, catalog ids not in the catalog.
     """
-    from optim import catalog, chain, node, search
+    from optim import catalog
+    from optim.model import chain
+    from optim.model import node
+    from optim.design import search
 
     path = Path(path)
     try:
@@ -518,7 +521,7 @@ def _catalogs(spec):
 def _schema():
     import pyarrow as pa
 
-    from optim.search import DESIGN_COLUMNS
+    from optim.design.search import DESIGN_COLUMNS
 
     types = {"scenario_id": pa.int64(), "design_id": pa.string(), "distance_km": pa.float64(),
              "payload_kg": pa.float64(), "max_tjt_h": pa.float64(), "budget_usd": pa.float64(),
@@ -532,7 +535,7 @@ def _schema():
 
 
 def _columns():
-    from optim.search import DESIGN_COLUMNS
+    from optim.design.search import DESIGN_COLUMNS
 
     return list(SWEEP_COLUMNS) + list(DESIGN_COLUMNS)
 
@@ -584,13 +587,13 @@ def evaluate_scenario(spec, scenario_id, drones=None, cells=None):
     Returns
     -------
     pandas.DataFrame
-        :data:`SWEEP_COLUMNS` + :data:`optim.search.DESIGN_COLUMNS`. A scenario that cannot be
+        :data:`SWEEP_COLUMNS` + :data:`optim.design.search.DESIGN_COLUMNS`. A scenario that cannot be
         evaluated is one row with ``status`` error | failed | empty and the message in
         ``reason`` [-].
     """
     import pandas as pd
 
-    from optim import search
+    from optim.design import search
 
     if drones is None or cells is None:
         drones, cells = _catalogs(spec)
@@ -632,7 +635,7 @@ def scenario_fronts(designs):
     """
     import pandas as pd
 
-    from optim.pareto import pareto_front
+    from optim.design.pareto import pareto_front
 
     ok = designs[designs["feasible"] & designs["cost_usd"].notna()]
     parts = []
@@ -738,7 +741,7 @@ def _chain_front_schema():
 
 
 def chain_scenarios(spec, first, stop):
-    """The scenarios ``first`` to ``stop - 1`` of a spec as :class:`optim.fastchain.Scenarios` (SI).
+    """The scenarios ``first`` to ``stop - 1`` of a spec as :class:`optim.design.fastchain.Scenarios` (SI).
 
     Parameters
     ----------
@@ -750,12 +753,12 @@ def chain_scenarios(spec, first, stop):
     Returns
     -------
     tuple
-        (optim.fastchain.Scenarios, dict axis -> numpy.ndarray of the spec values, NaN for
+        (optim.design.fastchain.Scenarios, dict axis -> numpy.ndarray of the spec values, NaN for
         no limit) [-].
     """
     import numpy as np
 
-    from optim import fastchain
+    from optim.design import fastchain
 
     index = np.unravel_index(np.arange(first, stop), spec.shape)
     values = {}
@@ -771,8 +774,8 @@ def chain_scenarios(spec, first, stop):
 
 
 def chain_options(spec):
-    """:class:`optim.fastchain.Options` of a spec's model [-]."""
-    from optim import fastchain
+    """:class:`optim.design.fastchain.Options` of a spec's model [-]."""
+    from optim.design import fastchain
 
     keys = {"hops_rule", "charging_system_cost", "irradiance_ratio", "max_hops", "radio_range"}
     return fastchain.Options(**{k: v for k, v in spec.model.items() if k in keys})
@@ -797,7 +800,7 @@ def run_chain_chunk(spec, chunk_index):
     import numpy as np
     import pyarrow as pa
 
-    from optim import fastchain
+    from optim.design import fastchain
 
     drones, cells = _catalogs(spec)
     cat = fastchain.Catalog.from_frames(drones, cells)
@@ -882,7 +885,7 @@ def merge_chain(fronts):
 
 
 def merge(fronts):
-    """Reduce chunk fronts into the sweep's fronts with :func:`optim.pareto.merge_fronts`.
+    """Reduce chunk fronts into the sweep's fronts with :func:`optim.design.pareto.merge_fronts`.
 
     Parameters
     ----------
@@ -896,7 +899,7 @@ def merge(fronts):
     """
     import pandas as pd
 
-    from optim.pareto import merge_fronts
+    from optim.design.pareto import merge_fronts
 
     union = pd.concat(fronts, ignore_index=True)
     parts = [union.iloc[:0]]
@@ -1351,7 +1354,7 @@ def paper_designs(payload_kg, model=None, drones=None, cells=None):
     payload_kg : float
         0 (Table 8) or 0.2 (Table 9) [kg].
     model : dict, optional
-        Options of :class:`optim.search.Scenario` (as ``Spec.model``) [-].
+        Options of :class:`optim.design.search.Scenario` (as ``Spec.model``) [-].
     drones, cells : pandas.DataFrame, optional
         Catalogs (bundled by default) [-].
 
@@ -1363,7 +1366,8 @@ def paper_designs(payload_kg, model=None, drones=None, cells=None):
     """
     import pandas as pd
 
-    from optim import catalog, search
+    from optim import catalog
+    from optim.design import search
 
     rows = [r for r in PAPER_DESIGNS if abs(r[1] - payload_kg) < 1e-12]
     if not rows:

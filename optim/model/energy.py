@@ -16,7 +16,7 @@ m = m0 + m_b; derivatives with respect to m_b equal those with respect to m.
 
 Validity: the vertical profile needs 0 < a < g (the deceleration thrust m(g - a) must stay
 positive) and H >= V_v^2 / a (room for the acceleration and deceleration phases). The
-functions compute the formulas as given; :class:`optim.battery.Mission` checks the domain.
+functions compute the formulas as given; :class:`optim.design.battery.Mission` checks the domain.
 
 References
 ----------
@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from optim.propulsion import (
+from optim.model.propulsion import (
     GRAVITY,
     Rotor,
     blade_profile_power,
@@ -226,7 +226,7 @@ def vertical_energy_quadrature(mass, height, climb_speed=4.0, acceleration=2.0, 
     .. math:: \\int_0^{V_v/a} P_v(a t, a)\\,dt + P_v(V_v, 0)\\left(\\frac{H}{V_v}-\\frac{V_v}{a}\\right)
               + \\int_0^{V_v/a} P_v(V_v - a t, -a)\\,dt
 
-    evaluating :func:`optim.propulsion.vertical_flight_power` at the nodes; the cruise phase
+    evaluating :func:`optim.model.propulsion.vertical_flight_power` at the nodes; the cruise phase
     uses the same rule over its duration. The integrands are analytic on the intervals, so
     the rule converges geometrically.
     """

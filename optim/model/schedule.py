@@ -3,7 +3,7 @@
 Geometry
 --------
 A drone of range s = v t_f ([1] Table 1) builds a chain of length D with n drones (n from
-:func:`optim.chain.hop_count`, Eq. 2 of [1] or Table 3's rule). The relay slots are at
+:func:`optim.model.chain.hop_count`, Eq. 2 of [1] or Table 3's rule). The relay slots are at
 p_k = min(k a, D), k = 0..n, with a = min(s, R) the slot spacing (R the radio range, by default
 the range s) and p_0 = 0 the base station (BS): the final chain has nodes at a, 2a, ..., (n-1) a
 and the lead at D. Slots at k s, not at k D / n, are what Eq. 3 of [1] implies: every hop but the
@@ -22,7 +22,7 @@ next hop at time t only when
 
 1. it has the energy for it: a full battery (``departure_energy="full"``, the paper's rule and
    the default) or at least the hop's energy (``"hop"``); with a real sun that is the energy
-   its panel has collected since landing (:func:`optim.solar.charge_end_time`);
+   its panel has collected since landing (:func:`optim.model.solar.charge_end_time`);
 2. fewer than K drones are airborne (``airborne_limit``; [1] assumes K = 1, "only one drone in
    the air");
 3. the chain stays connected: with the drone lifted, the grounded nodes and the BS have every
@@ -74,9 +74,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from optim import chain
+from optim.model import chain
 from optim.errors import InputError
-from optim.solar import PowerProfile, charge_end_time
+from optim.model.solar import PowerProfile, charge_end_time
 
 DEPARTURE_RULES = ("full", "hop")
 
@@ -177,10 +177,10 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     battery_energy : float
         Usable battery energy E_0 [J].
     power_profile : PowerProfile or float
-        Charging power: a :class:`optim.solar.PowerProfile` with a scalar scale, or a constant
+        Charging power: a :class:`optim.model.solar.PowerProfile` with a scalar scale, or a constant
         power [W] (the paper's endless sunshine).
     hops : {"ceil", "paper"}
-        Hop-count rule of :func:`optim.chain.hop_count` [-].
+        Hop-count rule of :func:`optim.model.chain.hop_count` [-].
     airborne_limit : int, optional
         Most drones airborne at once K >= 1 [-]; None for no limit (K = n).
     radio_range : float, optional
@@ -200,7 +200,7 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     if departure_energy not in DEPARTURE_RULES:
         raise InputError(f"departure energy '{departure_energy}': allowed: {'|'.join(DEPARTURE_RULES)}")
     if not isinstance(power_profile, PowerProfile):
-        from optim.solar import ConstantIrradiance
+        from optim.model.solar import ConstantIrradiance
 
         power = float(power_profile)
         if not (math.isfinite(power) and power > 0):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from optim.commands._common import add_catalogs, add_format, non_negative, positive, positive_int
+from optim.cli._common import add_catalogs, add_format, non_negative, positive, positive_int
 
 
 def resize_range(text):
@@ -81,7 +81,9 @@ COLUMNS = ["rank", "drone", "cell_id", "panel_area_cm2", "hops", "hop_limit", "b
 def run(args):
     import sys
 
-    from optim import catalog, report, search
+    from optim import catalog
+    from optim.cli import tables as report
+    from optim.design import search
 
     scenario = search.Scenario(
         distance=args.distance * 1e3, payload=args.payload,
@@ -97,7 +99,7 @@ def run(args):
     drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
     rotorcraft = None
     if args.rotorcraft:
-        from optim.propulsion import load_rotorcraft
+        from optim.model.propulsion import load_rotorcraft
 
         rotorcraft = load_rotorcraft()
     result = search.evaluate(drones, cells, scenario, rotorcraft)
@@ -143,12 +145,12 @@ def hover_endurance(designs, drones, scenario):
     """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
 
     The hover power of a datasheet drone is its calibrated power at the design's mass (the
-    datasheet's E_0 / t_f at the datasheet mass, :func:`optim.relay.datasheet_hover_power`);
+    datasheet's E_0 / t_f at the datasheet mass, :func:`optim.model.relay.datasheet_hover_power`);
     a hovering relay cannot recharge while airborne.
     """
     import numpy as np
 
-    from optim import node
+    from optim.model import node
 
     by_model = drones.set_index("model")
     out = []
@@ -172,7 +174,7 @@ def _radio_range(args):
         return args.radio_range_km * 1e3
     if not args.radio:
         return None
-    from optim import link
+    from optim.model import link
 
     return float(link.radio_range_for(args.radio, args.relay, args.antenna_height, args.hover_height))
 
@@ -186,7 +188,7 @@ def _site(args):
         return None
     if not args.site or not args.start:
         raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
-    from optim.solar import parse_site
+    from optim.model.solar import parse_site
 
     site = parse_site(args.site)
     return (site.latitude, site.longitude, site.altitude)
@@ -195,6 +197,6 @@ def _site(args):
 def _start(args):
     if args.sun == "constant":
         return None
-    from optim.solar import parse_time
+    from optim.model.solar import parse_time
 
     return parse_time(args.start).isoformat()

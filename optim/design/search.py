@@ -3,7 +3,7 @@
 For every discrete choice (catalog drone, solar cell, panel area, number of drones n) the battery
 mass m_b is a one-dimensional continuous decision. E_A2G(m_b) is concave (linear for the
 default alpha = 1 datasheet model, strictly concave for alpha = 3/2 and for Zeng's rotor model,
-see :mod:`optim.node`), and every other constraint is monotone in m_b:
+see :mod:`optim.model.node`), and every other constraint is monotone in m_b:
 
 - ``TJT = D/V + (n-1) E_b(m_b) / P_panel <= max_tjt`` -> an upper bound on m_b;
 - ``cost = n (drone + charging system + panel + battery_cost_per_Wh E_b) <= budget`` -> an
@@ -32,7 +32,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from optim import chain, node
+from optim.model import chain
+from optim.model import node
 from optim.errors import InputError
 
 OBJECTIVES = ("energy", "tjt", "cost")
@@ -124,7 +125,7 @@ class Scenario:
     irradiance_ratio : float
         Irradiance over the 1000 W/m^2 reference [-] (1: the paper's endless sunshine).
     hops_rule : str
-        ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.chain`).
+        ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.model.chain`).
     sun : str
         ``constant`` (the paper's endless sunshine at ``irradiance_ratio`` x 1000 W/m^2) or
         ``clear-sky`` (pvlib clear sky at ``site`` from ``start``; charging pauses at night).
@@ -252,7 +253,7 @@ def node_table(drones, scenario, rotorcraft=None):
     scenario : Scenario
         The question (payload, height, resizing decide which data are needed).
     rotorcraft : dict, optional
-        Entries of :func:`optim.propulsion.load_rotorcraft` to add as ``rotor`` nodes.
+        Entries of :func:`optim.model.propulsion.load_rotorcraft` to add as ``rotor`` nodes.
 
     Returns
     -------
@@ -365,7 +366,7 @@ class _Energy:
 
 def _rotor_energy(mb, p, idx, s, rotor, legs):
     """E_A2G of a rotor node over one hop (one way) or a round trip ([2] Eqs. 1, 6-8)."""
-    from optim import energy
+    from optim.model import energy
 
     m0 = p["reference_mass"][idx] + p["extra_mass"][idx]
     m = m0 + mb
@@ -384,11 +385,11 @@ class _SunTJT:
 
     Eq. (3) of [1] is this schedule under a constant sun; here each recharge of E_b(m_b) ends
     when the panel has gathered that energy from the clear-sky profile (charging pauses at
-    night), see :func:`optim.solar.charge_end_time`.
+    night), see :func:`optim.model.solar.charge_end_time`.
     """
 
     def __init__(self, p, n, scenario, em):
-        from optim import solar
+        from optim.model import solar
 
         lat, lon, *alt = scenario.site
         site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0)
@@ -399,7 +400,7 @@ class _SunTJT:
 
     def __call__(self, mb, rows=None):
         """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all)."""
-        from optim import solar
+        from optim.model import solar
 
         rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
         out = np.full(len(self.n), np.nan)
@@ -532,7 +533,7 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     scenario : Scenario
         The design question.
     rotorcraft : dict, optional
-        Rotor entries to include (e.g. ``{"reference-uav": optim.propulsion.reference_uav()}``).
+        Rotor entries to include (e.g. ``{"reference-uav": optim.model.propulsion.reference_uav()}``).
 
     Returns
     -------
@@ -836,7 +837,7 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
 # the simulated TJT (discrete-event simulation of the Fig. 2 protocol)
 # ------------------------------------------------------------------------------------------
 def _power_profile(cells, cell_id, area, scenario):
-    from optim import solar
+    from optim.model import solar
 
     cell = cells[cells["cell_id"] == cell_id].iloc[0]
     if scenario.sun == "clear-sky":
@@ -850,7 +851,7 @@ def _power_profile(cells, cell_id, area, scenario):
 def simulated_makespan(row, drones, cells, scenario, airborne):
     """Makespan of the Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
 
-    The design is simulated (:func:`optim.simulate.simulate_chain`) with its battery energy
+    The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
     E_b, its endurance E_b / P(m) at the datasheet speed (so a hop of D / n uses the node model's
     hop energy) and hops of D / n (the simulator's radio range set to the hop length).
 
@@ -870,7 +871,7 @@ def simulated_makespan(row, drones, cells, scenario, airborne):
     float
         Makespan [s] (NaN for rotor entries, which the simulator does not model).
     """
-    from optim import simulate
+    from optim.model import schedule as simulate
 
     if row.model_kind != "datasheet":
         return np.nan
@@ -892,7 +893,7 @@ def simulated_lower_bound(designs, cells, scenario):
     so the makespan is at least D / V + (n - 1) E_hop / P_panel. Under a real sun each recharge
     is integrated over the clear-sky profile from the time the lead lands.
     """
-    from optim import solar
+    from optim.model import solar
 
     n = designs["hops"].to_numpy(float)
     e_hop = (1.0 - scenario.reserve) * designs["battery_energy_Wh"].to_numpy(float) * 3600.0 \

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from optim.commands._common import add_catalogs, add_format, fraction, non_negative, positive, positive_int
+from optim.cli._common import add_catalogs, add_format, fraction, non_negative, positive, positive_int
 
 
 def register(sub):
@@ -47,7 +47,7 @@ def register(sub):
 
 
 def _profile(args, cell):
-    from optim import solar
+    from optim.model import solar
     from optim.errors import InputError
 
     sun = "series" if args.irradiance_csv else args.sun
@@ -72,9 +72,11 @@ def _profile(args, cell):
 def run(args):
     import math
 
-    from optim import catalog, chain, report
+    from optim import catalog
+    from optim.model import chain
+    from optim.cli import tables as report
     from optim.errors import InputError
-    from optim.simulate import gantt_chart, simulate_chain
+    from optim.model.schedule import gantt_chart, simulate_chain
 
     if args.airborne is not None and args.airborne < 1:
         raise InputError(f"--airborne {args.airborne}: allowed: an integer >= 1")

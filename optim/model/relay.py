@@ -1,14 +1,14 @@
 """Hovering relays: the power a relay pays to hold its height, and for how long it can.
 
 A relay that hovers at a height H instead of landing sees the air-to-ground link of
-:func:`optim.link.air_to_ground_link_path_loss_dB` (a longer hop than two antennas a few
+:func:`optim.model.link.air_to_ground_link_path_loss_dB` (a longer hop than two antennas a few
 decimetres above the ground), but it draws the hover power P(0) from its battery and cannot
 recharge from its panel while airborne. Its endurance after a full charge is
 
 .. math:: t_{hover} = \\frac{E_0}{P(0) + P_t}
 
 with the transmit power P_t added to P(0) as in Eq. 5 of [1] (in watts). P(0) comes from the
-rotor model of [2] (:func:`optim.propulsion.hover_power`) for rotorcraft entries; for datasheet
+rotor model of [2] (:func:`optim.model.propulsion.hover_power`) for rotorcraft entries; for datasheet
 drones, which publish no rotor data, the calibrated flight power E_0 / t_f (the battery emptied
 in the published flight time) stands in for it: a proxy, since a multirotor's hover power and
 its power in forward flight differ.
@@ -58,7 +58,7 @@ def rotor_hover_power(mass, rotor=None):
     ----------
     mass : array_like
         Total mass [kg].
-    rotor : optim.propulsion.Rotor, optional
+    rotor : optim.model.propulsion.Rotor, optional
         Rotor parameters; the rotor of [2], Table I by default [-].
 
     Returns
@@ -66,7 +66,7 @@ def rotor_hover_power(mass, rotor=None):
     numpy.ndarray
         P(0) [W].
     """
-    from optim.propulsion import hover_power
+    from optim.model.propulsion import hover_power
 
     return hover_power(mass, rotor)
 
@@ -90,7 +90,7 @@ def hover_endurance(battery_energy, hover_power, transmit_power_dBm=None):
     """
     power = np.asarray(hover_power, dtype=float)
     if transmit_power_dBm is not None:
-        from optim.link import transmit_power_term
+        from optim.model.link import transmit_power_term
 
         power = power + transmit_power_term(transmit_power_dBm, "si")
     return np.asarray(battery_energy, dtype=float) / power
@@ -110,7 +110,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     radio : RadioParameters or str, optional
         Radio [-].
     relay : {"ground", "hover"}
-        Relay placement, see :func:`optim.link.relay_geometry` [-].
+        Relay placement, see :func:`optim.model.link.relay_geometry` [-].
     antenna_height, hover_height : array_like
         Antenna height of landed nodes, height of hovering relays [m].
     relay_factor : float
@@ -118,7 +118,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
         send in turn [-].
     model : str, optional
         Path-loss model overriding the placement's [-].
-    environment : optim.link.LinkParameters, optional
+    environment : optim.model.link.LinkParameters, optional
         Environment of the air-to-ground model [-].
 
     Returns
@@ -126,7 +126,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     numpy.ndarray
         Throughput [bit/s] (NaN where the hop distance is NaN).
     """
-    from optim import link
+    from optim.model import link
     from optim.errors import check_positive
 
     check_positive("relay factor", relay_factor)

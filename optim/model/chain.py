@@ -28,7 +28,7 @@ covers 100 km in exactly 6 hops.
 
 Radio bound: [1] sizes a hop by flight range alone. :func:`chain_grid` can bound it by a fixed
 radio range (``max_hop_length``) or by the link budget of a radio module (``radio``, see
-:func:`optim.link.radio_range_for`) for relays that land or hover; the hop is then
+:func:`optim.model.link.radio_range_for`) for relays that land or hover; the hop is then
 min(flight range, radio range), Eq. (3) keeps its form with that hop count, and the column
 ``hop_limit`` names the binding bound. Without a radio bound every result is as before.
 
@@ -364,9 +364,9 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
         Charging-system cost per drone [USD].
     max_hop_length : float, optional
         Fixed radio range, an upper bound on the hop length [m]; None for none.
-    radio : optim.link.RadioParameters or str, optional
+    radio : optim.model.link.RadioParameters or str, optional
         Radio (or module name, ``"default"``) whose link budget bounds the hop length
-        (:func:`optim.link.radio_range_for`); None (default) for no link budget [-].
+        (:func:`optim.model.link.radio_range_for`); None (default) for no link budget [-].
     relay : {"ground", "hover"}
         Relays land to charge (two-ray link between antennas ``antenna_height`` above the
         ground) or hover at ``hover_height`` (air-to-ground link; hover power and endurance
@@ -378,7 +378,7 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     relay_factor : float
         Half-duplex relay factor of the throughput, in (0, 1] [-].
     link_model : str, optional
-        Path-loss model overriding the placement's (see :data:`optim.link.LINK_MODELS`) [-].
+        Path-loss model overriding the placement's (see :data:`optim.model.link.LINK_MODELS`) [-].
     earth_radius_factor : float
         k of the radio horizon, 4/3 by default [-].
 
@@ -413,7 +413,7 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
         bound = float(max_hop_length)
     horizon_limited = np.zeros((), dtype=bool)
     if radio is not None or relay != "ground":
-        from optim import link
+        from optim.model import link
 
         model, ht, hr = link.relay_geometry(relay, antenna_height, hover_height)
         link.check_heights(**{"antenna height": antenna_height, "hover height": hover_height})
@@ -477,12 +477,12 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     skipped = status == "skipped"
     throughput = np.full(shape, np.nan)
     if radio is not None:
-        from optim.relay import chain_throughput
+        from optim.model.relay import chain_throughput
 
         throughput = chain_throughput(np.minimum(hop_length, D), n, radio, relay, antenna_height, hover_height,
                                       relay_factor, model=link_model)
     if relay != "ground":
-        from optim.relay import datasheet_hover_power, hover_endurance
+        from optim.model.relay import datasheet_hover_power, hover_endurance
 
         p_hover = datasheet_hover_power(energy, ftime)
         t_hover = hover_endurance(energy, p_hover, None if radio is None else radio.transmit_power_dBm)

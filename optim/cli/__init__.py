@@ -37,9 +37,9 @@ def build_parser():
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     for name in COMMANDS:
         try:
-            module = importlib.import_module(f"optim.commands.{name}")
+            module = importlib.import_module(f"optim.cli.{name}")
         except ModuleNotFoundError as exc:  # a command not installed in this build
-            if exc.name != f"optim.commands.{name}":
+            if exc.name != f"optim.cli.{name}":
                 raise
             continue
         module.register(sub)

@@ -1,17 +1,17 @@
-"""A vectorised, chunked sweep of the closed-form chain model (:mod:`optim.chain`).
+"""A vectorised, chunked sweep of the closed-form chain model (:mod:`optim.model.chain`).
 
 A design is one (scenario, drone, cell): the scenario fixes the chain length D, the payload
 m_p, the panel area A, a time limit and a budget. The chain model gives for every design
 
 .. math:: n = \\lceil D / s \\rceil,\\quad TJT = D / v + (n - 1) E_b / P_c,\\quad c = n c_0
 
-(Eqs. 2, 3, 4, 11 of the selection paper, through :func:`optim.chain.hop_count`,
-:func:`optim.chain.panel_power`, :func:`optim.chain.payload_flight`,
-:func:`optim.chain.chain_cost`). The hop count, speed and cost depend on (scenario, drone) only;
+(Eqs. 2, 3, 4, 11 of the selection paper, through :func:`optim.model.chain.hop_count`,
+:func:`optim.model.chain.panel_power`, :func:`optim.model.chain.payload_flight`,
+:func:`optim.model.chain.chain_cost`). The hop count, speed and cost depend on (scenario, drone) only;
 the charge time on (scenario, drone, cell). So one block of designs is a (scenarios, drones,
 cells) array filled as TJT = a + b / P_c with a = D / v and b = (n - 1) E_b per (scenario,
 drone): two in-place numpy passes (multiply by 1 / P_c, add) over a preallocated buffer, equal to
-:func:`optim.chain.total_journey_time` to rounding (a few ulp). Feasibility is one comparison
+:func:`optim.model.chain.total_journey_time` to rounding (a few ulp). Feasibility is one comparison
 pass against a per-(scenario, drone) threshold. Since b >= 0, a drone's fastest design is its
 cell of largest P_c, so the per-drone fastest time needs no pass over the designs, and the
 (tjt, cost) front of a scenario is exact from one candidate per drone: every design of a drone
@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from optim import chain
+from optim.model import chain
 
 #: Status codes of a (scenario, drone): index into :data:`STATUS_NAMES` [-].
 STATUS_NAMES = ("ok", "infeasible", "skipped")
@@ -42,7 +42,7 @@ class Options:
     Attributes
     ----------
     hops_rule : str
-        ``ceil`` or ``paper`` (:func:`optim.chain.hop_count`) [-].
+        ``ceil`` or ``paper`` (:func:`optim.model.chain.hop_count`) [-].
     charging_system_cost : float
         Charging system per node [USD].
     irradiance_ratio : float
@@ -187,7 +187,7 @@ def drone_terms(cat, sc, opts):
 
 
 def charging_power(cat, sc, opts):
-    """Panel power P_c of every (scenario, cell), :func:`optim.chain.panel_power` [W]."""
+    """Panel power P_c of every (scenario, cell), :func:`optim.model.chain.panel_power` [W]."""
     return chain.panel_power(cat.power_per_area[None, :], sc.panel_area[:, None], opts.irradiance_ratio)
 
 
