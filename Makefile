@@ -1,12 +1,13 @@
 # make demo  : create .venv, install, run the main job on the bundled catalogs
 # make test  : create .venv, install, run the whole test suite
 # make bench : create .venv, install, run the benchmarks (minutes)
+# make check : the quick lane: every test but the slow ones (under a minute)
 PYTHON ?= python3.11
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test bench clean
+.PHONY: demo test check bench clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "make: $(PYTHON) not found; set PYTHON=/path/to/python3.11"; exit 2; }
@@ -22,6 +23,9 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -q
+
+check: $(STAMP)
+	$(PY) -m pytest -q -m 'not slow'
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py

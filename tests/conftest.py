@@ -47,3 +47,8 @@ def run_cli(argv, capsys):
 @pytest.fixture
 def cli(capsys):
     return lambda *argv: run_cli(list(map(str, argv)), capsys)
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: subprocess kills, clusters, wheels, studies, benchmarks at small "
+                                       "size; left out by `make check`, run by `make test`")
