@@ -74,11 +74,11 @@ def link_ranges():
     """Radio range of each model, placement and module (the horizon caps landed free space)."""
     import pandas as pd
 
-    from optim.model import link
+    from optim.model import radio as radiolink
 
     rows = []
-    for key in link.RADIO_MODULES:
-        radio = link.radio_module(key)
+    for key in radiolink.RADIO_MODULES:
+        radio = radiolink.radio_module(key)
         for label, model, ht, hr in (
             ("landed, two-ray", "two-ray", ANTENNA_HEIGHT, ANTENNA_HEIGHT),
             ("landed, free space", "free-space", ANTENNA_HEIGHT, ANTENNA_HEIGHT),
@@ -87,9 +87,9 @@ def link_ranges():
             ("hover 100 m, air-to-ground", "air-to-ground", HOVER_HEIGHT, ANTENNA_HEIGHT),
             ("hover 120 m, air-to-ground", "air-to-ground", 120.0, ANTENNA_HEIGHT),
         ):
-            lr = link.link_range(radio, model, ht, hr)
+            lr = radiolink.link_range(radio, model, ht, hr)
             rows.append({"radio": key, "case": label, "model": model, "tx_height_m": ht, "rx_height_m": hr,
-                         "max_path_loss_dB": link.max_path_loss_dB(radio),
+                         "max_path_loss_dB": radiolink.max_path_loss_dB(radio),
                          "budget_distance_km": float(lr.budget_distance) / 1e3,
                          "horizon_km": float(lr.horizon) / 1e3,
                          "radio_range_km": float(lr.distance) / 1e3,
@@ -150,7 +150,7 @@ def main(out=None, small=False):
         The output folder [-].
     """
     from optim import catalog, io
-    from optim.model import link
+    from optim.model import radio as radiolink
 
     out = Path(out) if out is not None else HERE / "output" / "radio_links"
     drones, cells = catalog.drones(), catalog.cells()
@@ -161,12 +161,12 @@ def main(out=None, small=False):
     io.write_csv(out / "link_ranges.csv", ranges, float_format="%.6g")
     figure(table, out / "tjt_flight_vs_radio.png")
 
-    radio = link.radio_module()
-    geo = float(link.radio_horizon(ANTENNA_HEIGHT, ANTENNA_HEIGHT, 1.0)) / 1e3
-    std = float(link.radio_horizon(ANTENNA_HEIGHT, ANTENNA_HEIGHT)) / 1e3
-    d_ground = float(link.radio_range_for(radio, "ground", ANTENNA_HEIGHT)) / 1e3
-    d_hover = float(link.radio_range_for(radio, "hover", ANTENNA_HEIGHT, HOVER_HEIGHT)) / 1e3
-    fs = ranges[(ranges["radio"] == link.DEFAULT_RADIO) & (ranges["model"] == "free-space")].iloc[0]
+    radio = radiolink.radio_module()
+    geo = float(radiolink.radio_horizon(ANTENNA_HEIGHT, ANTENNA_HEIGHT, 1.0)) / 1e3
+    std = float(radiolink.radio_horizon(ANTENNA_HEIGHT, ANTENNA_HEIGHT)) / 1e3
+    d_ground = float(radiolink.radio_range_for(radio, "ground", ANTENNA_HEIGHT)) / 1e3
+    d_hover = float(radiolink.radio_range_for(radio, "hover", ANTENNA_HEIGHT, HOVER_HEIGHT)) / 1e3
+    fs = ranges[(ranges["radio"] == radiolink.DEFAULT_RADIO) & (ranges["model"] == "free-space")].iloc[0]
     slow = ranges[(ranges["radio"] == "xbee-pro-900hp-10k") & (ranges["case"] == "landed, two-ray")].iloc[0]
     top = {c: table.sort_values(f"rank_{c}").iloc[0] for c in ("flight", "ground", "hover")}
     n_radio = {c: int((table[f"hop_limit_{c}"] == "radio").sum()) for c in ("ground", "hover")}
@@ -184,21 +184,21 @@ def main(out=None, small=False):
         f"with the default radio {radio.name}: {radio.transmit_power_dBm:g} dBm, {radio.frequency / 1e6:g} MHz, "
         f"sensitivity {radio.sensitivity_dBm:g} dBm at {radio.data_rate / 1e3:g} kbps (datasheet), "
         f"{radio.tx_gain_dBi:g} dBi dipoles, {radio.fade_margin_dB:g} dB fade margin: "
-        f"path loss up to {link.max_path_loss_dB(radio):.1f} dB.",
+        f"path loss up to {radiolink.max_path_loss_dB(radio):.1f} dB.",
         "",
         "## Link ranges",
         "",
         f"- Radio horizon of two {ANTENNA_HEIGHT:g} m antennas: {geo:.2f} km on the geometric earth, "
         f"{std:.2f} km on the 4/3 earth.",
         f"- Landed relays, two-ray ground reflection (crossover "
-        f"{float(link.two_ray_crossover_distance(ANTENNA_HEIGHT, ANTENNA_HEIGHT, radio.frequency)):.2f} m): "
+        f"{float(radiolink.two_ray_crossover_distance(ANTENNA_HEIGHT, ANTENNA_HEIGHT, radio.frequency)):.2f} m): "
         f"{d_ground * 1e3:.0f} m per hop ({slow['radio_range_km'] * 1e3:.0f} m with the 10 kbps mode, "
         "-110 dBm).",
         f"- Free space would allow {fs['budget_distance_km']:.1f} km; the 4/3-earth horizon caps it at "
         f"{fs['radio_range_km']:.2f} km.",
         f"- Relays hovering at {HOVER_HEIGHT:g} m (air-to-ground, suburban): {d_hover:.2f} km per hop "
         + "(" + ", ".join(f"{r.tx_height_m:g} m: {r.radio_range_km:.2f} km" for r in ranges[
-            (ranges["radio"] == link.DEFAULT_RADIO) & (ranges["model"] == "air-to-ground")].itertuples()) + ").",
+            (ranges["radio"] == radiolink.DEFAULT_RADIO) & (ranges["model"] == "air-to-ground")].itertuples()) + ").",
         "",
         "## Table 3 with the radio bound",
         "",

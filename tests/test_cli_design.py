@@ -46,7 +46,7 @@ def test_design_bad_input(cli, argv, needle):
 
 
 def test_design_radio_bound_and_hovering_relays(cli):
-    from optim.model import link
+    from optim.model import radio as link
 
     status, out, _ = cli("design", "--radio", "default", "--format", "json", "--top", "1")
     ground = json.loads(out)[0]

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from optim.model import link
+from optim.model import radio as radiolink
 from optim.errors import InputError
 
 C = 299_792_458.0
@@ -23,13 +24,13 @@ def test_friis_textbook_values():
 def test_two_ray_crossover_and_far_law():
     ht, hr, f = 1.5, 0.3, 915e6
     lam = C / f
-    d_c = float(link.two_ray_crossover_distance(ht, hr, f))
+    d_c = float(radiolink.two_ray_crossover_distance(ht, hr, f))
     assert d_c == pytest.approx(4 * math.pi * ht * hr / lam, rel=1e-15)
     # continuous at d_c, free space below, 40 lg d - 20 lg(h_t h_r) beyond
-    below = float(link.two_ray_path_loss_dB(0.5 * d_c, ht, hr, f))
+    below = float(radiolink.two_ray_path_loss_dB(0.5 * d_c, ht, hr, f))
     assert below == pytest.approx(float(link.free_space_path_loss_dB(0.5 * d_c, f)), abs=1e-12)
     for d in (d_c, 10 * d_c, 1e3, 5e3):
-        assert float(link.two_ray_path_loss_dB(d, ht, hr, f)) == pytest.approx(
+        assert float(radiolink.two_ray_path_loss_dB(d, ht, hr, f)) == pytest.approx(
             40 * math.log10(d) - 20 * math.log10(ht * hr), abs=1e-12)
     assert float(link.free_space_path_loss_dB(d_c, f)) == pytest.approx(
         40 * math.log10(d_c) - 20 * math.log10(ht * hr), abs=1e-9)
@@ -37,68 +38,68 @@ def test_two_ray_crossover_and_far_law():
 
 def test_two_ray_far_law_matches_exact_field_sum():
     ht, hr, f = 0.3, 0.3, 915e6
-    d_c = float(link.two_ray_crossover_distance(ht, hr, f))
+    d_c = float(radiolink.two_ray_crossover_distance(ht, hr, f))
     scaled = []
     for k in (10.0, 100.0, 1000.0):
         d = k * d_c
-        exact = float(link.two_ray_exact_path_loss_dB(d, ht, hr, f))
-        approx = float(link.two_ray_path_loss_dB(d, ht, hr, f))
+        exact = float(radiolink.two_ray_exact_path_loss_dB(d, ht, hr, f))
+        approx = float(radiolink.two_ray_path_loss_dB(d, ht, hr, f))
         # |1 - e^{-j k Delta}|^2 = 4 sin^2(d_c / 2d) -> (d_c / d)^2: the d^-4 law is the far limit
         assert 0 < exact - approx < 0.5 / k ** 2
         scaled.append((exact - approx) * k ** 2)
     assert scaled[1] == pytest.approx(scaled[2], rel=1e-4)  # the error decays as (d_c / d)^2
     # well inside d_c the exact sum oscillates around free space (the direct ray dominates on average)
-    near = link.two_ray_exact_path_loss_dB(np.linspace(0.2, 0.4, 50) * d_c, 30.0, 30.0, f)
+    near = radiolink.two_ray_exact_path_loss_dB(np.linspace(0.2, 0.4, 50) * d_c, 30.0, 30.0, f)
     assert np.all(np.isfinite(near))
 
 
 def test_radio_horizon_for_two_landed_antennas():
-    geo = float(link.radio_horizon(0.3, 0.3, 1.0))
-    std = float(link.radio_horizon(0.3, 0.3))
+    geo = float(radiolink.radio_horizon(0.3, 0.3, 1.0))
+    std = float(radiolink.radio_horizon(0.3, 0.3))
     assert geo == pytest.approx(2 * math.sqrt(2 * 6371e3 * 0.3), rel=1e-7)
     assert std == pytest.approx(2 * math.sqrt(2 * 6371e3 * 4 / 3 * 0.3), rel=1e-7)
     assert round(geo / 1e3, 1) == 3.9 and round(std / 1e3, 1) == 4.5
     # the rule of thumb 4.12 (sqrt h1 + sqrt h2) km
-    assert float(link.radio_horizon(100.0, 0.3)) / 1e3 == pytest.approx(4.12 * (10 + math.sqrt(0.3)), rel=1e-3)
+    assert float(radiolink.radio_horizon(100.0, 0.3)) / 1e3 == pytest.approx(4.12 * (10 + math.sqrt(0.3)), rel=1e-3)
 
 
 def test_air_to_ground_geometry_reuses_eq4():
     h, r = 100.0, 1000.0
     theta = math.degrees(math.atan2(h - 0.3, r))
     expected = float(link.air_to_ground_path_loss_dB(math.hypot(r, h - 0.3), theta, 915e6))
-    assert float(link.air_to_ground_link_path_loss_dB(r, h, 0.3, 915e6)) == pytest.approx(expected, abs=1e-12)
+    assert float(radiolink.air_to_ground_link_path_loss_dB(r, h, 0.3, 915e6)) == pytest.approx(expected, abs=1e-12)
     # straight below: LoS, 0.1 dB over free space
-    assert float(link.air_to_ground_link_path_loss_dB(0.0, h, 0.3, 915e6)) == pytest.approx(
+    assert float(radiolink.air_to_ground_link_path_loss_dB(0.0, h, 0.3, 915e6)) == pytest.approx(
         float(link.free_space_path_loss_dB(h - 0.3, 915e6)) + 0.1, abs=1e-3)
 
 
 def test_default_radio_is_the_xbee_pro_900hp_datasheet():
-    r = link.radio_module("default")
-    assert r == link.RADIO_MODULES["xbee-pro-900hp"]
+    r = radiolink.radio_module("default")
+    assert r == radiolink.RADIO_MODULES["xbee-pro-900hp"]
     assert (r.transmit_power_dBm, r.frequency, r.data_rate, r.sensitivity_dBm) == (24.0, 915e6, 200e3, -101.0)
     assert 902e6 <= r.frequency <= 928e6
-    assert link.RADIO_MODULES["xbee-pro-900hp-10k"].sensitivity_dBm == -110.0
+    assert radiolink.RADIO_MODULES["xbee-pro-900hp-10k"].sensitivity_dBm == -110.0
     # 2^(R/B) - 1 = 1 -> 0 dB; noise = sensitivity - 0 dB; PL_max = 24 + 2 x 2.15 + 101 - 10
-    assert link.required_snr_dB(r) == pytest.approx(0.0, abs=1e-12)
-    assert link.noise_power_dBm(r) == pytest.approx(-101.0)
-    assert link.max_path_loss_dB(r) == pytest.approx(119.3)
-    thermal = link.RadioParameters(noise_figure_dB=6.0)
-    assert link.noise_power_dBm(thermal) == pytest.approx(-174 + 10 * math.log10(200e3) + 6.0)
-    assert float(link.shannon_required_snr_dB(3 * 200e3, 200e3)) == pytest.approx(10 * math.log10(7.0))
+    assert radiolink.required_snr_dB(r) == pytest.approx(0.0, abs=1e-12)
+    assert radiolink.noise_power_dBm(r) == pytest.approx(-101.0)
+    assert radiolink.max_path_loss_dB(r) == pytest.approx(119.3)
+    thermal = radiolink.RadioParameters(noise_figure_dB=6.0)
+    assert radiolink.noise_power_dBm(thermal) == pytest.approx(-174 + 10 * math.log10(200e3) + 6.0)
+    assert float(radiolink.shannon_required_snr_dB(3 * 200e3, 200e3)) == pytest.approx(10 * math.log10(7.0))
 
 
 @pytest.mark.parametrize("model,ht", [("two-ray", 0.3), ("two-ray", 2.0), ("free-space", 0.3),
                                       ("air-to-ground", 100.0), ("air-to-ground", 30.0)])
 def test_largest_distance_meets_required_snr_plus_margin(model, ht):
-    for radio in (link.radio_module(), link.RadioParameters(noise_figure_dB=8.0, fade_margin_dB=3.0),
-                  link.radio_module("xbee-pro-900hp-10k")):
-        lr = link.link_range(radio, model, ht, 0.3)
-        target = link.required_snr_dB(radio) + radio.fade_margin_dB
+    for radio in (radiolink.radio_module(), radiolink.RadioParameters(noise_figure_dB=8.0, fade_margin_dB=3.0),
+                  radiolink.radio_module("xbee-pro-900hp-10k")):
+        lr = radiolink.link_range(radio, model, ht, 0.3)
+        target = radiolink.required_snr_dB(radio) + radio.fade_margin_dB
         assert lr.required_snr_dB == pytest.approx(target)
-        snr_budget = float(link.received_snr_dB(lr.budget_distance, radio, model, ht, 0.3))
+        snr_budget = float(radiolink.received_snr_dB(lr.budget_distance, radio, model, ht, 0.3))
         assert snr_budget == pytest.approx(target, abs=1e-9)
         if bool(lr.horizon_limited):
-            assert float(lr.distance) == pytest.approx(float(link.radio_horizon(ht, 0.3)))
+            assert float(lr.distance) == pytest.approx(float(radiolink.radio_horizon(ht, 0.3)))
             assert float(lr.snr_dB) > target
         else:
             assert float(lr.distance) == float(lr.budget_distance)
@@ -106,41 +107,41 @@ def test_largest_distance_meets_required_snr_plus_margin(model, ht):
 
 
 def test_default_ranges_and_horizon_flag():
-    ground = link.link_range(None, "two-ray", 0.3, 0.3)
+    ground = radiolink.link_range(None, "two-ray", 0.3, 0.3)
     # 40 lg d = 119.3 + 20 lg 0.09 -> d = 288 m, far below the 4.5 km horizon
     assert float(ground.distance) == pytest.approx(0.3 * 10 ** (119.3 / 40), rel=1e-12)
     assert not bool(ground.horizon_limited)
-    free = link.link_range(None, "free-space", 0.3, 0.3)
-    assert bool(free.horizon_limited) and float(free.distance) == pytest.approx(float(link.radio_horizon(0.3, 0.3)))
+    free = radiolink.link_range(None, "free-space", 0.3, 0.3)
+    assert bool(free.horizon_limited) and float(free.distance) == pytest.approx(float(radiolink.radio_horizon(0.3, 0.3)))
     assert float(free.budget_distance) > 2e4
-    uncapped = link.largest_hop_distance(None, "free-space", 0.3, 0.3, horizon=False)
+    uncapped = radiolink.largest_hop_distance(None, "free-space", 0.3, 0.3, horizon=False)
     assert float(uncapped) == pytest.approx(float(free.budget_distance))
-    assert float(link.radio_range_for("default", "hover", 0.3, 100.0)) > 5 * float(link.radio_range_for())
+    assert float(radiolink.radio_range_for("default", "hover", 0.3, 100.0)) > 5 * float(radiolink.radio_range_for())
 
 
 def test_vectorised_over_heights():
     h = np.array([0.3, 1.0, 3.0])
-    d = link.largest_hop_distance(None, "two-ray", h, h)
+    d = radiolink.largest_hop_distance(None, "two-ray", h, h)
     for hi, di in zip(h, d):
-        assert di == pytest.approx(float(link.largest_hop_distance(None, "two-ray", hi, hi)))
-    hv = link.radio_range_for("default", "hover", 0.3, np.array([30.0, 60.0, 120.0]))
+        assert di == pytest.approx(float(radiolink.largest_hop_distance(None, "two-ray", hi, hi)))
+    hv = radiolink.radio_range_for("default", "hover", 0.3, np.array([30.0, 60.0, 120.0]))
     assert hv.shape == (3,) and np.all(np.diff(hv) > 0)
 
 
 def test_bad_input_raises_one_line_errors():
     with pytest.raises(InputError, match="frequency"):
-        link.RadioParameters(frequency=-915e6)
+        radiolink.RadioParameters(frequency=-915e6)
     with pytest.raises(InputError, match="bandwidth"):
-        link.RadioParameters(bandwidth=-1.0)
+        radiolink.RadioParameters(bandwidth=-1.0)
     with pytest.raises(InputError, match="bandwidth"):
-        link.RadioParameters(bandwidth=0.0)
+        radiolink.RadioParameters(bandwidth=0.0)
     with pytest.raises(InputError, match="tx_height: got -0.1 m"):
-        link.largest_hop_distance(None, "two-ray", -0.1, 0.3)
+        radiolink.largest_hop_distance(None, "two-ray", -0.1, 0.3)
     with pytest.raises(InputError, match="not even at zero distance"):
-        link.largest_hop_distance(link.RadioParameters(required_snr_dB=200.0))
+        radiolink.largest_hop_distance(radiolink.RadioParameters(required_snr_dB=200.0))
     with pytest.raises(InputError, match="not even at zero distance"):
-        link.largest_hop_distance(link.RadioParameters(data_rate=1e12))  # 2^(R/B) - 1 overflows
+        radiolink.largest_hop_distance(radiolink.RadioParameters(data_rate=1e12))  # 2^(R/B) - 1 overflows
     with pytest.raises(InputError, match="link model 'okumura'"):
-        link.largest_hop_distance(None, "okumura")
+        radiolink.largest_hop_distance(None, "okumura")
     with pytest.raises(InputError, match="radio 'nrf24'"):
-        link.radio_module("nrf24")
+        radiolink.radio_module("nrf24")

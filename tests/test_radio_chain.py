@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from optim.model import chain
-from optim.model import link
+from optim.model import radio as link
 from optim.design.ranking import best_cell, rank_drones
 
 

@@ -16,7 +16,7 @@ def _load(root):
 
 
 def test_study_writes_its_outputs_only_in_its_folder(root, tmp_path):
-    from optim.model import link
+    from optim.model import radio as radiolink
 
     out = _load(root).main(out=tmp_path / "rl", small=True)
     names = {p.name for p in out.iterdir()}
@@ -29,8 +29,8 @@ def test_study_writes_its_outputs_only_in_its_folder(root, tmp_path):
     # flight-only column is Table 3 (rule paper): Mantis Q first at 13.99 h
     assert t.iloc[0]["drone"] == "Yuneec Mantis Q" and round(t.iloc[0]["tjt_h_flight"], 2) == 13.99
     assert set(t["hop_limit_flight"]) == {"flight"}
-    d_ground = float(link.radio_range_for("default", "ground", 0.3))
-    d_hover = float(link.radio_range_for("default", "hover", 0.3, 100.0))
+    d_ground = float(radiolink.radio_range_for("default", "ground", 0.3))
+    d_hover = float(radiolink.radio_range_for("default", "hover", 0.3, 100.0))
     for case, d in (("ground", d_ground), ("hover", d_hover)):
         radio_rows = t[t[f"hop_limit_{case}"] == "radio"]
         assert len(radio_rows) >= 38

@@ -174,7 +174,7 @@ def _radio_range(args):
         return args.radio_range_km * 1e3
     if not args.radio:
         return None
-    from optim.model import link
+    from optim.model import radio as link
 
     return float(link.radio_range_for(args.radio, args.relay, args.antenna_height, args.hover_height))
 

@@ -73,7 +73,7 @@ def radio_options(args):
             raise InputError(f"--{given[0].replace('_', '-')} applies to the link budget: add --radio MODULE|default")
         return {"max_hop_length": None if args.radio_range_km is None else args.radio_range_km * 1e3,
                 "relay": args.relay, "hover_height": args.hover_height or 100.0}
-    from optim.model import link
+    from optim.model import radio as link
 
     radio = link.radio_module(args.radio)
     changes = {field: getattr(args, name) * scale for name, field, scale in _RADIO_OVERRIDES

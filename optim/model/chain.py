@@ -413,7 +413,7 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
         bound = float(max_hop_length)
     horizon_limited = np.zeros((), dtype=bool)
     if radio is not None or relay != "ground":
-        from optim.model import link
+        from optim.model import radio as link
 
         model, ht, hr = link.relay_geometry(relay, antenna_height, hover_height)
         link.check_heights(**{"antenna height": antenna_height, "hover height": hover_height})

@@ -1,7 +1,7 @@
 """Hovering relays: the power a relay pays to hold its height, and for how long it can.
 
 A relay that hovers at a height H instead of landing sees the air-to-ground link of
-:func:`optim.model.link.air_to_ground_link_path_loss_dB` (a longer hop than two antennas a few
+:func:`optim.model.radio.air_to_ground_link_path_loss_dB` (a longer hop than two antennas a few
 decimetres above the ground), but it draws the hover power P(0) from its battery and cannot
 recharge from its panel while airborne. Its endurance after a full charge is
 
@@ -15,10 +15,10 @@ its power in forward flight differ.
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
-.. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With
-   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eq. 5 (full entry in
+   :mod:`optim.model.link`).
+.. [2] Zeng, Xu, Zhang, Energy minimization for wireless communication with rotary-wing UAV,
+   2019, :doi:`10.1109/TWC.2019.2902559` (the rotor model of :mod:`optim.model.propulsion`).
 """
 
 from __future__ import annotations
@@ -38,10 +38,8 @@ def datasheet_hover_power(battery_energy, flight_time):
 
     Parameters
     ----------
-    battery_energy : array_like
-        Battery energy E_0 = C_b U_b [J].
-    flight_time : array_like
-        Published flight time t_f [s].
+    battery_energy, flight_time : array_like
+        Battery energy E_0 = C_b U_b [J] and published flight time t_f [s].
 
     Returns
     -------
@@ -110,7 +108,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     radio : RadioParameters or str, optional
         Radio [-].
     relay : {"ground", "hover"}
-        Relay placement, see :func:`optim.model.link.relay_geometry` [-].
+        Relay placement, see :func:`optim.model.radio.relay_geometry` [-].
     antenna_height, hover_height : array_like
         Antenna height of landed nodes, height of hovering relays [m].
     relay_factor : float
@@ -126,7 +124,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     numpy.ndarray
         Throughput [bit/s] (NaN where the hop distance is NaN).
     """
-    from optim.model import link
+    from optim.model import radio as radiolink
     from optim.errors import check_positive
 
     check_positive("relay factor", relay_factor)
@@ -134,6 +132,6 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
         from optim.errors import InputError
 
         raise InputError(f"relay factor: got {relay_factor:g}, allowed: a number in (0, 1]")
-    default_model, ht, hr = link.relay_geometry(relay, antenna_height, hover_height)
-    rate = link.shannon_rate(hop_distance, radio, model or default_model, ht, hr, environment)
+    default_model, ht, hr = radiolink.relay_geometry(relay, antenna_height, hover_height)
+    rate = radiolink.shannon_rate(hop_distance, radio, model or default_model, ht, hr, environment)
     return np.where(np.asarray(hops, dtype=float) >= 2, relay_factor * rate, rate)

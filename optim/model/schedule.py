@@ -170,10 +170,8 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     ----------
     distance : float
         Chain length D [m].
-    speed : float
-        Flight speed v [m/s].
-    flight_time : float
-        Flight time t_f of a full battery [s].
+    speed, flight_time : float
+        Flight speed v [m/s] and flight time t_f of a full battery [s].
     battery_energy : float
         Usable battery energy E_0 [J].
     power_profile : PowerProfile or float
@@ -357,12 +355,8 @@ def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ce
 
     Parameters
     ----------
-    distance : array_like
-        Chain length D [m].
-    speed : array_like
-        Flight speed v [m/s].
-    flight_time : array_like
-        Flight time t_f [s].
+    distance, speed, flight_time : array_like
+        Chain length D [m], flight speed v [m/s] and flight time t_f [s] of the drones.
     charge_time : array_like
         Full recharge t_c under constant sun ([1] Eq. 4) [s].
     hops : {"ceil", "paper"}
@@ -405,10 +399,8 @@ def journey_time(distance, speed, flight_time, battery_energy, power_profile, *,
     ----------
     distance : array_like
         Chain length D [m].
-    speed : array_like
-        Flight speed v [m/s].
-    flight_time : array_like
-        Flight time t_f [s].
+    speed, flight_time : array_like
+        The designs' flight speed v [m/s] and flight time t_f [s].
     battery_energy : array_like
         Battery energy E_0 [J].
     power_profile : PowerProfile
