@@ -65,7 +65,8 @@ def main(out=None, small=False):
     from optim.model import chain
     from optim.model import solar
     from optim.io import save_figure, write_csv, write_text
-    from optim.model.schedule import gantt_chart, journey_time, simulate_chain, single_airborne_makespan
+    from optim.model.schedule import journey_time, simulate_chain, single_airborne_makespan
+    from optim.plots import gantt_chart
 
     out = pathlib.Path(out) if out is not None else OUT
     drones = catalog.load_drones()

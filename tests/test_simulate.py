@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from optim import catalog
+from optim import catalog, plots
 from optim.model import chain
 from optim.model import schedule as simulate
 from optim.model import solar
@@ -193,7 +193,7 @@ def test_gantt_chart_is_written(tmp_path, setup):
     d = catalog.find_drone(drones, 24)
     profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(69.65, 18.96), "2025-03-15T05:00Z"), ppa)
     result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile)
-    path = simulate.gantt_chart(result, tmp_path / "g.png")
+    path = plots.gantt_chart(result, tmp_path / "g.png")
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert list(tmp_path.iterdir()) == [path]
     assert isinstance(result.schedule, pd.DataFrame)

@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from optim import solar_io
 from optim.model import solar
 from optim.errors import InputError
 
@@ -112,17 +113,17 @@ def test_tilted_panel_gains_in_winter():
 @pytest.mark.parametrize("text", ["91,10", "-90.5,0", "45,181", "45", "a,b", "45,10,1e6"])
 def test_bad_sites_are_one_line_errors(text):
     with pytest.raises(InputError) as info:
-        solar.parse_site(text)
+        solar_io.parse_site(text)
     assert "\n" not in str(info.value)
 
 
 def test_parse_time_assumes_utc_and_converts_offsets():
-    assert solar.parse_time("2025-03-20T06:00") == pd.Timestamp("2025-03-20T06:00Z")
-    assert solar.parse_time("2025-03-20T07:00+01:00") == pd.Timestamp("2025-03-20T06:00Z")
+    assert solar_io.parse_time("2025-03-20T06:00") == pd.Timestamp("2025-03-20T06:00Z")
+    assert solar_io.parse_time("2025-03-20T07:00+01:00") == pd.Timestamp("2025-03-20T06:00Z")
     with pytest.raises(InputError):
-        solar.parse_time("2025-13-40")
+        solar_io.parse_time("2025-13-40")
     with pytest.raises(InputError):
-        solar.parse_time("yesterday-ish")
+        solar_io.parse_time("yesterday-ish")
 
 
 def write_series(path, values, step_min=10, start="2025-06-21T00:00:00+00:00", column="poa_W_m2", times=None):
@@ -136,7 +137,7 @@ def write_series(path, values, step_min=10, start="2025-06-21T00:00:00+00:00", c
 
 def test_series_profile_integrates_and_repeats(tmp_path):
     values = [0.0] * 36 + [500.0] * 72 + [0.0] * 36  # one day of 10-min steps
-    profile = solar.PowerProfile(solar.read_irradiance_csv(write_series(tmp_path / "s.csv", values)), CELL25)
+    profile = solar.PowerProfile(solar_io.read_irradiance_csv(write_series(tmp_path / "s.csv", values)), CELL25)
     day = float(profile.energy(0.0, 86400.0))
     np.testing.assert_allclose(day, CELL25 * 0.01 * 0.5 * (72 * 600.0), rtol=1e-12)
     end = float(solar.charge_end_time(2.5 * day, 0.0, profile))
@@ -167,6 +168,6 @@ def test_bad_series_name_file_row_and_column(tmp_path, case, needle):
     if case == "badtime":
         path.write_text(path.read_text().replace(times[2].isoformat(), "noon"))
     with pytest.raises(InputError) as info:
-        solar.read_irradiance_csv(path)
+        solar_io.read_irradiance_csv(path)
     message = str(info.value)
     assert "\n" not in message and needle in message and "bad.csv" in message and "row" in message

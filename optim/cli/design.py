@@ -188,7 +188,7 @@ def _site(args):
         return None
     if not args.site or not args.start:
         raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
-    from optim.model.solar import parse_site
+    from optim.solar_io import parse_site
 
     site = parse_site(args.site)
     return (site.latitude, site.longitude, site.altitude)
@@ -197,6 +197,6 @@ def _site(args):
 def _start(args):
     if args.sun == "constant":
         return None
-    from optim.model.solar import parse_time
+    from optim.solar_io import parse_time
 
     return parse_time(args.start).isoformat()

@@ -47,6 +47,7 @@ def register(sub):
 
 
 def _profile(args, cell):
+    from optim import solar_io
     from optim.model import solar
     from optim.errors import InputError
 
@@ -59,13 +60,13 @@ def _profile(args, cell):
     elif sun == "clear-sky":
         if not args.site or not args.start:
             raise InputError("--sun clear-sky needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
-        site = solar.parse_site(args.site, model=args.clear_sky_model, tilt=args.tilt, azimuth=args.azimuth)
-        irradiance = solar.ClearSkyIrradiance(site, solar.parse_time(args.start))
+        site = solar_io.parse_site(args.site, model=args.clear_sky_model, tilt=args.tilt, azimuth=args.azimuth)
+        irradiance = solar.ClearSkyIrradiance(site, solar_io.parse_time(args.start))
     else:
         if not args.irradiance_csv:
             raise InputError("--sun series needs --irradiance-csv PATH")
-        start = solar.parse_time(args.start) if args.start else None
-        irradiance = solar.read_irradiance_csv(args.irradiance_csv, start=start)
+        start = solar_io.parse_time(args.start) if args.start else None
+        irradiance = solar_io.read_irradiance_csv(args.irradiance_csv, start=start)
     return solar.PowerProfile(irradiance, float(cell["power_per_area"]), area, args.charge_efficiency)
 
 
@@ -76,7 +77,8 @@ def run(args):
     from optim.model import chain
     from optim.cli import tables as report
     from optim.errors import InputError
-    from optim.model.schedule import gantt_chart, simulate_chain
+    from optim.model.schedule import simulate_chain
+    from optim.plots import gantt_chart
 
     if args.airborne is not None and args.airborne < 1:
         raise InputError(f"--airborne {args.airborne}: allowed: an integer >= 1")

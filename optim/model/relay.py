@@ -127,11 +127,11 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     from optim.model import radio as radiolink
     from optim.errors import check_positive
 
-    check_positive("relay factor", relay_factor)
+    check_positive("relay_factor", relay_factor)
     if relay_factor > 1:
         from optim.errors import InputError
 
-        raise InputError(f"relay factor: got {relay_factor:g}, allowed: a number in (0, 1]")
+        raise InputError(f"relay_factor: got {relay_factor:g}, allowed: a number in (0, 1]")
     default_model, ht, hr = radiolink.relay_geometry(relay, antenna_height, hover_height)
     rate = radiolink.shannon_rate(hop_distance, radio, model or default_model, ht, hr, environment)
     return np.where(np.asarray(hops, dtype=float) >= 2, relay_factor * rate, rate)

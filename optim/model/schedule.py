@@ -156,8 +156,8 @@ def _slots(distance, spacing, n):
 
 
 def _check_design(distance, speed, flight_time, battery_energy):
-    for name, value in (("distance", distance), ("speed", speed), ("flight time", flight_time),
-                        ("battery energy", battery_energy)):
+    for name, value in (("distance", distance), ("speed", speed), ("flight_time", flight_time),
+                        ("battery_energy", battery_energy)):
         if not (math.isfinite(value) and value > 0):
             raise InputError(f"{name} {value:g}: allowed: a finite number > 0")
 
@@ -196,27 +196,27 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     distance, speed, flight_time, battery_energy = map(float, (distance, speed, flight_time, battery_energy))
     _check_design(distance, speed, flight_time, battery_energy)
     if departure_energy not in DEPARTURE_RULES:
-        raise InputError(f"departure energy '{departure_energy}': allowed: {'|'.join(DEPARTURE_RULES)}")
+        raise InputError(f"departure_energy '{departure_energy}': allowed: {'|'.join(DEPARTURE_RULES)}")
     if not isinstance(power_profile, PowerProfile):
         from optim.model.solar import ConstantIrradiance
 
         power = float(power_profile)
         if not (math.isfinite(power) and power > 0):
-            raise InputError(f"charging power {power:g}: allowed: a finite number > 0 W")
+            raise InputError(f"power_profile {power:g}: allowed: a finite power > 0 W or a PowerProfile")
         power_profile = PowerProfile(ConstantIrradiance(1000.0), power, 1.0)
     if np.size(power_profile.scale) != 1:
-        raise InputError("simulate_chain: the power profile must describe one panel (scalar scale)")
+        raise InputError("power_profile: must describe one panel (a scalar scale)")
     flight_range = speed * flight_time
     radio = flight_range if radio_range is None else float(radio_range)
     if not (math.isfinite(radio) and radio > 0):
-        raise InputError(f"radio range {radio:g}: allowed: a finite number > 0 m")
+        raise InputError(f"radio_range {radio:g}: allowed: a finite number > 0 m")
     spacing = min(flight_range, radio)
     n = int(chain.hop_count(distance, spacing, hops))
     if airborne_limit is None:
         limit = n
     else:
         if int(airborne_limit) != airborne_limit or airborne_limit < 1:
-            raise InputError(f"airborne limit {airborne_limit}: allowed: an integer >= 1")
+            raise InputError(f"airborne_limit {airborne_limit}: allowed: an integer >= 1")
         limit = int(airborne_limit)
     slots = _slots(distance, spacing, n)
     hop_energy = battery_energy * np.diff(slots) / flight_range  # energy of hop k -> k+1
@@ -443,76 +443,3 @@ def journey_time(distance, speed, flight_time, battery_energy, power_profile, *,
         if np.any(recharge > 0):
             t = charge_end_time(recharge, t, profile)
     return np.where(ok, t - np.where(ok, t0, 0.0), np.nan)
-
-
-def gantt_chart(result, path, title=None):
-    """Draw the schedule as a Gantt chart PNG (one row per drone; night shaded under real sun).
-
-    Parameters
-    ----------
-    result : SimulationResult
-        A simulation outcome [-].
-    path : str or Path
-        Output file, written atomically through :func:`optim.io.save_figure` [-].
-    title : str, optional
-        Figure title [-].
-
-    Returns
-    -------
-    pathlib.Path
-        The written file [-].
-    """
-    from pathlib import Path
-
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Patch
-
-    from optim.io import save_figure
-
-    frame = result.schedule
-    n = result.hops
-    colours = {"fly": "#1f77b4", "charge": "#f2a900", "wait": "#b0b0b0"}
-    height = min(0.8 + 0.28 * n, 14.0)
-    fig, ax = plt.subplots(figsize=(11, max(2.6, height)), dpi=110)
-    span_h = result.makespan / 3600.0
-    profile = result.power_profile
-    if profile is not None and getattr(profile.irradiance, "has_night", False):
-        grid = np.linspace(0.0, result.makespan, 4000)
-        dark = profile.irradiance.irradiance(grid) <= 0.0
-        edges = np.flatnonzero(np.diff(np.concatenate(([0], dark.astype(int), [0]))))
-        for a, b in zip(edges[::2], edges[1::2]):
-            ax.axvspan(grid[a] / 3600.0, grid[min(b, grid.size - 1)] / 3600.0, color="#1a237e",
-                       alpha=0.12, lw=0)
-    for kind in ("wait", "charge", "fly"):
-        part = frame[frame["kind"] == kind]
-        for drone, group in part.groupby("drone"):
-            bars = list(zip(group["start_s"] / 3600.0, (group["end_s"] - group["start_s"]) / 3600.0))
-            min_width = span_h * 0.0015 if kind == "fly" else 0.0
-            bars = [(a, max(w, min_width)) for a, w in bars]
-            ax.broken_barh(bars, (drone - 0.38, 0.76), facecolors=colours[kind], lw=0)
-    ax.axvline(result.closed_form_tjt / 3600.0, color="#c62828", ls="--", lw=1.2)
-    ax.set_ylim(n + 0.7, 0.3)
-    step = max(1, int(math.ceil(n / 25)))
-    ax.set_yticks(range(1, n + 1, step))
-    ax.set_yticklabels([("1 (lead)" if d == 1 else str(d)) for d in range(1, n + 1, step)])
-    ax.set_ylabel("drone")
-    ax.set_xlabel("time since the first take-off [h]" if result.start is None
-                  else f"time since {result.start.strftime('%Y-%m-%d %H:%M')} UTC [h]")
-    ax.set_xlim(0, max(span_h, result.closed_form_tjt / 3600.0) * 1.02)
-    ax.grid(axis="x", color="#dddddd", lw=0.6)
-    ax.set_axisbelow(True)
-    handles = [Patch(color=colours[k], label=k) for k in ("fly", "charge", "wait")]
-    handles.append(plt.Line2D([], [], color="#c62828", ls="--", label="Eq. 3 of [1]"))
-    if profile is not None and getattr(profile.irradiance, "has_night", False):
-        handles.append(Patch(color="#1a237e", alpha=0.12, label="night"))
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.005, 1.0), frameon=False)
-    ax.set_title(title or (f"Chain of {n} drones, K = {result.airborne_limit}: makespan "
-                           f"{span_h:.2f} h, Eq. 3 {result.closed_form_tjt_h:.2f} h"))
-    fig.tight_layout()
-    path = Path(path)
-    save_figure(path, fig)
-    plt.close(fig)
-    return path

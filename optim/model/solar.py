@@ -13,7 +13,7 @@ clear sky (:class:`ClearSkyIrradiance`)
     Linke turbidity (default), or the data-free Haurwitz or simplified Solis models. The
     plane-of-array irradiance of a panel with tilt and azimuth (flat by default) is the
     isotropic-sky transposition of ``pvlib.irradiance.get_total_irradiance``.
-measured series (:class:`SeriesIrradiance`, :func:`read_irradiance_csv`)
+measured series (:class:`SeriesIrradiance`, read by :func:`optim.solar_io.read_irradiance_csv`)
     A user CSV of plane-of-array (or, for a flat panel, global horizontal) irradiance on a
     regular time grid, continued periodically beyond its end.
 
@@ -48,15 +48,14 @@ References
 from __future__ import annotations
 
 import abc
-
 import math
 import warnings
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from optim.errors import InputError
+from optim.solar_io import parse_time
 
 #: Irradiance at which cells are rated (standard test conditions) [W/m^2].
 REFERENCE_IRRADIANCE = 1000.0
@@ -68,32 +67,6 @@ DAY = 86400.0
 CLEAR_SKY_MODELS = ("ineichen", "haurwitz", "simplified_solis")
 #: Longest charge the lazily extended clear-sky profile searches before giving up [s].
 MAX_HORIZON = 400 * DAY
-
-
-def parse_time(text, name="--start"):
-    """Parse an ISO-8601 instant; a value without timezone is taken as UTC.
-
-    Parameters
-    ----------
-    text : str or datetime-like
-        The instant, e.g. ``"2025-03-20T05:30:00+01:00"`` [-].
-    name : str
-        Option name used in the error message [-].
-
-    Returns
-    -------
-    pandas.Timestamp
-        The instant in UTC [-].
-    """
-    import pandas as pd
-
-    try:
-        stamp = pd.Timestamp(text)
-    except (ValueError, TypeError) as exc:
-        raise InputError(f"{name} '{text}': not an ISO-8601 date-time ({exc})".splitlines()[0]) from None
-    if stamp is pd.NaT or (isinstance(stamp, float) and math.isnan(stamp)):
-        raise InputError(f"{name} '{text}': not an ISO-8601 date-time")
-    return stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
 
 
 @dataclass(frozen=True)
@@ -140,35 +113,7 @@ class Site:
             if not (isinstance(value, (int, float)) and math.isfinite(value) and low <= value <= high):
                 raise InputError(f"site {name} {value}: allowed: a number in [{low:g}, {high:g}]")
         if self.model not in CLEAR_SKY_MODELS:
-            raise InputError(f"clear-sky model '{self.model}': allowed: {'|'.join(CLEAR_SKY_MODELS)}")
-
-
-def parse_site(text, **kwargs):
-    """Parse ``"LAT,LON[,ALT]"`` into a :class:`Site`.
-
-    Parameters
-    ----------
-    text : str
-        Latitude [deg], longitude [deg] and optional altitude [m], comma separated.
-    **kwargs
-        Further :class:`Site` fields (model, tilt, azimuth, albedo).
-
-    Returns
-    -------
-    Site
-        The validated site [-].
-    """
-    parts = [p.strip() for p in str(text).split(",")]
-    if len(parts) not in (2, 3):
-        raise InputError(f"--site '{text}': allowed: LAT,LON or LAT,LON,ALT (degrees, metres)")
-    try:
-        values = [float(p) for p in parts]
-    except ValueError:
-        raise InputError(f"--site '{text}': allowed: LAT,LON or LAT,LON,ALT (numbers)") from None
-    try:
-        return Site(*values, **kwargs)
-    except InputError as exc:
-        raise InputError(f"--site '{text}': {exc}") from None
+            raise InputError(f"site model '{self.model}': allowed: {'|'.join(CLEAR_SKY_MODELS)}")
 
 
 def clear_sky_irradiance(site, times):
@@ -259,7 +204,7 @@ class ConstantIrradiance(IrradianceProfile):
 
     def __init__(self, irradiance=REFERENCE_IRRADIANCE):
         if not (math.isfinite(irradiance) and irradiance > 0):
-            raise InputError(f"constant irradiance {irradiance}: allowed: a finite number > 0 W/m2")
+            raise InputError(f"irradiance: got {irradiance}, allowed: a finite number > 0 W/m2")
         self.value = float(irradiance)
         self.peak = self.value
 
@@ -337,9 +282,9 @@ class ClearSkyIrradiance(_GridIrradiance):
 
     def __init__(self, site, start, step=PROFILE_STEP):
         if not isinstance(site, Site):
-            raise InputError("clear sky needs a Site(latitude, longitude, altitude)")
+            raise InputError(f"site: got {type(site).__name__}, allowed: a Site(latitude, longitude, altitude)")
         if not (math.isfinite(step) and 0 < step <= 3600):
-            raise InputError(f"profile step {step}: allowed: a number in (0, 3600] s")
+            raise InputError(f"step: got {step} s, allowed: a number in (0, 3600] s")
         self.site = site
         self.start = parse_time(start)
         self.step = float(step)
@@ -362,7 +307,7 @@ class ClearSkyIrradiance(_GridIrradiance):
     def _ensure(self, t_end):
         while (self.values.size - 1) * self.step < t_end:
             if (self.values.size - 1) * self.step >= MAX_HORIZON:
-                raise InputError(f"clear sky at {self.site.latitude:g}, {self.site.longitude:g}: "
+                raise InputError(f"site {self.site.latitude:g}, {self.site.longitude:g} (clear sky): "
                                  f"the charge does not finish within {MAX_HORIZON / DAY:.0f} days")
             self._extend(max(self._days, 2))
 
@@ -381,7 +326,7 @@ class ClearSkyIrradiance(_GridIrradiance):
             before = self.grid_cumulative[-1]
             if (self.values.size - 1) * self.step >= MAX_HORIZON:
                 raise InputError(
-                    f"clear sky at {self.site.latitude:g}, {self.site.longitude:g} from "
+                    f"site {self.site.latitude:g}, {self.site.longitude:g} (clear sky) from "
                     f"{self.start.isoformat()}: the charge does not finish within "
                     f"{MAX_HORIZON / DAY:.0f} days ({before / 3.6e3:.3g} Wh/m2 available)")
             self._extend(max(self._days, 2))
@@ -412,11 +357,11 @@ class SeriesIrradiance(_GridIrradiance):
         times = pd.DatetimeIndex(times)
         values = np.asarray(values, dtype=float)
         if values.size < 2 or values.size != len(times):
-            raise InputError("irradiance series: need at least two samples with one value each")
+            raise InputError("times, values: need at least two samples with one value each")
         seconds = (times - times[0]).total_seconds().to_numpy(float)
         step = np.diff(seconds)
         if np.any(step <= 0) or np.ptp(step) > 1e-6 * step[0]:
-            raise InputError("irradiance series: samples must be increasing and regularly spaced")
+            raise InputError("times: samples must be increasing and regularly spaced")
         self.step = float(step[0])
         self.period = self.step * values.size
         self.series_start = times[0].tz_convert("UTC") if times.tz is not None else times[0].tz_localize("UTC")
@@ -445,91 +390,13 @@ class SeriesIrradiance(_GridIrradiance):
     def inverse_cumulative(self, h):
         """First time [s] at which H reaches ``h`` [J/m^2]."""
         if self.period_energy <= 0:
-            raise InputError("irradiance series: zero energy over the whole series, no charge can finish")
+            raise InputError("values: zero energy over the whole irradiance series, no charge can finish")
         g = np.asarray(h, dtype=float) + self._h_offset
         # remainder in (0, E_period]: an exact multiple is reached within the previous cycle
         cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, 0.0)
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
         return u - self.offset
-
-
-def read_irradiance_csv(path, start=None):
-    """Read a measured irradiance series and check it.
-
-    Parameters
-    ----------
-    path : str or Path
-        CSV file with a ``time`` column (ISO-8601, with offset; UTC if none) and one irradiance
-        column: ``poa_W_m2`` (plane of array) or ``ghi_W_m2`` (global horizontal, taken as the
-        irradiance of a flat panel) [-].
-    start : str or pandas.Timestamp, optional
-        Time origin of the returned profile; the first sample by default [-].
-
-    Returns
-    -------
-    SeriesIrradiance
-        The profile, continued periodically beyond the last sample [-].
-
-    Raises
-    ------
-    InputError
-        One line naming file, row and column for: a missing column, an unparsable time, times
-        not strictly increasing (unsorted or duplicate), irregular spacing (a gap), a negative
-        or non-finite irradiance.
-    """
-    import csv
-
-    import pandas as pd
-
-    path = Path(path)
-    try:
-        with path.open(newline="", encoding="utf-8") as handle:
-            rows = [r for r in csv.reader(line for line in handle if not line.lstrip().startswith("#"))]
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
-    rows = [r for r in rows if any(c.strip() for c in r)]
-    if not rows:
-        raise InputError(f"{path}: empty irradiance file; expected columns time and poa_W_m2 or ghi_W_m2")
-    header = [c.strip() for c in rows[0]]
-    if "time" not in header:
-        raise InputError(f"{path}: no 'time' column; expected columns time and poa_W_m2 or ghi_W_m2")
-    column = next((c for c in ("poa_W_m2", "ghi_W_m2") if c in header), None)
-    if column is None:
-        raise InputError(f"{path}: no irradiance column; allowed: poa_W_m2 or ghi_W_m2")
-    it, iv = header.index("time"), header.index(column)
-    times, values = [], []
-    for number, row in enumerate(rows[1:], start=2):
-        if len(row) <= max(it, iv):
-            raise InputError(f"{path}: row {number}: missing values")
-        try:
-            stamp = pd.Timestamp(row[it].strip())
-            if stamp is pd.NaT:
-                raise ValueError
-        except (ValueError, TypeError):
-            raise InputError(f"{path}: row {number}, column time: '{row[it]}' is not an ISO-8601 date-time") from None
-        stamp = stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
-        try:
-            value = float(row[iv])
-        except ValueError:
-            raise InputError(f"{path}: row {number}, column {column}: '{row[iv]}' is not a number") from None
-        if not math.isfinite(value) or value < 0:
-            raise InputError(f"{path}: row {number}, column {column}: {row[iv].strip()}; allowed: a finite irradiance >= 0")
-        if times:
-            if stamp <= times[-1]:
-                what = "duplicate" if stamp == times[-1] else "earlier than the row before (unsorted)"
-                raise InputError(f"{path}: row {number}, column time: {row[it].strip()} is {what}")
-            step = (stamp - times[-1]).total_seconds()
-            if len(times) >= 2:
-                first = (times[1] - times[0]).total_seconds()
-                if abs(step - first) > 1e-6 * first:
-                    raise InputError(f"{path}: row {number}, column time: {row[it].strip()} leaves a gap "
-                                     f"({step:g} s after the row before, the series steps {first:g} s)")
-        times.append(stamp)
-        values.append(value)
-    if len(times) < 2:
-        raise InputError(f"{path}: need at least two rows of irradiance")
-    return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start)
 
 
 class PowerProfile:
@@ -557,11 +424,11 @@ class PowerProfile:
         ppa = np.asarray(power_per_area, dtype=float)
         area = np.asarray(panel_area, dtype=float)
         eff = np.asarray(charge_efficiency, dtype=float)
-        for name, value in (("power per area", ppa), ("panel area", area)):
+        for name, value in (("power_per_area", ppa), ("panel_area", area)):
             if np.any(~np.isfinite(value) | (value <= 0)):
                 raise InputError(f"{name}: allowed: a finite number > 0")
         if np.any(~np.isfinite(eff) | (eff <= 0) | (eff > 1)):
-            raise InputError("charge efficiency: allowed: a number in (0, 1]")
+            raise InputError("charge_efficiency: allowed: a number in (0, 1]")
         self.scale = ppa * area * eff / REFERENCE_IRRADIANCE
 
     @property
@@ -632,9 +499,9 @@ def charge_end_time(energy, start, power_profile):
     energy = np.asarray(energy, dtype=float)
     start = np.asarray(start, dtype=float)
     if np.any(~np.isfinite(energy) | (energy < 0)):
-        raise InputError("charge energy: allowed: a finite energy >= 0 J")
+        raise InputError("energy: allowed: a finite energy >= 0 J to charge")
     if np.any(~np.isfinite(start) | (start < 0)):
-        raise InputError("charge start: allowed: a finite time >= 0 s since the profile start")
+        raise InputError("start: allowed: a finite time >= 0 s since the profile start")
     profile = power_profile.irradiance
     energy, start, scale = np.broadcast_arrays(energy, start, power_profile.scale)
     h_start = profile.cumulative(start)
