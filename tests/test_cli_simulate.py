@@ -20,11 +20,37 @@ def test_json_has_makespan_eq3_hops_and_schedule(cli, tmp_path):
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_k1_clear_sky_table(cli):
-    status, out, err = cli("simulate", "--drone", "3", "--cell", "25", "--distance", "40", "--airborne", "1",
-                           "--sun", "clear-sky", "--site", "69.65,18.96,10", "--start", "2025-03-15T05:09+00:00")
+K1_CLEAR_SKY = ["simulate", "--drone", "3", "--cell", "25", "--distance", "40", "--airborne", "1",
+                "--sun", "clear-sky", "--site", "69.65,18.96,10", "--start", "2025-03-15T05:09+00:00"]
+
+
+def test_k1_clear_sky_table(cli, drones, cells):
+    status, out, err = cli(*K1_CLEAR_SKY)
     assert status == 0, err
     assert "Schedule" in out and "makespan_h" in out
+    status, out, err = cli(*K1_CLEAR_SKY, "--format", "json")
+    assert status == 0, err
+    data = json.loads(out)
+    n = data["hops"]
+    assert data["airborne_limit"] == 1 and data["start"] == "2025-03-15T05:09:00+00:00"
+    # Fig. 2 protocol of the selection paper: n (n + 1) / 2 flights, and with K = 1 never two at once
+    flights = sorted((row["start_s"], row["end_s"]) for row in data["schedule"] if row["kind"] == "fly")
+    assert data["flights"] == len(flights) == n * (n + 1) // 2
+    assert all(b[0] >= a[1] for a, b in zip(flights, flights[1:]))
+    # Eq. 3 is a lower bound; the makespan is the last landing
+    assert data["makespan_h"] >= data["closed_form_tjt_h"]
+    assert data["makespan_h"] * 3600 == pytest.approx(flights[-1][1], rel=1e-12)
+    # the table reports what the API computes for the same drone, panel (100 cm^2) and sun
+    from optim import catalog
+    from optim.model import schedule, solar
+
+    d = catalog.find_drone(drones, 3)
+    ppa = float(catalog.find_cell(cells, 25)["power_per_area"])
+    sun = solar.ClearSkyIrradiance(solar.Site(69.65, 18.96, 10.0), "2025-03-15T05:09+00:00")
+    api = schedule.simulate_chain(40e3, d["speed"], d["flight_time"], d["battery_energy"],
+                                  solar.PowerProfile(sun, ppa, 0.01), airborne_limit=1)
+    assert data["makespan_h"] == pytest.approx(api.makespan_h, rel=1e-12)
+    assert data["closed_form_tjt_h"] == pytest.approx(api.closed_form_tjt_h, rel=1e-12)
 
 
 def test_series_sun(cli, tmp_path):

@@ -48,9 +48,23 @@ def test_two_ray_far_law_matches_exact_field_sum():
         assert 0 < exact - approx < 0.5 / k ** 2
         scaled.append((exact - approx) * k ** 2)
     assert scaled[1] == pytest.approx(scaled[2], rel=1e-4)  # the error decays as (d_c / d)^2
-    # well inside d_c the exact sum oscillates around free space (the direct ray dominates on average)
-    near = radiolink.two_ray_exact_path_loss_dB(np.linspace(0.2, 0.4, 50) * d_c, 30.0, 30.0, f)
-    assert np.all(np.isfinite(near))
+    # well inside d_c the exact sum oscillates around free space (the direct ray dominates on average):
+    # with equal heights h, d_1 = d, d_2 = sqrt(d^2 + 4 h^2), phase phi = 2 pi (d_2 - d_1) / lambda and
+    # rho = d_1 / d_2 < 1, PL - FSPL(d) = -20 lg|1 - rho e^{-j phi}| swings between -20 lg(1 + rho)
+    # (in phase) and -20 lg(1 - rho) (near-nulls), and its mean over phi is 0 by Jensen's formula
+    # because rho < 1: the direct ray is the stronger one.
+    h, lam, per_period = 30.0, C / f, 1000
+    phi = 2 * math.pi * (50 + (np.arange(10 * per_period) + 0.5) / per_period)  # 10 periods, midpoints
+    delta = phi * lam / (2 * math.pi)
+    d = (4 * h * h - delta ** 2) / (2 * delta)  # solves sqrt(d^2 + 4 h^2) - d = delta: 82 m to 102 m
+    assert d.max() < 0.01 * float(radiolink.two_ray_crossover_distance(h, h, f))
+    excess = radiolink.two_ray_exact_path_loss_dB(d, h, h, f) - link.free_space_path_loss_dB(d, f)
+    in_phase = -20 * np.log10(1 + d / np.hypot(d, 2 * h))
+    assert np.all(excess >= in_phase - 1e-9) and (excess - in_phase).min() < 1e-3
+    assert excess.min() < -5.0 and excess.max() > 10.0
+    # Jensen gives 0; midpoint sampling adds 20 lg(1 + rho^N) / N (N = 1000, rho <= 0.87: < 1e-50 dB)
+    # and rho drifting over the ten periods about 1e-5 dB, so 1e-3 dB is a margin, not a fit
+    assert abs(float(np.mean(excess))) < 1e-3
 
 
 def test_radio_horizon_for_two_landed_antennas():
