@@ -124,9 +124,12 @@ def test_default_ranges_and_horizon_flag():
     ground = radiolink.link_range(None, "two-ray", 0.3, 0.3)
     # 40 lg d = 119.3 + 20 lg 0.09 -> d = 288 m, far below the 4.5 km horizon
     assert float(ground.distance) == pytest.approx(0.3 * 10 ** (119.3 / 40), rel=1e-12)
-    assert not bool(ground.horizon_limited)
+    assert round(float(ground.distance)) == 288 and round(float(ground.horizon) / 1e3, 1) == 4.5
+    assert float(ground.distance) < 0.1 * float(ground.horizon) and not bool(ground.horizon_limited)
     free = radiolink.link_range(None, "free-space", 0.3, 0.3)
     assert bool(free.horizon_limited) and float(free.distance) == pytest.approx(float(radiolink.radio_horizon(0.3, 0.3)))
+    # Friis inverted: d = lambda / (4 pi) 10^(119.3 / 20) = 24 km, beyond the horizon
+    assert float(free.budget_distance) == pytest.approx(C / 915e6 / (4 * math.pi) * 10 ** (119.3 / 20), rel=1e-12)
     assert float(free.budget_distance) > 2e4
     uncapped = radiolink.largest_hop_distance(None, "free-space", 0.3, 0.3, horizon=False)
     assert float(uncapped) == pytest.approx(float(free.budget_distance))
