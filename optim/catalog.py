@@ -87,8 +87,14 @@ CELL_SCHEMA = (
            description="power per 100 cm^2 at 1000 W/m^2 (Table 2 of [1], rounded)"),
     Column("rated_power_W", "float", required=False, low=0, high=1e4,
            description="exact rated power of one cell; takes precedence over the rounded density"),
-    Column("areal_density_kg_m2", "float", required=False, low=0, high=100),
-    Column("price_usd_per_cm2", "float", required=False, low=0, low_inclusive=True, high=1e4),
+    Column("areal_density_kg_m2", "float", required=False, low=0, high=100,
+           description="panel mass per area (cell and encapsulation)"),
+    Column("areal_density_source", "str", required=False,
+           description="where the areal density comes from; 'derived: <rule>' where no figure is published"),
+    Column("price_usd_per_cm2", "float", required=False, low=0, low_inclusive=True, high=1e4,
+           description="panel price per area"),
+    Column("price_source", "str", required=False,
+           description="where the price comes from; 'derived: <rule>' where no figure is published"),
     Column("source", "str"),
 )
 
@@ -247,6 +253,15 @@ def _check_unique(path, columns, lines, key):
         seen[value] = lineno
 
 
+def _check_sources(path, columns, lines, pairs):
+    """A provenance column must not describe a value that is absent."""
+    for value_col, source_col in pairs:
+        for value, source, lineno in zip(columns[value_col], columns[source_col], lines):
+            if source and not math.isfinite(value):
+                raise InputError(f"{path}:{lineno}: column {source_col}: '{_shown(source)}' describes a missing "
+                                 f"{value_col}; allowed: a source only next to a value")
+
+
 def load_drones(path=None):
     """Load and check a drone catalog, converting it to SI units.
 
@@ -317,14 +332,25 @@ def load_cells(path=None):
         One row per cell with columns ``cell_id`` [-], ``length`` [m], ``width`` [m],
         ``cell_area`` [m^2], ``cell_area_cm2`` [cm2], ``power_per_area`` [W/m^2] (at the
         1000 W/m^2 reference), ``power_per_100cm2_W`` [W] (the printed figure),
-        ``rated_power`` [W] (NaN where unknown), ``areal_density`` [kg/m^2],
-        ``price_per_area`` [USD/m^2], ``source`` [-].
+        ``rated_power`` [W] (NaN where unknown), ``areal_density`` [kg/m^2] and
+        ``price_per_area`` [USD/m^2] (published or user figures only: NaN where the catalog
+        gives none or marks its value derived), ``panel_areal_density`` [kg/m^2] and
+        ``panel_price_per_area`` [USD/m^2] (every value of the catalog, derived ones included),
+        ``areal_density_source`` [-], ``price_source`` [-] (empty where not given),
+        ``areal_density_derived`` [-], ``price_derived`` [-] (True where the source starts with
+        ``derived``), ``source`` [-].
 
     Notes
     -----
     Where ``rated_power_W`` is given, the power per area is ``rated_power / (length width)``:
     Table 2 of [1] rounds cell 25 to 1.64 W/100 cm^2, but its Table 3 is reproduced only with
     0.25 W / 15.21 cm^2 = 1.6437 W/100 cm^2 (seed note 1).
+
+    Table 2 of [1] gives no panel mass or price. The bundled catalog derives both by the rules of
+    :mod:`optim.model.panel` and says so in ``areal_density_source`` and ``price_source``. The
+    papers count no panel mass, so ``areal_density`` and ``price_per_area`` keep only figures
+    that are not derived (a user catalog's own values): the design search reads those two.
+    A source column without its value is an error (file, line and column named).
     """
     import numpy as np
     import pandas as pd
@@ -339,6 +365,14 @@ def load_cells(path=None):
     rated = f("rated_power_W")
     printed = f("power_per_100cm2_W") * W_PER_100CM2_TO_W_PER_M2
     power_per_area = np.where(np.isfinite(rated), rated / area, printed)
+    density = f("areal_density_kg_m2")
+    price = f("price_usd_per_cm2") * 1e4  # USD/cm^2 -> USD/m^2
+    _check_sources(path, cols, lines, (("areal_density_kg_m2", "areal_density_source"),
+                                       ("price_usd_per_cm2", "price_source")))
+    density_source = [s or "" for s in cols["areal_density_source"]]
+    price_source = [s or "" for s in cols["price_source"]]
+    density_derived = np.array([s.lower().startswith("derived") for s in density_source], dtype=bool)
+    price_derived = np.array([s.lower().startswith("derived") for s in price_source], dtype=bool)
     frame = pd.DataFrame({
         "cell_id": np.asarray(cols["cell_id"], dtype=np.int64),
         "length": length,
@@ -348,8 +382,14 @@ def load_cells(path=None):
         "power_per_area": power_per_area,
         "power_per_100cm2_W": f("power_per_100cm2_W"),
         "rated_power": rated,
-        "areal_density": f("areal_density_kg_m2"),
-        "price_per_area": f("price_usd_per_cm2") * 1e4,
+        "areal_density": np.where(density_derived, np.nan, density),
+        "price_per_area": np.where(price_derived, np.nan, price),
+        "panel_areal_density": density,
+        "panel_price_per_area": price,
+        "areal_density_source": pd.array(density_source, dtype="str"),
+        "price_source": pd.array(price_source, dtype="str"),
+        "areal_density_derived": density_derived,
+        "price_derived": price_derived,
         "source": pd.array(cols["source"], dtype="str"),
     })
     frame.attrs["catalog"] = {"name": "cells", "version": meta["version"],
