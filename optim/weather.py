@@ -151,7 +151,7 @@ def detect_format(path):
         return "pvgis-json"
     header = next((l for l in lines if not l.lstrip().startswith("#")), "")
     names = [c.strip() for c in header.split(",")]
-    if "time" in names and any(n.endswith("_W_m2") for n in names):
+    if "time" in names:
         return "csv"
     raise InputError(f"{path}: unknown weather format (first line '{first[:40]}'); allowed: EPW, TMY3, "
                      "PVGIS TMY (csv or json), or a CSV with columns time, ghi_W_m2[, dni_W_m2, dhi_W_m2, "

@@ -386,6 +386,11 @@ def charging_power(weather, power_per_area, area, latitude, longitude, altitude=
 
     if not (math.isfinite(charge_efficiency) and 0 < charge_efficiency <= 1):
         raise InputError(f"charge efficiency {charge_efficiency:g}: allowed: a number in (0, 1]")
+    if temperature_model == "faiman":
+        for col, what in (("temp_air", "air temperature"), ("wind_speed", "wind speed")):
+            if col not in weather or weather[col].isna().any():
+                raise InputError(f"temperature model faiman: the weather has no {col} ({what}); allowed: "
+                                 "temperature model none, or a weather file with air temperature and wind speed")
     poa = plane_of_array(weather, latitude, longitude, altitude, tilt, azimuth, albedo, transposition)
     temp = cell_temperature(poa.to_numpy(), weather["temp_air"].to_numpy(float),
                             weather["wind_speed"].to_numpy(float), temperature_model)
