@@ -121,3 +121,52 @@ def test_user_catalog_round_trip(tmp_path):
     frame = catalog.load_drones(path)
     assert frame.loc[0, "flight_range"] == pytest.approx(10.0 * 1200)
     assert math.isnan(frame.loc[0, "mass"])
+
+
+# --- panel areal density and price per area (derived: Table 2 of [1] gives neither) ----------
+
+CELL_HEAD = ("# catalog: cells\n# version: 1\n"
+             "cell_id,length_mm,width_mm,power_per_100cm2_W,areal_density_kg_m2,areal_density_source,"
+             "price_usd_per_cm2,price_source,source\n")
+
+
+def test_every_panel_density_and_price_is_derived_by_its_stated_rule(cells):
+    # independent re-derivation: Table 2 prints a thickness for 12 cells; the others take the median
+    thickness = {1: 0.8, 3: 2.5, 4: 3, 5: 3, 6: 9, 9: 3, 11: 3, 17: 2, 20: 2.5, 21: 2, 22: 3, 23: 3}
+    median = float(np.median(list(thickness.values())))
+    assert median == 3.0
+    for row in cells.itertuples():
+        t = thickness.get(row.cell_id, median)
+        assert row.panel_areal_density == pytest.approx(t * 1e-3 * 1200.0, rel=1e-12), row.cell_id
+        per_area = 0.25 / 15.21e-4 if row.cell_id == 25 else row.power_per_100cm2_W * 100
+        # 4 USD/W x power per area, stored in USD/cm2 rounded to 1e-6
+        assert abs(row.panel_price_per_area - 4.0 * per_area) <= 0.5e-6 * 1e4, row.cell_id
+        assert row.areal_density_derived and row.price_derived
+        assert row.areal_density_source.startswith("derived: ") and "1200 kg/m3" in row.areal_density_source
+        assert row.price_source.startswith("derived: ") and "4 USD per rated W" in row.price_source
+    # the papers count no panel mass: the design search's columns keep only non-derived figures
+    assert cells["areal_density"].isna().all() and cells["price_per_area"].isna().all()
+
+
+def test_user_cell_catalog_overrides_with_its_own_figures(tmp_path):
+    path = _write(tmp_path, CELL_HEAD + "1,50,50,1.2,2.5,datasheet,0.05,,shop\n2,50,50,1.2,1,derived: my rule,,,x\n",
+                  "c.csv")
+    frame = catalog.load_cells(path)
+    assert frame.loc[0, "areal_density"] == 2.5 and frame.loc[0, "panel_areal_density"] == 2.5
+    assert frame.loc[0, "price_per_area"] == pytest.approx(500.0) and not frame.loc[0, "price_derived"]
+    assert math.isnan(frame.loc[1, "areal_density"]) and frame.loc[1, "panel_areal_density"] == 1.0
+    assert frame.loc[1, "areal_density_derived"] and math.isnan(frame.loc[1, "panel_price_per_area"])
+
+
+@pytest.mark.parametrize("row, message", [
+    ("1,50,50,1.2,-2.5,,,,x\n", "c.csv:4: column areal_density_kg_m2: -2.5 is out of range"),
+    ("1,50,50,1.2,,,-0.01,,x\n", "c.csv:4: column price_usd_per_cm2: -0.01 is out of range"),
+    ("1,50,50,1.2,,,abc,,x\n", "c.csv:4: column price_usd_per_cm2: 'abc' is not a number"),
+    ("1,50,50,1.2,,datasheet,,,x\n", "c.csv:4: column areal_density_source: 'datasheet' describes a missing"),
+    ("1,50,50,1.2,,,,derived: x,x\n", "c.csv:4: column price_source: 'derived: x' describes a missing"),
+])
+def test_bad_panel_columns_name_line_and_column(tmp_path, row, message):
+    path = _write(tmp_path, CELL_HEAD + row, "c.csv")
+    with pytest.raises(InputError) as err:
+        catalog.load_cells(path)
+    assert "\n" not in str(err.value) and message in str(err.value), str(err.value)
