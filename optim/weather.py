@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from optim.errors import InputError
@@ -89,7 +89,6 @@ class Weather:
     longitude: float = math.nan
     altitude: float = 0.0
     name: str = ""
-    notes: tuple = field(default=())
 
 
 def resolve(source):
@@ -146,8 +145,7 @@ def detect_format(path):
         return "tmy3"
     if first.startswith("Latitude (decimal degrees):"):
         return "pvgis"
-    if first.lstrip().startswith("{") and '"tmy_hourly"' in text.replace(" ", "") or (
-            first.lstrip().startswith("{") and '"outputs"' in text):
+    if first.lstrip().startswith("{") and '"outputs"' in text:
         return "pvgis-json"
     header = next((l for l in lines if not l.lstrip().startswith("#")), "")
     names = [c.strip() for c in header.split(",")]

@@ -69,7 +69,8 @@ def test_power_temperature_coefficient_rederived():
     # PVWatts (Dobos 2014): P = p_c A G / 1000 (1 + gamma (T - 25))
     p = panel.cell_power(800.0, 45.0, CELL25_POWER_PER_AREA, 0.01, gamma=-0.0047)
     assert p == pytest.approx(CELL25_POWER_PER_AREA * 0.01 * 0.8 * (1 - 0.0047 * 20.0), rel=1e-12)
-    assert panel.cell_power(1000.0, 25.0, CELL25_POWER_PER_AREA, 0.01) == pytest.approx(0.25 / 15.21 * 100)  # 1.64 W on 100 cm2
+    rated = panel.cell_power(1000.0, 25.0, CELL25_POWER_PER_AREA, 0.01)
+    assert rated == pytest.approx(0.25 / 15.21 * 100)  # 1.64 W on 100 cm2
     assert panel.cell_power(0.0, 25.0, CELL25_POWER_PER_AREA, 0.01) == 0.0
 
 

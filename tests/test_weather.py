@@ -6,7 +6,6 @@ from the raw TMY3 text with no pvlib at all) on pvlib's bundled Sand Point TMY3 
 
 import csv
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -177,9 +176,11 @@ def _bad_inputs(tmp_path, text):
     gap.write_text("\n".join(lines[:100] + lines[101:]) + "\n")
     return {
         "missing column (TMY3)": (no_ghi, "missing column GHI (W/m^2)"),
-        "missing column (CSV)": (_csv(tmp_path, "time,temp_air_C\n2026-01-01T00:00Z,3\n", "m.csv"), "missing column ghi_W_m2"),
+        "missing column (CSV)": (_csv(tmp_path, "time,temp_air_C\n2026-01-01T00:00Z,3\n", "m.csv"),
+                                 "missing column ghi_W_m2"),
         "gap (missing hour)": (gap, "gap.csv:101: a gap"),
-        "gap (empty value)": (_csv(tmp_path, CSV_OK.replace(",100,", ",,"), "e.csv"), "e.csv:3: column ghi_W_m2: empty value"),
+        "gap (empty value)": (_csv(tmp_path, CSV_OK.replace(",100,", ",,"), "e.csv"),
+                              "e.csv:3: column ghi_W_m2: empty value"),
         "negative irradiance": (_tmy3_with(tmp_path, text, 2000, 4, "-5"),
                                 "tmy3.csv:2000: column GHI (W/m^2): -5 is negative"),
         "unknown format": (_csv(tmp_path, "hello,world\n1,2\n", "u.csv"), "unknown weather format"),
@@ -227,3 +228,24 @@ def test_csv_without_temperature_needs_the_model_off(tmp_path):
     assert out["power"].tolist() == pytest.approx([0.0, CELL25_POWER_PER_AREA * AREA * 0.5], rel=1e-12)
     with pytest.raises(InputError, match="temp_air"):
         panel.charging_power(w.data, CELL25_POWER_PER_AREA, AREA, 50.0, 10.0)
+
+
+def test_pvgis_tmy_csv_reads_like_the_same_rows(tmp_path, sand_point):
+    """A PVGIS TMY CSV written from the Sand Point rows (clock times written as UTC)."""
+    d = sand_point.data
+    lines = ["Latitude (decimal degrees):\t55.317", "Longitude (decimal degrees):\t-160.517",
+             "Elevation (m):\t7.0", "Irradiance Time Offset (h):\t0.0", "month,year"]
+    lines += [f"{m},2005" for m in range(1, 13)]
+    lines.append("time(UTC),T2m,RH,G(h),Gb(n),Gd(h),IR(h),WS10m,WD10m,SP")
+    for t, r in zip(d.index, d.itertuples()):
+        lines.append(f"2005{t:%m%d:%H%M},{r.temp_air},80,{r.ghi},{r.dni},{r.dhi},300,{r.wind_speed},"
+                     f"{r.wind_direction},101000")
+    lines += ["T2m: 2-m air temperature (degree Celsius)", "G(h): Global irradiance on the horizontal plane (W/m2)"]
+    path = tmp_path / "pvgis_tmy.csv"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    w = weather.read_weather(path)
+    assert w.format == "pvgis" and w.typical
+    assert (w.latitude, w.longitude, w.altitude) == (55.317, -160.517, 7.0)
+    assert str(w.data.index.tz) == "UTC" and w.data.index[0].year == weather.TYPICAL_YEAR
+    assert (w.data.index.tz_localize(None) == d.index.tz_localize(None)).all()
+    assert np.array_equal(w.data.to_numpy(), d.to_numpy())
