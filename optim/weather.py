@@ -57,6 +57,11 @@ _FILE_NAMES = {
 }
 _FIRST_LINE = {"tmy3": 3, "epw": 9}
 _REQUIRED = {"tmy3": COLUMNS, "epw": COLUMNS, "pvgis": COLUMNS[:5], "csv": ("ghi",)}
+#: Missing-value codes of the formats (TMY3 User's Manual: -9900; EnergyPlus EPW: 9999 for
+#: irradiance, 99.9 C, 999 m/s and deg): such a value is a gap.
+_MISSING_CODE = {"tmy3": dict.fromkeys(COLUMNS, -9900.0),
+                 "epw": {"ghi": 9999.0, "dni": 9999.0, "dhi": 9999.0, "temp_air": 99.9, "wind_speed": 999.0,
+                         "wind_direction": 999.0}}
 
 
 @dataclass(frozen=True)
@@ -187,7 +192,8 @@ def read_weather(source, year=TYPICAL_YEAR):
     if missing:
         raise InputError(f"{path}: missing column {', '.join(missing)}; required: "
                          + ", ".join(names[c] for c in _REQUIRED[fmt]))
-    data = pd.DataFrame({c: (frame[c].astype(float) if c in frame.columns else math.nan) for c in COLUMNS},
+    data = pd.DataFrame({c: (pd.to_numeric(frame[c], errors="coerce").astype(float) if c in frame.columns
+                             else math.nan) for c in COLUMNS},
                         index=frame.index)
     if fmt == "tmy3":  # TMY3 labels an hour by its end
         data.index = data.index - pd.Timedelta(hours=1)
@@ -209,6 +215,7 @@ def _read_with_pvlib(path, fmt, year):
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", getattr(pd.errors, "Pandas4Warning", DeprecationWarning))
+        warnings.simplefilter("ignore", pd.errors.DtypeWarning)  # text in a number column: checked below
         try:
             if fmt == "tmy3":
                 data, meta = pvlib.iotools.read_tmy3(str(path), coerce_year=year, map_variables=True)
@@ -294,11 +301,17 @@ def _check(path, fmt, data, rows):
                          "allowed: one row every hour")
     for col in COLUMNS:
         values = data[col].to_numpy(float)
+        code = _MISSING_CODE.get(fmt, {}).get(col)
+        if code is not None:
+            coded = np.flatnonzero(values == code)
+            if coded.size:
+                raise InputError(f"{line(int(coded[0]))}: column {names[col]}: {code:g} is the format's "
+                                 "missing-value code (a gap); allowed: a measured value every hour")
         if col in _REQUIRED[fmt] or not np.all(np.isnan(values)):
             nan = np.flatnonzero(~np.isfinite(values))
             if nan.size:
-                raise InputError(f"{line(int(nan[0]))}: column {names[col]}: empty or not finite (a gap); "
-                                 "allowed: a number every hour")
+                raise InputError(f"{line(int(nan[0]))}: column {names[col]}: empty, not a number or not finite "
+                                 "(a gap); allowed: a number every hour")
         if col in IRRADIANCE:
             neg = np.flatnonzero(values < 0)
             if neg.size:

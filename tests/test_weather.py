@@ -148,12 +148,12 @@ def test_epw_reads_like_the_same_tmy3(tmp_path, sand_point, sand_point_text):
     assert np.array_equal(w.data.to_numpy(), sand_point.data.to_numpy())
 
 
-def _tmy3_with(tmp_path, text, line, column, value):
+def _tmy3_with(tmp_path, text, line, column, value, name="tmy3.csv"):
     lines = text.splitlines()
     fields = lines[line - 1].split(",")
     fields[column] = value
     lines[line - 1] = ",".join(fields)
-    path = tmp_path / "tmy3.csv"
+    path = tmp_path / name
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
 
@@ -183,13 +183,18 @@ def _bad_inputs(tmp_path, text):
                               "e.csv:3: column ghi_W_m2: empty value"),
         "negative irradiance": (_tmy3_with(tmp_path, text, 2000, 4, "-5"),
                                 "tmy3.csv:2000: column GHI (W/m^2): -5 is negative"),
+        "missing-value code": (_tmy3_with(tmp_path, text, 500, 31, "-9900", "code.csv"),
+                               "code.csv:500: column Dry-bulb (C): -9900 is the format's missing-value code"),
+        "text in a number column": (_tmy3_with(tmp_path, text, 700, 46, "calm", "text.csv"),
+                                    "text.csv:700: column Wspd (m/s): empty, not a number"),
         "unknown format": (_csv(tmp_path, "hello,world\n1,2\n", "u.csv"), "unknown weather format"),
         "no such file": (tmp_path / "none.epw", "none.epw: no such file"),
     }
 
 
 @pytest.mark.parametrize("case", ["missing column (TMY3)", "missing column (CSV)", "gap (missing hour)",
-                                  "gap (empty value)", "negative irradiance", "unknown format", "no such file"])
+                                  "gap (empty value)", "negative irradiance", "missing-value code",
+                                  "text in a number column", "unknown format", "no such file"])
 def test_bad_weather_file_one_line(tmp_path, sand_point_text, case):
     path, message = _bad_inputs(tmp_path, sand_point_text)[case]
     with pytest.raises(InputError) as err:
