@@ -1,0 +1,309 @@
+"""One self-contained HTML report of a sweep's output folder (``optim report DIR``).
+
+The report embeds the fronts of ``pareto.csv``, the scenarios of ``designs.parquet``, the
+manifest's facts and, for the cost-front designs the simulator can build, their chain-building
+schedule (:func:`optim.model.schedule.simulate_chain`, Fig. 2 of [1]). Plots are drawn in the
+browser by plotly.js (its "basic" bundle, inlined: no network at view time). The numbers shown
+are the sweep's own: the report computes no physics except the schedules, which it checks
+against the sweep's TJT (Eq. 3 of [1]) before it shows them.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from optim.errors import InputError
+
+#: Folder of the template and the inlined plotly.js bundle (plotly.js-basic-dist-min 4.1.1, MIT).
+ASSETS = Path(__file__).with_name("assets")
+#: Most points drawn per chart and scenario; a larger front is thinned for display only [-].
+MAX_POINTS = 2000
+#: Longest chain whose schedule is embedded (n (n + 1) / 2 flights) [-].
+GANTT_MAX_HOPS = 40
+#: Columns of a front carried into the report (those pareto.csv has) [-].
+FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
+                 "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
+                 "binding")
+#: Grid columns that identify a scenario, as pareto.csv and designs.parquet name them [-].
+GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
+                "scenario_panel_area_cm2")
+#: Model options (manifest ``spec.model``) under which the constant-sun simulator builds the chain [-].
+SIMULATED_MODEL_KEYS = ("objective", "charging_system_cost", "hops_rule", "irradiance_ratio",
+                        "battery_cost_per_Wh", "max_hops")
+
+
+def _read_manifest(out_dir):
+    path = out_dir / "manifest.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"{path}: not found; allowed: the output folder of 'optim sweep'") from None
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{path}: cannot read the manifest ({exc})") from None
+
+
+def sweep_files(out_dir):
+    """Paths of a sweep's outputs, checked to exist.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+
+    Returns
+    -------
+    dict
+        ``manifest`` (the parsed manifest.json), ``designs`` and ``pareto`` (paths) [-].
+    """
+    out_dir = Path(out_dir)
+    if not out_dir.is_dir():
+        raise InputError(f"{out_dir}: not a folder; allowed: the output folder of 'optim sweep'")
+    manifest = _read_manifest(out_dir)
+    files = {"manifest": manifest}
+    for name, file in (("designs", "designs.parquet"), ("pareto", "pareto.csv")):
+        path = out_dir / file
+        if not path.is_file():
+            raise InputError(f"{path}: not found (status of the sweep: {manifest.get('status', '?')})")
+        files[name] = path
+    return files
+
+
+def thin_front(x, y, max_points=MAX_POINTS):
+    """Indices of at most about ``max_points`` points that keep the shape of a front, for display.
+
+    The plane of (log x, log y) is cut into a square grid; the first point of each occupied cell
+    is kept, and so are the extremes of each axis. Below ``max_points`` every index is returned.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Coordinates of the front's points, > 0 where finite [any unit].
+    max_points : int
+        Display budget [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted indices into ``x`` [-].
+    """
+    import numpy as np
+
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    n = len(x)
+    if n <= max_points:
+        return np.arange(n)
+    keep = {int(np.nanargmin(x)), int(np.nanargmax(x)), int(np.nanargmin(y)), int(np.nanargmax(y))}
+    bins = max(1, int(math.sqrt(max_points / 2)))
+    cells = []
+    for v in (x, y):
+        lv = np.log(np.where(v > 0, v, np.nan))
+        lo, hi = np.nanmin(lv), np.nanmax(lv)
+        span = hi - lo if hi > lo else 1.0
+        cells.append(np.nan_to_num(np.floor((lv - lo) / span * (bins - 1e-9)), nan=-1).astype(np.int64))
+    code = cells[0] * (bins + 1) + cells[1]
+    _, first = np.unique(code, return_index=True)
+    return np.array(sorted(keep | {int(i) for i in first}))
+
+
+def _columnar(frame):
+    """A frame as {column: list}, text columns dictionary-encoded ({"dict": [...], "codes": [...]})."""
+    import numpy as np
+
+    out = {}
+    for name in frame.columns:
+        col = frame[name]
+        if col.dtype.kind in "biuf":
+            values = col.to_numpy(dtype=float)
+            out[name] = [None if not math.isfinite(v) else (int(v) if v.is_integer() and abs(v) < 2**53 else float(v))
+                         for v in values.tolist()]
+        else:
+            text = col.astype("string").fillna("")
+            uniques, codes = np.unique(text.to_numpy(dtype=object).astype(str), return_inverse=True)
+            out[name] = {"dict": uniques.tolist(), "codes": codes.tolist()}
+    return out
+
+
+def _scenarios(designs_path):
+    """One row per scenario of designs.parquet: grid values, design counts, why nothing is feasible."""
+    import duckdb
+
+    grid = ", ".join(GRID_COLUMNS)
+    con = duckdb.connect(":memory:")
+    try:
+        frame = con.execute(
+            f"SELECT scenario_id, {grid}, count(*) FILTER (WHERE design_id <> '') AS designs, "
+            "count(*) FILTER (WHERE feasible) AS feasible, "
+            "string_agg(DISTINCT status, ' | ') AS statuses, "
+            "mode(reason) FILTER (WHERE NOT feasible AND reason <> '') AS reason "
+            f"FROM read_parquet(?) GROUP BY scenario_id, {grid} ORDER BY scenario_id",
+            [str(designs_path)]).df()
+    finally:
+        con.close()
+    return frame
+
+
+def _paper_marks(designs_path, scenarios):
+    """Rows of designs.parquet that are the paper's Table 8/9 designs, in the scenarios they match."""
+    import duckdb
+    import pandas as pd
+
+    from optim.sweep import PAPER_CELL_ID, PAPER_DESIGNS, PAPER_DISTANCE_KM, PAPER_PANEL_AREA_CM2
+
+    wanted = []
+    for table, payload, drone, hops, printed in PAPER_DESIGNS:
+        hit = scenarios[(abs(scenarios["distance_km"] - PAPER_DISTANCE_KM) < 1e-9)
+                        & (abs(scenarios["payload_kg"] - payload) < 1e-12)]
+        for sid in hit["scenario_id"]:
+            wanted.append((int(sid), table, drone, hops, printed))
+    if not wanted:
+        return pd.DataFrame()
+    keys = pd.DataFrame(wanted, columns=["scenario_id", "paper_table", "drone", "hops", "printed_cost_usd"])
+    con = duckdb.connect(":memory:")
+    try:
+        con.register("keys", keys)
+        return con.execute(
+            "SELECT k.scenario_id, k.paper_table, k.printed_cost_usd, d.design_id, d.drone, d.hops, d.tjt_h, "
+            "d.cost_usd, d.e_a2g_J FROM read_parquet(?) d JOIN keys k ON d.scenario_id = k.scenario_id "
+            "AND d.drone = k.drone AND d.hops = k.hops "
+            f"WHERE d.feasible AND d.cell_id = {PAPER_CELL_ID} AND d.panel_area_cm2 = {PAPER_PANEL_AREA_CM2} "
+            "ORDER BY k.scenario_id, d.tjt_h", [str(designs_path)]).df()
+    finally:
+        con.close()
+
+
+def _schedules(front, manifest):
+    """Chain-building schedules of the cost-front designs: ({design_id: schedule}, {design_id: reason})."""
+    import numpy as np
+
+    from optim import catalog
+    from optim.model import chain
+    from optim.model.schedule import simulate_chain
+
+    model = (manifest.get("spec") or {}).get("model") or {}
+    beyond = [k for k in model if k not in SIMULATED_MODEL_KEYS]
+    if beyond:
+        reason = f"the spec's model option '{beyond[0]}' is beyond the constant-sun simulator"
+        return {}, {d: reason for d in front["design_id"]}
+    paths = manifest.get("catalogs") or {}
+    try:
+        drones = catalog.drones((paths.get("drones") or {}).get("path"))
+        cells = catalog.cells((paths.get("cells") or {}).get("path"))
+    except (InputError, OSError) as exc:
+        return {}, {d: f"catalogs unavailable ({exc})" for d in front["design_id"]}
+    drones, cells = drones.set_index("drone_id"), cells.set_index("cell_id")
+    done, why = {}, {}
+    for row in front.itertuples(index=False):
+        if row.hops > GANTT_MAX_HOPS:
+            why[row.design_id] = f"{row.hops} hops: schedules are embedded up to {GANTT_MAX_HOPS} hops"
+            continue
+        try:
+            d, c = drones.loc[row.drone_id], cells.loc[row.cell_id]
+            speed, flight_time = float(d["speed"]), float(d["flight_time"])
+            if row.payload_kg > 0:
+                ratio = chain.payload_range_ratio(float(d["mass"]), row.payload_kg)
+                speed, flight_time = map(float, chain.payload_flight(speed, flight_time, ratio, "speed"))
+            power = float(chain.panel_power(float(c["power_per_area"]), row.panel_area_cm2 * 1e-4,
+                                            float(model.get("irradiance_ratio", 1.0))))
+            result = simulate_chain(row.distance_km * 1e3, speed, flight_time, row.battery_energy_Wh * 3600.0,
+                                    power, hops=model.get("hops_rule", "ceil"), airborne_limit=1)
+        except (KeyError, ValueError, InputError) as exc:
+            why[row.design_id] = f"not simulated ({exc})"
+            continue
+        if result.hops != row.hops or not math.isclose(result.closed_form_tjt_h, row.tjt_h, rel_tol=1e-6):
+            why[row.design_id] = (f"the simulator's chain ({result.hops} hops, Eq. 3: {result.closed_form_tjt_h:.4g} h) "
+                                  f"is not this design's ({row.hops} hops, {row.tjt_h:.4g} h)")
+            continue
+        s = result.schedule
+        done[row.design_id] = {
+            "makespan_h": result.makespan_h, "eq3_h": result.closed_form_tjt_h,
+            "drone": s["drone"].astype(int).tolist(), "kind": s["kind"].astype(str).tolist(),
+            "start_h": np.round(s["start_s"].to_numpy() / 3600.0, 6).tolist(),
+            "end_h": np.round(s["end_s"].to_numpy() / 3600.0, 6).tolist()}
+    return done, why
+
+
+def report_data(out_dir, *, max_points=MAX_POINTS):
+    """Everything the report page shows, as one JSON-ready dict.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+    max_points : int
+        Most points drawn per chart and scenario [-].
+
+    Returns
+    -------
+    dict
+        ``facts``, ``scenarios``, ``fronts``, ``thinned``, ``paper``, ``gantt``, ``gantt_missing`` [-].
+    """
+    import pandas as pd
+
+    files = sweep_files(out_dir)
+    manifest = files["manifest"]
+    pareto = pd.read_csv(files["pareto"], keep_default_na=True)
+    scenarios = _scenarios(files["designs"])
+    fronts, thinned = {}, {}
+    for name, axes in (("tjt-cost", ("tjt_h", "cost_usd")), ("tjt-cost-energy", ("tjt_h", "e_a2g_J"))):
+        f = pareto[pareto["front"] == name].sort_values(["scenario_id", "tjt_h"], kind="stable")
+        cols = ["scenario_id"] + [c for c in FRONT_COLUMNS if c in f.columns]
+        fronts[name] = {"n": len(f), **_columnar(f[cols].reset_index(drop=True))}
+        thinned[name] = {}
+        if all(a in f.columns for a in axes):
+            offsets = f.reset_index(drop=True).groupby("scenario_id").indices
+            for sid, idx in offsets.items():
+                if len(idx) > max_points:
+                    keep = thin_front(f[axes[0]].to_numpy()[idx], f[axes[1]].to_numpy()[idx], max_points)
+                    thinned[name][str(int(sid))] = keep.tolist()
+    cost_front = pareto[pareto["front"] == "tjt-cost"]
+    gantt, missing = ({}, {}) if not {"battery_energy_Wh", "payload_kg"} <= set(cost_front.columns) \
+        else _schedules(cost_front, manifest)
+    paper = _paper_marks(files["designs"], scenarios) if "drone" in cost_front.columns else pd.DataFrame()
+    facts = {k: manifest.get(k) for k in ("format", "status", "sha256", "spec_file", "optim_version", "engine",
+                                          "counts", "scenarios_not_evaluated", "fronts", "timings_s")}
+    facts["catalogs"] = manifest.get("catalogs")
+    facts["spec"] = manifest.get("spec")
+    facts["out_dir"] = str(Path(out_dir))
+    return {"facts": facts, "scenarios": _columnar(scenarios), "fronts": fronts, "thinned": thinned,
+            "paper": _columnar(paper) if len(paper) else {}, "gantt": gantt, "gantt_missing": missing,
+            "grid_columns": list(GRID_COLUMNS), "max_points": max_points}
+
+
+def render_html(data):
+    """The report page for :func:`report_data`'s dict, scripts inlined [-]."""
+    template = (ASSETS / "template.html").read_text(encoding="utf-8")
+    plotly = (ASSETS / "plotly-basic.min.js").read_text(encoding="utf-8")
+    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    title = f"optim sweep report: {data['facts'].get('spec_file') or data['facts']['out_dir']}"
+    html = template.replace("{{TITLE}}", title.replace("&", "&amp;").replace("<", "&lt;"))
+    head, tail = html.split("/*{{PLOTLY}}*/", 1)
+    tail_a, tail_b = tail.split("/*{{DATA}}*/", 1)
+    return head + plotly + tail_a + payload + tail_b
+
+
+def write_report(out_dir, path=None, *, max_points=MAX_POINTS):
+    """Write a sweep's report, one self-contained HTML file.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+    path : str or Path, optional
+        Destination (default ``out_dir/report.html``) [-].
+    max_points : int
+        Most points drawn per chart and scenario; the table keeps every row [-].
+
+    Returns
+    -------
+    pathlib.Path
+        The file written (atomically) [-].
+    """
+    from optim import io
+
+    if int(max_points) < 10:
+        raise InputError(f"max_points {max_points}: allowed: an integer >= 10")
+    path = Path(out_dir) / "report.html" if path is None else Path(path)
+    io.write_text(path, render_html(report_data(out_dir, max_points=int(max_points))))
+    return path
