@@ -17,7 +17,7 @@ import sys
 from optim import __version__
 
 #: Sub-commands in the order ``optim --help`` lists them.
-COMMANDS = ("rank", "select", "battery", "design", "sweep", "study", "simulate")
+COMMANDS = ("rank", "select", "battery", "design", "sweep", "study", "simulate", "report", "query")
 
 
 class Parser(argparse.ArgumentParser):

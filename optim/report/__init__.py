@@ -125,7 +125,7 @@ def _columnar(frame):
     return out
 
 
-def _scenarios(designs_path):
+def scenario_summary(designs_path):
     """One row per scenario of designs.parquet: grid values, design counts, why nothing is feasible."""
     import duckdb
 
@@ -133,8 +133,8 @@ def _scenarios(designs_path):
     con = duckdb.connect(":memory:")
     try:
         frame = con.execute(
-            f"SELECT scenario_id, {grid}, count(*) FILTER (WHERE design_id <> '') AS designs, "
-            "count(*) FILTER (WHERE feasible) AS feasible, "
+            f"SELECT scenario_id, {grid}, count(*) FILTER (WHERE design_id <> '') AS n_designs, "
+            "count(*) FILTER (WHERE feasible) AS n_feasible, "
             "string_agg(DISTINCT status, ' | ') AS statuses, "
             "mode(reason) FILTER (WHERE NOT feasible AND reason <> '') AS reason "
             f"FROM read_parquet(?) GROUP BY scenario_id, {grid} ORDER BY scenario_id",
@@ -244,7 +244,7 @@ def report_data(out_dir, *, max_points=MAX_POINTS):
     files = sweep_files(out_dir)
     manifest = files["manifest"]
     pareto = pd.read_csv(files["pareto"], keep_default_na=True)
-    scenarios = _scenarios(files["designs"])
+    scenarios = scenario_summary(files["designs"])
     fronts, thinned = {}, {}
     for name, axes in (("tjt-cost", ("tjt_h", "cost_usd")), ("tjt-cost-energy", ("tjt_h", "e_a2g_J"))):
         f = pareto[pareto["front"] == name].sort_values(["scenario_id", "tjt_h"], kind="stable")

@@ -1,0 +1,37 @@
+"""``optim report``: one self-contained HTML page of a sweep's fronts, table, schedules and facts."""
+
+from __future__ import annotations
+
+from optim.cli._common import positive_int
+
+
+def register(sub):
+    p = sub.add_parser(
+        "report", help="write DIR/report.html: fronts, table, schedules and facts of a sweep",
+        description="Write one self-contained HTML file (scripts inlined: it opens from a file or an "
+                    "e-mail attachment, no network) for the output folder of 'optim sweep': the "
+                    "cost-vs-TJT and E_A2G-vs-TJT fronts of the scenario chosen by its grid values, "
+                    "with the paper's Table 8/9 designs marked; a sortable table of that front; the "
+                    "chain-building schedule of a chosen design; the manifest's facts.",
+    )
+    p.add_argument("dir", metavar="DIR", help="output folder of 'optim sweep'")
+    p.add_argument("--output", metavar="HTML", help="file to write (default DIR/report.html)")
+    p.add_argument("--max-points", type=positive_int, default=2000, metavar="N",
+                   help="most points drawn per chart; a larger front is thinned for display only, "
+                        "the table keeps every row (default 2000)")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    import os
+    import time
+
+    from optim.errors import InputError
+    from optim.report import write_report
+
+    if args.max_points < 10:
+        raise InputError(f"--max-points {args.max_points}: allowed: an integer >= 10")
+    t0 = time.perf_counter()
+    path = write_report(args.dir, args.output, max_points=args.max_points)
+    print(f"wrote {path} ({os.path.getsize(path) / 1e6:.2f} MB, {time.perf_counter() - t0:.1f} s)")
+    return 0

@@ -1,0 +1,111 @@
+"""Read-only SQL over a sweep's output folder with DuckDB (``optim query DIR "SQL"``).
+
+Three tables:
+
+- ``designs``: designs.parquet, one row per evaluated design (columns of ``optim.sweep.SWEEP_COLUMNS``);
+- ``pareto``: pareto.csv, one row per design on a front (column ``front`` names it);
+- ``scenarios``: one row per scenario: its grid values, ``n_designs`` and ``n_feasible`` counts,
+  ``statuses``, the most common ``reason`` of its infeasible designs and, from manifest.json,
+  ``not_evaluated`` (the reason a scenario failed to run, NULL otherwise).
+
+A query cannot write or change a file: only SELECT (and EXPLAIN) statements are run, on a
+connection whose file access is confined to the two inputs and locked, so ``COPY ... TO``,
+``ATTACH``, ``INSTALL``/``LOAD`` and ``EXPORT`` are refused.
+"""
+
+from __future__ import annotations
+
+from optim.errors import InputError
+
+#: Statement types a query may contain [-].
+ALLOWED_STATEMENTS = ("SELECT", "EXPLAIN")
+
+
+def connect(out_dir):
+    """A DuckDB connection with the tables ``designs``, ``pareto`` and ``scenarios``, file access locked.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+
+    Returns
+    -------
+    duckdb.DuckDBPyConnection
+        In-memory connection; close it when done [-].
+    """
+    import duckdb
+    import pandas as pd
+
+    from optim.report import scenario_summary, sweep_files
+
+    files = sweep_files(out_dir)
+    designs, pareto = str(files["designs"].resolve()), str(files["pareto"].resolve())
+    scenarios = scenario_summary(designs)
+    failed = {int(k): str(v) for k, v in (files["manifest"].get("scenarios_not_evaluated") or {}).items()}
+    scenarios["not_evaluated"] = pd.Series([failed.get(int(s)) for s in scenarios["scenario_id"]], dtype="string")
+    con = duckdb.connect(":memory:")
+    try:
+        con.execute(f"CREATE VIEW designs AS SELECT * FROM read_parquet({_literal(designs)})")
+        con.execute(f"CREATE VIEW pareto AS SELECT * FROM read_csv({_literal(pareto)}, header = true)")
+        con.register("_scenarios_frame", scenarios)
+        con.execute("CREATE TABLE scenarios AS SELECT * FROM _scenarios_frame")
+        con.unregister("_scenarios_frame")
+        con.execute(f"SET allowed_paths = [{_literal(designs)}, {_literal(pareto)}]")
+        con.execute("SET enable_external_access = false")
+        con.execute("SET autoinstall_known_extensions = false")
+        con.execute("SET autoload_known_extensions = false")
+        con.execute("SET lock_configuration = true")
+    except Exception:
+        con.close()
+        raise
+    return con
+
+
+def _literal(text):
+    return "'" + text.replace("'", "''") + "'"
+
+
+def _one_line(exc):
+    lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+    return " ".join(lines[:2]) if lines else type(exc).__name__
+
+
+def run_query(out_dir, sql):
+    """Run one read-only SQL query over a sweep's outputs.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+    sql : str
+        One or more SELECT statements (the last one's result is returned) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The result [-].
+    """
+    import duckdb
+
+    con = connect(out_dir)
+    try:
+        try:
+            statements = con.extract_statements(sql)
+        except duckdb.Error as exc:
+            raise InputError(f"SQL: {_one_line(exc)}") from None
+        if not statements:
+            raise InputError("SQL: empty query; allowed: a SELECT over designs, pareto, scenarios")
+        for st in statements:
+            kind = st.type.name
+            if kind not in ALLOWED_STATEMENTS:
+                raise InputError(f"SQL: {kind} statements are refused (read-only); allowed: "
+                                 + ", ".join(ALLOWED_STATEMENTS))
+        try:
+            for st in statements[:-1]:
+                con.execute(st)
+            return con.execute(statements[-1]).df()
+        except duckdb.Error as exc:
+            raise InputError(f"SQL: {_one_line(exc)}") from None
+    finally:
+        con.close()
