@@ -47,3 +47,13 @@ def run_cli(argv, capsys):
 @pytest.fixture
 def cli(capsys):
     return lambda *argv: run_cli(list(map(str, argv)), capsys)
+
+
+@pytest.fixture(scope="session")
+def small_sweep(tmp_path_factory):
+    """Output folder of studies/specs/small.toml (4 scenarios), run once per test session."""
+    from optim import sweep
+
+    out = tmp_path_factory.mktemp("small-sweep") / "out"
+    sweep.run_sweep(sweep.load_spec(ROOT / "studies" / "specs" / "small.toml"), out, progress=False, figures=False)
+    return out
