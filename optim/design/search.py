@@ -851,6 +851,15 @@ def _power_profile(cells, cell_id, area, scenario):
 def simulated_makespan(row, drones, cells, scenario, airborne):
     """Makespan of the Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
 
+    The makespan of :func:`simulate_design` [s] (NaN for rotor entries).
+    """
+    result = simulate_design(row, drones, cells, scenario, airborne)
+    return np.nan if result is None else result.makespan
+
+
+def simulate_design(row, drones, cells, scenario, airborne):
+    """The Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
+
     The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
     E_b, its endurance E_b / P(m) at the datasheet speed (so a hop of D / n uses the node model's
     hop energy) and hops of D / n (the simulator's radio range set to the hop length).
@@ -868,21 +877,20 @@ def simulated_makespan(row, drones, cells, scenario, airborne):
 
     Returns
     -------
-    float
-        Makespan [s] (NaN for rotor entries, which the simulator does not model).
+    optim.model.schedule.SimulationResult or None
+        Schedule and makespan [s]; None for rotor entries, which the simulator does not model [-].
     """
     from optim.model import schedule as simulate
 
     if row.model_kind != "datasheet":
-        return np.nan
+        return None
     d = drones.set_index("model").loc[row.drone]
     e_b = row.battery_energy_Wh * 3600.0
     ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
     power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
     profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario)
-    result = simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
-                                     airborne_limit=airborne, radio_range=scenario.distance / row.hops)
-    return result.makespan
+    return simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
+                                   airborne_limit=airborne, radio_range=scenario.distance / row.hops)
 
 
 def simulated_lower_bound(designs, cells, scenario):

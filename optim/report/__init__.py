@@ -29,9 +29,6 @@ FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", 
 #: Grid columns that identify a scenario, as pareto.csv and designs.parquet name them [-].
 GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
                 "scenario_panel_area_cm2")
-#: Model options (manifest ``spec.model``) under which the constant-sun simulator builds the chain [-].
-SIMULATED_MODEL_KEYS = ("objective", "charging_system_cost", "hops_rule", "irradiance_ratio",
-                        "battery_cost_per_Wh", "max_hops")
 
 
 def _read_manifest(out_dir):
@@ -174,42 +171,38 @@ def _paper_marks(designs_path, scenarios):
 
 
 def _schedules(front, manifest):
-    """Chain-building schedules of the cost-front designs: ({design_id: schedule}, {design_id: reason})."""
+    """Chain-building schedules of the cost-front designs: ({design_id: schedule}, {design_id: reason}).
+
+    Each design is simulated by :func:`optim.design.search.simulate_design` (one drone airborne at a
+    time, as in [1]) and kept only where the simulator's chain is the sweep's: same hop count and
+    Eq. 3 of [1] equal to the row's TJT (relative 1e-6).
+    """
     import numpy as np
 
     from optim import catalog
-    from optim.model import chain
-    from optim.model.schedule import simulate_chain
+    from optim.design import search
 
-    model = (manifest.get("spec") or {}).get("model") or {}
-    beyond = [k for k in model if k not in SIMULATED_MODEL_KEYS]
-    if beyond:
-        reason = f"the spec's model option '{beyond[0]}' is beyond the constant-sun simulator"
-        return {}, {d: reason for d in front["design_id"]}
+    model = dict((manifest.get("spec") or {}).get("model") or {})
     paths = manifest.get("catalogs") or {}
     try:
         drones = catalog.drones((paths.get("drones") or {}).get("path"))
         cells = catalog.cells((paths.get("cells") or {}).get("path"))
     except (InputError, OSError) as exc:
         return {}, {d: f"catalogs unavailable ({exc})" for d in front["design_id"]}
-    drones, cells = drones.set_index("drone_id"), cells.set_index("cell_id")
     done, why = {}, {}
     for row in front.itertuples(index=False):
         if row.hops > GANTT_MAX_HOPS:
             why[row.design_id] = f"{row.hops} hops: schedules are embedded up to {GANTT_MAX_HOPS} hops"
             continue
         try:
-            d, c = drones.loc[row.drone_id], cells.loc[row.cell_id]
-            speed, flight_time = float(d["speed"]), float(d["flight_time"])
-            if row.payload_kg > 0:
-                ratio = chain.payload_range_ratio(float(d["mass"]), row.payload_kg)
-                speed, flight_time = map(float, chain.payload_flight(speed, flight_time, ratio, "speed"))
-            power = float(chain.panel_power(float(c["power_per_area"]), row.panel_area_cm2 * 1e-4,
-                                            float(model.get("irradiance_ratio", 1.0))))
-            result = simulate_chain(row.distance_km * 1e3, speed, flight_time, row.battery_energy_Wh * 3600.0,
-                                    power, hops=model.get("hops_rule", "ceil"), airborne_limit=1)
-        except (KeyError, ValueError, InputError) as exc:
+            scenario = search.Scenario(distance=row.distance_km * 1e3, payload=row.payload_kg,
+                                       panel_areas=(row.panel_area_cm2 * 1e-4,), **model)
+            result = search.simulate_design(row, drones, cells, scenario, airborne=1)
+        except (KeyError, TypeError, ValueError, InputError) as exc:
             why[row.design_id] = f"not simulated ({exc})"
+            continue
+        if result is None:
+            why[row.design_id] = f"model kind '{row.model_kind}': the simulator models datasheet drones only"
             continue
         if result.hops != row.hops or not math.isclose(result.closed_form_tjt_h, row.tjt_h, rel_tol=1e-6):
             why[row.design_id] = (f"the simulator's chain ({result.hops} hops, Eq. 3: {result.closed_form_tjt_h:.4g} h) "
@@ -217,7 +210,7 @@ def _schedules(front, manifest):
             continue
         s = result.schedule
         done[row.design_id] = {
-            "makespan_h": result.makespan_h, "eq3_h": result.closed_form_tjt_h,
+            "makespan_h": result.makespan_h, "eq3_h": result.closed_form_tjt_h, "flights": result.flights,
             "drone": s["drone"].astype(int).tolist(), "kind": s["kind"].astype(str).tolist(),
             "start_h": np.round(s["start_s"].to_numpy() / 3600.0, 6).tolist(),
             "end_h": np.round(s["end_s"].to_numpy() / 3600.0, 6).tolist()}
@@ -258,8 +251,8 @@ def report_data(out_dir, *, max_points=MAX_POINTS):
                     keep = thin_front(f[axes[0]].to_numpy()[idx], f[axes[1]].to_numpy()[idx], max_points)
                     thinned[name][str(int(sid))] = keep.tolist()
     cost_front = pareto[pareto["front"] == "tjt-cost"]
-    gantt, missing = ({}, {}) if not {"battery_energy_Wh", "payload_kg"} <= set(cost_front.columns) \
-        else _schedules(cost_front, manifest)
+    needed = {"battery_energy_Wh", "payload_kg", "model_kind", "total_mass_kg", "panel_area_cm2"}
+    gantt, missing = ({}, {}) if not needed <= set(cost_front.columns) else _schedules(cost_front, manifest)
     paper = _paper_marks(files["designs"], scenarios) if "drone" in cost_front.columns else pd.DataFrame()
     facts = {k: manifest.get(k) for k in ("format", "status", "sha256", "spec_file", "optim_version", "engine",
                                           "counts", "scenarios_not_evaluated", "fronts", "timings_s")}
