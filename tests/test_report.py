@@ -1,0 +1,140 @@
+"""optim report: a self-contained HTML file whose embedded data is the sweep's own (no browser)."""
+
+import json
+import re
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from optim.report import GANTT_MAX_HOPS, report_data, thin_front, write_report
+
+
+def _decode(block):
+    out = {}
+    for name, col in block.items():
+        if name == "n":
+            continue
+        out[name] = col if isinstance(col, list) else [col["dict"][k] for k in col["codes"]]
+    return pd.DataFrame(out)
+
+
+def _embedded(path):
+    text = path.read_text(encoding="utf-8")
+    match = re.search(r"const DATA = (\{.*?\});\nconst TABLE_ROWS", text, re.S)
+    assert match, "the data block is missing"
+    return text, json.loads(match.group(1).replace("<\\/", "</"))
+
+
+@pytest.fixture(scope="module")
+def report(small_sweep):
+    path = write_report(small_sweep)
+    return path, *_embedded(path)
+
+
+def test_written_beside_the_sweep_and_self_contained(report, small_sweep):
+    path, text, _ = report
+    assert path == small_sweep / "report.html"
+    assert "<script src" not in text and "<link" not in text and "@import" not in text
+    assert "plotly.js (basic - minified) v4.1.1" in text  # the library is inlined
+    assert path.stat().st_size < 3e6  # small enough to e-mail
+    assert not list(small_sweep.glob(".report.html.*"))  # no temporary left behind
+
+
+@pytest.mark.parametrize("front", ["tjt-cost", "tjt-cost-energy"])
+def test_embedded_fronts_equal_pareto_csv(report, small_sweep, front):
+    _, _, data = report
+    csv = pd.read_csv(small_sweep / "pareto.csv")
+    csv = csv[csv["front"] == front].sort_values(["scenario_id", "tjt_h"], kind="stable").reset_index(drop=True)
+    got = _decode(data["fronts"][front])
+    assert data["fronts"][front]["n"] == len(csv) == len(got) > 0
+    for col in ("scenario_id", "design_id", "drone", "hops", "tjt_h", "cost_usd", "e_a2g_J", "battery_mass_kg"):
+        if csv[col].dtype.kind == "f":
+            np.testing.assert_array_equal(got[col].astype(float).to_numpy(), csv[col].to_numpy())  # exact: same text
+        else:
+            assert got[col].tolist() == csv[col].tolist()
+
+
+def test_scenarios_and_facts_come_from_the_sweep(report, small_sweep):
+    _, _, data = report
+    manifest = json.loads((small_sweep / "manifest.json").read_text())
+    designs = pd.read_parquet(small_sweep / "designs.parquet")
+    scen = _decode(data["scenarios"])
+    assert scen["scenario_id"].tolist() == sorted(designs["scenario_id"].unique())
+    counts = designs.groupby("scenario_id")["feasible"].agg(["size", "sum"])
+    assert scen["n_designs"].tolist() == counts["size"].tolist()
+    assert scen["n_feasible"].tolist() == counts["sum"].tolist()
+    assert data["facts"]["sha256"] == manifest["sha256"]
+    assert data["facts"]["catalogs"]["drones"]["version"] == manifest["catalogs"]["drones"]["version"]
+
+
+def test_paper_table_8_designs_are_marked_where_the_scenario_matches(report, small_sweep):
+    # small.toml has D = 100 km, payload 0 and the paper's cell 25: Table 8 of [1] applies there
+    _, _, data = report
+    marks = _decode(data["paper"])
+    designs = pd.read_parquet(small_sweep / "designs.parquet")
+    scen = designs.groupby("scenario_id")[["distance_km", "payload_kg"]].first()
+    assert set(marks["scenario_id"]) == set(scen[(scen["distance_km"] == 100) & (scen["payload_kg"] == 0)].index)
+    assert set(zip(marks["drone"], marks["hops"])) == {("Overmax OV-X-Bee Drone 2.4", 25), ("Hubsan X4 H107D", 20)}
+    hubsan = marks[marks["drone"] == "Hubsan X4 H107D"].iloc[0]
+    # [1] Table 8: 20 Hubsan X4 H107D at 150 USD + 100 USD charging system = 5000 USD (integer prices: exact)
+    assert hubsan["cost_usd"] == hubsan["printed_cost_usd"] == 5000
+    row = designs[designs["design_id"] == hubsan["design_id"]].iloc[0]
+    assert row["tjt_h"] == hubsan["tjt_h"]
+
+
+def test_schedules_follow_the_protocol_of_fig_2(report, small_sweep):
+    _, _, data = report
+    csv = pd.read_csv(small_sweep / "pareto.csv")
+    front = csv[csv["front"] == "tjt-cost"].set_index("design_id")
+    assert data["gantt"], "no schedule embedded"
+    for design_id, g in data["gantt"].items():
+        n = int(front.loc[design_id, "hops"])
+        assert n <= GANTT_MAX_HOPS
+        kinds = pd.Series(g["kind"])
+        # Fig. 2 of [1]: drone i flies i hops one after the other, n (n + 1) / 2 flights in all
+        assert (kinds == "fly").sum() == g["flights"] == n * (n + 1) // 2
+        assert sorted(set(g["drone"])) == list(range(1, n + 1))
+        assert g["eq3_h"] == pytest.approx(front.loc[design_id, "tjt_h"], rel=1e-6)  # the sweep's Eq. 3
+        assert max(g["end_h"]) == pytest.approx(g["makespan_h"], abs=1e-6)
+    for design_id, reason in data["gantt_missing"].items():
+        assert reason and design_id in front.index
+
+
+def test_thinning_changes_the_display_only(small_sweep, tmp_path):
+    data = report_data(small_sweep, max_points=10)
+    full = report_data(small_sweep)
+    assert data["fronts"] == full["fronts"]  # the table still has every row
+    thinned = data["thinned"]["tjt-cost-energy"]
+    assert thinned and full["thinned"]["tjt-cost-energy"] == {}
+    energy = _decode(full["fronts"]["tjt-cost-energy"])
+    for sid, keep in thinned.items():
+        rows = energy[energy["scenario_id"] == int(sid)].reset_index(drop=True)
+        assert len(keep) < len(rows) and len(set(keep)) == len(keep)
+        kept = rows.iloc[keep]
+        assert kept["tjt_h"].min() == rows["tjt_h"].min() and kept["tjt_h"].max() == rows["tjt_h"].max()
+        assert kept["e_a2g_J"].max() == rows["e_a2g_J"].max()
+
+
+def test_thin_front_keeps_extremes_and_budget():
+    rng = np.random.default_rng(1)
+    x = np.sort(rng.uniform(1, 1000, 50_000))
+    y = 1e4 / x * rng.uniform(1, 1.1, x.size)
+    keep = thin_front(x, y, 500)
+    assert len(keep) <= 500 + 4 and np.all(np.diff(keep) > 0)
+    assert {int(np.argmin(x)), int(np.argmax(x)), int(np.argmin(y)), int(np.argmax(y))} <= set(keep.tolist())
+    assert len(thin_front(x[:100], y[:100], 500)) == 100
+
+
+def test_cli_report_and_bad_folder(cli, small_sweep, tmp_path):
+    out = tmp_path / "r.html"
+    status, stdout, _ = cli("report", small_sweep, "--output", out)
+    assert status == 0 and out.is_file() and "MB" in stdout
+    status, _, err = cli("report", tmp_path / "nowhere")
+    assert status == 2 and err.count("\n") == 1 and "nowhere" in err and "Traceback" not in err
+    (tmp_path / "empty").mkdir()
+    status, _, err = cli("report", tmp_path / "empty")
+    assert status == 2 and "manifest.json: not found" in err
+    assert not (tmp_path / "empty" / "report.html").exists()
+    status, _, err = cli("report", small_sweep, "--max-points", "3")
+    assert status == 2 and "--max-points" in err
