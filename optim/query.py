@@ -42,7 +42,8 @@ def connect(out_dir):
     files = sweep_files(out_dir)
     designs, pareto = str(files["designs"].resolve()), str(files["pareto"].resolve())
     scenarios = scenario_summary(designs)
-    failed = {int(k): str(v) for k, v in (files["manifest"].get("scenarios_not_evaluated") or {}).items()}
+    failed = {int(k): not_evaluated_reason(v)
+              for k, v in (files["manifest"].get("scenarios_not_evaluated") or {}).items()}
     scenarios["not_evaluated"] = pd.Series([failed.get(int(s)) for s in scenarios["scenario_id"]], dtype="string")
     con = duckdb.connect(":memory:")
     try:
@@ -60,6 +61,13 @@ def connect(out_dir):
         con.close()
         raise
     return con
+
+
+def not_evaluated_reason(entry):
+    """One line for an entry of the manifest's ``scenarios_not_evaluated`` ("status: reason") [-]."""
+    if isinstance(entry, dict):
+        return ": ".join(str(entry[k]) for k in ("status", "reason") if entry.get(k) is not None)
+    return str(entry)
 
 
 def _literal(text):
