@@ -1,0 +1,115 @@
+"""optim query: read-only SQL over a sweep's outputs, checked against pandas on the same files."""
+
+import hashlib
+import json
+
+import pandas as pd
+import pytest
+
+from optim import sweep
+from optim.errors import InputError
+from optim.query import run_query
+
+#: The README's three questions ("Reports and queries").
+CHEAPEST_UNDER_48H = """
+SELECT distance_km, payload_kg, drone, design_id, hops, tjt_h, cost_usd
+FROM (SELECT *, row_number() OVER (PARTITION BY distance_km, payload_kg
+                                   ORDER BY cost_usd, tjt_h, design_id) AS k
+      FROM designs WHERE feasible AND tjt_h <= 48 AND cost_usd IS NOT NULL)
+WHERE k = 1 ORDER BY distance_km, payload_kg"""
+DRONES_ON_FRONTS = """
+SELECT drone, count(DISTINCT scenario_id) AS scenarios, count(*) AS front_rows
+FROM pareto WHERE front = 'tjt-cost' GROUP BY drone ORDER BY scenarios DESC, drone"""
+NOTHING_FEASIBLE = """
+SELECT scenario_id, distance_km, payload_kg, max_tjt_h, n_designs,
+       coalesce(not_evaluated, reason, statuses) AS why
+FROM scenarios WHERE n_feasible = 0 ORDER BY scenario_id"""
+
+
+@pytest.fixture(scope="module")
+def mixed_sweep(tmp_path_factory):
+    """A sweep where a 1 h limit leaves two scenarios with no design at all."""
+    folder = tmp_path_factory.mktemp("mixed")
+    spec = folder / "mixed.toml"
+    spec.write_text('[grid]\ndistance_km = [50]\npayload_kg = [0, 0.2]\nmax_tjt_h = [300, 1]\n'
+                    '[model]\nobjective = "tjt"\n[catalogs]\ndrone_ids = [3, 6, 24]\ncell_ids = [25]\n')
+    out = folder / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    return out
+
+
+def test_cheapest_design_per_distance_under_48_h(small_sweep):
+    got = run_query(small_sweep, CHEAPEST_UNDER_48H)
+    d = pd.read_parquet(small_sweep / "designs.parquet")
+    d = d[d["feasible"] & (d["tjt_h"] <= 48) & d["cost_usd"].notna()]
+    want = (d.sort_values(["cost_usd", "tjt_h", "design_id"]).groupby(["distance_km", "payload_kg"]).head(1)
+            .sort_values(["distance_km", "payload_kg"]))
+    assert len(got) == len(want) > 0
+    assert got["design_id"].tolist() == want["design_id"].tolist()
+    assert got["cost_usd"].tolist() == want["cost_usd"].tolist()
+    assert (got["tjt_h"] <= 48).all()
+
+
+def test_how_often_each_drone_is_on_a_front(small_sweep):
+    got = run_query(small_sweep, DRONES_ON_FRONTS)
+    p = pd.read_csv(small_sweep / "pareto.csv")
+    p = p[p["front"] == "tjt-cost"]
+    want = p.groupby("drone")["scenario_id"].nunique()
+    assert dict(zip(got["drone"], got["scenarios"])) == want.to_dict()
+    assert got["front_rows"].sum() == len(p)
+
+
+def test_scenarios_where_nothing_is_feasible_and_why(mixed_sweep):
+    got = run_query(mixed_sweep, NOTHING_FEASIBLE)
+    manifest = json.loads((mixed_sweep / "manifest.json").read_text())
+    failed = manifest["scenarios_not_evaluated"]
+    assert got["scenario_id"].tolist() == sorted(int(k) for k in failed) and len(got) == 2
+    assert (got["max_tjt_h"] == 1).all()
+    for row in got.itertuples():
+        entry = failed[str(row.scenario_id)]
+        assert row.why == f"{entry['status']}: {entry['reason']}"
+    assert run_query(mixed_sweep, "SELECT count(*) AS n FROM scenarios WHERE n_feasible > 0")["n"][0] == 2
+
+
+def _digest(folder):
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+@pytest.mark.parametrize("sql", [
+    "COPY (SELECT 1) TO '{dir}/new.csv'",
+    "COPY pareto TO '{dir}/pareto.csv' (USE_TMP_FILE false)",
+    "COPY designs TO '{dir}/designs.parquet' (FORMAT parquet)",
+    "ATTACH '{dir}/new.db' AS x",
+    "INSTALL httpfs",
+    "LOAD httpfs",
+    "EXPORT DATABASE '{dir}/export'",
+    "CREATE TABLE t AS SELECT 1",
+    "SET enable_external_access = true",
+    "SELECT 1; COPY (SELECT 1) TO '{dir}/new.csv'",
+    "SELECT * FROM read_csv('/etc/hostname')",
+    "SELECT * FROM read_text('{dir}/manifest.json')",
+    "SELECT * FROM read_parquet('{dir}/chunks/*.parquet')",
+])
+def test_read_only(small_sweep, sql):
+    before = _digest(small_sweep)
+    with pytest.raises(InputError) as err:
+        run_query(small_sweep, sql.format(dir=small_sweep))
+    assert "\n" not in str(err.value) and str(err.value).startswith("SQL:")
+    assert _digest(small_sweep) == before
+
+
+def test_cli_formats_and_bad_sql(cli, small_sweep):
+    sql = "SELECT front, count(*) AS n FROM pareto GROUP BY front ORDER BY front"
+    manifest = json.loads((small_sweep / "manifest.json").read_text())
+    status, out, _ = cli("query", small_sweep, sql, "--format", "json")
+    assert status == 0
+    assert {r["front"]: r["n"] for r in json.loads(out)} == manifest["counts"]["pareto_rows"]
+    status, out, _ = cli("query", small_sweep, sql, "--format", "csv")
+    assert status == 0 and out.splitlines()[0] == "front,n"
+    status, out, _ = cli("query", small_sweep, sql)
+    assert status == 0 and "tjt-cost-energy" in out
+    for bad in ("SELEC 1", "SELECT nope FROM pareto", "SELECT * FROM missing_table", ""):
+        status, out, err = cli("query", small_sweep, bad)
+        assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith("optim query: error: SQL:")
+    status, _, err = cli("query", small_sweep / "nowhere", "SELECT 1")
+    assert status == 2 and "nowhere" in err
