@@ -41,7 +41,7 @@ def connect(out_dir):
 
     files = sweep_files(out_dir)
     designs, pareto = str(files["designs"].resolve()), str(files["pareto"].resolve())
-    scenarios = scenario_summary(designs)
+    scenarios = scenario_summary(designs, files["manifest"])
     failed = {int(k): not_evaluated_reason(v)
               for k, v in (files["manifest"].get("scenarios_not_evaluated") or {}).items()}
     scenarios["not_evaluated"] = pd.Series([failed.get(int(s)) for s in scenarios["scenario_id"]], dtype="string")

@@ -64,6 +64,10 @@ def test_scenarios_and_facts_come_from_the_sweep(report, small_sweep):
     counts = designs.groupby("scenario_id")["feasible"].agg(["size", "sum"])
     assert scen["n_designs"].tolist() == counts["size"].tolist()
     assert scen["n_feasible"].tolist() == counts["sum"].tolist()
+    # the grid values come from the spec's product; designs.parquet carries them per row
+    grid = designs.groupby("scenario_id")[["distance_km", "payload_kg", "max_tjt_h", "scenario_panel_area_cm2"]].first()
+    for col in grid.columns:
+        assert scen[col].astype(float).tolist() == grid[col].tolist()
     assert data["facts"]["sha256"] == manifest["sha256"]
     assert data["facts"]["catalogs"]["drones"]["version"] == manifest["catalogs"]["drones"]["version"]
 
@@ -138,3 +142,21 @@ def test_cli_report_and_bad_folder(cli, small_sweep, tmp_path):
     assert not (tmp_path / "empty" / "report.html").exists()
     status, _, err = cli("report", small_sweep, "--max-points", "3")
     assert status == 2 and "--max-points" in err
+
+
+def test_chain_kernel_sweep(tmp_path):
+    # the chain kernel's designs.parquet has no grid columns nor drone names: the report still works
+    from optim import sweep
+
+    spec = tmp_path / "chain.toml"
+    spec.write_text('[grid]\ndistance_km = [50, 100]\npayload_kg = [0]\n[catalogs]\ndrone_ids = [3, 6, 24]\n'
+                    'cell_ids = [25]\n[run]\nkernel = "chain"\n')
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    data = report_data(out)
+    scen = _decode(data["scenarios"])
+    assert scen["distance_km"].tolist() == [50, 100]
+    csv = pd.read_csv(out / "pareto.csv")
+    assert data["fronts"]["tjt-cost"]["n"] == len(csv) > 0 and data["fronts"]["tjt-cost-energy"]["n"] == 0
+    assert data["gantt"] == {} and set(data["gantt_missing"]) == set(csv["design_id"])
+    assert write_report(out).is_file()

@@ -122,23 +122,58 @@ def _columnar(frame):
     return out
 
 
-def scenario_summary(designs_path):
-    """One row per scenario of designs.parquet: grid values, design counts, why nothing is feasible."""
-    import duckdb
+def _columns_of(con, path):
+    return [r[0] for r in con.execute("DESCRIBE SELECT * FROM read_parquet(?)", [str(path)]).fetchall()]
 
-    grid = ", ".join(GRID_COLUMNS)
+
+def scenario_summary(designs_path, manifest):
+    """One row per scenario of the spec: grid values, design counts, why nothing is feasible.
+
+    Parameters
+    ----------
+    designs_path : str or Path
+        designs.parquet of the sweep [-].
+    manifest : dict
+        Its parsed manifest.json; ``spec.grid`` gives the scenarios, numbered as the product of
+        the axes in the order of :data:`optim.sweep.AXES` (the last varies fastest) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``scenario_id``, :data:`GRID_COLUMNS`, ``n_designs``, ``n_feasible``, ``statuses``, ``reason`` [-].
+    """
+    import itertools
+
+    import duckdb
+    import pandas as pd
+
+    from optim.sweep import AXES
+
+    grid = (manifest.get("spec") or {}).get("grid") or {}
+    axes = [a for a in AXES if a in grid]
+    values = pd.DataFrame(list(itertools.product(*(grid[a] for a in axes))), columns=axes, dtype=float)
+    values = values.rename(columns={"panel_area_cm2": "scenario_panel_area_cm2"})
+    values.insert(0, "scenario_id", range(len(values)))
     con = duckdb.connect(":memory:")
     try:
-        frame = con.execute(
-            f"SELECT scenario_id, {grid}, count(*) FILTER (WHERE design_id <> '') AS n_designs, "
+        cols = _columns_of(con, designs_path)
+        real = "design_id <> ''" if "design_id" in cols else "true"
+        reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')" if "reason" in cols else "NULL"
+        counts = con.execute(
+            f"SELECT scenario_id, count(*) FILTER (WHERE {real}) AS n_designs, "
             "count(*) FILTER (WHERE feasible) AS n_feasible, "
-            "string_agg(DISTINCT status, ' | ') AS statuses, "
-            "mode(reason) FILTER (WHERE NOT feasible AND reason <> '') AS reason "
-            f"FROM read_parquet(?) GROUP BY scenario_id, {grid} ORDER BY scenario_id",
+            "string_agg(DISTINCT status, ' | ' ORDER BY status) AS statuses, "
+            f"{reason} AS reason FROM read_parquet(?) GROUP BY scenario_id ORDER BY scenario_id",
             [str(designs_path)]).df()
     finally:
         con.close()
-    return frame
+    frame = values.merge(counts, on="scenario_id", how="left")
+    for c in ("n_designs", "n_feasible"):
+        frame[c] = frame[c].fillna(0).astype("int64")
+    for c in GRID_COLUMNS:
+        if c not in frame.columns:
+            frame[c] = float("nan")
+    return frame[["scenario_id", *GRID_COLUMNS, "n_designs", "n_feasible", "statuses", "reason"]]
 
 
 def _paper_marks(designs_path, scenarios):
@@ -159,6 +194,8 @@ def _paper_marks(designs_path, scenarios):
     keys = pd.DataFrame(wanted, columns=["scenario_id", "paper_table", "drone", "hops", "printed_cost_usd"])
     con = duckdb.connect(":memory:")
     try:
+        if not {"drone", "panel_area_cm2", "e_a2g_J"} <= set(_columns_of(con, designs_path)):
+            return pd.DataFrame()  # the chain kernel's designs.parquet names no drone
         con.register("keys", keys)
         return con.execute(
             "SELECT k.scenario_id, k.paper_table, k.printed_cost_usd, d.design_id, d.drone, d.hops, d.tjt_h, "
@@ -237,7 +274,7 @@ def report_data(out_dir, *, max_points=MAX_POINTS):
     files = sweep_files(out_dir)
     manifest = files["manifest"]
     pareto = pd.read_csv(files["pareto"], keep_default_na=True)
-    scenarios = scenario_summary(files["designs"])
+    scenarios = scenario_summary(files["designs"], manifest)
     fronts, thinned = {}, {}
     for name, axes in (("tjt-cost", ("tjt_h", "cost_usd")), ("tjt-cost-energy", ("tjt_h", "e_a2g_J"))):
         f = pareto[pareto["front"] == name].sort_values(["scenario_id", "tjt_h"], kind="stable")
@@ -252,8 +289,12 @@ def report_data(out_dir, *, max_points=MAX_POINTS):
                     thinned[name][str(int(sid))] = keep.tolist()
     cost_front = pareto[pareto["front"] == "tjt-cost"]
     needed = {"battery_energy_Wh", "payload_kg", "model_kind", "total_mass_kg", "panel_area_cm2"}
-    gantt, missing = ({}, {}) if not needed <= set(cost_front.columns) else _schedules(cost_front, manifest)
-    paper = _paper_marks(files["designs"], scenarios) if "drone" in cost_front.columns else pd.DataFrame()
+    if needed <= set(cost_front.columns):
+        gantt, missing = _schedules(cost_front, manifest)
+    else:
+        gantt, missing = {}, {d: "pareto.csv of this kernel has no battery energy: no schedule"
+                              for d in cost_front["design_id"]}
+    paper = _paper_marks(files["designs"], scenarios)
     facts = {k: manifest.get(k) for k in ("format", "status", "sha256", "spec_file", "optim_version", "engine",
                                           "counts", "scenarios_not_evaluated", "fronts", "timings_s")}
     facts["catalogs"] = manifest.get("catalogs")
