@@ -102,6 +102,28 @@ def test_hover_shows_the_points_drone(page, pareto):
         page.mouse.move(0, 0)
 
 
+def test_clicking_a_cost_point_shows_its_schedule(page, pareto):
+    for axis in ("#sel-distance_km", "#sel-payload_kg"):  # 50 km, no payload: chains of 10 and 13 drones
+        page.select_option(axis, page.eval_on_selector(f"{axis} option", "o => o.value"))
+    rows = _scenario_rows(page, pareto, "tjt-cost")
+    assert rows["hops"].max() <= 40
+    points = page.locator("#cost-chart .scatterlayer .trace").first.locator(".point")
+    i = len(rows) - 1
+    box = points.nth(i).bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    label = page.locator("#cost-chart .hoverlayer .hovertext").first
+    label.wait_for()
+    assert rows["drone"].iloc[i] in label.text_content()
+    page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    assert page.input_value("#gantt-design") == rows["design_id"].iloc[i]
+    assert "makespan" in page.text_content("#gantt-note")
+    n = int(rows["hops"].iloc[i])  # one bar row per drone of the chain
+    labels = page.eval_on_selector_all("#gantt .ytick text", "ts => ts.map(t => t.textContent)")
+    assert sorted(labels) == sorted(f"drone {k}" for k in range(1, n + 1))
+    page.mouse.move(0, 0)
+    assert page.errors == []
+
+
 def _column(page, key):
     keys = page.eval_on_selector_all("#front-table thead th", "ths => ths.map(t => t.dataset.key)")
     j = keys.index(key)
