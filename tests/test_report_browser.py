@@ -20,7 +20,7 @@ def _missing(reason):
 
 
 @pytest.fixture(scope="module")
-def page(small_sweep):
+def page(request):
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if exe is None:
         _missing("no Chromium on PATH (apt-get install chromium)")
@@ -30,7 +30,7 @@ def page(small_sweep):
         _missing("the Playwright package is not installed (pip install playwright)")
     from optim.report import write_report
 
-    path = write_report(small_sweep)
+    path = write_report(request.getfixturevalue("small_sweep"))  # the sweep only once a browser is there
     errors = []
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=exe, args=["--no-sandbox"])
