@@ -160,3 +160,11 @@ def test_chain_kernel_sweep(tmp_path):
     assert data["fronts"]["tjt-cost"]["n"] == len(csv) > 0 and data["fronts"]["tjt-cost-energy"]["n"] == 0
     assert data["gantt"] == {} and set(data["gantt_missing"]) == set(csv["design_id"])
     assert write_report(out).is_file()
+
+
+def test_schedule_budget(small_sweep):
+    data = report_data(small_sweep, max_schedules=2)
+    assert len(data["gantt"]) == 2
+    capped = [r for r in data["gantt_missing"].values() if "at most 2 schedules" in r]
+    assert capped and len(data["gantt"]) + len(data["gantt_missing"]) == data["fronts"]["tjt-cost"]["n"]
+    assert report_data(small_sweep, max_schedules=0)["gantt"] == {}

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
-from optim.cli._common import positive_int
+from optim.cli._common import _number, positive_int
+
+
+def non_negative_int(text):
+    """An integer >= 0."""
+    return _number(text, low=0, low_open=False, integer=True)
 
 
 def register(sub):
@@ -19,6 +24,9 @@ def register(sub):
     p.add_argument("--max-points", type=positive_int, default=2000, metavar="N",
                    help="most points drawn per chart; a larger front is thinned for display only, "
                         "the table keeps every row (default 2000)")
+    p.add_argument("--max-schedules", type=non_negative_int, default=500, metavar="N",
+                   help="most chain-building schedules embedded, cost-front designs in scenario order "
+                        "(default 500; 0: none)")
     p.set_defaults(run=run)
 
 
@@ -32,6 +40,6 @@ def run(args):
     if args.max_points < 10:
         raise InputError(f"--max-points {args.max_points}: allowed: an integer >= 10")
     t0 = time.perf_counter()
-    path = write_report(args.dir, args.output, max_points=args.max_points)
+    path = write_report(args.dir, args.output, max_points=args.max_points, max_schedules=args.max_schedules)
     print(f"wrote {path} ({os.path.getsize(path) / 1e6:.2f} MB, {time.perf_counter() - t0:.1f} s)")
     return 0

@@ -22,6 +22,8 @@ ASSETS = Path(__file__).with_name("assets")
 MAX_POINTS = 2000
 #: Longest chain whose schedule is embedded (n (n + 1) / 2 flights) [-].
 GANTT_MAX_HOPS = 40
+#: Most schedules embedded in one report (each costs a simulation and up to ~2 n^2 intervals) [-].
+MAX_SCHEDULES = 500
 #: Columns of a front carried into the report (those pareto.csv has) [-].
 FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
                  "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
@@ -207,7 +209,7 @@ def _paper_marks(designs_path, scenarios):
         con.close()
 
 
-def _schedules(front, manifest):
+def _schedules(front, manifest, max_schedules=MAX_SCHEDULES):
     """Chain-building schedules of the cost-front designs: ({design_id: schedule}, {design_id: reason}).
 
     Each design is simulated by :func:`optim.design.search.simulate_design` (one drone airborne at a
@@ -228,6 +230,9 @@ def _schedules(front, manifest):
         return {}, {d: f"catalogs unavailable ({exc})" for d in front["design_id"]}
     done, why = {}, {}
     for row in front.itertuples(index=False):
+        if len(done) >= max_schedules:
+            why[row.design_id] = f"not simulated: the report embeds at most {max_schedules} schedules (max_schedules)"
+            continue
         if row.hops > GANTT_MAX_HOPS:
             why[row.design_id] = f"{row.hops} hops: schedules are embedded up to {GANTT_MAX_HOPS} hops"
             continue
@@ -254,7 +259,7 @@ def _schedules(front, manifest):
     return done, why
 
 
-def report_data(out_dir, *, max_points=MAX_POINTS):
+def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
     """Everything the report page shows, as one JSON-ready dict.
 
     Parameters
@@ -263,6 +268,8 @@ def report_data(out_dir, *, max_points=MAX_POINTS):
         Output folder of ``optim sweep`` [-].
     max_points : int
         Most points drawn per chart and scenario [-].
+    max_schedules : int
+        Most chain-building schedules embedded (cost-front designs in scenario order) [-].
 
     Returns
     -------
@@ -290,7 +297,8 @@ def report_data(out_dir, *, max_points=MAX_POINTS):
     cost_front = pareto[pareto["front"] == "tjt-cost"]
     needed = {"battery_energy_Wh", "payload_kg", "model_kind", "total_mass_kg", "panel_area_cm2"}
     if needed <= set(cost_front.columns):
-        gantt, missing = _schedules(cost_front, manifest)
+        gantt, missing = _schedules(cost_front.sort_values(["scenario_id", "tjt_h"], kind="stable"), manifest,
+                                    max_schedules)
     else:
         gantt, missing = {}, {d: "pareto.csv of this kernel has no battery energy: no schedule"
                               for d in cost_front["design_id"]}
@@ -317,7 +325,7 @@ def render_html(data):
     return head + plotly + tail_a + payload + tail_b
 
 
-def write_report(out_dir, path=None, *, max_points=MAX_POINTS):
+def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
     """Write a sweep's report, one self-contained HTML file.
 
     Parameters
@@ -328,6 +336,8 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS):
         Destination (default ``out_dir/report.html``) [-].
     max_points : int
         Most points drawn per chart and scenario; the table keeps every row [-].
+    max_schedules : int
+        Most chain-building schedules embedded [-].
 
     Returns
     -------
@@ -338,6 +348,9 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS):
 
     if int(max_points) < 10:
         raise InputError(f"max_points {max_points}: allowed: an integer >= 10")
+    if int(max_schedules) < 0:
+        raise InputError(f"max_schedules {max_schedules}: allowed: an integer >= 0")
     path = Path(out_dir) / "report.html" if path is None else Path(path)
-    io.write_text(path, render_html(report_data(out_dir, max_points=int(max_points))))
+    data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules))
+    io.write_text(path, render_html(data))
     return path
