@@ -2,10 +2,11 @@
 
 The report embeds the fronts of ``pareto.csv``, the scenarios of ``designs.parquet``, the
 manifest's facts and, for the cost-front designs the simulator can build, their chain-building
-schedule (:func:`optim.model.schedule.simulate_chain`, Fig. 2 of [1]). Plots are drawn in the
-browser by plotly.js (its "basic" bundle, inlined: no network at view time). The numbers shown
-are the sweep's own: the report computes no physics except the schedules, which it checks
-against the sweep's TJT (Eq. 3 of [1]) before it shows them.
+schedule (:func:`optim.design.search.simulate_design`, the simulator of Fig. 2 of [1]). Plots
+are drawn in the browser by plotly.js (its "basic" bundle, inlined: no network at view time;
+SVG points, 1.2 MB against 4.8 MB for the full bundle). The numbers shown are the sweep's own:
+the report computes no physics except the schedules, which it checks against the sweep's TJT
+(Eq. 3 of [1]) before it shows them.
 """
 
 from __future__ import annotations
