@@ -49,6 +49,12 @@ def cli(capsys):
     return lambda *argv: run_cli(list(map(str, argv)), capsys)
 
 
-def pytest_configure(config):
-    config.addinivalue_line("markers", "slow: subprocess kills, clusters, wheels, studies, benchmarks at small "
-                                       "size; left out by `make check`, run by `make test`")
+@pytest.fixture(scope="session")
+def small_sweep(tmp_path_factory):
+    """Output folder of studies/specs/small.toml (4 scenarios), run once per test session."""
+    from optim import sweep
+
+    out = tmp_path_factory.mktemp("small-sweep") / "out"
+    sweep.run_sweep(sweep.load_spec(ROOT / "studies" / "specs" / "small.toml"), out, progress=False, figures=False)
+    return out
+

@@ -1,0 +1,357 @@
+"""One self-contained HTML report of a sweep's output folder (``optim report DIR``).
+
+The report embeds the fronts of ``pareto.csv``, the scenarios of ``designs.parquet``, the
+manifest's facts and, for the cost-front designs the simulator can build, their chain-building
+schedule (:func:`optim.design.search.simulate_design`, the simulator of Fig. 2 of [1]). Plots
+are drawn in the browser by plotly.js (its "basic" bundle, inlined: no network at view time;
+SVG points, 1.2 MB against 4.8 MB for the full bundle). The numbers shown are the sweep's own:
+the report computes no physics except the schedules, which it checks against the sweep's TJT
+(Eq. 3 of [1]) before it shows them.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from optim.errors import InputError
+
+#: Folder of the template and the inlined plotly.js bundle (plotly.js-basic-dist-min 4.1.1, MIT).
+ASSETS = Path(__file__).with_name("assets")
+#: Most points drawn per chart and scenario; a larger front is thinned for display only [-].
+MAX_POINTS = 2000
+#: Longest chain whose schedule is embedded (n (n + 1) / 2 flights) [-].
+GANTT_MAX_HOPS = 40
+#: Most schedules embedded in one report (each costs a simulation and up to ~2 n^2 intervals) [-].
+MAX_SCHEDULES = 500
+#: Columns of a front carried into the report (those pareto.csv has) [-].
+FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
+                 "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
+                 "binding")
+#: Grid columns that identify a scenario, as pareto.csv and designs.parquet name them [-].
+GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
+                "scenario_panel_area_cm2")
+
+
+def _read_manifest(out_dir):
+    path = out_dir / "manifest.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"{path}: not found; allowed: the output folder of 'optim sweep'") from None
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{path}: cannot read the manifest ({exc})") from None
+
+
+def sweep_files(out_dir):
+    """Paths of a sweep's outputs, checked to exist.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+
+    Returns
+    -------
+    dict
+        ``manifest`` (the parsed manifest.json), ``designs`` and ``pareto`` (paths) [-].
+    """
+    out_dir = Path(out_dir)
+    if not out_dir.is_dir():
+        raise InputError(f"{out_dir}: not a folder; allowed: the output folder of 'optim sweep'")
+    manifest = _read_manifest(out_dir)
+    files = {"manifest": manifest}
+    for name, file in (("designs", "designs.parquet"), ("pareto", "pareto.csv")):
+        path = out_dir / file
+        if not path.is_file():
+            raise InputError(f"{path}: not found (status of the sweep: {manifest.get('status', '?')})")
+        files[name] = path
+    return files
+
+
+def thin_front(x, y, max_points=MAX_POINTS):
+    """Indices of at most about ``max_points`` points that keep the shape of a front, for display.
+
+    The plane of (log x, log y) is cut into a square grid; the first point of each occupied cell
+    is kept, and so are the extremes of each axis. Below ``max_points`` every index is returned.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Coordinates of the front's points, > 0 where finite [any unit].
+    max_points : int
+        Display budget [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted indices into ``x`` [-].
+    """
+    import numpy as np
+
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    n = len(x)
+    if n <= max_points:
+        return np.arange(n)
+    keep = {int(np.nanargmin(x)), int(np.nanargmax(x)), int(np.nanargmin(y)), int(np.nanargmax(y))}
+    bins = max(1, int(math.sqrt(max_points / 2)))
+    cells = []
+    for v in (x, y):
+        lv = np.log(np.where(v > 0, v, np.nan))
+        lo, hi = np.nanmin(lv), np.nanmax(lv)
+        span = hi - lo if hi > lo else 1.0
+        cells.append(np.nan_to_num(np.floor((lv - lo) / span * (bins - 1e-9)), nan=-1).astype(np.int64))
+    code = cells[0] * (bins + 1) + cells[1]
+    _, first = np.unique(code, return_index=True)
+    return np.array(sorted(keep | {int(i) for i in first}))
+
+
+def _columnar(frame):
+    """A frame as {column: list}, text columns dictionary-encoded ({"dict": [...], "codes": [...]})."""
+    import numpy as np
+
+    out = {}
+    for name in frame.columns:
+        col = frame[name]
+        if col.dtype.kind in "biuf":
+            values = col.to_numpy(dtype=float)
+            out[name] = [None if not math.isfinite(v) else (int(v) if v.is_integer() and abs(v) < 2**53 else float(v))
+                         for v in values.tolist()]
+        else:
+            text = col.astype("string").fillna("")
+            uniques, codes = np.unique(text.to_numpy(dtype=object).astype(str), return_inverse=True)
+            out[name] = {"dict": uniques.tolist(), "codes": codes.tolist()}
+    return out
+
+
+def _columns_of(con, path):
+    return [r[0] for r in con.execute("DESCRIBE SELECT * FROM read_parquet(?)", [str(path)]).fetchall()]
+
+
+def scenario_summary(designs_path, manifest):
+    """One row per scenario of the spec: grid values, design counts, why nothing is feasible.
+
+    Parameters
+    ----------
+    designs_path : str or Path
+        designs.parquet of the sweep [-].
+    manifest : dict
+        Its parsed manifest.json; ``spec.grid`` gives the scenarios, numbered as the product of
+        the axes in the order of :data:`optim.sweep.AXES` (the last varies fastest) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``scenario_id``, :data:`GRID_COLUMNS`, ``n_designs``, ``n_feasible``, ``statuses``, ``reason`` [-].
+    """
+    import itertools
+
+    import duckdb
+    import pandas as pd
+
+    from optim.sweep import AXES
+
+    grid = (manifest.get("spec") or {}).get("grid") or {}
+    axes = [a for a in AXES if a in grid]
+    values = pd.DataFrame(list(itertools.product(*(grid[a] for a in axes))), columns=axes, dtype=float)
+    values = values.rename(columns={"panel_area_cm2": "scenario_panel_area_cm2"})
+    values.insert(0, "scenario_id", range(len(values)))
+    con = duckdb.connect(":memory:")
+    try:
+        cols = _columns_of(con, designs_path)
+        real = "design_id <> ''" if "design_id" in cols else "true"
+        reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')" if "reason" in cols else "NULL"
+        counts = con.execute(
+            f"SELECT scenario_id, count(*) FILTER (WHERE {real}) AS n_designs, "
+            "count(*) FILTER (WHERE feasible) AS n_feasible, "
+            "string_agg(DISTINCT status, ' | ' ORDER BY status) AS statuses, "
+            f"{reason} AS reason FROM read_parquet(?) GROUP BY scenario_id ORDER BY scenario_id",
+            [str(designs_path)]).df()
+    finally:
+        con.close()
+    frame = values.merge(counts, on="scenario_id", how="left")
+    for c in ("n_designs", "n_feasible"):
+        frame[c] = frame[c].fillna(0).astype("int64")
+    for c in GRID_COLUMNS:
+        if c not in frame.columns:
+            frame[c] = float("nan")
+    return frame[["scenario_id", *GRID_COLUMNS, "n_designs", "n_feasible", "statuses", "reason"]]
+
+
+def _paper_marks(designs_path, scenarios):
+    """Rows of designs.parquet that are the paper's Table 8/9 designs, in the scenarios they match."""
+    import duckdb
+    import pandas as pd
+
+    from optim.sweep import PAPER_CELL_ID, PAPER_DESIGNS, PAPER_DISTANCE_KM, PAPER_PANEL_AREA_CM2
+
+    wanted = []
+    for table, payload, drone, hops, printed in PAPER_DESIGNS:
+        hit = scenarios[(abs(scenarios["distance_km"] - PAPER_DISTANCE_KM) < 1e-9)
+                        & (abs(scenarios["payload_kg"] - payload) < 1e-12)]
+        for sid in hit["scenario_id"]:
+            wanted.append((int(sid), table, drone, hops, printed))
+    if not wanted:
+        return pd.DataFrame()
+    keys = pd.DataFrame(wanted, columns=["scenario_id", "paper_table", "drone", "hops", "printed_cost_usd"])
+    con = duckdb.connect(":memory:")
+    try:
+        if not {"drone", "panel_area_cm2", "e_a2g_J"} <= set(_columns_of(con, designs_path)):
+            return pd.DataFrame()  # the chain kernel's designs.parquet names no drone
+        con.register("keys", keys)
+        return con.execute(
+            "SELECT k.scenario_id, k.paper_table, k.printed_cost_usd, d.design_id, d.drone, d.hops, d.tjt_h, "
+            "d.cost_usd, d.e_a2g_J FROM read_parquet(?) d JOIN keys k ON d.scenario_id = k.scenario_id "
+            "AND d.drone = k.drone AND d.hops = k.hops "
+            f"WHERE d.feasible AND d.cell_id = {PAPER_CELL_ID} AND d.panel_area_cm2 = {PAPER_PANEL_AREA_CM2} "
+            "ORDER BY k.scenario_id, d.tjt_h", [str(designs_path)]).df()
+    finally:
+        con.close()
+
+
+def _schedules(front, manifest, max_schedules=MAX_SCHEDULES):
+    """Chain-building schedules of the cost-front designs: ({design_id: schedule}, {design_id: reason}).
+
+    Each design is simulated by :func:`optim.design.search.simulate_design` (one drone airborne at a
+    time, as in [1]) and kept only where the simulator's chain is the sweep's: same hop count and
+    Eq. 3 of [1] equal to the row's TJT (relative 1e-6).
+    """
+    import numpy as np
+
+    from optim import catalog
+    from optim.design import search
+
+    model = dict((manifest.get("spec") or {}).get("model") or {})
+    paths = manifest.get("catalogs") or {}
+    try:
+        drones = catalog.drones((paths.get("drones") or {}).get("path"))
+        cells = catalog.cells((paths.get("cells") or {}).get("path"))
+    except (InputError, OSError) as exc:
+        return {}, {d: f"catalogs unavailable ({exc})" for d in front["design_id"]}
+    done, why = {}, {}
+    for row in front.itertuples(index=False):
+        if len(done) >= max_schedules:
+            why[row.design_id] = f"not simulated: the report embeds at most {max_schedules} schedules (max_schedules)"
+            continue
+        if row.hops > GANTT_MAX_HOPS:
+            why[row.design_id] = f"{row.hops} hops: schedules are embedded up to {GANTT_MAX_HOPS} hops"
+            continue
+        try:
+            scenario = search.Scenario(distance=row.distance_km * 1e3, payload=row.payload_kg,
+                                       panel_areas=(row.panel_area_cm2 * 1e-4,), **model)
+            result = search.simulate_design(row, drones, cells, scenario, airborne=1)
+        except (KeyError, TypeError, ValueError, InputError) as exc:
+            why[row.design_id] = f"not simulated ({exc})"
+            continue
+        if result is None:
+            why[row.design_id] = f"model kind '{row.model_kind}': the simulator models datasheet drones only"
+            continue
+        if result.hops != row.hops or not math.isclose(result.closed_form_tjt_h, row.tjt_h, rel_tol=1e-6):
+            why[row.design_id] = (f"the simulator's chain ({result.hops} hops, Eq. 3: {result.closed_form_tjt_h:.4g} h) "
+                                  f"is not this design's ({row.hops} hops, {row.tjt_h:.4g} h)")
+            continue
+        s = result.schedule
+        done[row.design_id] = {
+            "makespan_h": result.makespan_h, "eq3_h": result.closed_form_tjt_h, "flights": result.flights,
+            "drone": s["drone"].astype(int).tolist(), "kind": s["kind"].astype(str).tolist(),
+            "start_h": np.round(s["start_s"].to_numpy() / 3600.0, 6).tolist(),
+            "end_h": np.round(s["end_s"].to_numpy() / 3600.0, 6).tolist()}
+    return done, why
+
+
+def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
+    """Everything the report page shows, as one JSON-ready dict.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+    max_points : int
+        Most points drawn per chart and scenario [-].
+    max_schedules : int
+        Most chain-building schedules embedded (cost-front designs in scenario order) [-].
+
+    Returns
+    -------
+    dict
+        ``facts``, ``scenarios``, ``fronts``, ``thinned``, ``paper``, ``gantt``, ``gantt_missing`` [-].
+    """
+    import pandas as pd
+
+    files = sweep_files(out_dir)
+    manifest = files["manifest"]
+    pareto = pd.read_csv(files["pareto"], keep_default_na=True)
+    scenarios = scenario_summary(files["designs"], manifest)
+    fronts, thinned = {}, {}
+    for name, axes in (("tjt-cost", ("tjt_h", "cost_usd")), ("tjt-cost-energy", ("tjt_h", "e_a2g_J"))):
+        f = pareto[pareto["front"] == name].sort_values(["scenario_id", "tjt_h"], kind="stable")
+        cols = ["scenario_id"] + [c for c in FRONT_COLUMNS if c in f.columns]
+        fronts[name] = {"n": len(f), **_columnar(f[cols].reset_index(drop=True))}
+        thinned[name] = {}
+        if all(a in f.columns for a in axes):
+            offsets = f.reset_index(drop=True).groupby("scenario_id").indices
+            for sid, idx in offsets.items():
+                if len(idx) > max_points:
+                    keep = thin_front(f[axes[0]].to_numpy()[idx], f[axes[1]].to_numpy()[idx], max_points)
+                    thinned[name][str(int(sid))] = keep.tolist()
+    cost_front = pareto[pareto["front"] == "tjt-cost"]
+    needed = {"battery_energy_Wh", "payload_kg", "model_kind", "total_mass_kg", "panel_area_cm2"}
+    if needed <= set(cost_front.columns):
+        gantt, missing = _schedules(cost_front.sort_values(["scenario_id", "tjt_h"], kind="stable"), manifest,
+                                    max_schedules)
+    else:
+        gantt, missing = {}, {d: "pareto.csv of this kernel has no battery energy: no schedule"
+                              for d in cost_front["design_id"]}
+    paper = _paper_marks(files["designs"], scenarios)
+    facts = {k: manifest.get(k) for k in ("format", "status", "sha256", "spec_file", "optim_version", "engine",
+                                          "counts", "scenarios_not_evaluated", "fronts", "timings_s")}
+    facts["catalogs"] = manifest.get("catalogs")
+    facts["spec"] = manifest.get("spec")
+    facts["out_dir"] = str(Path(out_dir))
+    return {"facts": facts, "scenarios": _columnar(scenarios), "fronts": fronts, "thinned": thinned,
+            "paper": _columnar(paper) if len(paper) else {}, "gantt": gantt, "gantt_missing": missing,
+            "grid_columns": list(GRID_COLUMNS), "max_points": max_points}
+
+
+def render_html(data):
+    """The report page for :func:`report_data`'s dict, scripts inlined [-]."""
+    template = (ASSETS / "template.html").read_text(encoding="utf-8")
+    plotly = (ASSETS / "plotly-basic.min.js").read_text(encoding="utf-8")
+    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    title = f"optim sweep report: {data['facts'].get('spec_file') or data['facts']['out_dir']}"
+    html = template.replace("{{TITLE}}", title.replace("&", "&amp;").replace("<", "&lt;"))
+    head, tail = html.split("/*{{PLOTLY}}*/", 1)
+    tail_a, tail_b = tail.split("/*{{DATA}}*/", 1)
+    return head + plotly + tail_a + payload + tail_b
+
+
+def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
+    """Write a sweep's report, one self-contained HTML file.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder of ``optim sweep`` [-].
+    path : str or Path, optional
+        Destination (default ``out_dir/report.html``) [-].
+    max_points : int
+        Most points drawn per chart and scenario; the table keeps every row [-].
+    max_schedules : int
+        Most chain-building schedules embedded [-].
+
+    Returns
+    -------
+    pathlib.Path
+        The file written (atomically) [-].
+    """
+    from optim import io
+
+    if int(max_points) < 10:
+        raise InputError(f"max_points {max_points}: allowed: an integer >= 10")
+    if int(max_schedules) < 0:
+        raise InputError(f"max_schedules {max_schedules}: allowed: an integer >= 0")
+    path = Path(out_dir) / "report.html" if path is None else Path(path)
+    data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules))
+    io.write_text(path, render_html(data))
+    return path
