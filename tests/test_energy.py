@@ -22,10 +22,27 @@ def _grid():
     return np.array(rows).T
 
 
+def _vertical_energy_quadrature(m, h, vv, a, nodes=64):
+    """E_vF of a round trip by Gauss-Legendre quadrature of Eq. 3 of [1] over one stage (x 2).
+
+    Accelerate from 0 to V_v at a (V_v / a), cruise at V_v (H / V_v - V_v / a), decelerate at
+    -a (V_v / a); Eq. 3 (``vertical_flight_power``) is evaluated at the nodes. The integrands
+    are analytic on each interval, so the rule converges geometrically.
+    """
+    x, w = np.polynomial.legendre.leggauss(nodes)
+    m, h, vv, a = (np.asarray(v, dtype=float)[..., None] for v in np.broadcast_arrays(m, h, vv, a))
+    ta, tc = vv / a, h / vv - vv / a
+    s = 0.5 * (x + 1.0)
+    accel = (pr.vertical_flight_power(a * ta * s, a, m) * 0.5 * w).sum(-1)
+    cruise = (pr.vertical_flight_power(vv + 0.0 * s, 0.0, m) * 0.5 * w).sum(-1)
+    decel = (pr.vertical_flight_power(vv - a * ta * s, -a, m) * 0.5 * w).sum(-1)
+    return 2.0 * (ta[..., 0] * (accel + decel) + tc[..., 0] * cruise)
+
+
 def test_closed_form_vertical_energy_equals_quadrature_of_eq3():
     m, h, vv, a = _grid()
     closed = en.vertical_energy(m, h, vv, a)
-    quad = en.vertical_energy_quadrature(m, h, vv, a)
+    quad = _vertical_energy_quadrature(m, h, vv, a)
     rel = np.abs(closed / quad - 1)
     assert rel.max() < 1e-9, rel.max()
     assert len(m) > 80
@@ -48,7 +65,15 @@ def test_horizontal_energy_two_evaluations_agree_and_approximation_is_larger():
     m = np.linspace(3.0, 30.0, 10)[:, None]
     v = np.array([10.0, 15.0, 25.0, 35.0])
     exact = en.horizontal_energy(m, 40e3, v)
-    np.testing.assert_allclose(exact, en.horizontal_energy_from_power(m, 40e3, v), rtol=1e-12)
+    # E_hF of [1], Eq. 7 transcribed with varsigma_1 as printed after Eq. 7 (fine at these speeds),
+    # P0, P1, v0 from Table I of Zeng et al. 2019 written out here
+    rho, s, area, k = 1.225, 0.05, 0.503, 0.1
+    p0 = 0.012 / 8 * rho * s * area * 300.0 ** 3 * 0.4 ** 3
+    p1 = (1 + k) * np.sqrt((m * G) ** 3 / (2 * rho * area))
+    v0 = np.sqrt(m * G / (2 * rho * area))
+    varsigma1 = np.sqrt(np.sqrt(1 + v ** 4 / (4 * v0 ** 4)) - v ** 2 / (2 * v0 ** 2))
+    printed = 2 * (p0 * (1 + 3 * v ** 2 / 120.0 ** 2) + p1 * varsigma1 + 0.6 * rho * s * area * v ** 3 / 2) * 40e3 / v
+    np.testing.assert_allclose(exact, printed, rtol=1e-12)
     assert np.all(en.horizontal_energy_approx(m, 40e3, v) > exact)  # [1] after Eq. 10
 
 
@@ -87,19 +112,40 @@ def test_derivatives_match_casadi_automatic_differentiation(profile):
     assert rel2.max() < 1e-8, rel2.max()
 
 
+def _printed_eq8_vertical(m, h, vv, a, sign):
+    """dE_vF/dm_b of [1], Eq. 8 transcribed term by term; ``sign`` is that of (V_v g / 2a)(zeta1 + zeta2).
+
+    As printed the sign is -1. Table I of Zeng et al. 2019: rho A = 1.225 x 0.503, k = 0.1.
+    """
+    rho_a, k = 1.225 * 0.503, 0.1
+    z = np.sqrt(vv ** 2 + 2 * m * G / rho_a)
+    z1, z2 = np.sqrt(vv ** 2 + 2 * m * (a + G) / rho_a), np.sqrt(vv ** 2 + 2 * m * (G - a) / rho_a)
+    x1, x2 = np.sqrt(2 * m * (a + G) / rho_a), np.sqrt(2 * m * (G - a) / rho_a)
+    return (G * (h / vv - vv / a) * (z + m * G / (rho_a * z))
+            + vv / 2 * (z1 - z2) + sign * vv * G / (2 * a) * (z1 + z2)
+            + (h / vv + vv / a) * 3 * k * np.sqrt(m * G ** 3) / np.sqrt(2 * rho_a)
+            + m * vv / (2 * a * rho_a) * ((a + G) ** 2 / z1 + (G - a) ** 2 / z2) + G * h
+            + 2 * m / (a * rho_a) * ((a + G) ** 2 * np.log((vv + z1) / x1) + (G - a) ** 2 * np.log((vv + z2) / x2))
+            + m ** 2 / (a * rho_a ** 2) * ((a + G) ** 3 / ((vv + z1) * z1) - (a + G) ** 3 / x1 ** 2
+                                           + (G - a) ** 3 / ((vv + z2) * z2) - (G - a) ** 3 / x2 ** 2))
+
+
 def test_printed_eq8_sign_is_wrong():
-    # Eq. 8 as printed has -(Vv g / 2a)(zeta1 + zeta2); the AD derivative needs +.
+    # Eq. 8 as printed has -(Vv g / 2a)(zeta1 + zeta2); automatic differentiation of Eq. 7 needs +.
+    import casadi as ca
+
     mb, h, m0, d, v, vv, a = 10.0, 300.0, 5.5, 40e3, 25.0, 4.0, 2.0
     m = m0 + mb
-    rho_a = 1.225 * 0.503
-    z1 = np.sqrt(vv ** 2 + 2 * m * (a + G) / rho_a)
-    z2 = np.sqrt(vv ** 2 + 2 * m * (G - a) / rho_a)
+    x = ca.SX.sym("m")
+    ad_vertical = float(ca.Function("d", [x], [ca.jacobian(en.vertical_energy(x, h, vv, a), x)])(m))
+    assert _printed_eq8_vertical(m, h, vv, a, +1) == pytest.approx(ad_vertical, rel=1e-12)
+    printed = _printed_eq8_vertical(m, h, vv, a, -1)
+    z1, z2 = np.sqrt(vv ** 2 + 2 * m * (a + G) / (1.225 * 0.503)), np.sqrt(vv ** 2 + 2 * m * (G - a) / (1.225 * 0.503))
+    assert ad_vertical - printed == pytest.approx(vv * G / a * (z1 + z2), rel=1e-9)  # ~880 J/kg here
+    assert ad_vertical - printed > 800.0
+    # and the toolkit's dE_A2G/dm_b is the corrected one (AD of the whole E_A2G)
     correct = float(en.available_energy_derivative(mb, h, m0, d, v, vv, a))
-    ad = _ad(mb, h, m0, d, v, vv, a)[1]
-    printed = correct + 2 * vv * G / (2 * a) * (z1 + z2)  # dE_vF/dm_b smaller by 2 (Vv g/2a)(z1+z2)
-    assert correct == pytest.approx(ad, rel=1e-10)
-    assert abs(printed - ad) == pytest.approx(vv * G / a * (z1 + z2), rel=1e-6)  # ~880 J/kg here
-    assert abs(printed - ad) > 800.0
+    assert correct == pytest.approx(_ad(mb, h, m0, d, v, vv, a)[1], rel=1e-10)
 
 
 def test_taylor_coefficients_match_ad_of_eq11():

@@ -12,7 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from optim import catalog, sweep
-from optim.model import propulsion
+from optim import rotorcraft_catalog as propulsion
 from optim.errors import InputError
 
 SETTINGS = dict(deadline=None, derandomize=True,

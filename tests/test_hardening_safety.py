@@ -16,7 +16,7 @@ import pandas as pd
 import pytest
 
 from optim import catalog, sweep
-from optim.model import propulsion
+from optim import rotorcraft_catalog as propulsion
 from optim.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from optim import rotorcraft_catalog as rc
 from optim.model import propulsion as pr
 from optim.errors import InputError
 
@@ -12,7 +13,7 @@ G = 9.8
 
 
 def test_reference_uav_matches_zeng_table1():
-    uav = pr.reference_uav()
+    uav = rc.reference_uav()
     r = uav.rotor
     assert uav.airframe_mass == 5.5
     assert uav.max_battery_mass == 20.0
@@ -74,19 +75,19 @@ def test_load_rotorcraft_errors(tmp_path):
     bad = tmp_path / "r.toml"
     bad.write_text('catalog = "rotorcraft"\nversion = "1"\n[x]\nairframe_mass_kg = 1.0\nsource = "s"\n')
     with pytest.raises(InputError, match=r"\[x\] missing key\(s\) air_density_kg_m3"):
-        pr.load_rotorcraft(bad)
+        rc.load_rotorcraft(bad)
     text = (__import__("optim.catalog").catalog.catalog_dir() / "rotorcraft.toml").read_text()
     bad.write_text(text.replace("rotor_radius_m = 0.4", "rotor_radius_m = -0.4"))
     with pytest.raises(InputError, match="rotor_radius_m: -0.4 is out of range"):
-        pr.load_rotorcraft(bad)
+        rc.load_rotorcraft(bad)
     bad.write_text("catalog = [")
     with pytest.raises(InputError, match="not valid TOML"):
-        pr.load_rotorcraft(bad)
+        rc.load_rotorcraft(bad)
     bad.write_text('version = "1"\n')
     with pytest.raises(InputError, match="'catalog' missing"):
-        pr.load_rotorcraft(bad)
+        rc.load_rotorcraft(bad)
     with pytest.raises(InputError, match="no such rotorcraft catalog"):
-        pr.load_rotorcraft(tmp_path / "none.toml")
+        rc.load_rotorcraft(tmp_path / "none.toml")
 
 
 def test_catalog_metadata():

@@ -56,7 +56,7 @@ def test_resize_with_tjt_limit_sits_on_the_limit(drones, cells):
 def test_interior_optimum_of_the_reference_uav_has_zero_derivative(drones, cells):
     """Zeng's rotor entry: the one-way E_A2G is strictly concave, its optimum is interior."""
     from optim.model import energy
-    from optim.model.propulsion import reference_uav
+    from optim.rotorcraft_catalog import reference_uav
 
     uav = reference_uav()
     sc = search.Scenario(distance=80e3, objective="energy", max_tjt=5000 * 3600.0, max_hops=1, height=100.0)

@@ -99,7 +99,7 @@ def run(args):
     drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
     rotorcraft = None
     if args.rotorcraft:
-        from optim.model.propulsion import load_rotorcraft
+        from optim.rotorcraft_catalog import load_rotorcraft
 
         rotorcraft = load_rotorcraft()
     result = search.evaluate(drones, cells, scenario, rotorcraft)

@@ -20,6 +20,9 @@ Methods:
   required E_A2G (the future work of [1]): a geometric program on the quadratic model, and
   the exact model by vectorised root finding.
 
+:func:`ipopt`, :func:`qp` and :func:`gp` live in :mod:`optim.design.battery_convex` (they import
+CasADi or cvxpy) and are importable from here too.
+
 Hover-time and throughput: both are E(m_b) / (c + P(0)(m)) (times a constant), with c = 0
 or the transmit-power term. Their derivative has the sign of
 N(m_b) = E'(c + P(0)) - E P(0)', with N' = E''(c + P(0)) - E P(0)'' (P(0)' = 1.5 P1/m,
@@ -45,7 +48,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from optim.design.battery_roots import _bracketed_root, _energy_optimum, _ratio_optimum
 from optim.model import energy as _energy
+from optim.model import propulsion as _propulsion
 from optim.errors import InputError, check_positive
 from optim.model.propulsion import GRAVITY, Rotor
 
@@ -230,104 +235,35 @@ class BatteryOptimum:
 
 
 # --------------------------------------------------------------------------------------
-# models (flat arrays of instances, constants precomputed once per chunk)
+# models (flat arrays of instances, one chunk at a time)
 # --------------------------------------------------------------------------------------
 class _ExactModel:
-    """E_A2G of [1], Eq. 7 and its first two derivatives, evaluated with precomputed constants.
+    """E_A2G of [1], Eq. 7 and its first two derivatives on a flat array of instances.
 
-    Same formulas as :func:`optim.model.energy.available_energy_with_derivatives` (a test checks
-    they agree), arranged so that each evaluation costs a few square roots and two logarithms.
+    A view of :func:`optim.model.energy.available_energy_with_derivatives` and of the hover
+    power of :mod:`optim.model.propulsion` with the parameters of a chunk of instances bound.
     """
 
     def __init__(self, p, rotor, profile, gravity):
-        r, g = rotor, gravity
-        rho_a = r.air_density * r.disc_area
-        k = r.induced_power_correction
-        p0 = _energy.blade_profile_power(r)
-        H, vv, a = p["height"], p["climb_speed"], p["acceleration"]
-        D, V = p["distance"], p["speed"]
+        self.p, self.rotor, self.profile, self.gravity = p, rotor, profile, gravity
         self.m0 = p["airframe_mass"]
-        self.legs = float(_energy.profile_legs(profile))
-        self.deb = p["energy_density"] * p["efficiency"]
-        # vertical (one stage)
-        self.p0 = p0
-        self.c15 = k * g ** 1.5 / np.sqrt(2.0 * rho_a)
-        self.tv = H / vv + vv / a
-        self.half_g_tc = 0.5 * g * (H / vv - vv / a)
-        self.half_g_h = 0.5 * g * H
-        self.vv = vv
-        self.vv2 = vv * vv
-        self.beta0 = 2.0 * g / rho_a
-        self.phases = []
-        for alpha in (a + g, g - a):
-            beta = 2.0 * alpha / rho_a
-            self.phases.append((beta, np.sqrt(beta), alpha * vv / (4.0 * a), alpha * alpha / (2.0 * a * rho_a)))
-        # horizontal (one leg)
-        self.wpm = g / rho_a
-        self.V2 = V * V
-        self.V4 = self.V2 * self.V2
-        t = D / V
-        self.t_ci = t * (1.0 + k) * g / np.sqrt(2.0)
-        self.t_base = t * (p0 * (1.0 + 3.0 * self.V2 / r.tip_speed ** 2)
-                           + 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * self.V2 * V)
-        # hover power P(0) = P0 + c_h m^1.5
-        self.c_h = (1.0 + k) * g ** 1.5 / np.sqrt(2.0 * rho_a)
 
     def __call__(self, battery_mass, want_e=True, want_d2=True):
-        mb = battery_mass
-        m = self.m0 + mb
-        sm = np.sqrt(m)
-        inv_m = 1.0 / m
-        # constant-speed climb, thrust m g
-        z0 = np.sqrt(self.vv2 + self.beta0 * m)
-        dz0 = 0.5 * self.beta0 / z0
-        d1 = 1.5 * self.c15 * sm * self.tv + self.half_g_tc * (z0 + m * dz0) + self.half_g_h
-        e = (self.p0 + self.c15 * m * sm) * self.tv + (self.half_g_tc * z0 + self.half_g_h) * m if want_e else None
-        d2 = 0.75 * self.c15 / sm * self.tv + self.half_g_tc * (2.0 * dz0 - m * dz0 * dz0 / z0) if want_d2 else None
-        for beta, sqrt_beta, k1, k2 in self.phases:
-            z = np.sqrt(self.vv2 + beta * m)
-            dz = 0.5 * beta / z
-            vz = self.vv + z
-            lam = np.log(vz / (sqrt_beta * sm))
-            q = dz / vz
-            mq = m * q
-            d1 = d1 + k1 * (z + m * dz) + k2 * m * (2.0 * lam + mq - 0.5)
-            if want_e:
-                e = e + m * (k1 * z + k2 * m * lam)
-            if want_d2:
-                d2z = -dz * dz / z
-                d2 = d2 + k1 * (2.0 * dz + m * d2z) + k2 * (2.0 * lam + 4.0 * mq - 1.5 + m * m * (d2z / vz - q * q))
-        # horizontal leg
-        w = self.wpm * m
-        s2 = np.sqrt(w * w + self.V4)
-        u = w / np.sqrt(s2 + self.V2)
-        ds2 = w * self.wpm / s2
-        du = 0.5 * ds2 / u
-        d1 = self.deb - self.legs * (d1 + self.t_ci * (u + m * du))
-        if want_e:
-            e = self.deb * mb - self.legs * (e + self.t_base + self.t_ci * m * u)
-        if want_d2:
-            d2s2 = self.wpm * self.wpm * self.V4 / (s2 * s2 * s2)
-            d2u = (0.5 * d2s2 - du * du) / u
-            d2 = -self.legs * (d2 + self.t_ci * (2.0 * du + m * d2u))
-        return e, d1, d2
+        p = self.p
+        return _energy.available_energy_with_derivatives(
+            battery_mass, p["height"], p["airframe_mass"], p["distance"], p["speed"], p["climb_speed"],
+            p["acceleration"], p["energy_density"], p["efficiency"], self.rotor, self.profile, self.gravity,
+            want=(want_e, True, want_d2))
 
     def take(self, index):
         """The model restricted to the instances ``index``."""
-        new = object.__new__(type(self))
-        for key, value in self.__dict__.items():
-            if isinstance(value, np.ndarray) and value.ndim == 1:
-                value = value[index]
-            elif key == "phases":
-                value = [tuple(v[index] if isinstance(v, np.ndarray) else v for v in phase) for phase in value]
-            setattr(new, key, value)
-        return new
+        return _ExactModel({k: v[index] for k, v in self.p.items()}, self.rotor, self.profile, self.gravity)
 
     def hover(self, battery_mass):
         """P(0), dP(0)/dm, d^2P(0)/dm^2 at m = m0 + m_b."""
         m = self.m0 + battery_mass
-        sm = np.sqrt(m)
-        return self.p0 + self.c_h * m * sm, 1.5 * self.c_h * sm, 0.75 * self.c_h / sm
+        return (_propulsion.hover_power(m, self.rotor, self.gravity),
+                *_propulsion.hover_power_derivatives(m, self.rotor, self.gravity))
 
 
 class _QuadraticModel:
@@ -337,7 +273,7 @@ class _QuadraticModel:
         self.c2, self.c1, self.c0 = _energy.quadratic_coefficients(
             p["height"], p["airframe_mass"], p["distance"], p["speed"], p["climb_speed"], p["energy_density"],
             p["efficiency"], rotor, profile, gravity, printed_second_derivative)
-        self._hover = _ExactModel(p, rotor, profile, gravity).hover
+        self._exact = _ExactModel(p, rotor, profile, gravity)
 
     def __call__(self, battery_mass, want_e=True, want_d2=True):
         mb = battery_mass
@@ -346,12 +282,12 @@ class _QuadraticModel:
         return e, 2.0 * self.c2 * mb + self.c1, d2
 
     def hover(self, battery_mass):
-        return self._hover(battery_mass)
+        return self._exact.hover(battery_mass)
 
     def take(self, index):
         new = object.__new__(type(self))
         new.c2, new.c1, new.c0 = self.c2[index], self.c1[index], self.c0[index]
-        new._hover = self._hover.__self__.take(index).hover
+        new._exact = self._exact.take(index)
         return new
 
 
@@ -377,116 +313,6 @@ def _check(objective, units="si"):
         raise InputError(f"objective: '{objective}' unknown; allowed: {', '.join(OBJECTIVES)}")
     if units not in ("si", "paper"):
         raise InputError(f"units: '{units}' unknown; allowed: si, paper")
-
-
-# --------------------------------------------------------------------------------------
-# vectorised bracketed root finding (Algorithm 1 + safeguarded Newton)
-# --------------------------------------------------------------------------------------
-def _bracketed_root(fun, lo, hi, *, tolerance, polish, active=None, coarse_steps=4, max_iterations=100):
-    """Root of a decreasing sign change f(lo) > 0 >= f(hi), elementwise.
-
-    ``fun(x, derivative)`` returns (f, f' or None). Without ``polish`` this is Algorithm 1
-    of [1]: bisection until hi - lo <= tolerance. With ``polish``, ``coarse_steps``
-    bisections are followed by Newton steps kept inside the current bracket (a bisection
-    replaces any step that would leave it) until the step is below ``tolerance``.
-    Instances outside ``active`` (a bound optimum) are not iterated on.
-    Returns (root, iterations, converged).
-    """
-    lo = np.array(lo, dtype=float)
-    hi = np.array(hi, dtype=float)
-    active = np.ones(lo.shape, dtype=bool) if active is None else np.asarray(active, dtype=bool)
-    iterations = np.zeros(lo.shape, dtype=np.int64)
-    if not polish:
-        while np.any(active & (hi - lo > tolerance)):
-            active = active & (hi - lo > tolerance)
-            mid = 0.5 * (lo + hi)
-            f, _ = fun(mid, False)
-            pos = f > 0
-            lo = np.where(active & pos, mid, lo)
-            hi = np.where(active & ~pos, mid, hi)
-            iterations += active
-        return 0.5 * (lo + hi), iterations, np.ones(lo.shape, dtype=bool)
-    for _ in range(coarse_steps):
-        mid = 0.5 * (lo + hi)
-        f, _ = fun(mid, False)
-        pos = f > 0
-        lo = np.where(pos, mid, lo)
-        hi = np.where(pos, hi, mid)
-    iterations += coarse_steps * active
-    x = 0.5 * (lo + hi)
-    done = ~active
-    for _ in range(max_iterations):
-        f, df = fun(x, True)
-        pos = f > 0
-        lo = np.where(pos, x, lo)
-        hi = np.where(pos, hi, x)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            newton = x - f / df
-        ok = np.isfinite(newton) & (newton >= lo) & (newton <= hi)
-        x_new = np.where(ok, newton, 0.5 * (lo + hi))
-        converged = (np.abs(x_new - x) <= tolerance) | (hi - lo <= tolerance) | (f == 0)
-        iterations += ~done
-        x = np.where(done, x, x_new)
-        done |= converged
-        if done.all():
-            break
-    return x, iterations, done | ~active
-
-
-def _energy_optimum(model, lo, hi, tolerance, polish):
-    """Energy optimum with the bound rule of [1]; returns (m, at_bound, iterations, converged)."""
-    g_lo = model(lo, False, False)[1]
-    g_hi = model(hi, False, False)[1]
-    upper = (g_lo > 0) & (g_hi >= 0)
-    lower = (g_lo <= 0) & (g_hi < 0)
-    interior = ~(upper | lower)
-
-    idx = np.flatnonzero(interior)
-    sub = model.take(idx)
-
-    def fun(x, derivative):
-        _, d1, d2 = sub(x, False, derivative)
-        return d1, d2
-
-    root, it_sub, conv_sub = _bracketed_root(fun, lo[idx], hi[idx], tolerance=tolerance, polish=polish)
-    m = np.where(upper, hi, lo)
-    m[idx] = root
-    iterations = np.zeros(m.shape, dtype=np.int64)
-    iterations[idx] = it_sub
-    converged = np.ones(m.shape, dtype=bool)
-    converged[idx] = conv_sub
-    at_bound = np.where(upper, "upper", np.where(lower, "lower", "")).astype(object)
-    return m, at_bound, iterations, converged
-
-
-def _ratio_optimum(model, lo, c, m_energy, at_energy, tolerance, polish):
-    """Maximiser of E / (c + P(0)) on [lo, m_E*] (see the module docstring)."""
-
-    def numerator(mod, cc):
-        def n_fun(x, derivative=True):
-            e, d1, d2 = mod(x, True, derivative)
-            ph, dph, d2ph = mod.hover(x)
-            return d1 * (cc + ph) - e * dph, (d2 * (cc + ph) - e * d2ph) if derivative else None
-        return n_fun
-
-    hi = m_energy
-    n_all = numerator(model, c)
-    n_lo = n_all(lo, False)[0]
-    n_hi = n_all(hi, False)[0]
-    lower = n_lo <= 0
-    upper = ~lower & (n_hi >= 0)  # possible only when the energy optimum is itself at the upper bound
-    interior = ~(lower | upper)
-    idx = np.flatnonzero(interior)
-    root, it_sub, conv_sub = _bracketed_root(numerator(model.take(idx), c[idx]), lo[idx], hi[idx],
-                                             tolerance=tolerance, polish=polish)
-    m = np.where(lower, lo, hi)
-    m[idx] = root
-    iterations = np.zeros(m.shape, dtype=np.int64)
-    iterations[idx] = it_sub
-    converged = np.ones(m.shape, dtype=bool)
-    converged[idx] = conv_sub
-    at_bound = np.where(lower, "lower", np.where(upper & (at_energy == "upper"), "upper", "")).astype(object)
-    return m, at_bound, iterations, converged
 
 
 #: Instances processed together by the vectorised solvers (fits the CPU caches).
@@ -644,203 +470,6 @@ def approx(mission, *, objective="energy", link=None, units="si", printed_second
                    np.zeros(mission.shape), "approx", objective)
 
 
-def casadi_available_energy(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor=None, profile="round-trip", gravity=GRAVITY):
-    """E_A2G of [1], Eq. 7 as a CasADi expression (transcribed from the printed closed form).
-
-    Parameters
-    ----------
-    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
-energy_density, efficiency : casadi.SX or float
-        As in :func:`optim.model.energy.available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    casadi.SX
-        E_A2G [J].
-    """
-    import casadi as ca
-
-    r = Rotor() if rotor is None else rotor
-    g = gravity
-    rho, area, k = r.air_density, r.disc_area, r.induced_power_correction
-    mb, H, m0, D, V, vv, a = battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration
-    m = m0 + mb
-    p0 = r.profile_drag_coefficient / 8 * rho * r.solidity * area * r.blade_angular_velocity ** 3 * r.rotor_radius ** 3
-    p2 = p0 + k * ca.sqrt((m * g) ** 3 / (2 * rho * area))
-    z1 = ca.sqrt(vv ** 2 + 2 * m * (a + g) / (rho * area))
-    x1 = ca.sqrt(2 * m * (a + g) / (rho * area))
-    z2 = ca.sqrt(vv ** 2 + 2 * m * (g - a) / (rho * area))
-    x2 = ca.sqrt(2 * m * (g - a) / (rho * area))
-    e_vf = (2 * p2 * (H / vv + vv / a)
-            + m * g * ca.sqrt(vv ** 2 + 2 * m * g / (rho * area)) * (H / vv - vv / a)
-            + m * (a + g) * (vv / (2 * a) * z1 + m * (a + g) / (a * rho * area) * ca.log((vv + z1) / x1))
-            + m * g * H
-            + m * (g - a) * (vv / (2 * a) * z2 + m * (g - a) / (a * rho * area) * ca.log((vv + z2) / x2)))
-    v0 = ca.sqrt(m * g / (2 * rho * area))
-    p1 = (1 + k) * ca.sqrt((m * g) ** 3 / (2 * rho * area))
-    varsigma1 = ca.sqrt(ca.sqrt(1 + V ** 4 / (4 * v0 ** 4)) - V ** 2 / (2 * v0 ** 2))
-    e_hf = 2 * (p0 * (1 + 3 * V ** 2 / r.tip_speed ** 2) + p1 * varsigma1
-                + r.fuselage_drag_ratio * rho * r.solidity * area * V ** 3 / 2) * D / V
-    half = _energy.profile_legs(profile) / 2.0
-    return energy_density * mb * efficiency - half * (e_vf + e_hf)
-
-
-class _IpoptProblem:
-    """One CasADi/IPOPT solver, built once, re-solved with the parameters of each instance."""
-
-    def __init__(self, mission, objective, tolerance):
-        import casadi as ca
-
-        from optim.design.solvers import ipopt_solver
-
-        mb = ca.SX.sym("battery_mass")
-        p = ca.SX.sym("p", 10)
-        H, m0, D, V, vv, a, rho_e, eta, c, s = (p[i] for i in range(10))
-        e = casadi_available_energy(mb, H, m0, D, V, vv, a, rho_e, eta, mission.rotor, mission.profile,
-                                    mission.gravity)
-        r, g = mission.rotor, mission.gravity
-        m = m0 + mb
-        p0 = (r.profile_drag_coefficient / 8 * r.air_density * r.solidity * r.disc_area
-              * r.blade_angular_velocity ** 3 * r.rotor_radius ** 3)
-        ph = p0 + (1 + r.induced_power_correction) * ca.sqrt((m * g) ** 3 / (2 * r.air_density * r.disc_area))
-        if objective == "energy":
-            f = -e / 1e6
-        else:
-            f = -s * e / (c + ph) / 1e2
-        self.value = ca.Function("value", [mb, p], [e if objective == "energy" else s * e / (c + ph)])
-        self.solver = ipopt_solver(mb, f, parameters=p, name="battery_mass",
-                                   options={"ipopt.tol": tolerance, "ipopt.acceptable_tol": tolerance,
-                                            "ipopt.bound_relax_factor": 0.0})
-
-
-def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12):
-    """Optimum battery mass with CasADi + IPOPT on the exact model, one instance at a time.
-
-    Parameters
-    ----------
-    mission : Mission
-        Problem parameters [-].
-    objective : {"energy", "hover-time", "throughput"}
-        What to maximise; the ratio objectives are maximised directly over [L_m, R_m] [-].
-    link : optim.model.link.LinkParameters, optional
-        Radio settings [-].
-    units : {"si", "paper"}
-        Reading of Eq. 5 [-].
-    tolerance : float
-        IPOPT ``tol`` on the scaled problem (E_A2G in MJ, ratios in 100 s) [-].
-
-    Returns
-    -------
-    BatteryOptimum
-        With ``method="ipopt"``; a failed solve gives NaN and IPOPT's return status.
-        ``at_bound`` marks solutions within 1e-7 kg of a bound.
-    """
-    from optim.design.solvers import solve_nlp
-
-    _check(objective, units)
-    problem = _IpoptProblem(mission, objective, tolerance)
-    c, s = _objective_constants(mission, objective, link, units)
-    n = mission.size
-    mass = np.full(n, np.nan)
-    value = np.full(n, np.nan)
-    status = np.full(n, "", dtype=object)
-    iterations = np.zeros(n, dtype=np.int64)
-    lo, hi = mission.min_battery_mass.ravel(), mission.max_battery_mass.ravel()
-    cols = [mission.height, mission.airframe_mass, mission.distance, mission.speed, mission.climb_speed,
-            mission.acceleration, mission.energy_density, mission.efficiency, c, s]
-    params = np.stack([np.asarray(v, dtype=float).ravel() for v in cols], axis=1)
-    for i in range(n):
-        res = solve_nlp(problem.solver, x0=0.5 * (lo[i] + hi[i]), lbx=lo[i], ubx=hi[i], p=params[i])
-        iterations[i] = res.iterations
-        if res.success:
-            mass[i] = res.x[0]
-            value[i] = float(problem.value(mass[i], params[i]))
-        else:
-            status[i] = res.status
-    at_bound = np.where(np.abs(mass - hi) <= 1e-7, "upper", np.where(np.abs(mass - lo) <= 1e-7, "lower", ""))
-    return _result(mission, mass, _exact_energy(mission, mass), value, at_bound, iterations, "ipopt", objective,
-                   failed=status)
-
-
-class _QpProblem:
-    """maximise c2 m^2 + c1 m over [lo, hi] as a DPP-compliant cvxpy QP (built once)."""
-
-    def __init__(self):
-        import cvxpy as cp
-
-        self.m = cp.Variable(name="battery_mass")
-        self.quadratic = cp.Parameter(nonneg=True, name="quadratic")  # -c2 / scale
-        self.linear = cp.Parameter(name="linear")  # c1 / scale
-        self.lower = cp.Parameter(name="lower")
-        self.upper = cp.Parameter(name="upper")
-        self.problem = cp.Problem(
-            cp.Minimize(self.quadratic * cp.square(self.m) - self.linear * self.m),
-            [self.m >= self.lower, self.m <= self.upper],
-        )
-
-    def is_dpp(self):
-        return self.problem.is_dpp()
-
-
-def qp(mission):
-    """Optimum of the quadratic model Eq. 13 as a QP with cvxpy + Clarabel (energy objective).
-
-    Parameters
-    ----------
-    mission : Mission
-        Problem parameters [-].
-
-    Returns
-    -------
-    BatteryOptimum
-        With ``method="qp"``; ``objective_value`` is the quadratic E_A2G [J].
-
-    Notes
-    -----
-    The problem minimise q m_b^2 - l m_b subject to L_m <= m_b <= R_m, with
-    q = -c2 / S >= 0 and l = c1 / S (S = -2 c2 > 0 normalises the coefficients), is built once
-    with :class:`cvxpy.Parameter` objects (DPP) and re-solved for each instance.
-    """
-    from optim.design.solvers import solve_cvxpy
-
-    c2, c1, c0 = (c.ravel() for c in _energy.quadratic_coefficients(**mission.quadratic_kwargs()))
-    qp_problem = _QpProblem()
-    lo, hi = mission.min_battery_mass.ravel(), mission.max_battery_mass.ravel()
-    n = mission.size
-    mass = np.full(n, np.nan)
-    status = np.full(n, "", dtype=object)
-    iterations = np.zeros(n, dtype=np.int64)
-    for i in range(n):
-        if not c2[i] < 0:
-            status[i] = "nonconvex"
-            continue
-        scale = -2.0 * c2[i]
-        qp_problem.quadratic.value = -c2[i] / scale
-        qp_problem.linear.value = c1[i] / scale
-        qp_problem.lower.value = lo[i]
-        qp_problem.upper.value = hi[i]
-        res = solve_cvxpy(qp_problem.problem)
-        iterations[i] = res.iterations
-        if res.usable:
-            mass[i] = float(qp_problem.m.value)
-            if res.status == "inaccurate":
-                status[i] = "inaccurate"
-        else:
-            status[i] = res.status
-    star = -c1 / (2.0 * c2)
-    at_bound = np.where(star >= hi, "upper", np.where(star <= lo, "lower", ""))
-    value = (c2 * mass + c1) * mass + c0
-    return _result(mission, mass, _exact_energy(mission, mass), value, at_bound, iterations, "qp", "energy",
-                   failed=status)
-
-
 def optimise(mission, *, method="bisection", objective="energy", link=None, units="si"):
     """Dispatch to one of the methods.
 
@@ -868,10 +497,14 @@ def optimise(mission, *, method="bisection", objective="energy", link=None, unit
     if method == "approx":
         return approx(mission, objective=objective, link=link, units=units)
     if method == "ipopt":
+        from optim.design.battery_convex import ipopt
+
         return ipopt(mission, objective=objective, link=link, units=units)
     if method == "qp":
+        from optim.design.battery_convex import qp
+
         if objective != "energy":
-            raise InputError(f"--method qp: solves the quadratic E_A2G model only; objective '{objective}' "
+            raise InputError(f"method: 'qp' solves the quadratic E_A2G model only; objective '{objective}' "
                              "needs bisection, approx or ipopt")
         return qp(mission)
     raise InputError(f"method: '{method}' unknown; allowed: {', '.join(METHODS)}")
@@ -929,86 +562,16 @@ def minimum_battery_mass(required_energy, mission, *, tolerance=1e-11):
                    failed=np.where(~feasible, "infeasible", np.where(converged | at_lo, "", "not-converged")))
 
 
-class _GpProblem:
-    """minimise m s.t. alpha m + beta / m <= 1, lower <= m <= upper (DGP, built once)."""
-
-    def __init__(self):
-        import cvxpy as cp
-
-        self.m = cp.Variable(pos=True, name="battery_mass")
-        self.alpha = cp.Parameter(pos=True, name="alpha")  # -c2 / c1
-        self.beta = cp.Parameter(pos=True, name="beta")  # (E_req - c0) / c1
-        self.upper = cp.Parameter(pos=True, name="upper")
-        self.lower = cp.Parameter(pos=True, name="lower")
-        self.problem = cp.Problem(
-            cp.Minimize(self.m),
-            [self.alpha * self.m + self.beta / self.m <= 1, self.m <= self.upper, self.lower <= self.m],
-        )
-
-    def is_dgp(self):
-        return self.problem.is_dgp(dpp=True)
+#: Names defined in :mod:`optim.design.battery_convex`, importable from here (loaded on first use).
+_CONVEX = ("ipopt", "qp", "gp", "casadi_available_energy", "_IpoptProblem", "_QpProblem", "_GpProblem")
 
 
-def gp(required_energy, mission):
-    """Least battery mass delivering a required E_A2G on the quadratic model, as a GP.
+def __getattr__(name):
+    if name in _CONVEX:
+        from optim.design import battery_convex
 
-    Parameters
-    ----------
-    required_energy : array_like
-        Required E_A2G, >= 0 [J].
-    mission : Mission
-        Problem parameters [-].
-
-    Returns
-    -------
-    BatteryOptimum
-        With ``method="gp"``, ``objective="least-mass"``; ``e_a2g`` is the exact E_A2G at the
-        GP's mass, ``objective_value`` the mass [kg].
-
-    Notes
-    -----
-    With Eq. 13, E_A2G ~ c2 m_b^2 + c1 m_b + c0 >= E_req (c2 < 0, c0 < 0) is, for c1 > 0,
-
-    .. math:: \\frac{-c_2}{c_1} m_b + \\frac{E_{req} - c_0}{c_1} m_b^{-1} \\le 1
-
-    a posynomial constraint, so minimising m_b is a geometric program (solved with cvxpy
-    ``gp=True`` and Clarabel, built once with positive parameters). For c1 <= 0 no positive
-    mass reaches E_req >= 0. A lower bound L_m = 0 is replaced by 1e-9 kg (a GP variable is
-    positive).
-    """
-    from optim.design.solvers import solve_cvxpy
-
-    req = np.asarray(required_energy, dtype=float)
-    mission = mission.broadcast(np.broadcast_shapes(req.shape, mission.shape))
-    req = np.broadcast_to(req, mission.shape).ravel()
-    check_positive("required_energy", req, allow_zero=True)
-    c2, c1, c0 = (c.ravel() for c in _energy.quadratic_coefficients(**mission.quadratic_kwargs()))
-    lo = np.maximum(mission.min_battery_mass.ravel(), 1e-9)
-    hi = mission.max_battery_mass.ravel()
-    problem = _GpProblem()
-    n = mission.size
-    mass = np.full(n, np.nan)
-    status = np.full(n, "", dtype=object)
-    iterations = np.zeros(n, dtype=np.int64)
-    for i in range(n):
-        if not (c1[i] > 0 and c2[i] < 0):
-            status[i] = "infeasible"
-            continue
-        problem.alpha.value = -c2[i] / c1[i]
-        problem.beta.value = (req[i] - c0[i]) / c1[i]
-        problem.upper.value = hi[i]
-        problem.lower.value = lo[i]
-        res = solve_cvxpy(problem.problem, gp=True)
-        iterations[i] = res.iterations
-        if res.usable:
-            mass[i] = float(problem.m.value)
-            if res.status == "inaccurate":
-                status[i] = "inaccurate"
-        else:
-            status[i] = "infeasible" if "infeasible" in res.status else res.status
-    at_bound = np.where(np.abs(mass - lo) <= 1e-7 * np.maximum(1.0, lo), "lower", "")
-    return _result(mission, mass, _exact_energy(mission, mass), mass, at_bound, iterations, "gp", "least-mass",
-                   failed=status, sign_status=False)
+        return getattr(battery_convex, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 __all__ = ["Mission", "BatteryOptimum", "bisection", "approx", "ipopt", "qp", "gp", "minimum_battery_mass",

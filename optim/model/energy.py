@@ -11,8 +11,11 @@ the closed form of [1], Eq. 7 integrates (seed note 7); hence the factor 2 on bo
 arrival (a relay-chain hop). The descent is not counted. Every energy is then half of the
 round-trip one.
 
-Every function broadcasts over numpy arrays of all its numeric arguments. The total mass is
-m = m0 + m_b; derivatives with respect to m_b equal those with respect to m.
+Every function broadcasts over numpy arrays of all its numeric arguments and, written with
+:mod:`optim.model._xp`, also builds CasADi expressions from CasADi symbols (the IPOPT method of
+:mod:`optim.design.battery_convex` calls :func:`available_energy` with symbols). The total mass
+is m = m0 + m_b; derivatives with respect to m_b equal those with respect to m. The power
+terms come from :mod:`optim.model.propulsion`, each written once there.
 
 Validity: the vertical profile needs 0 < a < g (the deceleration thrust m(g - a) must stay
 positive) and H >= V_v^2 / a (room for the acceleration and deceleration phases). The
@@ -28,14 +31,20 @@ References
 
 from __future__ import annotations
 
-import numpy as np
-
+from optim.errors import InputError
+from optim.model import _xp as xp
 from optim.model.propulsion import (
     GRAVITY,
     Rotor,
-    blade_profile_power,
+    forward_induced_power_derivatives,
+    forward_profile_power,
     hover_power,
+    ideal_induced_power_derivatives,
+    induced_power_hover,
+    induced_velocity_hover,
     level_flight_power,
+    parasite_power,
+    vertical_base_power,
     vertical_flight_power,
 )
 
@@ -66,15 +75,14 @@ def profile_legs(profile):
     try:
         return PROFILES[profile]
     except KeyError:
-        raise ValueError(f"profile: '{profile}' unknown; allowed: {', '.join(PROFILES)}") from None
+        raise InputError(f"profile: '{profile}' unknown; allowed: {', '.join(PROFILES)}") from None
 
 
 def _rotor(rotor):
     return Rotor() if rotor is None else rotor
 
 
-def _f(x):
-    return np.asarray(x, dtype=float)
+_f = xp.asarray
 
 
 # --------------------------------------------------------------------------------------
@@ -107,41 +115,64 @@ def battery_energy(battery_mass, energy_density=PAPER_ENERGY_DENSITY, efficiency
 
 
 # --------------------------------------------------------------------------------------
-# Vertical flight, Eq. 7 (closed form) and quadrature of Eq. 3
+# Vertical flight, Eq. 7 (closed form; tests check it against quadrature of Eq. 3)
 # --------------------------------------------------------------------------------------
-def _vertical_stage_terms(m, H, vv, a, r, g):
-    """Terms of one climb (Stage 1) and their first two derivatives in m."""
+def _zeta(m, vv, alpha, rho_a, want_d2=True):
+    """zeta = sqrt(V_v^2 + 2 m alpha / (rho A)) of [1], Eq. 7 and its two derivatives in m."""
+    z = xp.sqrt(vv * vv + (2.0 * alpha / rho_a) * m)
+    dz = (alpha / rho_a) / z
+    return z, dz, (-dz * dz / z if want_d2 else None)
+
+
+def _cruise_power_terms(m, vv, r, g, printed_second_derivative=False, want=(True, True, True), induced=None):
+    """P_v(V_v, 0) of [1], Eq. 3 (constant-speed climb, thrust m g) and its derivatives in m.
+
+    dP/dm = k X' + g V_v / 2 + g (zeta + m zeta') / 2 and
+    d^2P/dm^2 = k X'' + g (2 zeta' + s m zeta'') / 2 with s = 1 (s = -1 is the sign printed in
+    Eq. 12 of [1], see :func:`vertical_energy_taylor`). ``want`` selects which of the three are
+    computed (None for the others); ``induced`` passes X' and X'' when already at hand.
+    """
+    k = r.induced_power_correction
+    dx, d2x = ideal_induced_power_derivatives(m, r, g) if induced is None else induced
+    z, dz, d2z = _zeta(m, vv, g, r.air_density * r.disc_area, want[2])
+    sign = -1.0 if printed_second_derivative else 1.0
+    p = vertical_flight_power(vv, 0.0, m, r, g) if want[0] else None
+    dp = k * dx + 0.5 * g * vv + 0.5 * g * (z + m * dz) if want[1] else None
+    d2p = k * d2x + 0.5 * g * (2.0 * dz + sign * m * d2z) if want[2] else None
+    return p, dp, d2p
+
+
+def _vertical_stage_terms(m, H, vv, a, r, g, want=(True, True, True)):
+    """Energy of one climb (Stage 1, [1], Eq. 7) and its first two derivatives in m (Eqs. 8-9).
+
+    The stage is a cruise at V_v for H / V_v - V_v / a, plus two phases of V_v / a with thrust
+    m alpha (alpha = a + g accelerating, g - a decelerating): each adds P2 V_v / a, the
+    m g V_v^2 / (2a) that the cruise term lacks, and the integral of the induced term.
+    ``want`` selects which of (E, E', E'') are computed (None for the others).
+    """
+    want_e, want_d1, want_d2 = want
     rho_a = r.air_density * r.disc_area
-    tv = H / vv + vv / a  # total time of one stage
+    k = r.induced_power_correction
     tc = H / vv - vv / a  # cruise time
-    c = r.induced_power_correction * g ** 1.5 / np.sqrt(2.0 * rho_a)
-    p2 = blade_profile_power(r) + c * m ** 1.5
-    dp2 = 1.5 * c * np.sqrt(m)
-    d2p2 = 0.75 * c / np.sqrt(m)
-
-    def zeta(alpha):
-        z = np.sqrt(vv ** 2 + 2.0 * m * alpha / rho_a)
-        dz = alpha / (rho_a * z)
-        d2z = -alpha ** 2 / (rho_a ** 2 * z ** 3)
-        return z, dz, d2z
-
-    # constant-speed phase, thrust m g
-    z0, dz0, d2z0 = zeta(g)
-    e = p2 * tv + 0.5 * m * g * z0 * tc + 0.5 * m * g * H
-    de = dp2 * tv + 0.5 * g * tc * (z0 + m * dz0) + 0.5 * g * H
-    d2e = d2p2 * tv + 0.5 * g * tc * (2.0 * dz0 + m * d2z0)
-    # acceleration (alpha = a + g) and deceleration (alpha = g - a) phases
+    ta2 = 2.0 * vv / a  # time of the acceleration and deceleration phases together
+    dx, d2x = ideal_induced_power_derivatives(m, r, g)
+    pc, dpc, d2pc = _cruise_power_terms(m, vv, r, g, False, want, (dx, d2x))
+    e = pc * tc + vertical_base_power(m, r, g) * ta2 + 0.25 * m * g * vv * ta2 if want_e else None
+    de = dpc * tc + k * dx * ta2 + 0.25 * g * vv * ta2 if want_d1 else None
+    d2e = d2pc * tc + k * d2x * ta2 if want_d2 else None
     for alpha in (a + g, g - a):
-        z, dz, d2z = zeta(alpha)
-        xi = np.sqrt(2.0 * m * alpha / rho_a)
-        lam = np.log((vv + z) / xi)
+        z, dz, d2z = _zeta(m, vv, alpha, rho_a, want_d2)
+        lam = xp.log((vv + z) / xp.sqrt(2.0 * m * alpha / rho_a))
         dlam = dz / (vv + z) - 0.5 / m
-        d2lam = d2z / (vv + z) - (dz / (vv + z)) ** 2 + 0.5 / m ** 2
         k1 = alpha * vv / (4.0 * a)
         k2 = alpha ** 2 / (2.0 * a * rho_a)
-        e = e + k1 * m * z + k2 * m ** 2 * lam
-        de = de + k1 * (z + m * dz) + k2 * (2.0 * m * lam + m ** 2 * dlam)
-        d2e = d2e + k1 * (2.0 * dz + m * d2z) + k2 * (2.0 * lam + 4.0 * m * dlam + m ** 2 * d2lam)
+        if want_e:
+            e = e + k1 * m * z + k2 * m ** 2 * lam
+        if want_d1:
+            de = de + k1 * (z + m * dz) + k2 * (2.0 * m * lam + m ** 2 * dlam)
+        if want_d2:
+            d2lam = d2z / (vv + z) - (dz / (vv + z)) ** 2 + 0.5 / m ** 2
+            d2e = d2e + k1 * (2.0 * dz + m * d2z) + k2 * (2.0 * lam + 4.0 * m * dlam + m ** 2 * d2lam)
     return e, de, d2e
 
 
@@ -191,84 +222,20 @@ def vertical_energy(mass, height, climb_speed=4.0, acceleration=2.0, rotor=None,
     return profile_legs(profile) * e
 
 
-def vertical_energy_quadrature(mass, height, climb_speed=4.0, acceleration=2.0, rotor=None,
-                               profile="round-trip", gravity=GRAVITY, nodes=64):
-    """E_vF by Gauss-Legendre quadrature of Eq. 3 over the vertical profile ([1], Eqs. 3, 6).
-
-    Parameters
-    ----------
-    mass : array_like
-        Total mass m [kg].
-    height : array_like
-        Flight height H [m].
-    climb_speed : array_like
-        Vertical cruise speed V_v [m/s].
-    acceleration : array_like
-        Magnitude a of the vertical acceleration, 0 < a < g [m/s^2].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-    nodes : int
-        Gauss-Legendre nodes per phase [-].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_vF [J].
-
-    Notes
-    -----
-    One stage is integrated in time:
-
-    .. math:: \\int_0^{V_v/a} P_v(a t, a)\\,dt + P_v(V_v, 0)\\left(\\frac{H}{V_v}-\\frac{V_v}{a}\\right)
-              + \\int_0^{V_v/a} P_v(V_v - a t, -a)\\,dt
-
-    evaluating :func:`optim.model.propulsion.vertical_flight_power` at the nodes; the cruise phase
-    uses the same rule over its duration. The integrands are analytic on the intervals, so
-    the rule converges geometrically.
-    """
-    r = _rotor(rotor)
-    m, H, vv, a = np.broadcast_arrays(_f(mass), _f(height), _f(climb_speed), _f(acceleration))
-    x, w = np.polynomial.legendre.leggauss(int(nodes))
-    m_, H_, vv_, a_ = (arr[..., None] for arr in (m, H, vv, a))
-    ta = vv_ / a_
-    tc = H_ / vv_ - vv_ / a_
-    s = 0.5 * (x + 1.0)  # nodes mapped to [0, 1]
-    half_w = 0.5 * w
-    accel = vertical_flight_power(a_ * ta * s, a_, m_, r, gravity)
-    cruise = vertical_flight_power(vv_ + 0.0 * s, 0.0, m_, r, gravity)
-    decel = vertical_flight_power(vv_ - a_ * ta * s, -a_, m_, r, gravity)
-    stage = (ta * (accel * half_w).sum(-1)[..., None]
-             + tc * (cruise * half_w).sum(-1)[..., None]
-             + ta * (decel * half_w).sum(-1)[..., None])[..., 0]
-    return profile_legs(profile) * stage
-
-
 # --------------------------------------------------------------------------------------
 # Horizontal flight, Eq. 7 and Eq. 10
 # --------------------------------------------------------------------------------------
-def _horizontal_leg_terms(m, D, V, r, g):
-    """Energy of one horizontal leg and its first two derivatives in m."""
-    rho_a = r.air_density * r.disc_area
-    w = m * g / rho_a  # 2 v0^2
-    dw = g / rho_a
-    s2 = np.sqrt(w ** 2 + V ** 4)  # varsigma_2 = sqrt(4 v0^4 + V^4)
-    ds2 = w * dw / s2
-    d2s2 = dw ** 2 / s2 - w * dw * ds2 / s2 ** 2
-    u = w / np.sqrt(s2 + V ** 2)  # sqrt(varsigma_2 - V^2), cancellation-free
-    du = ds2 / (2.0 * u)
-    d2u = d2s2 / (2.0 * u) - ds2 * du / (2.0 * u ** 2)
-    ci = (1.0 + r.induced_power_correction) * g / np.sqrt(2.0)
-    base = blade_profile_power(r) * (1.0 + 3.0 * V ** 2 / r.tip_speed ** 2) \
-        + 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * V ** 3
+def _horizontal_leg_terms(m, D, V, r, g, want=(True, True, True)):
+    """Energy of one horizontal leg P(V) D / V ([1], Eq. 7) and its first two derivatives in m (Eq. 8).
+
+    ``want`` selects which of (E, E', E'') are computed (None for the others).
+    """
     t = D / V
-    e = t * (base + ci * m * u)
-    de = t * ci * (u + m * du)
-    d2e = t * ci * (2.0 * du + m * d2u)
-    return e, de, d2e
+    e = t * level_flight_power(V, m, r, g) if want[0] else None
+    if not (want[1] or want[2]):
+        return e, None, None
+    d1, d2 = forward_induced_power_derivatives(V, m, r, g)
+    return e, t * d1 if want[1] else None, t * d2 if want[2] else None
 
 
 def horizontal_energy(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
@@ -299,40 +266,12 @@ def horizontal_energy(mass, distance, speed, rotor=None, profile="round-trip", g
     .. math:: E_{hF} = 2\\left[P_0\\left(1 + \\frac{3V^2}{U_{tip}^2}\\right) + P_1\\varsigma_1
               + \\frac{d_0\\rho s A V^3}{2}\\right]\\frac{D}{V}
 
-    (factor 1 instead of 2 for the one-way profile), evaluated as
-    :math:`P_1\\varsigma_1 = (1+k)\\frac{mg}{\\sqrt2}\\sqrt{\\varsigma_2 - V^2}` with
-    :math:`\\varsigma_2 = \\sqrt{4v_0^4 + V^4}`.
+    (factor 1 instead of 2 for the one-way profile): :func:`optim.model.propulsion.level_flight_power`
+    times the flight time D / V.
     """
     r = _rotor(rotor)
     e, _, _ = _horizontal_leg_terms(_f(mass), _f(distance), _f(speed), r, gravity)
     return profile_legs(profile) * e
-
-
-def horizontal_energy_from_power(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
-    """E_hF as the level-flight power of Eq. 2 times the flight time D / V ([1], Eqs. 2, 6).
-
-    Parameters
-    ----------
-    mass : array_like
-        Total mass m [kg].
-    distance : array_like
-        Horizontal distance D of one leg [m].
-    speed : array_like
-        Horizontal speed V [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_hF [J]; equals :func:`horizontal_energy` (an independent evaluation).
-    """
-    v = _f(speed)
-    return profile_legs(profile) * level_flight_power(v, mass, rotor, gravity) * _f(distance) / v
 
 
 def horizontal_energy_approx(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
@@ -365,11 +304,13 @@ def horizontal_energy_approx(mass, distance, speed, rotor=None, profile="round-t
     """
     r = _rotor(rotor)
     m, D, V = _f(mass), _f(distance), _f(speed)
-    rho_a = r.air_density * r.disc_area
-    leg = (blade_profile_power(r) * D / V * (1.0 + 3.0 * V ** 2 / r.tip_speed ** 2)
-           + (1.0 + r.induced_power_correction) * m ** 2 * gravity ** 2 * D / (2.0 * rho_a * V ** 2)
-           + 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * V ** 2 * D)
+    leg = (forward_profile_power(V, r) + parasite_power(V, r)) * D / V + 0.5 * _phi(D, V, r, gravity) * m ** 2
     return profile_legs(profile) * leg
+
+
+def _phi(D, V, r, g):
+    """Phi = (1 + k) g^2 D / (rho A V^2) of [1], Eq. 13: P1 (v0 / V) D / V = Phi m^2 / 2 (Eq. 10)."""
+    return (1.0 + r.induced_power_correction) * g ** 2 * D / (r.air_density * r.disc_area * V ** 2)
 
 
 # --------------------------------------------------------------------------------------
@@ -402,13 +343,11 @@ def vertical_energy_approx(mass, height, climb_speed=4.0, rotor=None, profile="r
     -----
     .. math:: E_{vF} \\approx \\left(2P_2 + mg\\bar V_v + mg\\sqrt{\\bar V_v^2
               + \\frac{2mg}{\\rho A}}\\right)\\frac{H}{\\bar V_v}
+
+    that is, twice (round trip) the vertical power of Eq. 3 at a = 0 times H / V-bar_v.
     """
-    r = _rotor(rotor)
-    m, H, vv = _f(mass), _f(height), _f(climb_speed)
-    rho_a = r.air_density * r.disc_area
-    p2 = blade_profile_power(r) + r.induced_power_correction * (m * gravity) ** 1.5 / np.sqrt(2.0 * rho_a)
-    leg = (p2 + 0.5 * m * gravity * vv + 0.5 * m * gravity * np.sqrt(vv ** 2 + 2.0 * m * gravity / rho_a)) * H / vv
-    return profile_legs(profile) * leg
+    vv = _f(climb_speed)
+    return profile_legs(profile) * vertical_flight_power(vv, 0.0, mass, rotor, gravity) * _f(height) / vv
 
 
 def vertical_energy_taylor(airframe_mass, height, climb_speed=4.0, rotor=None, profile="round-trip",
@@ -457,36 +396,26 @@ def vertical_energy_taylor(airframe_mass, height, climb_speed=4.0, rotor=None, p
     ``-``; ``printed_second_derivative=True`` reproduces the printed coefficient.
     """
     r = _rotor(rotor)
-    m0, H, vv = _f(airframe_mass), _f(height), _f(climb_speed)
-    g = gravity
-    k = r.induced_power_correction
-    rho_a = r.air_density * r.disc_area
-    z3 = np.sqrt(vv ** 2 + 2.0 * m0 * g / rho_a)
-    h0 = (2.0 * blade_profile_power(r) + 2.0 * k * np.sqrt((m0 * g) ** 3 / (2.0 * rho_a))
-          + m0 * g * vv + m0 * g * z3) * H / vv
-    h1 = (3.0 * k * g * H / (2.0 * vv) * np.sqrt(2.0 * m0 * g / rho_a) + g * H + g * H * z3 / vv
-          + m0 * g ** 2 * H / (vv * rho_a * z3))
-    sign = 1.0 if printed_second_derivative else -1.0
-    h2 = (3.0 * k * g * H / (4.0 * vv) * np.sqrt(2.0 * g / (m0 * rho_a)) + 2.0 * g ** 2 * H / (vv * rho_a * z3)
-          + sign * m0 * g ** 3 * H / (vv * rho_a ** 2 * z3 ** 3))
-    half = profile_legs(profile) / 2.0
-    return half * h0, half * h1, half * h2
+    m0, vv = _f(airframe_mass), _f(climb_speed)
+    time = profile_legs(profile) * _f(height) / vv
+    p, dp, d2p = _cruise_power_terms(m0, vv, r, gravity, printed_second_derivative)
+    return time * p, time * dp, time * d2p
 
 
 # --------------------------------------------------------------------------------------
 # E_A2G, Eqs. 6-9
 # --------------------------------------------------------------------------------------
 def _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                     energy_density, efficiency, rotor, profile, gravity):
+                     energy_density, efficiency, rotor, profile, gravity, want=(True, True, True)):
     r = _rotor(rotor)
-    m = _f(airframe_mass) + _f(battery_mass)
+    mb = _f(battery_mass)
+    m = _f(airframe_mass) + mb
     legs = profile_legs(profile)
-    ev, dev, d2ev = _vertical_stage_terms(m, _f(height), _f(climb_speed), _f(acceleration), r, gravity)
-    eh, deh, d2eh = _horizontal_leg_terms(m, _f(distance), _f(speed), r, gravity)
-    de_b = _f(energy_density) * _f(efficiency)
-    e = de_b * _f(battery_mass) - legs * (ev + eh)
-    de = de_b - legs * (dev + deh)
-    d2e = -legs * (d2ev + d2eh)
+    ev, dev, d2ev = _vertical_stage_terms(m, _f(height), _f(climb_speed), _f(acceleration), r, gravity, want)
+    eh, deh, d2eh = _horizontal_leg_terms(m, _f(distance), _f(speed), r, gravity, want)
+    e = battery_energy(mb, energy_density, efficiency) - legs * (ev + eh) if want[0] else None
+    de = _f(energy_density) * _f(efficiency) - legs * (dev + deh) if want[1] else None
+    d2e = -legs * (d2ev + d2eh) if want[2] else None
     return e, de, d2e
 
 
@@ -532,7 +461,7 @@ def available_energy(battery_mass, height, airframe_mass=5.5, distance=40e3, spe
     .. math:: E_{A2G} = E_b(m_b) - E_{vF}(m) - E_{hF}(m), \\quad m = m_0 + m_b
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor, profile, gravity)[0]
+                            energy_density, efficiency, rotor, profile, gravity, (True, False, False))[0]
 
 
 def available_energy_derivative(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
@@ -567,7 +496,7 @@ energy_density, efficiency, rotor, profile, gravity
     right.
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor, profile, gravity)[1]
+                            energy_density, efficiency, rotor, profile, gravity, (False, True, False))[1]
 
 
 def available_energy_second_derivative(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
@@ -593,13 +522,13 @@ energy_density, efficiency, rotor, profile, gravity
               + \\frac{\\partial^2 E_{hF}}{\\partial m_b^2}\\right)
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor, profile, gravity)[2]
+                            energy_density, efficiency, rotor, profile, gravity, (False, False, True))[2]
 
 
 def available_energy_with_derivatives(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
                                       climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
                                       efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
-                                      gravity=GRAVITY):
+                                      gravity=GRAVITY, *, want=(True, True, True)):
     """E_A2G and its first two derivatives in one evaluation ([1], Eqs. 7-9).
 
     Parameters
@@ -607,6 +536,8 @@ def available_energy_with_derivatives(battery_mass, height, airframe_mass=5.5, d
     battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
 energy_density, efficiency, rotor, profile, gravity
         As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+    want : tuple of bool
+        Which of the three to compute; the others are returned as None [-].
 
     Returns
     -------
@@ -614,7 +545,7 @@ energy_density, efficiency, rotor, profile, gravity
         E_A2G [J], dE_A2G/dm_b [J/kg], d^2E_A2G/dm_b^2 [J/kg^2].
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor, profile, gravity)
+                            energy_density, efficiency, rotor, profile, gravity, want)
 
 
 # --------------------------------------------------------------------------------------
@@ -671,14 +602,10 @@ def quadratic_coefficients(height, airframe_mass=5.5, distance=40e3, speed=25.0,
     m0, D, V = _f(airframe_mass), _f(distance), _f(speed)
     half = profile_legs(profile) / 2.0
     h0, h1, h2 = vertical_energy_taylor(m0, height, climb_speed, r, profile, gravity, printed_second_derivative)
-    rho_a = r.air_density * r.disc_area
-    phi = (1.0 + r.induced_power_correction) * gravity ** 2 * D / (rho_a * V ** 2)
+    phi = _phi(D, V, r, gravity)
     c2 = -(0.5 * h2 + half * phi)
     c1 = _f(energy_density) * _f(efficiency) - h1 - 2.0 * half * phi * m0
-    c0 = -(half * (2.0 * blade_profile_power(r) * D / V * (1.0 + 3.0 * V ** 2 / r.tip_speed ** 2)
-                   + phi * m0 ** 2
-                   + r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * V ** 2 * D)
-           + h0)
+    c0 = -(horizontal_energy_approx(m0, D, V, r, profile, gravity) + h0)
     return c2, c1, c0
 
 

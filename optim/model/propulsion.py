@@ -1,11 +1,19 @@
 """Rotary-wing propulsion power: Zeng's level-flight model and the vertical-flight model.
 
-The functions are pure and broadcast over numpy arrays of every numeric argument. Masses are
-in kg, speeds in m/s, powers in W; the gravitational acceleration defaults to the 9.8 m/s^2
-of [1].
+The functions are pure and written once for two backends (:mod:`optim.model._xp`): they
+broadcast over numpy arrays of every numeric argument and build expressions from CasADi
+symbols (IPOPT, automatic differentiation). Masses are in kg, speeds in m/s, powers in W; the
+gravitational acceleration defaults to the 9.8 m/s^2 of [1].
 
-Rotor parameters are bundled in ``catalogs/rotorcraft.toml``; :func:`reference_uav` returns
-the UAV of the numerical section of [1] (airframe mass 5.5 kg, rotor of Table I of [2]).
+Each term of the power model is written once:
+
+- :func:`blade_profile_power` P0 and :func:`forward_profile_power` P0 (1 + 3V^2/U_tip^2);
+- :func:`ideal_induced_power` sqrt((m g)^3 / (2 rho A)), from which P1 = (1 + k) x it
+  (:func:`induced_power_hover`) and the P2 = P0 + k x it of vertical flight
+  (:func:`vertical_base_power`) are made;
+- :func:`parasite_power` d0 rho s A V^3 / 2 (fuselage drag).
+
+Rotor parameters of catalog entries are read by :mod:`optim.rotorcraft_catalog`.
 
 References
 ----------
@@ -17,14 +25,9 @@ References
 
 from __future__ import annotations
 
-import math
-import tomllib
 from dataclasses import dataclass
-from pathlib import Path
 
-import numpy as np
-
-from optim.errors import InputError
+from optim.model import _xp as xp
 
 #: Gravitational acceleration used by [1] [m/s^2].
 GRAVITY = 9.8
@@ -76,151 +79,6 @@ class Rotor:
     fuselage_flat_plate_area: float = 0.0151
 
 
-@dataclass(frozen=True)
-class Rotorcraft:
-    """A catalog entry of ``catalogs/rotorcraft.toml``.
-
-    Attributes
-    ----------
-    name : str
-        Entry name (the TOML table name) [-].
-    model : str
-        Description [-].
-    airframe_mass : float
-        Mass without battery m0 [kg].
-    max_battery_mass : float
-        Largest battery mass the rotors can lift m_b,max [kg] (NaN where unknown).
-    rotor : Rotor
-        Rotor parameters [-].
-    source : str
-        Where the rotor parameters come from [-].
-    airframe_mass_source : str
-        Where the airframe mass comes from [-].
-    """
-
-    name: str
-    model: str
-    airframe_mass: float
-    max_battery_mass: float
-    rotor: Rotor
-    source: str
-    airframe_mass_source: str
-
-
-# TOML key -> (Rotor field, required)
-_ROTOR_KEYS = {
-    "air_density_kg_m3": "air_density",
-    "rotor_radius_m": "rotor_radius",
-    "rotor_disc_area_m2": "disc_area",
-    "blade_angular_velocity_rad_s": "blade_angular_velocity",
-    "tip_speed_m_s": "tip_speed",
-    "rotor_solidity": "solidity",
-    "fuselage_drag_ratio": "fuselage_drag_ratio",
-    "induced_power_correction": "induced_power_correction",
-    "profile_drag_coefficient": "profile_drag_coefficient",
-}
-_OPTIONAL_ROTOR_KEYS = {
-    "number_of_blades": "number_of_blades",
-    "blade_chord_m": "blade_chord",
-    "fuselage_flat_plate_area_m2": "fuselage_flat_plate_area",
-}
-
-
-def _number(path, entry, key, value, *, allow_zero=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"{path}: [{entry}] {key}: '{value}' is not a number")
-    value = float(value)
-    if not math.isfinite(value) or (value < 0 if allow_zero else value <= 0):
-        raise InputError(f"{path}: [{entry}] {key}: {value:g} is out of range; allowed: a finite number "
-                         + (">= 0" if allow_zero else "> 0"))
-    return value
-
-
-def load_rotorcraft(path=None):
-    """Read and check a rotorcraft catalog.
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        TOML file; the bundled ``catalogs/rotorcraft.toml`` by default [-].
-
-    Returns
-    -------
-    dict of str to Rotorcraft
-        Entries by name, in file order [-].
-
-    Raises
-    ------
-    InputError
-        File missing, not TOML, metadata missing, a key missing or out of range.
-    """
-    from optim.catalog import catalog_dir
-
-    path = Path(path) if path is not None else catalog_dir() / "rotorcraft.toml"
-    try:
-        with open(path, "rb") as handle:
-            data = tomllib.load(handle)
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such rotorcraft catalog file") from None
-    except IsADirectoryError:
-        raise InputError(f"{path}: is a folder, expected a rotorcraft catalog TOML file") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc})") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not UTF-8 text") from None
-    for key in ("catalog", "version"):
-        if key not in data:
-            raise InputError(f"{path}: top-level key '{key}' missing (a catalog carries catalog = "
-                             "\"rotorcraft\" and version = \"...\")")
-    if data["catalog"] != "rotorcraft":
-        raise InputError(f"{path}: catalog = '{data['catalog']}', expected 'rotorcraft'")
-    entries = {}
-    for name, table in data.items():
-        if not isinstance(table, dict):
-            continue
-        missing = [k for k in ("airframe_mass_kg", "source", *_ROTOR_KEYS) if k not in table]
-        if missing:
-            raise InputError(f"{path}: [{name}] missing key(s) " + ", ".join(missing))
-        rotor_args = {field: _number(path, name, key, table[key]) for key, field in _ROTOR_KEYS.items()}
-        for key, field in _OPTIONAL_ROTOR_KEYS.items():
-            if key in table:
-                value = _number(path, name, key, table[key])
-                rotor_args[field] = int(value) if field == "number_of_blades" else value
-        max_battery = table.get("max_battery_mass_kg")
-        entries[name] = Rotorcraft(
-            name=name,
-            model=str(table.get("model", name)),
-            airframe_mass=_number(path, name, "airframe_mass_kg", table["airframe_mass_kg"]),
-            max_battery_mass=(math.nan if max_battery is None
-                              else _number(path, name, "max_battery_mass_kg", max_battery)),
-            rotor=Rotor(**rotor_args),
-            source=str(table["source"]),
-            airframe_mass_source=str(table.get("airframe_mass_source", table["source"])),
-        )
-    if not entries:
-        raise InputError(f"{path}: no rotorcraft entries (expected tables such as [reference-uav])")
-    return entries
-
-
-def reference_uav(path=None):
-    """The UAV of the numerical section of [1]: m0 = 5.5 kg with the rotor of [2], Table I.
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        Rotorcraft catalog; the bundled one by default [-].
-
-    Returns
-    -------
-    Rotorcraft
-        Entry ``reference-uav`` [-].
-    """
-    entries = load_rotorcraft(path)
-    if "reference-uav" not in entries:
-        raise InputError(f"{path or 'catalogs/rotorcraft.toml'}: no [reference-uav] entry")
-    return entries["reference-uav"]
-
-
 def _rotor(rotor):
     return Rotor() if rotor is None else rotor
 
@@ -247,12 +105,52 @@ def blade_profile_power(rotor=None):
             * r.blade_angular_velocity ** 3 * r.rotor_radius ** 3)
 
 
-def induced_power_hover(mass, rotor=None, gravity=GRAVITY):
-    """Induced power in hover P1 = P_i ([2], Eq. 64; [1], after Eq. 2).
+def forward_profile_power(speed, rotor=None):
+    """Blade profile power at horizontal speed V, the first term of [1], Eq. 2 ([2], Eq. 12).
 
     Parameters
     ----------
-    mass : array_like
+    speed : array_like or casadi.SX
+        Horizontal speed V [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+
+    Returns
+    -------
+    numpy.ndarray or casadi.SX
+        P0 (1 + 3V^2 / U_tip^2) [W].
+    """
+    r = _rotor(rotor)
+    v = xp.asarray(speed)
+    return blade_profile_power(r) * (1.0 + 3.0 * v ** 2 / r.tip_speed ** 2)
+
+
+def parasite_power(speed, rotor=None):
+    """Fuselage drag (parasite) power, the last term of [1], Eq. 2 ([2], Eq. 12).
+
+    Parameters
+    ----------
+    speed : array_like or casadi.SX
+        Horizontal speed V [m/s].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+
+    Returns
+    -------
+    numpy.ndarray or casadi.SX
+        d0 rho s A V^3 / 2 [W].
+    """
+    r = _rotor(rotor)
+    v = xp.asarray(speed)
+    return 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * v ** 3
+
+
+def ideal_induced_power(mass, rotor=None, gravity=GRAVITY):
+    """Momentum-theory induced power of hover sqrt((m g)^3 / (2 rho A)) ([1], after Eqs. 2 and 3).
+
+    Parameters
+    ----------
+    mass : array_like or casadi.SX
         Total mass m [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -261,16 +159,91 @@ def induced_power_hover(mass, rotor=None, gravity=GRAVITY):
 
     Returns
     -------
-    numpy.ndarray
+    numpy.ndarray or casadi.SX
+        X(m) [W]; P1 = (1 + k) X and P2 = P0 + k X.
+    """
+    r = _rotor(rotor)
+    weight = xp.asarray(mass) * gravity
+    return weight * xp.sqrt(weight) / xp.sqrt(2.0 * r.air_density * r.disc_area)
+
+
+def ideal_induced_power_derivatives(mass, rotor=None, gravity=GRAVITY):
+    """First and second mass derivatives of :func:`ideal_induced_power`.
+
+    Parameters
+    ----------
+    mass : array_like or casadi.SX
+        Total mass m [kg].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    tuple
+        dX/dm [W/kg] and d^2X/dm^2 [W/kg^2].
+
+    Notes
+    -----
+    .. math:: X \\propto m^{3/2}: \\quad X' = \\frac{3}{2}\\frac{X}{m}
+              = \\frac{3 g \\sqrt{m g}}{2\\sqrt{2\\rho A}}, \\quad X'' = \\frac{3}{4}\\frac{X}{m^2}
+    """
+    r = _rotor(rotor)
+    c = gravity / xp.sqrt(2.0 * r.air_density * r.disc_area)
+    root_weight = xp.sqrt(xp.asarray(mass) * gravity)
+    return 1.5 * c * root_weight, 0.75 * c * gravity / root_weight
+
+
+def induced_power_hover(mass, rotor=None, gravity=GRAVITY):
+    """Induced power in hover P1 = P_i ([2], Eq. 64; [1], after Eq. 2).
+
+    Parameters
+    ----------
+    mass : array_like or casadi.SX
+        Total mass m [kg].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray or casadi.SX
         P1 [W].
 
     Notes
     -----
     .. math:: P_1 = (1 + k) \\sqrt{\\frac{(m g)^3}{2 \\rho A}}
     """
+    return (1.0 + _rotor(rotor).induced_power_correction) * ideal_induced_power(mass, rotor, gravity)
+
+
+def vertical_base_power(mass, rotor=None, gravity=GRAVITY):
+    """The P2 of vertical flight ([1], Eq. 3).
+
+    Parameters
+    ----------
+    mass : array_like or casadi.SX
+        Total mass m [kg].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray or casadi.SX
+        P2 [W].
+
+    Notes
+    -----
+    .. math:: P_2 = P_0 + k\\sqrt{\\frac{(m g)^3}{2\\rho A}}
+
+    P2 keeps the weight m g (not the thrust), as printed in [1].
+    """
     r = _rotor(rotor)
-    weight = np.asarray(mass, dtype=float) * gravity
-    return (1.0 + r.induced_power_correction) * weight ** 1.5 / np.sqrt(2.0 * r.air_density * r.disc_area)
+    return blade_profile_power(r) + r.induced_power_correction * ideal_induced_power(mass, r, gravity)
 
 
 def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
@@ -278,7 +251,7 @@ def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like
+    mass : array_like or casadi.SX
         Total mass m [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -287,7 +260,7 @@ def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
 
     Returns
     -------
-    numpy.ndarray
+    numpy.ndarray or casadi.SX
         v0 [m/s].
 
     Notes
@@ -295,7 +268,7 @@ def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
     .. math:: v_0 = \\sqrt{\\frac{m g}{2 \\rho A}}
     """
     r = _rotor(rotor)
-    return np.sqrt(np.asarray(mass, dtype=float) * gravity / (2.0 * r.air_density * r.disc_area))
+    return xp.sqrt(xp.asarray(mass) * gravity / (2.0 * r.air_density * r.disc_area))
 
 
 def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
@@ -303,9 +276,9 @@ def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    speed : array_like
+    speed : array_like or casadi.SX
         Horizontal speed V [m/s].
-    mass : array_like
+    mass : array_like or casadi.SX
         Total mass m [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -314,7 +287,7 @@ def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
 
     Returns
     -------
-    numpy.ndarray
+    numpy.ndarray or casadi.SX
         varsigma_1 = v_i / v0 [-]; 1 in hover.
 
     Notes
@@ -325,8 +298,53 @@ def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
     The second form avoids the cancellation of the first at high speed.
     """
     v0 = induced_velocity_hover(mass, rotor, gravity)
-    x = np.asarray(speed, dtype=float) ** 2 / (2.0 * v0 ** 2)
-    return 1.0 / np.sqrt(np.sqrt(1.0 + x * x) + x)
+    x = xp.asarray(speed) ** 2 / (2.0 * v0 ** 2)
+    return 1.0 / xp.sqrt(xp.sqrt(1.0 + x * x) + x)
+
+
+def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY):
+    """The induced term P1 varsigma_1 of [1], Eq. 2 and its mass derivatives (the E_hF part of Eq. 8).
+
+    Parameters
+    ----------
+    speed : array_like or casadi.SX
+        Horizontal speed V [m/s].
+    mass : array_like or casadi.SX
+        Total mass m [kg].
+    rotor : Rotor, optional
+        Rotor parameters [-].
+    gravity : float
+        Gravitational acceleration g [m/s^2].
+
+    Returns
+    -------
+    tuple
+        First [W/kg] and second [W/kg^2] derivative of P1 varsigma_1 in m (the term itself is
+        evaluated by :func:`level_flight_power`).
+
+    Notes
+    -----
+    With :math:`w = m g/(\\rho A) = 2v_0^2` and :math:`\\varsigma_2 = \\sqrt{w^2 + V^4}`,
+
+    .. math:: P_1\\varsigma_1 = \\frac{(1+k) g}{\\sqrt 2}\\, m u, \\quad
+              u = \\sqrt{\\varsigma_2 - V^2} = \\frac{w}{\\sqrt{\\varsigma_2 + V^2}}
+
+    (the second form of u is free of cancellation); the derivatives follow from
+    :math:`u' = \\varsigma_2'/(2u)`, :math:`\\varsigma_2' = w w'/\\varsigma_2`.
+    """
+    r = _rotor(rotor)
+    m, v = xp.asarray(mass), xp.asarray(speed)
+    dw = gravity / (r.air_density * r.disc_area)
+    w = m * dw
+    v2 = v * v
+    s2 = xp.sqrt(w * w + v2 * v2)
+    ds2 = w * dw / s2
+    d2s2 = dw * dw * v2 * v2 / (s2 * s2 * s2)
+    u = w / xp.sqrt(s2 + v2)
+    du = 0.5 * ds2 / u
+    d2u = (0.5 * d2s2 - du * du) / u
+    ci = (1.0 + r.induced_power_correction) * gravity / 2.0 ** 0.5
+    return ci * (u + m * du), ci * (2.0 * du + m * d2u)
 
 
 def level_flight_power(speed, mass, rotor=None, gravity=GRAVITY):
@@ -334,9 +352,9 @@ def level_flight_power(speed, mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    speed : array_like
+    speed : array_like or casadi.SX
         Horizontal speed V [m/s].
-    mass : array_like
+    mass : array_like or casadi.SX
         Total mass m = m0 + m_b [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -345,7 +363,7 @@ def level_flight_power(speed, mass, rotor=None, gravity=GRAVITY):
 
     Returns
     -------
-    numpy.ndarray
+    numpy.ndarray or casadi.SX
         P(V) [W].
 
     Notes
@@ -358,10 +376,9 @@ def level_flight_power(speed, mass, rotor=None, gravity=GRAVITY):
     grows as (m g)^1.5.
     """
     r = _rotor(rotor)
-    v = np.asarray(speed, dtype=float)
-    return (blade_profile_power(r) * (1.0 + 3.0 * v ** 2 / r.tip_speed ** 2)
-            + induced_power_hover(mass, r, gravity) * induced_velocity_factor(v, mass, r, gravity)
-            + 0.5 * r.fuselage_drag_ratio * r.air_density * r.solidity * r.disc_area * v ** 3)
+    return (forward_profile_power(speed, r)
+            + induced_power_hover(mass, r, gravity) * induced_velocity_factor(speed, mass, r, gravity)
+            + parasite_power(speed, r))
 
 
 def hover_power(mass, rotor=None, gravity=GRAVITY):
@@ -369,7 +386,7 @@ def hover_power(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like
+    mass : array_like or casadi.SX
         Total mass m [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -378,7 +395,7 @@ def hover_power(mass, rotor=None, gravity=GRAVITY):
 
     Returns
     -------
-    numpy.ndarray
+    numpy.ndarray or casadi.SX
         P(0) = P0 + P1 [W].
     """
     return blade_profile_power(rotor) + induced_power_hover(mass, rotor, gravity)
@@ -389,7 +406,7 @@ def hover_power_derivatives(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like
+    mass : array_like or casadi.SX
         Total mass m [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -398,7 +415,7 @@ def hover_power_derivatives(mass, rotor=None, gravity=GRAVITY):
 
     Returns
     -------
-    tuple of numpy.ndarray
+    tuple
         dP(0)/dm [W/kg] and d^2P(0)/dm^2 [W/kg^2].
 
     Notes
@@ -406,9 +423,9 @@ def hover_power_derivatives(mass, rotor=None, gravity=GRAVITY):
     .. math:: \\frac{dP(0)}{dm} = \\frac{3}{2}\\frac{P_1}{m}, \\quad
               \\frac{d^2P(0)}{dm^2} = \\frac{3}{4}\\frac{P_1}{m^2}
     """
-    m = np.asarray(mass, dtype=float)
-    p1 = induced_power_hover(m, rotor, gravity)
-    return 1.5 * p1 / m, 0.75 * p1 / m ** 2
+    scale = 1.0 + _rotor(rotor).induced_power_correction
+    d1, d2 = ideal_induced_power_derivatives(mass, rotor, gravity)
+    return scale * d1, scale * d2
 
 
 def vertical_flight_power(climb_speed, acceleration, mass, rotor=None, gravity=GRAVITY):
@@ -416,11 +433,11 @@ def vertical_flight_power(climb_speed, acceleration, mass, rotor=None, gravity=G
 
     Parameters
     ----------
-    climb_speed : array_like
+    climb_speed : array_like or casadi.SX
         Vertical speed V_v (instantaneous) [m/s].
-    acceleration : array_like
+    acceleration : array_like or casadi.SX
         Vertical acceleration a (> 0 accelerating upwards, < 0 decelerating) [m/s^2].
-    mass : array_like
+    mass : array_like or casadi.SX
         Total mass m [kg].
     rotor : Rotor, optional
         Rotor parameters [-].
@@ -429,20 +446,18 @@ def vertical_flight_power(climb_speed, acceleration, mass, rotor=None, gravity=G
 
     Returns
     -------
-    numpy.ndarray
+    numpy.ndarray or casadi.SX
         P_v(V_v, a) [W].
 
     Notes
     -----
     .. math:: P_v = P_2 + \\frac{T}{2}\\left(V_v + \\sqrt{V_v^2 + \\frac{2T}{\\rho A}}\\right),
-              \\quad T = m (a + g), \\quad P_2 = P_0 + k\\sqrt{\\frac{(m g)^3}{2\\rho A}}
+              \\quad T = m (a + g)
 
-    P2 keeps the weight m g (not the thrust T), as printed in [1].
+    with P2 of :func:`vertical_base_power`.
     """
     r = _rotor(rotor)
-    m = np.asarray(mass, dtype=float)
-    vv = np.asarray(climb_speed, dtype=float)
-    rho_a = r.air_density * r.disc_area
-    thrust = m * (np.asarray(acceleration, dtype=float) + gravity)
-    p2 = blade_profile_power(r) + r.induced_power_correction * (m * gravity) ** 1.5 / np.sqrt(2.0 * rho_a)
-    return p2 + 0.5 * thrust * (vv + np.sqrt(vv ** 2 + 2.0 * thrust / rho_a))
+    m, vv = xp.asarray(mass), xp.asarray(climb_speed)
+    thrust = m * (xp.asarray(acceleration) + gravity)
+    return (vertical_base_power(m, r, gravity)
+            + 0.5 * thrust * (vv + xp.sqrt(vv ** 2 + 2.0 * thrust / (r.air_density * r.disc_area))))
