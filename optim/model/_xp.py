@@ -16,6 +16,9 @@ from __future__ import annotations
 import numpy as np
 
 
+_NUMERIC = {np.ndarray, float, int, np.float64}
+
+
 def is_symbolic(*values):
     """True if any value is a CasADi object (decided without importing CasADi).
 
@@ -30,6 +33,8 @@ def is_symbolic(*values):
         Whether the CasADi backend is needed [-].
     """
     for value in values:
+        if type(value) in _NUMERIC:
+            continue
         if isinstance(value, (list, tuple)):
             if is_symbolic(*value):
                 return True

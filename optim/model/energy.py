@@ -117,10 +117,10 @@ def battery_energy(battery_mass, energy_density=PAPER_ENERGY_DENSITY, efficiency
 # --------------------------------------------------------------------------------------
 # Vertical flight, Eq. 7 (closed form; tests check it against quadrature of Eq. 3)
 # --------------------------------------------------------------------------------------
-def _zeta(m, vv, alpha, rho_a, want_d2=True):
-    """zeta = sqrt(V_v^2 + 2 m alpha / (rho A)) of [1], Eq. 7 and its two derivatives in m."""
-    z = xp.sqrt(vv * vv + (2.0 * alpha / rho_a) * m)
-    dz = (alpha / rho_a) / z
+def _zeta(m, vv2, beta, want_d2=True):
+    """zeta = sqrt(V_v^2 + beta m), beta = 2 alpha / (rho A), of [1], Eq. 7 and its two derivatives in m."""
+    z = xp.sqrt(vv2 + beta * m)
+    dz = 0.5 * beta / z
     return z, dz, (-dz * dz / z if want_d2 else None)
 
 
@@ -134,7 +134,7 @@ def _cruise_power_terms(m, vv, r, g, printed_second_derivative=False, want=(True
     """
     k = r.induced_power_correction
     dx, d2x = ideal_induced_power_derivatives(m, r, g) if induced is None else induced
-    z, dz, d2z = _zeta(m, vv, g, r.air_density * r.disc_area, want[2])
+    z, dz, d2z = _zeta(m, vv * vv, 2.0 * g / (r.air_density * r.disc_area), want[2])
     sign = -1.0 if printed_second_derivative else 1.0
     p = vertical_flight_power(vv, 0.0, m, r, g) if want[0] else None
     dp = k * dx + 0.5 * g * vv + 0.5 * g * (z + m * dz) if want[1] else None
@@ -160,19 +160,24 @@ def _vertical_stage_terms(m, H, vv, a, r, g, want=(True, True, True)):
     e = pc * tc + vertical_base_power(m, r, g) * ta2 + 0.25 * m * g * vv * ta2 if want_e else None
     de = dpc * tc + k * dx * ta2 + 0.25 * g * vv * ta2 if want_d1 else None
     d2e = d2pc * tc + k * d2x * ta2 if want_d2 else None
+    vv2 = vv * vv
     for alpha in (a + g, g - a):
-        z, dz, d2z = _zeta(m, vv, alpha, rho_a, want_d2)
-        lam = xp.log((vv + z) / xp.sqrt(2.0 * m * alpha / rho_a))
-        dlam = dz / (vv + z) - 0.5 / m
+        beta = (2.0 / rho_a) * alpha
+        z, dz, d2z = _zeta(m, vv2, beta, want_d2)
+        vz = vv + z
+        lam = xp.log(vz / xp.sqrt(beta * m))  # ln((V_v + zeta) / xi)
         k1 = alpha * vv / (4.0 * a)
-        k2 = alpha ** 2 / (2.0 * a * rho_a)
+        k2 = alpha * alpha / (2.0 * a * rho_a)
         if want_e:
-            e = e + k1 * m * z + k2 * m ** 2 * lam
+            e = e + m * (k1 * z + k2 * m * lam)
+        if not (want_d1 or want_d2):
+            continue
+        q = dz / vz
+        mq = m * q  # m d(lam)/dm = mq - 1/2
         if want_d1:
-            de = de + k1 * (z + m * dz) + k2 * (2.0 * m * lam + m ** 2 * dlam)
+            de = de + k1 * (z + m * dz) + k2 * m * (2.0 * lam + mq - 0.5)
         if want_d2:
-            d2lam = d2z / (vv + z) - (dz / (vv + z)) ** 2 + 0.5 / m ** 2
-            d2e = d2e + k1 * (2.0 * dz + m * d2z) + k2 * (2.0 * lam + 4.0 * m * dlam + m ** 2 * d2lam)
+            d2e = d2e + k1 * (2.0 * dz + m * d2z) + k2 * (2.0 * lam + 4.0 * mq - 1.5 + m * m * (d2z / vz - q * q))
     return e, de, d2e
 
 
@@ -234,7 +239,7 @@ def _horizontal_leg_terms(m, D, V, r, g, want=(True, True, True)):
     e = t * level_flight_power(V, m, r, g) if want[0] else None
     if not (want[1] or want[2]):
         return e, None, None
-    d1, d2 = forward_induced_power_derivatives(V, m, r, g)
+    d1, d2 = forward_induced_power_derivatives(V, m, r, g, want[2])
     return e, t * d1 if want[1] else None, t * d2 if want[2] else None
 
 

@@ -302,7 +302,7 @@ def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
     return 1.0 / xp.sqrt(xp.sqrt(1.0 + x * x) + x)
 
 
-def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY):
+def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY, second=True):
     """The induced term P1 varsigma_1 of [1], Eq. 2 and its mass derivatives (the E_hF part of Eq. 8).
 
     Parameters
@@ -315,6 +315,8 @@ def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY):
         Rotor parameters [-].
     gravity : float
         Gravitational acceleration g [m/s^2].
+    second : bool
+        Compute the second derivative (None otherwise) [-].
 
     Returns
     -------
@@ -338,12 +340,13 @@ def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY):
     w = m * dw
     v2 = v * v
     s2 = xp.sqrt(w * w + v2 * v2)
-    ds2 = w * dw / s2
-    d2s2 = dw * dw * v2 * v2 / (s2 * s2 * s2)
     u = w / xp.sqrt(s2 + v2)
-    du = 0.5 * ds2 / u
-    d2u = (0.5 * d2s2 - du * du) / u
+    du = (0.5 * dw) * w / (s2 * u)  # varsigma_2' / (2u), varsigma_2' = w w' / varsigma_2
     ci = (1.0 + r.induced_power_correction) * gravity / 2.0 ** 0.5
+    if not second:
+        return ci * (u + m * du), None
+    d2s2 = dw * dw * v2 * v2 / (s2 * s2 * s2)
+    d2u = (0.5 * d2s2 - du * du) / u
     return ci * (u + m * du), ci * (2.0 * du + m * d2u)
 
 
