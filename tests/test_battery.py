@@ -50,13 +50,15 @@ def test_plain_algorithm1_matches_polished(random_missions, bisection_random):
     assert plain.iterations.max() == int(np.ceil(np.log2(20.0 / 1e-9)))  # O(log2(m_max / eps))
 
 
-def test_fast_model_agrees_with_energy_module(random_missions):
+def test_solver_model_is_the_energy_module_on_chunks(random_missions):
+    # the solvers' flat-array view (with ``take`` of a chunk) binds each mission's own parameters
     mb = np.linspace(0.0, 20.0, random_missions.size)
     model = b._ExactModel(b._flat(random_missions), random_missions.rotor, random_missions.profile, 9.8)
-    ours = model(mb)
+    idx = np.arange(3, random_missions.size, 7)
     ref = en.available_energy_with_derivatives(mb, **random_missions.energy_kwargs())
-    for x, y in zip(ours, ref):
-        np.testing.assert_allclose(x, y, rtol=1e-9, atol=1e-6)
+    for x, y in zip(model.take(idx)(mb[idx]), ref):
+        np.testing.assert_allclose(x, y[idx], rtol=1e-9, atol=1e-6)
+    assert model(mb, want_e=False, want_d2=False)[0] is None
 
 
 def test_approx_agrees_with_qp(random_missions):
@@ -99,8 +101,15 @@ def test_paper_values_exact_model():
     thr_paper = b.bisection(ms, objective="throughput", units="paper")
     thr_si = b.bisection(ms, objective="throughput", units="si")
     eq14 = b.approx(ms)
-    # toolkit's own exact values (independently cross-checked against IPOPT above)
-    np.testing.assert_allclose(energy.battery_mass, [17.7181, 16.4336, 15.2356], atol=1e-4)
+    # no printed value in [1]: the maximiser of Eq. 7 by a second solver that uses neither the
+    # analytic derivatives nor Algorithm 1 (scipy's bounded Brent search on E_A2G alone; its
+    # xatol is 1e-9 kg), and the values it gives rounded to 0.1 g
+    from scipy.optimize import minimize_scalar
+
+    brent = [minimize_scalar(lambda m, h=h: -float(en.available_energy(m, h)), bounds=(0.0, 20.0), method="bounded",
+                             options={"xatol": 1e-9}).x for h in (100.0, 300.0, 500.0)]
+    np.testing.assert_allclose(energy.battery_mass, brent, atol=1e-6)  # flat maximum: E resolves ~1e-7 kg
+    np.testing.assert_allclose(brent, [17.7181, 16.4336, 15.2356], atol=1e-4)
     # Fig. 2(a): about 16.5 kg at H = 100 m and 14.5 kg at H = 500 m -- read off a plot, +-1 kg.
     # Reproduced by the throughput optimum with Eq. 5 read literally (40 dBm -> 10,000).
     assert thr_paper.battery_mass[0] == pytest.approx(16.5, abs=1.0)

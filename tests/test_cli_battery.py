@@ -28,7 +28,19 @@ def test_methods_objectives_and_formats(cli):
     status, out, _ = cli("battery", "--height", "300", "--method", "ipopt", "--objective", "throughput",
                          "--units", "paper", "--format", "json")
     assert status == 0
-    assert json.loads(out)[0]["battery_mass_kg"] == pytest.approx(15.1221, abs=1e-3)
+    # second solver: scipy's bounded Brent search on R = tau log2(1 + SNR) of [1], Eq. 5 (tau with
+    # the paper's literal units) built from Eq. 7 and P(0); neither IPOPT nor Algorithm 1
+    from scipy.optimize import minimize_scalar
+
+    from optim.model import energy, link, propulsion
+
+    def rate(m):
+        return float(link.achievable_rate(energy.available_energy(m, 300.0), propulsion.hover_power(5.5 + m), 300.0,
+                                          units="paper"))
+
+    brent = minimize_scalar(lambda m: -rate(m), bounds=(0.0, 20.0), method="bounded", options={"xatol": 1e-9}).x
+    assert json.loads(out)[0]["battery_mass_kg"] == pytest.approx(brent, abs=1e-6)
+    assert brent == pytest.approx(15.1221, abs=1e-4)  # the value it gives, rounded to 0.1 g
     status, out, _ = cli("battery", "--height", "300", "--method", "qp", "--format", "csv")
     assert status == 0 and out.splitlines()[0].startswith("height_m,battery_mass_kg")
     status, out, _ = cli("battery", "--speed", "30", "--format", "json")

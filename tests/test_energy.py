@@ -218,3 +218,56 @@ def test_broadcasting_over_every_parameter():
                             energy_density=ED, efficiency=0.9)
     assert e.shape == (2, 3, 2, 2) and np.all(np.isfinite(e))
     assert shape[:2] == e.shape[:2]
+
+
+# one implementation, two backends: every model function of [1] and [2] takes CasADi symbols
+_BACKEND_CASES = [
+    (pr.level_flight_power, (12.0, 9.0)),
+    (pr.hover_power, (9.0,)),
+    (pr.vertical_flight_power, (3.0, 1.5, 9.0)),
+    (pr.induced_velocity_factor, (20.0, 9.0)),
+    (lambda v, m: pr.forward_induced_power_derivatives(v, m)[1], (20.0, 9.0)),
+    (lambda m: pr.hover_power_derivatives(m)[1], (9.0,)),
+    (en.available_energy, (10.0, 300.0, 5.5, 40e3, 25.0, 4.0, 2.0)),
+    (lambda *x: en.available_energy_with_derivatives(*x)[2], (10.0, 300.0, 5.5, 40e3, 25.0, 4.0, 2.0)),
+    (en.available_energy_quadratic, (10.0, 300.0, 5.5, 40e3, 25.0, 4.0)),
+    (lambda *x: en.vertical_energy_taylor(*x)[2], (5.5, 300.0, 4.0)),
+    (en.approximate_optimum_battery_mass, (300.0, 5.5, 40e3, 25.0, 4.0)),
+    (en.hover_time, (10.0, 300.0, 5.5, 40e3, 25.0, 4.0, 2.0)),
+]
+
+
+@pytest.mark.parametrize("kind", ["SX", "MX"])
+@pytest.mark.parametrize("case", range(len(_BACKEND_CASES)))
+def test_model_functions_build_casadi_expressions_equal_to_numpy(kind, case):
+    import casadi as ca
+
+    fun, values = _BACKEND_CASES[case]
+    symbols = [getattr(ca, kind).sym(f"x{i}") for i in range(len(values))]
+    expression = fun(*symbols)  # no numpy function touches a symbol: warnings are errors here
+    assert type(expression).__name__ == kind
+    symbolic = float(ca.Function("f", symbols, [expression])(*values))
+    assert symbolic == pytest.approx(float(fun(*values)), rel=1e-13)
+    assert float(fun(*[ca.DM(v) for v in values])) == pytest.approx(symbolic, rel=1e-13)
+
+
+def test_backend_switch_runs_every_operation_on_every_mix():
+    import casadi as ca
+
+    from optim.model import _xp
+
+    x = ca.SX.sym("x")
+    for name in ("sqrt", "log", "exp", "fabs"):
+        fun = getattr(_xp, name)
+        assert isinstance(fun(x), ca.SX)
+        assert float(ca.Function("f", [x], [fun(x)])(2.0)) == pytest.approx(float(fun(np.array(2.0))), rel=1e-15)
+    for name in ("fmax", "fmin"):
+        fun = getattr(_xp, name)
+        for a, b in ((x, 1.0), (1.0, x), (x, x)):
+            assert isinstance(fun(a, b), ca.SX)
+        np.testing.assert_array_equal(fun(np.array([1.0, 3.0]), 2.0), getattr(np, name)([1.0, 3.0], 2.0))
+    chosen = _xp.where(x > 1, x, 2 * x)
+    assert float(ca.Function("f", [x], [chosen])(0.5)) == 1.0 and float(ca.Function("f", [x], [chosen])(3.0)) == 3.0
+    np.testing.assert_array_equal(_xp.where(np.array([True, False]), 1.0, 2.0), [1.0, 2.0])
+    assert _xp.asarray(x) is x and _xp.asarray([1, 2]).dtype == float
+    assert _xp.is_symbolic(1.0, [np.ones(2), x]) and not _xp.is_symbolic(1.0, np.ones(2), [3])
