@@ -72,28 +72,39 @@ def _bracketed_root(fun, lo, hi, *, tolerance, polish, active=None, coarse_steps
     return x, iterations, done | ~active
 
 
+def _interior_roots(make_fun, lo, hi, bound_mass, interior, tolerance, polish):
+    """Bracketed roots where ``interior``, ``bound_mass`` elsewhere; (m, iterations, converged).
+
+    ``make_fun(idx)`` returns the function of :func:`_bracketed_root` for the instances ``idx``.
+    """
+    idx = np.flatnonzero(interior)
+    root, it_sub, conv_sub = _bracketed_root(make_fun(idx), lo[idx], hi[idx], tolerance=tolerance, polish=polish)
+    m = np.array(bound_mass, dtype=float)
+    m[idx] = root
+    iterations = np.zeros(m.shape, dtype=np.int64)
+    iterations[idx] = it_sub
+    converged = np.ones(m.shape, dtype=bool)
+    converged[idx] = conv_sub
+    return m, iterations, converged
+
+
 def _energy_optimum(model, lo, hi, tolerance, polish):
     """Energy optimum with the bound rule of [1]; returns (m, at_bound, iterations, converged)."""
     g_lo = model(lo, False, False)[1]
     g_hi = model(hi, False, False)[1]
     upper = (g_lo > 0) & (g_hi >= 0)
     lower = (g_lo <= 0) & (g_hi < 0)
-    interior = ~(upper | lower)
 
-    idx = np.flatnonzero(interior)
-    sub = model.take(idx)
+    def make_fun(idx):
+        sub = model.take(idx)
 
-    def fun(x, derivative):
-        _, d1, d2 = sub(x, False, derivative)
-        return d1, d2
+        def fun(x, derivative):
+            _, d1, d2 = sub(x, False, derivative)
+            return d1, d2
+        return fun
 
-    root, it_sub, conv_sub = _bracketed_root(fun, lo[idx], hi[idx], tolerance=tolerance, polish=polish)
-    m = np.where(upper, hi, lo)
-    m[idx] = root
-    iterations = np.zeros(m.shape, dtype=np.int64)
-    iterations[idx] = it_sub
-    converged = np.ones(m.shape, dtype=bool)
-    converged[idx] = conv_sub
+    m, iterations, converged = _interior_roots(make_fun, lo, hi, np.where(upper, hi, lo), ~(upper | lower),
+                                               tolerance, polish)
     at_bound = np.where(upper, "upper", np.where(lower, "lower", "")).astype(object)
     return m, at_bound, iterations, converged
 
@@ -114,15 +125,7 @@ def _ratio_optimum(model, lo, c, m_energy, at_energy, tolerance, polish):
     n_hi = n_all(hi, False)[0]
     lower = n_lo <= 0
     upper = ~lower & (n_hi >= 0)  # possible only when the energy optimum is itself at the upper bound
-    interior = ~(lower | upper)
-    idx = np.flatnonzero(interior)
-    root, it_sub, conv_sub = _bracketed_root(numerator(model.take(idx), c[idx]), lo[idx], hi[idx],
-                                             tolerance=tolerance, polish=polish)
-    m = np.where(lower, lo, hi)
-    m[idx] = root
-    iterations = np.zeros(m.shape, dtype=np.int64)
-    iterations[idx] = it_sub
-    converged = np.ones(m.shape, dtype=bool)
-    converged[idx] = conv_sub
+    m, iterations, converged = _interior_roots(lambda idx: numerator(model.take(idx), c[idx]), lo, hi,
+                                               np.where(lower, lo, hi), ~(lower | upper), tolerance, polish)
     at_bound = np.where(lower, "lower", np.where(upper & (at_energy == "upper"), "upper", "")).astype(object)
     return m, at_bound, iterations, converged

@@ -130,10 +130,8 @@ def parasite_power(speed, rotor=None):
 
     Parameters
     ----------
-    speed : array_like or casadi.SX
-        Horizontal speed V [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
+    speed, rotor
+        As in :func:`forward_profile_power`: horizontal speed V [m/s], rotor parameters [-].
 
     Returns
     -------
@@ -172,12 +170,9 @@ def ideal_induced_power_derivatives(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -200,12 +195,9 @@ def induced_power_hover(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -224,12 +216,9 @@ def vertical_base_power(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -251,12 +240,9 @@ def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -278,12 +264,9 @@ def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
     ----------
     speed : array_like or casadi.SX
         Horizontal speed V [m/s].
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -307,14 +290,9 @@ def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY, 
 
     Parameters
     ----------
-    speed : array_like or casadi.SX
-        Horizontal speed V [m/s].
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    speed, mass, rotor, gravity
+        As in :func:`induced_velocity_factor`: horizontal speed V [m/s], total mass m [kg],
+        rotor parameters [-], gravitational acceleration g [m/s^2].
     second : bool
         Compute the second derivative (None otherwise) [-].
 
@@ -389,12 +367,9 @@ def hover_power(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -409,12 +384,9 @@ def hover_power_derivatives(mass, rotor=None, gravity=GRAVITY):
 
     Parameters
     ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
@@ -440,12 +412,9 @@ def vertical_flight_power(climb_speed, acceleration, mass, rotor=None, gravity=G
         Vertical speed V_v (instantaneous) [m/s].
     acceleration : array_like or casadi.SX
         Vertical acceleration a (> 0 accelerating upwards, < 0 decelerating) [m/s^2].
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    mass, rotor, gravity
+        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
+        gravitational acceleration g [m/s^2].
 
     Returns
     -------
