@@ -244,26 +244,38 @@ class _ExactModel:
     power of :mod:`optim.model.propulsion` with the parameters of a chunk of instances bound.
     """
 
-    def __init__(self, p, rotor, profile, gravity):
+    def __init__(self, p, rotor, profile, gravity, constants=None):
         self.p, self.rotor, self.profile, self.gravity = p, rotor, profile, gravity
         self.m0 = p["airframe_mass"]
+        self.constants = constants if constants is not None else _energy.available_energy_constants(
+            p["height"], p["climb_speed"], p["acceleration"], p["energy_density"], p["efficiency"], rotor, gravity)
 
     def __call__(self, battery_mass, want_e=True, want_d2=True):
         p = self.p
         return _energy.available_energy_with_derivatives(
             battery_mass, p["height"], p["airframe_mass"], p["distance"], p["speed"], p["climb_speed"],
             p["acceleration"], p["energy_density"], p["efficiency"], self.rotor, self.profile, self.gravity,
-            want=(want_e, True, want_d2))
+            want=(want_e, True, want_d2), constants=self.constants)
 
     def take(self, index):
         """The model restricted to the instances ``index``."""
-        return _ExactModel({k: v[index] for k, v in self.p.items()}, self.rotor, self.profile, self.gravity)
+        return _ExactModel({k: v[index] for k, v in self.p.items()}, self.rotor, self.profile, self.gravity,
+                           _take(self.constants, index))
 
     def hover(self, battery_mass):
         """P(0), dP(0)/dm, d^2P(0)/dm^2 at m = m0 + m_b."""
         m = self.m0 + battery_mass
         return (_propulsion.hover_power(m, self.rotor, self.gravity),
                 *_propulsion.hover_power_derivatives(m, self.rotor, self.gravity))
+
+
+def _take(values, index):
+    """``values`` (nested dicts and tuples of per-instance arrays and scalars) at the instances ``index``."""
+    if isinstance(values, dict):
+        return {k: _take(v, index) for k, v in values.items()}
+    if isinstance(values, tuple):
+        return tuple(_take(v, index) for v in values)
+    return values[index] if np.ndim(values) == 1 else values
 
 
 class _QuadraticModel:

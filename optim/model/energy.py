@@ -142,32 +142,39 @@ def _cruise_power_terms(m, vv, r, g, printed_second_derivative=False, want=(True
     return p, dp, d2p
 
 
-def _vertical_stage_terms(m, H, vv, a, r, g, want=(True, True, True)):
+def _vertical_stage_constants(H, vv, a, r, g):
+    """The mass-independent quantities of one climb: times, V_v^2 and (beta, k1, k2) of both phases."""
+    rho_a = r.air_density * r.disc_area
+    phases = tuple(((2.0 / rho_a) * alpha, alpha * vv / (4.0 * a), alpha * alpha / (2.0 * a * rho_a))
+                   for alpha in (a + g, g - a))
+    ta2 = 2.0 * vv / a  # time of the acceleration and deceleration phases together
+    return {"vv": vv, "vv2": vv * vv, "tc": H / vv - vv / a, "ta2": ta2, "g_vv_ta2": 0.25 * g * vv * ta2,
+            "phases": phases}
+
+
+def _vertical_stage_terms(m, H, vv, a, r, g, want=(True, True, True), constants=None):
     """Energy of one climb (Stage 1, [1], Eq. 7) and its first two derivatives in m (Eqs. 8-9).
 
     The stage is a cruise at V_v for H / V_v - V_v / a, plus two phases of V_v / a with thrust
     m alpha (alpha = a + g accelerating, g - a decelerating): each adds P2 V_v / a, the
-    m g V_v^2 / (2a) that the cruise term lacks, and the integral of the induced term.
-    ``want`` selects which of (E, E', E'') are computed (None for the others).
+    m g V_v^2 / (2a) that the cruise term lacks, and the integral of the induced term, with
+    k1 = alpha V_v / (4a), k2 = alpha^2 / (2 a rho A) and beta = 2 alpha / (rho A).
+    ``want`` selects which of (E, E', E'') are computed (None for the others); ``constants``
+    (from :func:`_vertical_stage_constants`) saves recomputing the mass-independent part.
     """
     want_e, want_d1, want_d2 = want
-    rho_a = r.air_density * r.disc_area
+    c = _vertical_stage_constants(H, vv, a, r, g) if constants is None else constants
+    vv, vv2, tc, ta2 = c["vv"], c["vv2"], c["tc"], c["ta2"]
     k = r.induced_power_correction
-    tc = H / vv - vv / a  # cruise time
-    ta2 = 2.0 * vv / a  # time of the acceleration and deceleration phases together
     dx, d2x = ideal_induced_power_derivatives(m, r, g)
     pc, dpc, d2pc = _cruise_power_terms(m, vv, r, g, False, want, (dx, d2x))
-    e = pc * tc + vertical_base_power(m, r, g) * ta2 + 0.25 * m * g * vv * ta2 if want_e else None
-    de = dpc * tc + k * dx * ta2 + 0.25 * g * vv * ta2 if want_d1 else None
+    e = pc * tc + vertical_base_power(m, r, g) * ta2 + m * c["g_vv_ta2"] if want_e else None
+    de = dpc * tc + k * dx * ta2 + c["g_vv_ta2"] if want_d1 else None
     d2e = d2pc * tc + k * d2x * ta2 if want_d2 else None
-    vv2 = vv * vv
-    for alpha in (a + g, g - a):
-        beta = (2.0 / rho_a) * alpha
+    for beta, k1, k2 in c["phases"]:
         z, dz, d2z = _zeta(m, vv2, beta, want_d2)
         vz = vv + z
         lam = xp.log(vz / xp.sqrt(beta * m))  # ln((V_v + zeta) / xi)
-        k1 = alpha * vv / (4.0 * a)
-        k2 = alpha * alpha / (2.0 * a * rho_a)
         if want_e:
             e = e + m * (k1 * z + k2 * m * lam)
         if not (want_d1 or want_d2):
@@ -410,16 +417,40 @@ def vertical_energy_taylor(airframe_mass, height, climb_speed=4.0, rotor=None, p
 # --------------------------------------------------------------------------------------
 # E_A2G, Eqs. 6-9
 # --------------------------------------------------------------------------------------
-def _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                     energy_density, efficiency, rotor, profile, gravity, want=(True, True, True)):
+def available_energy_constants(height, climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
+                               efficiency=PAPER_EFFICIENCY, rotor=None, gravity=GRAVITY):
+    """The parts of E_A2G and its derivatives that do not depend on the mass ([1], Eqs. 1, 7-9).
+
+    Parameters
+    ----------
+    height, climb_speed, acceleration, energy_density, efficiency, rotor, gravity
+        As in :func:`available_energy` [m, m/s, m/s^2, J/kg, -, -, m/s^2].
+
+    Returns
+    -------
+    dict
+        Opaque values for the ``constants`` argument of :func:`available_energy_with_derivatives`,
+        which then skips recomputing them on every evaluation (iterative solvers) [-].
+    """
     r = _rotor(rotor)
+    return {"vertical": _vertical_stage_constants(_f(height), _f(climb_speed), _f(acceleration), r, gravity),
+            "deb": _f(energy_density) * _f(efficiency)}
+
+
+def _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                     energy_density, efficiency, rotor, profile, gravity, want=(True, True, True), constants=None):
+    r = _rotor(rotor)
+    if constants is None:
+        constants = available_energy_constants(height, climb_speed, acceleration, energy_density, efficiency, r,
+                                               gravity)
     mb = _f(battery_mass)
     m = _f(airframe_mass) + mb
     legs = profile_legs(profile)
-    ev, dev, d2ev = _vertical_stage_terms(m, _f(height), _f(climb_speed), _f(acceleration), r, gravity, want)
+    ev, dev, d2ev = _vertical_stage_terms(m, _f(height), _f(climb_speed), _f(acceleration), r, gravity, want,
+                                          constants["vertical"])
     eh, deh, d2eh = _horizontal_leg_terms(m, _f(distance), _f(speed), r, gravity, want)
     e = battery_energy(mb, energy_density, efficiency) - legs * (ev + eh) if want[0] else None
-    de = _f(energy_density) * _f(efficiency) - legs * (dev + deh) if want[1] else None
+    de = constants["deb"] - legs * (dev + deh) if want[1] else None
     d2e = -legs * (d2ev + d2eh) if want[2] else None
     return e, de, d2e
 
@@ -533,7 +564,7 @@ energy_density, efficiency, rotor, profile, gravity
 def available_energy_with_derivatives(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
                                       climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
                                       efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
-                                      gravity=GRAVITY, *, want=(True, True, True)):
+                                      gravity=GRAVITY, *, want=(True, True, True), constants=None):
     """E_A2G and its first two derivatives in one evaluation ([1], Eqs. 7-9).
 
     Parameters
@@ -543,6 +574,8 @@ energy_density, efficiency, rotor, profile, gravity
         As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
     want : tuple of bool
         Which of the three to compute; the others are returned as None [-].
+    constants : dict, optional
+        :func:`available_energy_constants` of the same parameters, computed once [-].
 
     Returns
     -------
@@ -550,7 +583,7 @@ energy_density, efficiency, rotor, profile, gravity
         E_A2G [J], dE_A2G/dm_b [J/kg], d^2E_A2G/dm_b^2 [J/kg^2].
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor, profile, gravity, want)
+                            energy_density, efficiency, rotor, profile, gravity, want, constants)
 
 
 # --------------------------------------------------------------------------------------
