@@ -40,8 +40,6 @@ from optim.model.propulsion import (
     forward_profile_power,
     hover_power,
     ideal_induced_power_derivatives,
-    induced_power_hover,
-    induced_velocity_hover,
     level_flight_power,
     parasite_power,
     vertical_base_power,
