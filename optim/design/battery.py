@@ -250,12 +250,16 @@ class _ExactModel:
         self.constants = constants if constants is not None else _energy.available_energy_constants(
             p["height"], p["climb_speed"], p["acceleration"], p["energy_density"], p["efficiency"], rotor, gravity)
 
-    def __call__(self, battery_mass, want_e=True, want_d2=True):
+    def __call__(self, battery_mass, want_e=True, want_d2=True, want_d1=True):
         p = self.p
         return _energy.available_energy_with_derivatives(
             battery_mass, p["height"], p["airframe_mass"], p["distance"], p["speed"], p["climb_speed"],
             p["acceleration"], p["energy_density"], p["efficiency"], self.rotor, self.profile, self.gravity,
-            want=(want_e, True, want_d2), constants=self.constants)
+            want=(want_e, want_d1, want_d2), constants=self.constants)
+
+    def energy(self, battery_mass):
+        """E_A2G alone [J]."""
+        return self(battery_mass, True, False, False)[0]
 
     def take(self, index):
         """The model restricted to the instances ``index``."""
@@ -363,7 +367,7 @@ def _solve_model(mission, objective, link, units, tolerance, polish, method, qua
             conv = conv_e & np.where(feasible, conv_r, True)
             val = s * model(m, True, False)[0] / (c + model.hover(m)[0])
         mass[sl], at_bound[sl], iterations[sl], converged[sl], value[sl] = m, at, it, conv, val
-        e_exact[sl] = exact(m, True, False)[0]
+        e_exact[sl] = exact.energy(m)
     return _result(mission, mass, e_exact, value, at_bound, iterations, method, objective,
                    failed=np.where(converged, "", "not-converged"))
 
@@ -375,7 +379,7 @@ def _exact_energy(mission, battery_mass):
     ok = np.isfinite(battery_mass)
     if ok.any():
         p = {k: v[ok] for k, v in _flat(mission).items()}
-        e[ok] = _ExactModel(p, mission.rotor, mission.profile, mission.gravity)(battery_mass[ok], True, False)[0]
+        e[ok] = _ExactModel(p, mission.rotor, mission.profile, mission.gravity).energy(battery_mass[ok])
     return e
 
 
