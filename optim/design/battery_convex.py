@@ -103,6 +103,33 @@ def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12
                    failed=status)
 
 
+def _solve_instances(n, set_values, problem, variable, *, gp=False, failure=str):
+    """Re-solve one parametrised cvxpy problem for each of ``n`` instances.
+
+    ``set_values(i)`` sets the parameters of instance i and returns "" or, to skip it, the
+    status to record. Returns (mass [kg], status, iterations): NaN and the (``failure``-mapped)
+    solver status where no value came back, "inaccurate" where cvxpy flagged it.
+    """
+    from optim.design.solvers import solve_cvxpy
+
+    mass = np.full(n, np.nan)
+    status = np.full(n, "", dtype=object)
+    iterations = np.zeros(n, dtype=np.int64)
+    for i in range(n):
+        status[i] = set_values(i)
+        if status[i]:
+            continue
+        res = solve_cvxpy(problem, gp=gp)
+        iterations[i] = res.iterations
+        if res.usable:
+            mass[i] = float(variable.value)
+            if res.status == "inaccurate":
+                status[i] = "inaccurate"
+        else:
+            status[i] = failure(res.status)
+    return mass, status, iterations
+
+
 class _QpProblem:
     """maximise c2 m^2 + c1 m over [lo, hi] as a DPP-compliant cvxpy QP (built once)."""
 
@@ -142,32 +169,21 @@ def qp(mission):
     q = -c2 / S >= 0 and l = c1 / S (S = -2 c2 > 0 normalises the coefficients), is built once
     with :class:`cvxpy.Parameter` objects (DPP) and re-solved for each instance.
     """
-    from optim.design.solvers import solve_cvxpy
-
     c2, c1, c0 = (c.ravel() for c in _energy.quadratic_coefficients(**mission.quadratic_kwargs()))
     qp_problem = _QpProblem()
     lo, hi = mission.min_battery_mass.ravel(), mission.max_battery_mass.ravel()
-    n = mission.size
-    mass = np.full(n, np.nan)
-    status = np.full(n, "", dtype=object)
-    iterations = np.zeros(n, dtype=np.int64)
-    for i in range(n):
+
+    def set_values(i):
         if not c2[i] < 0:
-            status[i] = "nonconvex"
-            continue
+            return "nonconvex"
         scale = -2.0 * c2[i]
         qp_problem.quadratic.value = -c2[i] / scale
         qp_problem.linear.value = c1[i] / scale
         qp_problem.lower.value = lo[i]
         qp_problem.upper.value = hi[i]
-        res = solve_cvxpy(qp_problem.problem)
-        iterations[i] = res.iterations
-        if res.usable:
-            mass[i] = float(qp_problem.m.value)
-            if res.status == "inaccurate":
-                status[i] = "inaccurate"
-        else:
-            status[i] = res.status
+        return ""
+
+    mass, status, iterations = _solve_instances(mission.size, set_values, qp_problem.problem, qp_problem.m)
     star = -c1 / (2.0 * c2)
     at_bound = np.where(star >= hi, "upper", np.where(star <= lo, "lower", ""))
     value = (c2 * mass + c1) * mass + c0
@@ -200,10 +216,9 @@ def gp(required_energy, mission):
 
     Parameters
     ----------
-    required_energy : array_like
-        Required E_A2G, >= 0 [J].
-    mission : Mission
-        Problem parameters [-].
+    required_energy, mission
+        As in :func:`optim.design.battery.minimum_battery_mass`: required E_A2G >= 0 [J] and
+        problem parameters [-].
 
     Returns
     -------
@@ -222,8 +237,6 @@ def gp(required_energy, mission):
     mass reaches E_req >= 0. A lower bound L_m = 0 is replaced by 1e-9 kg (a GP variable is
     positive).
     """
-    from optim.design.solvers import solve_cvxpy
-
     req = np.asarray(required_energy, dtype=float)
     mission = mission.broadcast(np.broadcast_shapes(req.shape, mission.shape))
     req = np.broadcast_to(req, mission.shape).ravel()
@@ -232,26 +245,19 @@ def gp(required_energy, mission):
     lo = np.maximum(mission.min_battery_mass.ravel(), 1e-9)
     hi = mission.max_battery_mass.ravel()
     problem = _GpProblem()
-    n = mission.size
-    mass = np.full(n, np.nan)
-    status = np.full(n, "", dtype=object)
-    iterations = np.zeros(n, dtype=np.int64)
-    for i in range(n):
+
+    def set_values(i):
         if not (c1[i] > 0 and c2[i] < 0):
-            status[i] = "infeasible"
-            continue
+            return "infeasible"
         problem.alpha.value = -c2[i] / c1[i]
         problem.beta.value = (req[i] - c0[i]) / c1[i]
         problem.upper.value = hi[i]
         problem.lower.value = lo[i]
-        res = solve_cvxpy(problem.problem, gp=True)
-        iterations[i] = res.iterations
-        if res.usable:
-            mass[i] = float(problem.m.value)
-            if res.status == "inaccurate":
-                status[i] = "inaccurate"
-        else:
-            status[i] = "infeasible" if "infeasible" in res.status else res.status
+        return ""
+
+    mass, status, iterations = _solve_instances(
+        mission.size, set_values, problem.problem, problem.m, gp=True,
+        failure=lambda st: "infeasible" if "infeasible" in st else st)
     at_bound = np.where(np.abs(mass - lo) <= 1e-7 * np.maximum(1.0, lo), "lower", "")
     return _result(mission, mass, _exact_energy(mission, mass), mass, at_bound, iterations, "gp", "least-mass",
                    failed=status, sign_status=False)
