@@ -1,5 +1,31 @@
 """optim: design relay chains of small solar-recharging drones.
 
+The public API (for scripts and notebooks) is the names below: ``import optim`` and call
+``optim.<name>``. Keywords carry their unit as the command line's JSON columns do
+(``distance_km``, ``max_tjt_h``, ``payload_kg``), defaults are the command line's, and results
+are DataFrames with the JSON columns (or a result object where more comes back)::
+
+    import optim
+    result = optim.run_design(distance_km=42, max_tjt_h=48, payload_kg=0.15)
+    result.best[["drone", "cell_id", "hops", "tjt_h", "cost_usd"]]
+
+Catalogs
+    load_drones, load_cells, load_catalogs
+Selection paper [1]
+    rank_drones (Table 3 ranking), select_drone (the 7-step method)
+Battery paper [2]
+    optimise_battery (the optimum battery mass, Eqs. 5-14)
+Design search
+    run_design -> DesignResult, hover_endurance
+Simulator (Fig. 2 of [1])
+    simulate_chain -> SimulationResult
+Sweeps and fronts
+    run_sweep -> SweepResult (spec file or dict), pareto_front, best_per_scenario
+Studies
+    run_study, study_names
+Errors
+    OptimError, InputError (``.parameter`` names the keyword at fault)
+
 The package reads bottom-up, one layer importing only the layers below it:
 
 - :mod:`optim.model`   pure physics in SI units: the chain model of [1], propulsion and energy of [2],
@@ -7,7 +33,10 @@ The package reads bottom-up, one layer importing only the layers below it:
 - :mod:`optim.design`  design questions over the catalogs: ranking, selection, battery solvers, the
   joint search, Pareto fronts
 - :mod:`optim.sweep`   chunked, resumable design-space sweeps
-- :mod:`optim.cli`     the command line (the only place that speaks in flags and tables)
+- :mod:`optim.api`     the public API above (unit-suffixed keywords, DataFrames)
+- :mod:`optim.cli`     the command line (the only place that speaks in flags and tables); it calls the API
+
+Names are loaded on first use (PEP 562), so ``import optim`` and ``optim --help`` stay instant.
 
 References
 ----------
@@ -17,4 +46,52 @@ References
    Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
 """
 
+from optim.errors import InputError, OptimError
+
 __version__ = "0.1.0"
+
+__all__ = (
+    # catalogs
+    "load_drones", "load_cells", "load_catalogs",
+    # selection paper [1]
+    "rank_drones", "select_drone",
+    # battery paper [2]
+    "optimise_battery",
+    # design search
+    "run_design", "DesignResult", "hover_endurance",
+    # simulator
+    "simulate_chain", "SimulationResult",
+    # sweeps, fronts
+    "run_sweep", "SweepResult", "pareto_front", "best_per_scenario",
+    # studies
+    "run_study", "study_names",
+    # constants
+    "DEFAULTS",
+    # errors
+    "OptimError", "InputError",
+    "__version__",
+)
+
+#: Public name -> module that defines it, imported on first access.
+_LAZY = {
+    **dict.fromkeys(("load_drones", "load_cells", "load_catalogs", "rank_drones", "select_drone", "optimise_battery",
+                     "run_design", "DesignResult", "hover_endurance"), "optim.api"),
+    "DEFAULTS": "optim.api_defaults",
+    **dict.fromkeys(("simulate_chain", "SimulationResult", "run_sweep", "SweepResult", "pareto_front",
+                     "best_per_scenario", "run_study", "study_names"), "optim.api_run"),
+}
+
+
+def __getattr__(name):
+    """Load a public name on first use (PEP 562)."""
+    if name not in _LAZY:
+        raise AttributeError(f"module 'optim' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(_LAZY[name]), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -1,8 +1,10 @@
 """The toolkit's own errors.
 
 Every mistake a user can make (a bad catalog row, an option out of range, a malformed spec)
-raises :class:`InputError`. The command line turns it into exactly one line on stderr and exit
-status 2, and writes nothing.
+raises :class:`InputError`. Library code names the *parameter* (``max_tjt``, ``payload_kg``),
+the catalog place (``file:line: column``) or the spec key; only the command line knows its
+flags and turns the parameter into one (``max_tjt`` -> ``--max-tjt``). The command line prints
+exactly one line on stderr, exits with status 2, and writes nothing.
 """
 
 
@@ -11,7 +13,36 @@ class OptimError(Exception):
 
 
 class InputError(OptimError, ValueError):
-    """Bad user input: the message names the file, row, column or option and what is allowed."""
+    """Bad user input: the message names the file, row, column, parameter or key and what is allowed.
+
+    Parameters
+    ----------
+    reason : str
+        What is wrong and what is allowed [-].
+    parameter : str, optional
+        Name of the offending parameter (a keyword of :mod:`optim.api` or a field of a model
+        or design object, e.g. ``"max_tjt_h"``) [-].
+    value : object, optional
+        The offending value, shown after the parameter (``payload_kg 0.5: ...``) [-].
+
+    Examples
+    --------
+    >>> str(InputError("got -1, allowed: > 0", parameter="distance_km"))
+    'distance_km: got -1, allowed: > 0'
+    >>> str(InputError("catalogs/d.csv:4: speed_kmh: empty"))
+    'catalogs/d.csv:4: speed_kmh: empty'
+    """
+
+    def __init__(self, reason, *, parameter=None, value=None):
+        self.reason, self.parameter, self.value = str(reason), parameter, value
+        super().__init__(self.render(parameter))
+
+    def render(self, name):
+        """The message with ``name`` standing for the parameter (the CLI passes its flag) [-]."""
+        if name is None:
+            return self.reason
+        head = name if self.value is None else f"{name} {self.value}"
+        return f"{head}: {self.reason}"
 
 
 def check_positive(name, value, *, allow_zero=False):
@@ -20,11 +51,11 @@ def check_positive(name, value, *, allow_zero=False):
     Parameters
     ----------
     name : str
-        Option or parameter name used in the message.
+        Parameter name used in the message (``InputError.parameter``) [-].
     value : float or array_like
-        The value(s) to check.
+        The value(s) to check [-].
     allow_zero : bool
-        Accept zero.
+        Accept zero [-].
     """
     import numpy as np
 
@@ -33,5 +64,5 @@ def check_positive(name, value, *, allow_zero=False):
     if np.any(bad):
         first = arr[bad].flat[0] if arr.ndim else float(arr)
         allowed = "a finite number >= 0" if allow_zero else "a finite number > 0"
-        raise InputError(f"{name}: got {first:g}, allowed: {allowed}")
+        raise InputError(f"got {first:g}, allowed: {allowed}", parameter=name)
     return value

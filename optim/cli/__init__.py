@@ -1,11 +1,13 @@
 """Command line of optim.
 
 Only :mod:`argparse` is imported at start-up; every sub-command lives in
-``optim/commands/<name>.py`` and imports numpy, pandas and the solvers inside its ``run``
-function, so that ``optim --help`` answers at once.
+``optim/cli/<name>.py``: it parses its flags, calls the public API (:mod:`optim.api`, which
+imports numpy, pandas and the solvers inside its functions) and prints, so that
+``optim --help`` answers at once.
 
 Errors a user can cause are reported as one line ``optim <command>: error: <message>`` on
-stderr with exit status 2; nothing is written in that case.
+stderr with exit status 2; nothing is written in that case. An error that names a library
+parameter is reported under the flag that sets it (:mod:`optim.cli._errors`).
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ def build_parser():
 
 def main(argv=None):
     """Entry point of the ``optim`` console script; returns the exit status."""
+    from optim.cli._errors import describe
     from optim.errors import OptimError
 
     parser = build_parser()
@@ -58,7 +61,7 @@ def main(argv=None):
     try:
         return int(args.run(args) or 0)
     except OptimError as exc:
-        print(f"optim {args.command}: error: {exc}", file=sys.stderr)
+        print(f"optim {args.command}: error: {describe(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"optim {args.command}: interrupted", file=sys.stderr)

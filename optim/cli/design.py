@@ -1,9 +1,13 @@
-"""``optim design``: the best designs for one scenario (drone, cell, panel, hops, battery)."""
+"""``optim design``: the best designs for one scenario (drone, cell, panel, hops, battery).
+
+Parses the flags, calls :func:`optim.run_design` and prints.
+"""
 
 from __future__ import annotations
 
 import argparse
 
+from optim.api_defaults import DEFAULTS
 from optim.cli._common import add_catalogs, add_format, non_negative, positive, positive_int
 
 
@@ -25,18 +29,18 @@ def register(sub):
         description="Enumerate drone x cell x panel area x hop count and solve the battery mass exactly "
                     "for each; print the best designs and the constraint that binds.",
     )
-    p.add_argument("--distance", type=positive, default=100.0, metavar="KM", help="chain length (default 100 km)")
-    p.add_argument("--payload", type=non_negative, default=0.0, metavar="KG", help="payload per node (default 0)")
+    p.add_argument("--distance", type=positive, default=DEFAULTS["distance_km"], metavar="KM", help="chain length (default 100 km)")
+    p.add_argument("--payload", type=non_negative, default=DEFAULTS["payload_kg"], metavar="KG", help="payload per node (default 0)")
     p.add_argument("--max-tjt", type=positive, metavar="H", help="time limit on the TJT")
     p.add_argument("--budget", type=positive, metavar="USD", help="limit on the chain cost")
     p.add_argument("--min-energy", type=non_negative, default=0.0, metavar="KJ",
                    help="least energy left for communication per node (default 0: the hop must close)")
-    p.add_argument("--objective", choices=("energy", "tjt", "cost"), default="tjt",
+    p.add_argument("--objective", choices=("energy", "tjt", "cost"), default=DEFAULTS["design_objective"],
                    help="maximise E_A2G, or minimise TJT (default) or cost")
     p.add_argument("--resize-battery", type=resize_range, metavar="LO:HI",
                    help="battery mass range as fractions of the stock battery (default: stock battery)")
     p.add_argument("--max-hops", type=positive_int, metavar="N", help="upper bound on the number of drones")
-    p.add_argument("--panel-area", type=positive, nargs="+", default=[100.0], metavar="CM2",
+    p.add_argument("--panel-area", type=positive, nargs="+", default=[DEFAULTS["panel_area_cm2"]], metavar="CM2",
                    help="panel areas to try (default 100 cm2)")
     p.add_argument("--panel-tiles", type=positive_int, nargs="+", metavar="N",
                    help="alternatively: numbers of cells per panel to try")
@@ -45,7 +49,7 @@ def register(sub):
     p.add_argument("--profile", choices=("chain-hop", "round-trip"), default="chain-hop", help="mission profile")
     p.add_argument("--height", type=non_negative, default=0.0, metavar="M", help="climb height (default 0)")
     p.add_argument("--reserve", type=non_negative, default=0.0, metavar="FRACTION", help="battery reserve fraction")
-    p.add_argument("--charging-cost", type=non_negative, default=100.0, metavar="USD", help="charging system per node")
+    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD", help="charging system per node")
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH", help="battery cost per Wh")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
@@ -58,7 +62,7 @@ def register(sub):
     p.add_argument("--tjt", choices=("closed-form", "simulated"), default="closed-form",
                    help="closed-form: Eq. 3, or the lead's schedule under --sun clear-sky (default); simulated: also "
                         "simulate the printed designs by the Fig. 2 protocol with --airborne drones in the air")
-    p.add_argument("--airborne", type=positive_int, default=1, metavar="K",
+    p.add_argument("--airborne", type=positive_int, default=DEFAULTS["airborne"], metavar="K",
                    help="drones airborne at once in --tjt simulated (default 1, as the paper)")
     p.add_argument("--radio-range-km", type=positive, metavar="R",
                    help="longest hop the radio closes (default: flight range only, as the papers)")
@@ -66,137 +70,62 @@ def register(sub):
                    help="bound the hop by the link budget of a radio module ('default': Digi XBee-PRO 900HP)")
     p.add_argument("--relay", choices=("ground", "hover"), default="ground",
                    help="with --radio: relays landed (antenna near the ground, default) or hovering at --hover-height")
-    p.add_argument("--antenna-height", type=non_negative, default=0.3, metavar="M", help="antenna height of a landed node")
-    p.add_argument("--hover-height", type=positive, default=100.0, metavar="M", help="height of a hovering relay")
-    p.add_argument("--top", type=positive_int, default=10, metavar="K", help="designs to print (default 10)")
+    p.add_argument("--antenna-height", type=non_negative, default=DEFAULTS["antenna_height_m"], metavar="M", help="antenna height of a landed node")
+    p.add_argument("--hover-height", type=positive, default=DEFAULTS["hover_height_m"], metavar="M", help="height of a hovering relay")
+    p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
 
 
-COLUMNS = ["rank", "drone", "cell_id", "panel_area_cm2", "hops", "hop_limit", "battery_mass_kg", "tjt_h", "cost_usd",
-           "e_a2g_J", "mass_margin_kg", "binding"]
-
-
 def run(args):
     import sys
 
-    from optim import catalog
+    import optim
+    from optim.api import DESIGN_COLUMNS
     from optim.cli import tables as report
-    from optim.design import search
 
-    scenario = search.Scenario(
-        distance=args.distance * 1e3, payload=args.payload,
-        max_tjt=None if args.max_tjt is None else args.max_tjt * 3600.0, budget=args.budget,
-        min_e_a2g=args.min_energy * 1e3, objective=args.objective, resize=args.resize_battery,
-        max_hops=args.max_hops, panel_areas=tuple(a * 1e-4 for a in args.panel_area),
-        panel_tiles=None if args.panel_tiles is None else tuple(args.panel_tiles), exponent=args.exponent,
-        profile=args.profile, height=args.height, reserve=args.reserve, charging_system_cost=args.charging_cost,
-        battery_cost_per_Wh=args.battery_cost, sun=args.sun, site=_site(args), start=_start(args),
-        charge_efficiency=args.charge_efficiency,
-        radio_range=_radio_range(args),
+    result = optim.run_design(
+        distance_km=args.distance, payload_kg=args.payload, max_tjt_h=args.max_tjt, budget_usd=args.budget,
+        min_energy_kj=args.min_energy, objective=args.objective, resize_battery=args.resize_battery,
+        max_hops=args.max_hops, panel_area_cm2=args.panel_area, panel_tiles=args.panel_tiles,
+        exponent=args.exponent, profile=args.profile, height_m=args.height, reserve=args.reserve,
+        charging_cost_usd=args.charging_cost, battery_cost_usd_per_wh=args.battery_cost, sun=args.sun,
+        site=args.site, start=args.start, charge_efficiency=args.charge_efficiency,
+        radio_range_km=args.radio_range_km, radio=args.radio, relay=args.relay,
+        antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
+        rotorcraft=args.rotorcraft, tjt=args.tjt, airborne=args.airborne, top=args.top,
+        drones=args.drones, cells=args.cells,
     )
-    drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
-    rotorcraft = None
-    if args.rotorcraft:
-        from optim.model.propulsion import load_rotorcraft
-
-        rotorcraft = load_rotorcraft()
-    result = search.evaluate(drones, cells, scenario, rotorcraft)
-    if len(result.best) == 0:
-        lines = search.explain_infeasible(drones, cells, scenario, rotorcraft)
+    if result.infeasible:
         if args.format == "json":
             print("[]")
-            for line in lines:
+            for line in result.infeasible:
                 print(line, file=sys.stderr)
         else:
             print("No design is feasible.")
-            for line in lines:
+            for line in result.infeasible:
                 print(line)
         return 1
-    columns = list(COLUMNS)
+    top = result.best
+    columns = list(DESIGN_COLUMNS)
     if args.tjt == "simulated":
-        top, examined = search.rank_simulated(result.best, drones, cells, scenario, args.airborne, args.top)
         columns.insert(columns.index("tjt_h") + 1, "tjt_simulated_h")
         if len(top) == 0:
-            print(f"No design meets --max-tjt with the simulated makespan ({examined} simulated).")
+            print(f"No design meets --max-tjt with the simulated makespan ({result.simulated} simulated).")
             return 1
-    else:
-        top = result.best.head(args.top).copy()
-    if args.radio and args.relay == "hover":
-        top["hover_endurance_h"] = hover_endurance(top, drones, scenario)
+    if "hover_endurance_h" in top.columns:
         columns.append("hover_endurance_h")
     if args.format in ("json", "csv"):
         report.emit(top, args.format)
         return 0
     title = (f"Best designs by {args.objective} for D = {args.distance:g} km, payload {args.payload:g} kg "
-             f"({len(result.designs)} designs evaluated, {len(result.best)} feasible, "
+             f"({len(result.designs)} designs evaluated, {len(result.feasible)} feasible, "
              f"{len(result.skipped)} drones skipped for missing data)")
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
     if args.tjt == "simulated":
         print(f"tjt_simulated_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
-              f"({examined} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
+              f"({result.simulated} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
               "battery" + ("; ranked by tjt_simulated_h" if args.objective == "tjt" else
                            "; designs whose simulated makespan exceeds --max-tjt are dropped"))
     return 0
-
-
-def hover_endurance(designs, drones, scenario):
-    """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
-
-    The hover power of a datasheet drone is its calibrated power at the design's mass (the
-    datasheet's E_0 / t_f at the datasheet mass, :func:`optim.model.relay.datasheet_hover_power`);
-    a hovering relay cannot recharge while airborne.
-    """
-    import numpy as np
-
-    from optim.model import node
-
-    by_model = drones.set_index("model")
-    out = []
-    for row in designs.itertuples(index=False):
-        if row.model_kind != "datasheet":
-            out.append(np.nan)
-            continue
-        d = by_model.loc[row.drone]
-        ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
-        power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
-        out.append(float(row.e_a2g_J / power / 3600.0))
-    return out
-
-
-def _radio_range(args):
-    from optim.errors import InputError
-
-    if args.radio_range_km is not None and args.radio:
-        raise InputError("--radio-range-km and --radio: give one of them")
-    if args.radio_range_km is not None:
-        return args.radio_range_km * 1e3
-    if not args.radio:
-        return None
-    from optim.model import link
-
-    return float(link.radio_range_for(args.radio, args.relay, args.antenna_height, args.hover_height))
-
-
-def _site(args):
-    from optim.errors import InputError
-
-    if args.sun == "constant":
-        if args.site or args.start:
-            raise InputError("--site/--start: only with --sun clear-sky")
-        return None
-    if not args.site or not args.start:
-        raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
-    from optim.model.solar import parse_site
-
-    site = parse_site(args.site)
-    return (site.latitude, site.longitude, site.altitude)
-
-
-def _start(args):
-    if args.sun == "constant":
-        return None
-    from optim.model.solar import parse_time
-
-    return parse_time(args.start).isoformat()

@@ -1,7 +1,11 @@
-"""``optim rank``: rank every drone for one cell, chain length and payload ([1] Table 3)."""
+"""``optim rank``: rank every drone for one cell, chain length and payload ([1] Table 3).
+
+Parses the flags, calls :func:`optim.rank_drones` and prints.
+"""
 
 from __future__ import annotations
 
+from optim.api_defaults import DEFAULTS
 from optim.cli._common import add_catalogs, add_format, fraction, non_negative, positive
 
 
@@ -12,9 +16,9 @@ def register(sub):
                     "selection paper) or chain cost (Eq. 11). Drones lacking data are listed as "
                     "skipped with the reason.",
     )
-    p.add_argument("--distance", type=positive, default=100.0, metavar="KM", help="chain length (default 100 km)")
+    p.add_argument("--distance", type=positive, default=DEFAULTS["distance_km"], metavar="KM", help="chain length (default 100 km)")
     p.add_argument("--cell", type=int, metavar="ID", help="solar cell id (default: the most efficient cell, Step 1)")
-    p.add_argument("--payload", type=non_negative, default=0.0, metavar="KG", help="payload per drone (default 0)")
+    p.add_argument("--payload", type=non_negative, default=DEFAULTS["payload_kg"], metavar="KG", help="payload per drone (default 0)")
     p.add_argument("--max-tjt", type=positive, metavar="H", help="time limit on the TJT")
     p.add_argument("--budget", type=positive, metavar="USD", help="limit on the chain cost")
     p.add_argument("--sort", choices=("tjt", "cost"), default="tjt", help="ranking key (default tjt)")
@@ -22,8 +26,8 @@ def register(sub):
                    help="hop count: ceil = Eq. 2 (default); paper = Table 3's floor(D/s)+1")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
                    help="payload shortens the speed (default; reproduces Table 6) or the flight time (the paper's text)")
-    p.add_argument("--panel-area", type=positive, default=100.0, metavar="CM2", help="panel area per drone (default 100 cm2)")
-    p.add_argument("--charging-cost", type=non_negative, default=100.0, metavar="USD",
+    p.add_argument("--panel-area", type=positive, default=DEFAULTS["panel_area_cm2"], metavar="CM2", help="panel area per drone (default 100 cm2)")
+    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
                    help="charging system per drone (default 100 USD, as the paper)")
     radio = p.add_argument_group(
         "radio links", "Bound the hop length by the radio (off by default): hop = min(flight range, radio range).")
@@ -53,56 +57,20 @@ def register(sub):
     p.set_defaults(run=run)
 
 
-#: Options that only the link budget (``--radio``) uses, with the RadioParameters field they set.
-_RADIO_OVERRIDES = (("fade_margin_db", "fade_margin_dB", 1.0), ("required_snr_db", "required_snr_dB", 1.0),
-                    ("noise_figure_db", "noise_figure_dB", 1.0), ("frequency_mhz", "frequency", 1e6),
-                    ("bandwidth_khz", "bandwidth", 1e3))
-
-
-def radio_options(args):
-    """Keyword arguments of :func:`optim.design.ranking.rank_drones` for the radio options [-]."""
-    import dataclasses
-
-    from optim.errors import InputError
-
-    budget_only = [name for name, _, _ in _RADIO_OVERRIDES] + ["antenna_height", "link_model", "relay_factor"]
-    if args.radio is None:
-        given = [n for n in budget_only + (["hover_height"] if args.relay == "ground" else [])
-                 if getattr(args, n) is not None]
-        if given:
-            raise InputError(f"--{given[0].replace('_', '-')} applies to the link budget: add --radio MODULE|default")
-        return {"max_hop_length": None if args.radio_range_km is None else args.radio_range_km * 1e3,
-                "relay": args.relay, "hover_height": args.hover_height or 100.0}
-    from optim.model import link
-
-    radio = link.radio_module(args.radio)
-    changes = {field: getattr(args, name) * scale for name, field, scale in _RADIO_OVERRIDES
-               if getattr(args, name) is not None}
-    if changes:
-        radio = dataclasses.replace(radio, **changes)
-    return {"max_hop_length": None if args.radio_range_km is None else args.radio_range_km * 1e3,
-            "radio": radio, "relay": args.relay,
-            "antenna_height": 0.3 if args.antenna_height is None else args.antenna_height,
-            "hover_height": args.hover_height or 100.0, "link_model": args.link_model,
-            "relay_factor": 0.5 if args.relay_factor is None else args.relay_factor}
-
-
 def run(args):
-    from optim import catalog
+    import optim
     from optim.cli import tables as report
-    from optim.design.ranking import best_cell, rank_drones
 
-    drones = catalog.drones(args.drones)
-    cells = catalog.cells(args.cells)
-    cell = best_cell(cells) if args.cell is None else catalog.find_cell(cells, args.cell)
-    table = rank_drones(
-        drones, cell, args.distance * 1e3, args.payload,
-        max_tjt=None if args.max_tjt is None else args.max_tjt * 3600.0,
-        budget=args.budget, sort=args.sort, hops=args.hops, payload_model=args.payload_model,
-        panel_area=args.panel_area * 1e-4, charging_system_cost=args.charging_cost,
-        **radio_options(args),
+    table = optim.rank_drones(
+        distance_km=args.distance, cell=args.cell, payload_kg=args.payload, max_tjt_h=args.max_tjt,
+        budget_usd=args.budget, sort=args.sort, hops=args.hops, payload_model=args.payload_model,
+        panel_area_cm2=args.panel_area, charging_cost_usd=args.charging_cost, radio_range_km=args.radio_range_km,
+        radio=args.radio, relay=args.relay, antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
+        link_model=args.link_model, relay_factor=args.relay_factor, fade_margin_db=args.fade_margin_db,
+        required_snr_db=args.required_snr_db, noise_figure_db=args.noise_figure_db,
+        frequency_mhz=args.frequency_mhz, bandwidth_khz=args.bandwidth_khz, drones=args.drones, cells=args.cells,
     )
-    title = (f"Drones with cell {int(cell['cell_id'])} ({cell['power_per_area'] / 100:.4g} W/100 cm2), "
+    title = (f"Drones with cell {table.attrs['cell']} ({table.attrs['cell_W_per_100cm2']:.4g} W/100 cm2), "
              f"D = {args.distance:g} km, payload {args.payload:g} kg, hops rule '{args.hops}'")
     if args.radio_range_km is not None:
         title += f", radio range {args.radio_range_km:g} km"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from optim.api_defaults import DEFAULTS
 from optim.cli._common import add_catalogs, non_negative, positive
 
 
@@ -11,28 +12,27 @@ def register(sub):
         description="Run the 7-step selection method of the selection paper (Section 4) and print "
                     "each step's outcome.",
     )
-    p.add_argument("--distance", type=positive, default=100.0, metavar="KM", help="chain length (default 100 km)")
-    p.add_argument("--payload", type=non_negative, default=0.0, metavar="KG", help="payload per drone (default 0)")
-    p.add_argument("--max-tjt", type=positive, default=30.0, metavar="H",
+    p.add_argument("--distance", type=positive, default=DEFAULTS["distance_km"], metavar="KM", help="chain length (default 100 km)")
+    p.add_argument("--payload", type=non_negative, default=DEFAULTS["payload_kg"], metavar="KG", help="payload per drone (default 0)")
+    p.add_argument("--max-tjt", type=positive, default=DEFAULTS["select_max_tjt_h"], metavar="H",
                    help="time limit (default 30 h, the paper's arbitrary limit)")
     p.add_argument("--budget", type=positive, metavar="USD", help="budget for the chain")
     p.add_argument("--hops", choices=("ceil", "paper"), default="ceil", help="hop-count rule (default ceil)")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed", help="payload reading (default speed)")
-    p.add_argument("--charging-cost", type=non_negative, default=100.0, metavar="USD", help="charging system per drone")
+    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD", help="charging system per drone")
     add_catalogs(p)
     p.add_argument("--format", choices=("table", "json"), default="table", help="output format (default table)")
     p.set_defaults(run=run)
 
 
 def run(args):
-    from optim import catalog
+    import optim
     from optim.cli import tables as report
-    from optim.design.ranking import select
 
-    result = select(
-        catalog.drones(args.drones), catalog.cells(args.cells), args.distance * 1e3, args.payload,
-        max_tjt=args.max_tjt * 3600.0, budget=args.budget, hops=args.hops,
-        payload_model=args.payload_model, charging_system_cost=args.charging_cost,
+    result = optim.select_drone(
+        distance_km=args.distance, payload_kg=args.payload, max_tjt_h=args.max_tjt, budget_usd=args.budget,
+        hops=args.hops, payload_model=args.payload_model, charging_cost_usd=args.charging_cost,
+        drones=args.drones, cells=args.cells,
     )
     if args.format == "json":
         doc = {

@@ -1,0 +1,544 @@
+"""The public Python API: catalogs, ranking, selection, the design search and the battery optimum.
+
+Every function takes full-name keyword arguments that carry their unit the way the command
+line's JSON columns do (``distance_km=42``, ``max_tjt_h=48``, ``payload_kg=0.15``), uses the same
+defaults as the command line (:data:`DEFAULTS`, read by both) and returns a
+:class:`pandas.DataFrame` with the columns of the command line's JSON, or a dataclass where more
+than one table comes back. Conversion to SI happens here, once; the model and design layers
+below stay in SI. The simulator, sweeps, Pareto fronts and studies live in :mod:`optim.api_run`.
+
+Errors are :class:`optim.errors.InputError` whose ``parameter`` is the keyword at fault
+(``payload_kg``), so a script can react to it and the command line can name its own flag.
+
+This module imports only the standard library at start-up: the command line reads
+:data:`DEFAULTS` while it builds its parser.
+
+Examples
+--------
+>>> import optim
+>>> table = optim.rank_drones(distance_km=100, cell=25, hops="paper")   # Table 3 of [1]
+>>> table[["rank", "drone", "hops", "tjt_h"]].head(3)                    # doctest: +SKIP
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, IEEE Wireless Commun. Lett.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from optim.errors import InputError
+
+from optim.api_defaults import DEFAULTS, DESIGN_COLUMNS, GRAVITY  # noqa: F401  (re-exported)
+
+
+# ---- catalogs ------------------------------------------------------------------------------
+
+def load_drones(path=None):
+    """The drone catalog in SI units (bundled Table 1 of [1] by default).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        A drone catalog CSV (see ``catalogs/drones.csv`` for the format) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per drone (SI columns: ``speed`` [m/s], ``flight_time`` [s], ``mass`` [kg], ...) [-].
+    """
+    from optim import catalog
+
+    return catalog.drones(path)
+
+
+def load_cells(path=None):
+    """The solar-cell catalog in SI units (bundled Table 2 of [1] by default).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        A cell catalog CSV [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per cell (``power_per_area`` [W/m^2], ...) [-].
+    """
+    from optim import catalog
+
+    return catalog.cells(path)
+
+
+def load_catalogs(drones=None, cells=None):
+    """Both catalogs: ``(drones, cells)``; each a path, an already loaded frame, or None (bundled).
+
+    Parameters
+    ----------
+    drones, cells : str, Path, pandas.DataFrame or None
+        Catalog file, frame from :func:`load_drones` / :func:`load_cells`, or the bundled one [-].
+
+    Returns
+    -------
+    tuple of pandas.DataFrame
+        ``(drones, cells)`` [-].
+    """
+    def one(value, loader):
+        return value.copy() if hasattr(value, "columns") else loader(value)
+
+    return one(drones, load_drones), one(cells, load_cells)
+
+
+def _cell_row(cells, cell):
+    from optim import catalog
+    from optim.design.ranking import best_cell
+
+    if cell is None:
+        return best_cell(cells)
+    try:
+        return catalog.find_cell(cells, cell)
+    except InputError as exc:
+        raise InputError(exc.reason.split(": ", 1)[-1], parameter="cell", value=cell) from None
+
+
+def _h(value):
+    return None if value is None else float(value) * 3600.0
+
+
+# ---- ranking and selection ([1]) -----------------------------------------------------------
+
+_RADIO_OVERRIDES = (("fade_margin_db", "fade_margin_dB", 1.0), ("required_snr_db", "required_snr_dB", 1.0),
+                    ("noise_figure_db", "noise_figure_dB", 1.0), ("frequency_mhz", "frequency", 1e6),
+                    ("bandwidth_khz", "bandwidth", 1e3))
+
+
+def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor, overrides):
+    """Keyword arguments of :func:`optim.design.ranking.rank_drones` for the radio [-]."""
+    import dataclasses
+
+    hover = DEFAULTS["hover_height_m"] if hover_height_m is None else hover_height_m
+    hop = None if radio_range_km is None else radio_range_km * 1e3
+    if radio is None:
+        budget_only = dict(overrides, antenna_height_m=antenna_height_m, link_model=link_model,
+                           relay_factor=relay_factor)
+        if relay == "ground":
+            budget_only["hover_height_m"] = hover_height_m
+        given = [name for name, value in budget_only.items() if value is not None]
+        if given:
+            raise InputError("applies to the link budget only: give a radio module or 'default'", parameter=given[0])
+        return {"max_hop_length": hop, "relay": relay, "hover_height": hover}
+    from optim.model import link
+
+    module = link.radio_module(radio)
+    changes = {fld: overrides[name] * scale for name, fld, scale in _RADIO_OVERRIDES if overrides.get(name) is not None}
+    if changes:
+        module = dataclasses.replace(module, **changes)
+    return {"max_hop_length": hop, "radio": module, "relay": relay,
+            "antenna_height": DEFAULTS["antenna_height_m"] if antenna_height_m is None else antenna_height_m,
+            "hover_height": hover, "link_model": link_model,
+            "relay_factor": DEFAULTS["relay_factor"] if relay_factor is None else relay_factor}
+
+
+def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DEFAULTS["payload_kg"], max_tjt_h=None,
+                budget_usd=None, sort="tjt", hops="ceil", payload_model="speed",
+                panel_area_cm2=DEFAULTS["panel_area_cm2"], charging_cost_usd=DEFAULTS["charging_cost_usd"],
+                radio_range_km=None, radio=None, relay="ground", antenna_height_m=None, hover_height_m=None,
+                link_model=None, relay_factor=None, fade_margin_db=None, required_snr_db=None,
+                noise_figure_db=None, frequency_mhz=None, bandwidth_khz=None, drones=None, cells=None):
+    """Rank every drone for one cell, chain length and payload by TJT (Eq. 3 of [1]) or cost (Eq. 11).
+
+    Parameters
+    ----------
+    distance_km : float
+        Chain length D [km].
+    cell : int, optional
+        Solar cell id; the most efficient cell (Step 1 of [1]) by default [-].
+    payload_kg : float
+        Payload per drone [kg].
+    max_tjt_h : float, optional
+        Time limit on the TJT [h].
+    budget_usd : float, optional
+        Limit on the chain cost [USD].
+    sort : {"tjt", "cost"}
+        Ranking key [-].
+    hops : {"ceil", "paper"}
+        Hop count: Eq. 2, or Table 3's floor(D/s)+1 [-].
+    payload_model : {"speed", "time"}
+        A payload shortens the speed (reproduces Table 6) or the flight time [-].
+    panel_area_cm2 : float
+        Panel area per drone [cm^2].
+    charging_cost_usd : float
+        Charging system per drone [USD].
+    radio_range_km : float, optional
+        A fixed radio range bounding the hop [km].
+    radio : str, optional
+        Radio module whose link budget bounds the hop (``"default"``: Digi XBee-PRO 900HP) [-].
+    relay : {"ground", "hover"}
+        Relays land to charge or hover [-].
+    antenna_height_m, hover_height_m : float, optional
+        Antenna height of a landed node (0.3) and height of a hovering relay (100) [m].
+    link_model : {"free-space", "two-ray", "air-to-ground"}, optional
+        Path-loss model instead of the placement's [-].
+    relay_factor : float, optional
+        Half-duplex relay factor of the throughput (0.5) [-].
+    fade_margin_db, required_snr_db, noise_figure_db : float, optional
+        Link-budget overrides [dB].
+    frequency_mhz : float, optional
+        Carrier frequency [MHz].
+    bandwidth_khz : float, optional
+        Noise bandwidth [kHz].
+    drones, cells : str, Path or pandas.DataFrame, optional
+        Catalogs (bundled by default) [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The ranking with the columns of ``optim rank --format json``; ``attrs["cell"]`` holds the
+        cell id and ``attrs["cell_W_per_100cm2"]`` its power [W/100 cm^2].
+    """
+    from optim.design import ranking
+
+    drones, cells = load_catalogs(drones, cells)
+    row = _cell_row(cells, cell)
+    overrides = {"fade_margin_db": fade_margin_db, "required_snr_db": required_snr_db,
+                 "noise_figure_db": noise_figure_db, "frequency_mhz": frequency_mhz, "bandwidth_khz": bandwidth_khz}
+    table = ranking.rank_drones(
+        drones, row, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd, sort=sort,
+        hops=hops, payload_model=payload_model, panel_area=panel_area_cm2 * 1e-4,
+        charging_system_cost=charging_cost_usd,
+        **_radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor,
+                         overrides),
+    )
+    table.attrs["cell"] = int(row["cell_id"])
+    table.attrs["cell_W_per_100cm2"] = float(row["power_per_area"]) / 100.0
+    return table
+
+
+def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["payload_kg"],
+                 max_tjt_h=DEFAULTS["select_max_tjt_h"], budget_usd=None, hops="ceil", payload_model="speed",
+                 charging_cost_usd=DEFAULTS["charging_cost_usd"], drones=None, cells=None):
+    """The 7-step selection method of [1] (end of Section 4), end to end.
+
+    Parameters
+    ----------
+    distance_km : float
+        Chain length D [km].
+    payload_kg : float
+        Payload per drone [kg].
+    max_tjt_h : float
+        Time limit (the paper's arbitrary 30 h by default) [h].
+    budget_usd : float, optional
+        Budget for the chain [USD].
+    hops, payload_model : str
+        Rules as in :func:`rank_drones` [-].
+    charging_cost_usd : float
+        Charging system per drone [USD].
+    drones, cells : str, Path or pandas.DataFrame, optional
+        Catalogs [-].
+
+    Returns
+    -------
+    optim.design.ranking.Selection
+        ``best_cell``, ``no_payload``, ``with_payload``, ``costs`` (DataFrames with the JSON
+        columns), ``recommendation`` and ``messages`` [-].
+    """
+    from optim.design import ranking
+
+    drones, cells = load_catalogs(drones, cells)
+    return ranking.select(drones, cells, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
+                          hops=hops, payload_model=payload_model, charging_system_cost=charging_cost_usd)
+
+
+# ---- battery optimum ([2]) -----------------------------------------------------------------
+
+def _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_efficiency, climb_speed_m_s, objective,
+                   method):
+    for name, value in list(numbers.items()) + [("height_m", h) for h in heights]:
+        if not math.isfinite(value):
+            raise InputError(f"got {value}, allowed: a finite number", parameter=name)
+        if value <= 0:
+            raise InputError(f"got {value:g}, allowed: > 0", parameter=name)
+    if accel_m_s2 >= GRAVITY:
+        raise InputError(f"got {accel_m_s2:g} m/s^2, allowed: < g = {GRAVITY:g} m/s^2 "
+                         "(the deceleration thrust m(g - a) would vanish)", parameter="accel_m_s2")
+    if energy_density_wh_kg > 1000.0:
+        raise InputError(f"got {energy_density_wh_kg:g} Wh/kg, allowed: (0, 1000] Wh/kg",
+                         parameter="energy_density_wh_kg")
+    if dc_efficiency > 1.0:
+        raise InputError(f"got {dc_efficiency:g}, allowed: (0, 1]", parameter="dc_efficiency")
+    shortest = climb_speed_m_s ** 2 / accel_m_s2
+    for h in heights:
+        if h < shortest:
+            raise InputError(f"{h:g} m leaves no cruise phase in the climb profile; allowed: "
+                             f">= climb_speed^2 / accel = {shortest:g} m", parameter="height_m")
+    if objective != "energy" and method == "qp":
+        raise InputError(f"solves the quadratic E_A2G model only; objective '{objective}' needs bisection, approx "
+                         "or ipopt", parameter="method", value="qp")
+
+
+def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=DEFAULTS["airframe_mass_kg"],
+                     distance_km=DEFAULTS["battery_distance_km"], speed_m_s=DEFAULTS["speed_m_s"],
+                     climb_speed_m_s=DEFAULTS["climb_speed_m_s"], accel_m_s2=DEFAULTS["accel_m_s2"],
+                     energy_density_wh_kg=DEFAULTS["energy_density_wh_kg"], dc_efficiency=DEFAULTS["dc_efficiency"],
+                     max_battery_mass_kg=DEFAULTS["max_battery_mass_kg"], objective="energy", method="bisection",
+                     units="si", profile="round-trip"):
+    """The battery mass that maximises E_A2G, hover time or throughput ([2], Eqs. 5-14).
+
+    Parameters
+    ----------
+    height_m : float or sequence of float
+        Flight height(s) H [m].
+    airframe_mass_kg : float
+        Mass without battery m0 [kg].
+    distance_km : float
+        Horizontal distance D of one leg [km].
+    speed_m_s : float
+        Horizontal speed V [m/s].
+    climb_speed_m_s : float
+        Vertical speed V_v [m/s].
+    accel_m_s2 : float
+        Vertical acceleration a, 0 < a < g [m/s^2].
+    energy_density_wh_kg : float
+        Battery specific energy [Wh/kg].
+    dc_efficiency : float
+        DC-DC efficiency in (0, 1] [-].
+    max_battery_mass_kg : float
+        Upper bound of the battery mass [kg].
+    objective : {"energy", "hover-time", "throughput"}
+        What to maximise [-].
+    method : {"bisection", "approx", "ipopt", "qp"}
+        Solver: exact bisection + Newton, Eq. 14, CasADi/IPOPT, cvxpy QP of Eq. 13 [-].
+    units : {"si", "paper"}
+        Transmit-power term of Eq. 5: SI (10 W) or the paper's literal 10^(40/10) [-].
+    profile : {"round-trip", "one-way"}
+        Mission profile [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per height with the columns of ``optim battery --format json`` [-].
+    """
+    heights = [float(h) for h in ([height_m] if isinstance(height_m, (int, float)) else height_m)]
+    if not heights:
+        raise InputError("allowed: at least one height", parameter="height_m")
+    numbers = {"airframe_mass_kg": airframe_mass_kg, "distance_km": distance_km, "speed_m_s": speed_m_s,
+               "climb_speed_m_s": climb_speed_m_s, "accel_m_s2": accel_m_s2,
+               "energy_density_wh_kg": energy_density_wh_kg, "dc_efficiency": dc_efficiency,
+               "max_battery_mass_kg": max_battery_mass_kg}
+    numbers = {k: float(v) for k, v in numbers.items()}
+    _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_efficiency, climb_speed_m_s, objective,
+                   method)
+
+    import numpy as np
+    import pandas as pd
+
+    from optim.design import battery
+    from optim.model import energy, link, propulsion
+
+    h = np.asarray(heights, dtype=float)
+    mission = battery.Mission(
+        height=h, airframe_mass=airframe_mass_kg, distance=distance_km * 1e3, speed=speed_m_s,
+        climb_speed=climb_speed_m_s, acceleration=accel_m_s2, energy_density=energy_density_wh_kg * energy.WH_PER_KG,
+        efficiency=dc_efficiency, max_battery_mass=max_battery_mass_kg, profile=profile,
+    )
+    result = battery.optimise(mission, method=method, objective=objective, units=units)
+    p_hover = propulsion.hover_power(airframe_mass_kg + result.battery_mass, mission.rotor)
+    e = result.e_a2g
+    return pd.DataFrame({
+        "height_m": h,
+        "battery_mass_kg": result.battery_mass,
+        "e_a2g_J": e,
+        "hover_time_s": e / p_hover,
+        "throughput_bits_per_Hz": link.achievable_rate(e, p_hover, h, units=units),
+        "objective": objective,
+        "method": result.method,
+        "units": units,
+        "status": result.status.astype(str),
+        "at_bound": result.at_bound.astype(str),
+        "iterations": result.iterations,
+    })
+
+
+# ---- the design search -----------------------------------------------------------------------
+
+@dataclass
+class DesignResult:
+    """What :func:`run_design` returns.
+
+    Attributes
+    ----------
+    best : pandas.DataFrame
+        The top designs in objective order, the columns of ``optim design --format json`` [-].
+    feasible : pandas.DataFrame
+        Every feasible design in objective order [-].
+    designs : pandas.DataFrame
+        Every design evaluated, feasible or not [-].
+    skipped : pandas.DataFrame
+        Drones skipped for missing data, with the reason [-].
+    notes : list of str
+        Remarks of the search [-].
+    infeasible : list of str
+        When nothing is feasible: why, one line per binding reason [-].
+    simulated : int or None
+        Designs simulated for ``tjt="simulated"`` [-].
+    scenario : optim.design.search.Scenario
+        The scenario in SI units [-].
+    """
+
+    best: object
+    feasible: object
+    designs: object
+    skipped: object
+    notes: list = field(default_factory=list)
+    infeasible: list = field(default_factory=list)
+    simulated: int | None = None
+    scenario: object = None
+
+
+def _site(sun, site, start):
+    if sun == "constant":
+        if site is not None or start is not None:
+            raise InputError("only with sun clear-sky", parameter="site")
+        return None, None
+    if site is None or start is None:
+        raise InputError("sun clear-sky needs a site LAT,LON[,ALT] and a start ISO-DATETIME",
+                         parameter="site" if site is None else "start")
+    from optim.model.solar import parse_site, parse_time
+
+    if isinstance(site, str):
+        s = parse_site(site)
+        site = (s.latitude, s.longitude, s.altitude)
+    start = start.isoformat() if hasattr(start, "isoformat") else parse_time(start).isoformat()
+    return tuple(float(v) for v in site), start
+
+
+def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["payload_kg"], max_tjt_h=None,
+                    budget_usd=None, min_energy_kj=0.0, objective=DEFAULTS["design_objective"], resize_battery=None,
+                    max_hops=None, panel_area_cm2=(DEFAULTS["panel_area_cm2"],), panel_tiles=None, exponent=1.0,
+                    profile="chain-hop", height_m=0.0, reserve=0.0, charging_cost_usd=DEFAULTS["charging_cost_usd"],
+                    battery_cost_usd_per_wh=0.0, sun="constant", site=None, start=None, charge_efficiency=1.0,
+                    radio_range_km=None, radio=None, relay="ground", antenna_height_m=DEFAULTS["antenna_height_m"],
+                    hover_height_m=DEFAULTS["hover_height_m"]):
+    """The SI :class:`optim.design.search.Scenario` of the keywords of :func:`run_design` [-]."""
+    from optim.design import search
+
+    if radio_range_km is not None and radio:
+        raise InputError("and radio: give one of them", parameter="radio_range_km")
+    radio_range = None if radio_range_km is None else radio_range_km * 1e3
+    if radio:
+        from optim.model import link
+
+        radio_range = float(link.radio_range_for(radio, relay, antenna_height_m, hover_height_m))
+    site, start = _site(sun, site, start)
+    areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
+    return search.Scenario(
+        distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
+        min_e_a2g=min_energy_kj * 1e3, objective=objective, resize=None if resize_battery is None else tuple(resize_battery),
+        max_hops=max_hops, panel_areas=tuple(a * 1e-4 for a in areas),
+        panel_tiles=None if panel_tiles is None else tuple(panel_tiles), exponent=exponent, profile=profile,
+        height=height_m, reserve=reserve, charging_system_cost=charging_cost_usd,
+        battery_cost_per_Wh=battery_cost_usd_per_wh, sun=sun, site=site, start=start,
+        charge_efficiency=charge_efficiency, radio_range=radio_range,
+    )
+
+
+def hover_endurance(designs, drones, exponent=1.0):
+    """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
+
+    The hover power of a datasheet drone is its calibrated power at the design's mass (the
+    datasheet's E_0 / t_f at the datasheet mass, Eq. 8 of [1] with the mass exponent); a
+    hovering relay cannot recharge while airborne.
+
+    Parameters
+    ----------
+    designs : pandas.DataFrame
+        Rows of :attr:`DesignResult.best` [-].
+    drones : pandas.DataFrame
+        The drone catalog (SI) [-].
+    exponent : float
+        Mass exponent of the datasheet power model [-].
+
+    Returns
+    -------
+    list of float
+        Endurance per design, NaN for non-datasheet models [h].
+    """
+    import numpy as np
+
+    from optim.model import node
+
+    by_model = drones.set_index("model")
+    out = []
+    for row in designs.itertuples(index=False):
+        if row.model_kind != "datasheet":
+            out.append(np.nan)
+            continue
+        d = by_model.loc[row.drone]
+        ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
+        power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], exponent)
+        out.append(float(row.e_a2g_J / power / 3600.0))
+    return out
+
+
+def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
+               drones=None, cells=None, **scenario):
+    """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.
+
+    Parameters
+    ----------
+    top : int
+        Designs kept in :attr:`DesignResult.best` [-].
+    tjt : {"closed-form", "simulated"}
+        Rank by Eq. 3 of [1], or also simulate the top designs by the Fig. 2 protocol [-].
+    airborne : int
+        Drones airborne at once for ``tjt="simulated"`` [-].
+    rotorcraft : bool
+        Also consider the rotorcraft entries (the battery paper's reference UAV) [-].
+    drones, cells : str, Path or pandas.DataFrame, optional
+        Catalogs [-].
+    **scenario
+        Keywords of :func:`design_scenario`: ``distance_km`` [km], ``payload_kg`` [kg],
+        ``max_tjt_h`` [h], ``budget_usd`` [USD], ``min_energy_kj`` [kJ], ``objective``
+        (``"tjt"`` by default, or ``"cost"``, ``"energy"``), ``resize_battery`` (LO, HI) [-],
+        ``max_hops``, ``panel_area_cm2`` [cm^2], ``panel_tiles``, ``exponent``, ``profile``,
+        ``height_m`` [m], ``reserve`` [-], ``charging_cost_usd`` [USD],
+        ``battery_cost_usd_per_wh`` [USD/Wh], ``sun``, ``site``, ``start``,
+        ``charge_efficiency`` [-], ``radio_range_km`` [km], ``radio``, ``relay``,
+        ``antenna_height_m`` [m], ``hover_height_m`` [m].
+
+    Returns
+    -------
+    DesignResult
+        ``best`` is empty when nothing is feasible; ``infeasible`` then says why [-].
+    """
+    from optim.design import search
+
+    sc = design_scenario(**scenario)
+    drones, cells = load_catalogs(drones, cells)
+    rotor = None
+    if rotorcraft:
+        from optim.model.propulsion import load_rotorcraft
+
+        rotor = load_rotorcraft()
+    result = search.evaluate(drones, cells, sc, rotor)
+    out = DesignResult(best=result.best.head(0).copy(), feasible=result.best, designs=result.designs,
+                       skipped=result.skipped, notes=list(result.notes), scenario=sc)
+    if len(result.best) == 0:
+        out.infeasible = list(search.explain_infeasible(drones, cells, sc, rotor))
+        return out
+    if tjt == "simulated":
+        out.best, out.simulated = search.rank_simulated(result.best, drones, cells, sc, airborne, top)
+    else:
+        out.best = result.best.head(top).copy()
+    if scenario.get("radio") and scenario.get("relay", "ground") == "hover" and len(out.best):
+        out.best["hover_endurance_h"] = hover_endurance(out.best, drones, sc.exponent)
+    return out
+
+
+from optim.api_run import (  # noqa: E402  (the second half of the API, same light imports)
+    SimulationResult, SweepResult, best_per_scenario, pareto_front, run_study, run_sweep, simulate_chain,
+    study_names,
+)

@@ -1,0 +1,479 @@
+"""The public Python API, second half: the simulator, sweeps, Pareto fronts and the studies.
+
+Same conventions as :mod:`optim.api` (unit-suffixed keywords, the command line's defaults and
+JSON columns, :class:`optim.errors.InputError` naming the keyword); only the standard library
+is imported at start-up.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from optim.api_defaults import DEFAULTS as _DEF
+from optim.errors import InputError
+
+
+# ---- the simulator (Fig. 2 of [1]) ------------------------------------------------------------
+
+@dataclass
+class SimulationResult:
+    """What :func:`simulate_chain` returns.
+
+    Attributes
+    ----------
+    summary : dict
+        The scalar results, keys as in ``optim simulate --format json`` (``makespan_h`` [h],
+        ``closed_form_tjt_h`` [h], ``slot_spacing_km`` [km], ...) [-].
+    schedule : pandas.DataFrame
+        One row per flight and charge (``start_s``, ``end_s`` [s], ``from_m``, ``to_m`` [m], ...) [-].
+    raw : optim.model.schedule.SimulationResult
+        The simulator's own result in SI units [-].
+    drone, cell : pandas.Series
+        The catalog rows simulated [-].
+    """
+
+    summary: dict
+    schedule: object
+    raw: object
+    drone: object = field(repr=False, default=None)
+    cell: object = field(repr=False, default=None)
+
+
+def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, tilt_deg, azimuth_deg,
+                   irradiance_csv, panel_area_cm2, charge_efficiency):
+    from optim.model import solar
+
+    area = panel_area_cm2 * 1e-4
+    if sun == "constant":
+        if site is not None or start is not None:
+            raise InputError("only with sun clear-sky", parameter="site")
+        irradiance = solar.ConstantIrradiance(irradiance_w_m2)
+    elif sun == "clear-sky":
+        if site is None or start is None:
+            raise InputError("sun clear-sky needs a site LAT,LON[,ALT] and a start ISO-DATETIME",
+                             parameter="site" if site is None else "start")
+        where = solar.parse_site(site, model=clear_sky_model, tilt=tilt_deg, azimuth=azimuth_deg)
+        irradiance = solar.ClearSkyIrradiance(where, solar.parse_time(start))
+    else:
+        if not irradiance_csv:
+            raise InputError("needs an irradiance CSV file (irradiance_csv)", parameter="sun", value="series")
+        irradiance = solar.read_irradiance_csv(irradiance_csv, start=solar.parse_time(start) if start else None)
+    return solar.PowerProfile(irradiance, float(cell["power_per_area"]), area, charge_efficiency)
+
+
+def payload_flight(drone, payload_kg, payload_model="speed"):
+    """Speed [m/s] and flight time [s] of a catalog drone carrying a payload (Eqs. 8-9 of [1]).
+
+    Checks that the drone can carry it: a known mass, within the lift limit and the take-off
+    mass limit of the catalog.
+
+    Parameters
+    ----------
+    drone : pandas.Series
+        One row of the drone catalog (SI) [-].
+    payload_kg : float
+        Payload [kg].
+    payload_model : {"speed", "time"}
+        Which of speed or flight time the payload shortens [-].
+
+    Returns
+    -------
+    tuple of float
+        ``(speed, flight_time)`` [m/s], [s].
+    """
+    from optim.model import chain
+
+    name = f"drone {int(drone['drone_id'])} ({drone['model']})"
+    speed, flight_time = float(drone["speed"]), float(drone["flight_time"])
+    if not math.isfinite(speed):
+        raise InputError(f"{name} has no speed in the catalog: range unknown", parameter="drone",
+                         value=drone.get("_key", drone["drone_id"]))
+    if payload_kg <= 0:
+        return speed, flight_time
+    mass = float(drone["mass"])
+    if not math.isfinite(mass):
+        raise InputError(f"{name} has no mass in the catalog; Eq. 8 needs it to reduce the range",
+                         parameter="payload_kg", value=f"{payload_kg:g}")
+    limit = float(drone["max_payload"])
+    if math.isfinite(limit) and payload_kg > limit:
+        raise InputError(f"above the lift limit of {name} ({limit:g} kg): it cannot fly", parameter="payload_kg",
+                         value=f"{payload_kg:g}")
+    mtow = float(drone["max_takeoff_mass"])
+    if math.isfinite(mtow) and mass + payload_kg > mtow:
+        raise InputError(f"{name} would exceed its take-off mass limit ({mtow:g} kg)", parameter="payload_kg",
+                         value=f"{payload_kg:g}")
+    v, tf = chain.payload_flight(speed, flight_time, chain.payload_range_ratio(mass, payload_kg), payload_model)
+    return float(v), float(tf)
+
+
+def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="speed", hops="ceil",
+                   airborne=_DEF["airborne"], radio_range_km=None, departure_energy="full", sun="constant",
+                   irradiance_w_m2=_DEF["irradiance_w_m2"], site=None, start=None, clear_sky_model="ineichen",
+                   tilt_deg=0.0, azimuth_deg=_DEF["azimuth_deg"], irradiance_csv=None,
+                   panel_area_cm2=_DEF["panel_area_cm2"], charge_efficiency=1.0, gantt_png=None, drones=None,
+                   cells=None):
+    """Simulate building one chain by the protocol of Fig. 2 of [1]; real sun optional.
+
+    Parameters
+    ----------
+    drone : int or str
+        Drone id or model name [-].
+    cell : int
+        Solar cell id [-].
+    distance_km : float
+        Chain length [km].
+    payload_kg : float
+        Payload per drone [kg].
+    payload_model : {"speed", "time"}
+        Which the payload shortens [-].
+    hops : {"ceil", "paper"}
+        Hop-count rule [-].
+    airborne : int
+        Most drones airborne at once K >= 1 [-].
+    radio_range_km : float, optional
+        Radio range (default: the flight range) [km].
+    departure_energy : {"full", "hop"}
+        Energy a drone needs to leave [-].
+    sun : {"constant", "clear-sky", "series"}
+        Constant sun, pvlib clear sky at ``site``, or the ``irradiance_csv`` series [-].
+    irradiance_w_m2 : float
+        Constant-sun irradiance [W/m^2].
+    site : str, optional
+        ``"LAT,LON[,ALT]"`` for clear sky [deg], [deg], [m].
+    start : str, optional
+        First take-off, ISO-8601 (UTC if no offset) [-].
+    clear_sky_model : {"ineichen", "haurwitz", "simplified_solis"}
+        Clear-sky model [-].
+    tilt_deg, azimuth_deg : float
+        Panel tilt and azimuth [deg].
+    irradiance_csv : str or Path, optional
+        Irradiance series CSV; implies ``sun="series"`` [-].
+    panel_area_cm2 : float
+        Panel area [cm^2].
+    charge_efficiency : float
+        Fraction of the panel power stored [-].
+    gantt_png : str or Path, optional
+        Write a Gantt chart of the schedule there [-].
+    drones, cells : str, Path or pandas.DataFrame, optional
+        Catalogs [-].
+
+    Returns
+    -------
+    SimulationResult
+        Summary (the JSON keys of ``optim simulate``), schedule and the raw result [-].
+    """
+    from optim import catalog
+    from optim.api import load_catalogs
+    from optim.model import schedule
+
+    if airborne is not None and airborne < 1:
+        raise InputError("allowed: an integer >= 1", parameter="airborne", value=airborne)
+    drones, cells = load_catalogs(drones, cells)
+    try:
+        row = catalog.find_drone(drones, drone)
+    except InputError as exc:
+        raise InputError(exc.reason.split(": ", 1)[-1], parameter="drone", value=drone) from None
+    from optim.api import _cell_row
+
+    cell_row = _cell_row(cells, cell)
+    row = row.copy()
+    row["_key"] = drone
+    speed, flight_time = payload_flight(row, payload_kg, payload_model)
+    if irradiance_csv:
+        sun = "series"
+    profile = _power_profile(cell_row, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site, start=start,
+                             clear_sky_model=clear_sky_model, tilt_deg=tilt_deg, azimuth_deg=azimuth_deg,
+                             irradiance_csv=irradiance_csv, panel_area_cm2=panel_area_cm2,
+                             charge_efficiency=charge_efficiency)
+    result = schedule.simulate_chain(
+        distance_km * 1e3, speed, flight_time, float(row["battery_energy"]), profile, hops=hops,
+        airborne_limit=airborne, radio_range=None if radio_range_km is None else radio_range_km * 1e3,
+        departure_energy=departure_energy)
+    if gantt_png:
+        schedule.gantt_chart(result, gantt_png, title=(
+            f"{row['model']}, cell {cell}, D = {distance_km:g} km, K = {result.airborne_limit}: "
+            f"makespan {result.makespan_h:.2f} h (Eq. 3: {result.closed_form_tjt_h:.2f} h)"))
+    summary = {
+        "drone_id": int(row["drone_id"]), "model": str(row["model"]), "cell_id": int(cell_row["cell_id"]),
+        "distance_km": distance_km, "payload_kg": payload_kg, "hops": result.hops,
+        "flights": result.flights, "airborne_limit": result.airborne_limit,
+        "slot_spacing_km": result.slot_spacing / 1e3, "radio_range_km": result.radio_range / 1e3,
+        "sun": sun, "start": None if result.start is None else result.start.isoformat(),
+        "makespan_h": result.makespan_h, "closed_form_tjt_h": result.closed_form_tjt_h,
+        "difference_h": result.makespan_h - result.closed_form_tjt_h,
+    }
+    return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
+                            cell=cell_row)
+
+
+# ---- sweeps --------------------------------------------------------------------------------------
+
+@dataclass
+class SweepResult:
+    """What :func:`run_sweep` returns: the output folder and its manifest.
+
+    Attributes
+    ----------
+    out : pathlib.Path
+        The output folder [-].
+    manifest : dict
+        The content of ``manifest.json`` (counts, hashes, catalogs) [-].
+    """
+
+    out: Path
+    manifest: dict
+
+    def designs(self):
+        """Every design of every scenario (``designs.parquet``) [-]."""
+        import pandas as pd
+
+        return pd.read_parquet(self.out / "designs.parquet")
+
+    def pareto(self):
+        """The per-scenario Pareto fronts (``pareto.csv``) [-]."""
+        import pandas as pd
+
+        return pd.read_csv(self.out / "pareto.csv")
+
+
+def _toml_value(value, where):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v, where) for v in value) + "]"
+    raise InputError(f"got {type(value).__name__}; allowed: a number, string, bool or list", parameter=where)
+
+
+def spec_to_toml(spec):
+    """The TOML text of a sweep spec given as a dict of tables (``{"grid": {...}, "model": {...}}``) [-]."""
+    lines = []
+    for table, content in spec.items():
+        if not isinstance(content, dict):
+            raise InputError("must be a dict (a TOML table)", parameter=f"spec[{table!r}]")
+        lines.append(f"[{table}]")
+        for key, value in content.items():
+            if table == "catalogs" and key in ("drones", "cells") and isinstance(value, (str, Path)):
+                value = str(Path(value).expanduser().resolve())
+            lines.append(f"{key} = {_toml_value(value, f'spec[{table!r}][{key!r}]')}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def load_sweep_spec(spec):
+    """A validated :class:`optim.sweep.Spec` from a TOML path, a dict of tables or a Spec [-]."""
+    from optim import sweep
+
+    if isinstance(spec, (str, Path)):
+        return sweep.load_spec(spec)
+    if not isinstance(spec, dict):
+        return spec
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "spec.toml"
+        path.write_text(spec_to_toml(spec), encoding="utf-8")
+        return sweep.load_spec(path)
+
+
+def run_sweep(spec, out, *, resume=False, progress=False, engine="local", workers=None, scheduler=None):
+    """Sweep a grid of scenarios into per-scenario Pareto fronts (``optim sweep``).
+
+    Parameters
+    ----------
+    spec : str, Path, dict or optim.sweep.Spec
+        A TOML spec file, or its tables as a dict, e.g.
+        ``{"grid": {"distance_km": [50, 100]}, "model": {"objective": "tjt"}}`` [-].
+    out : str or Path
+        Output folder: new, empty, or an earlier run with ``resume=True`` [-].
+    resume : bool
+        Keep the valid chunks of an interrupted run [-].
+    progress : bool
+        Report progress on stderr [-].
+    engine : {"local", "dask"}
+        Run chunks in this process or on a Dask cluster [-].
+    workers : int, optional
+        ``engine="dask"``: worker processes of a LocalCluster [-].
+    scheduler : str, optional
+        ``engine="dask"``: address of a running scheduler [-].
+
+    Returns
+    -------
+    SweepResult
+        The folder and manifest; ``.designs()`` and ``.pareto()`` read the tables [-].
+    """
+    from optim import sweep
+
+    if engine != "dask" and (workers is not None or scheduler is not None):
+        raise InputError("allowed only with engine dask", parameter="workers")
+    if workers is not None and workers < 1:
+        raise InputError("allowed: an integer >= 1", parameter="workers", value=workers)
+    spec = load_sweep_spec(spec)
+    sweep.check_out_dir(spec, out, resume)
+    manifest = sweep.run_sweep(spec, out, resume=resume, progress=progress, engine=engine, workers=workers,
+                               scheduler=scheduler)
+    return SweepResult(out=Path(out), manifest=manifest)
+
+
+# ---- Pareto fronts and the best design per scenario ----------------------------------------------
+
+#: Objective name -> (column, sense) of the design tables.
+OBJECTIVES = {"tjt": ("tjt_h", "min"), "cost": ("cost_usd", "min"), "energy": ("e_a2g_J", "max")}
+
+
+def pareto_front(frame, objectives=None, *, by=None, keep_duplicates=True):
+    """Rows of any DataFrame on the Pareto front of the given objectives.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        One row per design [-].
+    objectives : dict of str to {"min", "max"}, optional
+        Column -> sense; ``{"tjt_h": "min", "cost_usd": "min"}`` by default [-].
+    by : str or list of str, optional
+        Columns naming a scenario: one front per group [-].
+    keep_duplicates : bool
+        Keep every row of a non-dominated objective vector [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The non-dominated rows, sorted by the objectives [-].
+    """
+    import pandas as pd
+
+    from optim.design import pareto
+
+    objectives = objectives or {"tjt_h": "min", "cost_usd": "min"}
+    missing = [c for c in objectives if c not in frame.columns]
+    if missing:
+        raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
+                         parameter="objectives")
+    if by is None:
+        return pareto.pareto_front(frame, objectives, keep_duplicates=keep_duplicates)
+    parts = [pareto.pareto_front(group, objectives, keep_duplicates=keep_duplicates)
+             for _, group in frame.groupby(by, sort=True, dropna=False)]
+    return pd.concat(parts, ignore_index=True) if parts else frame.head(0)
+
+
+def best_per_scenario(frame, by, objective="tjt"):
+    """The best feasible row per scenario of a design table.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        Designs, e.g. the concatenated ``best`` tables of several :func:`optim.run_design`
+        calls or :meth:`SweepResult.designs` [-].
+    by : str or list of str
+        Columns naming a scenario (e.g. ``"distance_km"``) [-].
+    objective : {"tjt", "cost", "energy"} or str
+        Objective name, or a column to minimise [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per scenario, in scenario order; rows with ``feasible == False`` or a missing
+        objective value are never chosen [-].
+    """
+    column, sense = OBJECTIVES.get(objective, (objective, "min"))
+    if column not in frame.columns:
+        raise InputError(f"column {column!r} not in the frame", parameter="objective", value=objective)
+    keep = frame[column].notna()
+    if "feasible" in frame.columns:
+        keep &= frame["feasible"].astype(bool)
+    rows = frame[keep].sort_values(column, ascending=(sense == "min"), kind="stable")
+    return rows.groupby(by, sort=True).head(1).sort_values(by, kind="stable").reset_index(drop=True)
+
+
+# ---- studies -------------------------------------------------------------------------------------
+
+def studies_dir():
+    """The folder of the bundled studies: ``optim/studies`` of an installed wheel, else the checkout's [-]."""
+    from importlib import resources
+
+    packaged = Path(str(resources.files("optim") / "studies"))
+    if packaged.is_dir():
+        return packaged
+    return Path(__file__).resolve().parents[1] / "studies"
+
+
+def installed_studies():
+    """True when the studies come from the installed package, not a checkout [-]."""
+    return studies_dir().parent.name == "optim"
+
+
+def study_names():
+    """Names of the bundled studies (``studies/*.py`` with a ``main``), hyphenated [-]."""
+    folder = studies_dir()
+    if not folder.is_dir():
+        return []
+    return sorted(p.stem.replace("_", "-") for p in folder.glob("*.py")
+                  if not p.name.startswith("_") and "def main(" in p.read_text(encoding="utf-8"))
+
+
+def _load_study(path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"optim_study_{path.stem}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    if not callable(getattr(module, "main", None)):
+        raise InputError(f"{path}: a study script must define main(out=None, small=False)")
+    return module
+
+
+def study_targets(name):
+    """``[(name, path)]`` of a study name, a study script path, or ``"all"`` [-]."""
+    names = study_names()
+    folder = studies_dir()
+    if name == "all":
+        return [(n, folder / f"{n.replace('-', '_')}.py") for n in names]
+    candidate = Path(name)
+    if candidate.suffix == ".py":
+        if not candidate.is_file():
+            raise InputError(f"{candidate}: no such study script")
+        return [(candidate.stem.replace("_", "-"), candidate)]
+    key = str(name).replace("_", "-")
+    if key in names:
+        return [(key, folder / f"{key.replace('-', '_')}.py")]
+    raise InputError(f"study '{name}': unknown; allowed: {', '.join(names + ['all'])} or a path to a .py file")
+
+
+def run_study(name, out=None, *, small=False, on_done=None):
+    """Run one bundled study, a study script, or all of them.
+
+    Parameters
+    ----------
+    name : str or Path
+        Study name (:func:`study_names`), path of a script defining ``main(out, small)``, or ``"all"`` [-].
+    out : str or Path, optional
+        Output folder (with ``"all"``: one sub-folder per study). By default each study's own
+        ``studies/output/NAME``; for an installed package ``./studies/output/NAME`` under the
+        working directory, never inside the installation [-].
+    small : bool
+        Run at a small size (seconds) [-].
+    on_done : callable, optional
+        Called with ``(name, folder)`` as each study ends [-].
+
+    Returns
+    -------
+    list of tuple
+        ``(name, output folder)`` per study run [-].
+    """
+    targets = study_targets(name)
+    done = []
+    for study, path in targets:
+        folder = None
+        if out is not None:
+            folder = Path(out) / study if name == "all" else Path(out)
+        elif path.parent == studies_dir() and installed_studies():
+            folder = Path.cwd() / "studies" / "output" / study.replace("-", "_")
+        done.append((study, _load_study(path).main(out=folder, small=small)))
+        if on_done is not None:
+            on_done(*done[-1])
+    return done
