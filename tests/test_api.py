@@ -1,0 +1,237 @@
+"""The public Python API: its names, its units and defaults, its errors, and the README example."""
+
+import json
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import optim
+from optim.errors import InputError
+
+#: The public names, frozen: a change here is a change of the API (update the README with it).
+PUBLIC = (
+    "load_drones", "load_cells", "load_catalogs",
+    "rank_drones", "select_drone",
+    "optimise_battery",
+    "run_design", "DesignResult", "hover_endurance",
+    "simulate_chain", "SimulationResult",
+    "run_sweep", "SweepResult", "pareto_front", "best_per_scenario",
+    "run_study", "study_names",
+    "DEFAULTS",
+    "OptimError", "InputError",
+    "__version__",
+)
+
+
+def test_all_is_the_frozen_list_and_every_name_resolves():
+    assert optim.__all__ == PUBLIC
+    for name in PUBLIC:
+        assert getattr(optim, name) is not None
+    with pytest.raises(AttributeError, match="no attribute 'design_chain'"):
+        optim.design_chain  # noqa: B018
+
+
+def test_facade_names_do_not_clash_with_the_sub_packages():
+    import optim.design.search  # noqa: F401  (binds optim.design to the sub-package)
+    import optim.sweep  # noqa: F401
+
+    assert callable(optim.run_design) and callable(optim.run_sweep)
+    assert not set(PUBLIC) & {"design", "sweep", "model", "cli", "api"}
+
+
+def test_import_optim_is_light_and_help_lists_the_api():
+    code = ("import sys, pydoc, optim; heavy = {'numpy', 'pandas', 'scipy', 'cvxpy', 'casadi', 'matplotlib', "
+            "'pvlib', 'dask'}; print(sorted(heavy & set(sys.modules)))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+    text = subprocess.run([sys.executable, "-c", "import pydoc, optim; print(pydoc.plain(pydoc.render_doc(optim)))"],
+                          capture_output=True, text=True, check=True).stdout
+    listed = set(re.findall(r"^    (\w+)\(", text, re.M))
+    assert {"rank_drones", "run_design", "optimise_battery", "simulate_chain", "run_sweep", "pareto_front",
+            "best_per_scenario", "load_catalogs"} <= listed
+
+
+def test_rank_reproduces_table3_of_the_selection_paper(published):
+    """Table 3 of [1]: D = 100 km, cell 25, hop rule floor(D/s)+1; printed to 0.01 h (tolerance 0.005 h)."""
+    table = optim.rank_drones(distance_km=100, cell=25, hops="paper")
+    printed = published[(published["table"] == "3") & (published["quantity"] == "tjt_h")]
+    ours = table.set_index("drone")["tjt_h"]
+    assert len(printed) == 39
+    diff = (ours.loc[printed["drone"]].to_numpy() - printed["value"].astype(float).to_numpy())
+    assert np.abs(diff).max() < 0.005
+    assert table.attrs["cell"] == 25
+
+
+def test_keywords_carry_their_units(drones, cells):
+    """distance_km=42, max_tjt_h=48, payload_kg=0.15 mean 42 km, 48 h, 0.15 kg: same as the SI scenario."""
+    from optim.design import search
+
+    api = optim.run_design(distance_km=42, max_tjt_h=48, payload_kg=0.15, top=5).best
+    si = search.evaluate(drones, cells, search.Scenario(distance=42e3, max_tjt=48 * 3600.0, payload=0.15,
+                                                        objective="tjt")).best.head(5)
+    assert len(api) == 5
+    pd.testing.assert_frame_equal(api.reset_index(drop=True), si.reset_index(drop=True))
+    assert (api["tjt_h"] <= 48).all()
+
+
+def test_defaults_are_the_command_lines(cli):
+    """No keyword: the CLI's defaults (objective tjt, D = 100 km, top 10); same rows as ``optim design``."""
+    status, out, _ = cli("design", "--format", "json")
+    assert status == 0
+    cli_rows = json.loads(out)
+    best = optim.run_design().best
+    assert len(best) == len(cli_rows) == optim.DEFAULTS["top"] == 10
+    assert list(best.columns) == list(cli_rows[0])
+    assert best["tjt_h"].is_monotonic_increasing  # ranked by TJT, not by energy
+    assert best["drone"].tolist() == [r["drone"] for r in cli_rows]
+
+
+def test_battery_columns_match_the_cli_json(cli):
+    status, out, _ = cli("battery", "--format", "json")
+    frame = optim.optimise_battery()
+    assert status == 0 and list(frame.columns) == list(json.loads(out)[0])
+    assert frame["height_m"].tolist() == [100.0, 300.0, 500.0]
+    # a larger specific energy allows a larger optimum battery ([2], Eq. 14: m_b* grows with rho)
+    bigger = optimise_battery_at(200.0)
+    assert (bigger["battery_mass_kg"].to_numpy() > frame["battery_mass_kg"].to_numpy()).all()
+
+
+def optimise_battery_at(energy_density_wh_kg):
+    return optim.optimise_battery(energy_density_wh_kg=energy_density_wh_kg, max_battery_mass_kg=100.0)
+
+
+@pytest.mark.parametrize("kwargs, parameter, flag", [
+    ({"accel_m_s2": 12.0}, "accel_m_s2", "--accel"),
+    ({"dc_efficiency": 1.5}, "dc_efficiency", "--dc-efficiency"),
+    ({"height_m": [1.0]}, "height_m", "--height"),
+    ({"airframe_mass_kg": float("nan")}, "airframe_mass_kg", "--airframe-mass"),
+])
+def test_errors_name_the_keyword_and_the_cli_its_flag(kwargs, parameter, flag):
+    from optim.cli._errors import describe
+
+    with pytest.raises(InputError) as info:
+        optim.optimise_battery(**kwargs)
+    assert info.value.parameter == parameter
+    assert str(info.value).startswith(parameter + ": ")
+    assert describe(info.value).startswith(flag + ": ")
+
+
+def test_flag_mapping_and_the_one_argument_form():
+    from optim.cli._errors import describe, flag_for
+
+    assert flag_for("max_tjt") == "--max-tjt" and flag_for("distance") == "--distance"
+    assert flag_for("max_tjt_h") == "--max-tjt" and flag_for("payload_kg") == "--payload"
+    assert flag_for("radio frequency [Hz]") == "radio frequency [Hz]"
+    plain = InputError("d.csv:4: speed_kmh: empty")
+    assert plain.parameter is None and str(plain) == describe(plain) == "d.csv:4: speed_kmh: empty"
+    valued = InputError("above the lift limit", parameter="payload_kg", value="0.5")
+    assert str(valued) == "payload_kg 0.5: above the lift limit"
+    assert describe(valued) == "--payload 0.5: above the lift limit"
+
+
+def test_unknown_cell_and_drone_name_the_keyword():
+    with pytest.raises(InputError) as info:
+        optim.rank_drones(cell=999)
+    assert info.value.parameter == "cell" and "allowed: 1-25" in str(info.value)
+    with pytest.raises(InputError) as info:
+        optim.simulate_chain(drone=9999, cell=25, distance_km=10)
+    assert info.value.parameter == "drone"
+
+
+def test_simulator_matches_eq3_of_the_ranking():
+    """Constant sun, no airborne limit: the makespan of Fig. 2 equals Eq. 3, as the ranking computes it."""
+    sim = optim.simulate_chain(drone=3, cell=25, distance_km=10, airborne=1000)
+    ranked = optim.rank_drones(distance_km=10, cell=25).set_index("drone_id")
+    assert sim.summary["makespan_h"] == pytest.approx(sim.summary["closed_form_tjt_h"], rel=1e-9)
+    assert sim.summary["closed_form_tjt_h"] == pytest.approx(ranked.loc[3, "tjt_h"], rel=1e-9)
+    assert len(sim.schedule) > 0
+
+
+def test_simulator_payload_checks(tmp_path):
+    """The checks that lived in ``optim simulate``: a payload needs a mass, within lift and take-off limits."""
+    path = tmp_path / "d.csv"
+    path.write_text("# catalog: drones\n# version: 1\n"
+                    "drone_id,model,battery_capacity_mAh,battery_voltage_V,flight_time_min,speed_kmh,mass_kg,"
+                    "price_usd,max_takeoff_mass_kg,max_payload_kg,source\n"
+                    "1,Lifter,3000,11.1,20,50,1.0,300,1.3,0.4,test\n"
+                    "2,Massless,3000,11.1,20,50,,300,,,test\n", encoding="utf-8")
+    kw = {"cell": 25, "distance_km": 10, "drones": path}
+    with pytest.raises(InputError, match="above the lift limit") as info:
+        optim.simulate_chain(drone=1, payload_kg=0.5, **kw)
+    assert info.value.parameter == "payload_kg" and str(info.value).startswith("payload_kg 0.5: ")
+    with pytest.raises(InputError, match="take-off mass limit"):
+        optim.simulate_chain(drone=1, payload_kg=0.35, **kw)
+    with pytest.raises(InputError, match="no mass in the catalog"):
+        optim.simulate_chain(drone=2, payload_kg=0.1, **kw)
+    light = optim.simulate_chain(drone=1, payload_kg=0.2, airborne=1000, **kw).summary
+    empty = optim.simulate_chain(drone=1, airborne=1000, **kw).summary
+    assert light["closed_form_tjt_h"] > empty["closed_form_tjt_h"]  # Eq. 9: a payload shortens the range
+
+
+def test_pareto_front_of_any_frame_against_brute_force():
+    rng = np.random.default_rng(7)
+    frame = pd.DataFrame({"a": rng.random(300), "b": rng.random(300), "g": rng.integers(0, 3, 300)})
+    front = optim.pareto_front(frame, {"a": "min", "b": "max"})
+
+    def dominated(i, rows):
+        return ((rows["a"] <= rows.at[i, "a"]) & (rows["b"] >= rows.at[i, "b"])
+                & ((rows["a"] < rows.at[i, "a"]) | (rows["b"] > rows.at[i, "b"]))).any()
+
+    brute = sorted(i for i in frame.index if not dominated(i, frame))
+    assert sorted(frame.reset_index().merge(front, on=["a", "b", "g"])["index"]) == brute
+    grouped = optim.pareto_front(frame, {"a": "min", "b": "max"}, by="g")
+    for g, rows in frame.groupby("g"):
+        expect = {i for i in rows.index if not dominated(i, rows)}
+        assert len(grouped[grouped["g"] == g]) == len(expect)
+    with pytest.raises(InputError, match="'tjt_h' not in the frame"):
+        optim.pareto_front(frame)
+
+
+def test_best_per_scenario_against_groupby():
+    frame = pd.DataFrame({"distance_km": [10, 10, 20, 20, 20], "tjt_h": [3.0, 1.0, 5.0, 4.0, np.nan],
+                          "e_a2g_J": [1.0, 2.0, 9.0, 3.0, 99.0], "feasible": [True, True, True, False, True]})
+    best = optim.best_per_scenario(frame, "distance_km")
+    assert best["tjt_h"].tolist() == [1.0, 5.0]  # the infeasible 4.0 and the unknown TJT are never chosen
+    energy = optim.best_per_scenario(frame, "distance_km", objective="energy")
+    assert energy["e_a2g_J"].tolist() == [2.0, 99.0]
+
+
+SPEC = {"grid": {"distance_km": [50]}, "model": {"objective": "tjt"}, "catalogs": {"drone_ids": [3, 6],
+                                                                                  "cell_ids": [25]}}
+
+
+def test_sweep_from_a_dict_equals_the_sweep_from_its_file(tmp_path):
+    from optim.api_run import spec_to_toml
+
+    (tmp_path / "s.toml").write_text(spec_to_toml(SPEC), encoding="utf-8")
+    a = optim.run_sweep(SPEC, tmp_path / "a")
+    b = optim.run_sweep(tmp_path / "s.toml", tmp_path / "b")
+    assert a.manifest["counts"] == b.manifest["counts"] and a.manifest["counts"]["scenarios"] == 1
+    pd.testing.assert_frame_equal(a.pareto(), b.pareto())
+    pd.testing.assert_frame_equal(a.designs(), b.designs())
+    with pytest.raises(InputError, match=r"\[grid\] distance_km: got -5"):
+        optim.run_sweep({"grid": {"distance_km": [-5]}}, tmp_path / "c")
+    assert not (tmp_path / "c").exists()
+
+
+def test_run_design_reports_why_nothing_is_feasible():
+    result = optim.run_design(distance_km=100, max_tjt_h=1)
+    assert len(result.best) == 0 and result.infeasible
+
+
+def _readme_example(root):
+    text = (root / "README.md").read_text(encoding="utf-8")
+    section = text.split("## Python API", 1)[1]
+    return re.search(r"```python\n(.*?)```", section, re.S).group(1)
+
+
+def test_readme_python_api_example_runs_as_written(root, tmp_path):
+    code = _readme_example(root)
+    assert "import optim" in code
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip()
