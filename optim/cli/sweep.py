@@ -28,18 +28,16 @@ def register(sub):
 
 
 def run(args):
-    from optim import sweep
+    import optim
     from optim.errors import InputError
 
     if args.engine != "dask" and (args.workers is not None or args.scheduler is not None):
         raise InputError("--workers/--scheduler: allowed only with --engine dask")
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers {args.workers}: allowed: an integer >= 1")
-    spec = sweep.load_spec(args.spec)
-    sweep.check_out_dir(spec, args.out, args.resume)
-    manifest = sweep.run_sweep(spec, args.out, resume=args.resume, progress=not args.quiet, engine=args.engine,
-                               workers=args.workers, scheduler=args.scheduler)
-    counts = manifest["counts"]
+    result = optim.run_sweep(args.spec, args.out, resume=args.resume, progress=not args.quiet, engine=args.engine,
+                             workers=args.workers, scheduler=args.scheduler)
+    counts = result.manifest["counts"]
     if not args.quiet:
         print(f"{counts['scenarios']} scenarios, {counts['designs_rows']} design rows, "
               f"{counts['pareto_rows']['tjt-cost']} tjt-cost front rows: wrote {args.out}")
