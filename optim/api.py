@@ -422,7 +422,64 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
                     battery_cost_usd_per_wh=0.0, sun="constant", site=None, start=None, charge_efficiency=1.0,
                     radio_range_km=None, radio=None, relay="ground", antenna_height_m=DEFAULTS["antenna_height_m"],
                     hover_height_m=DEFAULTS["hover_height_m"]):
-    """The SI :class:`optim.design.search.Scenario` of the keywords of :func:`run_design` [-]."""
+    """The SI :class:`optim.design.search.Scenario` of the keywords of :func:`run_design`.
+
+    Parameters
+    ----------
+    distance_km : float
+        Chain length D [km].
+    payload_kg : float
+        Payload per node [kg].
+    max_tjt_h : float, optional
+        Time limit on the TJT [h].
+    budget_usd : float, optional
+        Limit on the chain cost [USD].
+    min_energy_kj : float
+        Least energy left for communication per node [kJ].
+    objective : {"tjt", "cost", "energy"}
+        Minimise TJT (default, as the CLI) or cost, or maximise E_A2G [-].
+    resize_battery : tuple of float, optional
+        (LO, HI) battery mass range as fractions of the stock battery [-].
+    max_hops : int, optional
+        Upper bound on the number of drones [-].
+    panel_area_cm2 : float or sequence of float
+        Panel areas to try [cm^2].
+    panel_tiles : sequence of int, optional
+        Alternatively: numbers of cells per panel [-].
+    exponent : {1.0, 1.5}
+        Mass exponent of the datasheet power model (Eq. 8 of [1], or momentum theory) [-].
+    profile : {"chain-hop", "round-trip"}
+        Mission profile [-].
+    height_m : float
+        Climb height [m].
+    reserve : float
+        Battery reserve fraction [-].
+    charging_cost_usd : float
+        Charging system per node [USD].
+    battery_cost_usd_per_wh : float
+        Battery cost [USD/Wh].
+    sun : {"constant", "clear-sky"}
+        The paper's endless sunshine, or the clear-sky sun of ``site`` from ``start`` [-].
+    site : str or tuple, optional
+        ``"LAT,LON[,ALT]"`` or (lat, lon, alt) [deg], [deg], [m].
+    start : str or datetime, optional
+        Departure of the first drone, ISO-8601 (UTC if no zone) [-].
+    charge_efficiency : float
+        Fraction of the panel power stored [-].
+    radio_range_km : float, optional
+        Longest hop the radio closes [km].
+    radio : str, optional
+        Bound the hop by this radio module's link budget (``"default"``) [-].
+    relay : {"ground", "hover"}
+        With ``radio``: relays landed or hovering at ``hover_height_m`` [-].
+    antenna_height_m, hover_height_m : float
+        Antenna height of a landed node, height of a hovering relay [m].
+
+    Returns
+    -------
+    optim.design.search.Scenario
+        The scenario in SI units [-].
+    """
     from optim.design import search
 
     if radio_range_km is not None and radio:
@@ -538,7 +595,7 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     return out
 
 
-from optim.api_run import (  # noqa: E402  (the second half of the API, same light imports)
+from optim.api_run import (  # noqa: E402, F401  (the second half of the API, re-exported; light imports)
     SimulationResult, SweepResult, best_per_scenario, pareto_front, run_study, run_sweep, simulate_chain,
     study_names,
 )
