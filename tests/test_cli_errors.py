@@ -1,0 +1,19 @@
+"""The command line names its flag where the library names its parameter: ``optim CMD: error: FLAG: reason``."""
+
+import pytest
+
+
+@pytest.mark.parametrize("argv, line", [
+    (["battery", "--speed", "0"], "optim battery: error: --speed: got 0, allowed: > 0"),
+    (["battery", "--max-battery-mass", "-1"], "optim battery: error: --max-battery-mass: got -1, allowed: > 0"),
+    (["rank", "--fade-margin-db", "3"], "optim rank: error: --fade-margin-db: applies to the link budget only"),
+    (["rank", "--relay", "ground", "--hover-height", "50"], "optim rank: error: --hover-height: applies to the link"),
+    (["design", "--site", "52,21"], "optim design: error: --site: only with sun clear-sky"),
+    (["design", "--sun", "clear-sky", "--site", "52,21"], "optim design: error: --start: sun clear-sky needs"),
+    (["simulate", "--drone", "3", "--cell", "25", "--distance", "5", "--airborne", "0"],
+     "optim simulate: error: --airborne 0: allowed: an integer >= 1"),
+])
+def test_parameter_errors_are_reported_under_the_flag(cli, argv, line):
+    status, out, err = cli(*argv)
+    assert status == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith(line), err
