@@ -128,7 +128,8 @@ def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_
             budget_only["hover_height_m"] = hover_height_m
         given = [name for name, value in budget_only.items() if value is not None]
         if given:
-            raise InputError("applies to the link budget only: give a radio module or 'default'", parameter=given[0])
+            raise InputError("applies to the link budget: add {radio} MODULE|default", parameter=given[0],
+                             refs=("radio",))
         return {"max_hop_length": hop, "relay": relay, "hover_height": hover}
     from optim.model import link
 
@@ -401,11 +402,11 @@ class DesignResult:
 def _site(sun, site, start):
     if sun == "constant":
         if site is not None or start is not None:
-            raise InputError("only with sun clear-sky", parameter="site")
+            raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
         return None, None
     if site is None or start is None:
-        raise InputError("sun clear-sky needs a site LAT,LON[,ALT] and a start ISO-DATETIME",
-                         parameter="site" if site is None else "start")
+        raise InputError("{sun} clear-sky needs {site} LAT,LON[,ALT] and {start} ISO-DATETIME",
+                         parameter="site" if site is None else "start", refs=("sun", "site", "start"))
     from optim.model.solar import parse_site, parse_time
 
     if isinstance(site, str):
@@ -483,7 +484,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     from optim.design import search
 
     if radio_range_km is not None and radio:
-        raise InputError("and radio: give one of them", parameter="radio_range_km")
+        raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
     radio_range = None if radio_range_km is None else radio_range_km * 1e3
     if radio:
         from optim.model import link
@@ -493,7 +494,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
     return search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
-        min_e_a2g=min_energy_kj * 1e3, objective=objective, resize=None if resize_battery is None else tuple(resize_battery),
+        min_e_a2g=min_energy_kj * 1e3, objective=objective,
+        resize=None if resize_battery is None else tuple(resize_battery),
         max_hops=max_hops, panel_areas=tuple(a * 1e-4 for a in areas),
         panel_tiles=None if panel_tiles is None else tuple(panel_tiles), exponent=exponent, profile=profile,
         height=height_m, reserve=reserve, charging_system_cost=charging_cost_usd,

@@ -48,17 +48,18 @@ def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, 
     area = panel_area_cm2 * 1e-4
     if sun == "constant":
         if site is not None or start is not None:
-            raise InputError("only with sun clear-sky", parameter="site")
+            raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
         irradiance = solar.ConstantIrradiance(irradiance_w_m2)
     elif sun == "clear-sky":
         if site is None or start is None:
-            raise InputError("sun clear-sky needs a site LAT,LON[,ALT] and a start ISO-DATETIME",
-                             parameter="site" if site is None else "start")
+            raise InputError("{sun} clear-sky needs {site} LAT,LON[,ALT] and {start} ISO-DATETIME",
+                             parameter="site" if site is None else "start", refs=("sun", "site", "start"))
         where = solar.parse_site(site, model=clear_sky_model, tilt=tilt_deg, azimuth=azimuth_deg)
         irradiance = solar.ClearSkyIrradiance(where, solar.parse_time(start))
     else:
         if not irradiance_csv:
-            raise InputError("needs an irradiance CSV file (irradiance_csv)", parameter="sun", value="series")
+            raise InputError("needs {irradiance_csv} PATH", parameter="sun", value="series",
+                             refs=("irradiance_csv",))
         irradiance = solar.read_irradiance_csv(irradiance_csv, start=solar.parse_time(start) if start else None)
     return solar.PowerProfile(irradiance, float(cell["power_per_area"]), area, charge_efficiency)
 
@@ -310,7 +311,7 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
     from optim import sweep
 
     if engine != "dask" and (workers is not None or scheduler is not None):
-        raise InputError("allowed only with engine dask", parameter="workers")
+        raise InputError("allowed only with {engine} dask", parameter="workers", refs=("engine",))
     if workers is not None and workers < 1:
         raise InputError("allowed: an integer >= 1", parameter="workers", value=workers)
     spec = load_sweep_spec(spec)

@@ -18,12 +18,15 @@ class InputError(OptimError, ValueError):
     Parameters
     ----------
     reason : str
-        What is wrong and what is allowed [-].
+        What is wrong and what is allowed [-]. With ``refs``, a template naming other
+        parameters as ``{name}`` (``"add {radio} MODULE|default"``).
     parameter : str, optional
         Name of the offending parameter (a keyword of :mod:`optim.api` or a field of a model
         or design object, e.g. ``"max_tjt_h"``) [-].
     value : object, optional
         The offending value, shown after the parameter (``payload_kg 0.5: ...``) [-].
+    refs : tuple of str, optional
+        Other parameters the reason names; the command line shows them as its flags [-].
 
     Examples
     --------
@@ -31,18 +34,27 @@ class InputError(OptimError, ValueError):
     'distance_km: got -1, allowed: > 0'
     >>> str(InputError("catalogs/d.csv:4: speed_kmh: empty"))
     'catalogs/d.csv:4: speed_kmh: empty'
+    >>> str(InputError("applies to the link budget: add {radio}", parameter="antenna_height_m", refs=("radio",)))
+    'antenna_height_m: applies to the link budget: add radio'
     """
 
-    def __init__(self, reason, *, parameter=None, value=None):
-        self.reason, self.parameter, self.value = str(reason), parameter, value
+    def __init__(self, reason, *, parameter=None, value=None, refs=()):
+        self.template, self.parameter, self.value, self.refs = str(reason), parameter, value, tuple(refs)
+        self.reason = self.template.format(**{r: r for r in self.refs}) if self.refs else self.template
         super().__init__(self.render(parameter))
 
-    def render(self, name):
-        """The message with ``name`` standing for the parameter (the CLI passes its flag) [-]."""
+    def render(self, name, name_of=None):
+        """The message with ``name`` standing for the parameter and ``name_of(ref)`` for each ref [-].
+
+        The command line passes its flag and its parameter-to-flag mapping.
+        """
+        reason = self.reason
+        if self.refs and name_of is not None:
+            reason = self.template.format(**{r: name_of(r) for r in self.refs})
         if name is None:
-            return self.reason
+            return reason
         head = name if self.value is None else f"{name} {self.value}"
-        return f"{head}: {self.reason}"
+        return f"{head}: {reason}"
 
 
 def check_positive(name, value, *, allow_zero=False):

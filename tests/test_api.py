@@ -131,6 +131,9 @@ def test_flag_mapping_and_the_one_argument_form():
     valued = InputError("above the lift limit", parameter="payload_kg", value="0.5")
     assert str(valued) == "payload_kg 0.5: above the lift limit"
     assert describe(valued) == "--payload 0.5: above the lift limit"
+    ref = InputError("applies to the link budget: add {radio} MODULE", parameter="antenna_height_m", refs=("radio",))
+    assert str(ref) == "antenna_height_m: applies to the link budget: add radio MODULE"
+    assert describe(ref) == "--antenna-height: applies to the link budget: add --radio MODULE"
 
 
 def test_unknown_cell_and_drone_name_the_keyword():

@@ -6,10 +6,14 @@ import pytest
 @pytest.mark.parametrize("argv, line", [
     (["battery", "--speed", "0"], "optim battery: error: --speed: got 0, allowed: > 0"),
     (["battery", "--max-battery-mass", "-1"], "optim battery: error: --max-battery-mass: got -1, allowed: > 0"),
-    (["rank", "--fade-margin-db", "3"], "optim rank: error: --fade-margin-db: applies to the link budget only"),
+    (["rank", "--fade-margin-db", "3"],
+     "optim rank: error: --fade-margin-db: applies to the link budget: add --radio MODULE|default"),
     (["rank", "--relay", "ground", "--hover-height", "50"], "optim rank: error: --hover-height: applies to the link"),
-    (["design", "--site", "52,21"], "optim design: error: --site: only with sun clear-sky"),
-    (["design", "--sun", "clear-sky", "--site", "52,21"], "optim design: error: --start: sun clear-sky needs"),
+    (["design", "--site", "52,21"], "optim design: error: --site: only with --sun clear-sky"),
+    (["design", "--sun", "clear-sky", "--site", "52,21"],
+     "optim design: error: --start: --sun clear-sky needs --site LAT,LON[,ALT] and --start ISO-DATETIME"),
+    (["design", "--radio", "default", "--radio-range-km", "5"],
+     "optim design: error: --radio-range-km: and --radio: give one of them"),
     (["simulate", "--drone", "3", "--cell", "25", "--distance", "5", "--airborne", "0"],
      "optim simulate: error: --airborne 0: allowed: an integer >= 1"),
 ])

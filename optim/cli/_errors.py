@@ -44,7 +44,7 @@ def flag_for(parameter):
 
 def describe(exc):
     """The message of an :class:`optim.errors.OptimError` with its parameter shown as a flag [-]."""
-    parameter = getattr(exc, "parameter", None)
-    if parameter is None:
+    if not hasattr(exc, "render"):
         return str(exc)
-    return exc.render(flag_for(parameter))
+    parameter = exc.parameter
+    return exc.render(None if parameter is None else flag_for(parameter), flag_for)
