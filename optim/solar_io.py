@@ -35,9 +35,9 @@ def parse_time(text, name="start"):
     try:
         stamp = pd.Timestamp(text)
     except (ValueError, TypeError) as exc:
-        raise InputError(f"{name} '{text}': not an ISO-8601 date-time ({exc})".splitlines()[0]) from None
+        raise InputError(f"'{text}': not an ISO-8601 date-time ({exc})".splitlines()[0], parameter=name) from None
     if stamp is pd.NaT or (isinstance(stamp, float) and math.isnan(stamp)):
-        raise InputError(f"{name} '{text}': not an ISO-8601 date-time")
+        raise InputError(f"'{text}': not an ISO-8601 date-time", parameter=name)
     return stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
 
 
@@ -62,15 +62,15 @@ def parse_site(text, name="site", **kwargs):
 
     parts = [p.strip() for p in str(text).split(",")]
     if len(parts) not in (2, 3):
-        raise InputError(f"{name} '{text}': allowed: LAT,LON or LAT,LON,ALT (degrees, metres)")
+        raise InputError(f"'{text}': allowed: LAT,LON or LAT,LON,ALT (degrees, metres)", parameter=name)
     try:
         values = [float(p) for p in parts]
     except ValueError:
-        raise InputError(f"{name} '{text}': allowed: LAT,LON or LAT,LON,ALT (numbers)") from None
+        raise InputError(f"'{text}': allowed: LAT,LON or LAT,LON,ALT (numbers)", parameter=name) from None
     try:
         return Site(*values, **kwargs)
     except InputError as exc:
-        raise InputError(f"{name} '{text}': {exc}") from None
+        raise InputError(f"'{text}': {exc}", parameter=name) from None
 
 
 def read_irradiance_csv(path, start=None):
