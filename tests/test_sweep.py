@@ -118,15 +118,15 @@ def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
             raise KeyboardInterrupt
         return original(s, index)
 
-    monkeypatch.setattr(sweep, "run_chunk", dying)
+    monkeypatch.setattr(sweep.engines, "run_chunk", dying)
     with pytest.raises(KeyboardInterrupt):
         sweep.run_sweep(spec, target, progress=False, figures=False)
     assert json.loads((target / "manifest.json").read_text())["status"] == "running"
     assert not (target / "pareto.csv").exists()
     assert not (target / "chunks" / "chunk-00002.parquet").exists()
-    with pytest.raises(InputError, match="--resume"):
+    with pytest.raises(InputError, match="resume it"):
         sweep.run_sweep(spec, target, progress=False)
-    monkeypatch.setattr(sweep, "run_chunk", original)
+    monkeypatch.setattr(sweep.engines, "run_chunk", original)
     manifest = sweep.run_sweep(spec, target, resume=True, progress=False, figures=False)
     assert manifest["counts"]["chunks_kept"] == 2
     assert (target / "pareto.csv").read_bytes() == (out / "pareto.csv").read_bytes()

@@ -27,7 +27,43 @@ def register(sub):
     p.set_defaults(run=run)
 
 
+#: What to do about an output folder that cannot take the sweep, in flags.
+_REMEDIES = {"other": "use another --out", "other-or-empty": "use another --out or empty it",
+             "resume-or-other": "use --resume or another --out"}
+
+
+class _Bar:
+    """A progress bar on a terminal, redrawn in place after every chunk."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def __call__(self, p):
+        from optim.sweep.progress import describe
+
+        if p.final:
+            self.stream.write("\n" + describe(p) + "\n")
+        else:
+            width = 30
+            filled = int(width * p.chunks_done / max(p.chunks_total, 1))
+            self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {describe(p)}\x1b[K")
+        self.stream.flush()
+
+
+def progress_for(stream, quiet):
+    """The sweep's progress reporter: none when quiet, a bar on a terminal, else a line every 5 s."""
+    from optim.sweep.progress import Lines
+
+    if quiet:
+        return None
+    if hasattr(stream, "isatty") and stream.isatty():
+        return _Bar(stream)
+    return Lines(stream, every_s=5.0)
+
+
 def run(args):
+    import sys
+
     from optim import sweep
     from optim.errors import InputError
 
@@ -36,9 +72,13 @@ def run(args):
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers {args.workers}: allowed: an integer >= 1")
     spec = sweep.load_spec(args.spec)
-    sweep.check_out_dir(spec, args.out, args.resume)
-    manifest = sweep.run_sweep(spec, args.out, resume=args.resume, progress=not args.quiet, engine=args.engine,
-                               workers=args.workers, scheduler=args.scheduler)
+    try:
+        sweep.check_out_dir(spec, args.out, args.resume)
+    except sweep.OutDirError as exc:
+        remedy = "" if exc.remedy is None else f"; {_REMEDIES[exc.remedy]}"
+        raise InputError(f"{exc.problem}{remedy}") from None
+    manifest = sweep.run_sweep(spec, args.out, resume=args.resume, progress=progress_for(sys.stderr, args.quiet),
+                               engine=args.engine, workers=args.workers, scheduler=args.scheduler)
     counts = manifest["counts"]
     if not args.quiet:
         print(f"{counts['scenarios']} scenarios, {counts['designs_rows']} design rows, "

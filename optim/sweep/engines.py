@@ -1,0 +1,300 @@
+"""Sweep engines: run the chunks in this process or on a Dask cluster, and write the outputs.
+
+:func:`chunk_task` (compute one chunk and write its two files) is the unit of work of every
+engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
+is computed (the chunk files are written for a later resume, never read back); the dask engine
+runs chunk tasks on the workers, reduces their fronts pairwise on the cluster and assembles
+designs.parquet from the chunk files. Both write the same bytes.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from optim.sweep import store
+from optim.sweep.kernels import SCENARIO_STATUSES, kernel_of, run_chunk
+from optim.sweep.progress import Meter
+from optim.sweep.spec import MANIFEST_FORMAT, catalogs
+
+#: Sweep engines of :func:`run_sweep`.
+ENGINES = ("local", "dask")
+
+
+def chunk_task(spec, out_dir, index):
+    """Compute one chunk and write its two files (the unit of work of every engine).
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    out_dir : str or Path
+        Output folder of the sweep (shared by every worker) [-].
+    index : int
+        Chunk number [-].
+
+    Returns
+    -------
+    tuple
+        (index, the chunk's designs as a pyarrow.Table, its local front as a pandas.DataFrame) [-].
+    """
+    kernel = kernel_of(spec)
+    designs, front = run_chunk(spec, index)
+    designs = kernel.designs_table(designs)
+    designs_path, front_path = store.chunk_paths(out_dir, index)
+    store.write_chunk_file(front_path, kernel.front_table(front), spec, index)
+    store.write_chunk_file(designs_path, designs, spec, index)
+    return index, designs, front
+
+
+def _remote_chunk(spec, out_dir, index):
+    """:func:`chunk_task` on a worker: (index, rows, front); the designs stay in their file."""
+    index, designs, front = chunk_task(spec, out_dir, index)
+    return index, designs.num_rows, front
+
+
+def _dask_client(workers, scheduler, stack):
+    """A dask.distributed Client: a quiet LocalCluster of ``workers`` processes, or ``scheduler``."""
+    import logging
+    import os
+
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        return stack.enter_context(Client(scheduler, timeout="30s"))
+    cluster = stack.enter_context(LocalCluster(
+        n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
+        silence_logs=logging.ERROR))
+    return stack.enter_context(Client(cluster))
+
+
+def _merge_pair(spec, *fronts):
+    return kernel_of(spec).merge(list(fronts))
+
+
+def _front_of(result):
+    return result[2]
+
+
+def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
+    """Chunks as tasks on a Dask cluster; their fronts reduced pairwise on the cluster.
+
+    Returns the merged front of the computed chunks (None when ``todo`` is empty).
+    """
+    import contextlib
+
+    if not todo:
+        return None
+    with contextlib.ExitStack() as stack:
+        from dask.distributed import as_completed
+
+        client = _dask_client(workers, scheduler, stack)
+        futures = [client.submit(_remote_chunk, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
+                                 pure=False) for index in todo]
+        for future in as_completed(futures):
+            index, rows, _ = future.result()
+            on_done(index, rows)
+        level = [client.submit(_front_of, future, pure=False) for future in futures]
+        while len(level) > 1:  # a deterministic pairwise tree in chunk order
+            level = [client.submit(_merge_pair, spec, *level[k:k + 2], pure=False) if k + 1 < len(level)
+                     else level[k] for k in range(0, len(level), 2)]
+        return level[0].result() if level else None
+
+
+def _kept_chunks(spec, out, resume):
+    """Chunk index -> rows of the chunks an earlier run left complete (footers only) [-]."""
+    kept = {}
+    if not resume:
+        return kept
+    for index in range(spec.n_chunks):
+        designs_path, front_path = store.chunk_paths(out, index)
+        if store.chunk_rows(front_path, spec, index) is not None:
+            rows = store.chunk_rows(designs_path, spec, index)
+            if rows is not None:
+                kept[index] = rows
+    return kept
+
+
+def _read_kept(spec, out, index):
+    """(designs table, front frame) of a kept chunk, or None when a file went bad since [-]."""
+    designs_path, front_path = store.chunk_paths(out, index)
+    designs = store.read_chunk_table(designs_path, spec, index)
+    front = store.read_chunk_table(front_path, spec, index)
+    if designs is None or front is None:
+        return None
+    return designs, store.front_frame(front)
+
+
+def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
+    """Every chunk in order, streamed into the writers; returns chunk index -> (rows, kept) [-]."""
+    chunks = {}
+    for index in range(spec.n_chunks):
+        reused = _read_kept(spec, out, index) if index in kept else None
+        if reused is None:
+            _, designs, front = chunk_task(spec, out, index)
+        else:
+            designs, front = reused
+        writer.write(designs)
+        pareto.write(kernel.merge([front]))
+        not_evaluated.extend(kernel.not_evaluated(designs))
+        chunks[index] = (designs.num_rows, reused is not None)
+        if reused is None:
+            meter.step(designs.num_rows)
+        else:
+            meter.keep(designs.num_rows)
+        del designs, front  # memory is bounded by one chunk
+    return chunks
+
+
+def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler):
+    """The missing chunks on a Dask cluster, then designs.parquet from the chunk files [-]."""
+    chunks = {index: (rows, True) for index, rows in kept.items()}
+    fronts = []
+    for index in sorted(kept):
+        reused = _read_kept(spec, out, index)
+        if reused is None:
+            del chunks[index]
+            continue
+        meter.keep(reused[0].num_rows)
+        fronts.append(reused[1])
+    todo = [i for i in range(spec.n_chunks) if i not in chunks]
+
+    def done(index, rows):
+        chunks[index] = (rows, False)
+        meter.step(rows)
+
+    computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
+    for index in range(spec.n_chunks):
+        designs = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
+        if designs is None:
+            from optim.errors import InputError
+
+            raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the output "
+                             "folder must be on a file system every worker shares")
+        writer.write(designs)
+        not_evaluated.extend(kernel.not_evaluated(designs))
+    front = kernel.merge(fronts + ([computed] if computed is not None else []))
+    pareto.write(front)
+    return chunks
+
+
+def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="local", workers=None,
+              scheduler=None):
+    """Run (or resume) a sweep into a folder.
+
+    Parameters
+    ----------
+    spec : Spec
+        The validated sweep (:func:`optim.sweep.load_spec`) [-].
+    out_dir : str or Path
+        Output folder; created if needed [-].
+    resume : bool
+        Keep the valid chunks of an earlier run of the same sweep and compute the rest [-].
+    progress : None, bool or callable
+        None/False: silent; a callable: called with an :class:`optim.sweep.progress.Progress`
+        after every chunk and at the end; True: a line every few seconds and a summary line on
+        stderr [-].
+    figures : bool
+        Draw the PNG figures (kernels that have them) [-].
+    engine : {"local", "dask"}
+        Run the chunks in this process, or as tasks on a Dask cluster (every worker writes its
+        chunk files into ``out_dir``, so a real cluster needs it on a shared file system).
+        Outputs are byte-identical whatever the engine, worker count or completion order [-].
+    workers : int, optional
+        Worker processes of the LocalCluster the dask engine starts (default: the CPU count) [-].
+    scheduler : str, optional
+        Address of a running Dask scheduler (e.g. ``tcp://host:8786``) to use instead [-].
+
+    Returns
+    -------
+    dict
+        The manifest written to ``manifest.json`` [-].
+
+    Raises
+    ------
+    InputError
+        See :func:`optim.sweep.store.check_out_dir`; an unknown engine.
+    """
+    import optim
+    from optim.errors import InputError
+
+    if engine not in ENGINES:
+        raise InputError(f"engine: got {engine!r}; allowed: {' | '.join(ENGINES)}")
+    t0 = time.perf_counter()
+    out = Path(out_dir)
+    store.check_out_dir(spec, out, resume)
+    kernel = kernel_of(spec)
+    meter = Meter(spec.n_chunks, progress)
+    drones, cells = catalogs(spec)
+    manifest = {
+        "format": MANIFEST_FORMAT,
+        "status": "running",
+        "sha256": spec.sha256,
+        "spec_file": str(spec.path),
+        "spec": spec.canonical,
+        "optim_version": optim.__version__,
+        "catalogs": {"drones": dict(drones.attrs.get("catalog", {})), "cells": dict(cells.attrs.get("catalog", {}))},
+        "engine": engine,
+    }
+    store.write_manifest(out, manifest)
+    for stale in out.rglob(".*.tmp"):  # left by a run killed while writing (atomic writes never rename them)
+        stale.unlink(missing_ok=True)
+
+    kept = _kept_chunks(spec, out, resume)
+    not_evaluated = []
+    t_chunks = time.perf_counter()
+    front_columns = list(kernel.front_columns)
+    with store.DesignsWriter(out / "designs.parquet", kernel.designs_schema(), spec) as writer, \
+            store.ParetoWriter(out / "pareto.csv", tuple(kernel.fronts), front_columns) as pareto:
+        if engine == "dask":
+            chunks = _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler)
+        else:
+            chunks = _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated)
+    t_chunks = time.perf_counter() - t_chunks
+    n_kept = sum(1 for _, reused in chunks.values() if reused)
+    n_designs = sum(rows for rows, _ in chunks.values())
+    chunk_list = []
+    for index in range(spec.n_chunks):
+        designs_path, front_path = store.chunk_paths(out, index)
+        first, stop = spec.chunk_range(index)
+        chunk_list.append({"index": index, "file": f"chunks/{designs_path.name}",
+                           "front_file": f"chunks/{front_path.name}", "scenarios": [first, stop - 1],
+                           "rows": chunks[index][0], "kept": chunks[index][1]})
+
+    figure_files = []
+    if figures and kernel.figures:
+        import pandas as pd
+
+        from optim.sweep.plots import plot_fronts
+
+        front = pd.read_csv(out / "pareto.csv")
+        designs_all = pd.read_parquet(out / "designs.parquet", columns=[
+            "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone", "hops", "cell_id", "panel_area_cm2"])
+        figure_files = plot_fronts(spec, front, designs_all, out)
+    values = spec.scenario_values() if not_evaluated else []
+    failed = {int(sid): {"status": status, "reason": reason, "values": values[int(sid)]}
+              for sid, status, reason in not_evaluated if status in SCENARIO_STATUSES}
+    total = time.perf_counter() - t0
+    manifest.update({
+        "status": "complete",
+        "counts": {
+            "scenarios": spec.n_scenarios,
+            "chunks": spec.n_chunks,
+            "chunks_kept": n_kept,
+            "designs_rows": n_designs,
+            "rows_by_status": dict(sorted(writer.status_counts.items())),
+            "pareto_rows": dict(pareto.rows),
+            "scenarios_not_evaluated": len(failed),
+        },
+        "scenarios_not_evaluated": {str(k): v for k, v in sorted(failed.items())},
+        "fronts": {name: {"objectives": objectives,
+                          "rule": "per scenario, feasible designs with a known cost only (unknown-price drones are "
+                                  "excluded from the cost fronts)"} for name, objectives in kernel.fronts.items()},
+        "timings_s": {"chunks": round(t_chunks, 3), "total": round(total, 3),
+                      "designs_per_s": round(n_designs / t_chunks, 1) if t_chunks > 0 and n_kept == 0 else None},
+        "files": ["designs.parquet", "pareto.csv", *figure_files],
+        "chunks": chunk_list,
+    })
+    store.write_manifest(out, manifest)
+    meter.close()
+    return manifest

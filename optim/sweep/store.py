@@ -1,0 +1,331 @@
+"""The files of a sweep: chunk files, designs.parquet, pareto.csv and manifest.json.
+
+Every file is written atomically (:func:`optim.io.atomic_path`): it is whole or absent.
+
+- ``chunks/chunk-NNNNN.parquet`` and ``chunks/front-NNNNN.parquet``: a chunk's designs and local
+  fronts, tagged in the footer with the sweep's hash, the chunk index and the row count, so a
+  resumed run keeps exactly the complete chunks of the same sweep (:func:`chunk_rows`);
+- ``designs.parquet``: the chunks in order, written through one :class:`DesignsWriter`;
+- ``pareto.csv``: written column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
+  missing values empty, text quoted only where it holds a comma, a quote or a line break, ``\\n``
+  line ends. Its bytes are the same whatever the engine, the worker count or the resumed chunks.
+
+Parquet settings: dictionary encoding for the id, name and status columns only (the float columns
+have as many values as rows, where a dictionary costs time and saves nothing), Snappy compression.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+from optim.errors import InputError
+
+#: Float format of pareto.csv [-].
+FLOAT_FORMAT = "%.10g"
+#: Columns dictionary-encoded in the Parquet files (when present) [-].
+DICTIONARY_COLUMNS = ("front", "scenario_id", "drone_id", "cell_id", "drone", "model_kind", "binding", "status",
+                      "reason", "hops")
+
+
+def chunk_paths(out_dir, index):
+    """(designs file, front file) of chunk ``index`` [-]."""
+    folder = Path(out_dir) / "chunks"
+    return folder / f"chunk-{index:05d}.parquet", folder / f"front-{index:05d}.parquet"
+
+
+def _parquet_options(schema):
+    return {"use_dictionary": [n for n in schema.names if n in DICTIONARY_COLUMNS], "compression": "snappy",
+            "write_statistics": ["scenario_id"] if "scenario_id" in schema.names else False}
+
+
+def write_chunk_file(path, table, spec, index):
+    """Write one chunk file (a pyarrow.Table), tagged with the sweep hash, chunk index and rows [-]."""
+    import pyarrow.parquet as pq
+
+    from optim.io import atomic_path
+
+    meta = {b"optim_sweep_sha256": spec.sha256.encode(), b"optim_chunk": str(index).encode(),
+            b"optim_rows": str(table.num_rows).encode()}
+    table = table.replace_schema_metadata(meta)
+    with atomic_path(path) as tmp:
+        pq.write_table(table, tmp, **_parquet_options(table.schema))
+
+
+def _tagged(meta, spec, index, rows):
+    kv = meta or {}
+    return (kv.get(b"optim_sweep_sha256") == spec.sha256.encode() and kv.get(b"optim_chunk") == str(index).encode()
+            and kv.get(b"optim_rows") == str(rows).encode())
+
+
+def chunk_rows(path, spec, index):
+    """Rows of a chunk file when it is complete and of this sweep (footer only), else None [-]."""
+    import pyarrow.parquet as pq
+
+    try:
+        meta = pq.ParquetFile(path).metadata
+    except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
+        return None
+    return meta.num_rows if _tagged(meta.metadata, spec, index, meta.num_rows) else None
+
+
+def read_chunk_table(path, spec, index):
+    """A chunk file's pyarrow.Table when it is complete and of this sweep, else None [-]."""
+    import pyarrow.parquet as pq
+
+    try:
+        table = pq.read_table(path)
+    except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
+        return None
+    if not _tagged(table.schema.metadata, spec, index, table.num_rows):
+        return None
+    return table.replace_schema_metadata(None)
+
+
+def front_frame(table):
+    """A front file's table as the pandas.DataFrame the kernels merge (nullable integers) [-]."""
+    import pandas as pd
+    import pyarrow as pa
+
+    def mapper(arrow_type):
+        return pd.Int64Dtype() if arrow_type == pa.int64() else None
+
+    return table.to_pandas(types_mapper=mapper)
+
+
+class DesignsWriter:
+    """designs.parquet, written chunk by chunk through one ParquetWriter (atomic on close).
+
+    Parameters
+    ----------
+    path : Path
+        designs.parquet [-].
+    schema : pyarrow.Schema
+        The kernel's designs schema [-].
+    spec : Spec
+        The sweep (its hash goes into the footer) [-].
+    """
+
+    def __init__(self, path, schema, spec):
+        import contextlib
+
+        import pyarrow.parquet as pq
+
+        from optim.io import atomic_path
+
+        self.schema = schema.with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
+        self.status_counts = {}
+        self._stack = contextlib.ExitStack()
+        tmp = self._stack.enter_context(atomic_path(path))
+        self._writer = self._stack.enter_context(pq.ParquetWriter(tmp, self.schema, **_parquet_options(schema)))
+
+    def write(self, table):
+        """Append a chunk's designs (pyarrow.Table of the schema) [-]."""
+        import pyarrow.compute as pc
+
+        table = table.replace_schema_metadata(self.schema.metadata)
+        self._writer.write_table(table, row_group_size=max(table.num_rows, 1))
+        counts = pc.value_counts(table.column("status"))
+        for value, count in zip(counts.field("values").to_pylist(), counts.field("counts").to_pylist()):
+            self.status_counts[value] = self.status_counts.get(value, 0) + count
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return self._stack.__exit__(*exc)
+
+
+# ------------------------------------------------------------------------------------------
+# pareto.csv
+# ------------------------------------------------------------------------------------------
+def _quoted(values):
+    """Text cells quoted as the csv module's QUOTE_MINIMAL does (numpy array of str) [-]."""
+    import numpy as np
+
+    values = np.asarray(values, dtype=object).astype(str)
+    special = (np.char.find(values, ",") >= 0) | (np.char.find(values, '"') >= 0) | \
+              (np.char.find(values, "\n") >= 0) | (np.char.find(values, "\r") >= 0)
+    if special.any():
+        values = values.astype(object)
+        values[special] = ['"' + v.replace('"', '""') + '"' for v in values[special]]
+        values = values.astype(str)
+    return values
+
+
+def _cells(column):
+    """One column of a front (pandas.Series) as CSV cells (numpy array of str) [-]."""
+    import numpy as np
+    import pandas as pd
+
+    dtype = column.dtype
+    missing = column.isna().to_numpy()
+    if pd.api.types.is_bool_dtype(dtype):
+        cells = np.where(column.to_numpy(dtype=bool), "True", "False")
+    elif pd.api.types.is_integer_dtype(dtype):
+        cells = column.to_numpy(dtype="int64", na_value=0).astype(str)
+    elif pd.api.types.is_float_dtype(dtype):
+        values = column.to_numpy(dtype="float64", na_value=np.nan)
+        unique, where = np.unique(values, return_inverse=True)  # each distinct value formatted once
+        cells = np.array([FLOAT_FORMAT % v for v in unique.tolist()], dtype=str)[where.reshape(-1)]
+    else:
+        return np.where(missing, "", _quoted(column.fillna("").to_numpy(dtype=object)))
+    return np.where(missing, "", cells)
+
+
+def csv_lines(frame, header):
+    """A front as CSV text: the same bytes as ``DataFrame.to_csv(index=False, float_format=
+    FLOAT_FORMAT, lineterminator="\\n")`` for the column types a front has.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        Front rows [-].
+    header : bool
+        Start with the header line [-].
+
+    Returns
+    -------
+    str
+        Lines, each ended by ``\\n`` [-].
+    """
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    head = ",".join(_quoted(list(frame.columns))) + "\n" if header else ""
+    if len(frame) == 0:
+        return head
+    cells = [pa.array(_cells(frame[name]), type=pa.string()) for name in frame.columns]
+    lines = pc.binary_join_element_wise(*cells, ",")
+    return head + "\n".join(lines.to_pylist()) + "\n"
+
+
+class ParetoWriter:
+    """pareto.csv, grouped by front: each front's rows go to their own part file, joined on close.
+
+    Chunks split the scenarios cleanly, so appending each chunk's merged front in chunk order
+    gives the rows sorted by front then scenario, as the merge of all fronts sorts them.
+
+    Parameters
+    ----------
+    path : Path
+        pareto.csv [-].
+    front_names : tuple of str
+        Fronts in file order [-].
+    columns : list of str
+        Header [-].
+    """
+
+    def __init__(self, path, front_names, columns):
+        import contextlib
+
+        from optim.io import atomic_path
+
+        self.path, self.front_names, self.columns = Path(path), tuple(front_names), list(columns)
+        self.rows = {name: 0 for name in self.front_names}
+        self._stack = contextlib.ExitStack()
+        self._final = self._stack.enter_context(atomic_path(self.path))
+        self._parts = {}
+        for name in self.front_names[1:]:  # the first front goes straight into the file
+            part = self.path.with_name(f".{self.path.name}.{name}.part.tmp")  # removed on close, kept by no run
+            self._stack.callback(part.unlink, missing_ok=True)
+            self._parts[name] = self._stack.enter_context(open(part, "w", encoding="utf-8", newline=""))
+        self._handle = self._stack.enter_context(open(self._final, "w", encoding="utf-8", newline=""))
+        self._handle.write(",".join(self.columns) + "\n")
+
+    def write(self, front):
+        """Append sorted, merged front rows (pandas.DataFrame with a ``front`` column) [-]."""
+        for name in self.front_names:
+            part = front[front["front"] == name] if len(self.front_names) > 1 else front
+            if len(part):
+                (self._parts.get(name) or self._handle).write(csv_lines(part, header=False))
+                self.rows[name] += len(part)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, tb):
+        if kind is None:
+            for name in self.front_names[1:]:
+                handle = self._parts[name]
+                handle.flush()
+                with open(handle.name, encoding="utf-8", newline="") as source:
+                    shutil.copyfileobj(source, self._handle, 1 << 20)
+        return self._stack.__exit__(kind, value, tb)
+
+
+# ------------------------------------------------------------------------------------------
+# the manifest and the output folder
+# ------------------------------------------------------------------------------------------
+def read_manifest(out_dir):
+    """The manifest of a folder (None: none; ``{"sha256": None}``: unreadable) [-]."""
+    path = Path(out_dir) / "manifest.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError):
+        return {"sha256": None}
+
+
+def write_manifest(out_dir, manifest):
+    """Write manifest.json atomically [-]."""
+    from optim.io import write_text
+
+    write_text(Path(out_dir) / "manifest.json", json.dumps(manifest, indent=2) + "\n")
+
+
+class OutDirError(InputError):
+    """An output folder that cannot take the sweep.
+
+    Attributes
+    ----------
+    problem : str
+        What is wrong, naming the folder [-].
+    remedy : str or None
+        A key of :data:`REMEDIES`: what the caller can do about it [-].
+    """
+
+    def __init__(self, problem, remedy=None):
+        self.problem, self.remedy = problem, remedy
+        super().__init__(problem if remedy is None else f"{problem}; {REMEDIES[remedy]}")
+
+
+#: What to do about an :class:`OutDirError`, in the library's words.
+REMEDIES = {"other": "choose another output folder", "other-or-empty": "choose another output folder or empty it",
+            "resume-or-other": "resume it (resume=True) or choose another output folder"}
+
+
+def check_out_dir(spec, out_dir, resume=False):
+    """Refuse an output folder that cannot take this sweep.
+
+    Parameters
+    ----------
+    spec : Spec
+        The sweep [-].
+    out_dir : str or Path
+        Output folder [-].
+    resume : bool
+        Continue an interrupted (or re-check a complete) run of the same sweep [-].
+
+    Raises
+    ------
+    OutDirError
+        The folder is a file, is not empty and holds no sweep, holds a different sweep, or holds
+        this sweep and ``resume`` is False.
+    """
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise OutDirError(f"{out}: exists and is not a folder")
+    if not out.exists() or not any(out.iterdir()):
+        return
+    manifest = read_manifest(out)
+    if manifest is None:
+        raise OutDirError(f"{out}: not empty and holds no sweep (no manifest.json)", "other")
+    if manifest.get("sha256") != spec.sha256:
+        raise OutDirError(f"{out}: holds a different sweep (spec sha256 {str(manifest.get('sha256'))[:12]}, this spec "
+                          f"{spec.sha256[:12]})", "other-or-empty")
+    if not resume:
+        state = "a complete run" if manifest.get("status") == "complete" else "an interrupted run"
+        raise OutDirError(f"{out}: already holds {state} of this sweep", "resume-or-other")
