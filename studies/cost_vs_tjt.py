@@ -51,10 +51,11 @@ chunk_size = 2
 
 
 def _small_drone_ids():
-    from optim import catalog, sweep
+    from optim import catalog
+    from optim.design import paper
 
     d = catalog.drones()
-    names = {r[2] for r in sweep.PAPER_DESIGNS}
+    names = {r[2] for r in paper.PAPER_DESIGNS}
     ids = set(d.loc[d["model"].isin(names), "drone_id"].tolist()) | set(d["drone_id"].head(8).tolist())
     return sorted(int(i) for i in ids)
 
@@ -96,7 +97,7 @@ def figure(best, paper, path):
     best : pandas.DataFrame
         Output of :func:`best_per_drone` [-].
     paper : dict
-        Payload [kg] -> :func:`optim.sweep.paper_designs` table [-].
+        Payload [kg] -> :func:`optim.design.paper.paper_designs` table [-].
     path : Path
         PNG to write [-].
     """
@@ -238,6 +239,7 @@ def main(out=None, small=False):
     import pandas as pd
 
     from optim import sweep
+    from optim.design.paper import paper_designs
     from optim.errors import InputError
     from optim.io import write_csv, write_text
 
@@ -258,7 +260,7 @@ def main(out=None, small=False):
         "scenario_id", "distance_km", "payload_kg", "drone", "cell_id", "hops", "tjt_h", "cost_usd", "e_a2g_J",
         "feasible"])
     best = best_per_drone(designs)
-    paper = {p: sweep.paper_designs(p, spec.model) for p in FIGURE_PAYLOADS}
+    paper = {p: paper_designs(p, spec.model) for p in FIGURE_PAYLOADS}
     write_csv(out / "best_per_drone.csv", best, float_format="%.10g")
     figure(best, paper, out / "cost_vs_tjt.png")
     write_text(out / "findings.md", findings(best, paper, manifest))

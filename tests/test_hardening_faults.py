@@ -2,8 +2,9 @@
 
 - a ``python -m optim sweep`` process killed with SIGKILL at random moments (fixed seeds)
   resumes with ``--resume`` to a byte-identical ``pareto.csv`` (and the same designs);
-- a solver that raises or does not converge in one scenario is recorded with its status in
-  ``designs.parquet`` and the sweep goes on;
+- a solver that raises one of the toolkit's errors or does not converge in one scenario is
+  recorded with its status in ``designs.parquet`` and the sweep goes on; any other exception (a
+  bug: ZeroDivisionError, TypeError, a foreign RuntimeError) stops the sweep;
 - a full disk (ENOSPC) or a read-only folder (EROFS) in the middle of a sweep, and an output
   path that cannot be created, give one clear error line and exit status 2, leave the chunks
   written before intact (and no temporary file), and the run resumes.
@@ -30,6 +31,7 @@ import pytest
 
 from optim import sweep
 from optim.design import search
+from optim.errors import OptimError
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEC = """[grid]
@@ -152,10 +154,13 @@ def test_resume_leaves_no_temporary_file(spec_path, clean, tmp_path):
 SMALL = ROOT / "studies" / "specs" / "small.toml"
 
 
-@pytest.mark.parametrize("failure", [RuntimeError("IPOPT: Maximum_Iterations_Exceeded"),
-                                     FloatingPointError("bisection did not converge in 80 iterations"),
-                                     ZeroDivisionError("float division by zero")],
-                         ids=["raises", "no-convergence", "arithmetic"])
+class SolverError(OptimError):
+    """A solver failure the toolkit raises on purpose (an OptimError that is not bad input)."""
+
+
+@pytest.mark.parametrize("failure", [SolverError("IPOPT: Maximum_Iterations_Exceeded"),
+                                     SolverError("bisection did not converge in 80 iterations")],
+                         ids=["raises", "no-convergence"])
 def test_solver_failure_recorded_and_sweep_goes_on(failure, tmp_path, cli, monkeypatch):
     original = search.evaluate
 
@@ -184,6 +189,40 @@ def test_solver_failure_recorded_and_sweep_goes_on(failure, tmp_path, cli, monke
     assert 2 not in set(front["scenario_id"]) and {0, 1, 3} <= set(front["scenario_id"])
 
 
+@pytest.mark.parametrize("bug", [ZeroDivisionError("float division by zero"), TypeError("unsupported operand"),
+                                 RuntimeError("IPOPT: Maximum_Iterations_Exceeded")],
+                         ids=["ZeroDivisionError", "TypeError", "foreign-RuntimeError"])
+def test_programming_error_in_the_kernel_stops_the_sweep(bug, tmp_path, monkeypatch):
+    """An exception that is not the toolkit's own is a bug: it propagates (the CLI exits non-zero),
+    no scenario is recorded as 'failed' and no pareto.csv is written."""
+    original = search.evaluate
+
+    def buggy(drones, cells, scenario, *args, **kwargs):
+        if scenario.distance == 100e3 and scenario.payload == 0.0:
+            raise bug
+        return original(drones, cells, scenario, *args, **kwargs)
+
+    monkeypatch.setattr(search, "evaluate", buggy)
+    out = tmp_path / "o"
+    with pytest.raises(type(bug), match=str(bug)):
+        sweep.run_sweep(sweep.load_spec(SMALL), out, figures=False)
+    assert json.loads((out / "manifest.json").read_text())["status"] == "running"
+    assert not (out / "pareto.csv").exists() and not (out / "designs.parquet").exists()
+    assert _temporaries(out) == []
+
+
+def test_programming_error_exits_non_zero(tmp_path):
+    """The same through the command line, in a child process: exit status 1 with the traceback."""
+    code = ("import sys; from optim.design import search; from optim.cli import main\n"
+            "def buggy(*a, **k): raise ZeroDivisionError('float division by zero')\n"
+            "search.evaluate = buggy\n"
+            f"sys.exit(main(['sweep', {str(SMALL)!r}, '--out', {str(tmp_path / 'o')!r}, '--quiet']))\n")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 1, (done.returncode, done.stderr)
+    assert "ZeroDivisionError: float division by zero" in done.stderr
+    assert not (tmp_path / "o" / "pareto.csv").exists()
+
+
 def test_solver_failure_while_marking_the_paper_designs_does_not_abort(tmp_path, cli, monkeypatch):
     """The figures mark the paper's Table 8/9 designs with the same solver: if it fails there too,
     the sweep still completes (the marks are left out) instead of ending in a traceback."""
@@ -191,7 +230,7 @@ def test_solver_failure_while_marking_the_paper_designs_does_not_abort(tmp_path,
 
     def flaky(drones, cells, scenario, *args, **kwargs):
         if scenario.distance == 100e3 and scenario.payload == 0.0:
-            raise RuntimeError("IPOPT: Maximum_Iterations_Exceeded")
+            raise SolverError("IPOPT: Maximum_Iterations_Exceeded")
         return original(drones, cells, scenario, *args, **kwargs)
 
     monkeypatch.setattr(search, "evaluate", flaky)
