@@ -227,3 +227,77 @@ def test_progress_quiet_when_not_a_tty(spec, tmp_path, capsys):
     sweep.run_sweep(spec, tmp_path / "p", progress=True, figures=False)
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("sweep: ")
+
+
+def test_csv_lines_match_pandas_to_csv():
+    """pareto.csv is built column-wise; its bytes equal pandas' to_csv with the same float format
+    for every column type a front has (NaN, <NA>, inf, quotes, commas, line breaks, bools)."""
+    from optim.sweep import store
+
+    frame = pd.DataFrame({
+        "front": pd.array(["tjt-cost", "tjt-cost", "tjt-cost-energy", "x"], dtype="str"),
+        "scenario_id": np.array([0, 1, 12345, 7], dtype="int64"),
+        "hops": pd.array([3, None, 25, 1], dtype="Int64"),
+        "tjt_h": [1.0 / 3.0, np.nan, 1e-7, 123456789012.5],
+        "cost_usd": [1800.0, np.inf, -0.0, 2.5e-300],
+        "feasible": [True, False, True, False],
+        "reason": pd.array(["", 'a "quoted", text', "line\nbreak", None], dtype="str"),
+    })
+    expected = frame.to_csv(index=False, float_format=store.FLOAT_FORMAT, lineterminator="\n")
+    assert store.csv_lines(frame, header=True) == expected
+    assert store.csv_lines(frame.iloc[:0], header=True) == frame.iloc[:0].to_csv(index=False, lineterminator="\n")
+
+
+def test_progress_is_silent_by_default_and_reports_to_a_callable(spec, tmp_path, capsys):
+    seen = []
+    sweep.run_sweep(spec, tmp_path / "quiet", figures=False)
+    assert capsys.readouterr().err == ""
+    sweep.run_sweep(spec, tmp_path / "calls", progress=seen.append, figures=False)
+    assert capsys.readouterr().err == ""
+    assert [p.chunks_done for p in seen] == list(range(1, spec.n_chunks + 1)) + [spec.n_chunks]
+    assert seen[-1].final and not any(p.final for p in seen[:-1])
+    assert seen[-1].designs == len(pd.read_parquet(tmp_path / "calls" / "designs.parquet"))
+    assert all(p.chunks_total == spec.n_chunks and p.chunks_kept == 0 for p in seen)
+
+
+def test_cli_progress_lines_when_not_a_terminal(spec):
+    """Not a terminal: one line every few seconds (chunks, designs/s, time left) and a summary."""
+    import io
+
+    from optim.cli.sweep import progress_for
+    from optim.sweep.progress import Lines, Progress
+
+    assert progress_for(io.StringIO(), quiet=True) is None
+    stream = io.StringIO()
+    report = progress_for(stream, quiet=False)
+    assert isinstance(report, Lines)
+    report.every_s = 0.0
+    report(Progress(2, 8, 0, 1000, 1000, 4.0))
+    report(Progress(8, 8, 0, 4000, 4000, 16.0, final=True))
+    lines = stream.getvalue().splitlines()
+    assert lines[0] == "sweep: 2/8 chunks, 1000 designs, 250 designs/s, 12 s left"
+    assert lines[1].startswith("sweep: 8 chunks (0 kept from an earlier run), 4000 designs")
+
+
+def test_scenario_errors_name_spec_keys_not_flags():
+    from optim.errors import InputError
+
+    assert sweep.spec_message(InputError("--max-tjt: got -1; allowed: a finite number > 0")) == \
+        "[grid] max_tjt_h: got -1; allowed: a finite number > 0"
+    assert sweep.spec_message(InputError("max_tjt: got -1; allowed: > 0")) == "[grid] max_tjt_h: got -1; allowed: > 0"
+    assert sweep.spec_message(InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")) == \
+        "[model] sun clear-sky: needs [model] site LAT,LON[,ALT] and [model] start ISO-DATETIME"
+    assert sweep.spec_message(InputError("--resize-battery 2:1: allowed LO:HI")) == "[model] resize 2:1: allowed LO:HI"
+    plain = InputError("drone 3: no payload limit")
+    assert sweep.spec_message(plain) == str(plain)
+
+
+def test_rejected_scenario_reason_names_spec_keys(tmp_path):
+    path = tmp_path / "energy.toml"
+    path.write_text('[grid]\ndistance_km = [50]\n[model]\nobjective = "energy"\nresize = [0, 2.0]\n'
+                    '[catalogs]\ndrone_ids = [3]\ncell_ids = [25]\n')
+    row = sweep.evaluate_scenario(sweep.load_spec(path), 0)
+    assert row["status"].tolist() == ["error"]
+    reason = row["reason"].iloc[0]
+    assert reason.startswith("[model] objective energy: unbounded")
+    assert "[grid] max_tjt_h, [grid] budget_usd or [model] max_hops" in reason and "--" not in reason

@@ -42,8 +42,8 @@ def chunk_task(spec, out_dir, index):
     designs, front = run_chunk(spec, index)
     designs = kernel.designs_table(designs)
     designs_path, front_path = store.chunk_paths(out_dir, index)
-    store.write_chunk_file(front_path, kernel.front_table(front), spec, index)
-    store.write_chunk_file(designs_path, designs, spec, index)
+    store.write_chunk_file(front_path, kernel.front_table(front), spec, index, kernel.dictionary_columns)
+    store.write_chunk_file(designs_path, designs, spec, index, kernel.dictionary_columns)
     return index, designs, front
 
 
@@ -244,7 +244,8 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
     not_evaluated = []
     t_chunks = time.perf_counter()
     front_columns = list(kernel.front_columns)
-    with store.DesignsWriter(out / "designs.parquet", kernel.designs_schema(), spec) as writer, \
+    with store.DesignsWriter(out / "designs.parquet", kernel.designs_schema(), spec,
+                             kernel.dictionary_columns) as writer, \
             store.ParetoWriter(out / "pareto.csv", tuple(kernel.fronts), front_columns) as pareto:
         if engine == "dask":
             chunks = _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler)

@@ -367,14 +367,31 @@ def _chain_front_frame(spec, cat, values, first, s, d, c, tjt_h, cost, hops):
     frame = pd.DataFrame({
         "front": pd.array(["tjt-cost"] * len(s), dtype="str"),
         "scenario_id": sid.astype("int64"),
-        "design_id": pd.array([f"s{i:05d}-d{a}-c{b}-a{round(x, 6):g}-n{int(n)}" for i, a, b, x, n in
-                               zip(sid, cat.drone_id[d], cat.cell_id[c], area, hops)], dtype="str"),
+        "design_id": _chain_design_ids(sid, cat.drone_id[d], cat.cell_id[c], area, hops),
         "distance_km": values["distance_km"][s], "payload_kg": values["payload_kg"][s],
         "max_tjt_h": values["max_tjt_h"][s], "budget_usd": values["budget_usd"][s], "panel_area_cm2": area,
         "drone_id": cat.drone_id[d].astype("int64"), "drone": pd.array(cat.drone[d].astype(str), dtype="str"),
         "cell_id": cat.cell_id[c].astype("int64"), "hops": hops.astype("int64"), "tjt_h": tjt_h, "cost_usd": cost,
     })
     return _sort_chain_front(frame)
+
+
+def _chain_design_ids(sid, drone_id, cell_id, area, hops):
+    """``s<scenario:05d>-d<drone>-c<cell>-a<area rounded to 1e-6, %g>-n<hops>``, column-wise [-]."""
+    import numpy as np
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    def text(ints):
+        return pa.array(np.asarray(ints, dtype=np.int64)).cast(pa.string())
+
+    unique, where = np.unique(area, return_inverse=True)  # a few panel areas: each formatted once
+    area_text = pa.array([f"{round(x, 6):g}" for x in unique.tolist()], type=pa.string()).take(
+        pa.array(where.reshape(-1)))
+    ids = pc.binary_join_element_wise("s", pc.utf8_lpad(text(sid), 5, "0"), "-d", text(drone_id), "-c",
+                                      text(cell_id), "-a", area_text, "-n", text(hops), "")
+    return pd.array(ids.to_numpy(zero_copy_only=False), dtype="str")
 
 
 def _sort_chain_front(frame):
@@ -456,9 +473,12 @@ class Kernel:
         Front name -> objectives, in the order pareto.csv lists them [-].
     figures : bool
         The sweep draws the per-scenario front figures [-].
+    dictionary_columns : tuple of str
+        Columns of its files worth dictionary-encoding in Parquet (few distinct values) [-].
     """
 
     name = ""
+    dictionary_columns: tuple = ()
     columns: dict = {}
     front_columns: dict = {}
     fronts: dict = {}
@@ -511,6 +531,8 @@ class SearchKernel(Kernel):
     name = "search"
     fronts = FRONTS
     figures = True
+    dictionary_columns = ("front", "scenario_id", "drone_id", "cell_id", "drone", "model_kind", "binding", "status",
+                          "reason", "hops")
 
     @property
     def columns(self):
@@ -552,6 +574,9 @@ class ChainKernel(Kernel):
     columns = CHAIN_COLUMNS
     front_columns = CHAIN_FRONT_COLUMNS
     fronts = {"tjt-cost": FRONTS["tjt-cost"]}
+    # tjt and cost depend on the scenario and the drone only: repeated over the cells
+    dictionary_columns = ("front", "scenario_id", "drone_id", "cell_id", "drone", "hops", "status", "tjt_h",
+                          "cost_usd", "distance_km", "payload_kg", "max_tjt_h", "budget_usd", "panel_area_cm2")
 
     def run_chunk(self, spec, index):
         return run_chain_chunk(spec, index)

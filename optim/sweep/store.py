@@ -10,8 +10,9 @@ Every file is written atomically (:func:`optim.io.atomic_path`): it is whole or 
   missing values empty, text quoted only where it holds a comma, a quote or a line break, ``\\n``
   line ends. Its bytes are the same whatever the engine, the worker count or the resumed chunks.
 
-Parquet settings: dictionary encoding for the id, name and status columns only (the float columns
-have as many values as rows, where a dictionary costs time and saves nothing), Snappy compression.
+Parquet settings: dictionary encoding only for the columns a kernel names
+(:attr:`optim.sweep.kernels.Kernel.dictionary_columns`: ids, names, statuses, and values repeated
+across the cells of a chain), where it pays; statistics for scenario_id only; Snappy compression.
 """
 
 from __future__ import annotations
@@ -24,9 +25,6 @@ from optim.errors import InputError
 
 #: Float format of pareto.csv [-].
 FLOAT_FORMAT = "%.10g"
-#: Columns dictionary-encoded in the Parquet files (when present) [-].
-DICTIONARY_COLUMNS = ("front", "scenario_id", "drone_id", "cell_id", "drone", "model_kind", "binding", "status",
-                      "reason", "hops")
 
 
 def chunk_paths(out_dir, index):
@@ -35,13 +33,16 @@ def chunk_paths(out_dir, index):
     return folder / f"chunk-{index:05d}.parquet", folder / f"front-{index:05d}.parquet"
 
 
-def _parquet_options(schema):
-    return {"use_dictionary": [n for n in schema.names if n in DICTIONARY_COLUMNS], "compression": "snappy",
+def _parquet_options(schema, dictionary):
+    return {"use_dictionary": [n for n in schema.names if n in dictionary], "compression": "snappy",
             "write_statistics": ["scenario_id"] if "scenario_id" in schema.names else False}
 
 
-def write_chunk_file(path, table, spec, index):
-    """Write one chunk file (a pyarrow.Table), tagged with the sweep hash, chunk index and rows [-]."""
+def write_chunk_file(path, table, spec, index, dictionary=()):
+    """Write one chunk file (a pyarrow.Table), tagged with the sweep hash, chunk index and rows.
+
+    ``dictionary``: the columns to dictionary-encode [-].
+    """
     import pyarrow.parquet as pq
 
     from optim.io import atomic_path
@@ -50,7 +51,7 @@ def write_chunk_file(path, table, spec, index):
             b"optim_rows": str(table.num_rows).encode()}
     table = table.replace_schema_metadata(meta)
     with atomic_path(path) as tmp:
-        pq.write_table(table, tmp, **_parquet_options(table.schema))
+        pq.write_table(table, tmp, **_parquet_options(table.schema, dictionary))
 
 
 def _tagged(meta, spec, index, rows):
@@ -105,9 +106,11 @@ class DesignsWriter:
         The kernel's designs schema [-].
     spec : Spec
         The sweep (its hash goes into the footer) [-].
+    dictionary : tuple of str
+        Columns to dictionary-encode [-].
     """
 
-    def __init__(self, path, schema, spec):
+    def __init__(self, path, schema, spec, dictionary=()):
         import contextlib
 
         import pyarrow.parquet as pq
@@ -118,7 +121,7 @@ class DesignsWriter:
         self.status_counts = {}
         self._stack = contextlib.ExitStack()
         tmp = self._stack.enter_context(atomic_path(path))
-        self._writer = self._stack.enter_context(pq.ParquetWriter(tmp, self.schema, **_parquet_options(schema)))
+        self._writer = self._stack.enter_context(pq.ParquetWriter(tmp, self.schema, **_parquet_options(schema, dictionary)))
 
     def write(self, table):
         """Append a chunk's designs (pyarrow.Table of the schema) [-]."""
@@ -141,42 +144,51 @@ class DesignsWriter:
 # pareto.csv
 # ------------------------------------------------------------------------------------------
 def _quoted(values):
-    """Text cells quoted as the csv module's QUOTE_MINIMAL does (numpy array of str) [-]."""
-    import numpy as np
+    """Text cells (pyarrow string array, no nulls) quoted as the csv module's QUOTE_MINIMAL does [-]."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
 
-    values = np.asarray(values, dtype=object).astype(str)
-    special = (np.char.find(values, ",") >= 0) | (np.char.find(values, '"') >= 0) | \
-              (np.char.find(values, "\n") >= 0) | (np.char.find(values, "\r") >= 0)
-    if special.any():
-        values = values.astype(object)
-        values[special] = ['"' + v.replace('"', '""') + '"' for v in values[special]]
-        values = values.astype(str)
-    return values
+    special = pc.match_substring_regex(values, '[,"\r\n]')
+    if not pc.any(special).as_py():
+        return values
+    quoted = ['"' + v.replace('"', '""') + '"' if q else v
+              for v, q in zip(values.to_pylist(), special.to_pylist())]  # rare: only text with a comma etc.
+    return pa.array(quoted, type=pa.string())
 
 
 def _cells(column):
-    """One column of a front (pandas.Series) as CSV cells (numpy array of str) [-]."""
+    """One column of a front (pandas.Series) as CSV cells (pyarrow string array) [-]."""
     import numpy as np
     import pandas as pd
+    import pyarrow as pa
+    import pyarrow.compute as pc
 
     dtype = column.dtype
-    missing = column.isna().to_numpy()
+    missing = pa.array(column.isna().to_numpy())
     if pd.api.types.is_bool_dtype(dtype):
-        cells = np.where(column.to_numpy(dtype=bool), "True", "False")
+        cells = pc.if_else(pa.array(column.to_numpy(dtype=bool)), "True", "False")
     elif pd.api.types.is_integer_dtype(dtype):
-        cells = column.to_numpy(dtype="int64", na_value=0).astype(str)
+        cells = pa.array(column.to_numpy(dtype="int64", na_value=0)).cast(pa.string())
     elif pd.api.types.is_float_dtype(dtype):
         values = column.to_numpy(dtype="float64", na_value=np.nan)
         unique, where = np.unique(values, return_inverse=True)  # each distinct value formatted once
-        cells = np.array([FLOAT_FORMAT % v for v in unique.tolist()], dtype=str)[where.reshape(-1)]
+        text = pa.array([FLOAT_FORMAT % v for v in unique.tolist()], type=pa.string())
+        cells = text.take(pa.array(where.reshape(-1)))
     else:
-        return np.where(missing, "", _quoted(column.fillna("").to_numpy(dtype=object)))
-    return np.where(missing, "", cells)
+        cells = _quoted(pa.array(column.astype(object).where(column.notna(), "").to_numpy(), type=pa.string()))
+    return pc.if_else(missing, "", cells)
+
+
+def csv_header(columns):
+    """The header line of a CSV file with these column names [-]."""
+    import pyarrow as pa
+
+    return ",".join(_quoted(pa.array([str(c) for c in columns], type=pa.string())).to_pylist()) + "\n"
 
 
 def csv_lines(frame, header):
     """A front as CSV text: the same bytes as ``DataFrame.to_csv(index=False, float_format=
-    FLOAT_FORMAT, lineterminator="\\n")`` for the column types a front has.
+    FLOAT_FORMAT, lineterminator="\\n")`` for the column types a front has, built column-wise.
 
     Parameters
     ----------
@@ -193,12 +205,12 @@ def csv_lines(frame, header):
     import pyarrow as pa
     import pyarrow.compute as pc
 
-    head = ",".join(_quoted(list(frame.columns))) + "\n" if header else ""
+    head = csv_header(frame.columns) if header else ""
     if len(frame) == 0:
         return head
-    cells = [pa.array(_cells(frame[name]), type=pa.string()) for name in frame.columns]
-    lines = pc.binary_join_element_wise(*cells, ",")
-    return head + "\n".join(lines.to_pylist()) + "\n"
+    lines = pc.binary_join_element_wise(*(_cells(frame[name]) for name in frame.columns), ",")
+    text = pc.binary_join(pa.ListArray.from_arrays(pa.array([0, len(lines)], type=pa.int32()), lines), "\n")
+    return head + text[0].as_py() + "\n"
 
 
 class ParetoWriter:
@@ -232,7 +244,7 @@ class ParetoWriter:
             self._stack.callback(part.unlink, missing_ok=True)
             self._parts[name] = self._stack.enter_context(open(part, "w", encoding="utf-8", newline=""))
         self._handle = self._stack.enter_context(open(self._final, "w", encoding="utf-8", newline=""))
-        self._handle.write(",".join(self.columns) + "\n")
+        self._handle.write(csv_header(self.columns))
 
     def write(self, front):
         """Append sorted, merged front rows (pandas.DataFrame with a ``front`` column) [-]."""
