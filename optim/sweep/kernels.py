@@ -560,9 +560,11 @@ class SearchKernel(Kernel):
         return pa.schema([pa.field("front", pa.string())] + list(_schema()))
 
     def not_evaluated(self, designs):
+        import pyarrow as pa
         import pyarrow.compute as pc
 
-        bad = designs.filter(pc.is_in(designs.column("status"), value_set=pa_strings(SCENARIO_STATUSES)))
+        statuses = pa.array(list(SCENARIO_STATUSES), type=pa.string())
+        bad = designs.filter(pc.is_in(designs.column("status"), value_set=statuses))
         return list(zip(bad.column("scenario_id").to_pylist(), bad.column("status").to_pylist(),
                         bad.column("reason").to_pylist()))
 
@@ -598,10 +600,3 @@ KERNEL_TYPES = {"search": SearchKernel(), "chain": ChainKernel()}
 def kernel_of(spec):
     """The :class:`Kernel` of a spec (``[run] kernel``) [-]."""
     return KERNEL_TYPES[spec.kernel]
-
-
-def pa_strings(values):
-    """A pyarrow string array of ``values`` [-]."""
-    import pyarrow as pa
-
-    return pa.array(list(values), type=pa.string())
