@@ -223,10 +223,16 @@ def test_run_chunk_is_pure_and_fronts_merge(spec):
     assert set(merged["scenario_id"]) == set(range(spec.n_scenarios))
 
 
-def test_progress_quiet_when_not_a_tty(spec, tmp_path, capsys):
+def test_progress_true_is_a_line_every_few_seconds_and_a_summary(spec, tmp_path, capsys):
+    import time
+
+    start = time.perf_counter()
     sweep.run_sweep(spec, tmp_path / "p", progress=True, figures=False)
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("sweep: ")
+    elapsed = time.perf_counter() - start
+    lines = capsys.readouterr().err.splitlines()
+    assert 1 <= len(lines) <= 1 + elapsed / 5.0  # at most one progress line per 5 s, then the summary
+    assert all(line.startswith("sweep: ") for line in lines)
+    assert lines[-1].startswith(f"sweep: {spec.n_chunks} chunks (0 kept from an earlier run), ")
 
 
 def test_csv_lines_match_pandas_to_csv():
