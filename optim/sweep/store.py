@@ -157,26 +157,23 @@ def _quoted(values):
 
 
 def _cells(column):
-    """One column of a front (pandas.Series) as CSV cells (pyarrow string array) [-]."""
+    """One column of a front (pandas.Series) as CSV cells (pyarrow string array, missing: empty) [-]."""
     import numpy as np
     import pandas as pd
     import pyarrow as pa
     import pyarrow.compute as pc
 
     dtype = column.dtype
-    missing = pa.array(column.isna().to_numpy())
     if pd.api.types.is_bool_dtype(dtype):
-        cells = pc.if_else(pa.array(column.to_numpy(dtype=bool)), "True", "False")
-    elif pd.api.types.is_integer_dtype(dtype):
-        cells = pa.array(column.to_numpy(dtype="int64", na_value=0)).cast(pa.string())
-    elif pd.api.types.is_float_dtype(dtype):
+        return pc.if_else(pa.array(column.to_numpy(dtype=bool, na_value=False)), "True", "False")
+    if pd.api.types.is_integer_dtype(dtype):
+        return pc.fill_null(pa.array(column, type=pa.int64(), from_pandas=True).cast(pa.string()), "")
+    if pd.api.types.is_float_dtype(dtype):
         values = column.to_numpy(dtype="float64", na_value=np.nan)
         unique, where = np.unique(values, return_inverse=True)  # each distinct value formatted once
-        text = pa.array([FLOAT_FORMAT % v for v in unique.tolist()], type=pa.string())
-        cells = text.take(pa.array(where.reshape(-1)))
-    else:
-        cells = _quoted(pa.array(column.astype(object).where(column.notna(), "").to_numpy(), type=pa.string()))
-    return pc.if_else(missing, "", cells)
+        text = pa.array(["" if v != v else FLOAT_FORMAT % v for v in unique.tolist()], type=pa.string())
+        return text.take(pa.array(where.reshape(-1)))
+    return _quoted(pc.fill_null(pa.array(column, type=pa.string(), from_pandas=True), ""))
 
 
 def csv_header(columns):
