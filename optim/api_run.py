@@ -297,8 +297,9 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
         Output folder: new, empty, or an earlier run with ``resume=True`` [-].
     resume : bool
         Keep the valid chunks of an interrupted run [-].
-    progress : bool
-        Report progress on stderr [-].
+    progress : bool or callable
+        False (default) is silent; True prints a line every few seconds on stderr; a callable
+        receives an :class:`optim.sweep.Progress` snapshot after every chunk [-].
     engine : {"local", "dask"}
         Run chunks in this process or on a Dask cluster [-].
     workers : int, optional

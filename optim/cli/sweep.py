@@ -27,16 +27,58 @@ def register(sub):
     p.set_defaults(run=run)
 
 
+#: What to do about an output folder that cannot take the sweep, in flags.
+_REMEDIES = {"other": "use another --out", "other-or-empty": "use another --out or empty it",
+             "resume-or-other": "use --resume or another --out"}
+
+
+class _Bar:
+    """A progress bar on a terminal, redrawn in place after every chunk."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def __call__(self, p):
+        from optim.sweep.progress import describe
+
+        if p.final:
+            self.stream.write("\n" + describe(p) + "\n")
+        else:
+            width = 30
+            filled = int(width * p.chunks_done / max(p.chunks_total, 1))
+            self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {describe(p)}\x1b[K")
+        self.stream.flush()
+
+
+def progress_for(stream, quiet):
+    """The sweep's progress reporter: none when quiet, a bar on a terminal, else a line every 5 s."""
+    from optim.sweep.progress import Lines
+
+    if quiet:
+        return None
+    if hasattr(stream, "isatty") and stream.isatty():
+        return _Bar(stream)
+    return Lines(stream, every_s=5.0)
+
+
 def run(args):
+    import sys
+
     import optim
     from optim.errors import InputError
+    from optim.sweep import OutDirError
 
     if args.engine != "dask" and (args.workers is not None or args.scheduler is not None):
         raise InputError("--workers/--scheduler: allowed only with --engine dask")
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers {args.workers}: allowed: an integer >= 1")
-    result = optim.run_sweep(args.spec, args.out, resume=args.resume, progress=not args.quiet, engine=args.engine,
-                             workers=args.workers, scheduler=args.scheduler)
+    try:
+        result = optim.run_sweep(args.spec, args.out, resume=args.resume,
+                                 progress=progress_for(sys.stderr, args.quiet), engine=args.engine,
+                                 workers=args.workers, scheduler=args.scheduler)
+    except OutDirError as exc:
+        remedy = "" if exc.remedy is None else f"; {_REMEDIES[exc.remedy]}"
+        raise InputError(f"{exc.problem}{remedy}") from None
     counts = result.manifest["counts"]
     if not args.quiet:
         print(f"{counts['scenarios']} scenarios, {counts['designs_rows']} design rows, "
