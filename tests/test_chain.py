@@ -127,14 +127,25 @@ def test_grid_broadcasts_over_all_axes(drones, cells):
     g = chain.chain_grid(drones, cells, [50e3, 100e3], [0.0, 0.1, 0.2])
     assert len(g) == 54 * 25 * 2 * 3
     one = g[(g["drone_id"] == 24) & (g["cell_id"] == 25) & (g["distance"] == 100e3) & (g["payload"] == 0.2)].iloc[0]
-    assert one["tjt"] / 3600 == pytest.approx(20.876665, abs=1e-6)
+    # derived by hand from the datasheet of Table 1 of [1] (Mantis Q: 2800 mAh, 3.70 V, 33 min,
+    # 72 km/h, 0.480 kg from Table 4) and cell 25 (0.25 W on 39 x 39 mm, seed note 1), speed reading:
+    # r = 0.48 / 0.68, n = ceil(100 km / (20 m/s x r x 1980 s)) = 4 (Eq. 10),
+    # TJT = D / (20 r) + 3 x 2.8 x 3.7 x 3600 J / (0.25 x 100 / 15.21 W)            (Eq. 3)
+    r = 0.48 / 0.68
+    p_c = 0.25 * 100.0 / 15.21
+    expected = 100e3 / (20.0 * r) + 3 * 2.8 * 3.7 * 3600.0 / p_c
+    assert one["hops"] == 4
+    assert one["tjt"] == pytest.approx(expected, rel=1e-12)  # same arithmetic, different order: rounding only
+    assert one["tjt"] / 3600 == pytest.approx(20.88, abs=0.005)  # Table 6 of [1] prints 20.88 h
     assert set(g["status"]) == {"ok", "skipped"}
 
 
 def test_bad_rule_names_the_option():
     from optim.errors import InputError
 
-    with pytest.raises(InputError, match="hops rule 'round': allowed: ceil|paper"):
+    with pytest.raises(InputError) as err:
         chain.hop_count(1.0, 1.0, "round")
-    with pytest.raises(InputError, match="payload model"):
+    assert str(err.value) == "hops 'round': allowed: ceil|paper"
+    with pytest.raises(InputError) as err:
         chain.payload_flight(1.0, 1.0, 1.0, "mass")
+    assert str(err.value) == "payload_model 'mass': allowed: speed|time"

@@ -140,11 +140,11 @@ def test_bad_radio_input_one_line_exit_2(cli, argv, needle):
 def test_chain_grid_rejects_bad_radio_arguments(drones, cells):
     from optim.errors import InputError
 
-    with pytest.raises(InputError, match="radio range: got 0 m"):
+    with pytest.raises(InputError, match="^max_hop_length: got 0 m, allowed: a finite length > 0$"):
         chain.chain_grid(drones, cells, 100e3, max_hop_length=0.0)
     with pytest.raises(InputError, match="relay 'tree'"):
         chain.chain_grid(drones, cells, 100e3, radio="default", relay="tree")
-    with pytest.raises(InputError, match="antenna height: got -1 m"):
+    with pytest.raises(InputError, match="^antenna_height: got -1 m"):
         chain.chain_grid(drones, cells, 100e3, radio="default", antenna_height=-1.0)
-    with pytest.raises(InputError, match="hover height: got -5 m"):
+    with pytest.raises(InputError, match="^hover_height: got -5 m"):
         chain.chain_grid(drones, cells, 100e3, radio="default", relay="hover", hover_height=-5.0)

@@ -14,7 +14,8 @@ def test_rank_json_fields_and_table3_winner(cli):
         assert key in rows[0]
     assert rows[0]["drone"] == "Yuneec Mantis Q" and round(rows[0]["tjt_h"], 2) == 13.99 and rows[0]["rank"] == 1
     skipped = [r for r in rows if r["status"] == "skipped"]
-    assert len(skipped) == 15 and all(r["rank"] is None and "speed" in r["reason"] for r in skipped)
+    assert len(skipped) == 15 and all(
+        r["rank"] is None and r["reason"] == "speed unknown (Table 1 gap): flight range unknown" for r in skipped)
     unpriced = [r for r in rows if r["status"] == "ok" and r["cost_usd"] is None]
     assert len(unpriced) == 39 - 5
 
@@ -25,11 +26,12 @@ def test_rank_with_limits_marks_infeasible_with_reason(cli):
     feasible = [r["drone"] for r in rows if r["feasible"]]
     assert feasible == ["Yuneec Mantis Q", "Overmax OV-X-Bee Drone 2.4"]  # 1800 and 3750 USD, < 30 h
     hubsan = next(r for r in rows if r["drone"] == "Hubsan X4 H107D")
-    assert not hubsan["feasible"] and "above --budget 4000 USD" in hubsan["reason"]
+    assert not hubsan["feasible"] and hubsan["reason"] == "cost above budget" and hubsan["cost_usd"] > 4000
     mambo = next(r for r in rows if r["drone"] == "Parrot Mambo Mission")
-    assert "TJT 31.56 h above --max-tjt 30 h" in mambo["reason"]
+    assert mambo["status"] == "infeasible" and mambo["reason"] == "TJT above max_tjt"
+    assert round(mambo["tjt_h"], 2) == 31.56
     fimi = next(r for r in rows if r["drone"] == "XIAOMI FIMI A3")
-    assert "above --max-tjt" in fimi["reason"]
+    assert fimi["reason"] == "TJT above max_tjt" and fimi["tjt_h"] > 30
 
 
 def test_rank_sort_cost_and_csv(cli):
@@ -48,10 +50,11 @@ def test_payload_without_mass_is_skipped_and_lift_limit_is_infeasible(cli, tmp_p
     status, out, _ = cli("rank", "--drones", cat, "--payload", "0.2", "--format", "json")
     rows = {r["drone"]: r for r in json.loads(out)}
     assert rows["strong"]["feasible"] and rows["strong"]["rank"] == 1
-    assert not rows["light lifter"]["feasible"] and "lift limit" in rows["light lifter"]["reason"]
+    assert not rows["light lifter"]["feasible"]
+    assert rows["light lifter"]["reason"] == "payload above max_payload (the lift limit; Eq. 8 would still give a range)"
     # the paper applies Eq. 8 regardless: the range is still reported
     assert rows["light lifter"]["range_km"] == pytest.approx(12 * 0.5 / 0.7)
-    assert rows["no mass"]["status"] == "skipped" and "mass unknown" in rows["no mass"]["reason"]
+    assert rows["no mass"]["status"] == "skipped" and rows["no mass"]["reason"].startswith("mass unknown: ")
 
 
 def test_select_paper_flow(cli):
@@ -75,21 +78,27 @@ def test_select_table_output(cli):
     assert status == 0 and "Step 7: no drone satisfies both the time limit and the budget." in out
 
 
-@pytest.mark.parametrize("argv, needle", [
-    (["rank", "--cell", "99"], "--cell 99: no such cell; allowed: 1-25"),
-    (["rank", "--distance", "0"], "--distance: argument --distance: 0 is out of range"),
-    (["rank", "--distance", "-5"], "out of range"),
-    (["rank", "--payload", "-0.1"], "--payload"),
-    (["rank", "--distance", "abc"], "'abc' is not a number"),
-    (["rank", "--hops", "round"], "invalid choice: 'round'"),
-    (["rank", "--drones", "/nonexistent/d.csv"], "/nonexistent/d.csv: no such drones catalog file"),
-    (["select", "--max-tjt", "0"], "--max-tjt"),
+@pytest.mark.parametrize("argv, message", [
+    (["rank", "--cell", "99"], "optim rank: error: --cell 99: no such cell; allowed: 1-25"),
+    (["rank", "--distance", "0"], "optim rank: error: argument --distance: 0 is out of range: allowed > 0 "
+                                  "(see 'optim rank --help')"),
+    (["rank", "--distance", "-5"], "optim rank: error: argument --distance: -5 is out of range: allowed > 0 "
+                                   "(see 'optim rank --help')"),
+    (["rank", "--payload", "-0.1"], "optim rank: error: argument --payload: -0.1 is out of range: allowed >= 0 "
+                                    "(see 'optim rank --help')"),
+    (["rank", "--distance", "abc"], "optim rank: error: argument --distance: 'abc' is not a number "
+                                    "(see 'optim rank --help')"),
+    (["rank", "--hops", "round"], "optim rank: error: argument --hops: invalid choice: 'round' "
+                                  "(choose from 'ceil', 'paper') (see 'optim rank --help')"),
+    (["rank", "--drones", "/nonexistent/d.csv"], "optim rank: error: /nonexistent/d.csv: no such drones catalog "
+                                                 "file; expected an existing UTF-8 CSV file"),
+    (["select", "--max-tjt", "0"], "optim select: error: argument --max-tjt: 0 is out of range: allowed > 0 "
+                                   "(see 'optim select --help')"),
 ])
-def test_bad_cli_input_one_line_exit_2(cli, argv, needle):
+def test_bad_cli_input_one_line_exit_2(cli, argv, message):
     status, out, err = cli(*argv)
     assert status == 2 and out == ""
-    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
-    assert needle.split(": argument")[0].split(":")[0] in err or needle in err, err
+    assert err.strip() == message  # the whole line: one line, names the option, says what is allowed
 
 
 def test_bad_catalog_through_cli_writes_nothing(cli, tmp_path):

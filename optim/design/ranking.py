@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from optim.model import chain
+from optim.model import chain, feasibility
 from optim.errors import InputError
 
 #: Columns of :func:`rank_drones` (units in the names; see the README).
@@ -62,9 +62,10 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     payload : float
         Payload per drone [kg].
     max_tjt : float, optional
-        Time limit on the TJT [s].
+        Time limit on the TJT [s]: a constraint, as everywhere (:mod:`optim.model.feasibility`):
+        drones over it stay listed, ``infeasible`` with the reason.
     budget : float, optional
-        Limit on the chain cost [USD].
+        Limit on the chain cost [USD] (a constraint, like ``max_tjt``).
     sort : {"tjt", "cost"}
         Ranking key; feasible drones first, drones with an unknown key last.
     hops, payload_model : str
@@ -93,7 +94,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     import pandas as pd
 
     if sort not in ("tjt", "cost"):
-        raise InputError(f"--sort '{sort}': allowed: tjt|cost")
+        raise InputError(f"sort '{sort}': allowed: tjt|cost")
     grid = chain.chain_grid(drones, cell.to_frame().T.astype({"cell_id": int, "power_per_area": float}),
                             distance, payload, hops=hops, payload_model=payload_model,
                             panel_area=panel_area, charging_system_cost=charging_system_cost,
@@ -126,25 +127,18 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
         out["hover_power_W"] = grid["hover_power"].to_numpy()
         out["hover_endurance_h"] = grid["hover_endurance"].to_numpy() / 3600.0
         extra += list(HOVER_RANK_COLUMNS)
-    evaluated = out["status"] != "skipped"
-    reasons = out["reason"].to_numpy(object).copy()
-    feasible = (out["status"] == "ok").to_numpy().copy()
-    if max_tjt is not None:
-        over = evaluated.to_numpy() & (out["tjt_h"].to_numpy() * 3600.0 > max_tjt)
-        reasons[over & feasible] = [f"TJT {t:.2f} h above --max-tjt {max_tjt / 3600:g} h"
-                                    for t in out["tjt_h"].to_numpy()[over & feasible]]
-        feasible &= ~over
-    if budget is not None:
-        cost = out["cost_usd"].to_numpy()
-        unknown = evaluated.to_numpy() & ~np.isfinite(cost)
-        over = evaluated.to_numpy() & np.isfinite(cost) & (cost > budget)
-        reasons[unknown & feasible] = "price unknown: --budget cannot be checked"
-        reasons[over & feasible] = [f"cost {c:.0f} USD above --budget {budget:g} USD"
-                                    for c in cost[over & feasible]]
-        feasible &= ~(unknown | over)
+    evaluated = (out["status"] != "skipped").to_numpy()
+    limits = feasibility.limit_masks(grid["tjt"].to_numpy(), out["cost_usd"].to_numpy(), out["hops"].to_numpy(),
+                                     max_tjt=max_tjt, budget=budget)
+    # the catalog rules of chain_grid precede every limit in feasibility.RULES: limits decide only where ok
+    status, reasons = feasibility.classify(limits, (len(out),))
+    first = (out["status"] != "ok").to_numpy()
+    status = np.where(first, out["status"].to_numpy(object), status)
+    reasons = np.where(first, out["reason"].to_numpy(object), reasons)
+    out["status"] = status
+    feasible = status == "ok"
     out["feasible"] = feasible
     out["reason"] = reasons
-    out.loc[out["status"] == "ok", "status"] = np.where(feasible[out["status"] == "ok"], "ok", "infeasible")
 
     key = out["tjt_h"] if sort == "tjt" else out["cost_usd"]
     secondary = out["tjt_h"] if sort == "cost" else out["cost_usd"]
@@ -153,7 +147,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
         np.nan_to_num(secondary.to_numpy(), nan=np.inf),
         np.nan_to_num(key.to_numpy(), nan=np.inf),
         ~out["feasible"].to_numpy(),
-        ~evaluated.to_numpy(),
+        ~evaluated,
     ))
     out = out.iloc[order].reset_index(drop=True)
     ranks = np.where(out["status"] != "skipped", np.arange(1, len(out) + 1), -1)

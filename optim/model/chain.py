@@ -43,6 +43,7 @@ from __future__ import annotations
 import numpy as np
 
 from optim.errors import InputError
+from optim.model import feasibility
 
 HOP_RULES = ("ceil", "paper")
 PAYLOAD_MODELS = ("speed", "time")
@@ -121,7 +122,7 @@ def hop_count(distance, hop_length, rule="ceil"):
     -----
     .. math:: n = \\left\\lceil \\frac{D}{v t_f} \\right\\rceil \\qquad (2)
     """
-    _check_choice("hops rule", rule, HOP_RULES)
+    _check_choice("hops", rule, HOP_RULES)
     q = np.asarray(distance, dtype=float) / np.asarray(hop_length, dtype=float)
     if rule == "ceil":
         # at least one drone for any D > 0: robust_ceil alone rounds D/s <= 1e-9 down to 0
@@ -270,7 +271,7 @@ def payload_flight(speed, flight_time, ratio, model="speed"):
     tuple of numpy.ndarray
         (speed v_1 [m/s], flight time t_1 [s]) with v_1 t_1 = ratio v_0 t_0 ([1] Eq. 7).
     """
-    _check_choice("payload model", model, PAYLOAD_MODELS)
+    _check_choice("payload_model", model, PAYLOAD_MODELS)
     v0 = np.asarray(speed, dtype=float)
     t0 = np.asarray(flight_time, dtype=float)
     r = np.asarray(ratio, dtype=float)
@@ -301,6 +302,67 @@ def chain_cost(hops, drone_price, charging_system_cost=PAPER_CHARGING_SYSTEM_COS
     .. math:: c = n c_0, \\quad c_0 = \\text{drone price} + \\text{charging system} \\qquad (11)
     """
     return np.asarray(hops, dtype=float) * (np.asarray(drone_price, dtype=float) + charging_system_cost)
+
+
+def chain_terms(distance, speed, flight_time, drone_mass, payload, *, payload_model="speed", hops="ceil",
+                hop_bound=None, drone_price=np.nan, charging_system_cost=PAPER_CHARGING_SYSTEM_COST,
+                battery_energy=None, charging_power=None):
+    """Eqs. (2)-(4) and (7)-(11) of [1] composed for one design: the one chain evaluation.
+
+    ``rank``/``select`` (:func:`chain_grid`), the sweep kernel (:mod:`optim.design.fastchain`)
+    and the checks of the design search all go through this function, so one question gets one
+    hop count, TJT and cost whichever command asks it.
+
+    Parameters
+    ----------
+    distance : array_like
+        Chain length D [m].
+    speed : array_like
+        Datasheet speed without payload v_0 [m/s].
+    flight_time : array_like
+        Datasheet flight time without payload t_0 [s].
+    drone_mass : array_like
+        Take-off mass without payload m_d [kg] (NaN where unknown; unused without payload).
+    payload : array_like
+        Payload per drone m_p [kg].
+    payload_model : {"speed", "time"}
+        Reading of Section 4 of [1] (:func:`payload_flight`) [-].
+    hops : {"ceil", "paper"}
+        Hop-count rule (:func:`hop_count`) [-].
+    hop_bound : float, optional
+        Upper bound on the hop length, e.g. a radio range (None: flight range only) [m].
+    drone_price : array_like
+        Price of one drone, NaN where unknown [USD].
+    charging_system_cost : float
+        Charging system per drone [USD].
+    battery_energy : array_like, optional
+        Battery energy E_0 [J]; with ``charging_power`` the charge time and TJT are computed.
+    charging_power : array_like, optional
+        Panel power P_c [W].
+
+    Returns
+    -------
+    dict
+        ``range_ratio`` [-] (1 without payload), ``speed`` [m/s] and ``flight_time`` [s] with the
+        payload, ``flight_range`` [m] (v t_f), ``hop_length`` [m] (bounded), ``hops`` [-],
+        ``flight_s`` D / v [s], ``cost`` [USD]; with the battery energy and charging power also
+        ``charging_power`` [W], ``charge_time`` [s] and ``tjt`` [s] (Eq. 3).
+    """
+    m_p = np.asarray(payload, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = np.where(m_p > 0, payload_range_ratio(drone_mass, m_p), 1.0)
+        v, t_f = payload_flight(speed, flight_time, ratio, payload_model)
+        free = flight_range(v, t_f)
+        hop_length = free if hop_bound is None else np.minimum(free, hop_bound)
+        n = hop_count(distance, hop_length, hops)
+        out = {"range_ratio": ratio, "speed": v, "flight_time": t_f, "flight_range": free, "hop_length": hop_length,
+               "hops": n, "flight_s": np.asarray(distance, dtype=float) / v,
+               "cost": chain_cost(n, drone_price, charging_system_cost)}
+        if battery_energy is not None and charging_power is not None:
+            t_c = charge_time(battery_energy, charging_power)
+            out.update(charging_power=np.asarray(charging_power, dtype=float), charge_time=t_c,
+                       tjt=total_journey_time(distance, v, n, t_c))
+    return out
 
 
 #: Columns of :func:`chain_grid`, in order, with units.
@@ -402,21 +464,21 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     distance = np.atleast_1d(np.asarray(distance, dtype=float))
     payload = np.atleast_1d(np.asarray(payload, dtype=float))
     if np.any(~np.isfinite(distance) | (distance <= 0)):
-        raise InputError("--distance: allowed: a finite length > 0")
+        raise InputError("distance: allowed: a finite length > 0 [m]")
     if np.any(~np.isfinite(payload) | (payload < 0)):
-        raise InputError("--payload: allowed: a finite mass >= 0")
+        raise InputError("payload: allowed: a finite mass >= 0 [kg]")
     radio_on = max_hop_length is not None or radio is not None
     bound = np.inf
     if max_hop_length is not None:
         if not (np.isfinite(max_hop_length) and max_hop_length > 0):
-            raise InputError(f"radio range: got {max_hop_length:g} m, allowed: a finite length > 0")
+            raise InputError(f"max_hop_length: got {max_hop_length:g} m, allowed: a finite length > 0")
         bound = float(max_hop_length)
     horizon_limited = np.zeros((), dtype=bool)
     if radio is not None or relay != "ground":
         from optim.model import link
 
         model, ht, hr = link.relay_geometry(relay, antenna_height, hover_height)
-        link.check_heights(**{"antenna height": antenna_height, "hover height": hover_height})
+        link.check_heights(antenna_height=antenna_height, hover_height=hover_height)
         model = link_model or model
     if radio is not None:
         radio = link.radio_module(radio)
@@ -446,34 +508,15 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     D = grid(distance, 2)
     m_p = grid(payload, 3)
 
-    loaded = m_p > 0
-    ratio = np.where(loaded, payload_range_ratio(mass, m_p), 1.0)
-    speed, ftime = payload_flight(speed0, time0, ratio, payload_model)
-    hop_length = flight_range(speed, ftime)
-    free_range = hop_length
-    if radio_on:
-        hop_length = np.minimum(hop_length, bound)
+    t = chain_terms(D, speed0, time0, mass, m_p, payload_model=payload_model, hops=hops,
+                    hop_bound=bound if radio_on else None, drone_price=price,
+                    charging_system_cost=charging_system_cost, battery_energy=energy,
+                    charging_power=panel_power(ppa, panel_area))
+    ratio, speed, ftime, free_range = t["range_ratio"], t["speed"], t["flight_time"], t["flight_range"]
+    hop_length, n, p_c, t_c, tjt, cost = (t[k] for k in ("hop_length", "hops", "charging_power", "charge_time",
+                                                          "tjt", "cost"))
     limit = np.where(bound < free_range, "radio", "flight").astype(object)
-    n = hop_count(D, hop_length, hops)
-    p_c = panel_power(ppa, panel_area)
-    t_c = charge_time(energy, p_c)
-    tjt = total_journey_time(D, speed, n, t_c)
-    cost = chain_cost(n, price, charging_system_cost)
-
-    reason = np.full(shape, "", dtype=object)
-    status = np.full(shape, "ok", dtype=object)
-    no_speed = ~np.isfinite(speed0)
-    no_mass = loaded & ~np.isfinite(mass)
-    over_lift = loaded & np.isfinite(lift) & (m_p > lift)
-    over_mtow = np.isfinite(mtow) & np.isfinite(mass) & (mass + m_p > mtow)
-    for mask, text, st in (
-        (over_mtow, "take-off mass with payload above the known limit", "infeasible"),
-        (over_lift, "payload above the known lift limit (Eq. 8 would still give a range)", "infeasible"),
-        (no_mass, "mass unknown: Eq. 8 needs the take-off mass to reduce the range", "skipped"),
-        (no_speed, "max speed not given (Table 1 gap): range unknown", "skipped"),
-    ):
-        reason = np.where(mask, text, reason)
-        status = np.where(mask, st, status)
+    status, reason = feasibility.classify(feasibility.catalog_masks(speed0, mass, lift, mtow, m_p), shape)
     skipped = status == "skipped"
     throughput = np.full(shape, np.nan)
     if radio is not None:

@@ -1,0 +1,188 @@
+"""The feasibility rules of a chain design: one table, one reason string per rule.
+
+Every path that evaluates a chain (``rank``/``select`` through :func:`optim.model.chain.chain_grid`,
+the design search :mod:`optim.design.search`, the sweep kernel :mod:`optim.design.fastchain`)
+decides ``ok`` / ``infeasible`` / ``skipped`` from the masks of :func:`catalog_masks` and
+:func:`limit_masks` and reports the first rule of :data:`RULES` that applies.
+
+Semantics (the same everywhere):
+
+- ``skipped``: the catalog lacks a number the model needs (no result is computed);
+- ``infeasible``: the design is computed and listed, but violates a physical limit of the drone or
+  a limit the user set (``max_tjt``, ``budget``, ``max_hops``, ``min_e_a2g``). Limits are
+  constraints: a design over ``max_tjt`` is kept and marked infeasible, never silently dropped.
+
+Reasons name catalog columns and parameters (``speed``, ``mass``, ``max_payload``,
+``max_takeoff_mass``, ``max_tjt``, ``budget``, ``max_hops``, ``min_e_a2g``), never command-line
+flags.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One feasibility rule.
+
+    Attributes
+    ----------
+    name : str
+        Key of the rule's mask [-].
+    status : str
+        ``skipped`` or ``infeasible`` [-].
+    reason : str
+        The one reason string every path reports [-].
+    """
+
+    name: str
+    status: str
+    reason: str
+
+
+#: Every rule, highest precedence first: a design reports the first rule whose mask is set.
+RULES = (
+    Rule("no_speed", "skipped", "speed unknown (Table 1 gap): flight range unknown"),
+    Rule("no_mass", "skipped", "mass unknown: the take-off mass is needed with a payload (Eq. 8 of the selection "
+                               "paper), a climb, a panel mass or a resized battery"),
+    Rule("battery_estimate", "skipped", "estimated stock battery not lighter than the drone: energy_density too low"),
+    Rule("over_lift", "infeasible", "payload above max_payload (the lift limit; Eq. 8 would still give a range)"),
+    Rule("over_mtow", "infeasible", "take-off mass above max_takeoff_mass"),
+    Rule("over_max_tjt", "infeasible", "TJT above max_tjt"),
+    Rule("price_unknown", "infeasible", "price unknown: budget cannot be checked"),
+    Rule("over_budget", "infeasible", "cost above budget"),
+    Rule("over_max_hops", "infeasible", "hops above max_hops"),
+    Rule("below_min_energy", "infeasible", "E_A2G below min_e_a2g"),
+    Rule("hop_unflyable", "infeasible", "hop too long: the battery cannot fly it"),
+)
+#: Reason string of each rule, by name.
+REASONS = {r.name: r.reason for r in RULES}
+#: Status codes used by array kernels: index into this tuple [-].
+STATUS_NAMES = ("ok", "infeasible", "skipped")
+
+
+def catalog_masks(speed, mass, max_payload, max_takeoff_mass, payload):
+    """Masks of the rules that depend on the catalog and the payload only.
+
+    Parameters
+    ----------
+    speed : array_like
+        Datasheet speed, NaN where unknown [m/s].
+    mass : array_like
+        Take-off mass without payload, NaN where unknown [kg].
+    max_payload : array_like
+        Lift limit, NaN where unknown [kg].
+    max_takeoff_mass : array_like
+        MTOW, NaN where unknown [kg].
+    payload : array_like
+        Payload per drone [kg].
+
+    Returns
+    -------
+    dict
+        ``no_speed``, ``no_mass``, ``over_lift``, ``over_mtow`` boolean arrays, broadcast
+        together [-].
+    """
+    v, m, lift, mtow, m_p = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in
+                                                  (speed, mass, max_payload, max_takeoff_mass, payload)))
+    loaded = m_p > 0
+    return {
+        "no_speed": ~np.isfinite(v),
+        "no_mass": loaded & ~np.isfinite(m),
+        "over_lift": loaded & np.isfinite(lift) & (m_p > lift),
+        "over_mtow": np.isfinite(mtow) & np.isfinite(m) & (m + m_p > mtow),
+    }
+
+
+def limit_masks(tjt=None, cost=None, hops=None, *, max_tjt=None, budget=None, max_hops=None):
+    """Masks of the user's limits on an evaluated design.
+
+    Parameters
+    ----------
+    tjt : array_like, optional
+        TJT of each design [s].
+    cost : array_like, optional
+        Chain cost, NaN where the price is unknown [USD].
+    hops : array_like, optional
+        Number of drones n [-].
+    max_tjt : float, optional
+        Limit on the TJT (None: none) [s].
+    budget : float, optional
+        Limit on the cost (None: none) [USD].
+    max_hops : int, optional
+        Limit on n (None: none) [-].
+
+    Returns
+    -------
+    dict
+        ``over_max_tjt``, ``price_unknown``, ``over_budget``, ``over_max_hops`` for the limits given [-].
+    """
+    out = {}
+    if max_tjt is not None:
+        out["over_max_tjt"] = np.asarray(tjt, dtype=float) > max_tjt
+    if budget is not None:
+        c = np.asarray(cost, dtype=float)
+        out["price_unknown"] = ~np.isfinite(c)
+        out["over_budget"] = np.isfinite(c) & (c > budget)
+    if max_hops is not None:
+        out["over_max_hops"] = np.asarray(hops, dtype=float) > max_hops
+    return out
+
+
+def classify(masks, shape=None):
+    """Status and reason of every design from rule masks: the first rule of :data:`RULES` that applies.
+
+    Parameters
+    ----------
+    masks : dict
+        Rule name -> boolean array (any subset of :data:`RULES`) [-].
+    shape : tuple, optional
+        Output shape; by default the masks' broadcast shape [-].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (status: object array of ``ok``/``infeasible``/``skipped``, reason: object array,
+        '' where ok) [-].
+    """
+    if shape is None:
+        shape = np.broadcast_shapes(*(np.shape(m) for m in masks.values())) if masks else ()
+    status = np.full(shape, "ok", dtype=object)
+    reason = np.full(shape, "", dtype=object)
+    for rule in reversed(RULES):
+        mask = masks.get(rule.name)
+        if mask is None:
+            continue
+        mask = np.broadcast_to(mask, shape)
+        status = np.where(mask, rule.status, status)
+        reason = np.where(mask, rule.reason, reason)
+    return status, reason
+
+
+def status_code(masks, shape=None):
+    """Status as an int8 code (index into :data:`STATUS_NAMES`), without strings, for array kernels.
+
+    Parameters
+    ----------
+    masks : dict
+        Rule name -> boolean array [-].
+    shape : tuple, optional
+        Output shape [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        int8 codes: 0 ok, 1 infeasible, 2 skipped [-].
+    """
+    if shape is None:
+        shape = np.broadcast_shapes(*(np.shape(m) for m in masks.values())) if masks else ()
+    code = np.zeros(shape, dtype=np.int8)
+    for rule in RULES:
+        mask = masks.get(rule.name)
+        if mask is not None:
+            value = STATUS_NAMES.index(rule.status)
+            code = np.maximum(code, np.where(np.broadcast_to(mask, shape), value, 0).astype(np.int8))
+    return code
