@@ -27,10 +27,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from optim.model import chain
+from optim.model import chain, feasibility
 
 #: Status codes of a (scenario, drone): index into :data:`STATUS_NAMES` [-].
-STATUS_NAMES = ("ok", "infeasible", "skipped")
+STATUS_NAMES = feasibility.STATUS_NAMES
 #: Designs per block of :func:`sweep_front` (bounds its memory: ~17 bytes per design) [-].
 BLOCK_DESIGNS = 1 << 18
 
@@ -51,6 +51,9 @@ class Options:
         Upper bound on n (None: none) [-].
     radio_range : float or None
         Longest hop the radio closes (None: flight range only) [m].
+    payload_model : str
+        ``speed`` (default) or ``time``: the reading of Section 4 of the selection paper
+        (:func:`optim.model.chain.payload_flight`) [-].
     """
 
     hops_rule: str = "ceil"
@@ -58,6 +61,7 @@ class Options:
     irradiance_ratio: float = 1.0
     max_hops: int | None = None
     radio_range: float | None = None
+    payload_model: str = "speed"
 
 
 @dataclass(frozen=True)
@@ -160,28 +164,21 @@ def drone_terms(cat, sc, opts):
     """
     D = sc.distance[:, None]
     m_p = sc.payload[:, None]
-    loaded = m_p > 0
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ratio = np.where(loaded, chain.payload_range_ratio(cat.mass, m_p), 1.0)
-        speed, ftime = chain.payload_flight(cat.speed, cat.flight_time, ratio, "speed")
-        hop_length = chain.flight_range(speed, ftime)
-        if opts.radio_range is not None:
-            hop_length = np.minimum(hop_length, opts.radio_range)
-        n = chain.hop_count(D, hop_length, opts.hops_rule)
-        cost = chain.chain_cost(n, cat.price, opts.charging_system_cost)
-        flight_s = D / speed
-    status = np.zeros(n.shape, dtype=np.int8)
-    over_mtow = np.isfinite(cat.mtow) & np.isfinite(cat.mass) & (cat.mass + m_p > cat.mtow)
-    over_lift = loaded & np.isfinite(cat.lift) & (m_p > cat.lift)
-    status[over_mtow | over_lift] = 1
-    skipped = (loaded & ~np.isfinite(cat.mass)) | ~np.isfinite(cat.speed)
-    status[np.broadcast_to(skipped, n.shape)] = 2
+    t = chain.chain_terms(D, cat.speed, cat.flight_time, cat.mass, m_p, payload_model=opts.payload_model,
+                          hops=opts.hops_rule, hop_bound=opts.radio_range, drone_price=cat.price,
+                          charging_system_cost=opts.charging_system_cost)
+    n, cost, flight_s = t["hops"], t["cost"], t["flight_s"]
+    # the rules of the one table (optim.model.feasibility); max_tjt is the per-cell threshold of evaluate
+    status = feasibility.status_code(feasibility.catalog_masks(cat.speed, cat.mass, cat.lift, cat.mtow, m_p),
+                                     n.shape)
     bad = status == 2
     for a in (n, cost, flight_s):
         a[bad] = np.nan
-    ok = (status == 0) & ~(cost > sc.budget[:, None])
-    if opts.max_hops is not None:
-        ok &= n <= opts.max_hops
+    budget = sc.budget[:, None]
+    with np.errstate(invalid="ignore"):
+        limits = feasibility.limit_masks(None, cost, n, budget=budget, max_hops=opts.max_hops)
+    limits["price_unknown"] &= np.isfinite(budget)  # budget inf: no budget given
+    ok = (status == 0) & ~np.logical_or.reduce([np.broadcast_to(m, n.shape) for m in limits.values()])
     return {"flight_s": flight_s, "hops": n, "charge_term": (n - 1.0) * cat.energy, "cost": cost, "status": status,
             "ok": ok}
 

@@ -28,411 +28,20 @@ closes or E_A2G = min_e_a2g), ``battery-min``, ``battery-max`` (the user's range
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
-from optim.model import chain
-from optim.model import node
+from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
+from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
+                                   SearchResult)
+from optim.design.simulated import rank_simulated, simulated_lower_bound, simulated_makespan
 from optim.errors import InputError
+from optim.model import chain, feasibility
 
-OBJECTIVES = ("energy", "tjt", "cost")
-#: Designs evaluated per n beyond which the search refuses (memory guard) [-].
-MAX_DESIGNS = 50_000_000
-#: Absolute tolerance on energies when checking that a hop closes [J].
-ENERGY_TOLERANCE = 1e-9
-
-#: Columns of the design table returned by :func:`evaluate` (units in the names).
-DESIGN_COLUMNS = {
-    "drone_id": "[-] catalog id (-1 for rotorcraft entries)",
-    "drone": "[-] model",
-    "model_kind": "[-] datasheet | rotor",
-    "cell_id": "[-] solar cell id",
-    "panel_area_cm2": "[cm2] panel area",
-    "hops": "[-] number of drones n",
-    "hop_length_km": "[km] D / n",
-    "hop_limit": "[-] flight | radio: which bound sets the smallest hop count of this drone, cell and panel",
-    "battery_mass_kg": "[kg] chosen battery mass",
-    "battery_ratio": "[-] battery mass over the stock battery (NaN for rotor entries)",
-    "battery_energy_Wh": "[Wh] E_b of the chosen battery",
-    "total_mass_kg": "[kg] take-off mass (NaN where the datasheet mass is unknown and not needed)",
-    "mass_margin_kg": "[kg] MTOW minus take-off mass (NaN where MTOW unknown)",
-    "charge_time_h": "[h] t_c = E_b / P_panel",
-    "tjt_h": "[h] total journey time D/V + (n-1) t_c",
-    "cost_usd": "[USD] chain cost (NaN where the price is unknown)",
-    "e_a2g_J": "[J] energy left for communication per node",
-    "feasible": "[-] every constraint met",
-    "binding": "[-] what fixes the battery mass (see the module docstring)",
-    "status": "[-] ok | infeasible",
-    "reason": "[-] the violated constraint ('' when feasible)",
-}
-
-
-@dataclass(frozen=True)
-class Scenario:
-    """One design question. SI units; see :func:`evaluate`.
-
-    Attributes
-    ----------
-    distance : float
-        Chain length D [m].
-    payload : float
-        Payload per node [kg].
-    max_tjt : float or None
-        Time limit [s].
-    budget : float or None
-        Cost limit [USD].
-    min_e_a2g : float
-        Least energy left for communication per node [J] (0: the hop must close).
-    objective : str
-        ``energy`` (maximise E_A2G), ``tjt`` or ``cost`` (minimise).
-    resize : tuple of float or None
-        Battery mass range as fractions (lo, hi) of the stock battery; None keeps the stock battery.
-    max_hops : int or None
-        Upper bound on n [-].
-    panel_areas : tuple of float
-        Panel areas to enumerate [m^2] (default the paper's 100 cm^2).
-    panel_tiles : tuple of int or None
-        Alternatively numbers of cells per panel [-] (area = tiles x cell area).
-    exponent : float
-        Mass exponent alpha of the datasheet model [-].
-    profile : str
-        ``chain-hop`` or ``round-trip``.
-    height : float
-        Climb height H [m].
-    climb_speed : float
-        Vertical speed V_v [m/s].
-    acceleration : float
-        Vertical acceleration of the rotor model [m/s^2].
-    reserve : float
-        Battery fraction kept in reserve [-].
-    charging_system_cost : float
-        Charging system per node [USD].
-    battery_cost_per_Wh : float
-        Battery cost [USD/Wh] (0: the battery comes with the drone).
-    panel_areal_density : float
-        Panel mass per area where the cell catalog gives none [kg/m^2] (0: no source gives one
-        for the bundled cells, so the panel mass is not counted, as in the papers).
-    panel_price_per_area : float
-        Panel price per area where the cell catalog gives none [USD/m^2] (0, as above).
-    energy_density : float
-        Battery specific energy used to estimate an unknown stock battery mass and for rotor
-        entries [J/kg] (150 Wh/kg, [2]).
-    dc_efficiency : float
-        DC-DC efficiency of rotor entries [-].
-    rotor_speed : float
-        Cruise speed of rotor entries [m/s] (25 m/s, [2]).
-    irradiance_ratio : float
-        Irradiance over the 1000 W/m^2 reference [-] (1: the paper's endless sunshine).
-    hops_rule : str
-        ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.model.chain`).
-    sun : str
-        ``constant`` (the paper's endless sunshine at ``irradiance_ratio`` x 1000 W/m^2) or
-        ``clear-sky`` (pvlib clear sky at ``site`` from ``start``; charging pauses at night).
-    site : tuple or None
-        (latitude [deg], longitude [deg], altitude [m]) for ``clear-sky``.
-    start : str or None
-        ISO-8601 time the first drone leaves the base station, for ``clear-sky``.
-    charge_efficiency : float
-        Fraction of the panel power stored in the battery [-].
-    radio_range : float or None
-        Longest hop the radio link closes [m] (None: flight range only, as in the papers).
-    """
-
-    distance: float = 100e3
-    payload: float = 0.0
-    max_tjt: float | None = None
-    budget: float | None = None
-    min_e_a2g: float = 0.0
-    objective: str = "energy"
-    resize: tuple | None = None
-    max_hops: int | None = None
-    panel_areas: tuple = (chain.PAPER_PANEL_AREA,)
-    panel_tiles: tuple | None = None
-    exponent: float = 1.0
-    profile: str = "chain-hop"
-    height: float = 0.0
-    climb_speed: float = 4.0
-    acceleration: float = 2.0
-    reserve: float = 0.0
-    charging_system_cost: float = chain.PAPER_CHARGING_SYSTEM_COST
-    battery_cost_per_Wh: float = 0.0
-    panel_areal_density: float = 0.0
-    panel_price_per_area: float = 0.0
-    energy_density: float = 150.0 * 3600.0
-    dc_efficiency: float = 0.9
-    rotor_speed: float = 25.0
-    irradiance_ratio: float = 1.0
-    hops_rule: str = "ceil"
-    sun: str = "constant"
-    site: tuple | None = None
-    start: str | None = None
-    charge_efficiency: float = 1.0
-    radio_range: float | None = None
-
-    def check(self):
-        """Raise :class:`InputError` for values out of range; return self."""
-        def pos(name, v, zero=False):
-            if v is None or not np.isfinite(v) or (v < 0 if zero else v <= 0):
-                raise InputError(f"{name}: got {v}; allowed: a finite number {'>=' if zero else '>'} 0")
-        pos("--distance", self.distance)
-        pos("--payload", self.payload, zero=True)
-        if self.max_tjt is not None:
-            pos("--max-tjt", self.max_tjt)
-        if self.budget is not None:
-            pos("--budget", self.budget)
-        if not np.isfinite(self.min_e_a2g) or self.min_e_a2g < 0:
-            raise InputError(f"--min-energy: got {self.min_e_a2g}; allowed: a finite number >= 0")
-        if self.objective not in OBJECTIVES:
-            raise InputError(f"--objective '{self.objective}': allowed: {'|'.join(OBJECTIVES)}")
-        if self.resize is not None:
-            lo, hi = self.resize
-            if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and hi > 0):
-                raise InputError(f"--resize-battery {lo}:{hi}: allowed LO:HI with 0 <= LO <= HI, HI > 0")
-        if self.max_hops is not None and int(self.max_hops) < 1:
-            raise InputError(f"--max-hops {self.max_hops}: allowed: an integer >= 1")
-        if self.exponent not in node.EXPONENTS:
-            raise InputError(f"--exponent {self.exponent}: allowed: 1 or 1.5")
-        node.profile_legs(self.profile)
-        pos("--height", self.height, zero=True)
-        pos("--climb-speed", self.climb_speed)
-        if not 0 <= self.reserve < 1:
-            raise InputError(f"--reserve {self.reserve}: allowed: 0 <= reserve < 1")
-        for name, v in (("--charging-cost", self.charging_system_cost), ("--battery-cost", self.battery_cost_per_Wh),
-                        ("panel areal density", self.panel_areal_density), ("panel price", self.panel_price_per_area)):
-            pos(name, v, zero=True)
-        areas = self.panel_tiles if self.panel_tiles is not None else self.panel_areas
-        if len(areas) == 0 or any(not np.isfinite(a) or a <= 0 for a in areas):
-            raise InputError("--panel-area/--panel-tiles: allowed: one or more values > 0")
-        if self.hops_rule not in chain.HOP_RULES:
-            raise InputError(f"--hops '{self.hops_rule}': allowed: ceil|paper")
-        if self.sun not in ("constant", "clear-sky"):
-            raise InputError(f"--sun '{self.sun}': allowed: constant|clear-sky")
-        if self.sun == "clear-sky" and (self.site is None or self.start is None):
-            raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
-        if self.radio_range is not None:
-            pos("--radio-range-km", self.radio_range)
-        if not 0 < self.charge_efficiency <= 1:
-            raise InputError(f"--charge-efficiency {self.charge_efficiency}: allowed: 0 < value <= 1")
-        return self
-
-
-@dataclass
-class SearchResult:
-    """Outcome of :func:`search`.
-
-    Attributes
-    ----------
-    designs : pandas.DataFrame
-        Every evaluated design (:data:`DESIGN_COLUMNS`).
-    best : pandas.DataFrame
-        The feasible designs ordered by the objective (best first).
-    skipped : pandas.DataFrame
-        Catalog drones left out, with the reason (columns drone_id, drone, reason).
-    scenario : Scenario
-        The question asked.
-    """
-
-    designs: object
-    best: object
-    skipped: object
-    scenario: Scenario
-    notes: list = field(default_factory=list)
-
-
-# ------------------------------------------------------------------------------------------
-# nodes: one row per candidate airframe
-# ------------------------------------------------------------------------------------------
-def node_table(drones, scenario, rotorcraft=None):
-    """Per-candidate parameters of the node model, and the drones skipped with their reason.
-
-    Parameters
-    ----------
-    drones : pandas.DataFrame
-        Drone catalog (SI).
-    scenario : Scenario
-        The question (payload, height, resizing decide which data are needed).
-    rotorcraft : dict, optional
-        Entries of :func:`optim.model.propulsion.load_rotorcraft` to add as ``rotor`` nodes.
-
-    Returns
-    -------
-    tuple
-        (nodes: dict of numpy arrays, skipped: pandas.DataFrame)
-    """
-    import pandas as pd
-
-    needs_mass = (scenario.payload > 0 or scenario.resize is not None or scenario.height > 0
-                  or scenario.panel_areal_density > 0)
-    skipped, keep = [], []
-    for i, row in enumerate(drones.itertuples(index=False)):
-        if not np.isfinite(row.speed):
-            skipped.append((row.drone_id, row.model, "max speed not given: range unknown"))
-        elif needs_mass and not np.isfinite(row.mass):
-            skipped.append((row.drone_id, row.model, "mass unknown: needed with a payload, a climb, panel mass "
-                                                     "or battery resizing"))
-        else:
-            keep.append(i)
-    d = drones.iloc[keep]
-    e0 = d["battery_energy"].to_numpy(float)
-    stock_mass = np.where(np.isfinite(d["battery_mass"].to_numpy(float)), d["battery_mass"].to_numpy(float),
-                          e0 / scenario.energy_density)
-    mref = d["mass"].to_numpy(float)
-    bad = np.isfinite(mref) & (stock_mass >= mref)
-    for j in np.flatnonzero(bad):
-        skipped.append((int(d["drone_id"].iloc[j]), d["model"].iloc[j],
-                        "estimated stock battery not lighter than the drone: energy density too low"))
-    ok = ~bad
-    d, e0, stock_mass, mref = d[ok], e0[ok], stock_mass[ok], mref[ok]
-    nodes = {
-        "drone_id": d["drone_id"].to_numpy(np.int64),
-        "drone": d["model"].to_numpy(object),
-        "kind": np.zeros(len(d), dtype=np.int8),  # 0 datasheet, 1 rotor
-        "speed": d["speed"].to_numpy(float),
-        "stock_energy": e0,
-        "stock_battery_mass": stock_mass,
-        "reference_mass": np.where(np.isfinite(mref), mref, 1.0),  # unused when mass not needed
-        "mass_known": np.isfinite(mref),
-        "reference_power": e0 / d["flight_time"].to_numpy(float),
-        "price": d["price_usd"].to_numpy(float),
-        "mtow": d["max_takeoff_mass"].to_numpy(float),
-        "max_payload": d["max_payload"].to_numpy(float),
-        "battery_lo": stock_mass * (1.0 if scenario.resize is None else scenario.resize[0]),
-        "battery_hi": stock_mass * (1.0 if scenario.resize is None else scenario.resize[1]),
-        "rotor": [None] * len(d),
-    }
-    if rotorcraft:
-        extra = list(rotorcraft.values())
-        hi = np.array([r.max_battery_mass if np.isfinite(r.max_battery_mass) else 20.0 for r in extra])
-        add = {
-            "drone_id": np.full(len(extra), -1, dtype=np.int64),
-            "drone": np.array([r.model for r in extra], dtype=object),
-            "kind": np.ones(len(extra), dtype=np.int8),
-            "speed": np.full(len(extra), scenario.rotor_speed),
-            "stock_energy": np.full(len(extra), np.nan),
-            "stock_battery_mass": np.full(len(extra), np.nan),
-            "reference_mass": np.array([r.airframe_mass for r in extra]),
-            "mass_known": np.ones(len(extra), dtype=bool),
-            "reference_power": np.full(len(extra), np.nan),
-            "price": np.full(len(extra), np.nan),
-            "mtow": np.full(len(extra), np.nan),
-            "max_payload": np.full(len(extra), np.nan),
-            "battery_lo": np.zeros(len(extra)),
-            "battery_hi": hi,
-            "rotor": [r.rotor for r in extra],
-        }
-        nodes = {k: (np.concatenate([v, add[k]]) if k != "rotor" else v + add[k]) for k, v in nodes.items()}
-    return nodes, pd.DataFrame(skipped, columns=["drone_id", "drone", "reason"])
-
-
-# ------------------------------------------------------------------------------------------
-# energy of a design as a function of battery mass
-# ------------------------------------------------------------------------------------------
-class _Energy:
-    """E_A2G(m_b) and dE_A2G/dm_b for a flat set of designs (datasheet and rotor mixed)."""
-
-    def __init__(self, p, scenario):
-        self.p, self.s = p, scenario
-        self.legs = node.profile_legs(scenario.profile)
-        self.rotor_idx = np.flatnonzero(p["kind"] == 1)
-
-    def battery_energy(self, mb):
-        p, s = self.p, self.s
-        datasheet = p["stock_energy"] * mb / p["stock_battery_mass"]
-        rotor = s.energy_density * s.dc_efficiency * mb
-        return np.where(p["kind"] == 0, datasheet, rotor)
-
-    def __call__(self, mb):
-        p, s = self.p, self.s
-        with np.errstate(invalid="ignore", divide="ignore"):
-            e, de = node.datasheet_available_energy(
-                mb, stock_battery_mass=p["stock_battery_mass"], stock_energy=p["stock_energy"],
-                reference_mass=p["reference_mass"], reference_power=p["reference_power"],
-                extra_mass=p["extra_mass"], hop_length=p["hop_length"], speed=p["speed"], height=s.height,
-                climb_speed=s.climb_speed, exponent=s.exponent, legs=self.legs, reserve=s.reserve)
-        if self.rotor_idx.size:
-            e, de = e.copy(), de.copy()
-            for rotor_obj, idx in self._rotor_groups():
-                er, der = _rotor_energy(mb[idx], p, idx, s, rotor_obj, self.legs)
-                e[idx], de[idx] = er, der
-        return e, de
-
-    def _rotor_groups(self):
-        groups = {}
-        for i in self.rotor_idx:
-            groups.setdefault(id(self.p["rotor"][i]), (self.p["rotor"][i], []))[1].append(i)
-        return [(r, np.asarray(ix)) for r, ix in groups.values()]
-
-
-def _rotor_energy(mb, p, idx, s, rotor, legs):
-    """E_A2G of a rotor node over one hop (one way) or a round trip ([2] Eqs. 1, 6-8)."""
-    from optim.model import energy
-
-    m0 = p["reference_mass"][idx] + p["extra_mass"][idx]
-    m = m0 + mb
-    g = energy.GRAVITY
-    eh, deh, _ = energy._horizontal_leg_terms(m, p["hop_length"][idx], p["speed"][idx], rotor, g)
-    if s.height > 0:
-        ev, dev, _ = energy._vertical_stage_terms(m, s.height, s.climb_speed, s.acceleration, rotor, g)
-    else:
-        ev = dev = 0.0
-    rate = s.energy_density * s.dc_efficiency * (1.0 - s.reserve)
-    return rate * mb - legs * (ev + eh), rate - legs * (dev + deh)
-
-
-class _SunTJT:
-    """TJT under a real sun: the lead's schedule of n flights and n-1 full recharges.
-
-    Eq. (3) of [1] is this schedule under a constant sun; here each recharge of E_b(m_b) ends
-    when the panel has gathered that energy from the clear-sky profile (charging pauses at
-    night), see :func:`optim.model.solar.charge_end_time`.
-    """
-
-    def __init__(self, p, n, scenario, em):
-        from optim.model import solar
-
-        lat, lon, *alt = scenario.site
-        site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0)
-        self.irradiance = solar.ClearSkyIrradiance(site, scenario.start)
-        self.profile = solar.PowerProfile(self.irradiance, p["charging_power"] / p["panel_area"]
-                                          / scenario.irradiance_ratio, p["panel_area"], scenario.charge_efficiency)
-        self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
-
-    def __call__(self, mb, rows=None):
-        """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all)."""
-        from optim.model import solar
-
-        rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
-        out = np.full(len(self.n), np.nan)
-        if rows.size == 0:
-            return out
-        n = self.n[rows]
-        e_b = self.em.battery_energy(np.broadcast_to(mb, (len(self.n),)))[rows]
-        profile = solar.PowerProfile.__new__(solar.PowerProfile)
-        profile.irradiance, profile.scale = self.irradiance, self.profile.scale[rows]
-        flight = self.D / n / self.p["speed"][rows]
-        t = np.zeros(len(n))
-        for k in range(1, int(n.max()) + 1):
-            t = t + np.where(k <= n, flight, 0.0)
-            charging = k < n
-            if charging.any():
-                t = solar.charge_end_time(np.where(charging, e_b, 0.0), t, profile)
-        out[rows] = t
-        return out
-
-
-def _bisect(fun, lo, hi, iterations=80):
-    """Vectorised bisection for the sign change of ``fun`` (positive at lo, negative at hi)."""
-    lo, hi = lo.copy(), hi.copy()
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        positive = fun(mid) > 0
-        lo = np.where(positive, mid, lo)
-        hi = np.where(positive, hi, mid)
-        if np.all(hi - lo <= 1e-13 * np.maximum(1.0, np.abs(hi))):
-            break
-    return 0.5 * (lo + hi)
-
+__all__ = ["DESIGN_COLUMNS", "ENERGY_TOLERANCE", "MAX_DESIGNS", "OBJECTIVES", "Scenario", "SearchResult", "evaluate",
+           "explain_infeasible", "node_table", "rank", "rank_simulated", "search", "simulated_lower_bound",
+           "simulated_makespan"]
 
 # ------------------------------------------------------------------------------------------
 # the search
@@ -473,10 +82,10 @@ def _hop_range(p, scenario, energy_model):
 
     def margin(hop_length):
         q = dict(probe, hop_length=hop_length)
-        em = _Energy(q, scenario)
+        em = Energy(q, scenario)
         best = np.maximum(em(lo)[0], em(hi)[0])
         if scenario.exponent != 1.0 or em.rotor_idx.size:
-            mid = _argmax(em, lo, hi)
+            mid = argmax(em, lo, hi)
             best = np.maximum(best, em(mid)[0])
         return best - scenario.min_e_a2g
 
@@ -484,7 +93,7 @@ def _hop_range(p, scenario, energy_model):
     big = np.full(len(lo), D)
     ok_small = margin(small) >= -ENERGY_TOLERANCE
     ok_big = margin(big) >= -ENERGY_TOLERANCE
-    longest = np.where(ok_big, D, _bisect(margin, small, big, 100))
+    longest = np.where(ok_big, D, bisect(margin, small, big, 100))
     n_min = np.where(ok_big, 1.0, chain.hop_count(D, longest, scenario.hops_rule))
     n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
     p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
@@ -509,18 +118,6 @@ def _hop_range(p, scenario, energy_model):
         with np.errstate(invalid="ignore"):
             n_max = np.minimum(n_max, np.where(np.isfinite(c_lo), np.floor(scenario.budget / c_lo * (1 + 1e-12)), 0.0))
     return n_min, n_max
-
-
-def _argmax(em, lo, hi):
-    """Maximiser of the concave E_A2G on [lo, hi] (vectorised)."""
-    de_lo = em(lo)[1]
-    de_hi = em(hi)[1]
-    inner = (de_lo > 0) & (de_hi < 0)
-    x = np.where(de_lo <= 0, lo, hi)
-    if inner.any():
-        mid = _bisect(lambda m: np.where(inner, em(m)[1], -1.0), np.where(inner, lo, 0.0), np.where(inner, hi, 1.0))
-        x = np.where(inner, mid, x)
-    return x
 
 
 def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None):
@@ -554,7 +151,7 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
                             skipped, scenario, ["no drone has the data this question needs"])
     p = _designs(nodes, cells, scenario)
     p["hop_length"] = np.full(len(p["drone_id"]), scenario.distance)
-    em = _Energy(p, scenario)
+    em = Energy(p, scenario)
     n_min, n_max = _hop_range(p, scenario, em)
 
     if np.isinf(n_max).any():
@@ -609,7 +206,7 @@ def _solve(p, scenario, n):
     D = scenario.distance
     n = np.asarray(n, dtype=float)
     p["hop_length"] = D / n
-    em = _Energy(p, scenario)
+    em = Energy(p, scenario)
     lo0, hi0 = p["battery_lo"].astype(float), p["battery_hi"].astype(float)
     e_per_kg = em.battery_energy(np.ones_like(lo0))  # E_b is linear in m_b
     upper = hi0.copy()
@@ -646,7 +243,7 @@ def _solve(p, scenario, n):
     lo = lower
 
     # concave E_A2G on [lo, hi]: maximiser, then the interval where E_A2G >= min_e_a2g
-    x_star = _argmax(em, lo, hi)
+    x_star = argmax(em, lo, hi)
     e_star = em(x_star)[0]
     target = scenario.min_e_a2g
     tol = ENERGY_TOLERANCE * np.maximum(1.0, np.abs(em.battery_energy(np.maximum(hi, 1e-12))))
@@ -656,7 +253,7 @@ def _solve(p, scenario, n):
     need_root = energy_ok & np.isnan(a)
     if need_root.any():
         f = lambda m: em(m)[0] - target  # noqa: E731
-        root = _bisect(lambda m: -f(m), np.where(need_root, lo, 0.0), np.where(need_root, x_star, 1.0))
+        root = bisect(lambda m: -f(m), np.where(need_root, lo, 0.0), np.where(need_root, x_star, 1.0))
         a = np.where(need_root, root, a)
     span = 1e-12 * np.maximum(1.0, hi)
     if scenario.objective == "energy":
@@ -672,7 +269,7 @@ def _solve(p, scenario, n):
         binding = np.where(p["kind"] == 0, "stock", binding)
     real_sun_late = np.zeros(len(n), dtype=bool)
     if scenario.sun == "clear-sky":
-        sun = _SunTJT(p, n, scenario, em)
+        sun = SunTJT(p, n, scenario, em)
         if scenario.max_tjt is not None:
             # the real-sun TJT grows with the battery energy: lower the battery to meet the limit
             late = sun(mb) > scenario.max_tjt
@@ -681,7 +278,7 @@ def _solve(p, scenario, n):
                 can = late & (sun(floor_mb, np.flatnonzero(late)) <= scenario.max_tjt)
                 if can.any():
                     rows = np.flatnonzero(can)
-                    fixed = _bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0),
+                    fixed = bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0),
                                     np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0), 60)
                     mb = np.where(can, fixed, mb)
                     binding = np.where(can, "max-tjt", binding)
@@ -833,148 +430,3 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
     return out
 
 
-# ------------------------------------------------------------------------------------------
-# the simulated TJT (discrete-event simulation of the Fig. 2 protocol)
-# ------------------------------------------------------------------------------------------
-def _power_profile(cells, cell_id, area, scenario):
-    from optim.model import solar
-
-    cell = cells[cells["cell_id"] == cell_id].iloc[0]
-    if scenario.sun == "clear-sky":
-        lat, lon, alt = scenario.site
-        irradiance = solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start)
-    else:
-        irradiance = solar.ConstantIrradiance(1000.0 * scenario.irradiance_ratio)
-    return solar.PowerProfile(irradiance, cell["power_per_area"], area, scenario.charge_efficiency)
-
-
-def simulated_makespan(row, drones, cells, scenario, airborne):
-    """Makespan of the Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
-
-    The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
-    E_b, its endurance E_b / P(m) at the datasheet speed (so a hop of D / n uses the node model's
-    hop energy) and hops of D / n (the simulator's radio range set to the hop length).
-
-    Parameters
-    ----------
-    row : namedtuple
-        One row of a design table (:data:`DESIGN_COLUMNS`).
-    drones, cells : pandas.DataFrame
-        Catalogs.
-    scenario : Scenario
-        The question (sun, distance, exponent).
-    airborne : int
-        Most drones airborne at once K [-].
-
-    Returns
-    -------
-    float
-        Makespan [s] (NaN for rotor entries, which the simulator does not model).
-    """
-    from optim.model import schedule as simulate
-
-    if row.model_kind != "datasheet":
-        return np.nan
-    d = drones.set_index("model").loc[row.drone]
-    e_b = row.battery_energy_Wh * 3600.0
-    ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
-    power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
-    profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario)
-    result = simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
-                                     airborne_limit=airborne, radio_range=scenario.distance / row.hops)
-    return result.makespan
-
-
-def simulated_lower_bound(designs, cells, scenario):
-    """A lower bound on the simulated makespan of each design [s].
-
-    The lead drone alone flies D and, between its n flights, recharges at least the energy one
-    hop uses, E_hop = (1 - r) E_b - E_A2G; under constant sun that takes E_hop / P_panel each,
-    so the makespan is at least D / V + (n - 1) E_hop / P_panel. Under a real sun each recharge
-    is integrated over the clear-sky profile from the time the lead lands.
-    """
-    from optim.model import solar
-
-    n = designs["hops"].to_numpy(float)
-    e_hop = (1.0 - scenario.reserve) * designs["battery_energy_Wh"].to_numpy(float) * 3600.0 \
-        - designs["e_a2g_J"].to_numpy(float)
-    e_hop = np.maximum(e_hop, 0.0)
-    hop_time = designs["hop_length_km"].to_numpy(float) * 1e3 / designs["_speed"].to_numpy(float)
-    ppa = cells.set_index("cell_id").loc[designs["cell_id"], "power_per_area"].to_numpy(float)
-    area = designs["panel_area_cm2"].to_numpy(float) * 1e-4
-    if scenario.sun != "clear-sky":
-        power = ppa * area * scenario.charge_efficiency * scenario.irradiance_ratio
-        return n * hop_time + (n - 1) * e_hop / power
-    lat, lon, alt = scenario.site
-    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start), ppa, area,
-                                 scenario.charge_efficiency)
-    t = np.zeros(len(n))
-    for k in range(1, int(n.max()) + 1 if len(n) else 1):
-        t = t + np.where(k <= n, hop_time, 0.0)
-        charging = k < n
-        if charging.any():
-            t = solar.charge_end_time(np.where(charging, e_hop, 0.0), t, profile)
-    return t
-
-
-def rank_simulated(best, drones, cells, scenario, airborne, top):
-    """The best designs by the simulated makespan of the Fig. 2 protocol.
-
-    Objective ``tjt``: exact top-``top`` by simulated makespan among the feasible designs, found
-    by branch and bound on :func:`simulated_lower_bound` (designs are simulated in the order of
-    their bound, until the bound of the next one exceeds the ``top``-th best makespan). Other
-    objectives: the designs in objective order whose simulated makespan meets ``max_tjt``
-    (the battery stays the one chosen under the closed-form limit).
-
-    Parameters
-    ----------
-    best : pandas.DataFrame
-        Feasible designs ranked by :func:`rank`.
-    drones, cells : pandas.DataFrame
-        Catalogs.
-    scenario : Scenario
-        The question; profile ``chain-hop`` only.
-    airborne : int
-        Most drones airborne at once K [-].
-    top : int
-        Designs to return [-].
-
-    Returns
-    -------
-    tuple
-        (designs with a ``tjt_simulated_h`` column [h], ranked; number of designs simulated [-]).
-    """
-    if scenario.profile != "chain-hop":
-        raise InputError("--tjt simulated: only with --profile chain-hop (the simulator builds a one-way chain)")
-    rows = best[best["model_kind"] == "datasheet"].copy()
-    speed = drones.set_index("model")["speed"]
-    rows["_speed"] = speed.loc[rows["drone"]].to_numpy(float)
-    sims = []
-    if scenario.objective == "tjt":
-        bound = simulated_lower_bound(rows, cells, scenario)
-        order = np.argsort(bound, kind="stable")
-        kth = np.inf
-        for i in order:
-            if bound[i] > kth * (1 + 1e-12):
-                break
-            row = rows.iloc[i]
-            makespan = simulated_makespan(row, drones, cells, scenario, airborne)
-            sims.append((i, makespan))
-            done = sorted(m for _, m in sims)
-            if len(done) >= top:
-                kth = done[top - 1]
-        picked = sorted(sims, key=lambda t: (t[1], t[0]))[:top]
-    else:
-        picked = []
-        for i in range(len(rows)):
-            row = rows.iloc[i]
-            makespan = simulated_makespan(row, drones, cells, scenario, airborne)
-            sims.append((i, makespan))
-            if scenario.max_tjt is None or makespan <= scenario.max_tjt * (1 + 1e-12):
-                picked.append((i, makespan))
-            if len(picked) >= top:
-                break
-    out = rows.iloc[[i for i, _ in picked]].drop(columns="_speed").copy()
-    out["tjt_simulated_h"] = [m / 3600.0 for _, m in picked]
-    out["rank"] = np.arange(1, len(out) + 1)
-    return out.reset_index(drop=True), len(sims)

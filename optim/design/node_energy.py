@@ -1,0 +1,219 @@
+"""The node model of the design search: candidate airframes, E_A2G(m_b) and the real-sun TJT.
+
+:func:`node_table` turns the drone catalog (and rotorcraft entries) into flat arrays;
+:class:`Energy` evaluates E_A2G and its derivative for a flat set of designs (datasheet and rotor
+models mixed, :mod:`optim.model.node` and :mod:`optim.model.energy`); :class:`SunTJT` is the
+lead's schedule under a real sun.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.model import chain, feasibility, node
+
+def node_table(drones, scenario, rotorcraft=None):
+    """Per-candidate parameters of the node model, and the drones skipped with their reason.
+
+    Parameters
+    ----------
+    drones : pandas.DataFrame
+        Drone catalog (SI).
+    scenario : Scenario
+        The question (payload, height, resizing decide which data are needed).
+    rotorcraft : dict, optional
+        Entries of :func:`optim.model.propulsion.load_rotorcraft` to add as ``rotor`` nodes.
+
+    Returns
+    -------
+    tuple
+        (nodes: dict of numpy arrays, skipped: pandas.DataFrame)
+    """
+    import pandas as pd
+
+    needs_mass = (scenario.payload > 0 or scenario.resize is not None or scenario.height > 0
+                  or scenario.panel_areal_density > 0)
+    skipped, keep = [], []
+    for i, row in enumerate(drones.itertuples(index=False)):
+        if not np.isfinite(row.speed):
+            skipped.append((row.drone_id, row.model, "max speed not given: range unknown"))
+        elif needs_mass and not np.isfinite(row.mass):
+            skipped.append((row.drone_id, row.model, "mass unknown: needed with a payload, a climb, panel mass "
+                                                     "or battery resizing"))
+        else:
+            keep.append(i)
+    d = drones.iloc[keep]
+    e0 = d["battery_energy"].to_numpy(float)
+    stock_mass = np.where(np.isfinite(d["battery_mass"].to_numpy(float)), d["battery_mass"].to_numpy(float),
+                          e0 / scenario.energy_density)
+    mref = d["mass"].to_numpy(float)
+    bad = np.isfinite(mref) & (stock_mass >= mref)
+    for j in np.flatnonzero(bad):
+        skipped.append((int(d["drone_id"].iloc[j]), d["model"].iloc[j],
+                        "estimated stock battery not lighter than the drone: energy density too low"))
+    ok = ~bad
+    d, e0, stock_mass, mref = d[ok], e0[ok], stock_mass[ok], mref[ok]
+    nodes = {
+        "drone_id": d["drone_id"].to_numpy(np.int64),
+        "drone": d["model"].to_numpy(object),
+        "kind": np.zeros(len(d), dtype=np.int8),  # 0 datasheet, 1 rotor
+        "speed": d["speed"].to_numpy(float),
+        "stock_energy": e0,
+        "stock_battery_mass": stock_mass,
+        "reference_mass": np.where(np.isfinite(mref), mref, 1.0),  # unused when mass not needed
+        "mass_known": np.isfinite(mref),
+        "reference_power": e0 / d["flight_time"].to_numpy(float),
+        "price": d["price_usd"].to_numpy(float),
+        "mtow": d["max_takeoff_mass"].to_numpy(float),
+        "max_payload": d["max_payload"].to_numpy(float),
+        "battery_lo": stock_mass * (1.0 if scenario.resize is None else scenario.resize[0]),
+        "battery_hi": stock_mass * (1.0 if scenario.resize is None else scenario.resize[1]),
+        "rotor": [None] * len(d),
+    }
+    if rotorcraft:
+        extra = list(rotorcraft.values())
+        hi = np.array([r.max_battery_mass if np.isfinite(r.max_battery_mass) else 20.0 for r in extra])
+        add = {
+            "drone_id": np.full(len(extra), -1, dtype=np.int64),
+            "drone": np.array([r.model for r in extra], dtype=object),
+            "kind": np.ones(len(extra), dtype=np.int8),
+            "speed": np.full(len(extra), scenario.rotor_speed),
+            "stock_energy": np.full(len(extra), np.nan),
+            "stock_battery_mass": np.full(len(extra), np.nan),
+            "reference_mass": np.array([r.airframe_mass for r in extra]),
+            "mass_known": np.ones(len(extra), dtype=bool),
+            "reference_power": np.full(len(extra), np.nan),
+            "price": np.full(len(extra), np.nan),
+            "mtow": np.full(len(extra), np.nan),
+            "max_payload": np.full(len(extra), np.nan),
+            "battery_lo": np.zeros(len(extra)),
+            "battery_hi": hi,
+            "rotor": [r.rotor for r in extra],
+        }
+        nodes = {k: (np.concatenate([v, add[k]]) if k != "rotor" else v + add[k]) for k, v in nodes.items()}
+    return nodes, pd.DataFrame(skipped, columns=["drone_id", "drone", "reason"])
+
+
+# ------------------------------------------------------------------------------------------
+# energy of a design as a function of battery mass
+# ------------------------------------------------------------------------------------------
+class Energy:
+    """E_A2G(m_b) and dE_A2G/dm_b for a flat set of designs (datasheet and rotor mixed)."""
+
+    def __init__(self, p, scenario):
+        self.p, self.s = p, scenario
+        self.legs = node.profile_legs(scenario.profile)
+        self.rotor_idx = np.flatnonzero(p["kind"] == 1)
+
+    def battery_energy(self, mb):
+        p, s = self.p, self.s
+        datasheet = p["stock_energy"] * mb / p["stock_battery_mass"]
+        rotor = s.energy_density * s.dc_efficiency * mb
+        return np.where(p["kind"] == 0, datasheet, rotor)
+
+    def __call__(self, mb):
+        p, s = self.p, self.s
+        with np.errstate(invalid="ignore", divide="ignore"):
+            e, de = node.datasheet_available_energy(
+                mb, stock_battery_mass=p["stock_battery_mass"], stock_energy=p["stock_energy"],
+                reference_mass=p["reference_mass"], reference_power=p["reference_power"],
+                extra_mass=p["extra_mass"], hop_length=p["hop_length"], speed=p["speed"], height=s.height,
+                climb_speed=s.climb_speed, exponent=s.exponent, legs=self.legs, reserve=s.reserve)
+        if self.rotor_idx.size:
+            e, de = e.copy(), de.copy()
+            for rotor_obj, idx in self._rotor_groups():
+                er, der = _rotor_energy(mb[idx], p, idx, s, rotor_obj, self.legs)
+                e[idx], de[idx] = er, der
+        return e, de
+
+    def _rotor_groups(self):
+        groups = {}
+        for i in self.rotor_idx:
+            groups.setdefault(id(self.p["rotor"][i]), (self.p["rotor"][i], []))[1].append(i)
+        return [(r, np.asarray(ix)) for r, ix in groups.values()]
+
+
+def _rotor_energy(mb, p, idx, s, rotor, legs):
+    """E_A2G of a rotor node over one hop (one way) or a round trip ([2] Eqs. 1, 6-8)."""
+    from optim.model import energy
+
+    m0 = p["reference_mass"][idx] + p["extra_mass"][idx]
+    m = m0 + mb
+    g = energy.GRAVITY
+    eh, deh, _ = energy._horizontal_leg_terms(m, p["hop_length"][idx], p["speed"][idx], rotor, g)
+    if s.height > 0:
+        ev, dev, _ = energy._vertical_stage_terms(m, s.height, s.climb_speed, s.acceleration, rotor, g)
+    else:
+        ev = dev = 0.0
+    rate = s.energy_density * s.dc_efficiency * (1.0 - s.reserve)
+    return rate * mb - legs * (ev + eh), rate - legs * (dev + deh)
+
+
+class SunTJT:
+    """TJT under a real sun: the lead's schedule of n flights and n-1 full recharges.
+
+    Eq. (3) of [1] is this schedule under a constant sun; here each recharge of E_b(m_b) ends
+    when the panel has gathered that energy from the clear-sky profile (charging pauses at
+    night), see :func:`optim.model.solar.charge_end_time`.
+    """
+
+    def __init__(self, p, n, scenario, em):
+        from optim.model import solar
+
+        lat, lon, *alt = scenario.site
+        site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0)
+        self.irradiance = solar.ClearSkyIrradiance(site, scenario.start)
+        self.profile = solar.PowerProfile(self.irradiance, p["charging_power"] / p["panel_area"]
+                                          / scenario.irradiance_ratio, p["panel_area"], scenario.charge_efficiency)
+        self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
+
+    def __call__(self, mb, rows=None):
+        """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all)."""
+        from optim.model import solar
+
+        rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
+        out = np.full(len(self.n), np.nan)
+        if rows.size == 0:
+            return out
+        n = self.n[rows]
+        e_b = self.em.battery_energy(np.broadcast_to(mb, (len(self.n),)))[rows]
+        profile = solar.PowerProfile.__new__(solar.PowerProfile)
+        profile.irradiance, profile.scale = self.irradiance, self.profile.scale[rows]
+        flight = self.D / n / self.p["speed"][rows]
+        t = np.zeros(len(n))
+        for k in range(1, int(n.max()) + 1):
+            t = t + np.where(k <= n, flight, 0.0)
+            charging = k < n
+            if charging.any():
+                t = solar.charge_end_time(np.where(charging, e_b, 0.0), t, profile)
+        out[rows] = t
+        return out
+
+
+def bisect(fun, lo, hi, iterations=80):
+    """Vectorised bisection for the sign change of ``fun`` (positive at lo, negative at hi)."""
+    lo, hi = lo.copy(), hi.copy()
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        positive = fun(mid) > 0
+        lo = np.where(positive, mid, lo)
+        hi = np.where(positive, hi, mid)
+        if np.all(hi - lo <= 1e-13 * np.maximum(1.0, np.abs(hi))):
+            break
+    return 0.5 * (lo + hi)
+
+
+
+
+def argmax(em, lo, hi):
+    """Maximiser of the concave E_A2G on [lo, hi] (vectorised)."""
+    de_lo = em(lo)[1]
+    de_hi = em(hi)[1]
+    inner = (de_lo > 0) & (de_hi < 0)
+    x = np.where(de_lo <= 0, lo, hi)
+    if inner.any():
+        mid = bisect(lambda m: np.where(inner, em(m)[1], -1.0), np.where(inner, lo, 0.0), np.where(inner, hi, 1.0))
+        x = np.where(inner, mid, x)
+    return x
+
+

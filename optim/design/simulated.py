@@ -1,0 +1,162 @@
+"""The simulated TJT of a design: the Fig. 2 protocol of the selection paper, discrete-event.
+
+``tjt_h`` of a design is the closed-form journey time of the lead (Eq. 3 of [1] under a constant
+sun, the lead's schedule of n flights and n - 1 recharges under a real sun). The makespan of the
+simulated protocol (:func:`optim.model.schedule.simulate_chain`) is a different quantity and has
+its own name, ``simulated_tjt_h``.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.errors import InputError
+from optim.model import node
+
+def _power_profile(cells, cell_id, area, scenario):
+    from optim.model import solar
+
+    cell = cells[cells["cell_id"] == cell_id].iloc[0]
+    if scenario.sun == "clear-sky":
+        lat, lon, alt = scenario.site
+        irradiance = solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start)
+    else:
+        irradiance = solar.ConstantIrradiance(1000.0 * scenario.irradiance_ratio)
+    return solar.PowerProfile(irradiance, cell["power_per_area"], area, scenario.charge_efficiency)
+
+
+def simulated_makespan(row, drones, cells, scenario, airborne):
+    """Makespan of the Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
+
+    The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
+    E_b, its endurance E_b / P(m) at the datasheet speed (so a hop of D / n uses the node model's
+    hop energy) and hops of D / n (the simulator's radio range set to the hop length).
+
+    Parameters
+    ----------
+    row : namedtuple
+        One row of a design table (:data:`DESIGN_COLUMNS`).
+    drones, cells : pandas.DataFrame
+        Catalogs.
+    scenario : Scenario
+        The question (sun, distance, exponent).
+    airborne : int
+        Most drones airborne at once K [-].
+
+    Returns
+    -------
+    float
+        Makespan [s] (NaN for rotor entries, which the simulator does not model).
+    """
+    from optim.model import schedule as simulate
+
+    if row.model_kind != "datasheet":
+        return np.nan
+    d = drones.set_index("model").loc[row.drone]
+    e_b = row.battery_energy_Wh * 3600.0
+    ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
+    power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
+    profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario)
+    result = simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
+                                     airborne_limit=airborne, radio_range=scenario.distance / row.hops)
+    return result.makespan
+
+
+def simulated_lower_bound(designs, cells, scenario):
+    """A lower bound on the simulated makespan of each design [s].
+
+    The lead drone alone flies D and, between its n flights, recharges at least the energy one
+    hop uses, E_hop = (1 - r) E_b - E_A2G; under constant sun that takes E_hop / P_panel each,
+    so the makespan is at least D / V + (n - 1) E_hop / P_panel. Under a real sun each recharge
+    is integrated over the clear-sky profile from the time the lead lands.
+    """
+    from optim.model import solar
+
+    n = designs["hops"].to_numpy(float)
+    e_hop = (1.0 - scenario.reserve) * designs["battery_energy_Wh"].to_numpy(float) * 3600.0 \
+        - designs["e_a2g_J"].to_numpy(float)
+    e_hop = np.maximum(e_hop, 0.0)
+    hop_time = designs["hop_length_km"].to_numpy(float) * 1e3 / designs["_speed"].to_numpy(float)
+    ppa = cells.set_index("cell_id").loc[designs["cell_id"], "power_per_area"].to_numpy(float)
+    area = designs["panel_area_cm2"].to_numpy(float) * 1e-4
+    if scenario.sun != "clear-sky":
+        power = ppa * area * scenario.charge_efficiency * scenario.irradiance_ratio
+        return n * hop_time + (n - 1) * e_hop / power
+    lat, lon, alt = scenario.site
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start), ppa, area,
+                                 scenario.charge_efficiency)
+    t = np.zeros(len(n))
+    for k in range(1, int(n.max()) + 1 if len(n) else 1):
+        t = t + np.where(k <= n, hop_time, 0.0)
+        charging = k < n
+        if charging.any():
+            t = solar.charge_end_time(np.where(charging, e_hop, 0.0), t, profile)
+    return t
+
+
+def rank_simulated(best, drones, cells, scenario, airborne, top):
+    """The best designs by the simulated makespan of the Fig. 2 protocol.
+
+    Objective ``tjt``: exact top-``top`` by simulated makespan among the feasible designs, found
+    by branch and bound on :func:`simulated_lower_bound` (designs are simulated in the order of
+    their bound, until the bound of the next one exceeds the ``top``-th best makespan). Other
+    objectives: the designs in objective order whose simulated makespan meets ``max_tjt``
+    (the battery stays the one chosen under the closed-form limit).
+
+    Parameters
+    ----------
+    best : pandas.DataFrame
+        Feasible designs ranked by :func:`rank`.
+    drones, cells : pandas.DataFrame
+        Catalogs.
+    scenario : Scenario
+        The question; profile ``chain-hop`` only.
+    airborne : int
+        Most drones airborne at once K [-].
+    top : int
+        Designs to return [-].
+
+    Returns
+    -------
+    tuple
+        (designs with a ``tjt_simulated_h`` column [h], ranked; number of designs simulated [-]).
+    """
+    if scenario.profile != "chain-hop":
+        raise InputError("--tjt simulated: only with --profile chain-hop (the simulator builds a one-way chain)")
+    rows = best[best["model_kind"] == "datasheet"].copy()
+    speed = drones.set_index("model")["speed"]
+    rows["_speed"] = speed.loc[rows["drone"]].to_numpy(float)
+    sims = []
+    if scenario.objective == "tjt":
+        bound = simulated_lower_bound(rows, cells, scenario)
+        order = np.argsort(bound, kind="stable")
+        kth = np.inf
+        for i in order:
+            if bound[i] > kth * (1 + 1e-12):
+                break
+            row = rows.iloc[i]
+            makespan = simulated_makespan(row, drones, cells, scenario, airborne)
+            sims.append((i, makespan))
+            done = sorted(m for _, m in sims)
+            if len(done) >= top:
+                kth = done[top - 1]
+        picked = sorted(sims, key=lambda t: (t[1], t[0]))[:top]
+    else:
+        picked = []
+        for i in range(len(rows)):
+            row = rows.iloc[i]
+            makespan = simulated_makespan(row, drones, cells, scenario, airborne)
+            sims.append((i, makespan))
+            if scenario.max_tjt is None or makespan <= scenario.max_tjt * (1 + 1e-12):
+                picked.append((i, makespan))
+            if len(picked) >= top:
+                break
+    out = rows.iloc[[i for i, _ in picked]].drop(columns="_speed").copy()
+    out["tjt_simulated_h"] = [m / 3600.0 for _, m in picked]
+    out["rank"] = np.arange(1, len(out) + 1)
+    return out.reset_index(drop=True), len(sims)
+
