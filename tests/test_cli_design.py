@@ -64,6 +64,6 @@ def test_design_tjt_simulated_ranks_by_the_simulator(cli):
     status, out, _ = cli("design", "--tjt", "simulated", "--top", "3", "--format", "json")
     rows = json.loads(out)
     assert status == 0 and [r["rank"] for r in rows] == [1, 2, 3]
-    sims = [r["tjt_simulated_h"] for r in rows]
+    sims = [r["simulated_tjt_h"] for r in rows]
     assert sims == sorted(sims) and rows[0]["drone"] == "Yuneec Mantis Q"
-    assert rows[0]["tjt_simulated_h"] == pytest.approx(12.0, abs=0.05)  # 3 hops of 33.3 km, partial recharges
+    assert rows[0]["simulated_tjt_h"] == pytest.approx(12.0, abs=0.05)  # 3 hops of 33.3 km, partial recharges

@@ -18,7 +18,9 @@ def test_objective_tjt_gives_table3_winner(drones, cells):
 
 
 @pytest.mark.parametrize("payload, cost", [(0.0, 1800.0), (0.2, 2400.0)])
-def test_objective_cost_gives_table8_and_table9_winners(drones, cells, payload, cost):
+def test_objective_cost_consistency_with_table8_and_table9_winners(drones, cells, payload, cost):
+    """Consistency check, not evidence: the catalog prices were filled from Tables 8-9 of [1]; what
+    this checks is the hop count (3 and 4) and that the search picks the cheapest chain."""
     best = search.evaluate(drones, cells, search.Scenario(objective="cost", payload=payload)).best.iloc[0]
     assert best["drone"] == "Yuneec Mantis Q" and best["cost_usd"] == cost and best["cell_id"] == 25
 
@@ -43,6 +45,9 @@ def test_payload_uses_eq8_hops(drones, cells):
     ref = rank_drones(drones, best_cell(cells), 100e3, 0.2).set_index("drone")
     ref = ref[ref["status"] != "skipped"]
     assert (first.loc[ref.index, "hops"].to_numpy() == ref["hops"].to_numpy()).all()
+    # the default payload reading is rank's (speed): the Mantis Q takes 20.88 h as in Table 6 of [1]
+    assert round(first.loc["Yuneec Mantis Q", "tjt_h"], 2) == 20.88
+    assert np.allclose(first.loc[ref.index, "tjt_h"], ref["tjt_h"], rtol=1e-12)
 
 
 def test_resize_with_tjt_limit_sits_on_the_limit(drones, cells):
@@ -80,7 +85,7 @@ def test_unbounded_energy_question_is_refused(drones, cells):
 
 def test_infeasible_explained(drones, cells):
     lines = search.explain_infeasible(drones, cells, search.Scenario(objective="tjt", max_tjt=5 * 3600.0))
-    assert lines == ["--max-tjt excludes everything: it would have to be at least 13.99 h (Yuneec Mantis Q, 3 drones)"]
+    assert lines == ["max_tjt excludes everything: it would have to be at least 13.99 h (Yuneec Mantis Q, 3 drones)"]
 
 
 def test_row_order_does_not_change_the_answer(drones, cells):
@@ -107,6 +112,7 @@ def _random_instances(drones, cells, count, seed, objective=None):
             objective=objective or str(rng.choice(["energy", "tjt"])),
             resize=(lo, lo + rng.uniform(0.1, 2.5)), exponent=float(rng.choice([1.0, 1.5])), max_hops=8,
             min_e_a2g=float(rng.choice([0.0, 200.0])), battery_cost_per_Wh=0.0,
+            payload_model=str(rng.choice(["speed", "time"])),
         )
         yield d, c, sc
 
@@ -119,18 +125,27 @@ def _independent_energy(mb, d, sc, n):
     return d["battery_energy"] * mb / stock - power * (sc.distance / n) / d["speed"]
 
 
+def _travel_speed(d, sc):
+    """Speed of the D / v term: reduced by m_d / (m_d + m_p) under the speed reading (Table 6 of [1])."""
+    if sc.payload_model == "speed":
+        return d["speed"] * d["mass"] / (d["mass"] + sc.payload)
+    return d["speed"]
+
+
 def _grid_best(d, cell, sc, n, points=4001):
     stock = d["battery_energy"] / sc.energy_density
     mb = np.linspace(sc.resize[0] * stock, sc.resize[1] * stock, points)
     e = _independent_energy(mb, d, sc, n)
     tc = d["battery_energy"] * mb / stock / (cell["power_per_area"] * 0.01)
-    tjt = sc.distance / d["speed"] + (n - 1) * tc
+    tjt = sc.distance / _travel_speed(d, sc) + (n - 1) * tc
     ok = (e >= sc.min_e_a2g) & (tjt <= sc.max_tjt)
     if not ok.any():
         return None
     if sc.objective == "energy":
         return e[ok].max(), mb[ok][np.argmax(e[ok])], (mb[1] - mb[0])
-    return tjt[ok].min(), mb[ok][np.argmin(tjt[ok])], (mb[1] - mb[0])
+    # TJT grows by (n - 1) E_0 / (m_b0 P_c) per kg of battery: one grid step costs at most this much
+    slope = (n - 1) * d["battery_energy"] / stock / (cell["power_per_area"] * 0.01)
+    return tjt[ok].min(), mb[ok][np.argmin(tjt[ok])], slope * (mb[1] - mb[0])
 
 
 def test_search_equals_brute_force_grid_on_200_instances(drones, cells):
@@ -138,12 +153,13 @@ def test_search_equals_brute_force_grid_on_200_instances(drones, cells):
     for d_rows, c_rows, sc in _random_instances(drones, cells, 200, seed=7):
         res = search.evaluate(d_rows, c_rows, sc)
         cell = c_rows.iloc[0]
-        grid_best = None
+        grid_best, steps = None, []
         for _, d in d_rows.iterrows():
             for n in range(1, sc.max_hops + 1):
                 g = _grid_best(d, cell, sc, n)
                 if g is None:
                     continue
+                steps.append(g[2])
                 better = grid_best is None or (g[0] > grid_best[0] if sc.objective == "energy" else g[0] < grid_best[0])
                 if better:
                     grid_best = g
@@ -158,7 +174,11 @@ def test_search_equals_brute_force_grid_on_200_instances(drones, cells):
             # and the grid comes within its resolution (slope x step) of the exact optimum
             assert value - grid_best[0] <= 2 * step * d_rows["battery_energy"].max() / (d_rows["battery_energy"].min() / sc.energy_density) + 1e-6
         else:
-            assert top["tjt_h"] * 3600.0 <= grid_best[0] * (1 + 1e-9)
+            exact = top["tjt_h"] * 3600.0
+            assert exact <= grid_best[0] * (1 + 1e-9)  # never beaten by the grid
+            # and not reported too low: the grid's best lies within one grid step of the exact optimum
+            # (the grid's best n may differ from the search's, so the largest slope of any n bounds it)
+            assert grid_best[0] - exact <= max(steps) * (1 + 1e-9) + 1e-6
         checked += 1
     assert checked >= 150
 
@@ -190,7 +210,7 @@ def test_inner_battery_solve_equals_ipopt(drones, cells):
             ppanel = c_rows.iloc[0]["power_per_area"] * 0.01
             p = [d["battery_energy"], st, d["mass"], d["battery_energy"] / d["flight_time"], sc.payload,
                  sc.distance / n, d["speed"], sc.exponent, ppanel]
-            tc_max = (sc.max_tjt - sc.distance / d["speed"]) / (n - 1) if n > 1 else 1e30
+            tc_max = (sc.max_tjt - sc.distance / _travel_speed(d, sc)) / (n - 1) if n > 1 else 1e30
             out = solve_nlp(solver, x0=[st * sum(sc.resize) / 2], lbx=[sc.resize[0] * st], ubx=[sc.resize[1] * st],
                             p=p, lbg=[sc.min_e_a2g / d["battery_energy"], -1e30], ubg=[1e30, tc_max])
             assert out.success, out.status
@@ -218,8 +238,9 @@ def test_clear_sky_tjt_never_below_constant_sun_and_limit_binds(drones, cells):
 def test_clear_sky_needs_site_and_start():
     from optim.errors import InputError
 
-    with pytest.raises(InputError, match="needs --site"):
+    with pytest.raises(InputError) as err:
         search.Scenario(sun="clear-sky").check()
+    assert str(err.value) == "sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601)"
 
 
 def test_radio_range_bounds_the_hop_count(drones, cells):
@@ -228,7 +249,10 @@ def test_radio_range_bounds_the_hop_count(drones, cells):
     first = res.best.sort_values("hops").groupby("drone").first()
     mantis = first.loc["Yuneec Mantis Q"]
     assert mantis["hops"] == 20 and mantis["hop_limit"] == "radio"
-    assert mantis["tjt_h"] == pytest.approx(100 / 72 + 19 * 10.36 / 1.6437, rel=1e-3)
+    # Eq. 3 of [1] from Table 1's datasheet (2800 mAh x 3.70 V, 72 km/h) and cell 25's 0.25 W on
+    # 39 x 39 mm (seed note 1): the same arithmetic in another order, so rounding only
+    t_c = 2.8 * 3.7 * 3600.0 / (0.25 * 100.0 / 15.21)
+    assert mantis["tjt_h"] * 3600.0 == pytest.approx(100e3 / 20.0 + 19 * t_c, rel=1e-12)
     hubsan = first.loc["Hubsan X4 H107D"]  # 5.25 km range: 20 hops either way
     assert hubsan["hops"] == 20 and hubsan["hop_limit"] == "flight"
     assert (first["hops"] >= 20).all()
@@ -256,7 +280,7 @@ def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
         for _, d in d_rows.iterrows():
             st = d["battery_energy"] / sc.energy_density
             for n in range(1, sc.max_hops + 1):
-                tc_max = (sc.max_tjt - sc.distance / d["speed"]) / (n - 1) if n > 1 else 1e30
+                tc_max = (sc.max_tjt - sc.distance / _travel_speed(d, sc)) / (n - 1) if n > 1 else 1e30
                 if tc_max < 0:
                     continue
                 p = [d["battery_energy"], st, d["mass"], d["battery_energy"] / d["flight_time"], sc.payload,
@@ -287,6 +311,6 @@ def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones,
     bound = search.simulated_lower_bound(rows, c, sc)
     assert (np.asarray(every) >= bound - 1e-6).all()  # the bound holds for every design
     order = np.lexsort((np.arange(len(every)), every))[:4]
-    assert np.allclose(top["tjt_simulated_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
+    assert np.allclose(top["simulated_tjt_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
     assert examined < len(rows)  # the bound pruned
-    assert (top["tjt_simulated_h"].diff().dropna() >= 0).all()
+    assert (top["simulated_tjt_h"].diff().dropna() >= 0).all()

@@ -19,6 +19,31 @@ def resize_range(text):
     return lo, hi
 
 
+#: Scenario field -> the flag that sets it: messages of the design search name fields, the CLI shows flags.
+FIELD_FLAGS = {
+    "distance": "--distance", "payload": "--payload", "max_tjt": "--max-tjt", "budget": "--budget",
+    "min_e_a2g": "--min-energy", "objective": "--objective", "resize": "--resize-battery", "max_hops": "--max-hops",
+    "panel_areas": "--panel-area", "panel_tiles": "--panel-tiles", "exponent": "--exponent", "profile": "--profile",
+    "height": "--height", "reserve": "--reserve", "charging_system_cost": "--charging-cost",
+    "battery_cost_per_Wh": "--battery-cost", "sun": "--sun", "site": "--site", "start": "--start",
+    "charge_efficiency": "--charge-efficiency", "radio_range": "--radio-range-km", "hops_rule": "--hops",
+    "payload_model": "--payload-model",
+}
+#: Field names replaced anywhere in a message (the others only where the message starts with them).
+_ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget")
+
+
+def to_flags(text):
+    """A message of the design search with its field names spelt as this command's flags [-]."""
+    import re
+
+    head, sep, rest = text.partition(" ")
+    key = head.rstrip(":")
+    if key in FIELD_FLAGS and key not in _ANYWHERE:
+        text = FIELD_FLAGS[key] + head[len(key):] + sep + rest
+    return re.sub(r"\b(" + "|".join(_ANYWHERE) + r")\b", lambda m: FIELD_FLAGS[m.group(1)], text)
+
+
 def register(sub):
     p = sub.add_parser(
         "design", help="best designs for one scenario: drone x cell x panel x hops with optimal battery mass",
@@ -68,6 +93,10 @@ def register(sub):
                    help="with --radio: relays landed (antenna near the ground, default) or hovering at --hover-height")
     p.add_argument("--antenna-height", type=non_negative, default=0.3, metavar="M", help="antenna height of a landed node")
     p.add_argument("--hover-height", type=positive, default=100.0, metavar="M", help="height of a hovering relay")
+    p.add_argument("--hops", choices=("ceil", "paper"), default="ceil",
+                   help="smallest hop count: ceil = Eq. 2 (default); paper = Table 3's floor(D/s)+1")
+    p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
+                   help="a payload shortens the speed (default, as optim rank; reproduces Table 6) or the flight time")
     p.add_argument("--top", type=positive_int, default=10, metavar="K", help="designs to print (default 10)")
     add_catalogs(p)
     add_format(p)
@@ -79,6 +108,15 @@ COLUMNS = ["rank", "drone", "cell_id", "panel_area_cm2", "hops", "hop_limit", "b
 
 
 def run(args):
+    from optim.errors import InputError
+
+    try:
+        return _run(args)
+    except InputError as exc:
+        raise InputError(to_flags(str(exc))) from None
+
+
+def _run(args):
     import sys
 
     from optim import catalog
@@ -94,7 +132,7 @@ def run(args):
         profile=args.profile, height=args.height, reserve=args.reserve, charging_system_cost=args.charging_cost,
         battery_cost_per_Wh=args.battery_cost, sun=args.sun, site=_site(args), start=_start(args),
         charge_efficiency=args.charge_efficiency,
-        radio_range=_radio_range(args),
+        radio_range=_radio_range(args), hops_rule=args.hops, payload_model=args.payload_model,
     )
     drones, cells = catalog.drones(args.drones), catalog.cells(args.cells)
     rotorcraft = None
@@ -104,7 +142,7 @@ def run(args):
         rotorcraft = load_rotorcraft()
     result = search.evaluate(drones, cells, scenario, rotorcraft)
     if len(result.best) == 0:
-        lines = search.explain_infeasible(drones, cells, scenario, rotorcraft)
+        lines = [to_flags(line) for line in search.explain_infeasible(drones, cells, scenario, rotorcraft)]
         if args.format == "json":
             print("[]")
             for line in lines:
@@ -117,7 +155,7 @@ def run(args):
     columns = list(COLUMNS)
     if args.tjt == "simulated":
         top, examined = search.rank_simulated(result.best, drones, cells, scenario, args.airborne, args.top)
-        columns.insert(columns.index("tjt_h") + 1, "tjt_simulated_h")
+        columns.insert(columns.index("tjt_h") + 1, "simulated_tjt_h")
         if len(top) == 0:
             print(f"No design meets --max-tjt with the simulated makespan ({examined} simulated).")
             return 1
@@ -134,9 +172,9 @@ def run(args):
              f"{len(result.skipped)} drones skipped for missing data)")
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
     if args.tjt == "simulated":
-        print(f"tjt_simulated_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
+        print(f"simulated_tjt_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
               f"({examined} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
-              "battery" + ("; ranked by tjt_simulated_h" if args.objective == "tjt" else
+              "battery" + ("; ranked by simulated_tjt_h" if args.objective == "tjt" else
                            "; designs whose simulated makespan exceeds --max-tjt are dropped"))
     return 0
 

@@ -12,6 +12,48 @@ import numpy as np
 
 from optim.model import chain, feasibility, node
 
+def travel_speed(speed, drone_mass, payload, payload_model="speed"):
+    """Speed of a datasheet node on its hops with a payload: the speed of the D / v term of Eq. (3).
+
+    The node model of the design search reads a payload as ``rank`` does
+    (:func:`optim.model.chain.payload_flight`, the one implementation):
+
+    ``speed`` (default; reproduces Tables 6-7 of [1])
+        The node flies at v_0 m_d / (m_d + m_p); its power is P(m) m_d / (m_d + m_p), so at the
+        stock battery its flight time stays the datasheet t_f, and the energy per metre, hence
+        E_A2G and the hop count, is that of the ``time`` reading.
+    ``time``
+        The node flies at the datasheet speed v_0 with power P(m): at the stock battery its
+        flight time is t_f m_d / (m_d + m_p) (alpha = 1).
+
+    Both readings give the same flight range v t_f (Eq. 7 of [1]), so only the D / v term of
+    the TJT and the flight durations of a simulation differ.
+
+    Parameters
+    ----------
+    speed : array_like
+        Datasheet speed v_0 [m/s].
+    drone_mass : array_like
+        Datasheet take-off mass m_d [kg] (any value without payload).
+    payload : float
+        Payload per node m_p [kg].
+    payload_model : {"speed", "time"}
+        The reading [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Travel speed [m/s].
+    """
+    if not payload > 0:
+        v, _ = chain.payload_flight(speed, 1.0, 1.0, payload_model)
+        return v
+    with np.errstate(invalid="ignore"):
+        ratio = chain.payload_range_ratio(drone_mass, payload)
+    v, _ = chain.payload_flight(speed, 1.0, ratio, payload_model)
+    return v
+
+
 def node_table(drones, scenario, rotorcraft=None):
     """Per-candidate parameters of the node model, and the drones skipped with their reason.
 
@@ -36,10 +78,9 @@ def node_table(drones, scenario, rotorcraft=None):
     skipped, keep = [], []
     for i, row in enumerate(drones.itertuples(index=False)):
         if not np.isfinite(row.speed):
-            skipped.append((row.drone_id, row.model, "max speed not given: range unknown"))
+            skipped.append((row.drone_id, row.model, feasibility.REASONS["no_speed"]))
         elif needs_mass and not np.isfinite(row.mass):
-            skipped.append((row.drone_id, row.model, "mass unknown: needed with a payload, a climb, panel mass "
-                                                     "or battery resizing"))
+            skipped.append((row.drone_id, row.model, feasibility.REASONS["no_mass"]))
         else:
             keep.append(i)
     d = drones.iloc[keep]
@@ -50,7 +91,7 @@ def node_table(drones, scenario, rotorcraft=None):
     bad = np.isfinite(mref) & (stock_mass >= mref)
     for j in np.flatnonzero(bad):
         skipped.append((int(d["drone_id"].iloc[j]), d["model"].iloc[j],
-                        "estimated stock battery not lighter than the drone: energy density too low"))
+                        feasibility.REASONS["battery_estimate"]))
     ok = ~bad
     d, e0, stock_mass, mref = d[ok], e0[ok], stock_mass[ok], mref[ok]
     nodes = {
@@ -58,6 +99,7 @@ def node_table(drones, scenario, rotorcraft=None):
         "drone": d["model"].to_numpy(object),
         "kind": np.zeros(len(d), dtype=np.int8),  # 0 datasheet, 1 rotor
         "speed": d["speed"].to_numpy(float),
+        "travel_speed": travel_speed(d["speed"].to_numpy(float), mref, scenario.payload, scenario.payload_model),
         "stock_energy": e0,
         "stock_battery_mass": stock_mass,
         "reference_mass": np.where(np.isfinite(mref), mref, 1.0),  # unused when mass not needed
@@ -78,6 +120,7 @@ def node_table(drones, scenario, rotorcraft=None):
             "drone": np.array([r.model for r in extra], dtype=object),
             "kind": np.ones(len(extra), dtype=np.int8),
             "speed": np.full(len(extra), scenario.rotor_speed),
+            "travel_speed": np.full(len(extra), scenario.rotor_speed),
             "stock_energy": np.full(len(extra), np.nan),
             "stock_battery_mass": np.full(len(extra), np.nan),
             "reference_mass": np.array([r.airframe_mass for r in extra]),
@@ -179,7 +222,7 @@ class SunTJT:
         e_b = self.em.battery_energy(np.broadcast_to(mb, (len(self.n),)))[rows]
         profile = solar.PowerProfile.__new__(solar.PowerProfile)
         profile.irradiance, profile.scale = self.irradiance, self.profile.scale[rows]
-        flight = self.D / n / self.p["speed"][rows]
+        flight = self.D / n / self.p["travel_speed"][rows]
         t = np.zeros(len(n))
         for k in range(1, int(n.max()) + 1):
             t = t + np.where(k <= n, flight, 0.0)

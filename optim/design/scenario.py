@@ -18,6 +18,8 @@ OBJECTIVES = ("energy", "tjt", "cost")
 MAX_DESIGNS = 50_000_000
 #: Absolute tolerance on energies when checking that a hop closes [J].
 ENERGY_TOLERANCE = 1e-9
+#: Sun models of :attr:`Scenario.sun`.
+SUNS = ("constant", "clear-sky")
 
 #: Columns of the design table returned by :func:`evaluate` (units in the names).
 DESIGN_COLUMNS = {
@@ -114,6 +116,10 @@ class Scenario:
         Fraction of the panel power stored in the battery [-].
     radio_range : float or None
         Longest hop the radio link closes [m] (None: flight range only, as in the papers).
+    payload_model : str
+        ``speed`` (default, as ``rank``: the reading that reproduces Tables 6-7 of [1]) or
+        ``time``: how the node model reads a payload, see
+        :func:`optim.design.node_energy.travel_speed` [-].
     """
 
     distance: float = 100e3
@@ -146,51 +152,58 @@ class Scenario:
     start: str | None = None
     charge_efficiency: float = 1.0
     radio_range: float | None = None
+    payload_model: str = "speed"
 
     def check(self):
-        """Raise :class:`InputError` for values out of range; return self."""
+        """Raise :class:`InputError` for values out of range; return self.
+
+        Every message starts with the name of the offending field (``distance``, ``max_tjt``, ...);
+        a front end maps it to its own spelling (:data:`optim.cli.design.FIELD_FLAGS`).
+        """
         def pos(name, v, zero=False):
             if v is None or not np.isfinite(v) or (v < 0 if zero else v <= 0):
                 raise InputError(f"{name}: got {v}; allowed: a finite number {'>=' if zero else '>'} 0")
-        pos("--distance", self.distance)
-        pos("--payload", self.payload, zero=True)
+        pos("distance", self.distance)
+        pos("payload", self.payload, zero=True)
         if self.max_tjt is not None:
-            pos("--max-tjt", self.max_tjt)
+            pos("max_tjt", self.max_tjt)
         if self.budget is not None:
-            pos("--budget", self.budget)
-        if not np.isfinite(self.min_e_a2g) or self.min_e_a2g < 0:
-            raise InputError(f"--min-energy: got {self.min_e_a2g}; allowed: a finite number >= 0")
+            pos("budget", self.budget)
+        pos("min_e_a2g", self.min_e_a2g, zero=True)
         if self.objective not in OBJECTIVES:
-            raise InputError(f"--objective '{self.objective}': allowed: {'|'.join(OBJECTIVES)}")
+            raise InputError(f"objective '{self.objective}': allowed: {'|'.join(OBJECTIVES)}")
         if self.resize is not None:
             lo, hi = self.resize
             if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and hi > 0):
-                raise InputError(f"--resize-battery {lo}:{hi}: allowed LO:HI with 0 <= LO <= HI, HI > 0")
+                raise InputError(f"resize ({lo}, {hi}): allowed (lo, hi) with 0 <= lo <= hi, hi > 0")
         if self.max_hops is not None and int(self.max_hops) < 1:
-            raise InputError(f"--max-hops {self.max_hops}: allowed: an integer >= 1")
+            raise InputError(f"max_hops {self.max_hops}: allowed: an integer >= 1")
         if self.exponent not in node.EXPONENTS:
-            raise InputError(f"--exponent {self.exponent}: allowed: 1 or 1.5")
-        node.profile_legs(self.profile)
-        pos("--height", self.height, zero=True)
-        pos("--climb-speed", self.climb_speed)
+            raise InputError(f"exponent {self.exponent}: allowed: 1 or 1.5")
+        if self.profile not in node.PROFILES:
+            raise InputError(f"profile '{self.profile}': allowed: {'|'.join(node.PROFILES)}")
+        pos("height", self.height, zero=True)
+        pos("climb_speed", self.climb_speed)
         if not 0 <= self.reserve < 1:
-            raise InputError(f"--reserve {self.reserve}: allowed: 0 <= reserve < 1")
-        for name, v in (("--charging-cost", self.charging_system_cost), ("--battery-cost", self.battery_cost_per_Wh),
-                        ("panel areal density", self.panel_areal_density), ("panel price", self.panel_price_per_area)):
-            pos(name, v, zero=True)
-        areas = self.panel_tiles if self.panel_tiles is not None else self.panel_areas
+            raise InputError(f"reserve {self.reserve}: allowed: 0 <= reserve < 1")
+        for name in ("charging_system_cost", "battery_cost_per_Wh", "panel_areal_density", "panel_price_per_area"):
+            pos(name, getattr(self, name), zero=True)
+        name = "panel_tiles" if self.panel_tiles is not None else "panel_areas"
+        areas = getattr(self, name)
         if len(areas) == 0 or any(not np.isfinite(a) or a <= 0 for a in areas):
-            raise InputError("--panel-area/--panel-tiles: allowed: one or more values > 0")
+            raise InputError(f"{name}: allowed: one or more values > 0")
         if self.hops_rule not in chain.HOP_RULES:
-            raise InputError(f"--hops '{self.hops_rule}': allowed: ceil|paper")
-        if self.sun not in ("constant", "clear-sky"):
-            raise InputError(f"--sun '{self.sun}': allowed: constant|clear-sky")
+            raise InputError(f"hops_rule '{self.hops_rule}': allowed: {'|'.join(chain.HOP_RULES)}")
+        if self.payload_model not in chain.PAYLOAD_MODELS:
+            raise InputError(f"payload_model '{self.payload_model}': allowed: {'|'.join(chain.PAYLOAD_MODELS)}")
+        if self.sun not in SUNS:
+            raise InputError(f"sun '{self.sun}': allowed: {'|'.join(SUNS)}")
         if self.sun == "clear-sky" and (self.site is None or self.start is None):
-            raise InputError("--sun clear-sky: needs --site LAT,LON[,ALT] and --start ISO-DATETIME")
+            raise InputError("sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601)")
         if self.radio_range is not None:
-            pos("--radio-range-km", self.radio_range)
+            pos("radio_range", self.radio_range)
         if not 0 < self.charge_efficiency <= 1:
-            raise InputError(f"--charge-efficiency {self.charge_efficiency}: allowed: 0 < value <= 1")
+            raise InputError(f"charge_efficiency {self.charge_efficiency}: allowed: 0 < value <= 1")
         return self
 
 

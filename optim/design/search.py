@@ -68,7 +68,8 @@ def _designs(nodes, cells, scenario):
     density = np.where(np.isfinite(cell_density), cell_density, scenario.panel_areal_density)[ci]
     price = np.where(np.isfinite(cell_price), cell_price, scenario.panel_price_per_area)[ci]
     p["extra_mass"] = scenario.payload + density * p["panel_area"]
-    p["node_cost"] = p["price"] + scenario.charging_system_cost + price * p["panel_area"]
+    p["unit_price"] = p["price"] + price * p["panel_area"]  # drone and panel, without the charging system
+    p["node_cost"] = p["unit_price"] + scenario.charging_system_cost
     return p
 
 
@@ -89,22 +90,25 @@ def _hop_range(p, scenario, energy_model):
             best = np.maximum(best, em(mid)[0])
         return best - scenario.min_e_a2g
 
+    # the longest flyable hop s (bisection to ~1e-13 relative on [1 mm, 2 D]), then Eq. (2) of [1]
+    # (or the paper rule) through chain.hop_count, whose tolerant ceiling absorbs the bisection's
+    # residual: the same n as rank for the same node. s >= 2 D gives n = 1 under both rules.
     small = np.full(len(lo), 1e-3)
-    big = np.full(len(lo), D)
+    big = np.full(len(lo), 2.0 * D)
     ok_small = margin(small) >= -ENERGY_TOLERANCE
     ok_big = margin(big) >= -ENERGY_TOLERANCE
-    longest = np.where(ok_big, D, bisect(margin, small, big, 100))
-    n_min = np.where(ok_big, 1.0, chain.hop_count(D, longest, scenario.hops_rule))
+    longest = np.where(ok_big, big, bisect(margin, small, big, 100))
+    n_min = chain.hop_count(D, longest, scenario.hops_rule)
     n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
     p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
     if scenario.radio_range is not None:
-        n_radio = chain.hop_count(D, scenario.radio_range, "ceil")
+        n_radio = chain.hop_count(D, scenario.radio_range, scenario.hops_rule)
         radio_binds = np.isfinite(n_min) & (n_radio > n_min)
         p["hop_limit"][radio_binds] = "radio"
         n_min = np.where(np.isfinite(n_min), np.maximum(n_min, n_radio), n_min)
     # upper bound from the limits (battery at its lightest, which is the cheapest and fastest)
     e_lo = energy_model.battery_energy(lo)
-    speed = p["speed"]
+    speed = p["travel_speed"]
     n_max = np.full(len(lo), np.inf)
     if scenario.max_hops is not None:
         n_max = np.minimum(n_max, scenario.max_hops)
@@ -142,8 +146,8 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     scenario.check()
     if (scenario.objective == "energy" and scenario.max_tjt is None and scenario.budget is None
             and scenario.max_hops is None):
-        raise InputError("--objective energy: unbounded in the number of drones (shorter hops always leave more "
-                         "energy); give --max-tjt, --budget or --max-hops")
+        raise InputError("objective energy: unbounded in the number of drones (shorter hops always leave more "
+                         "energy); give max_tjt, budget or max_hops")
     nodes, skipped = node_table(drones, scenario, rotorcraft)
     notes = []
     if len(nodes["drone_id"]) == 0:
@@ -166,12 +170,12 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
         with np.errstate(divide="ignore", invalid="ignore"):
             if scenario.objective == "energy":
                 if scenario.max_tjt is None or not incumbent < 0:
-                    raise InputError("--objective energy: unbounded in the number of drones with this battery "
-                                     "range; give --max-hops")
-                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["speed"]) * p["charging_power"]
+                    raise InputError("objective energy: unbounded in the number of drones with this battery "
+                                     "range; give max_hops")
+                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"]) * p["charging_power"]
                                        / -incumbent * (1 + 1e-12))
             elif scenario.objective == "tjt":
-                bound = 1.0 + np.floor((incumbent - scenario.distance / p["speed"]) * p["charging_power"] / e_lo
+                bound = 1.0 + np.floor((incumbent - scenario.distance / p["travel_speed"]) * p["charging_power"] / e_lo
                                        * (1 + 1e-12))
             else:
                 bound = np.floor(incumbent / (p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0)
@@ -179,8 +183,8 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
         if not good.any():
             bound = first  # nothing flies at its smallest n: more hops cannot help the objective's rows
         if np.isinf(bound[np.isinf(n_max)]).any():
-            raise InputError(f"--objective {scenario.objective}: the number of drones is unbounded with a battery "
-                             "range starting at 0; give --max-hops")
+            raise InputError(f"objective {scenario.objective}: the number of drones is unbounded with a battery "
+                             "range starting at 0; give max_hops")
         bound = np.where(np.isnan(bound), first, bound)
         n_max = np.where(np.isinf(n_max), np.maximum(bound, first), n_max)  # every row keeps its smallest n
     n_max = np.where(np.isfinite(n_min), n_max, 0)
@@ -188,8 +192,8 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     counts = np.maximum(n_max - n_min + 1, 0).astype(np.int64)
     total = int(counts.sum())
     if total > MAX_DESIGNS:
-        raise InputError(f"{total} designs to evaluate: more than {MAX_DESIGNS}; tighten --max-tjt, --budget or "
-                         "--max-hops")
+        raise InputError(f"max_hops: {total} designs to evaluate, more than {MAX_DESIGNS}; tighten max_tjt, budget "
+                         "or max_hops")
     row = np.repeat(np.arange(len(counts)), counts)
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n = n_min[row] + (np.arange(total) - offsets[row])
@@ -221,7 +225,7 @@ def _solve(p, scenario, n):
 
     with np.errstate(divide="ignore", invalid="ignore"):
         if scenario.max_tjt is not None:
-            slack = scenario.max_tjt - D / p["speed"]
+            slack = scenario.max_tjt - D / p["travel_speed"]
             m_t = np.where(n > 1, slack * p["charging_power"] / ((n - 1) * e_per_kg), np.where(slack >= 0, np.inf, -np.inf))
             tighten(m_t * (1 + 1e-12), "max-tjt")
         if scenario.budget is not None:
@@ -286,28 +290,26 @@ def _solve(p, scenario, n):
             real_sun_late = late
     e, _ = em(mb)
     e_b = em.battery_energy(mb)
-    t_c = e_b / p["charging_power"]
-    tjt = chain.total_journey_time(D, p["speed"], n, t_c)
+    t_c = chain.charge_time(e_b, p["charging_power"])
+    tjt = chain.total_journey_time(D, p["travel_speed"], n, t_c)  # Eq. 3 of [1], the one implementation
     if scenario.sun == "clear-sky":
         tjt = sun(mb)
         t_c = np.full(len(n), np.nan)  # no single charge time under a real sun
-    cost = n * (p["node_cost"] + scenario.battery_cost_per_Wh * e_b / 3600.0)
+    cost = chain.chain_cost(n, p["unit_price"] + scenario.battery_cost_per_Wh * e_b / 3600.0,
+                            scenario.charging_system_cost)  # Eq. 11 of [1]
 
-    reason = np.full(len(n), "", dtype=object)
-    over_lift = np.isfinite(p["max_payload"]) & (scenario.payload > p["max_payload"])
-    checks = [
-        (over_lift, "payload above the lift limit"),
-        (~box_ok & (upper_name == "mtow"), "take-off mass above MTOW"),
-        (~box_ok & (upper_name == "budget"), "cost above --budget"),
-        (~box_ok & (upper_name == "max-tjt"), "TJT above --max-tjt"),
-        (real_sun_late, "TJT under the real sun above --max-tjt"),
-        (~energy_ok & (target > 0), "E_A2G below --min-energy"),
-        (~energy_ok & (target <= 0), "hop too long: the battery cannot fly it"),
-    ]
     unknown_price = ~np.isfinite(p["price"]) & (scenario.budget is not None)
-    checks.insert(2, (unknown_price & ~box_ok, "price unknown: --budget cannot be checked"))
-    for mask, text in checks:
-        reason = np.where((reason == "") & mask, text, reason)
+    masks = {
+        "over_lift": feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], np.nan,
+                                               scenario.payload)["over_lift"],
+        "over_mtow": ~box_ok & (upper_name == "mtow"),
+        "price_unknown": unknown_price & ~box_ok,
+        "over_budget": ~box_ok & (upper_name == "budget"),
+        "over_max_tjt": (~box_ok & (upper_name == "max-tjt")) | real_sun_late,
+        "below_min_energy": ~energy_ok & (target > 0),
+        "hop_unflyable": ~energy_ok & (target <= 0),
+    }
+    _, reason = feasibility.classify(masks, (len(n),))
     feasible = reason == ""
     mass = np.where(p["kind"] == 1, p["reference_mass"] + p["extra_mass"] + mb,
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
@@ -417,13 +419,13 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
             continue
         top = res.best.iloc[0]
         if name == "max_tjt":
-            out.append(f"--max-tjt excludes everything: it would have to be at least {top['tjt_h']:.2f} h "
+            out.append(f"max_tjt excludes everything: it would have to be at least {top['tjt_h']:.2f} h "
                        f"({top['drone']}, {int(top['hops'])} drones)")
         elif name == "budget":
-            out.append(f"--budget excludes everything: it would have to be at least {top['cost_usd']:.0f} USD "
+            out.append(f"budget excludes everything: it would have to be at least {top['cost_usd']:.0f} USD "
                        f"({top['drone']}, {int(top['hops'])} drones)")
         else:
-            out.append(f"--min-energy excludes everything: the most any design leaves is {top['e_a2g_J'] / 1e3:.3f} kJ "
+            out.append(f"min_e_a2g excludes everything: the most any design leaves is {top['e_a2g_J'] / 1e3:.3f} kJ "
                        f"({top['drone']})")
     if not out:
         out.append("no single limit explains it: no design is feasible even with one limit removed")

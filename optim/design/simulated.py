@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from optim.errors import InputError
+from optim.design.node_energy import travel_speed
 from optim.model import node
 
 def _power_profile(cells, cell_id, area, scenario):
@@ -33,8 +34,10 @@ def simulated_makespan(row, drones, cells, scenario, airborne):
     """Makespan of the Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
 
     The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
-    E_b, its endurance E_b / P(m) at the datasheet speed (so a hop of D / n uses the node model's
-    hop energy) and hops of D / n (the simulator's radio range set to the hop length).
+    E_b, its travel speed v (:func:`optim.design.node_energy.travel_speed`, the scenario's
+    ``payload_model``), its endurance E_b / P_v with P_v = P(m) v / v_0 (so a hop of D / n uses
+    the node model's hop energy P(m) L / v_0 under either reading) and hops of D / n (the
+    simulator's radio range set to the hop length).
 
     Parameters
     ----------
@@ -60,8 +63,9 @@ def simulated_makespan(row, drones, cells, scenario, airborne):
     e_b = row.battery_energy_Wh * 3600.0
     ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
     power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
+    v = float(travel_speed(d["speed"], d["mass"], scenario.payload, scenario.payload_model))
     profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario)
-    result = simulate.simulate_chain(scenario.distance, d["speed"], e_b / power, e_b, profile,
+    result = simulate.simulate_chain(scenario.distance, v, e_b / (power * v / d["speed"]), e_b, profile,
                                      airborne_limit=airborne, radio_range=scenario.distance / row.hops)
     return result.makespan
 
@@ -123,13 +127,15 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
     Returns
     -------
     tuple
-        (designs with a ``tjt_simulated_h`` column [h], ranked; number of designs simulated [-]).
+        (designs with a ``simulated_tjt_h`` column [h], ranked; number of designs simulated [-]).
     """
     if scenario.profile != "chain-hop":
-        raise InputError("--tjt simulated: only with --profile chain-hop (the simulator builds a one-way chain)")
+        raise InputError("profile: the simulated TJT needs profile chain-hop (the simulator builds a one-way chain)")
     rows = best[best["model_kind"] == "datasheet"].copy()
-    speed = drones.set_index("model")["speed"]
-    rows["_speed"] = speed.loc[rows["drone"]].to_numpy(float)
+    by_model = drones.set_index("model")
+    rows["_speed"] = travel_speed(by_model["speed"].loc[rows["drone"]].to_numpy(float),
+                                  by_model["mass"].loc[rows["drone"]].to_numpy(float), scenario.payload,
+                                  scenario.payload_model)
     sims = []
     if scenario.objective == "tjt":
         bound = simulated_lower_bound(rows, cells, scenario)
@@ -156,7 +162,7 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
             if len(picked) >= top:
                 break
     out = rows.iloc[[i for i, _ in picked]].drop(columns="_speed").copy()
-    out["tjt_simulated_h"] = [m / 3600.0 for _, m in picked]
+    out["simulated_tjt_h"] = [m / 3600.0 for _, m in picked]
     out["rank"] = np.arange(1, len(out) + 1)
     return out.reset_index(drop=True), len(sims)
 
