@@ -187,7 +187,9 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
                              "range starting at 0; give max_hops")
         bound = np.where(np.isnan(bound), first, bound)
         n_max = np.where(np.isinf(n_max), np.maximum(bound, first), n_max)  # every row keeps its smallest n
-    n_max = np.where(np.isfinite(n_min), n_max, 0)
+    # the smallest n of every row is always evaluated, so a design over a limit is listed infeasible
+    # with its reason (limits are constraints, optim.model.feasibility), never silently absent
+    n_max = np.where(np.isfinite(n_min), np.maximum(n_max, n_min), 0)
     n_min = np.where(np.isfinite(n_min), n_min, 1)
     counts = np.maximum(n_max - n_min + 1, 0).astype(np.int64)
     total = int(counts.sum())

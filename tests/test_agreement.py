@@ -1,0 +1,126 @@
+"""Commands agree: every path that builds a chain gives the same hops, TJT, cost and status.
+
+One question (catalog drone, cell 25, D, payload, payload reading, hop rule, a 30 h limit)
+asked through every path that answers it:
+
+- ``rank``: :func:`optim.design.ranking.rank_drones` (the reference);
+- ``select``: step 4 of :func:`optim.design.ranking.select` (the 7-step method of [1]);
+- ``search``: :func:`optim.design.search.evaluate` at the stock battery under constant sun, the
+  smallest hop count of each drone;
+- ``fastchain``: the sweep's chain kernel :func:`optim.design.fastchain.evaluate`;
+- ``simulate``: the discrete-event simulator :func:`optim.model.schedule.simulate_chain` with
+  no airborne limit (K = n), whose makespan is Eq. (3) of [1] when the lead never waits (it is
+  an independent computation: event times, not the formula).
+
+A path is one function in :data:`PATHS` returning a frame indexed by drone id with any of the
+columns ``status``, ``hops``, ``tjt_s``, ``cost_usd``; a path that does not report a quantity
+leaves the column out. More paths (the API, the sweep layer) are added by appending to PATHS.
+
+Tolerance: relative 1e-12 on TJT and cost (the paths evaluate the same expressions in different
+orders, so they may differ by rounding, a few ulp); hops and status exactly.
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from optim.design import fastchain, search
+from optim.design.ranking import rank_drones, select
+from optim.model import chain
+from optim.model.schedule import simulate_chain
+
+CELL = 25  # the best cell (step 1 of [1])
+MAX_TJT = 30 * 3600.0  # the paper's limit (Section 3 of [1]) [s]
+CASES = [(d, p, m, h) for d in (10e3, 42e3, 100e3) for p in (0.0, 0.2) for m in ("speed", "time")
+         for h in ("ceil", "paper")]
+
+
+def _frame(ids, **cols):
+    return pd.DataFrame(cols, index=pd.Index(np.asarray(ids, dtype=np.int64), name="drone_id"))
+
+
+def path_rank(drones, cells, D, payload, model, hops):
+    cell = cells[cells["cell_id"] == CELL].iloc[0]
+    r = rank_drones(drones, cell, D, payload, max_tjt=MAX_TJT, hops=hops, payload_model=model)
+    r = r[r["status"] != "skipped"]
+    return _frame(r["drone_id"], status=r["status"].to_numpy(object), hops=r["hops"].to_numpy(float),
+                  tjt_s=r["tjt_h"].to_numpy(float) * 3600.0, cost_usd=r["cost_usd"].to_numpy(float))
+
+
+def path_select(drones, cells, D, payload, model, hops):
+    r = select(drones, cells, D, payload, max_tjt=MAX_TJT, hops=hops, payload_model=model).with_payload
+    r = r[r["status"] != "skipped"]
+    return _frame(r["drone_id"], status=r["status"].to_numpy(object), hops=r["hops"].to_numpy(float),
+                  tjt_s=r["tjt_h"].to_numpy(float) * 3600.0, cost_usd=r["cost_usd"].to_numpy(float))
+
+
+def path_search(drones, cells, D, payload, model, hops):
+    sc = search.Scenario(distance=D, payload=payload, max_tjt=MAX_TJT, objective="tjt", hops_rule=hops,
+                         payload_model=model)
+    d = search.evaluate(drones, cells[cells["cell_id"] == CELL], sc).designs
+    first = d.sort_values("hops", kind="stable").groupby("drone_id").first()
+    return _frame(first.index, status=first["status"].to_numpy(object), hops=first["hops"].to_numpy(float),
+                  tjt_s=first["tjt_h"].to_numpy(float) * 3600.0, cost_usd=first["cost_usd"].to_numpy(float))
+
+
+def path_fastchain(drones, cells, D, payload, model, hops):
+    cat = fastchain.Catalog.from_frames(drones, cells[cells["cell_id"] == CELL])
+    one = lambda v: np.array([v], dtype=float)  # noqa: E731
+    sc = fastchain.Scenarios(distance=one(D), payload=one(payload), max_tjt=one(MAX_TJT), budget=one(np.inf),
+                             panel_area=one(chain.PAPER_PANEL_AREA))
+    res = fastchain.evaluate(cat, sc, fastchain.Options(hops_rule=hops, payload_model=model))
+    code = res["status"][0]
+    status = np.where(code == 2, "skipped", np.where(res["feasible"][0, :, 0], "ok", "infeasible")).astype(object)
+    keep = code != 2
+    return _frame(cat.drone_id[keep], status=status[keep], hops=res["hops"][0][keep],
+                  tjt_s=res["tjt"][0, :, 0][keep], cost_usd=res["cost"][0][keep])
+
+
+def path_simulate(drones, cells, D, payload, model, hops):
+    cell = cells[cells["cell_id"] == CELL].iloc[0]
+    power = float(chain.panel_power(cell["power_per_area"]))
+    ids, n, tjt = [], [], []
+    for row in drones.itertuples(index=False):
+        if not math.isfinite(row.speed) or (payload > 0 and not math.isfinite(row.mass)):
+            continue
+        ratio = chain.payload_range_ratio(row.mass, payload) if payload > 0 else 1.0
+        v, t_f = chain.payload_flight(row.speed, row.flight_time, ratio, model)
+        result = simulate_chain(D, float(v), float(t_f), row.battery_energy, power, hops=hops)
+        ids.append(row.drone_id)
+        n.append(result.hops)
+        tjt.append(result.makespan)
+    return _frame(ids, hops=np.asarray(n, dtype=float), tjt_s=np.asarray(tjt))
+
+
+#: Every path; the first is the reference.
+PATHS = [path_rank, path_select, path_search, path_fastchain, path_simulate]
+
+
+@pytest.fixture(scope="module")
+def answers(drones, cells):
+    return {case: {p.__name__: p(drones, cells, *case) for p in PATHS} for case in CASES}
+
+
+@pytest.mark.parametrize("case", CASES, ids=[f"{d / 1e3:g}km-{p:g}kg-{m}-{h}" for d, p, m, h in CASES])
+@pytest.mark.parametrize("path", PATHS[1:], ids=[p.__name__ for p in PATHS[1:]])
+def test_path_agrees_with_rank(answers, case, path):
+    ref = answers[case][PATHS[0].__name__]
+    got = answers[case][path.__name__]
+    assert len(ref) == 39 if case[1] == 0 else len(ref) > 0  # every drone with a speed (Table 1 of [1])
+    assert sorted(got.index) == sorted(ref.index), "the same drones are evaluated (the others are skipped)"
+    got = got.loc[ref.index]
+    if "status" in got:
+        assert (got["status"] == ref["status"]).all(), got[got["status"] != ref["status"]]
+    assert (got["hops"] == ref["hops"]).all(), got[got["hops"] != ref["hops"]]
+    np.testing.assert_allclose(got["tjt_s"], ref["tjt_s"], rtol=1e-12, atol=0)
+    if "cost_usd" in got:
+        np.testing.assert_allclose(got["cost_usd"], ref["cost_usd"], rtol=1e-12, atol=0, equal_nan=True)
+
+
+def test_the_paths_answer_the_papers_question(answers):
+    """The Mantis Q with 0.2 kg over 100 km: 4 drones, 20.88 h (Table 6 of [1]) on every path."""
+    for name, frame in answers[(100e3, 0.2, "speed", "ceil")].items():
+        assert frame.loc[24, "hops"] == 4, name
+        assert round(frame.loc[24, "tjt_s"] / 3600.0, 2) == 20.88, name
