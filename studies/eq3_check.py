@@ -88,9 +88,9 @@ def main(out=None, small=False):
                 "drone_id": int(d["drone_id"]), "model": d["model"], "hops_rule": rule, "hops": free.hops,
                 "flights": free.flights, "flight_min": d["flight_time"] / 60.0, "charge_min": t_c / 60.0,
                 "serial_flights_min": (free.hops - 1) * d["flight_time"] / 60.0,
-                "eq3_h": free.closed_form_tjt_h, "makespan_free_h": free.makespan_h,
-                "free_minus_eq3_h": free.makespan_h - free.closed_form_tjt_h,
-                "makespan_k1_h": one.makespan_h, "k1_minus_eq3_h": one.makespan_h - one.closed_form_tjt_h,
+                "eq3_h": free.tjt_h, "makespan_free_h": free.makespan_h,
+                "free_minus_eq3_h": free.makespan_h - free.tjt_h,
+                "makespan_k1_h": one.makespan_h, "k1_minus_eq3_h": one.makespan_h - one.tjt_h,
                 "k1_bound_h": bound / 3600.0, "k1_minus_bound_h": one.makespan_h - bound / 3600.0,
             })
     table = pd.DataFrame(rows)
@@ -107,8 +107,8 @@ def main(out=None, small=False):
             one = simulate_chain(D * 1e3, d["speed"], d["flight_time"], d["battery_energy"], power, airborne_limit=1)
             bound = float(single_airborne_makespan(D * 1e3, d["speed"], d["flight_time"], t_c))
             grid.append({"drone_id": drone_id, "model": d["model"], "distance_km": D, "hops": one.hops,
-                         "eq3_h": one.closed_form_tjt_h, "makespan_k1_h": one.makespan_h,
-                         "k1_minus_eq3_h": one.makespan_h - one.closed_form_tjt_h,
+                         "eq3_h": one.tjt_h, "makespan_k1_h": one.makespan_h,
+                         "k1_minus_eq3_h": one.makespan_h - one.tjt_h,
                          "k1_bound_h": bound / 3600.0})
     grid = pd.DataFrame(grid)
     write_csv(out / "distance_grid.csv", grid, float_format="%.9g")

@@ -60,10 +60,35 @@ def test_design_radio_bound_and_hovering_relays(cli):
     assert status == 2 and "give one of them" in err
 
 
+def test_design_payload_reading_matches_rank(cli):
+    """design and rank read a payload the same way (default speed): Mantis Q, 0.2 kg, 100 km."""
+    for model, hours in (("speed", 20.88), ("time", 20.30)):
+        status, out, _ = cli("design", "--payload", "0.2", "--payload-model", model, "--format", "json", "--top", "1")
+        design = json.loads(out)[0]
+        status, out, _ = cli("rank", "--payload", "0.2", "--payload-model", model, "--format", "json")
+        rank = json.loads(out)[0]
+        assert design["drone"] == rank["drone"] == "Yuneec Mantis Q" and design["hops"] == rank["hops"] == 4
+        assert design["tjt_h"] == pytest.approx(rank["tjt_h"], rel=1e-12) and round(rank["tjt_h"], 2) == hours
+        assert design["cost_usd"] == rank["cost_usd"]
+
+
+def test_design_errors_name_the_flags(cli):
+    status, out, err = cli("design", "--objective", "energy")
+    assert status == 2 and err.strip() == (
+        "optim design: error: --objective energy: unbounded in the number of drones (shorter hops always leave "
+        "more energy); give --max-tjt, --budget or --max-hops")
+
+
 def test_design_tjt_simulated_ranks_by_the_simulator(cli):
     status, out, _ = cli("design", "--tjt", "simulated", "--top", "3", "--format", "json")
     rows = json.loads(out)
     assert status == 0 and [r["rank"] for r in rows] == [1, 2, 3]
-    sims = [r["simulated_tjt_h"] for r in rows]
+    sims = [r["makespan_h"] for r in rows]
     assert sims == sorted(sims) and rows[0]["drone"] == "Yuneec Mantis Q"
-    assert rows[0]["simulated_tjt_h"] == pytest.approx(12.0, abs=0.05)  # 3 hops of 33.3 km, partial recharges
+    # 3 hops of D / 3 = 33.3 km at 20 m/s; each recharge refills what the hop used, E_0 (D / 3) / s with
+    # s = 20 m/s x 1980 s, at P_c = 0.25 W x 100 / 15.21 (cell 25, seed note 1); with t_c >= (n - 1) f the
+    # one-airborne schedule never delays the lead (optim.model.schedule), so the makespan is
+    # D / v + 2 E_0 (D / 3) / (s P_c), computed here independently of the simulator
+    e0 = 2.8 * 3.7 * 3600.0
+    expected = 100e3 / 20.0 + 2 * e0 * (100e3 / 3) / (20.0 * 1980.0) / (0.25 * 100.0 / 15.21)
+    assert rows[0]["makespan_h"] * 3600.0 == pytest.approx(expected, rel=1e-12)  # event times: rounding only

@@ -15,7 +15,7 @@ def test_json_has_makespan_eq3_hops_and_schedule(cli, tmp_path):
     assert status == 0, err
     data = json.loads(out)
     assert data["hops"] == 3
-    assert data["makespan_h"] == pytest.approx(data["closed_form_tjt_h"], abs=1e-9)
+    assert data["makespan_h"] == pytest.approx(data["tjt_h"], abs=1e-9)
     assert {"drone", "kind", "start_s", "end_s", "from_m", "to_m"} <= set(data["schedule"][0])
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
 
@@ -34,7 +34,9 @@ def test_series_sun(cli, tmp_path):
     (tmp_path / "sun.csv").write_text("\n".join(rows) + "\n")
     status, out, err = cli(*BASE, "--irradiance-csv", tmp_path / "sun.csv", "--format", "json")
     assert status == 0, err
-    assert json.loads(out)["makespan_h"] > json.loads(out)["closed_form_tjt_h"]
+    doc = json.loads(out)
+    assert doc["makespan_h"] > doc["peak_sun_tjt_h"]  # nights: longer than Eq. 3 at the peak power
+    assert doc["makespan_h"] >= doc["tjt_h"] * (1 - 1e-12)  # the lead's schedule is a lower bound
 
 
 def bad_series(tmp_path, kind):

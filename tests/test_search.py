@@ -311,6 +311,6 @@ def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones,
     bound = search.simulated_lower_bound(rows, c, sc)
     assert (np.asarray(every) >= bound - 1e-6).all()  # the bound holds for every design
     order = np.lexsort((np.arange(len(every)), every))[:4]
-    assert np.allclose(top["simulated_tjt_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
+    assert np.allclose(top["makespan_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
     assert examined < len(rows)  # the bound pruned
-    assert (top["simulated_tjt_h"].diff().dropna() >= 0).all()
+    assert (top["makespan_h"].diff().dropna() >= 0).all()

@@ -31,7 +31,7 @@ def test_unlimited_airspace_reproduces_eq3_for_every_catalog_drone(setup, rule):
         eq3 = float(chain.total_journey_time(100e3, d["speed"], n, chain.charge_time(d["battery_energy"], power)))
         assert result.hops == int(n)
         assert abs(result.makespan - eq3) / 3600.0 < 1e-9, d["model"]
-        assert abs(result.closed_form_tjt - eq3) / 3600.0 < 1e-9
+        assert abs(result.tjt - eq3) / 3600.0 < 1e-9
         assert result.flights == n * (n + 1) / 2
         assert (result.schedule["kind"] == "fly").sum() == result.flights
 
@@ -45,7 +45,7 @@ def test_one_airborne_is_never_faster_and_matches_the_regime_rule(setup, rule):
         one = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power,
                                       hops=rule, airborne_limit=1)
         bound = float(simulate.single_airborne_makespan(100e3, d["speed"], d["flight_time"], t_c, rule))
-        diff = one.makespan - one.closed_form_tjt
+        diff = one.makespan - one.tjt
         excess.append(diff)
         assert diff >= -1e-9 * 3600
         assert one.makespan >= bound - 1e-6
@@ -53,7 +53,7 @@ def test_one_airborne_is_never_faster_and_matches_the_regime_rule(setup, rule):
         fits = t_c >= (one.hops - 1) * d["flight_time"]
         assert (abs(diff) < 1e-9 * 3600) == fits, d["model"]
         if fits:
-            assert abs(bound - one.closed_form_tjt) < 1e-9 * 3600
+            assert abs(bound - one.tjt) < 1e-9 * 3600
     assert max(excess) > 3600.0  # some drones do differ (by hours)
 
 

@@ -155,7 +155,7 @@ def _run(args):
     columns = list(COLUMNS)
     if args.tjt == "simulated":
         top, examined = search.rank_simulated(result.best, drones, cells, scenario, args.airborne, args.top)
-        columns.insert(columns.index("tjt_h") + 1, "simulated_tjt_h")
+        columns.insert(columns.index("tjt_h") + 1, "makespan_h")
         if len(top) == 0:
             print(f"No design meets --max-tjt with the simulated makespan ({examined} simulated).")
             return 1
@@ -172,9 +172,9 @@ def _run(args):
              f"{len(result.skipped)} drones skipped for missing data)")
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
     if args.tjt == "simulated":
-        print(f"simulated_tjt_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
+        print(f"makespan_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
               f"({examined} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
-              "battery" + ("; ranked by simulated_tjt_h" if args.objective == "tjt" else
+              "battery" + ("; ranked by makespan_h" if args.objective == "tjt" else
                            "; designs whose simulated makespan exceeds --max-tjt are dropped"))
     return 0
 

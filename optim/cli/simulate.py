@@ -110,7 +110,7 @@ def run(args):
     if args.gantt:
         gantt_chart(result, args.gantt, title=(
             f"{drone['model']}, cell {args.cell}, D = {args.distance:g} km, K = {result.airborne_limit}: "
-            f"makespan {result.makespan_h:.2f} h (Eq. 3: {result.closed_form_tjt_h:.2f} h)"))
+            f"makespan {result.makespan_h:.2f} h (TJT: {result.tjt_h:.2f} h)"))
     summary = {
         "drone_id": int(drone["drone_id"]), "model": str(drone["model"]), "cell_id": int(cell["cell_id"]),
         "distance_km": args.distance, "payload_kg": args.payload, "hops": result.hops,
@@ -118,8 +118,8 @@ def run(args):
         "slot_spacing_km": result.slot_spacing / 1e3, "radio_range_km": result.radio_range / 1e3,
         "sun": "series" if args.irradiance_csv else args.sun,
         "start": None if result.start is None else result.start.isoformat(),
-        "makespan_h": result.makespan_h, "closed_form_tjt_h": result.closed_form_tjt_h,
-        "difference_h": result.makespan_h - result.closed_form_tjt_h,
+        "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
+        "difference_h": result.makespan_h - result.tjt_h,
     }
     if args.format == "json":
         print(report.to_json({**summary, "schedule": report.records(result.schedule)}))

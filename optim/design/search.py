@@ -244,7 +244,8 @@ def _solve(p, scenario, n):
     lower_name = np.full(len(n), "battery-min" if scenario.resize is not None else "stock", dtype=object)
     lower_name[p["kind"] == 1] = "battery-min"
     # for the stock battery, lower == upper; keep within float noise
-    box_ok = lower <= upper + 1e-12 * np.maximum(1.0, np.abs(upper))
+    with np.errstate(invalid="ignore"):  # upper = -inf (a limit no battery meets): not ok
+        box_ok = lower <= upper + 1e-12 * np.maximum(1.0, np.abs(upper))
     hi = np.where(box_ok, np.minimum(np.maximum(upper, lower), hi0), lower)
     lo = lower
 

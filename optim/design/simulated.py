@@ -3,7 +3,7 @@
 ``tjt_h`` of a design is the closed-form journey time of the lead (Eq. 3 of [1] under a constant
 sun, the lead's schedule of n flights and n - 1 recharges under a real sun). The makespan of the
 simulated protocol (:func:`optim.model.schedule.simulate_chain`) is a different quantity and has
-its own name, ``simulated_tjt_h``.
+its own name, ``makespan_h``.
 
 References
 ----------
@@ -127,7 +127,7 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
     Returns
     -------
     tuple
-        (designs with a ``simulated_tjt_h`` column [h], ranked; number of designs simulated [-]).
+        (designs with a ``makespan_h`` column [h], ranked; number of designs simulated [-]).
     """
     if scenario.profile != "chain-hop":
         raise InputError("profile: the simulated TJT needs profile chain-hop (the simulator builds a one-way chain)")
@@ -162,7 +162,7 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
             if len(picked) >= top:
                 break
     out = rows.iloc[[i for i, _ in picked]].drop(columns="_speed").copy()
-    out["simulated_tjt_h"] = [m / 3600.0 for _, m in picked]
+    out["makespan_h"] = [m / 3600.0 for _, m in picked]
     out["rank"] = np.arange(1, len(out) + 1)
     return out.reset_index(drop=True), len(sims)
 

@@ -107,8 +107,15 @@ class SimulationResult:
         and start time [-].
     makespan : float
         Time until the last drone lands on its final slot [s].
-    closed_form_tjt : float
-        Eq. 3 of [1], D / v + (n - 1) t_c, with t_c = E_0 / P at the profile's peak power [s].
+    tjt : float
+        TJT of the chain, the same quantity as ``tjt_h`` of ``optim rank`` and ``optim design``:
+        the lead's own schedule of n flights and n - 1 full recharges under the power profile
+        (:func:`lead_schedule_tjt`); under a constant sun it is Eq. 3 of [1], D / v + (n - 1) t_c.
+        A lower bound on the makespan, equal to it when the lead never waits [s].
+    peak_sun_tjt : float
+        Eq. 3 of [1] with t_c = E_0 / P at the profile's peak power: the TJT under endless
+        sunshine at the best irradiance of the profile (equal to ``tjt`` under a constant sun;
+        under a real sun it is neither the TJT nor the makespan, only the paper's formula at noon) [s].
     hops : int
         Number of drones n [-].
     slot_spacing : float
@@ -127,7 +134,8 @@ class SimulationResult:
 
     schedule: object
     makespan: float
-    closed_form_tjt: float
+    tjt: float
+    peak_sun_tjt: float
     hops: int
     slot_spacing: float
     slots: np.ndarray
@@ -143,9 +151,41 @@ class SimulationResult:
         return self.makespan / 3600.0
 
     @property
-    def closed_form_tjt_h(self):
-        """Eq. 3 of [1] [h]."""
-        return self.closed_form_tjt / 3600.0
+    def tjt_h(self):
+        """TJT, the lead's schedule [h]."""
+        return self.tjt / 3600.0
+
+    @property
+    def peak_sun_tjt_h(self):
+        """Eq. 3 of [1] at the profile's peak power [h]."""
+        return self.peak_sun_tjt / 3600.0
+
+
+def lead_schedule_tjt(hop_times, hop_energies, power_profile):
+    """TJT as the lead's schedule: n flights and, between them, n - 1 recharges of what each hop used.
+
+    Parameters
+    ----------
+    hop_times : array_like
+        Duration of each of the lead's n hops [s].
+    hop_energies : array_like
+        Energy each hop uses (the full battery for all but the last hop of the chain of [1]) [J].
+    power_profile : PowerProfile
+        Charging power over time [-].
+
+    Returns
+    -------
+    float
+        Time the lead lands at D [s]; under a constant power P it is sum(hop_times) +
+        sum(hop_energies[:-1]) / P, i.e. Eq. 3 of [1].
+    """
+    t = 0.0
+    hop_times, hop_energies = np.asarray(hop_times, dtype=float), np.asarray(hop_energies, dtype=float)
+    for k in range(hop_times.size):
+        t += hop_times[k]
+        if k < hop_times.size - 1 and hop_energies[k] > 0:
+            t = float(charge_end_time(hop_energies[k], t, power_profile))
+    return t
 
 
 def _slots(distance, spacing, n):
@@ -346,8 +386,9 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     schedule = pd.DataFrame(rows, columns=list(SCHEDULE_COLUMNS))
     schedule = schedule.sort_values(["drone", "start_s", "end_s"], kind="stable").reset_index(drop=True)
     peak = float(profile.peak_power)
-    tjt = float(chain.total_journey_time(distance, speed, n, chain.charge_time(battery_energy, peak)))
-    return SimulationResult(schedule=schedule, makespan=makespan, closed_form_tjt=tjt, hops=n,
+    peak_tjt = float(chain.total_journey_time(distance, speed, n, chain.charge_time(battery_energy, peak)))
+    tjt = lead_schedule_tjt(hop_time, hop_energy, profile)
+    return SimulationResult(schedule=schedule, makespan=makespan, tjt=tjt, peak_sun_tjt=peak_tjt, hops=n,
                             slot_spacing=spacing, slots=slots, airborne_limit=limit, radio_range=radio,
                             flights=n * (n + 1) // 2, start=profile.start, power_profile=profile)
 
@@ -501,7 +542,7 @@ def gantt_chart(result, path, title=None):
             min_width = span_h * 0.0015 if kind == "fly" else 0.0
             bars = [(a, max(w, min_width)) for a, w in bars]
             ax.broken_barh(bars, (drone - 0.38, 0.76), facecolors=colours[kind], lw=0)
-    ax.axvline(result.closed_form_tjt / 3600.0, color="#c62828", ls="--", lw=1.2)
+    ax.axvline(result.tjt / 3600.0, color="#c62828", ls="--", lw=1.2)
     ax.set_ylim(n + 0.7, 0.3)
     step = max(1, int(math.ceil(n / 25)))
     ax.set_yticks(range(1, n + 1, step))
@@ -509,7 +550,7 @@ def gantt_chart(result, path, title=None):
     ax.set_ylabel("drone")
     ax.set_xlabel("time since the first take-off [h]" if result.start is None
                   else f"time since {result.start.strftime('%Y-%m-%d %H:%M')} UTC [h]")
-    ax.set_xlim(0, max(span_h, result.closed_form_tjt / 3600.0) * 1.02)
+    ax.set_xlim(0, max(span_h, result.tjt / 3600.0) * 1.02)
     ax.grid(axis="x", color="#dddddd", lw=0.6)
     ax.set_axisbelow(True)
     handles = [Patch(color=colours[k], label=k) for k in ("fly", "charge", "wait")]
@@ -518,7 +559,7 @@ def gantt_chart(result, path, title=None):
         handles.append(Patch(color="#1a237e", alpha=0.12, label="night"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.005, 1.0), frameon=False)
     ax.set_title(title or (f"Chain of {n} drones, K = {result.airborne_limit}: makespan "
-                           f"{span_h:.2f} h, Eq. 3 {result.closed_form_tjt_h:.2f} h"))
+                           f"{span_h:.2f} h, TJT {result.tjt_h:.2f} h"))
     fig.tight_layout()
     path = Path(path)
     save_figure(path, fig)
