@@ -42,7 +42,7 @@ def profile_legs(profile):
     try:
         return PROFILES[profile]
     except KeyError:
-        raise InputError(f"--profile '{profile}': allowed: {'|'.join(PROFILES)}") from None
+        raise InputError(f"profile '{profile}': allowed: {'|'.join(PROFILES)}") from None
 
 
 def calibrated_power(mass_ratio, reference_power, exponent=1.0):
