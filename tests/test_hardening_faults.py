@@ -176,7 +176,9 @@ def test_solver_failure_recorded_and_sweep_goes_on(failure, tmp_path, cli, monke
     assert not bad["feasible"].iloc[0]
     others = designs[designs["scenario_id"] != 2]
     assert set(others["scenario_id"]) == {0, 1, 3}
-    assert (others["status"] == "ok").all() and others["feasible"].any()
+    # evaluated normally: ok, or infeasible with its reason (a limit is a constraint, the design is listed)
+    assert others["status"].isin(["ok", "infeasible"]).all() and others["feasible"].any()
+    assert (others["feasible"] == (others["status"] == "ok")).all()
     manifest = json.loads((tmp_path / "o" / "manifest.json").read_text())
     assert manifest["status"] == "complete"
     assert manifest["scenarios_not_evaluated"]["2"]["status"] == "failed"

@@ -21,9 +21,21 @@ arrays; there is no Python loop over designs. The hop count is enumerated from t
 whose hop can be flown up to a bound beyond which no n can be better (from the time limit, the
 budget, ``max_hops``, or for ``tjt``/``cost`` from the best design found at smaller n).
 
+Payload reading: the node's travel speed v (the D/v term of the TJT) follows
+``Scenario.payload_model`` exactly as ``rank`` does (:func:`optim.design.node_energy.travel_speed`);
+its energy per metre, hence E_A2G and the hop count, is the same under both readings.
+
+Modules: :mod:`optim.design.scenario` (the question and its checks), :mod:`optim.design.node_energy`
+(the node model), this module (the enumeration and the exact battery solve),
+:mod:`optim.design.simulated` (the simulated makespan of a design).
+
 The ``binding`` column names what fixes the chosen battery mass: ``stock`` (no resizing),
 ``interior`` (dE_A2G/dm_b = 0), ``max-tjt``, ``budget``, ``mtow``, ``min-energy`` (the hop just
 closes or E_A2G = min_e_a2g), ``battery-min``, ``battery-max`` (the user's range).
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
 """
 
 from __future__ import annotations
@@ -207,7 +219,20 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
 
 
 def _solve(p, scenario, n):
-    """Optimal battery mass of every design (flat arrays); returns a dict of arrays."""
+    """Optimal battery mass of every design (flat arrays); returns a dict of arrays.
+
+    The limits become bounds on m_b by the algebraic inverses of the chain equations of [1]
+    (:mod:`optim.model.chain`), with E_b = e m_b (e the battery's energy per kg):
+
+    - Eq. (3), TJT = D / v + (n - 1) e m_b / P_c <= max_tjt  <=>  m_b <= (max_tjt - D / v) P_c / ((n - 1) e);
+    - Eq. (11), n (c_unit + c_charging + k e m_b) <= budget  <=>  m_b <= (budget / n - c_unit - c_charging) / (k e),
+      k the battery cost per J;
+    - the MTOW: m_ref + m_x + m_b - m_b0 <= MTOW.
+
+    The TJT and cost of the chosen battery are then computed forward by
+    :func:`optim.model.chain.charge_time`, :func:`optim.model.chain.total_journey_time` and
+    :func:`optim.model.chain.chain_cost`, and the reasons come from :mod:`optim.model.feasibility`.
+    """
     p = dict(p)
     D = scenario.distance
     n = np.asarray(n, dtype=float)

@@ -26,6 +26,15 @@ Both hop rules use a ceiling that is robust to floating-point noise: a quotient 
 ``1e-9`` (relative) of an integer counts as that integer, so that e.g. 23.33... km x 0.5 / 0.7
 covers 100 km in exactly 6 hops.
 
+One evaluation, one set of rules: :func:`chain_terms` composes the equations for a design and is
+what ``rank``/``select`` (:func:`chain_grid`), the sweep kernel (:mod:`optim.design.fastchain`)
+and the design search's checks call; the feasibility rules (unknown speed or mass, lift limit,
+MTOW, max_tjt, budget, max_hops) and their reason strings live in :mod:`optim.model.feasibility`.
+
+TJT (``tjt``, ``tjt_h`` everywhere): the lead's closed-form journey time, Eq. (3) under a
+constant sun; under a real sun the lead's schedule of n flights and n - 1 recharges. A simulated
+makespan (:mod:`optim.model.schedule`) is another quantity, named ``makespan``.
+
 Radio bound: [1] sizes a hop by flight range alone. :func:`chain_grid` can bound it by a fixed
 radio range (``max_hop_length``) or by the link budget of a radio module (``radio``, see
 :func:`optim.model.link.radio_range_for`) for relays that land or hover; the hop is then

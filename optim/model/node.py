@@ -16,6 +16,11 @@ Two propulsion models (``../shared/MODEL.md`` §3):
     Zeng's rotary-wing model and the vertical profile of [2] (:mod:`optim.model.energy`), with
     E_b(m_b) = rho_e m_b eta_DC (Eq. 1 of [2]).
 
+Payload reading: the energy model here is the ``time`` reading of [1] Section 4 (speed V kept,
+power P(m)); the design search's ``speed`` reading (its default, as ``rank``) flies at
+V m_d / (m_d + m_p) with power P(m) m_d / (m_d + m_p), the same energy per metre, so these
+functions serve both (:func:`optim.design.node_energy.travel_speed`).
+
 Mission profiles: ``chain-hop`` (one way: the energy left on arrival after one hop is E_A2G) and
 ``round-trip`` (the battery paper's: out, communicate, back; twice the flight energy).
 
