@@ -124,3 +124,28 @@ def test_the_paths_answer_the_papers_question(answers):
     for name, frame in answers[(100e3, 0.2, "speed", "ceil")].items():
         assert frame.loc[24, "hops"] == 4, name
         assert round(frame.loc[24, "tjt_s"] / 3600.0, 2) == 20.88, name
+
+
+def test_real_sun_tjt_and_makespan_mean_the_same_in_design_and_simulate(drones, cells):
+    """Under a clear sky ``tjt_h`` is the lead's schedule (n flights, n - 1 full recharges) and
+    ``makespan_h`` the simulated protocol, in ``design`` and in the simulator alike, for the same chain
+    (the design's hops of D / n, i.e. the simulator's slots at D / n)."""
+    from optim.design.simulated import rank_simulated
+    from optim.model import solar
+
+    site, start = (69.65, 18.96, 0.0), "2025-03-15T05:09:00+00:00"
+    sc = search.Scenario(objective="tjt", sun="clear-sky", site=site, start=start)
+    c = cells[cells["cell_id"] == CELL]
+    res = search.evaluate(drones, c, sc)
+    top, _ = rank_simulated(res.best, drones, c, sc, airborne=1, top=1)
+    best = res.best.iloc[0]
+    d = drones.set_index("model").loc[best["drone"]]
+    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(*site), start), c.iloc[0]["power_per_area"],
+                                 chain.PAPER_PANEL_AREA)
+    sim = simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile, airborne_limit=1,
+                         radio_range=100e3 / best["hops"])
+    assert sim.hops == best["hops"] == 3
+    assert sim.tjt_h == pytest.approx(best["tjt_h"], rel=1e-12)
+    row = top[(top["drone"] == best["drone"]) & (top["hops"] == best["hops"])].iloc[0]
+    assert sim.makespan_h == pytest.approx(row["makespan_h"], rel=1e-12)
+    assert sim.peak_sun_tjt_h < sim.makespan_h < sim.tjt_h  # the names are three different quantities

@@ -109,9 +109,10 @@ class SimulationResult:
         Time until the last drone lands on its final slot [s].
     tjt : float
         TJT of the chain, the same quantity as ``tjt_h`` of ``optim rank`` and ``optim design``:
-        the lead's own schedule of n flights and n - 1 full recharges under the power profile
-        (:func:`lead_schedule_tjt`); under a constant sun it is Eq. 3 of [1], D / v + (n - 1) t_c.
-        A lower bound on the makespan, equal to it when the lead never waits [s].
+        the lead's own schedule of n flights (on this chain's slots) and n - 1 full recharges
+        under the power profile (:func:`lead_schedule_tjt`); under a constant sun it is Eq. 3 of
+        [1], D / v + (n - 1) t_c. With the default slots (every hop but the last empties the
+        battery) it is a lower bound on the makespan, equal to it when the lead never waits [s].
     peak_sun_tjt : float
         Eq. 3 of [1] with t_c = E_0 / P at the profile's peak power: the TJT under endless
         sunshine at the best irradiance of the profile (equal to ``tjt`` under a constant sun;
@@ -161,15 +162,19 @@ class SimulationResult:
         return self.peak_sun_tjt / 3600.0
 
 
-def lead_schedule_tjt(hop_times, hop_energies, power_profile):
-    """TJT as the lead's schedule: n flights and, between them, n - 1 recharges of what each hop used.
+def lead_schedule_tjt(hop_times, battery_energy, power_profile):
+    """TJT as the lead's schedule: its n flights and, between them, n - 1 full recharges.
+
+    The one definition of TJT under any sun (the design search's real-sun TJT is this schedule on
+    its hops of D / n): each recharge gathers a full battery E_0 from the profile, starting when
+    the lead lands (:func:`optim.model.solar.charge_end_time`).
 
     Parameters
     ----------
     hop_times : array_like
-        Duration of each of the lead's n hops [s].
-    hop_energies : array_like
-        Energy each hop uses (the full battery for all but the last hop of the chain of [1]) [J].
+        Duration of each of the lead's n flights [s].
+    battery_energy : float
+        Battery energy E_0 recharged after each of the first n - 1 flights [J].
     power_profile : PowerProfile
         Charging power over time [-].
 
@@ -177,14 +182,14 @@ def lead_schedule_tjt(hop_times, hop_energies, power_profile):
     -------
     float
         Time the lead lands at D [s]; under a constant power P it is sum(hop_times) +
-        sum(hop_energies[:-1]) / P, i.e. Eq. 3 of [1].
+        (n - 1) E_0 / P, i.e. Eq. 3 of [1].
     """
     t = 0.0
-    hop_times, hop_energies = np.asarray(hop_times, dtype=float), np.asarray(hop_energies, dtype=float)
+    hop_times = np.asarray(hop_times, dtype=float)
     for k in range(hop_times.size):
         t += hop_times[k]
-        if k < hop_times.size - 1 and hop_energies[k] > 0:
-            t = float(charge_end_time(hop_energies[k], t, power_profile))
+        if k < hop_times.size - 1:
+            t = float(charge_end_time(battery_energy, t, power_profile))
     return t
 
 
@@ -387,7 +392,7 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     schedule = schedule.sort_values(["drone", "start_s", "end_s"], kind="stable").reset_index(drop=True)
     peak = float(profile.peak_power)
     peak_tjt = float(chain.total_journey_time(distance, speed, n, chain.charge_time(battery_energy, peak)))
-    tjt = lead_schedule_tjt(hop_time, hop_energy, profile)
+    tjt = lead_schedule_tjt(hop_time, battery_energy, profile)
     return SimulationResult(schedule=schedule, makespan=makespan, tjt=tjt, peak_sun_tjt=peak_tjt, hops=n,
                             slot_spacing=spacing, slots=slots, airborne_limit=limit, radio_range=radio,
                             flights=n * (n + 1) // 2, start=profile.start, power_profile=profile)
