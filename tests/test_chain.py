@@ -46,6 +46,7 @@ def test_tables_4_5(drones, cells, published, table):
         assert abs(got.loc[drone, "tjt_h"] - row["tjt_h"]) <= 0.005 + 1e-9
         assert abs(got.loc[drone, "battery_Wh"] - row["battery_Wh"]) <= 0.005 + 1e-9
         assert abs(got.loc[drone, "range_km"] - row["range_km"]) <= 0.005 + 1e-9
+        # consistency check, not evidence: the catalog masses were filled from Tables 4-7 of [1]
         assert mass[drone] == pytest.approx(row["mass_kg"])
 
 
@@ -71,6 +72,8 @@ def test_table6_known_mass_ranking_top3_and_table7_bottom3(drones, cells):
 
 @pytest.mark.parametrize("table, payload", [("8", 0.0), ("9", 0.2)])
 def test_tables_8_9_hops_and_cost(drones, cells, published, table, payload):
+    """The hop counts are evidence (Eqs. 2 and 10 of [1]); the costs are a consistency check: the
+    catalog prices were filled from the c0 of Tables 8-9, so only n x c0 (Eq. 11) is tested."""
     got = _tjt_by_drone(drones, cells, payload, hops="ceil")
     rows = published[published["table"] == table].pivot(index="drone", columns="quantity", values="value")
     for drone, row in rows.iterrows():

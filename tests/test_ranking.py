@@ -64,10 +64,12 @@ def test_select_paper_flow(cli):
     assert steps[1]["best_cell"]["cell_id"] == 25
     assert steps[3]["within_limit"] == ["Yuneec Mantis Q", "Hubsan X4 H107D", "Overmax OV-X-Bee Drone 2.4"]  # Table 4
     assert [c["drone"] for c in steps[6]["costs"]] == ["Yuneec Mantis Q", "Overmax OV-X-Bee Drone 2.4", "Hubsan X4 H107D"]
+    # consistency check: 3 drones x the Table 8 price the catalog was filled from
     assert steps[7]["recommendation"]["drone"] == "Yuneec Mantis Q" and steps[7]["recommendation"]["cost_usd"] == 1800
     status, out, _ = cli("select", "--payload", "0.2", "--max-tjt", "68", "--format", "json")
     steps = {s["step"]: s for s in json.loads(out)["steps"]}
-    # Table 9: 2400, 2400, 2700 USD; the tie is broken by the shorter TJT
+    # Table 9: 2400, 2400, 2700 USD; the tie is broken by the shorter TJT. The costs are a consistency
+    # check (the catalog prices come from Tables 8-9); the hop counts and the order are the evidence.
     assert [(c["drone"], c["cost_usd"]) for c in steps[6]["costs"]] == [
         ("Yuneec Mantis Q", 2400), ("Hubsan H501A", 2400), ("Overmax X-Bee Drone 8.0", 2700)]
     assert steps[7]["recommendation"]["drone"] == "Yuneec Mantis Q"
