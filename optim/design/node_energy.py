@@ -4,6 +4,10 @@
 :class:`Energy` evaluates E_A2G and its derivative for a flat set of designs (datasheet and rotor
 models mixed, :mod:`optim.model.node` and :mod:`optim.model.energy`); :class:`SunTJT` is the
 lead's schedule under a real sun.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
 """
 
 from __future__ import annotations
@@ -197,7 +201,10 @@ class SunTJT:
 
     Eq. (3) of [1] is this schedule under a constant sun; here each recharge of E_b(m_b) ends
     when the panel has gathered that energy from the clear-sky profile (charging pauses at
-    night), see :func:`optim.model.solar.charge_end_time`.
+    night), see :func:`optim.model.solar.charge_end_time`. The flights are the design's hops of
+    D / n at its travel speed. This is the definition of
+    :func:`optim.model.schedule.lead_schedule_tjt` (the simulator's ``tjt``), vectorised over
+    designs: ``optim simulate`` on the same chain (slots D / n) gives the same TJT.
     """
 
     def __init__(self, p, n, scenario, em):

@@ -2,6 +2,10 @@
 
 Messages name the fields of :class:`Scenario` (``distance``, ``max_tjt``), never command-line
 flags; the command line maps field names to its flags (:mod:`optim.cli.design`).
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
 """
 
 from __future__ import annotations
