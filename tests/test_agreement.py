@@ -13,7 +13,7 @@ asked through every path that answers it:
   an independent computation: event times, not the formula).
 
 A path is one function in :data:`PATHS` returning a frame indexed by drone id with any of the
-columns ``status``, ``hops``, ``tjt_s``, ``cost_usd``; a path that does not report a quantity
+columns ``status``, ``reason``, ``hops``, ``tjt_s``, ``cost_usd``; a path that does not report a quantity
 leaves the column out. More paths (the API, the sweep layer) are added by appending to PATHS.
 
 Tolerance: relative 1e-12 on TJT and cost (the paths evaluate the same expressions in different
@@ -45,15 +45,17 @@ def path_rank(drones, cells, D, payload, model, hops):
     cell = cells[cells["cell_id"] == CELL].iloc[0]
     r = rank_drones(drones, cell, D, payload, max_tjt=MAX_TJT, hops=hops, payload_model=model)
     r = r[r["status"] != "skipped"]
-    return _frame(r["drone_id"], status=r["status"].to_numpy(object), hops=r["hops"].to_numpy(float),
-                  tjt_s=r["tjt_h"].to_numpy(float) * 3600.0, cost_usd=r["cost_usd"].to_numpy(float))
+    return _frame(r["drone_id"], status=r["status"].to_numpy(object), reason=r["reason"].to_numpy(object),
+                  hops=r["hops"].to_numpy(float), tjt_s=r["tjt_h"].to_numpy(float) * 3600.0,
+                  cost_usd=r["cost_usd"].to_numpy(float))
 
 
 def path_select(drones, cells, D, payload, model, hops):
     r = select(drones, cells, D, payload, max_tjt=MAX_TJT, hops=hops, payload_model=model).with_payload
     r = r[r["status"] != "skipped"]
-    return _frame(r["drone_id"], status=r["status"].to_numpy(object), hops=r["hops"].to_numpy(float),
-                  tjt_s=r["tjt_h"].to_numpy(float) * 3600.0, cost_usd=r["cost_usd"].to_numpy(float))
+    return _frame(r["drone_id"], status=r["status"].to_numpy(object), reason=r["reason"].to_numpy(object),
+                  hops=r["hops"].to_numpy(float), tjt_s=r["tjt_h"].to_numpy(float) * 3600.0,
+                  cost_usd=r["cost_usd"].to_numpy(float))
 
 
 def path_search(drones, cells, D, payload, model, hops):
@@ -61,8 +63,9 @@ def path_search(drones, cells, D, payload, model, hops):
                          payload_model=model)
     d = search.evaluate(drones, cells[cells["cell_id"] == CELL], sc).designs
     first = d.sort_values("hops", kind="stable").groupby("drone_id").first()
-    return _frame(first.index, status=first["status"].to_numpy(object), hops=first["hops"].to_numpy(float),
-                  tjt_s=first["tjt_h"].to_numpy(float) * 3600.0, cost_usd=first["cost_usd"].to_numpy(float))
+    return _frame(first.index, status=first["status"].to_numpy(object), reason=first["reason"].to_numpy(object),
+                  hops=first["hops"].to_numpy(float), tjt_s=first["tjt_h"].to_numpy(float) * 3600.0,
+                  cost_usd=first["cost_usd"].to_numpy(float))
 
 
 def path_fastchain(drones, cells, D, payload, model, hops):
@@ -98,9 +101,26 @@ def path_simulate(drones, cells, D, payload, model, hops):
 PATHS = [path_rank, path_select, path_search, path_fastchain, path_simulate]
 
 
+def _with_rule_probes(drones):
+    """The catalog plus three copies of the Mantis Q that trip the lift, MTOW and unknown-mass rules
+    with the 0.2 kg payload (no catalog drone does)."""
+    base = drones[drones["drone_id"] == 24].iloc[0]
+    probes = []
+    for new_id, change in ((901, {"max_payload": 0.1}), (902, {"max_takeoff_mass": 0.6}), (903, {"mass": np.nan})):
+        row = base.copy()
+        row["drone_id"], row["model"] = new_id, f"probe {new_id}"
+        for key, value in change.items():
+            row[key] = value
+        probes.append(row)
+    out = pd.concat([drones, pd.DataFrame(probes)], ignore_index=True)
+    out["drone_id"] = out["drone_id"].astype(drones["drone_id"].dtype)
+    return out
+
+
 @pytest.fixture(scope="module")
 def answers(drones, cells):
-    return {case: {p.__name__: p(drones, cells, *case) for p in PATHS} for case in CASES}
+    every = _with_rule_probes(drones)
+    return {case: {p.__name__: p(every, cells, *case) for p in PATHS} for case in CASES}
 
 
 @pytest.mark.parametrize("case", CASES, ids=[f"{d / 1e3:g}km-{p:g}kg-{m}-{h}" for d, p, m, h in CASES])
@@ -108,15 +128,29 @@ def answers(drones, cells):
 def test_path_agrees_with_rank(answers, case, path):
     ref = answers[case][PATHS[0].__name__]
     got = answers[case][path.__name__]
-    assert len(ref) == 39 if case[1] == 0 else len(ref) > 0  # every drone with a speed (Table 1 of [1])
+    # without payload: every drone with a speed (39 in Table 1 of [1]) and the 3 probes; with one, those
+    # with a mass too (Tables 4-7 of [1] give 9; the probe without a mass is skipped)
+    assert len(ref) == (42 if case[1] == 0 else 11)
     assert sorted(got.index) == sorted(ref.index), "the same drones are evaluated (the others are skipped)"
     got = got.loc[ref.index]
     if "status" in got:
         assert (got["status"] == ref["status"]).all(), got[got["status"] != ref["status"]]
+    if "reason" in got:  # one reason string per rule (optim.model.feasibility)
+        assert (got["reason"] == ref["reason"]).all(), got[got["reason"] != ref["reason"]]
     assert (got["hops"] == ref["hops"]).all(), got[got["hops"] != ref["hops"]]
     np.testing.assert_allclose(got["tjt_s"], ref["tjt_s"], rtol=1e-12, atol=0)
     if "cost_usd" in got:
         np.testing.assert_allclose(got["cost_usd"], ref["cost_usd"], rtol=1e-12, atol=0, equal_nan=True)
+
+
+def test_every_rule_is_exercised(answers):
+    """The cases reach the limit and the lift rules, so the status and reason comparison is not vacuous."""
+    from optim.model import feasibility
+
+    seen = set()
+    for per_path in answers.values():
+        seen |= set(per_path["path_rank"]["reason"])
+    assert {feasibility.REASONS[k] for k in ("over_max_tjt", "over_lift", "over_mtow")} | {""} <= seen
 
 
 def test_the_paths_answer_the_papers_question(answers):

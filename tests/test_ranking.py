@@ -15,7 +15,7 @@ def test_rank_json_fields_and_table3_winner(cli):
     assert rows[0]["drone"] == "Yuneec Mantis Q" and round(rows[0]["tjt_h"], 2) == 13.99 and rows[0]["rank"] == 1
     skipped = [r for r in rows if r["status"] == "skipped"]
     assert len(skipped) == 15 and all(
-        r["rank"] is None and r["reason"] == "speed unknown (Table 1 gap): flight range unknown" for r in skipped)
+        r["rank"] is None and r["reason"] == "speed_kmh unknown (Table 1 gap): flight range unknown" for r in skipped)
     unpriced = [r for r in rows if r["status"] == "ok" and r["cost_usd"] is None]
     assert len(unpriced) == 39 - 5
 
@@ -51,10 +51,10 @@ def test_payload_without_mass_is_skipped_and_lift_limit_is_infeasible(cli, tmp_p
     rows = {r["drone"]: r for r in json.loads(out)}
     assert rows["strong"]["feasible"] and rows["strong"]["rank"] == 1
     assert not rows["light lifter"]["feasible"]
-    assert rows["light lifter"]["reason"] == "payload above max_payload (the lift limit; Eq. 8 would still give a range)"
+    assert rows["light lifter"]["reason"] == "payload above max_payload_kg (the lift limit; Eq. 8 would still give a range)"
     # the paper applies Eq. 8 regardless: the range is still reported
     assert rows["light lifter"]["range_km"] == pytest.approx(12 * 0.5 / 0.7)
-    assert rows["no mass"]["status"] == "skipped" and rows["no mass"]["reason"].startswith("mass unknown: ")
+    assert rows["no mass"]["status"] == "skipped" and rows["no mass"]["reason"].startswith("mass_kg unknown: ")
 
 
 def test_select_paper_flow(cli):

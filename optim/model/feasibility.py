@@ -12,9 +12,9 @@ Semantics (the same everywhere):
   a limit the user set (``max_tjt``, ``budget``, ``max_hops``, ``min_e_a2g``). Limits are
   constraints: a design over ``max_tjt`` is kept and marked infeasible, never silently dropped.
 
-Reasons name catalog columns and parameters (``speed``, ``mass``, ``max_payload``,
-``max_takeoff_mass``, ``max_tjt``, ``budget``, ``max_hops``, ``min_e_a2g``), never command-line
-flags.
+Reasons name catalog columns (``speed_kmh``, ``mass_kg``, ``max_payload_kg``,
+``max_takeoff_mass_kg``, ``price_usd``) and parameters (``max_tjt``, ``budget``, ``max_hops``,
+``min_e_a2g``, ``energy_density``), never command-line flags.
 """
 
 from __future__ import annotations
@@ -45,14 +45,14 @@ class Rule:
 
 #: Every rule, highest precedence first: a design reports the first rule whose mask is set.
 RULES = (
-    Rule("no_speed", "skipped", "speed unknown (Table 1 gap): flight range unknown"),
-    Rule("no_mass", "skipped", "mass unknown: the take-off mass is needed with a payload (Eq. 8 of the selection "
-                               "paper), a climb, a panel mass or a resized battery"),
+    Rule("no_speed", "skipped", "speed_kmh unknown (Table 1 gap): flight range unknown"),
+    Rule("no_mass", "skipped", "mass_kg unknown: the take-off mass is needed with a payload (Eq. 8 of the "
+                               "selection paper), a climb, a panel mass or a resized battery"),
     Rule("battery_estimate", "skipped", "estimated stock battery not lighter than the drone: energy_density too low"),
-    Rule("over_lift", "infeasible", "payload above max_payload (the lift limit; Eq. 8 would still give a range)"),
-    Rule("over_mtow", "infeasible", "take-off mass above max_takeoff_mass"),
+    Rule("over_lift", "infeasible", "payload above max_payload_kg (the lift limit; Eq. 8 would still give a range)"),
+    Rule("over_mtow", "infeasible", "take-off mass above max_takeoff_mass_kg"),
     Rule("over_max_tjt", "infeasible", "TJT above max_tjt"),
-    Rule("price_unknown", "infeasible", "price unknown: budget cannot be checked"),
+    Rule("price_unknown", "infeasible", "price_usd unknown: budget cannot be checked"),
     Rule("over_budget", "infeasible", "cost above budget"),
     Rule("over_max_hops", "infeasible", "hops above max_hops"),
     Rule("below_min_energy", "infeasible", "E_A2G below min_e_a2g"),
