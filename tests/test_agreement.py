@@ -1,6 +1,6 @@
 """Commands agree: every path that builds a chain gives the same hops, TJT, cost and status.
 
-One question (catalog drone, cell 25, D, payload, payload reading, hop rule, a 30 h limit)
+One question (catalog drone, cell 25, D, payload, payload reading, hop rule, a 30 h limit, a budget)
 asked through every path that answers it:
 
 - ``rank``: :func:`optim.design.ranking.rank_drones` (the reference);
@@ -33,33 +33,38 @@ from optim.model.schedule import simulate_chain
 
 CELL = 25  # the best cell (step 1 of [1])
 MAX_TJT = 30 * 3600.0  # the paper's limit (Section 3 of [1]) [s]
-CASES = [(d, p, m, h) for d in (10e3, 42e3, 100e3) for p in (0.0, 0.2) for m in ("speed", "time")
+CASES = [(d, p, m, h, None) for d in (10e3, 42e3, 100e3) for p in (0.0, 0.2) for m in ("speed", "time")
          for h in ("ceil", "paper")]
+# with a budget [USD] (Table 8 of [1]: the Mantis Q chain costs 1800 USD, the Overmax 2.4 3750 USD)
+CASES += [(100e3, p, "speed", "ceil", 3000.0) for p in (0.0, 0.2)]
 
 
 def _frame(ids, **cols):
     return pd.DataFrame(cols, index=pd.Index(np.asarray(ids, dtype=np.int64), name="drone_id"))
 
 
-def path_rank(drones, cells, D, payload, model, hops):
+def path_rank(drones, cells, D, payload, model, hops, budget):
     cell = cells[cells["cell_id"] == CELL].iloc[0]
-    r = rank_drones(drones, cell, D, payload, max_tjt=MAX_TJT, hops=hops, payload_model=model)
+    r = rank_drones(drones, cell, D, payload, max_tjt=MAX_TJT, budget=budget, hops=hops, payload_model=model)
     r = r[r["status"] != "skipped"]
     return _frame(r["drone_id"], status=r["status"].to_numpy(object), reason=r["reason"].to_numpy(object),
                   hops=r["hops"].to_numpy(float), tjt_s=r["tjt_h"].to_numpy(float) * 3600.0,
                   cost_usd=r["cost_usd"].to_numpy(float))
 
 
-def path_select(drones, cells, D, payload, model, hops):
-    r = select(drones, cells, D, payload, max_tjt=MAX_TJT, hops=hops, payload_model=model).with_payload
+def path_select(drones, cells, D, payload, model, hops, budget):
+    r = select(drones, cells, D, payload, max_tjt=MAX_TJT, budget=budget, hops=hops, payload_model=model).with_payload
     r = r[r["status"] != "skipped"]
+    if budget is not None:  # the method applies the budget at step 7, not in its step-4 table
+        return _frame(r["drone_id"], hops=r["hops"].to_numpy(float), tjt_s=r["tjt_h"].to_numpy(float) * 3600.0,
+                      cost_usd=r["cost_usd"].to_numpy(float))
     return _frame(r["drone_id"], status=r["status"].to_numpy(object), reason=r["reason"].to_numpy(object),
                   hops=r["hops"].to_numpy(float), tjt_s=r["tjt_h"].to_numpy(float) * 3600.0,
                   cost_usd=r["cost_usd"].to_numpy(float))
 
 
-def path_search(drones, cells, D, payload, model, hops):
-    sc = search.Scenario(distance=D, payload=payload, max_tjt=MAX_TJT, objective="tjt", hops_rule=hops,
+def path_search(drones, cells, D, payload, model, hops, budget):
+    sc = search.Scenario(distance=D, payload=payload, max_tjt=MAX_TJT, budget=budget, objective="tjt", hops_rule=hops,
                          payload_model=model)
     d = search.evaluate(drones, cells[cells["cell_id"] == CELL], sc).designs
     first = d.sort_values("hops", kind="stable").groupby("drone_id").first()
@@ -68,10 +73,11 @@ def path_search(drones, cells, D, payload, model, hops):
                   cost_usd=first["cost_usd"].to_numpy(float))
 
 
-def path_fastchain(drones, cells, D, payload, model, hops):
+def path_fastchain(drones, cells, D, payload, model, hops, budget):
     cat = fastchain.Catalog.from_frames(drones, cells[cells["cell_id"] == CELL])
     one = lambda v: np.array([v], dtype=float)  # noqa: E731
-    sc = fastchain.Scenarios(distance=one(D), payload=one(payload), max_tjt=one(MAX_TJT), budget=one(np.inf),
+    sc = fastchain.Scenarios(distance=one(D), payload=one(payload), max_tjt=one(MAX_TJT),
+                             budget=one(np.inf if budget is None else budget),
                              panel_area=one(chain.PAPER_PANEL_AREA))
     res = fastchain.evaluate(cat, sc, fastchain.Options(hops_rule=hops, payload_model=model))
     code = res["status"][0]
@@ -81,7 +87,7 @@ def path_fastchain(drones, cells, D, payload, model, hops):
                   tjt_s=res["tjt"][0, :, 0][keep], cost_usd=res["cost"][0][keep])
 
 
-def path_simulate(drones, cells, D, payload, model, hops):
+def path_simulate(drones, cells, D, payload, model, hops, budget):
     cell = cells[cells["cell_id"] == CELL].iloc[0]
     power = float(chain.panel_power(cell["power_per_area"]))
     ids, n, tjt = [], [], []
@@ -102,11 +108,12 @@ PATHS = [path_rank, path_select, path_search, path_fastchain, path_simulate]
 
 
 def _with_rule_probes(drones):
-    """The catalog plus three copies of the Mantis Q that trip the lift, MTOW and unknown-mass rules
-    with the 0.2 kg payload (no catalog drone does)."""
+    """The catalog plus four copies of the Mantis Q that trip the lift, MTOW, unknown-mass and
+    unknown-price rules (no catalog drone does within the 30 h limit)."""
     base = drones[drones["drone_id"] == 24].iloc[0]
     probes = []
-    for new_id, change in ((901, {"max_payload": 0.1}), (902, {"max_takeoff_mass": 0.6}), (903, {"mass": np.nan})):
+    for new_id, change in ((901, {"max_payload": 0.1}), (902, {"max_takeoff_mass": 0.6}), (903, {"mass": np.nan}),
+                           (904, {"price_usd": np.nan})):
         row = base.copy()
         row["drone_id"], row["model"] = new_id, f"probe {new_id}"
         for key, value in change.items():
@@ -123,14 +130,15 @@ def answers(drones, cells):
     return {case: {p.__name__: p(every, cells, *case) for p in PATHS} for case in CASES}
 
 
-@pytest.mark.parametrize("case", CASES, ids=[f"{d / 1e3:g}km-{p:g}kg-{m}-{h}" for d, p, m, h in CASES])
+@pytest.mark.parametrize("case", CASES, ids=[f"{d / 1e3:g}km-{p:g}kg-{m}-{h}" + ("" if b is None else f"-{b:g}usd")
+                                             for d, p, m, h, b in CASES])
 @pytest.mark.parametrize("path", PATHS[1:], ids=[p.__name__ for p in PATHS[1:]])
 def test_path_agrees_with_rank(answers, case, path):
     ref = answers[case][PATHS[0].__name__]
     got = answers[case][path.__name__]
-    # without payload: every drone with a speed (39 in Table 1 of [1]) and the 3 probes; with one, those
+    # without payload: every drone with a speed (39 in Table 1 of [1]) and the 4 probes; with one, those
     # with a mass too (Tables 4-7 of [1] give 9; the probe without a mass is skipped)
-    assert len(ref) == (42 if case[1] == 0 else 11)
+    assert len(ref) == (43 if case[1] == 0 else 12)
     assert sorted(got.index) == sorted(ref.index), "the same drones are evaluated (the others are skipped)"
     got = got.loc[ref.index]
     if "status" in got:
@@ -150,12 +158,13 @@ def test_every_rule_is_exercised(answers):
     seen = set()
     for per_path in answers.values():
         seen |= set(per_path["path_rank"]["reason"])
-    assert {feasibility.REASONS[k] for k in ("over_max_tjt", "over_lift", "over_mtow")} | {""} <= seen
+    rules = ("over_max_tjt", "over_lift", "over_mtow", "over_budget", "price_unknown")
+    assert {feasibility.REASONS[k] for k in rules} | {""} <= seen
 
 
 def test_the_paths_answer_the_papers_question(answers):
     """The Mantis Q with 0.2 kg over 100 km: 4 drones, 20.88 h (Table 6 of [1]) on every path."""
-    for name, frame in answers[(100e3, 0.2, "speed", "ceil")].items():
+    for name, frame in answers[(100e3, 0.2, "speed", "ceil", None)].items():
         assert frame.loc[24, "hops"] == 4, name
         assert round(frame.loc[24, "tjt_s"] / 3600.0, 2) == 20.88, name
 

@@ -244,8 +244,11 @@ def _solve(p, scenario, n):
     upper_name = np.full(len(n), "battery-max" if scenario.resize is not None else "stock", dtype=object)
     upper_name[p["kind"] == 1] = "battery-max"
 
+    bounds = {}  # every limit's own upper bound, so each violated rule is known (not only the binding one)
+
     def tighten(bound, name):
         nonlocal upper
+        bounds[name] = bound
         better = bound < upper
         upper = np.where(better, bound, upper)
         upper_name[better] = name
@@ -327,13 +330,21 @@ def _solve(p, scenario, n):
                             scenario.charging_system_cost)  # Eq. 11 of [1]
 
     unknown_price = ~np.isfinite(p["price"]) & (scenario.budget is not None)
+
+    def violated(name):
+        if name not in bounds:
+            return np.zeros(len(n), dtype=bool)
+        with np.errstate(invalid="ignore"):
+            return ~(lower <= bounds[name] + 1e-12 * np.maximum(1.0, np.abs(bounds[name])))
+
     masks = {
         "over_lift": feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], np.nan,
                                                scenario.payload)["over_lift"],
-        "over_mtow": ~box_ok & (upper_name == "mtow"),
-        "price_unknown": unknown_price & ~box_ok,
-        "over_budget": ~box_ok & (upper_name == "budget"),
-        "over_max_tjt": (~box_ok & (upper_name == "max-tjt")) | real_sun_late,
+        "over_mtow": violated("mtow"),
+        "price_unknown": unknown_price,
+        "over_budget": violated("budget") & ~unknown_price,
+        "over_max_tjt": violated("max-tjt") | real_sun_late,
+        **feasibility.limit_masks(hops=n, max_hops=scenario.max_hops),
         "below_min_energy": ~energy_ok & (target > 0),
         "hop_unflyable": ~energy_ok & (target <= 0),
     }
