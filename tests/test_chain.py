@@ -152,3 +152,21 @@ def test_bad_rule_names_the_option():
     with pytest.raises(InputError) as err:
         chain.payload_flight(1.0, 1.0, 1.0, "mass")
     assert str(err.value) == "payload_model 'mass': allowed: speed|time"
+
+
+def test_feasibility_table_precedence_and_codes():
+    """One table: the first rule that applies gives status and reason; the kernels' int codes agree."""
+    from optim.model import feasibility
+
+    masks = feasibility.catalog_masks(speed=[10.0, np.nan, 10.0, 10.0, 10.0], mass=[1.0, 1.0, np.nan, 1.0, 1.0],
+                                      max_payload=[np.nan, np.nan, np.nan, 0.1, 0.1],
+                                      max_takeoff_mass=[np.nan, np.nan, np.nan, 1.1, np.nan], payload=0.2)
+    masks.update(feasibility.limit_masks(tjt=[1.0, 1.0, 1.0, 1.0, 5.0], max_tjt=2.0))
+    status, reason = feasibility.classify(masks)
+    assert status.tolist() == ["ok", "skipped", "skipped", "infeasible", "infeasible"]
+    assert reason.tolist() == ["", feasibility.REASONS["no_speed"], feasibility.REASONS["no_mass"],
+                               feasibility.REASONS["over_lift"], feasibility.REASONS["over_lift"]]
+    codes = feasibility.status_code(masks)
+    assert [feasibility.STATUS_NAMES[c] for c in codes] == status.tolist()
+    # no reason names a command-line flag
+    assert not any("--" in r.reason for r in feasibility.RULES)
