@@ -422,7 +422,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
                     profile="chain-hop", height_m=0.0, reserve=0.0, charging_cost_usd=DEFAULTS["charging_cost_usd"],
                     battery_cost_usd_per_wh=0.0, sun="constant", site=None, start=None, charge_efficiency=1.0,
                     radio_range_km=None, radio=None, relay="ground", antenna_height_m=DEFAULTS["antenna_height_m"],
-                    hover_height_m=DEFAULTS["hover_height_m"]):
+                    hover_height_m=DEFAULTS["hover_height_m"], hops="ceil", payload_model="speed"):
     """The SI :class:`optim.design.search.Scenario` of the keywords of :func:`run_design`.
 
     Parameters
@@ -500,7 +500,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         panel_tiles=None if panel_tiles is None else tuple(panel_tiles), exponent=exponent, profile=profile,
         height=height_m, reserve=reserve, charging_system_cost=charging_cost_usd,
         battery_cost_per_Wh=battery_cost_usd_per_wh, sun=sun, site=site, start=start,
-        charge_efficiency=charge_efficiency, radio_range=radio_range,
+        charge_efficiency=charge_efficiency, radio_range=radio_range, hops_rule=hops, payload_model=payload_model,
     )
 
 
@@ -566,7 +566,8 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         ``height_m`` [m], ``reserve`` [-], ``charging_cost_usd`` [USD],
         ``battery_cost_usd_per_wh`` [USD/Wh], ``sun``, ``site``, ``start``,
         ``charge_efficiency`` [-], ``radio_range_km`` [km], ``radio``, ``relay``,
-        ``antenna_height_m`` [m], ``hover_height_m`` [m].
+        ``antenna_height_m`` [m], ``hover_height_m`` [m], ``hops`` (``"ceil"`` or ``"paper"``),
+        ``payload_model`` (``"speed"``, the default, or ``"time"``).
 
     Returns
     -------

@@ -25,7 +25,7 @@ class SimulationResult:
     ----------
     summary : dict
         The scalar results, keys as in ``optim simulate --format json`` (``makespan_h`` [h],
-        ``closed_form_tjt_h`` [h], ``slot_spacing_km`` [km], ...) [-].
+        ``tjt_h`` [h], ``peak_sun_tjt_h`` [h], ``slot_spacing_km`` [km], ...) [-].
     schedule : pandas.DataFrame
         One row per flight and charge (``start_s``, ``end_s`` [s], ``from_m``, ``to_m`` [m], ...) [-].
     raw : optim.model.schedule.SimulationResult
@@ -198,15 +198,15 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
 
         gantt_chart(result, gantt_png, title=(
             f"{row['model']}, cell {cell}, D = {distance_km:g} km, K = {result.airborne_limit}: "
-            f"makespan {result.makespan_h:.2f} h (Eq. 3: {result.closed_form_tjt_h:.2f} h)"))
+            f"makespan {result.makespan_h:.2f} h (TJT: {result.tjt_h:.2f} h)"))
     summary = {
         "drone_id": int(row["drone_id"]), "model": str(row["model"]), "cell_id": int(cell_row["cell_id"]),
         "distance_km": distance_km, "payload_kg": payload_kg, "hops": result.hops,
         "flights": result.flights, "airborne_limit": result.airborne_limit,
         "slot_spacing_km": result.slot_spacing / 1e3, "radio_range_km": result.radio_range / 1e3,
         "sun": sun, "start": None if result.start is None else result.start.isoformat(),
-        "makespan_h": result.makespan_h, "closed_form_tjt_h": result.closed_form_tjt_h,
-        "difference_h": result.makespan_h - result.closed_form_tjt_h,
+        "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
+        "difference_h": result.makespan_h - result.tjt_h,
     }
     return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
                             cell=cell_row)

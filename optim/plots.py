@@ -62,7 +62,7 @@ def gantt_chart(result, path, title=None):
             min_width = span_h * 0.0015 if kind == "fly" else 0.0
             bars = [(a, max(w, min_width)) for a, w in bars]
             ax.broken_barh(bars, (drone - 0.38, 0.76), facecolors=colours[kind], lw=0)
-    ax.axvline(result.closed_form_tjt / 3600.0, color="#c62828", ls="--", lw=1.2)
+    ax.axvline(result.tjt / 3600.0, color="#c62828", ls="--", lw=1.2)
     ax.set_ylim(n + 0.7, 0.3)
     step = max(1, int(math.ceil(n / 25)))
     ax.set_yticks(range(1, n + 1, step))
@@ -70,16 +70,16 @@ def gantt_chart(result, path, title=None):
     ax.set_ylabel("drone")
     ax.set_xlabel("time since the first take-off [h]" if result.start is None
                   else f"time since {result.start.strftime('%Y-%m-%d %H:%M')} UTC [h]")
-    ax.set_xlim(0, max(span_h, result.closed_form_tjt / 3600.0) * 1.02)
+    ax.set_xlim(0, max(span_h, result.tjt / 3600.0) * 1.02)
     ax.grid(axis="x", color="#dddddd", lw=0.6)
     ax.set_axisbelow(True)
     handles = [Patch(color=colours[k], label=k) for k in ("fly", "charge", "wait")]
-    handles.append(plt.Line2D([], [], color="#c62828", ls="--", label="Eq. 3 of [1]"))
+    handles.append(plt.Line2D([], [], color="#c62828", ls="--", label="TJT (lead schedule)"))
     if profile is not None and getattr(profile.irradiance, "has_night", False):
         handles.append(Patch(color="#1a237e", alpha=0.12, label="night"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.005, 1.0), frameon=False)
     ax.set_title(title or (f"Chain of {n} drones, K = {result.airborne_limit}: makespan "
-                           f"{span_h:.2f} h, Eq. 3 {result.closed_form_tjt_h:.2f} h"))
+                           f"{span_h:.2f} h, TJT {result.tjt_h:.2f} h"))
     fig.tight_layout()
     path = Path(path)
     save_figure(path, fig)

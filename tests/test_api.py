@@ -149,8 +149,8 @@ def test_simulator_matches_eq3_of_the_ranking():
     """Constant sun, no airborne limit: the makespan of Fig. 2 equals Eq. 3, as the ranking computes it."""
     sim = optim.simulate_chain(drone=3, cell=25, distance_km=10, airborne=1000)
     ranked = optim.rank_drones(distance_km=10, cell=25).set_index("drone_id")
-    assert sim.summary["makespan_h"] == pytest.approx(sim.summary["closed_form_tjt_h"], rel=1e-9)
-    assert sim.summary["closed_form_tjt_h"] == pytest.approx(ranked.loc[3, "tjt_h"], rel=1e-9)
+    assert sim.summary["makespan_h"] == pytest.approx(sim.summary["tjt_h"], rel=1e-9)
+    assert sim.summary["tjt_h"] == pytest.approx(ranked.loc[3, "tjt_h"], rel=1e-9)
     assert len(sim.schedule) > 0
 
 
@@ -172,7 +172,7 @@ def test_simulator_payload_checks(tmp_path):
         optim.simulate_chain(drone=2, payload_kg=0.1, **kw)
     light = optim.simulate_chain(drone=1, payload_kg=0.2, airborne=1000, **kw).summary
     empty = optim.simulate_chain(drone=1, airborne=1000, **kw).summary
-    assert light["closed_form_tjt_h"] > empty["closed_form_tjt_h"]  # Eq. 9: a payload shortens the range
+    assert light["tjt_h"] > empty["tjt_h"]  # Eq. 9: a payload shortens the range
 
 
 def test_pareto_front_of_any_frame_against_brute_force():

@@ -46,6 +46,7 @@ def test_tables_4_5(drones, cells, published, table):
         assert abs(got.loc[drone, "tjt_h"] - row["tjt_h"]) <= 0.005 + 1e-9
         assert abs(got.loc[drone, "battery_Wh"] - row["battery_Wh"]) <= 0.005 + 1e-9
         assert abs(got.loc[drone, "range_km"] - row["range_km"]) <= 0.005 + 1e-9
+        # consistency check, not evidence: the catalog masses were filled from Tables 4-7 of [1]
         assert mass[drone] == pytest.approx(row["mass_kg"])
 
 
@@ -71,6 +72,8 @@ def test_table6_known_mass_ranking_top3_and_table7_bottom3(drones, cells):
 
 @pytest.mark.parametrize("table, payload", [("8", 0.0), ("9", 0.2)])
 def test_tables_8_9_hops_and_cost(drones, cells, published, table, payload):
+    """The hop counts are evidence (Eqs. 2 and 10 of [1]); the costs are a consistency check: the
+    catalog prices were filled from the c0 of Tables 8-9, so only n x c0 (Eq. 11) is tested."""
     got = _tjt_by_drone(drones, cells, payload, hops="ceil")
     rows = published[published["table"] == table].pivot(index="drone", columns="quantity", values="value")
     for drone, row in rows.iterrows():
@@ -127,14 +130,43 @@ def test_grid_broadcasts_over_all_axes(drones, cells):
     g = chain.chain_grid(drones, cells, [50e3, 100e3], [0.0, 0.1, 0.2])
     assert len(g) == 54 * 25 * 2 * 3
     one = g[(g["drone_id"] == 24) & (g["cell_id"] == 25) & (g["distance"] == 100e3) & (g["payload"] == 0.2)].iloc[0]
-    assert one["tjt"] / 3600 == pytest.approx(20.876665, abs=1e-6)
+    # derived by hand from the datasheet of Table 1 of [1] (Mantis Q: 2800 mAh, 3.70 V, 33 min,
+    # 72 km/h, 0.480 kg from Table 4) and cell 25 (0.25 W on 39 x 39 mm, seed note 1), speed reading:
+    # r = 0.48 / 0.68, n = ceil(100 km / (20 m/s x r x 1980 s)) = 4 (Eq. 10),
+    # TJT = D / (20 r) + 3 x 2.8 x 3.7 x 3600 J / (0.25 x 100 / 15.21 W)            (Eq. 3)
+    r = 0.48 / 0.68
+    p_c = 0.25 * 100.0 / 15.21
+    expected = 100e3 / (20.0 * r) + 3 * 2.8 * 3.7 * 3600.0 / p_c
+    assert one["hops"] == 4
+    assert one["tjt"] == pytest.approx(expected, rel=1e-12)  # same arithmetic, different order: rounding only
+    assert one["tjt"] / 3600 == pytest.approx(20.88, abs=0.005)  # Table 6 of [1] prints 20.88 h
     assert set(g["status"]) == {"ok", "skipped"}
 
 
 def test_bad_rule_names_the_option():
     from optim.errors import InputError
 
-    with pytest.raises(InputError, match="hops rule 'round': allowed: ceil|paper"):
+    with pytest.raises(InputError) as err:
         chain.hop_count(1.0, 1.0, "round")
-    with pytest.raises(InputError, match="payload model"):
+    assert str(err.value) == "hops 'round': allowed: ceil|paper"
+    with pytest.raises(InputError) as err:
         chain.payload_flight(1.0, 1.0, 1.0, "mass")
+    assert str(err.value) == "payload_model 'mass': allowed: speed|time"
+
+
+def test_feasibility_table_precedence_and_codes():
+    """One table: the first rule that applies gives status and reason; the kernels' int codes agree."""
+    from optim.model import feasibility
+
+    masks = feasibility.catalog_masks(speed=[10.0, np.nan, 10.0, 10.0, 10.0], mass=[1.0, 1.0, np.nan, 1.0, 1.0],
+                                      max_payload=[np.nan, np.nan, np.nan, 0.1, 0.1],
+                                      max_takeoff_mass=[np.nan, np.nan, np.nan, 1.1, np.nan], payload=0.2)
+    masks.update(feasibility.limit_masks(tjt=[1.0, 1.0, 1.0, 1.0, 5.0], max_tjt=2.0))
+    status, reason = feasibility.classify(masks)
+    assert status.tolist() == ["ok", "skipped", "skipped", "infeasible", "infeasible"]
+    assert reason.tolist() == ["", feasibility.REASONS["no_speed"], feasibility.REASONS["no_mass"],
+                               feasibility.REASONS["over_lift"], feasibility.REASONS["over_lift"]]
+    codes = feasibility.status_code(masks)
+    assert [feasibility.STATUS_NAMES[c] for c in codes] == status.tolist()
+    # no reason names a command-line flag
+    assert not any("--" in r.reason for r in feasibility.RULES)

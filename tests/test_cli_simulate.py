@@ -15,7 +15,7 @@ def test_json_has_makespan_eq3_hops_and_schedule(cli, tmp_path):
     assert status == 0, err
     data = json.loads(out)
     assert data["hops"] == 3
-    assert data["makespan_h"] == pytest.approx(data["closed_form_tjt_h"], abs=1e-9)
+    assert data["makespan_h"] == pytest.approx(data["tjt_h"], abs=1e-9)
     assert {"drone", "kind", "start_s", "end_s", "from_m", "to_m"} <= set(data["schedule"][0])
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
 
@@ -37,8 +37,8 @@ def test_k1_clear_sky_table(cli, drones, cells):
     flights = sorted((row["start_s"], row["end_s"]) for row in data["schedule"] if row["kind"] == "fly")
     assert data["flights"] == len(flights) == n * (n + 1) // 2
     assert all(b[0] >= a[1] for a, b in zip(flights, flights[1:]))
-    # Eq. 3 is a lower bound; the makespan is the last landing
-    assert data["makespan_h"] >= data["closed_form_tjt_h"]
+    # the lead's schedule (tjt_h) is a lower bound; the makespan is the last landing
+    assert data["makespan_h"] >= data["tjt_h"]
     assert data["makespan_h"] * 3600 == pytest.approx(flights[-1][1], rel=1e-12)
     # the table reports what the API computes for the same drone, panel (100 cm^2) and sun
     from optim import catalog
@@ -50,7 +50,7 @@ def test_k1_clear_sky_table(cli, drones, cells):
     api = schedule.simulate_chain(40e3, d["speed"], d["flight_time"], d["battery_energy"],
                                   solar.PowerProfile(sun, ppa, 0.01), airborne_limit=1)
     assert data["makespan_h"] == pytest.approx(api.makespan_h, rel=1e-12)
-    assert data["closed_form_tjt_h"] == pytest.approx(api.closed_form_tjt_h, rel=1e-12)
+    assert data["tjt_h"] == pytest.approx(api.tjt_h, rel=1e-12)
 
 
 def test_series_sun(cli, tmp_path):
@@ -60,7 +60,9 @@ def test_series_sun(cli, tmp_path):
     (tmp_path / "sun.csv").write_text("\n".join(rows) + "\n")
     status, out, err = cli(*BASE, "--irradiance-csv", tmp_path / "sun.csv", "--format", "json")
     assert status == 0, err
-    assert json.loads(out)["makespan_h"] > json.loads(out)["closed_form_tjt_h"]
+    doc = json.loads(out)
+    assert doc["makespan_h"] > doc["peak_sun_tjt_h"]  # nights: longer than Eq. 3 at the peak power
+    assert doc["makespan_h"] >= doc["tjt_h"] * (1 - 1e-12)  # the lead's schedule is a lower bound
 
 
 def bad_series(tmp_path, kind):

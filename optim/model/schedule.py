@@ -107,8 +107,16 @@ class SimulationResult:
         and start time [-].
     makespan : float
         Time until the last drone lands on its final slot [s].
-    closed_form_tjt : float
-        Eq. 3 of [1], D / v + (n - 1) t_c, with t_c = E_0 / P at the profile's peak power [s].
+    tjt : float
+        TJT of the chain, the same quantity as ``tjt_h`` of ``optim rank`` and ``optim design``:
+        the lead's own schedule of n flights (on this chain's slots) and n - 1 full recharges
+        under the power profile (:func:`lead_schedule_tjt`); under a constant sun it is Eq. 3 of
+        [1], D / v + (n - 1) t_c. With the default slots (every hop but the last empties the
+        battery) it is a lower bound on the makespan, equal to it when the lead never waits [s].
+    peak_sun_tjt : float
+        Eq. 3 of [1] with t_c = E_0 / P at the profile's peak power: the TJT under endless
+        sunshine at the best irradiance of the profile (equal to ``tjt`` under a constant sun;
+        under a real sun it is neither the TJT nor the makespan, only the paper's formula at noon) [s].
     hops : int
         Number of drones n [-].
     slot_spacing : float
@@ -127,7 +135,8 @@ class SimulationResult:
 
     schedule: object
     makespan: float
-    closed_form_tjt: float
+    tjt: float
+    peak_sun_tjt: float
     hops: int
     slot_spacing: float
     slots: np.ndarray
@@ -143,9 +152,45 @@ class SimulationResult:
         return self.makespan / 3600.0
 
     @property
-    def closed_form_tjt_h(self):
-        """Eq. 3 of [1] [h]."""
-        return self.closed_form_tjt / 3600.0
+    def tjt_h(self):
+        """TJT, the lead's schedule [h]."""
+        return self.tjt / 3600.0
+
+    @property
+    def peak_sun_tjt_h(self):
+        """Eq. 3 of [1] at the profile's peak power [h]."""
+        return self.peak_sun_tjt / 3600.0
+
+
+def lead_schedule_tjt(hop_times, battery_energy, power_profile):
+    """TJT as the lead's schedule: its n flights and, between them, n - 1 full recharges.
+
+    The one definition of TJT under any sun (the design search's real-sun TJT is this schedule on
+    its hops of D / n): each recharge gathers a full battery E_0 from the profile, starting when
+    the lead lands (:func:`optim.model.solar.charge_end_time`).
+
+    Parameters
+    ----------
+    hop_times : array_like
+        Duration of each of the lead's n flights [s].
+    battery_energy : float
+        Battery energy E_0 recharged after each of the first n - 1 flights [J].
+    power_profile : PowerProfile
+        Charging power over time [-].
+
+    Returns
+    -------
+    float
+        Time the lead lands at D [s]; under a constant power P it is sum(hop_times) +
+        (n - 1) E_0 / P, i.e. Eq. 3 of [1].
+    """
+    t = 0.0
+    hop_times = np.asarray(hop_times, dtype=float)
+    for k in range(hop_times.size):
+        t += hop_times[k]
+        if k < hop_times.size - 1:
+            t = float(charge_end_time(battery_energy, t, power_profile))
+    return t
 
 
 def _slots(distance, spacing, n):
@@ -344,8 +389,9 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     schedule = pd.DataFrame(rows, columns=list(SCHEDULE_COLUMNS))
     schedule = schedule.sort_values(["drone", "start_s", "end_s"], kind="stable").reset_index(drop=True)
     peak = float(profile.peak_power)
-    tjt = float(chain.total_journey_time(distance, speed, n, chain.charge_time(battery_energy, peak)))
-    return SimulationResult(schedule=schedule, makespan=makespan, closed_form_tjt=tjt, hops=n,
+    peak_tjt = float(chain.total_journey_time(distance, speed, n, chain.charge_time(battery_energy, peak)))
+    tjt = lead_schedule_tjt(hop_time, battery_energy, profile)
+    return SimulationResult(schedule=schedule, makespan=makespan, tjt=tjt, peak_sun_tjt=peak_tjt, hops=n,
                             slot_spacing=spacing, slots=slots, airborne_limit=limit, radio_range=radio,
                             flights=n * (n + 1) // 2, start=profile.start, power_profile=profile)
 

@@ -2,7 +2,7 @@
 
 The report embeds the fronts of ``pareto.csv``, the scenarios of ``designs.parquet``, the
 manifest's facts and, for the cost-front designs the simulator can build, their chain-building
-schedule (:func:`optim.design.search.simulate_design`, the simulator of Fig. 2 of [1]). Plots
+schedule (:func:`optim.design.simulated.simulate_design`, the simulator of Fig. 2 of [1]). Plots
 are drawn in the browser by plotly.js (its "basic" bundle, inlined: no network at view time;
 SVG points, 1.2 MB against 4.8 MB for the full bundle). The numbers shown are the sweep's own:
 the report computes no physics except the schedules, which it checks against the sweep's TJT
@@ -213,7 +213,7 @@ def _paper_marks(designs_path, scenarios):
 def _schedules(front, manifest, max_schedules=MAX_SCHEDULES):
     """Chain-building schedules of the cost-front designs: ({design_id: schedule}, {design_id: reason}).
 
-    Each design is simulated by :func:`optim.design.search.simulate_design` (one drone airborne at a
+    Each design is simulated by :func:`optim.design.simulated.simulate_design` (one drone airborne at a
     time, as in [1]) and kept only where the simulator's chain is the sweep's: same hop count and
     Eq. 3 of [1] equal to the row's TJT (relative 1e-6).
     """
@@ -247,13 +247,13 @@ def _schedules(front, manifest, max_schedules=MAX_SCHEDULES):
         if result is None:
             why[row.design_id] = f"model kind '{row.model_kind}': the simulator models datasheet drones only"
             continue
-        if result.hops != row.hops or not math.isclose(result.closed_form_tjt_h, row.tjt_h, rel_tol=1e-6):
-            why[row.design_id] = (f"the simulator's chain ({result.hops} hops, Eq. 3: {result.closed_form_tjt_h:.4g} h) "
+        if result.hops != row.hops or not math.isclose(result.tjt_h, row.tjt_h, rel_tol=1e-6):
+            why[row.design_id] = (f"the simulator's chain ({result.hops} hops, TJT: {result.tjt_h:.4g} h) "
                                   f"is not this design's ({row.hops} hops, {row.tjt_h:.4g} h)")
             continue
         s = result.schedule
         done[row.design_id] = {
-            "makespan_h": result.makespan_h, "eq3_h": result.closed_form_tjt_h, "flights": result.flights,
+            "makespan_h": result.makespan_h, "eq3_h": result.tjt_h, "flights": result.flights,
             "drone": s["drone"].astype(int).tolist(), "kind": s["kind"].astype(str).tolist(),
             "start_h": np.round(s["start_s"].to_numpy() / 3600.0, 6).tolist(),
             "end_h": np.round(s["end_s"].to_numpy() / 3600.0, 6).tolist()}
