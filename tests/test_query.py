@@ -28,7 +28,7 @@ FROM scenarios WHERE n_feasible = 0 ORDER BY scenario_id"""
 
 @pytest.fixture(scope="module")
 def mixed_sweep(tmp_path_factory):
-    """A sweep where a 1 h limit leaves two scenarios with no design at all."""
+    """A sweep where a 1 h limit leaves two scenarios with no feasible design."""
     folder = tmp_path_factory.mktemp("mixed")
     spec = folder / "mixed.toml"
     spec.write_text('[grid]\ndistance_km = [50]\npayload_kg = [0, 0.2]\nmax_tjt_h = [300, 1]\n'
@@ -60,14 +60,17 @@ def test_how_often_each_drone_is_on_a_front(small_sweep):
 
 
 def test_scenarios_where_nothing_is_feasible_and_why(mixed_sweep):
+    """A 1 h limit leaves two scenarios with no feasible design; `why` is their designs' reason."""
     got = run_query(mixed_sweep, NOTHING_FEASIBLE)
-    manifest = json.loads((mixed_sweep / "manifest.json").read_text())
-    failed = manifest["scenarios_not_evaluated"]
-    assert got["scenario_id"].tolist() == sorted(int(k) for k in failed) and len(got) == 2
+    designs = pd.read_parquet(mixed_sweep / "designs.parquet")
+    per = designs.groupby("scenario_id")["feasible"].any()
+    assert got["scenario_id"].tolist() == sorted(per.index[~per]) and len(got) == 2
     assert (got["max_tjt_h"] == 1).all()
     for row in got.itertuples():
-        entry = failed[str(row.scenario_id)]
-        assert row.why == f"{entry['status']}: {entry['reason']}"
+        rows = designs[designs["scenario_id"] == row.scenario_id]
+        assert row.n_designs == len(rows)
+        assert row.why == rows["reason"].value_counts().index[0]  # the most common reason
+        assert "max_tjt" in row.why
     assert run_query(mixed_sweep, "SELECT count(*) AS n FROM scenarios WHERE n_feasible > 0")["n"][0] == 2
 
 

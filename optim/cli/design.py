@@ -113,6 +113,8 @@ def run(args):
     try:
         return _run(args)
     except InputError as exc:
+        if exc.parameter is not None:
+            raise  # the command line reports it under its flag
         raise InputError(to_flags(str(exc))) from None
 
 

@@ -158,8 +158,9 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     scenario.check()
     if (scenario.objective == "energy" and scenario.max_tjt is None and scenario.budget is None
             and scenario.max_hops is None):
-        raise InputError("objective energy: unbounded in the number of drones (shorter hops always leave more "
-                         "energy); give max_tjt, budget or max_hops")
+        raise InputError("unbounded in the number of drones (shorter hops always leave more energy); give "
+                         "{max_tjt}, {budget} or {max_hops}", parameter="objective", value="energy",
+                         refs=("max_tjt", "budget", "max_hops"))
     nodes, skipped = node_table(drones, scenario, rotorcraft)
     notes = []
     if len(nodes["drone_id"]) == 0:
@@ -182,8 +183,8 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
         with np.errstate(divide="ignore", invalid="ignore"):
             if scenario.objective == "energy":
                 if scenario.max_tjt is None or not incumbent < 0:
-                    raise InputError("objective energy: unbounded in the number of drones with this battery "
-                                     "range; give max_hops")
+                    raise InputError("unbounded in the number of drones with this battery range; give "
+                                     "{max_hops}", parameter="objective", value="energy", refs=("max_hops",))
                 bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"]) * p["charging_power"]
                                        / -incumbent * (1 + 1e-12))
             elif scenario.objective == "tjt":

@@ -89,6 +89,8 @@ def spec_message(exc):
     str
         One line naming spec keys, no flags [-].
     """
+    if getattr(exc, "refs", ()):
+        return exc.render(FIELD_KEYS.get(exc.parameter, exc.parameter), lambda ref: FIELD_KEYS.get(ref, ref))
     text = str(exc)
     m = _LEADING_NAME.match(text)
     name = _MESSAGE_NAMES.get(m.group(1), m.group(1)) if m else None
