@@ -12,6 +12,12 @@ asked through every path that answers it:
   no airborne limit (K = n), whose makespan is Eq. (3) of [1] when the lead never waits (it is
   an independent computation: event times, not the formula).
 
+- ``api_rank`` / ``api_design``: the public API (:func:`optim.rank_drones`, :func:`optim.run_design`),
+  keywords in the JSON units (km, kg, h, USD);
+- ``cli_rank``: ``optim rank --format json``, through the real command line (in-process);
+- ``sweep_search`` / ``sweep_chain``: one scenario of a sweep spec (a dict) through the sweep's
+  ``search`` kernel (:func:`optim.sweep.evaluate_scenario`) and its ``chain`` kernel.
+
 A path is one function in :data:`PATHS` returning a frame indexed by drone id with any of the
 columns ``status``, ``reason``, ``hops``, ``tjt_s``, ``cost_usd``; a path that does not report a quantity
 leaves the column out. More paths (the API, the sweep layer) are added by appending to PATHS.
@@ -103,8 +109,146 @@ def path_simulate(drones, cells, D, payload, model, hops, budget):
     return _frame(ids, hops=np.asarray(n, dtype=float), tjt_s=np.asarray(tjt))
 
 
+def _first_design(d):
+    first = d.sort_values("hops", kind="stable").groupby("drone_id").first()
+    return _frame(first.index, status=first["status"].to_numpy(object), reason=first["reason"].to_numpy(object),
+                  hops=first["hops"].to_numpy(float), tjt_s=first["tjt_h"].to_numpy(float) * 3600.0,
+                  cost_usd=first["cost_usd"].to_numpy(float))
+
+
+def path_api_rank(drones, cells, D, payload, model, hops, budget):
+    import optim
+
+    r = optim.rank_drones(distance_km=D / 1e3, cell=CELL, payload_kg=payload, max_tjt_h=MAX_TJT / 3600.0,
+                          budget_usd=budget, hops=hops, payload_model=model, drones=drones, cells=cells)
+    r = r[r["status"] != "skipped"]
+    return _frame(r["drone_id"], status=r["status"].to_numpy(object), reason=r["reason"].to_numpy(object),
+                  hops=r["hops"].to_numpy(float), tjt_s=r["tjt_h"].to_numpy(float) * 3600.0,
+                  cost_usd=r["cost_usd"].to_numpy(float))
+
+
+def path_api_design(drones, cells, D, payload, model, hops, budget):
+    import optim
+
+    result = optim.run_design(distance_km=D / 1e3, payload_kg=payload, max_tjt_h=MAX_TJT / 3600.0, budget_usd=budget,
+                              objective="tjt", hops=hops, payload_model=model, drones=drones,
+                              cells=cells[cells["cell_id"] == CELL])
+    return _first_design(result.designs)
+
+
+def path_cli_rank(drones, cells, D, payload, model, hops, budget, *, _cache={}):
+    """``optim rank --format json`` on a catalog file holding the same drones (written once)."""
+    import json
+    import tempfile
+    from pathlib import Path
+
+    key = id(drones)
+    if key not in _cache:
+        folder = Path(tempfile.mkdtemp(prefix="agreement-"))
+        _cache[key] = _write_catalog(drones, folder / "drones.csv")
+    argv = ["rank", "--distance", f"{D / 1e3!r}", "--payload", f"{payload!r}", "--cell", str(CELL), "--hops", hops,
+            "--payload-model", model, "--max-tjt", f"{MAX_TJT / 3600.0!r}", "--drones", str(_cache[key]),
+            "--format", "json"]
+    if budget is not None:
+        argv += ["--budget", f"{budget!r}"]
+    status, out, err = run_cli_plain(argv)
+    assert status == 0, err
+    rows = pd.DataFrame(json.loads(out))
+    rows = rows[rows["status"] != "skipped"]
+    return _frame(rows["drone_id"], status=rows["status"].to_numpy(object), reason=rows["reason"].to_numpy(object),
+                  hops=rows["hops"].to_numpy(float), tjt_s=rows["tjt_h"].to_numpy(float) * 3600.0,
+                  cost_usd=rows["cost_usd"].astype(float).to_numpy())
+
+
+def _spec(D, payload, model, hops, budget, kernel):
+    from optim.api_run import load_sweep_spec
+
+    grid = {"distance_km": [D / 1e3], "payload_kg": [payload], "max_tjt_h": [MAX_TJT / 3600.0]}
+    if budget is not None:
+        grid["budget_usd"] = [budget]
+    model_keys = {"hops": hops, "payload_model": model}
+    if kernel == "search":
+        model_keys["objective"] = "tjt"
+    return load_sweep_spec({"grid": grid, "model": model_keys,
+                            "catalogs": {"cell_ids": [CELL]}, "run": {"kernel": kernel}})
+
+
+def path_sweep_search(drones, cells, D, payload, model, hops, budget):
+    from optim import sweep
+
+    d = sweep.evaluate_scenario(_spec(D, payload, model, hops, budget, "search"), 0, drones,
+                                cells[cells["cell_id"] == CELL])
+    return _first_design(d[d["status"] != "skipped"])
+
+
+def path_sweep_chain(drones, cells, D, payload, model, hops, budget):
+    from optim.sweep import kernels
+
+    spec = _spec(D, payload, model, hops, budget, "chain")
+    cat = fastchain.Catalog.from_frames(drones, cells[cells["cell_id"] == CELL])
+    sc, _ = kernels.chain_scenarios(spec, 0, 1)
+    res = fastchain.evaluate(cat, sc, kernels.chain_options(spec))
+    code = res["status"][0]
+    status = np.where(code == 2, "skipped", np.where(res["feasible"][0, :, 0], "ok", "infeasible")).astype(object)
+    keep = code != 2
+    return _frame(cat.drone_id[keep], status=status[keep], hops=res["hops"][0][keep],
+                  tjt_s=res["tjt"][0, :, 0][keep], cost_usd=res["cost"][0][keep])
+
+
+#: Catalog column, frame field and the factor frame = column x factor, for the fields the probes change.
+PROBE_COLUMNS = (("mass_kg", "mass", 1.0), ("price_usd", "price_usd", 1.0),
+                 ("max_takeoff_mass_kg", "max_takeoff_mass", 1.0), ("max_payload_kg", "max_payload", 1.0))
+
+
+def run_cli_plain(argv):
+    """Run the optim CLI in-process; return (status, stdout, stderr)."""
+    import contextlib
+    import io
+
+    from optim.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            status = main(argv)
+        except SystemExit as exc:
+            status = exc.code
+    return status, out.getvalue(), err.getvalue()
+
+
+def _write_catalog(drones, path):
+    """The drone frame (SI, as loaded) written back as a catalog CSV in the bundled file's units."""
+    from optim import catalog
+
+    bundled = catalog.catalog_dir() / "drones.csv"
+    lines = bundled.read_text(encoding="utf-8").splitlines()
+    header_at = next(i for i, line in enumerate(lines) if not line.startswith("#"))
+    extra = drones[~drones["drone_id"].isin(catalog.load_drones()["drone_id"])]
+    import csv
+    import io
+
+    header = next(csv.reader([lines[header_at]]))
+    base = {int(next(csv.reader([line]))[0]): line for line in lines[header_at + 1:] if line.strip()}
+    out = lines[:header_at + 1] + [base[i] for i in sorted(base)]
+    for row in extra.itertuples(index=False):
+        src = next(csv.reader([base[24]]))  # the probes are Mantis Q copies (see _with_rule_probes)
+        values = dict(zip(header, src))
+        values[header[0]] = str(row.drone_id)
+        values[header[1]] = row.model
+        for column, field, scale in PROBE_COLUMNS:
+            if column in values:
+                v = getattr(row, field)
+                values[column] = "" if not np.isfinite(v) else repr(float(v) / scale)
+        buf = io.StringIO()
+        csv.writer(buf, lineterminator="").writerow([values[h] for h in header])
+        out.append(buf.getvalue())
+    path.write_text("\n".join(out) + "\n", encoding="utf-8")
+    return path
+
+
 #: Every path; the first is the reference.
-PATHS = [path_rank, path_select, path_search, path_fastchain, path_simulate]
+PATHS = [path_rank, path_select, path_search, path_fastchain, path_simulate, path_api_rank, path_api_design,
+         path_cli_rank, path_sweep_search, path_sweep_chain]
 
 
 def _with_rule_probes(drones):

@@ -21,6 +21,7 @@ executed)::
     battery_cost_per_Wh = 0     # (>= 0)
     charging_cost_usd = 100     # charging system per node (>= 0)
     hops = "ceil"               # ceil | paper
+    payload_model = "speed"     # speed | time: what a payload shortens (see optim.model.chain)
     reserve = 0                 # battery fraction kept in reserve, 0 <= reserve < 1
     irradiance_ratio = 1        # (> 0)
     sun = "constant"            # constant | clear-sky (pvlib clear sky at site from start)

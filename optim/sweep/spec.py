@@ -24,7 +24,7 @@ MAX_CHAIN_SCENARIOS = 1_000_000
 #: Sweep kernels (``[run] kernel``).
 KERNELS = ("search", "chain")
 #: Model keys the chain kernel uses (the others belong to the search model).
-CHAIN_MODEL_KEYS = ("hops", "charging_cost_usd", "irradiance_ratio", "max_hops", "radio_range_km")
+CHAIN_MODEL_KEYS = ("hops", "payload_model", "charging_cost_usd", "irradiance_ratio", "max_hops", "radio_range_km")
 #: Sun models of ``[model] sun``.
 SUNS = ("constant", "clear-sky")
 #: Largest chunk size [-].
@@ -41,7 +41,7 @@ AXES = {
     "panel_area_cm2": ("panel_areas", 1e-4, (100.0,), False),
 }
 MODEL_KEYS = ("objective", "resize", "exponent", "profile", "height_m", "max_hops", "battery_cost_per_Wh",
-              "charging_cost_usd", "hops", "reserve", "irradiance_ratio", "sun", "site", "start",
+              "charging_cost_usd", "hops", "payload_model", "reserve", "irradiance_ratio", "sun", "site", "start",
               "charge_efficiency", "radio_range_km")
 CATALOG_KEYS = ("drones", "cells", "drone_ids", "cell_ids")
 RUN_KEYS = ("chunk_size", "kernel")
@@ -54,7 +54,7 @@ FIELD_KEYS = {
     "objective": "[model] objective", "resize": "[model] resize", "exponent": "[model] exponent",
     "profile": "[model] profile", "height": "[model] height_m", "max_hops": "[model] max_hops",
     "battery_cost_per_Wh": "[model] battery_cost_per_Wh", "charging_system_cost": "[model] charging_cost_usd",
-    "hops_rule": "[model] hops", "reserve": "[model] reserve", "irradiance_ratio": "[model] irradiance_ratio",
+    "hops_rule": "[model] hops", "payload_model": "[model] payload_model", "reserve": "[model] reserve", "irradiance_ratio": "[model] irradiance_ratio",
     "sun": "[model] sun", "site": "[model] site", "start": "[model] start",
     "charge_efficiency": "[model] charge_efficiency", "radio_range": "[model] radio_range_km",
 }
@@ -361,6 +361,8 @@ def load_spec(path):
         model["charging_system_cost"] = ck.number("model", "charging_cost_usd", m["charging_cost_usd"], zero=True)
     if "hops" in m:
         model["hops_rule"] = ck.choice("model", "hops", m["hops"], chain.HOP_RULES)
+    if "payload_model" in m:
+        model["payload_model"] = ck.choice("model", "payload_model", m["payload_model"], chain.PAYLOAD_MODELS)
     if "reserve" in m:
         res = ck.number("model", "reserve", m["reserve"], zero=True)
         if res >= 1:
