@@ -6,10 +6,10 @@ section of [1] (airframe mass 5.5 kg, rotor of Table I of [2]).
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
-.. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With
-   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Section IV (full entry in
+   :mod:`optim.model.link`).
+.. [2] Zeng, Xu, Zhang, 2019, :doi:`10.1109/TWC.2019.2902559`, Table I (full entry in
+   :mod:`optim.model.propulsion`).
 """
 
 from __future__ import annotations

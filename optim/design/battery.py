@@ -36,10 +36,10 @@ Every method returns a :class:`BatteryOptimum` whose arrays have the shape of th
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
-.. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With
-   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper: Eqs. 5-14, Algorithm 1, Fig. 2
+   (full entry in :mod:`optim.model.link`).
+.. [2] Zeng, Xu, Zhang, the rotor parameters of Table I (full entry in
+   :mod:`optim.model.propulsion`).
 """
 
 from __future__ import annotations

@@ -13,8 +13,8 @@ here is importable from there as well.
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eqs. 7 and 13 (full entry in
+   :mod:`optim.model.link`).
 """
 
 from __future__ import annotations

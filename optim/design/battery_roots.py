@@ -9,8 +9,8 @@ called as ``model(m_b, want_e, want_d2) -> (E, E', E'')`` with ``take(index)`` a
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Algorithm 1 (full entry in
+   :mod:`optim.model.link`).
 """
 
 from __future__ import annotations

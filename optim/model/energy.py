@@ -23,10 +23,10 @@ functions compute the formulas as given; :class:`optim.design.battery.Mission` c
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
-.. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With
-   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eqs. 1 and 6-9 (full entry in
+   :mod:`optim.model.link`).
+.. [2] Zeng, Xu, Zhang, the rotary-wing energy paper, Table I (full entry in
+   :mod:`optim.model.propulsion`).
 """
 
 from __future__ import annotations

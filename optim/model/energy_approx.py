@@ -7,8 +7,8 @@ from CasADi symbols. The names are also reachable as ``optim.model.energy.<name>
 
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eqs. 10-14 (full entry in
+   :mod:`optim.model.link`).
 """
 
 from __future__ import annotations

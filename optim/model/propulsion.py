@@ -15,12 +15,28 @@ Each term of the power model is written once:
 
 Rotor parameters of catalog entries are read by :mod:`optim.rotorcraft_catalog`.
 
+Parameters common to this module
+--------------------------------
+speed : array_like or casadi.SX
+    Horizontal speed V [m/s].
+mass : array_like or casadi.SX
+    Total mass m = m0 + m_b [kg].
+rotor : Rotor, optional
+    Rotor and fuselage parameters; the :class:`Rotor` defaults ([2], Table I) if None [-].
+gravity : float
+    Gravitational acceleration g; :data:`GRAVITY` (9.8, as in [1]) by default [m/s^2].
+
+A function taking only these documents its result alone: the quantity and its unit in the
+summary line, the equation below it. Every function returns a numpy.ndarray (a float for
+:func:`blade_profile_power`) for numpy arguments and a casadi.SX for CasADi ones.
+
 References
 ----------
-.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
-   Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+.. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eqs. 2-3 (full entry in
+   :mod:`optim.model.link`).
 .. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With
-   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019.
+   Rotary-Wing UAV", IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019,
+   :doi:`10.1109/TWC.2019.2902559` (Eq. 12, Eq. 64, Table I).
 """
 
 from __future__ import annotations
@@ -84,20 +100,8 @@ def _rotor(rotor):
 
 
 def blade_profile_power(rotor=None):
-    """Blade profile power in hover P0 ([2], Eq. 64; [1], after Eq. 2).
+    """Blade profile power in hover P0 [W] ([2], Eq. 64; [1], after Eq. 2).
 
-    Parameters
-    ----------
-    rotor : Rotor, optional
-        Rotor parameters; :class:`Rotor` defaults ([2], Table I) if omitted [-].
-
-    Returns
-    -------
-    float
-        P0 [W].
-
-    Notes
-    -----
     .. math:: P_0 = \\frac{\\delta}{8} \\rho s A \\Omega^3 R^3
     """
     r = _rotor(rotor)
@@ -106,19 +110,9 @@ def blade_profile_power(rotor=None):
 
 
 def forward_profile_power(speed, rotor=None):
-    """Blade profile power at horizontal speed V, the first term of [1], Eq. 2 ([2], Eq. 12).
+    """Blade profile power at horizontal speed V [W], the first term of [1], Eq. 2 ([2], Eq. 12).
 
-    Parameters
-    ----------
-    speed : array_like or casadi.SX
-        Horizontal speed V [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        P0 (1 + 3V^2 / U_tip^2) [W].
+    .. math:: P_0 \\left(1 + \\frac{3V^2}{U_{tip}^2}\\right)
     """
     r = _rotor(rotor)
     v = xp.asarray(speed)
@@ -126,17 +120,9 @@ def forward_profile_power(speed, rotor=None):
 
 
 def parasite_power(speed, rotor=None):
-    """Fuselage drag (parasite) power, the last term of [1], Eq. 2 ([2], Eq. 12).
+    """Fuselage drag (parasite) power [W], the last term of [1], Eq. 2 ([2], Eq. 12).
 
-    Parameters
-    ----------
-    speed, rotor
-        As in :func:`forward_profile_power`: horizontal speed V [m/s], rotor parameters [-].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        d0 rho s A V^3 / 2 [W].
+    .. math:: \\frac{d_0 \\rho s A V^3}{2}
     """
     r = _rotor(rotor)
     v = xp.asarray(speed)
@@ -144,21 +130,11 @@ def parasite_power(speed, rotor=None):
 
 
 def ideal_induced_power(mass, rotor=None, gravity=GRAVITY):
-    """Momentum-theory induced power of hover sqrt((m g)^3 / (2 rho A)) ([1], after Eqs. 2 and 3).
+    """Momentum-theory induced power of hover X(m) [W] ([1], after Eqs. 2 and 3).
 
-    Parameters
-    ----------
-    mass : array_like or casadi.SX
-        Total mass m [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
+    .. math:: X(m) = \\sqrt{\\frac{(m g)^3}{2 \\rho A}}
 
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        X(m) [W]; P1 = (1 + k) X and P2 = P0 + k X.
+    from which P1 = (1 + k) X and P2 = P0 + k X are made.
     """
     r = _rotor(rotor)
     weight = xp.asarray(mass) * gravity
@@ -166,21 +142,8 @@ def ideal_induced_power(mass, rotor=None, gravity=GRAVITY):
 
 
 def ideal_induced_power_derivatives(mass, rotor=None, gravity=GRAVITY):
-    """First and second mass derivatives of :func:`ideal_induced_power`.
+    """First and second mass derivatives of :func:`ideal_induced_power`, dX/dm [W/kg] and d^2X/dm^2 [W/kg^2].
 
-    Parameters
-    ----------
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    tuple
-        dX/dm [W/kg] and d^2X/dm^2 [W/kg^2].
-
-    Notes
-    -----
     .. math:: X \\propto m^{3/2}: \\quad X' = \\frac{3}{2}\\frac{X}{m}
               = \\frac{3 g \\sqrt{m g}}{2\\sqrt{2\\rho A}}, \\quad X'' = \\frac{3}{4}\\frac{X}{m^2}
     """
@@ -191,42 +154,16 @@ def ideal_induced_power_derivatives(mass, rotor=None, gravity=GRAVITY):
 
 
 def induced_power_hover(mass, rotor=None, gravity=GRAVITY):
-    """Induced power in hover P1 = P_i ([2], Eq. 64; [1], after Eq. 2).
+    """Induced power in hover P1 = P_i [W] ([2], Eq. 64; [1], after Eq. 2).
 
-    Parameters
-    ----------
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        P1 [W].
-
-    Notes
-    -----
     .. math:: P_1 = (1 + k) \\sqrt{\\frac{(m g)^3}{2 \\rho A}}
     """
     return (1.0 + _rotor(rotor).induced_power_correction) * ideal_induced_power(mass, rotor, gravity)
 
 
 def vertical_base_power(mass, rotor=None, gravity=GRAVITY):
-    """The P2 of vertical flight ([1], Eq. 3).
+    """The P2 of vertical flight [W] ([1], Eq. 3).
 
-    Parameters
-    ----------
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        P2 [W].
-
-    Notes
-    -----
     .. math:: P_2 = P_0 + k\\sqrt{\\frac{(m g)^3}{2\\rho A}}
 
     P2 keeps the weight m g (not the thrust), as printed in [1].
@@ -236,21 +173,8 @@ def vertical_base_power(mass, rotor=None, gravity=GRAVITY):
 
 
 def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
-    """Mean rotor induced velocity in hover v0 ([2], Eq. 64; [1], after Eq. 2).
+    """Mean rotor induced velocity in hover v0 [m/s] ([2], Eq. 64; [1], after Eq. 2).
 
-    Parameters
-    ----------
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        v0 [m/s].
-
-    Notes
-    -----
     .. math:: v_0 = \\sqrt{\\frac{m g}{2 \\rho A}}
     """
     r = _rotor(rotor)
@@ -258,23 +182,8 @@ def induced_velocity_hover(mass, rotor=None, gravity=GRAVITY):
 
 
 def induced_velocity_factor(speed, mass, rotor=None, gravity=GRAVITY):
-    """Induced-velocity factor of forward flight varsigma_1 ([1], after Eq. 7).
+    """Induced-velocity factor of forward flight varsigma_1 = v_i / v0 [-] ([1], after Eq. 7); 1 in hover.
 
-    Parameters
-    ----------
-    speed : array_like or casadi.SX
-        Horizontal speed V [m/s].
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        varsigma_1 = v_i / v0 [-]; 1 in hover.
-
-    Notes
-    -----
     .. math:: \\varsigma_1 = \\left(\\sqrt{1 + \\frac{V^4}{4 v_0^4}} - \\frac{V^2}{2 v_0^2}\\right)^{1/2}
               = \\left(\\sqrt{1 + x^2} + x\\right)^{-1/2}, \\quad x = \\frac{V^2}{2 v_0^2}
 
@@ -291,8 +200,7 @@ def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY, 
     Parameters
     ----------
     speed, mass, rotor, gravity
-        As in :func:`induced_velocity_factor`: horizontal speed V [m/s], total mass m [kg],
-        rotor parameters [-], gravitational acceleration g [m/s^2].
+        Common parameters of this module [m/s, kg, -, m/s^2].
     second : bool
         Compute the second derivative (None otherwise) [-].
 
@@ -329,26 +237,8 @@ def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY, 
 
 
 def level_flight_power(speed, mass, rotor=None, gravity=GRAVITY):
-    """Propulsion power of straight level flight at speed V ([1], Eq. 2; [2], Eq. 12).
+    """Propulsion power of straight level flight at speed V, P(V) [W] ([1], Eq. 2; [2], Eq. 12).
 
-    Parameters
-    ----------
-    speed : array_like or casadi.SX
-        Horizontal speed V [m/s].
-    mass : array_like or casadi.SX
-        Total mass m = m0 + m_b [kg].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        P(V) [W].
-
-    Notes
-    -----
     .. math:: P(V) = P_0 \\left(1 + \\frac{3V^2}{U_{tip}^2}\\right)
               + P_1 \\left(\\sqrt{1 + \\frac{V^4}{4v_0^4}} - \\frac{V^2}{2v_0^2}\\right)^{1/2}
               + \\frac{d_0 \\rho s A V^3}{2}
@@ -363,38 +253,13 @@ def level_flight_power(speed, mass, rotor=None, gravity=GRAVITY):
 
 
 def hover_power(mass, rotor=None, gravity=GRAVITY):
-    """Hovering power P(0) ([1], Eq. 2 at V = 0, used in Eq. 5).
-
-    Parameters
-    ----------
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray or casadi.SX
-        P(0) = P0 + P1 [W].
-    """
+    """Hovering power P(0) = P0 + P1 [W] ([1], Eq. 2 at V = 0, used in Eq. 5)."""
     return blade_profile_power(rotor) + induced_power_hover(mass, rotor, gravity)
 
 
 def hover_power_derivatives(mass, rotor=None, gravity=GRAVITY):
-    """First and second derivative of the hovering power with respect to the mass.
+    """First and second mass derivatives of the hovering power, dP(0)/dm [W/kg] and d^2P(0)/dm^2 [W/kg^2].
 
-    Parameters
-    ----------
-    mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    tuple
-        dP(0)/dm [W/kg] and d^2P(0)/dm^2 [W/kg^2].
-
-    Notes
-    -----
     .. math:: \\frac{dP(0)}{dm} = \\frac{3}{2}\\frac{P_1}{m}, \\quad
               \\frac{d^2P(0)}{dm^2} = \\frac{3}{4}\\frac{P_1}{m^2}
     """
@@ -413,8 +278,7 @@ def vertical_flight_power(climb_speed, acceleration, mass, rotor=None, gravity=G
     acceleration : array_like or casadi.SX
         Vertical acceleration a (> 0 accelerating upwards, < 0 decelerating) [m/s^2].
     mass, rotor, gravity
-        As in :func:`ideal_induced_power`: total mass m [kg], rotor parameters [-],
-        gravitational acceleration g [m/s^2].
+        Common parameters of this module [kg, -, m/s^2].
 
     Returns
     -------
