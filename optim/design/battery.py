@@ -67,32 +67,14 @@ class Mission:
 
     Attributes
     ----------
-    height : array_like
-        Flight height H [m].
-    airframe_mass : array_like
-        Mass without battery m0 [kg].
-    distance : array_like
-        Horizontal distance D of one leg [m].
-    speed : array_like
-        Horizontal speed V [m/s].
-    climb_speed : array_like
-        Vertical cruise speed V_v [m/s].
-    acceleration : array_like
-        Vertical acceleration magnitude a, 0 < a < g [m/s^2].
-    energy_density : array_like
-        Battery specific energy rho_e [J/kg].
-    efficiency : array_like
-        DC-DC efficiency in (0, 1] [-].
+    height, airframe_mass, distance, speed, climb_speed, acceleration, energy_density, \
+efficiency, rotor, profile, gravity
+        The common parameters of :mod:`optim.model.energy`
+        [m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2]; the efficiency lies in (0, 1].
     min_battery_mass : array_like
         Lower bound L_m of m_b (0 in [1]) [kg].
     max_battery_mass : array_like
         Upper bound m_b,max (20 kg in [1]) [kg].
-    rotor : Rotor
-        Rotor parameters ([2], Table I by default) [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile (see :mod:`optim.model.energy`) [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
 
     Raises
     ------

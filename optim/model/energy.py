@@ -21,6 +21,38 @@ Validity: the vertical profile needs 0 < a < g (the deceleration thrust m(g - a)
 positive) and H >= V_v^2 / a (room for the acceleration and deceleration phases). The
 functions compute the formulas as given; :class:`optim.design.battery.Mission` checks the domain.
 
+Parameters common to this module
+--------------------------------
+battery_mass : array_like
+    Battery mass m_b [kg].
+mass : array_like
+    Total mass m = m0 + m_b [kg].
+airframe_mass : array_like
+    Mass without battery m0 (airframe, payload, communication system); 5.5 kg in [1] [kg].
+height : array_like
+    Flight height H [m].
+distance : array_like
+    Horizontal distance D of one leg; 40 km in [1] [m].
+speed : array_like
+    Horizontal speed V (the mean speed V-bar of [1]) [m/s].
+climb_speed : array_like
+    Vertical cruise speed V_v [m/s].
+acceleration : array_like
+    Magnitude a of the vertical acceleration and deceleration, 0 < a < g [m/s^2].
+energy_density : array_like
+    Specific energy rho_e of the cells (150 Wh/kg = 540 kJ/kg in [1]) [J/kg].
+efficiency : array_like
+    DC-DC conversion efficiency eta_DC-DC [-].
+rotor : Rotor, optional
+    Rotor parameters, :class:`optim.model.propulsion.Rotor` ([2], Table I) if None [-].
+profile : {"round-trip", "one-way"}
+    Mission profile, see above [-].
+gravity : float
+    Gravitational acceleration g [m/s^2].
+
+A function taking only these gives its result and unit in the summary line and the
+equation below it; results are numpy arrays (CasADi expressions for CasADi arguments).
+
 References
 ----------
 .. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eqs. 1 and 6-9 (full entry in
@@ -85,24 +117,8 @@ _f = xp.asarray
 # Eq. 1
 # --------------------------------------------------------------------------------------
 def battery_energy(battery_mass, energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY):
-    """Usable battery energy E_b ([1], Eq. 1).
+    """Usable battery energy E_b [J] ([1], Eq. 1).
 
-    Parameters
-    ----------
-    battery_mass : array_like
-        Battery mass m_b [kg].
-    energy_density : array_like
-        Specific energy rho_e of the cells [J/kg] (150 Wh/kg = 540 kJ/kg in [1]).
-    efficiency : array_like
-        DC-DC conversion efficiency eta_DC-DC [-].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_b [J].
-
-    Notes
-    -----
     .. math:: E_b = \\rho_e \\cdot 3600 \\cdot m_b \\cdot \\eta_{DC-DC}
 
     with rho_e in Wh/kg; here the energy density is already in J/kg.
@@ -186,32 +202,9 @@ def _vertical_stage_terms(m, H, vv, a, r, g, want=(True, True, True), constants=
 
 def vertical_energy(mass, height, climb_speed=4.0, acceleration=2.0, rotor=None,
                     profile="round-trip", gravity=GRAVITY):
-    """Propulsion energy of the vertical flights E_vF in closed form ([1], Eq. 7).
+    """Propulsion energy of the vertical flights E_vF [J] in closed form ([1], Eq. 7).
 
-    Parameters
-    ----------
-    mass : array_like
-        Total mass m = m0 + m_b [kg].
-    height : array_like
-        Flight height H [m].
-    climb_speed : array_like
-        Vertical cruise speed V_v [m/s].
-    acceleration : array_like
-        Magnitude a of the vertical acceleration and deceleration, 0 < a < g [m/s^2].
-    rotor : Rotor, optional
-        Rotor parameters ([2], Table I by default) [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile: two mirrored stages (Stages 1 and 4) or one climb [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_vF [J].
-
-    Notes
-    -----
+    The round trip counts two mirrored stages (Stages 1 and 4), the one-way profile one climb.
     For the round trip,
 
     .. math::
@@ -247,30 +240,8 @@ def _horizontal_leg_terms(m, D, V, r, g, want=(True, True, True)):
 
 
 def horizontal_energy(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
-    """Propulsion energy of the horizontal flights E_hF ([1], Eq. 7).
+    """Propulsion energy of the horizontal flights E_hF [J] ([1], Eq. 7).
 
-    Parameters
-    ----------
-    mass : array_like
-        Total mass m [kg].
-    distance : array_like
-        Horizontal distance D of one leg [m].
-    speed : array_like
-        Horizontal speed V (mean speed V-bar in [1]) [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_hF [J].
-
-    Notes
-    -----
     .. math:: E_{hF} = 2\\left[P_0\\left(1 + \\frac{3V^2}{U_{tip}^2}\\right) + P_1\\varsigma_1
               + \\frac{d_0\\rho s A V^3}{2}\\right]\\frac{D}{V}
 
@@ -289,16 +260,9 @@ def available_energy_constants(height, climb_speed=4.0, acceleration=2.0, energy
                                efficiency=PAPER_EFFICIENCY, rotor=None, gravity=GRAVITY):
     """The parts of E_A2G and its derivatives that do not depend on the mass ([1], Eqs. 1, 7-9).
 
-    Parameters
-    ----------
-    height, climb_speed, acceleration, energy_density, efficiency, rotor, gravity
-        As in :func:`available_energy` [m, m/s, m/s^2, J/kg, -, -, m/s^2].
-
-    Returns
-    -------
-    dict
-        Opaque values for the ``constants`` argument of :func:`available_energy_with_derivatives`,
-        which then skips recomputing them on every evaluation (iterative solvers) [-].
+    Returns a dict of opaque values for the ``constants`` argument of
+    :func:`available_energy_with_derivatives`, which then skips recomputing them on every
+    evaluation (iterative solvers).
     """
     r = _rotor(rotor)
     return {"vertical": _vertical_stage_constants(_f(height), _f(climb_speed), _f(acceleration), r, gravity),
@@ -326,67 +290,46 @@ def _available_terms(battery_mass, height, airframe_mass, distance, speed, climb
 def available_energy(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
                      acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY,
                      rotor=None, profile="round-trip", gravity=GRAVITY):
-    """Energy available for communication E_A2G ([1], Eqs. 6-7).
+    """Energy available for communication E_A2G [J] ([1], Eqs. 6-7); negative when the battery
+    cannot even fly the mission.
 
-    Parameters
-    ----------
-    battery_mass : array_like
-        Battery mass m_b [kg].
-    height : array_like
-        Flight height H [m].
-    airframe_mass : array_like
-        Mass without battery m0 (airframe, payload, communication system) [kg].
-    distance : array_like
-        Horizontal distance D of one leg [m].
-    speed : array_like
-        Horizontal speed V [m/s].
-    climb_speed : array_like
-        Vertical cruise speed V_v [m/s].
-    acceleration : array_like
-        Vertical acceleration magnitude a, 0 < a < g [m/s^2].
-    energy_density : array_like
-        Specific energy of the battery rho_e [J/kg].
-    efficiency : array_like
-        DC-DC conversion efficiency [-].
-    rotor : Rotor, optional
-        Rotor parameters ([2], Table I by default) [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_A2G [J]; negative when the battery cannot even fly the mission.
-
-    Notes
-    -----
     .. math:: E_{A2G} = E_b(m_b) - E_{vF}(m) - E_{hF}(m), \\quad m = m_0 + m_b
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
                             energy_density, efficiency, rotor, profile, gravity, (True, False, False))[0]
 
 
-def available_energy_derivative(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
-                                climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
-                                efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
-                                gravity=GRAVITY):
-    """First derivative g(m_b) = dE_A2G/dm_b ([1], Eq. 8, corrected).
+def available_energy_with_derivatives(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
+                                      climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
+                                      efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
+                                      gravity=GRAVITY, *, want=(True, True, True), constants=None):
+    """E_A2G and its first two derivatives in one evaluation ([1], Eqs. 7-9).
 
     Parameters
     ----------
     battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
 energy_density, efficiency, rotor, profile, gravity
-        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+        Common parameters of this module [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
+    want : tuple of bool
+        Which of the three to compute; the others are returned as None [-].
+    constants : dict, optional
+        :func:`available_energy_constants` of the same parameters, computed once [-].
 
     Returns
     -------
-    numpy.ndarray
-        dE_A2G/dm_b [J/kg].
+    tuple of numpy.ndarray
+        E_A2G [J], dE_A2G/dm_b [J/kg], d^2E_A2G/dm_b^2 [J/kg^2].
+    """
+    return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
+                            energy_density, efficiency, rotor, profile, gravity, want, constants)
 
-    Notes
-    -----
+
+def available_energy_derivative(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
+                                climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
+                                efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
+                                gravity=GRAVITY):
+    """First derivative g(m_b) = dE_A2G/dm_b [J/kg] ([1], Eq. 8, corrected).
+
     .. math:: \\frac{\\partial E_{A2G}}{\\partial m_b} = \\rho_e\\eta_{DC-DC}
               - \\frac{\\partial E_{vF}}{\\partial m_b} - \\frac{\\partial E_{hF}}{\\partial m_b}
 
@@ -407,51 +350,13 @@ def available_energy_second_derivative(battery_mass, height, airframe_mass=5.5, 
                                        climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
                                        efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
                                        gravity=GRAVITY):
-    """Second derivative d^2E_A2G/dm_b^2 ([1], Eq. 9).
+    """Second derivative d^2E_A2G/dm_b^2 [J/kg^2] ([1], Eq. 9).
 
-    Parameters
-    ----------
-    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
-energy_density, efficiency, rotor, profile, gravity
-        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        d^2E_A2G/dm_b^2 [J/kg^2].
-
-    Notes
-    -----
     .. math:: \\frac{\\partial^2 E_{A2G}}{\\partial m_b^2} = -\\left(\\frac{\\partial^2 E_{vF}}{\\partial m_b^2}
               + \\frac{\\partial^2 E_{hF}}{\\partial m_b^2}\\right)
     """
     return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
                             energy_density, efficiency, rotor, profile, gravity, (False, False, True))[2]
-
-
-def available_energy_with_derivatives(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0,
-                                      climb_speed=4.0, acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY,
-                                      efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
-                                      gravity=GRAVITY, *, want=(True, True, True), constants=None):
-    """E_A2G and its first two derivatives in one evaluation ([1], Eqs. 7-9).
-
-    Parameters
-    ----------
-    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
-energy_density, efficiency, rotor, profile, gravity
-        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
-    want : tuple of bool
-        Which of the three to compute; the others are returned as None [-].
-    constants : dict, optional
-        :func:`available_energy_constants` of the same parameters, computed once [-].
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        E_A2G [J], dE_A2G/dm_b [J/kg], d^2E_A2G/dm_b^2 [J/kg^2].
-    """
-    return _available_terms(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
-                            energy_density, efficiency, rotor, profile, gravity, want, constants)
 
 
 # --------------------------------------------------------------------------------------
@@ -460,19 +365,8 @@ energy_density, efficiency, rotor, profile, gravity
 def hover_time(battery_mass, height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
                acceleration=2.0, energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY,
                rotor=None, profile="round-trip", gravity=GRAVITY):
-    """Time the UAV can hover on E_A2G ([1], Fig. 2(c)).
-
-    Parameters
-    ----------
-    battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration, \
-energy_density, efficiency, rotor, profile, gravity
-        As in :func:`available_energy` [kg, m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_A2G / P(0) with m = m0 + m_b [s]; negative where E_A2G < 0.
-    """
+    """Time the UAV can hover on E_A2G, E_A2G / P(0) with m = m0 + m_b [s] ([1], Fig. 2(c));
+    negative where E_A2G < 0."""
     e = available_energy(battery_mass, height, airframe_mass, distance, speed, climb_speed, acceleration,
                          energy_density, efficiency, rotor, profile, gravity)
     return e / hover_power(_f(airframe_mass) + _f(battery_mass), rotor, gravity)

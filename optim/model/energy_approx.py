@@ -5,6 +5,20 @@ Each approximation is written once here and built from the exact terms of
 Like those modules, every function broadcasts over numpy arrays and builds CasADi expressions
 from CasADi symbols. The names are also reachable as ``optim.model.energy.<name>``.
 
+Parameters common to this module
+--------------------------------
+mass, battery_mass, airframe_mass, height, distance, speed, climb_speed, energy_density, \
+efficiency, rotor, profile, gravity
+    The common parameters of :mod:`optim.model.energy`
+    [kg, kg, kg, m, m, m/s, m/s, J/kg, -, -, -, m/s^2]; here ``climb_speed`` is the mean
+    vertical speed V-bar_v of Eqs. 11-12, which [1] sets to V_v.
+printed_second_derivative : bool
+    Use h''(0) as printed in [1], with the sign error described in
+    :func:`vertical_energy_taylor` [-].
+
+Each function gives its result and unit in the summary line; the one-way profile halves
+every propulsion term of the printed (round-trip) formulas.
+
 References
 ----------
 .. [1] Yan, Yang, Chen, Fahmy, the battery-weight paper, Eqs. 10-14 (full entry in
@@ -26,30 +40,8 @@ from optim.model.propulsion import forward_profile_power, parasite_power, vertic
 
 
 def horizontal_energy_approx(mass, distance, speed, rotor=None, profile="round-trip", gravity=GRAVITY):
-    """Approximate E_hF with varsigma_1 ~ v0 / V ([1], Eq. 10).
+    """Approximate E_hF [J] with varsigma_1 ~ v0 / V ([1], Eq. 10); larger than the exact value.
 
-    Parameters
-    ----------
-    mass : array_like
-        Total mass m [kg].
-    distance : array_like
-        Horizontal distance D of one leg [m].
-    speed : array_like
-        Horizontal speed V [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_hF approximation [J]; larger than the exact value.
-
-    Notes
-    -----
     .. math:: E_{hF} \\approx \\frac{2P_0D}{V}\\left(1 + \\frac{3V^2}{U_{tip}^2}\\right)
               + \\frac{(1+k)m^2g^2D}{\\rho A V^2} + d_0\\rho s A V^2 D
     """
@@ -68,30 +60,8 @@ def _phi(D, V, r, g):
 # Approximate vertical energy, Eqs. 11-12
 # --------------------------------------------------------------------------------------
 def vertical_energy_approx(mass, height, climb_speed=4.0, rotor=None, profile="round-trip", gravity=GRAVITY):
-    """Approximate E_vF flying the whole height at the mean vertical speed ([1], Eq. 11).
+    """Approximate E_vF [J], the whole height flown at the mean vertical speed ([1], Eq. 11).
 
-    Parameters
-    ----------
-    mass : array_like
-        Total mass m [kg].
-    height : array_like
-        Flight height H [m].
-    climb_speed : array_like
-        Mean vertical speed V-bar_v; [1] sets it to V_v [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        E_vF approximation [J].
-
-    Notes
-    -----
     .. math:: E_{vF} \\approx \\left(2P_2 + mg\\bar V_v + mg\\sqrt{\\bar V_v^2
               + \\frac{2mg}{\\rho A}}\\right)\\frac{H}{\\bar V_v}
 
@@ -103,32 +73,8 @@ def vertical_energy_approx(mass, height, climb_speed=4.0, rotor=None, profile="r
 
 def vertical_energy_taylor(airframe_mass, height, climb_speed=4.0, rotor=None, profile="round-trip",
                            gravity=GRAVITY, printed_second_derivative=False):
-    """Taylor coefficients h(0), h'(0), h''(0) of Eq. 11 at m_b = 0 ([1], Eq. 12).
+    """Taylor coefficients h(0) [J], h'(0) [J/kg], h''(0) [J/kg^2] of Eq. 11 at m_b = 0 ([1], Eq. 12).
 
-    Parameters
-    ----------
-    airframe_mass : array_like
-        Mass without battery m0 [kg].
-    height : array_like
-        Flight height H [m].
-    climb_speed : array_like
-        Mean vertical speed V-bar_v (= V_v in [1]) [m/s].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile (the one-way values are half the printed ones) [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-    printed_second_derivative : bool
-        Use h''(0) as printed in [1] (with the sign error described below) [-].
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        h(0) [J], h'(0) [J/kg], h''(0) [J/kg^2].
-
-    Notes
-    -----
     With :math:`\\zeta_3 = \\sqrt{\\bar V_v^2 + 2m_0g/(\\rho A)}`:
 
     .. math::
@@ -160,40 +106,8 @@ def vertical_energy_taylor(airframe_mass, height, climb_speed=4.0, rotor=None, p
 def quadratic_coefficients(height, airframe_mass=5.5, distance=40e3, speed=25.0, climb_speed=4.0,
                            energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY, rotor=None,
                            profile="round-trip", gravity=GRAVITY, printed_second_derivative=False):
-    """Coefficients of the quadratic approximation E_A2G ~ c2 m_b^2 + c1 m_b + c0 ([1], Eq. 13).
+    """Coefficients c2 [J/kg^2] (< 0), c1 [J/kg], c0 [J] of E_A2G ~ c2 m_b^2 + c1 m_b + c0 ([1], Eq. 13).
 
-    Parameters
-    ----------
-    height : array_like
-        Flight height H [m].
-    airframe_mass : array_like
-        Mass without battery m0 [kg].
-    distance : array_like
-        Horizontal distance D of one leg [m].
-    speed : array_like
-        Horizontal speed V [m/s].
-    climb_speed : array_like
-        Mean vertical speed V-bar_v (= V_v in [1]) [m/s].
-    energy_density : array_like
-        Specific energy rho_e [J/kg].
-    efficiency : array_like
-        DC-DC conversion efficiency [-].
-    rotor : Rotor, optional
-        Rotor parameters [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-    gravity : float
-        Gravitational acceleration g [m/s^2].
-    printed_second_derivative : bool
-        Use h''(0) as printed in [1] (see :func:`vertical_energy_taylor`) [-].
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        c2 [J/kg^2] (< 0), c1 [J/kg], c0 [J].
-
-    Notes
-    -----
     For the round trip, with :math:`\\Phi = (1+k)g^2D/(\\rho A V^2)`:
 
     .. math::
@@ -219,23 +133,8 @@ def available_energy_quadratic(battery_mass, height, airframe_mass=5.5, distance
                                climb_speed=4.0, energy_density=PAPER_ENERGY_DENSITY,
                                efficiency=PAPER_EFFICIENCY, rotor=None, profile="round-trip",
                                gravity=GRAVITY, printed_second_derivative=False):
-    """Quadratic approximation of E_A2G ([1], Eq. 13).
+    """Quadratic approximation of E_A2G [J] ([1], Eq. 13).
 
-    Parameters
-    ----------
-    battery_mass : array_like
-        Battery mass m_b [kg].
-    height, airframe_mass, distance, speed, climb_speed, energy_density, efficiency, rotor, \
-profile, gravity, printed_second_derivative
-        As in :func:`quadratic_coefficients` [m, kg, m, m/s, m/s, J/kg, -, -, -, m/s^2, -].
-
-    Returns
-    -------
-    numpy.ndarray
-        Approximate E_A2G [J].
-
-    Notes
-    -----
     .. math:: E_{A2G} \\approx c_2 m_b^2 + c_1 m_b + c_0
     """
     c2, c1, c0 = quadratic_coefficients(height, airframe_mass, distance, speed, climb_speed, energy_density,
@@ -248,21 +147,8 @@ def approximate_optimum_battery_mass(height, airframe_mass=5.5, distance=40e3, s
                                      energy_density=PAPER_ENERGY_DENSITY, efficiency=PAPER_EFFICIENCY,
                                      rotor=None, profile="round-trip", gravity=GRAVITY,
                                      printed_second_derivative=False):
-    """Closed-form approximate optimum m_b* ([1], Eq. 14), not clipped to the bounds.
+    """Closed-form approximate optimum m_b* [kg] ([1], Eq. 14), not clipped to [0, m_b,max].
 
-    Parameters
-    ----------
-    height, airframe_mass, distance, speed, climb_speed, energy_density, efficiency, rotor, \
-profile, gravity, printed_second_derivative
-        As in :func:`quadratic_coefficients` [m, kg, m, m/s, m/s, J/kg, -, -, -, m/s^2, -].
-
-    Returns
-    -------
-    numpy.ndarray
-        m_b* [kg] (may lie outside [0, m_b,max]).
-
-    Notes
-    -----
     .. math:: m_b^* \\approx \\frac{\\rho_e\\eta_{DC-DC} - h'(0) - 2\\Phi m_0}{h''(0) + 2\\Phi}
 
     (printed as "n_b^*" in the extracted text of [1]).
