@@ -162,3 +162,14 @@ def test_bad_input_raises_one_line_errors():
         radiolink.largest_hop_distance(None, "okumura")
     with pytest.raises(InputError, match="radio 'nrf24'"):
         radiolink.radio_module("nrf24")
+
+
+def test_propagation_names_are_the_radio_names():
+    # the propagation laws live once, in optim.model.propagation; optim.model.radio re-exports them
+    from optim.model import propagation
+
+    for name in ("wavelength", "two_ray_crossover_distance", "two_ray_path_loss_dB", "two_ray_exact_path_loss_dB",
+                 "radio_horizon", "air_to_ground_link_path_loss_dB", "path_loss_dB", "check_heights",
+                 "LINK_MODELS", "EARTH_RADIUS", "STANDARD_EARTH_FACTOR"):
+        assert getattr(radiolink, name) is getattr(propagation, name), name
+    assert radiolink.free_space_path_loss_dB is link.free_space_path_loss_dB

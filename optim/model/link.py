@@ -4,7 +4,7 @@ The path loss is the model of Al-Hourani et al. [2] as written in [1]: the eleva
 enters in degrees through the sigmoid term, the distance is the flight height H (the sensor
 under the UAV); its distance term B_0 is the free-space loss of Friis [3]
 (:func:`free_space_path_loss_dB`, also the near-field law of the hop links in
-:mod:`optim.model.radio`). Powers in dB units carry the suffix ``_dBm`` or ``_dB``.
+:mod:`optim.model.propagation`). Powers in dB units carry the suffix ``_dBm`` or ``_dB``.
 
 Units of the transmission time (seed note 6). Eq. 5 of [1] divides E_A2G by
 ``10^(P_uav-t/10) + P(0)``. With the transmit power in dBm the first term is in mW while

@@ -1,7 +1,7 @@
 """Hovering relays: the power a relay pays to hold its height, and for how long it can.
 
 A relay that hovers at a height H instead of landing sees the air-to-ground link of
-:func:`optim.model.radio.air_to_ground_link_path_loss_dB` (a longer hop than two antennas a few
+:func:`optim.model.propagation.air_to_ground_link_path_loss_dB` (a longer hop than two antennas a few
 decimetres above the ground), but it draws the hover power P(0) from its battery and cannot
 recharge from its panel while airborne. Its endurance after a full charge is
 
