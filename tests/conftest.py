@@ -58,3 +58,25 @@ def small_sweep(tmp_path_factory):
     sweep.run_sweep(sweep.load_spec(ROOT / "studies" / "specs" / "small.toml"), out, progress=False, figures=False)
     return out
 
+
+
+#: Test files whose every test is slow (subprocess kills, clusters, wheels, studies, benchmarks at
+#: small size, the browser, the whole-catalog cross-command agreement): `make check` leaves them out.
+SLOW_FILES = {
+    "test_agreement.py", "test_benchmarks.py", "test_examples.py", "test_hardening_dask.py",
+    "test_hardening_faults.py", "test_packaging.py", "test_report_browser.py", "test_sweep_cluster.py",
+    "test_sweep_dask.py", "test_sweep_large.py",
+}
+#: Single slow tests in otherwise quick files (name without parameters).
+SLOW_TESTS = {
+    "test_discrete_optimum_equals_exhaustive_ipopt", "test_clear_sky_tjt_never_below_constant_sun_and_limit_binds",
+    "test_tampered_manifest_cannot_send_reads_or_writes_outside", "test_search_equals_brute_force_grid_on_200_instances",
+}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark the slow tests (the `slow` marker is registered in pyproject.toml)."""
+    for item in items:
+        if item.path.name in SLOW_FILES or item.path.name.startswith("test_study_") \
+                or item.originalname in SLOW_TESTS:
+            item.add_marker(pytest.mark.slow)

@@ -65,17 +65,13 @@ def real_cluster(tmp_path_factory):
         assert _wait_for_workers(address, 2) == 2
         yield address
     finally:
-        for p in reversed(procs):
+        for p in procs:  # the cluster's work is done and checked: stop it at once
             try:
-                os.killpg(p.pid, signal.SIGTERM)
+                os.killpg(p.pid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
         for p in procs:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
-                p.wait()
+            p.wait()
         for f in logs:
             f.close()
 
