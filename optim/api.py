@@ -92,6 +92,16 @@ def load_catalogs(drones=None, cells=None):
     return one(drones, load_drones), one(cells, load_cells)
 
 
+def catalog_name(frame):
+    """``bundled`` for a bundled catalog, else the path(s) it was read from (for result metadata) [-]."""
+    from optim import catalog
+
+    path = str(frame.attrs.get("catalog", {}).get("path", "frame"))
+    for kind in ("drones", "cells"):
+        path = path.replace(str(catalog.catalog_dir() / f"{kind}.csv"), "bundled")
+    return path
+
+
 def _cell_row(cells, cell):
     from optim import catalog
     from optim.design.ranking import best_cell
@@ -215,6 +225,18 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
     )
     table.attrs["cell"] = int(row["cell_id"])
     table.attrs["cell_W_per_100cm2"] = float(row["power_per_area"]) / 100.0
+    from optim.api_meta import meta
+
+    bound = radio_range_km
+    if radio is not None and "radio_range_km" in table.columns and table["radio_range_km"].notna().any():
+        bound = float(table["radio_range_km"].max())
+    table.attrs["meta"] = meta(payload_model=payload_model, hops_rule=hops, radio=radio, radio_range_km=bound,
+                               relay=relay, panel_area_cm2=panel_area_cm2, cell=int(row["cell_id"]),
+                               drones=catalog_name(drones), cells=catalog_name(cells))
+    from optim.api_meta import implausible
+
+    table.attrs["warnings"] = implausible(distance_km=distance_km, payload_kg=payload_kg, masses_kg=drones["mass"],
+                                          ranges_km=drones["flight_range"] / 1e3)
     return table
 
 
@@ -248,9 +270,14 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
     """
     from optim.design import ranking
 
+    from optim.api_meta import meta
+
     drones, cells = load_catalogs(drones, cells)
-    return ranking.select(drones, cells, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
-                          hops=hops, payload_model=payload_model, charging_system_cost=charging_cost_usd)
+    result = ranking.select(drones, cells, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
+                            hops=hops, payload_model=payload_model, charging_system_cost=charging_cost_usd)
+    result.meta = meta(payload_model=payload_model, hops_rule=hops, drones=catalog_name(drones),
+                       cells=catalog_name(cells))
+    return result
 
 
 # ---- battery optimum ([2]) -----------------------------------------------------------------
@@ -387,6 +414,10 @@ class DesignResult:
         Designs simulated for ``tjt="simulated"`` [-].
     scenario : optim.design.search.Scenario
         The scenario in SI units [-].
+    meta : dict
+        What the designs assumed (:func:`optim.api_meta.meta`) [-].
+    warnings : list of str
+        Legal inputs that look like unit slips (:func:`optim.api_meta.implausible`) [-].
     """
 
     best: object
@@ -397,6 +428,8 @@ class DesignResult:
     infeasible: list = field(default_factory=list)
     simulated: int | None = None
     scenario: object = None
+    meta: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)
 
 
 def _site(sun, site, start):
@@ -584,8 +617,21 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
 
         rotor = load_rotorcraft()
     result = search.evaluate(drones, cells, sc, rotor)
+    from optim.api_meta import meta
+
     out = DesignResult(best=result.best.head(0).copy(), feasible=result.best, designs=result.designs,
-                       skipped=result.skipped, notes=list(result.notes), scenario=sc)
+                       skipped=result.skipped, notes=list(result.notes), scenario=sc, meta=meta(
+                           payload_model=sc.payload_model, hops_rule=sc.hops_rule, sun=sc.sun,
+                           site=sc.site, start=sc.start, radio=scenario.get("radio"),
+                           radio_range_km=None if sc.radio_range is None else sc.radio_range / 1e3,
+                           relay=scenario.get("relay", "ground"), resize_battery=sc.resize, exponent=sc.exponent,
+                           panel_area_cm2=[a * 1e4 for a in sc.panel_areas], panel_tiles=sc.panel_tiles,
+                           charge_efficiency=sc.charge_efficiency, objective=sc.objective,
+                           drones=catalog_name(drones), cells=catalog_name(cells)))
+    from optim.api_meta import implausible
+
+    out.warnings = implausible(distance_km=sc.distance / 1e3, payload_kg=sc.payload, masses_kg=drones["mass"],
+                               ranges_km=drones["flight_range"] / 1e3)
     if len(result.best) == 0:
         out.infeasible = list(search.explain_infeasible(drones, cells, sc, rotor))
         return out

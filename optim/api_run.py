@@ -32,6 +32,10 @@ class SimulationResult:
         The simulator's own result in SI units [-].
     drone, cell : pandas.Series
         The catalog rows simulated [-].
+    meta : dict
+        What the simulation assumed (:func:`optim.api_meta.meta`) [-].
+    warnings : list of str
+        Legal inputs that look like unit slips (:func:`optim.api_meta.implausible`) [-].
     """
 
     summary: dict
@@ -39,6 +43,8 @@ class SimulationResult:
     raw: object
     drone: object = field(repr=False, default=None)
     cell: object = field(repr=False, default=None)
+    meta: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)
 
 
 def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, tilt_deg, azimuth_deg,
@@ -172,6 +178,11 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
 
     if airborne is not None and airborne < 1:
         raise InputError("allowed: an integer >= 1", parameter="airborne", value=airborne)
+    if gantt_png:
+        folder = Path(gantt_png).parent
+        if not folder.is_dir():
+            raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
+                             parameter="gantt_png", value=str(gantt_png))
     drones, cells = load_catalogs(drones, cells)
     try:
         row = catalog.find_drone(drones, drone)
@@ -208,8 +219,19 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
         "difference_h": result.makespan_h - result.tjt_h,
     }
+    from optim.api import catalog_name
+    from optim.api_meta import implausible, meta
+
+    facts = meta(payload_model=payload_model, hops_rule=hops, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site,
+                 start=summary["start"], irradiance_csv=irradiance_csv, radio_range_km=radio_range_km,
+                 panel_area_cm2=panel_area_cm2, charge_efficiency=charge_efficiency,
+                 drones=catalog_name(drones), cells=catalog_name(cells))
+    if sun == "clear-sky":
+        facts["clear_sky_model"] = clear_sky_model
     return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
-                            cell=cell_row)
+                            cell=cell_row, meta=facts, warnings=implausible(
+                                distance_km=distance_km, payload_kg=payload_kg, masses_kg=[row["mass"]],
+                                ranges_km=[row["flight_range"] / 1e3], one=str(row["model"])))
 
 
 # ---- sweeps --------------------------------------------------------------------------------------

@@ -115,7 +115,11 @@ def catalog_dir():
     return Path(__file__).resolve().parent.parent / "catalogs"
 
 
-def _read_catalog(path, schema, kind):
+#: Metadata of a catalog added to the bundled one (:func:`add_rows`) that omits its ``#`` lines.
+ADDED_META_DEFAULTS = {"version": "user", "date": ""}
+
+
+def _read_catalog(path, schema, kind, require_meta=True):
     """Parse and check one catalog file; returns (columns dict of lists, metadata, line numbers)."""
     path = Path(path)
     try:
@@ -151,6 +155,8 @@ def _read_catalog(path, schema, kind):
     if not body or not any(l.strip() for l in body):
         raise InputError(f"{path}: empty {kind} catalog (no header row); expected columns: "
                          + ", ".join(c.name for c in schema if c.required))
+    if not require_meta:
+        meta = {"catalog": kind, **ADDED_META_DEFAULTS, **meta}
     for key in ("catalog", "version"):
         if key not in meta:
             raise InputError(f"{path}: metadata line '# {key}: ...' missing before the header "
@@ -262,13 +268,16 @@ def _check_sources(path, columns, lines, pairs):
                                  f"{value_col}; allowed: a source only next to a value")
 
 
-def load_drones(path=None):
+def load_drones(path=None, require_meta=True):
     """Load and check a drone catalog, converting it to SI units.
 
     Parameters
     ----------
     path : str or Path, optional
         CSV file; the bundled ``catalogs/drones.csv`` (Table 1 of [1]) by default.
+    require_meta : bool
+        Whether the ``# catalog:`` and ``# version:`` lines are required; a catalog added to the
+        bundled one may omit them (defaults ``catalog: drones``, ``version: user``) [-].
 
     Returns
     -------
@@ -288,7 +297,7 @@ def load_drones(path=None):
     import pandas as pd
 
     path = Path(path) if path is not None else catalog_dir() / "drones.csv"
-    cols, meta, lines = _read_catalog(path, DRONE_SCHEMA, "drones")
+    cols, meta, lines = _read_catalog(path, DRONE_SCHEMA, "drones", require_meta)
     _check_unique(path, cols, lines, "drone_id")
     f = lambda name: np.asarray(cols[name], dtype=float)  # noqa: E731
     capacity = f("battery_capacity_mAh")
@@ -318,13 +327,15 @@ def load_drones(path=None):
     return frame
 
 
-def load_cells(path=None):
+def load_cells(path=None, require_meta=True):
     """Load and check a solar-cell catalog, converting it to SI units.
 
     Parameters
     ----------
     path : str or Path, optional
         CSV file; the bundled ``catalogs/cells.csv`` (Table 2 of [1]) by default.
+    require_meta : bool
+        As in :func:`load_drones` (defaults ``catalog: cells``, ``version: user``) [-].
 
     Returns
     -------
@@ -356,7 +367,7 @@ def load_cells(path=None):
     import pandas as pd
 
     path = Path(path) if path is not None else catalog_dir() / "cells.csv"
-    cols, meta, lines = _read_catalog(path, CELL_SCHEMA, "cells")
+    cols, meta, lines = _read_catalog(path, CELL_SCHEMA, "cells", require_meta)
     _check_unique(path, cols, lines, "cell_id")
     f = lambda name: np.asarray(cols[name], dtype=float)  # noqa: E731
     length = f("length_mm") * MM_TO_M
@@ -443,5 +454,56 @@ def find_drone(drones_frame, key):
     else:
         match = drones_frame[drones_frame["model"].str.lower() == text.lower()]
     if match.empty:
-        raise InputError(f"--drone {key}: no such drone id or model in the catalog")
+        import difflib
+
+        names = drones_frame["model"].astype(str).tolist()
+        lower = {n.lower(): n for n in names}
+        close = [lower[m] for m in difflib.get_close_matches(text.lower(), list(lower), n=3, cutoff=0.5)]
+        close += [n for n in names if text and text.lower() in n.lower() and n not in close][:3 - len(close)]
+        hint = ("; closest: " + ", ".join(f"'{n}'" for n in close)) if close else ""
+        raise InputError(f"--drone {key}: no such drone id or model in the catalog{hint}")
     return match.iloc[0]
+
+
+def add_rows(base, path, kind):
+    """The bundled (or given) catalog ``base`` with the rows of the catalog file ``path`` added.
+
+    The merge rule: every row of ``path`` is appended. A drone whose model name (any case) is
+    already in ``base`` replaces that row, keeping its own id; any other id already in ``base``
+    is refused, as is a cell id already in ``base`` (a cell has no name to tell a replacement
+    from a clash). ``path`` may omit its metadata lines (:data:`ADDED_META_DEFAULTS`).
+
+    Parameters
+    ----------
+    base : pandas.DataFrame
+        A loaded catalog (:func:`load_drones` or :func:`load_cells`) [-].
+    path : str or Path
+        The catalog file to add [-].
+    kind : {"drones", "cells"}
+        Which catalog [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The merged catalog; ``attrs["catalog"]["path"]`` reads ``<base path> + <path>`` [-].
+    """
+    import pandas as pd
+
+    added = (load_drones if kind == "drones" else load_cells)(path, require_meta=False)
+    key = "drone_id" if kind == "drones" else "cell_id"
+    keep = base
+    if kind == "drones":
+        replaced = base["model"].str.lower().isin(set(added["model"].str.lower()))
+        keep = base[~replaced]
+    clash = added[added[key].isin(set(keep[key]))]
+    if len(clash):
+        used = sorted(int(v) for v in base[key])
+        first = clash.iloc[0]
+        what = f" ('{first['model']}')" if kind == "drones" else ""
+        rule = " or the model name of a bundled drone to replace it" if kind == "drones" else ""
+        raise InputError(f"{path}: {key} {int(first[key])}{what} is already in the catalog; give another id "
+                         f"(ids in use {used[0]}-{used[-1]}){rule}")
+    merged = pd.concat([keep, added], ignore_index=True)
+    merged.attrs["catalog"] = dict(base.attrs.get("catalog", {}))
+    merged.attrs["catalog"]["path"] = f"{merged.attrs['catalog'].get('path', 'bundled')} + {path}"
+    return merged

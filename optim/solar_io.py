@@ -18,6 +18,9 @@ from optim.errors import InputError
 def parse_time(text, name="start"):
     """Parse an ISO-8601 instant; a value without timezone is taken as UTC.
 
+    Only ISO 8601 is accepted (``2025-09-21T06:00+03:00``, ``2025-09-21T03:00Z``,
+    ``2025-09-21``): ``09/10/2025`` is refused rather than guessed as month/day or day/month.
+
     Parameters
     ----------
     text : str or datetime-like
@@ -30,8 +33,16 @@ def parse_time(text, name="start"):
     pandas.Timestamp
         The instant in UTC [-].
     """
+    import datetime as dt
+
     import pandas as pd
 
+    if isinstance(text, str):
+        try:
+            dt.datetime.fromisoformat(text.strip())
+        except ValueError:
+            raise InputError(f"'{text}': not an ISO-8601 date-time; allowed e.g. 2025-09-21T06:00+03:00 or "
+                             "2025-09-21T03:00Z", parameter=name) from None
     try:
         stamp = pd.Timestamp(text)
     except (ValueError, TypeError) as exc:
@@ -39,6 +50,70 @@ def parse_time(text, name="start"):
     if stamp is pd.NaT or (isinstance(stamp, float) and math.isnan(stamp)):
         raise InputError(f"'{text}': not an ISO-8601 date-time", parameter=name)
     return stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
+
+
+#: Sun elevation of each event [deg]: the upper limb on the horizon with standard refraction
+#: (-50', the almanac convention), and the centre 6 deg below it for civil dawn.
+SUN_EVENT_ELEVATION = {"sunrise": -50.0 / 60.0, "dawn": -6.0}
+
+
+def is_zoned(text):
+    """Whether an ISO-8601 text names its time zone (``Z`` or an offset); a bare date counts as not [-]."""
+    import datetime as dt
+
+    try:
+        return dt.datetime.fromisoformat(str(text).strip()).tzinfo is not None
+    except ValueError:
+        return False
+
+
+def sun_event(site, date, kind="sunrise"):
+    """The instant of sunrise or civil dawn at ``site`` on ``date``, by pvlib's solar position.
+
+    The day runs from local solar midnight (00:00 UTC minus longitude / 15 h) to the next; the
+    event is the morning crossing of :data:`SUN_EVENT_ELEVATION` by the sun's geometric
+    elevation (pvlib NREL SPA), found on a one-minute grid and refined by linear interpolation
+    (well under a minute of error).
+
+    Parameters
+    ----------
+    site : optim.model.solar.Site or tuple
+        Site, or (latitude [deg], longitude [deg], altitude [m]).
+    date : str or datetime.date
+        Calendar day, ISO 8601 ``YYYY-MM-DD`` [-].
+    kind : {"sunrise", "dawn"}
+        Upper limb on the horizon, or civil dawn (centre 6 deg below) [-].
+
+    Returns
+    -------
+    pandas.Timestamp
+        The event in UTC [-].
+    """
+    import datetime as dt
+
+    import numpy as np
+    import pandas as pd
+    import pvlib
+
+    if kind not in SUN_EVENT_ELEVATION:
+        raise InputError(f"'{kind}': allowed: sunrise, dawn", parameter="start")
+    lat, lon, alt = (site.latitude, site.longitude, site.altitude) if hasattr(site, "latitude") else site
+    try:
+        day = date if isinstance(date, dt.date) else dt.date.fromisoformat(str(date).strip())
+    except ValueError:
+        raise InputError(f"'{kind}:{date}': allowed: {kind}:YYYY-MM-DD", parameter="start") from None
+    midnight = pd.Timestamp(day, tz="UTC") - pd.Timedelta(hours=lon / 15.0)
+    times = pd.date_range(midnight, midnight + pd.Timedelta(hours=24), freq="1min")
+    elevation = pvlib.solarposition.get_solarposition(times, lat, lon, alt)["elevation"].to_numpy()
+    target = SUN_EVENT_ELEVATION[kind]
+    up = np.flatnonzero((elevation[:-1] < target) & (elevation[1:] >= target))
+    if up.size == 0:
+        state = "polar day: the sun stays up" if elevation.min() >= target else "polar night: the sun stays down"
+        raise InputError(f"'{kind}:{day.isoformat()}': no {kind} at {lat:g},{lon:g} that day ({state}); give "
+                         "an ISO-8601 date-time", parameter="start")
+    i = int(up[0])
+    frac = (target - elevation[i]) / (elevation[i + 1] - elevation[i])
+    return (times[i] + pd.Timedelta(seconds=60.0 * float(frac))).round("s")
 
 
 def parse_site(text, name="site", **kwargs):

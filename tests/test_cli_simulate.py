@@ -89,7 +89,10 @@ def bad_series(tmp_path, kind):
 ])
 def test_bad_input_one_line_exit_2_nothing_written(cli, tmp_path, extra, needle):
     gantt = tmp_path / "never.png"
-    status, out, err = cli(*BASE, *extra, "--gantt", gantt)
+    base = list(BASE)
+    if "--cell" in extra:  # an option given twice is refused: replace BASE's value instead
+        del base[base.index("--cell"):base.index("--cell") + 2]
+    status, out, err = cli(*base, *extra, "--gantt", gantt)
     assert status == 2
     assert err.count("\n") == 1 and err.startswith("optim simulate: error:") and "Traceback" not in err
     if needle:

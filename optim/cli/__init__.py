@@ -22,11 +22,62 @@ from optim import __version__
 COMMANDS = ("rank", "select", "battery", "design", "sweep", "study", "simulate", "report", "query")
 
 
+#: Namespace attribute holding the destinations already given on this command line.
+_GIVEN = "_optim_given"
+
+
+class _StoreOnce(argparse._StoreAction):
+    """``store`` that refuses a single-valued option given twice (argparse lets the last one win)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        given = getattr(namespace, _GIVEN, None)
+        if given is None:
+            given = {}
+            setattr(namespace, _GIVEN, given)
+        if option_string is not None and self.dest in given:
+            first, before = given[self.dest]
+            parser.error(f"{option_string} given twice ({first} {_shown(before)}, then {_shown(values)}); "
+                         "give it once")
+        given[self.dest] = (option_string, values)
+        super().__call__(parser, namespace, values, option_string)
+
+
+def _shown(values):
+    return " ".join(map(str, values)) if isinstance(values, list) else str(values)
+
+
 class Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose usage errors are one line and exit with status 2."""
+    """An ArgumentParser whose usage errors are one line naming the command, exit status 2.
+
+    A single-valued option given twice is refused, and an unknown option of a sub-command is
+    reported by that sub-command with the closest option it has (``did you mean --distance?``).
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.register("action", None, _StoreOnce)
+        self.register("action", "store", _StoreOnce)
 
     def error(self, message):  # noqa: D401 - argparse API
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+    def parse_known_args(self, args=None, namespace=None):
+        namespace, extras = super().parse_known_args(args, namespace)
+        if extras and " " in self.prog:  # a sub-command: report its own unknown arguments
+            self.error(self._unknown(extras))
+        return namespace, extras
+
+    def _unknown(self, extras):
+        import difflib
+
+        options = [o for o in extras if o.startswith("-") and o != "-"]
+        if not options:
+            return f"unrecognized arguments: {' '.join(extras)}"
+        name = options[0].split("=", 1)[0]
+        known = [s for s in self._option_string_actions if s.startswith("--")]
+        close = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
+        hint = f"; did you mean {close[0]}?" if close else ""
+        return f"unrecognized option {name}{hint}"
 
 
 def build_parser():
@@ -55,6 +106,8 @@ def main(argv=None):
 
     parser = build_parser()
     args = parser.parse_args(argv)
+    if hasattr(args, _GIVEN):
+        delattr(args, _GIVEN)
     if not getattr(args, "command", None):
         parser.print_help()
         return 0

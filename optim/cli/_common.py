@@ -49,5 +49,66 @@ def add_format(parser, default="table"):
 
 
 def add_catalogs(parser):
-    parser.add_argument("--drones", metavar="PATH", help="drone catalog CSV (default: bundled catalogs/drones.csv)")
-    parser.add_argument("--cells", metavar="PATH", help="solar-cell catalog CSV (default: bundled catalogs/cells.csv)")
+    group = parser.add_argument_group(
+        "catalogs", "Replace a catalog (--drones, --cells) or add your rows to it (--add-drones, --add-cells: a "
+                    "drone with a catalog model name replaces that row; a clashing id is refused; the '# catalog' "
+                    "and '# version' lines may be left out). 'optim catalog show|path|validate' shows the files.")
+    group.add_argument("--drones", metavar="PATH", help="drone catalog CSV (default: bundled catalogs/drones.csv)")
+    group.add_argument("--cells", metavar="PATH", help="solar-cell catalog CSV (default: bundled catalogs/cells.csv)")
+    group.add_argument("--add-drones", metavar="PATH", help="drones added to the catalog (your own)")
+    group.add_argument("--add-cells", metavar="PATH", help="cells added to the catalog (your own)")
+
+
+def catalogs(args):
+    """The ``drones=``, ``cells=`` arguments of the API for ``--drones/--cells/--add-drones/--add-cells``.
+
+    Paths are passed as they are (the API caches them); with an addition, the merged frame
+    (:func:`optim.catalog.add_rows`).
+    """
+    drones, cells = args.drones, args.cells
+    if getattr(args, "add_drones", None):
+        from optim import catalog
+
+        drones = catalog.add_rows(catalog.drones(drones), args.add_drones, "drones")
+    if getattr(args, "add_cells", None):
+        from optim import catalog
+
+        cells = catalog.add_rows(catalog.cells(cells), args.add_cells, "cells")
+    return {"drones": drones, "cells": cells}
+
+
+def resolve_start(site, start):
+    """The ``--start`` text as an ISO-8601 instant with zone: ``sunrise|dawn[:DATE]`` computed for ``--site``.
+
+    A date-time must name its zone (``Z`` or ``+03:00``): a bare time would silently be read as UTC
+    while the user meant the site's clock. ``--site`` is checked first, so its error comes first.
+    """
+    from optim.errors import InputError
+
+    if start is None:
+        return None
+    text = str(start).strip()
+    word, _, date = text.partition(":")
+    if word in ("sunrise", "dawn"):
+        import datetime as dt
+
+        from optim import solar_io
+
+        if site is None:
+            raise InputError(f"'{text}' needs {{site}} LAT,LON[,ALT]", parameter="start", refs=("site",))
+        where = solar_io.parse_site(site)
+        day = date or dt.datetime.now(dt.timezone.utc).date().isoformat()
+        return solar_io.sun_event(where, day, word).isoformat()
+    from optim import solar_io
+
+    if site is not None:
+        solar_io.parse_site(site)
+    solar_io.parse_time(text)  # refuses what is not ISO 8601
+    if not solar_io.is_zoned(text):
+        raise InputError(f"'{text}' has no time zone; add one (e.g. {text}Z for UTC, {text}+03:00) or use "
+                         "sunrise[:DATE] / dawn[:DATE]", parameter="start")
+    return text
+
+
+START_HELP = ("departure of the first drone: ISO-8601 with zone (2025-09-21T06:00+03:00, ...Z), or "
+              "sunrise[:YYYY-MM-DD] / dawn[:YYYY-MM-DD] at --site (pvlib; default date today)")

@@ -6,7 +6,12 @@ Parses the flags, calls :func:`optim.rank_drones` and prints.
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, fraction, non_negative, positive
+from optim.cli._common import add_catalogs, add_format, catalogs, fraction, non_negative, positive
+from optim.cli.tables import WIDTH
+
+#: Columns of the default table (--wide shows all); radio columns are added when a radio bounds the hop.
+NARROW = ("rank", "drone_id", "drone", "hops", "range_km", "speed_kmh", "battery_Wh", "charge_time_h", "tjt_h",
+          "cost_usd", "hop_limit")
 
 
 def register(sub):
@@ -52,6 +57,11 @@ def register(sub):
                        help="use thermal noise -174 dBm/Hz + 10 lg B + NF instead of the datasheet sensitivity")
     radio.add_argument("--frequency-mhz", type=positive, metavar="MHZ", help="carrier frequency (default 915 MHz)")
     radio.add_argument("--bandwidth-khz", type=positive, metavar="KHZ", help="noise bandwidth (default 200 kHz)")
+    shown = p.add_argument_group("what the table shows")
+    shown.add_argument("--all", action="store_true",
+                       help="list the skipped drones (no speed or mass in the catalog) one per row")
+    shown.add_argument("--wide", action="store_true",
+                       help=f"every column (default: the columns that fit {WIDTH} characters)")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
@@ -68,15 +78,60 @@ def run(args):
         radio=args.radio, relay=args.relay, antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
         link_model=args.link_model, relay_factor=args.relay_factor, fade_margin_db=args.fade_margin_db,
         required_snr_db=args.required_snr_db, noise_figure_db=args.noise_figure_db,
-        frequency_mhz=args.frequency_mhz, bandwidth_khz=args.bandwidth_khz, drones=args.drones, cells=args.cells,
+        frequency_mhz=args.frequency_mhz, bandwidth_khz=args.bandwidth_khz, **catalogs(args),
     )
+    meta = table.attrs["meta"]
+    report.warn("rank", table.attrs.get("warnings", ()))
+    if args.format != "table":
+        report.emit(report.with_meta(table, meta), args.format)
+        return 0
     title = (f"Drones with cell {table.attrs['cell']} ({table.attrs['cell_W_per_100cm2']:.4g} W/100 cm2), "
-             f"D = {args.distance:g} km, payload {args.payload:g} kg, hops rule '{args.hops}'")
-    if args.radio_range_km is not None:
-        title += f", radio range {args.radio_range_km:g} km"
-    if args.radio is not None:
-        title += f", radio {args.radio} ({args.relay} relays)"
-    if args.format == "table" and not (table["reason"].astype(str) != "").any():
-        table = table.drop(columns="reason")  # nothing to explain: keep the table narrow
-    report.emit(table, args.format, title=title)
+             f"D = {args.distance:g} km, payload {args.payload:g} kg, ranked by {args.sort}")
+    title += "\n" + report.assumptions(meta)
+    skipped = table[table["status"] == "skipped"]
+    shown = table if args.all else table[table["status"] != "skipped"]
+    shown = shown.copy()
+    infeasible = (shown["status"] != "ok") & (shown["status"] != "skipped")
+    ok_rows = (shown["status"] == "ok").to_numpy()
+    shown["rank"] = [int(n) if ok else "-" for ok, n in zip(ok_rows, ok_rows.cumsum())]  # feasible chains only
+    if not args.wide:
+        columns = [c for c in NARROW if c in shown.columns]
+        if args.radio is not None:  # the radio columns replace the flight's details
+            columns = [c for c in columns if c not in ("speed_kmh", "battery_Wh", "charge_time_h")]
+            columns += [c for c in ("radio_range_km", "throughput_bps", "hover_endurance_h") if c in shown.columns]
+        if infeasible.any() or args.all:
+            why = [_short(r) if st == "skipped" else (r if st != "ok" else "")
+                   for st, r in zip(shown["status"], shown["reason"].astype(str))]
+            shown["why"] = [w.replace("max_tjt", "--max-tjt").replace("budget", "--budget") for w in why]
+            columns = [c for c in columns if c not in ("charge_time_h", "hop_limit")] + ["why"]
+        shown["hops"] = shown["hops"].astype(object).where(shown["hops"].notna(), "-")
+        shown = shown[columns]
+    elif not (shown["reason"].astype(str) != "").any():
+        shown = shown.drop(columns="reason")  # nothing to explain: keep the table narrow
+    report.emit(shown, "table", title=title)
+    if len(skipped) and not args.all:
+        print(_skipped_line(skipped))
+    ok = table[table["status"] == "ok"]
+    if len(ok):
+        note = report.radio_note(meta, float((args.distance / ok["hops"].astype(float)).max()))
+        if note:
+            print(note)
     return 0
+
+
+def _short(reason):
+    """A skip reason in a few words [-]."""
+    if reason.startswith("speed"):
+        return "no speed in the catalog (Table 1 gap)"
+    if reason.startswith("mass"):
+        return "no mass (needed with a payload)"
+    return reason.split(":")[0]
+
+
+def _skipped_line(skipped):
+    """One line summarising the drones skipped for missing catalog data [-]."""
+    from collections import Counter
+
+    counts = Counter(_short(str(r)) for r in skipped["reason"])
+    parts = ", ".join(f"{n} {what}" for what, n in counts.most_common())
+    return f"{len(skipped)} drones skipped: {parts}; --all lists them."

@@ -52,3 +52,88 @@ def emit(frame, fmt, *, stream=None, floatfmt="{:.2f}", title=None):
             float_format=lambda v: floatfmt.format(v),
         )
         stream.write(text + "\n")
+
+
+# ---- what was assumed --------------------------------------------------------------------------
+
+#: Width the default tables and header lines fit in [characters].
+WIDTH = 120
+
+_HOPS = {"ceil": "hops = ceil(D / hop) (Eq. 2 of [1])", "paper": "hops = floor(D / s) + 1 (Table 3 of [1])"}
+_PAYLOAD = {"speed": "payload shortens the speed (Table 6 of [1])",
+            "time": "payload shortens the flight time (text of [1])"}
+
+
+def _sun(meta):
+    if meta.get("sun") == "clear-sky":
+        text = f"sun: clear sky (pvlib{' ' + meta['clear_sky_model'] if meta.get('clear_sky_model') else ''}) " \
+               f"at {meta.get('site')} from {meta.get('start')}"
+        return text + (f" ({meta['start_rule']})" if meta.get("start_rule") else "")
+    if meta.get("sun") == "series":
+        return f"sun: measured series {meta.get('irradiance_csv')}"
+    if meta.get("sun") == "constant":
+        irradiance = meta.get("irradiance_w_m2") or 1000.0
+        return f"sun: constant {irradiance:g} W/m2, no nights (as the papers)"
+    return f"sun: {meta.get('sun')}"
+
+
+def _radio(meta):
+    bound = meta.get("radio_bound")
+    if bound == "link-budget":
+        reach = meta.get("radio_range_km")
+        return (f"radio: hop <= {reach:.3g} km, {meta.get('radio')} link budget, {meta.get('relay')} relays"
+                if reach is not None else f"radio: {meta.get('radio')} link budget, {meta.get('relay')} relays")
+    if bound == "fixed":
+        return f"radio: hop <= {meta['radio_range_km']:g} km (fixed range)"
+    return "radio: none (any hop the drone can fly is assumed to close)"
+
+
+def assumptions(meta):
+    """The "Assumed:" header line(s) of a table, from a result's metadata dict [-]."""
+    import textwrap
+
+    if not meta:
+        return ""
+    parts = []
+    if "sun" in meta:
+        parts.append(_sun(meta))
+    parts.append(_PAYLOAD.get(meta.get("payload_model"), f"payload: {meta.get('payload_model')}"))
+    parts.append(_HOPS.get(meta.get("hops_rule"), f"hops: {meta.get('hops_rule')}"))
+    if "radio_bound" in meta:
+        parts.append(_radio(meta))
+    if "battery_model" in meta:
+        exponent = meta.get("power_exponent", 1.0)
+        power = "power ~ mass (Eq. 8 of [1])" if exponent == 1.0 else f"power ~ mass^{exponent:g} (momentum theory)"
+        parts.append(f"battery: {meta['battery_model']}, E0 = capacity x voltage (Eq. 4 of [1]), {power}")
+    if "panel" in meta:
+        eta = meta.get("charge_efficiency", 1.0)
+        parts.append(f"panel: flat, {meta['panel'].replace('area_cm2 ', '').replace(' ', '/')}"
+                     f"{' cm2' if meta['panel'].startswith('area') else ' cells'}, cell power at 1000 W/m2 "
+                     f"(Table 2 of [1]), charge efficiency {eta:g}")
+    catalogs = f"catalogs: drones {meta.get('drones_catalog', 'bundled')}, cells {meta.get('cells_catalog', 'bundled')}"
+    parts.append(catalogs)
+    return textwrap.fill("Assumed: " + "; ".join(parts) + ".", width=WIDTH, subsequent_indent="  ",
+                         break_on_hyphens=False)
+
+
+def radio_note(meta, longest_hop_km=None):
+    """One line under a table whose hops are not radio-bounded, pointing to ``--radio`` [-]."""
+    if not meta or meta.get("radio_bound") != "none":
+        return ""
+    apart = f" up to {longest_hop_km:.3g} km apart" if longest_hop_km else ""
+    return (f"Note: hops are bounded by the flight range only: two landed drones{apart} are assumed to hear "
+            "each other; add --radio default (the bundled XBee-PRO 900HP link budget) or --radio-range-km R.")
+
+
+def with_meta(frame, meta):
+    """``frame`` with the metadata appended as constant ``assumed_<key>`` columns (for CSV and JSON) [-]."""
+    out = frame.copy()
+    for key, value in (meta or {}).items():
+        out["assumed_" + key] = value if not isinstance(value, (list, tuple)) else " ".join(map(str, value))
+    return out
+
+
+def warn(command, lines):
+    """Print warning lines ``optim CMD: warning: ...`` on stderr (the answer still comes) [-]."""
+    for line in lines:
+        print(f"optim {command}: warning: {line}", file=sys.stderr)
