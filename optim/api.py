@@ -92,16 +92,6 @@ def load_catalogs(drones=None, cells=None):
     return one(drones, load_drones), one(cells, load_cells)
 
 
-def catalog_name(frame):
-    """``bundled`` for a bundled catalog, else the path(s) it was read from (for result metadata) [-]."""
-    from optim import catalog
-
-    path = str(frame.attrs.get("catalog", {}).get("path", "frame"))
-    for kind in ("drones", "cells"):
-        path = path.replace(str(catalog.catalog_dir() / f"{kind}.csv"), "bundled")
-    return path
-
-
 def _cell_row(cells, cell):
     from optim import catalog
     from optim.design.ranking import best_cell
@@ -225,7 +215,7 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
     )
     table.attrs["cell"] = int(row["cell_id"])
     table.attrs["cell_W_per_100cm2"] = float(row["power_per_area"]) / 100.0
-    from optim.api_meta import meta
+    from optim.api_meta import catalog_name, meta
 
     bound = radio_range_km
     if radio is not None and "radio_range_km" in table.columns and table["radio_range_km"].notna().any():
@@ -270,7 +260,7 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
     """
     from optim.design import ranking
 
-    from optim.api_meta import meta
+    from optim.api_meta import catalog_name, meta
 
     drones, cells = load_catalogs(drones, cells)
     result = ranking.select(drones, cells, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
@@ -576,7 +566,7 @@ def hover_endurance(designs, drones, exponent=1.0):
 
 
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
-               drones=None, cells=None, **scenario):
+               drones=None, cells=None, per="none", **scenario):
     """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.
 
     Parameters
@@ -591,6 +581,9 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         Also consider the rotorcraft entries (the battery paper's reference UAV) [-].
     drones, cells : str, Path or pandas.DataFrame, optional
         Catalogs [-].
+    per : {"none", "drone", "cell"}
+        Keep in ``best`` only the best design of each drone (or cell), so that the top designs
+        are not one drone with ten cells; ``rank`` keeps the place among all feasible designs [-].
     **scenario
         Keywords of :func:`design_scenario`: ``distance_km`` [km], ``payload_kg`` [kg],
         ``max_tjt_h`` [h], ``budget_usd`` [USD], ``min_energy_kj`` [kJ], ``objective``
@@ -617,7 +610,7 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
 
         rotor = load_rotorcraft()
     result = search.evaluate(drones, cells, sc, rotor)
-    from optim.api_meta import meta
+    from optim.api_meta import catalog_name, meta
 
     out = DesignResult(best=result.best.head(0).copy(), feasible=result.best, designs=result.designs,
                        skipped=result.skipped, notes=list(result.notes), scenario=sc, meta=meta(
@@ -635,10 +628,14 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     if len(result.best) == 0:
         out.infeasible = list(search.explain_infeasible(drones, cells, sc, rotor))
         return out
+    if per not in ("none", "drone", "cell"):
+        raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
+    candidates = result.best if per == "none" else result.best.drop_duplicates(
+        "drone" if per == "drone" else "cell_id")
     if tjt == "simulated":
-        out.best, out.simulated = search.rank_simulated(result.best, drones, cells, sc, airborne, top)
+        out.best, out.simulated = search.rank_simulated(candidates, drones, cells, sc, airborne, top)
     else:
-        out.best = result.best.head(top).copy()
+        out.best = candidates.head(top).copy()
     if scenario.get("radio") and scenario.get("relay", "ground") == "hover" and len(out.best):
         out.best["hover_endurance_h"] = hover_endurance(out.best, drones, sc.exponent)
     return out

@@ -10,15 +10,14 @@ radio bound, the battery and panel model and the catalogs. The command line prin
 from __future__ import annotations
 
 
-def catalog_label(value, added=None):
-    """How a catalog argument is named in the metadata: ``bundled``, its path, or ``bundled + PATH`` [-]."""
-    if value is None:
-        base = "bundled"
-    elif hasattr(value, "columns"):
-        base = str(value.attrs.get("source", "frame")) if hasattr(value, "attrs") else "frame"
-    else:
-        base = str(value)
-    return base if not added else f"{base} + {added}"
+def catalog_name(frame):
+    """``bundled`` for a bundled catalog, else the path(s) it was read from (for result metadata) [-]."""
+    from optim import catalog
+
+    path = str(frame.attrs.get("catalog", {}).get("path", "frame"))
+    for kind in ("drones", "cells"):
+        path = path.replace(str(catalog.catalog_dir() / f"{kind}.csv"), "bundled")
+    return path
 
 
 def meta(*, payload_model="speed", hops_rule="ceil", sun="constant", irradiance_w_m2=1000.0, site=None,
@@ -60,7 +59,7 @@ def meta(*, payload_model="speed", hops_rule="ceil", sun="constant", irradiance_
     charge_efficiency : float
         Fraction of the panel power stored [-].
     drones, cells : str
-        Catalog labels (:func:`catalog_label`) [-].
+        Catalog names (:func:`catalog_name`) [-].
     **extra
         Further keys (a weather file, a quantile, ...) kept as given [-].
 

@@ -219,8 +219,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
         "difference_h": result.makespan_h - result.tjt_h,
     }
-    from optim.api import catalog_name
-    from optim.api_meta import implausible, meta
+    from optim.api_meta import catalog_name, implausible, meta
 
     facts = meta(payload_model=payload_model, hops_rule=hops, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site,
                  start=summary["start"], irradiance_csv=irradiance_csv, radio_range_km=radio_range_km,

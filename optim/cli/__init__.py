@@ -19,7 +19,7 @@ import sys
 from optim import __version__
 
 #: Sub-commands in the order ``optim --help`` lists them.
-COMMANDS = ("rank", "select", "battery", "design", "sweep", "study", "simulate", "report", "query")
+COMMANDS = ("rank", "select", "battery", "design", "sweep", "study", "simulate", "report", "query", "catalog")
 
 
 #: Namespace attribute holding the destinations already given on this command line.

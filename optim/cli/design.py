@@ -8,7 +8,8 @@ from __future__ import annotations
 import argparse
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, non_negative, positive, positive_int
+from optim.cli._common import (START_HELP, add_catalogs, add_format, catalogs, non_negative, positive, positive_int,
+                               resolve_start)
 
 
 def resize_range(text):
@@ -81,7 +82,7 @@ def register(sub):
     p.add_argument("--sun", choices=("constant", "clear-sky"), default="constant",
                    help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from --start")
     p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for --sun clear-sky (degrees, metres)")
-    p.add_argument("--start", metavar="ISO-DATETIME", help="departure of the first drone for --sun clear-sky (UTC if no zone)")
+    p.add_argument("--start", metavar="ISO-DATETIME|sunrise[:DATE]|dawn[:DATE]", help=START_HELP + " (--sun clear-sky)")
     p.add_argument("--charge-efficiency", type=positive, default=1.0, metavar="FRACTION",
                    help="fraction of the panel power stored (default 1)")
     p.add_argument("--tjt", choices=("closed-form", "simulated"), default="closed-form",
@@ -102,6 +103,9 @@ def register(sub):
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
                    help="a payload shortens the speed (default, as optim rank; reproduces Table 6) or the flight time")
     p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
+    p.add_argument("--per", choices=("drone", "cell", "none"), default="none",
+                   help="list only the best design of each drone (or cell), so the top K are not one drone with K "
+                        "cells (default none: every design)")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
@@ -125,18 +129,26 @@ def _run(args):
     from optim.api import DESIGN_COLUMNS
     from optim.cli import tables as report
 
+    start, start_rule = args.start, None
+    if args.start is not None:
+        start = resolve_start(args.site, args.start)
+        start_rule = args.start.split(":")[0] + " at the site" if start != args.start else None
     result = optim.run_design(
         distance_km=args.distance, payload_kg=args.payload, max_tjt_h=args.max_tjt, budget_usd=args.budget,
         min_energy_kj=args.min_energy, objective=args.objective, resize_battery=args.resize_battery,
         max_hops=args.max_hops, panel_area_cm2=args.panel_area, panel_tiles=args.panel_tiles,
         exponent=args.exponent, profile=args.profile, height_m=args.height, reserve=args.reserve,
         charging_cost_usd=args.charging_cost, battery_cost_usd_per_wh=args.battery_cost, sun=args.sun,
-        site=args.site, start=args.start, charge_efficiency=args.charge_efficiency,
+        site=args.site, start=start, charge_efficiency=args.charge_efficiency,
         radio_range_km=args.radio_range_km, radio=args.radio, relay=args.relay, hops=args.hops,
         payload_model=args.payload_model, antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
-        rotorcraft=args.rotorcraft, tjt=args.tjt, airborne=args.airborne, top=args.top,
-        drones=args.drones, cells=args.cells,
+        rotorcraft=args.rotorcraft, tjt=args.tjt, airborne=args.airborne, top=args.top, per=args.per,
+        **catalogs(args),
     )
+    meta = dict(result.meta, per=args.per)
+    if start_rule:
+        meta["start_rule"] = start_rule
+    report.warn("design", result.warnings)
     if result.infeasible:
         if args.format == "json":
             print("[]")
@@ -157,15 +169,28 @@ def _run(args):
     if "hover_endurance_h" in top.columns:
         columns.append("hover_endurance_h")
     if args.format in ("json", "csv"):
-        report.emit(top, args.format)
+        report.emit(report.with_meta(top, meta), args.format)
         return 0
-    title = (f"Best designs by {args.objective} for D = {args.distance:g} km, payload {args.payload:g} kg "
-             f"({len(result.designs)} designs evaluated, {len(result.feasible)} feasible, "
-             f"{len(result.skipped)} drones skipped for missing data)")
+    per = {"none": "", "drone": ", best design per drone", "cell": ", best design per cell"}[args.per]
+    title = (f"Best designs by {args.objective}{per} for D = {args.distance:g} km, payload {args.payload:g} kg "
+             f"({len(result.designs)} designs evaluated, {len(result.feasible)} feasible"
+             f"{_unpriced(result, args.objective)}, {len(result.skipped)} drones skipped for missing data)")
+    title += "\n" + report.assumptions(meta)
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
+    note = report.radio_note(meta, float((args.distance / top["hops"].astype(float)).max()) if len(top) else None)
+    if note:
+        print(note)
     if args.tjt == "simulated":
         print(f"makespan_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
               f"({result.simulated} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
               "battery" + ("; ranked by makespan_h" if args.objective == "tjt" else
                            "; designs whose simulated makespan exceeds --max-tjt are dropped"))
     return 0
+
+
+def _unpriced(result, objective):
+    """Why fewer designs are feasible under ``--objective cost``: designs without a price cannot be costed [-]."""
+    if objective != "cost" or "cost_usd" not in result.designs.columns:
+        return ""
+    n = int(result.designs["cost_usd"].isna().sum())
+    return f" ({n} without a price left out: --objective cost)" if n else ""

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, non_negative, positive
+from optim.cli._common import add_catalogs, add_format, catalogs, non_negative, positive
 
 
 def register(sub):
@@ -21,7 +21,7 @@ def register(sub):
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed", help="payload reading (default speed)")
     p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD", help="charging system per drone")
     add_catalogs(p)
-    p.add_argument("--format", choices=("table", "json"), default="table", help="output format (default table)")
+    add_format(p)
     p.set_defaults(run=run)
 
 
@@ -32,10 +32,21 @@ def run(args):
     result = optim.select_drone(
         distance_km=args.distance, payload_kg=args.payload, max_tjt_h=args.max_tjt, budget_usd=args.budget,
         hops=args.hops, payload_model=args.payload_model, charging_cost_usd=args.charging_cost,
-        drones=args.drones, cells=args.cells,
+        **catalogs(args),
     )
+    meta = result.meta
+    if args.format == "csv":  # one table: the ranking with payload (step 4) with steps 5-7 as columns
+        frame = result.with_payload.copy()
+        frame["within_limit"] = frame["drone"].isin(result.within_limit_with_payload)
+        costed = dict(zip(result.costs["drone"], result.costs["cost_rank"])) if len(result.costs) else {}
+        frame["cost_rank"] = frame["drone"].map(costed).astype("Int64")
+        chosen = (result.recommendation or {}).get("drone")
+        frame["recommended"] = frame["drone"] == chosen
+        report.emit(report.with_meta(frame, meta), "csv")
+        return 0
     if args.format == "json":
         doc = {
+            "meta": meta,
             "inputs": result.inputs,
             "steps": [
                 {"step": 1, "best_cell": result.best_cell},
@@ -50,6 +61,7 @@ def run(args):
         }
         print(report.to_json(doc))
         return 0
+    print(report.assumptions(meta))
     for line in result.messages:
         print(line)
     if len(result.costs):

@@ -6,7 +6,8 @@ Parses the flags, calls :func:`optim.simulate_chain` and prints.
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, fraction, non_negative, positive, positive_int
+from optim.cli._common import (START_HELP, add_catalogs, add_format, catalogs, fraction, non_negative, positive,
+                               positive_int, resolve_start)
 
 
 def register(sub):
@@ -35,7 +36,7 @@ def register(sub):
     p.add_argument("--irradiance-W-m2", dest="irradiance", type=positive, default=DEFAULTS["irradiance_w_m2"], metavar="G",
                    help="constant-sun irradiance (default 1000 W/m2)")
     p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for clear sky (degrees, metres)")
-    p.add_argument("--start", metavar="ISO-DATETIME", help="first take-off (ISO-8601; UTC if no offset)")
+    p.add_argument("--start", metavar="ISO-DATETIME|sunrise[:DATE]|dawn[:DATE]", help=START_HELP + " (first take-off)")
     p.add_argument("--clear-sky-model", choices=("ineichen", "haurwitz", "simplified_solis"),
                    default="ineichen", help="clear-sky model (default ineichen)")
     p.add_argument("--tilt", type=non_negative, default=0.0, metavar="DEG", help="panel tilt (default 0, flat)")
@@ -44,7 +45,7 @@ def register(sub):
                    help="irradiance series CSV (time, poa_W_m2 or ghi_W_m2); implies --sun series")
     p.add_argument("--panel-area", type=positive, default=DEFAULTS["panel_area_cm2"], metavar="CM2", help="panel area (default 100 cm2)")
     p.add_argument("--charge-efficiency", type=fraction, default=1.0, metavar="F", help="charge efficiency (default 1)")
-    p.add_argument("--gantt", metavar="PNG", help="write a Gantt chart of the schedule")
+    p.add_argument("--gantt", metavar="PNG", help="write a Gantt chart of the schedule (its folder must exist)")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
@@ -54,26 +55,37 @@ def run(args):
     import optim
     from optim.cli import tables as report
 
+    start = resolve_start(args.site, args.start)
     sim = optim.simulate_chain(
         drone=args.drone, cell=args.cell, distance_km=args.distance, payload_kg=args.payload,
         payload_model=args.payload_model, hops=args.hops, airborne=args.airborne, radio_range_km=args.radio_range_km,
         departure_energy=args.departure_energy, sun=args.sun, irradiance_w_m2=args.irradiance, site=args.site,
-        start=args.start, clear_sky_model=args.clear_sky_model, tilt_deg=args.tilt, azimuth_deg=args.azimuth,
+        start=start, clear_sky_model=args.clear_sky_model, tilt_deg=args.tilt, azimuth_deg=args.azimuth,
         irradiance_csv=args.irradiance_csv, panel_area_cm2=args.panel_area, charge_efficiency=args.charge_efficiency,
-        gantt_png=args.gantt, drones=args.drones, cells=args.cells,
+        gantt_png=args.gantt, **catalogs(args),
     )
+    meta = dict(sim.meta)
+    if start is not None and start != args.start:
+        meta["start_rule"] = args.start.split(":")[0] + " at the site"
+    report.warn("simulate", sim.warnings)
     name = f"drone {sim.summary['drone_id']} ({sim.summary['model']})"
     if args.format == "json":
-        print(report.to_json({**sim.summary, "schedule": report.records(sim.schedule)}))
+        print(report.to_json({**sim.summary, "meta": meta, "schedule": report.records(sim.schedule)}))
         return 0
     import pandas as pd
 
-    report.emit(pd.DataFrame([sim.summary]).drop(columns=["start"]), "csv" if args.format == "csv" else "table",
-                floatfmt="{:.4f}", title=f"Simulated chain: {name}, cell {args.cell}")
-    if args.format == "table":
-        print()
-        sched = sim.schedule.assign(start_h=sim.schedule["start_s"] / 3600, end_h=sim.schedule["end_s"] / 3600,
-                                    from_km=sim.schedule["from_m"] / 1e3, to_km=sim.schedule["to_m"] / 1e3)
-        cols = ["drone", "kind", "start_h", "end_h", "from_km", "to_km", "energy_start_J", "energy_end_J"]
-        report.emit(sched[cols], "table", floatfmt="{:.3f}", title="Schedule")
+    if args.format == "csv":  # one table: the schedule, each row carrying the summary and the assumptions
+        summary = {("chain_" + k if k in sim.schedule.columns else k): v for k, v in sim.summary.items()}
+        frame = sim.schedule.assign(**{k: v for k, v in summary.items()})
+        report.emit(report.with_meta(frame, meta), "csv")
+        return 0
+    title = f"Simulated chain: {name}, cell {args.cell}\n" + report.assumptions(meta)
+    report.emit(pd.DataFrame([sim.summary]).drop(columns=["start"]), "table", floatfmt="{:.4f}", title=title)
+    print()
+    sched = sim.schedule.assign(start_h=sim.schedule["start_s"] / 3600, end_h=sim.schedule["end_s"] / 3600,
+                                from_km=sim.schedule["from_m"] / 1e3, to_km=sim.schedule["to_m"] / 1e3)
+    cols = ["drone", "kind", "start_h", "end_h", "from_km", "to_km", "energy_start_J", "energy_end_J"]
+    report.emit(sched[cols], "table", floatfmt="{:.3f}", title="Schedule")
+    if args.radio_range_km is None:
+        print(report.radio_note(meta, sim.summary["slot_spacing_km"]))
     return 0

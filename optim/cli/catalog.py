@@ -1,0 +1,123 @@
+"""``optim catalog show|path|validate``: see, copy and check the drone and solar-cell catalogs.
+
+``path`` prints where the bundled files are (copy one to start your own), ``show`` prints a
+catalog as a table, CSV (the file itself: metadata, header and rows) or JSON, ``validate``
+checks a file as the other commands would read it and says how many rows it holds.
+"""
+
+from __future__ import annotations
+
+KINDS = ("drones", "cells")
+
+
+def register(sub):
+    p = sub.add_parser(
+        "catalog", help="show, locate or validate the drone and solar-cell catalogs",
+        description="See the bundled catalogs (Tables 1 and 2 of the selection paper), copy them, and check your "
+                    "own before using it with --drones/--cells (replace) or --add-drones/--add-cells (add rows; "
+                    "the '# catalog' and '# version' lines may then be left out).",
+    )
+    verbs = p.add_subparsers(dest="verb", metavar="show|path|validate", required=True)
+    show = verbs.add_parser("show", help="print a catalog (bundled by default)")
+    show.add_argument("kind", choices=KINDS, help="which catalog")
+    show.add_argument("--file", metavar="PATH", help="a catalog file instead of the bundled one")
+    show.add_argument("--format", choices=("table", "csv", "json"), default="table",
+                      help="table (catalog units), csv (the file itself, to copy) or json (default table)")
+    path = verbs.add_parser("path", help="print the path of the bundled catalog files")
+    path.add_argument("kind", nargs="?", choices=KINDS, help="one of them (default: both)")
+    check = verbs.add_parser("validate", help="check a catalog file as the other commands read it")
+    check.add_argument("file", metavar="PATH", help="the catalog file")
+    check.add_argument("--kind", choices=KINDS,
+                       help="drones or cells (default: the '# catalog:' line, else the id column of the header)")
+    check.add_argument("--added", action="store_true",
+                       help="check it as --add-drones/--add-cells would: metadata lines optional, ids must not clash "
+                            "with the bundled catalog")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    return {"show": _show, "path": _path, "validate": _validate}[args.verb](args)
+
+
+def _bundled(kind):
+    from optim import catalog
+
+    return catalog.catalog_dir() / f"{kind}.csv"
+
+
+def _path(args):
+    for kind in (args.kind,) if args.kind else KINDS:
+        print(_bundled(kind))
+    return 0
+
+
+def _kind_of(path):
+    """``drones`` or ``cells`` from the file's ``# catalog:`` line or its id column [-]."""
+    from optim.errors import InputError
+
+    try:
+        lines = open(path, encoding="utf-8-sig").read().splitlines()
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    for line in lines:
+        text = line.strip()
+        if text.startswith("#"):
+            key, _, value = text.lstrip("#").partition(":")
+            if key.strip() == "catalog" and value.strip() in KINDS:
+                return value.strip()
+            continue
+        if text:
+            first = text.split(",")[0].strip()
+            if first in ("drone_id", "cell_id"):
+                return "drones" if first == "drone_id" else "cells"
+            break
+    raise InputError(f"{path}: cannot tell drones from cells (no '# catalog:' line, header not starting with "
+                     "drone_id or cell_id); give --kind drones|cells", parameter="kind")
+
+
+def _show(args):
+    import pandas as pd
+
+    from optim.cli import tables as report
+
+    path = args.file or _bundled(args.kind)
+    from optim import catalog
+
+    (catalog.load_drones if args.kind == "drones" else catalog.load_cells)(path)  # check it first
+    if args.format == "csv":
+        print(open(path, encoding="utf-8-sig").read(), end="")
+        return 0
+    frame = pd.read_csv(path, comment=None, skiprows=_meta_lines(path), encoding="utf-8-sig")
+    if args.format == "json":
+        print(report.to_json(report.records(frame)))
+        return 0
+    shown = frame.drop(columns=[c for c in frame.columns if "source" in c])
+
+    report.emit(shown, "table", floatfmt="{:g}", title=f"{path} ({len(frame)} rows; the source columns: "
+                                                        "--format csv)")
+    return 0
+
+
+def _meta_lines(path):
+    n = 0
+    for line in open(path, encoding="utf-8-sig"):
+        if line.strip() and not line.strip().startswith("#"):
+            break
+        n += 1
+    return n
+
+
+def _validate(args):
+    from optim import catalog
+
+    kind = args.kind or _kind_of(args.file)
+    if args.added:
+        base = catalog.drones() if kind == "drones" else catalog.cells()
+        frame = catalog.add_rows(base, args.file, kind)
+        print(f"{args.file}: valid {kind} catalog to add: {len(frame) - len(base)} new rows, "
+              f"{len(frame)} {kind} in the merged catalog")
+        return 0
+    frame = (catalog.load_drones if kind == "drones" else catalog.load_cells)(args.file)
+    meta = frame.attrs.get("catalog", {})
+    print(f"{args.file}: valid {kind} catalog, {len(frame)} rows (version {meta.get('version', '?')})")
+    return 0
