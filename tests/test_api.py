@@ -83,9 +83,13 @@ def test_defaults_are_the_command_lines(cli):
     status, out, _ = cli("design", "--format", "json")
     assert status == 0
     cli_rows = json.loads(out)
-    best = optim.run_design().best
+    result = optim.run_design()
+    best = result.best
     assert len(best) == len(cli_rows) == optim.DEFAULTS["top"] == 10
-    assert list(best.columns) == list(cli_rows[0])
+    # the JSON rows are the API's columns, then the result's metadata as assumed_<key> columns
+    assert list(best.columns) == [c for c in cli_rows[0] if not c.startswith("assumed_")]
+    assert {k[len("assumed_"):]: v for k, v in cli_rows[0].items() if k.startswith("assumed_")} == \
+        dict(result.meta, per="none")
     assert best["tjt_h"].is_monotonic_increasing  # ranked by TJT, not by energy
     assert best["drone"].tolist() == [r["drone"] for r in cli_rows]
 

@@ -34,7 +34,7 @@ IMPLIED = {
     "rank-text-distance": r"'ten' is not a number",
     "rank-nan-distance": r"'nan' is not finite",
     "rank-inf-budget": r"'inf' is not finite",
-    "rank-unknown-option": r"see 'optim --help'",
+    "rank-unknown-option": r"see 'optim rank --help'",
     "design-resize-text": r"is not LO:HI \(two numbers, e\.g\. 0\.5:2\)",
     "simulate-bad-start": r"not an ISO-8601 date-time",
     "simulate-unknown-drone": r"no such drone id or model in the catalog",
@@ -265,8 +265,8 @@ def test_bad_input(case_id, setup, place, tmp_path, cli):
     lines = err.splitlines()
     assert len(lines) == 1, err
     message = lines[0]
-    # argparse reports an unknown option from the top-level parser ("optim: error: ...")
-    assert message.startswith((f"optim {argv[0]}: error: ", "optim: error: ")), message
+    # every usage error, an unknown option included, is reported by the sub-command
+    assert message.startswith(f"optim {argv[0]}: error: "), message
     assert re.search(place, message), f"place {place!r} not in {message!r}"
     rule = re.compile(IMPLIED[case_id]) if case_id in IMPLIED else ALLOWED
     assert rule.search(message), f"{rule.pattern!r} (what is allowed) not in {message!r}"
@@ -298,7 +298,9 @@ def test_bom_catalog_same_ranking(tmp_path, cli):
     bom.write_bytes(b"\xef\xbb\xbf" + DRONES_TEXT.encode("utf-8"))
     s1, o1, _ = cli("rank", "--format", "csv")
     s2, o2, _ = cli("rank", "--format", "csv", "--drones", bom)
-    assert s1 == s2 == 0 and o1 == o2 and o1
+    # the same ranking; only the metadata column naming the drone catalog differs (bundled vs the file)
+    assert s1 == s2 == 0 and o1
+    assert o1.replace(",bundled,bundled,", f",{bom},bundled,") == o2
 
 
 def test_good_inputs_of_the_table_pass(tmp_path, cli):

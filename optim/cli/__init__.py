@@ -70,14 +70,14 @@ class Parser(argparse.ArgumentParser):
     def _unknown(self, extras):
         import difflib
 
+        listed = f"unrecognized arguments: {' '.join(extras)}"
         options = [o for o in extras if o.startswith("-") and o != "-"]
         if not options:
-            return f"unrecognized arguments: {' '.join(extras)}"
+            return listed
         name = options[0].split("=", 1)[0]
         known = [s for s in self._option_string_actions if s.startswith("--")]
         close = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
-        hint = f"; did you mean {close[0]}?" if close else ""
-        return f"unrecognized option {name}{hint}"
+        return listed + (f" ({name}: did you mean {close[0]}?)" if close else "")
 
 
 def build_parser():
