@@ -7,6 +7,8 @@ checks a file as the other commands would read it and says how many rows it hold
 
 from __future__ import annotations
 
+from pathlib import Path
+
 KINDS = ("drones", "cells")
 
 
@@ -56,7 +58,7 @@ def _kind_of(path):
     from optim.errors import InputError
 
     try:
-        lines = open(path, encoding="utf-8-sig").read().splitlines()
+        lines = Path(path).read_text(encoding="utf-8-sig").splitlines()
     except OSError as exc:
         raise InputError(f"{path}: cannot read ({exc.strerror})") from None
     for line in lines:
@@ -85,7 +87,7 @@ def _show(args):
 
     (catalog.load_drones if args.kind == "drones" else catalog.load_cells)(path)  # check it first
     if args.format == "csv":
-        print(open(path, encoding="utf-8-sig").read(), end="")
+        print(Path(path).read_text(encoding="utf-8-sig"), end="")
         return 0
     frame = pd.read_csv(path, comment=None, skiprows=_meta_lines(path), encoding="utf-8-sig")
     if args.format == "json":
@@ -100,7 +102,7 @@ def _show(args):
 
 def _meta_lines(path):
     n = 0
-    for line in open(path, encoding="utf-8-sig"):
+    for line in Path(path).read_text(encoding="utf-8-sig").splitlines():
         if line.strip() and not line.strip().startswith("#"):
             break
         n += 1

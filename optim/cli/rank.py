@@ -11,7 +11,7 @@ from optim.cli.tables import WIDTH
 
 #: Columns of the default table (--wide shows all); radio columns are added when a radio bounds the hop.
 NARROW = ("rank", "drone_id", "drone", "hops", "range_km", "speed_kmh", "battery_Wh", "charge_time_h", "tjt_h",
-          "cost_usd", "hop_limit")
+          "cost_usd")
 
 
 def register(sub):
@@ -98,7 +98,8 @@ def run(args):
         columns = [c for c in NARROW if c in shown.columns]
         if args.radio is not None:  # the radio columns replace the flight's details
             columns = [c for c in columns if c not in ("speed_kmh", "battery_Wh", "charge_time_h")]
-            columns += [c for c in ("radio_range_km", "throughput_bps", "hover_endurance_h") if c in shown.columns]
+            columns += [c for c in ("hop_limit", "radio_range_km", "throughput_bps", "hover_endurance_h")
+                        if c in shown.columns]
         if infeasible.any() or args.all:
             why = [_short(r) if st == "skipped" else (r if st != "ok" else "")
                    for st, r in zip(shown["status"], shown["reason"].astype(str))]

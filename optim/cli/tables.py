@@ -120,9 +120,12 @@ def radio_note(meta, longest_hop_km=None):
     """One line under a table whose hops are not radio-bounded, pointing to ``--radio`` [-]."""
     if not meta or meta.get("radio_bound") != "none":
         return ""
+    import textwrap
+
     apart = f" up to {longest_hop_km:.3g} km apart" if longest_hop_km else ""
-    return (f"Note: hops are bounded by the flight range only: two landed drones{apart} are assumed to hear "
-            "each other; add --radio default (the bundled XBee-PRO 900HP link budget) or --radio-range-km R.")
+    return textwrap.fill(f"Note: hops are bounded by the flight range only: two landed drones{apart} are assumed "
+                         "to hear each other; add --radio default (the bundled XBee-PRO 900HP link budget) or "
+                         "--radio-range-km R.", width=WIDTH, subsequent_indent="  ", break_on_hyphens=False)
 
 
 def with_meta(frame, meta):

@@ -1,0 +1,283 @@
+"""The command line as a careful user expects it, through the real ``optim`` entry point.
+
+1. every table says what it assumed (and CSV/JSON carry the same facts as ``assumed_*`` columns);
+2. what cannot be meant is refused (non-ISO dates, zone-less times, missing output folders,
+   repeated options, mistyped options and drone names), likely unit slips are warned about;
+3. what matters is shown (skipped drones summarised, feasible-only ranks, 120 columns, best design
+   per drone, your own catalog next to the bundled one, CSV from every command).
+"""
+
+import csv
+import io
+import json
+import math
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+FINLAND = ["--distance", "42", "--payload", "0.15"]
+SITE = "66.5,25.7"
+
+OWN_DRONES = (
+    "drone_id,model,battery_capacity_mAh,battery_voltage_V,flight_time_min,speed_kmh,mass_kg,price_usd,source\n"
+    "101,Lapland Relay L1,5000,14.8,38,54,1.2,900,own measurements\n"
+)
+
+
+def table_lines(out):
+    """The table's column line and rows (without the header and the summary lines under it) [-]."""
+    lines = out.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.lstrip().startswith("rank"))
+    width = len(lines[start])
+    return [line for line in lines[start:] if len(line) == width]
+
+
+# ---- 1. say what was assumed ------------------------------------------------------------------
+
+@pytest.mark.parametrize("argv", [
+    ["rank", *FINLAND],
+    ["design", *FINLAND, "--top", "3"],
+    ["select", *FINLAND],
+    ["simulate", "--drone", "24", "--cell", "25", "--distance", "42"],
+])
+def test_every_table_names_its_models(cli, argv):
+    status, out, err = cli(*argv)
+    assert status == 0, err
+    head = " ".join(out.split("Assumed:", 1)[1].split("\n  "))  # the (wrapped) assumptions line
+    for fact in ("sun: constant 1000 W/m2", "payload shortens the speed", "hops = ceil(D / hop) (Eq. 2",
+                 "radio: none", "battery: stock", "panel: flat", "catalogs: drones bundled"):
+        assert fact in head, (fact, head)
+
+
+def test_the_header_follows_the_flags(cli):
+    status, out, _ = cli("rank", *FINLAND, "--hops", "paper", "--payload-model", "time", "--radio", "default")
+    assert status == 0
+    head = " ".join(out.split("Assumed:", 1)[1].split("\n  "))
+    assert "floor(D / s) + 1 (Table 3" in head and "payload shortens the flight time" in head
+    assert "default link budget, ground relays" in head
+
+
+def test_unbounded_hops_get_a_note_pointing_to_radio(cli):
+    """The default assumes two landed drones one flight range apart hear each other: said under the table."""
+    _, out, _ = cli("rank", *FINLAND)
+    assert "Note: hops are bounded by the flight range only" in out and "--radio default" in out
+    _, bounded, _ = cli("rank", *FINLAND, "--radio", "default")
+    assert "Note: hops are bounded" not in bounded
+
+
+def test_radio_bound_hops_rederived(cli):
+    """With the bundled radio every hop is at most its link-budget range: hops = ceil(D / min(range, radio))."""
+    from optim.model import radio
+
+    reach_km = radio.radio_range_for("default", "ground", 0.3, 100.0) / 1e3
+    status, out, _ = cli("rank", *FINLAND, "--radio", "default", "--format", "json")
+    rows = [r for r in json.loads(out) if r["status"] != "skipped"]
+    assert rows and status == 0
+    for r in rows:
+        hop = min(r["flight_range_km"], reach_km)
+        assert r["hops"] == math.ceil(42.0 / hop - 1e-9), r
+        assert r["assumed_radio_bound"] == "link-budget"
+        assert r["assumed_radio_range_km"] == pytest.approx(reach_km, rel=1e-9)
+
+
+@pytest.mark.parametrize("argv", [["rank", *FINLAND], ["design", *FINLAND, "--top", "2"], ["select", *FINLAND],
+                                  ["simulate", "--drone", "24", "--cell", "25", "--distance", "42"]])
+def test_csv_and_json_carry_the_same_facts(cli, argv):
+    _, as_csv, _ = cli(*argv, "--format", "csv")
+    _, as_json, _ = cli(*argv, "--format", "json")
+    first_csv = next(csv.DictReader(io.StringIO(as_csv)))
+    doc = json.loads(as_json)
+    facts = doc["meta"] if isinstance(doc, dict) and "meta" in doc else doc[0] if isinstance(doc, list) else None
+    if isinstance(doc, list):
+        facts = {k[len("assumed_"):]: v for k, v in doc[0].items() if k.startswith("assumed_")}
+    assert first_csv["assumed_sun"] == facts["sun"] == "constant"
+    assert first_csv["assumed_hops_rule"] == facts["hops_rule"] == "ceil"
+    assert first_csv["assumed_payload_model"] == facts["payload_model"] == "speed"
+    assert first_csv["assumed_radio_bound"] == facts["radio_bound"] == "none"
+    assert not as_csv.startswith(("Assumed", "#")) and "Note:" not in as_csv + as_json  # no prose on stdout
+
+
+# ---- 2. refuse what cannot be meant -------------------------------------------------------------
+
+CLEAR = ["simulate", "--drone", "24", "--cell", "25", "--distance", "42", "--sun", "clear-sky", "--site", SITE]
+
+
+@pytest.mark.parametrize("start, needle", [
+    ("09/10/2025", "not an ISO-8601 date-time"),
+    ("2025-09-21T06:00", "has no time zone"),
+    ("2025-09-21", "has no time zone"),
+    ("sunrise:21.09.2025", "sunrise:YYYY-MM-DD"),
+    ("sunrise:2025-12-21", "polar night"),
+])
+def test_start_must_be_meant(cli, start, needle):
+    argv = [*CLEAR[:-1], "69.65,18.96"] if "polar" in needle else CLEAR  # Tromso: no sunrise at midwinter
+    status, out, err = cli(*argv, "--start", start)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith("optim simulate: error: --start") and needle in err, err
+
+
+def test_zoned_start_is_the_same_instant_in_any_zone(cli):
+    _, a, _ = cli(*CLEAR, "--start", "2025-09-22T07:00+03:00", "--format", "json")
+    _, b, _ = cli(*CLEAR, "--start", "2025-09-22T04:00Z", "--format", "json")
+    assert json.loads(a)["makespan_h"] == json.loads(b)["makespan_h"]
+    assert json.loads(a)["start"] == "2025-09-22T04:00:00+00:00"
+
+
+@pytest.mark.parametrize("kind", ["sunrise", "dawn"])
+def test_sun_event_agrees_with_pvlib_spa_rise_time(kind):
+    """Second solver: pvlib's SPA sunrise (-0.8333 deg); civil dawn is the -6 deg crossing of the same SPA."""
+    import pvlib
+
+    from optim.solar_io import sun_event
+
+    lat, lon = 66.5, 25.7
+    ours = sun_event((lat, lon, 0.0), "2025-09-22", kind)
+    if kind == "sunrise":
+        day = pd.DatetimeIndex([pd.Timestamp("2025-09-22", tz="UTC")])
+        spa = pvlib.solarposition.sun_rise_set_transit_spa(day, lat, lon)["sunrise"].iloc[0]
+        assert abs((ours - spa).total_seconds()) < 90  # one-minute grid + SPA's own refraction/altitude handling
+    else:
+        at = pvlib.solarposition.get_solarposition(pd.DatetimeIndex([ours]), lat, lon)["elevation"].iloc[0]
+        assert at == pytest.approx(-6.0, abs=0.05)  # 0.05 deg: about 20 s of the sun's climb here
+        assert ours < sun_event((lat, lon, 0.0), "2025-09-22", "sunrise")
+
+
+def test_start_sunrise_through_the_command_line(cli):
+    from optim.solar_io import sun_event
+
+    status, out, err = cli(*CLEAR, "--start", "sunrise:2025-09-22", "--format", "json")
+    assert status == 0, err
+    doc = json.loads(out)
+    assert pd.Timestamp(doc["start"]) == sun_event((66.5, 25.7, 0.0), "2025-09-22", "sunrise")
+    status, out, _ = cli(*CLEAR, "--start", "sunrise:2025-09-22")
+    assert "(sunrise at the site)" in " ".join(out.split("\n  "))
+
+
+def test_sunrise_needs_a_site(cli):
+    status, _, err = cli("design", "--sun", "clear-sky", "--start", "sunrise")
+    assert status == 2 and err.startswith("optim design: error: --start: 'sunrise' needs --site"), err
+
+
+def test_output_folder_must_exist(cli, tmp_path):
+    target = tmp_path / "missing" / "g.png"
+    status, out, err = cli("simulate", "--drone", "24", "--cell", "25", "--distance", "42", "--gantt", target)
+    assert status == 2 and out == "" and err.startswith("optim simulate: error: --gantt")
+    assert "does not exist" in err and not (tmp_path / "missing").exists()
+
+
+@pytest.mark.parametrize("argv, line", [
+    (["rank", "--drones", "a.csv", "--drones", "b.csv"], "optim rank: error: --drones given twice"),
+    (["design", "--distance", "4", "--distance=5"], "optim design: error: --distance given twice"),
+    (["rank", "--distnace", "42"], "optim rank: error: unrecognized arguments: --distnace 42 "
+                                   "(--distnace: did you mean --distance?)"),
+    (["simulate", "--drone", "Yuneec Mantis", "--cell", "25", "--distance", "5"],
+     "optim simulate: error: --drone Yuneec Mantis: no such drone id or model in the catalog; closest: "
+     "'Yuneec Mantis Q'"),
+])
+def test_options_must_be_meant(cli, argv, line):
+    status, out, err = cli(*argv)
+    assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
+
+
+def test_likely_unit_slips_warn_and_still_answer(cli):
+    status, out, err = cli("rank", "--distance", "0.5", "--payload", "150")
+    assert status == 0 and "Assumed:" in out
+    assert "optim rank: warning: payload 150 kg is above the own mass" in err
+    assert "optim rank: warning: distance 0.5 km is below one hop" in err
+    status, out, err = cli("simulate", "--drone", "24", "--cell", "25", "--distance", "42")
+    assert status == 0 and err == ""
+
+
+# ---- 3. show what matters -----------------------------------------------------------------------
+
+def test_rank_summarises_skipped_drones_and_fits_120_columns(cli):
+    status, out, _ = cli("rank", *FINLAND)
+    assert status == 0
+    assert all(len(line) <= 120 for line in out.splitlines()), max(map(len, out.splitlines()))
+    skipped_line = [line for line in out.splitlines() if "drones skipped" in line]
+    assert len(skipped_line) == 1 and "--all lists them" in skipped_line[0]
+    _, as_json, _ = cli("rank", *FINLAND, "--format", "json")
+    n_skipped = sum(r["status"] == "skipped" for r in json.loads(as_json))
+    assert skipped_line[0].startswith(f"{n_skipped} drones skipped")
+    assert "skipped" not in "\n".join(table_lines(out))
+    _, everything, _ = cli("rank", *FINLAND, "--all")
+    assert sum("no speed in the catalog" in line for line in table_lines(everything)) > 0
+    _, wide, _ = cli("rank", *FINLAND, "--wide")
+    assert "flight_time_min" in wide and "flight_time_min" not in out
+
+
+def test_infeasible_drones_get_no_rank(cli):
+    status, out, _ = cli("rank", *FINLAND, "--max-tjt", "24")
+    rows = table_lines(out)[1:]
+    ranked = [r for r in rows if r.split()[0].isdigit()]
+    unranked = [r for r in rows if r.split()[0] == "-"]
+    assert [int(r.split()[0]) for r in ranked] == list(range(1, len(ranked) + 1))
+    assert unranked and all("TJT above --max-tjt" in r for r in unranked)
+    _, as_json, _ = cli("rank", *FINLAND, "--max-tjt", "24", "--format", "json")
+    feasible = [r for r in json.loads(as_json) if r["feasible"]]
+    assert len(ranked) == len(feasible)
+
+
+def test_design_per_drone_and_counts_independent_of_the_objective(cli):
+    _, out, _ = cli("design", *FINLAND, "--per", "drone", "--format", "json")
+    rows = json.loads(out)
+    assert len({r["drone"] for r in rows}) == len(rows) > 1
+    _, every, _ = cli("design", *FINLAND, "--format", "json")
+    assert len({r["drone"] for r in json.loads(every)}) < len(json.loads(every))  # the default: one drone, 10 cells
+    heads = {}
+    for objective in ("tjt", "cost", "energy"):
+        status, text, err = cli("design", *FINLAND, "--objective", objective, "--max-hops", "60")
+        assert status == 0, err
+        heads[objective] = text.splitlines()[0]
+    counts = {o: h.split("(")[1].split(" designs evaluated")[0] for o, h in heads.items()}
+    assert len(set(counts.values())) == 1, heads
+    assert "without a price left out: --objective cost" in heads["cost"]
+
+
+def test_own_drones_next_to_the_bundled_ones(cli, tmp_path):
+    own = tmp_path / "own.csv"
+    own.write_text(OWN_DRONES)  # no '# catalog' / '# version' lines: optional for an added catalog
+    status, out, err = cli("rank", *FINLAND, "--add-drones", own, "--format", "json")
+    assert status == 0, err
+    rows = json.loads(out)
+    mine = [r for r in rows if r["drone"] == "Lapland Relay L1"]
+    assert len(mine) == 1 and len(rows) == 55  # 54 bundled + 1
+    # independent re-derivation of its flight range with the payload: s = v t_f (1 - p / (m + p)) ([1] Table 6)
+    assert mine[0]["range_km"] == pytest.approx(54 * 38 / 60 * (1.2 / 1.35), rel=1e-9)
+    assert mine[0]["assumed_drones_catalog"] == f"bundled + {own}"
+    clash = tmp_path / "clash.csv"
+    clash.write_text(OWN_DRONES.replace("101,Lapland", "24,Lapland"))
+    status, _, err = cli("rank", "--add-drones", clash)
+    assert status == 2 and "drone_id 24 ('Lapland Relay L1') is already in the catalog" in err
+
+
+def test_catalog_show_path_validate(cli, tmp_path):
+    status, out, _ = cli("catalog", "path")
+    paths = out.split()
+    assert status == 0 and [p.rsplit("/", 1)[-1] for p in paths] == ["drones.csv", "cells.csv"]
+    _, shown, _ = cli("catalog", "show", "drones", "--format", "csv")
+    assert shown == Path(paths[0]).read_text(encoding="utf-8-sig")  # the file itself, to copy
+    own = tmp_path / "own.csv"
+    own.write_text(OWN_DRONES)
+    status, out, _ = cli("catalog", "validate", own, "--added")
+    assert status == 0 and "1 new rows, 55 drones" in out
+    status, _, err = cli("catalog", "validate", own)  # as a whole catalog it must say what it is
+    assert status == 2 and "metadata line '# catalog: ...' missing" in err
+
+
+@pytest.mark.parametrize("argv", [["rank"], ["select"], ["design", "--top", "2"], ["battery"],
+                                  ["simulate", "--drone", "24", "--cell", "25", "--distance", "42"]])
+def test_every_command_speaks_csv(cli, argv):
+    status, out, err = cli(*argv, "--format", "csv")
+    assert status == 0, err
+    assert len(pd.read_csv(io.StringIO(out))) > 0
+
+
+def test_simulate_csv_carries_the_schedule(cli):
+    base = ["simulate", "--drone", "24", "--cell", "25", "--distance", "42"]
+    _, out, _ = cli(*base, "--format", "csv")
+    _, doc, _ = cli(*base, "--format", "json")
+    frame, doc = pd.read_csv(io.StringIO(out)), json.loads(doc)
+    assert len(frame) == len(doc["schedule"]) and set(frame["kind"]) == {r["kind"] for r in doc["schedule"]}
+    assert frame["makespan_h"].to_numpy() == pytest.approx(doc["makespan_h"], rel=1e-9)  # CSV: 10 digits
