@@ -55,7 +55,7 @@ def test_the_header_follows_the_flags(cli):
     assert status == 0
     head = " ".join(out.split("Assumed:", 1)[1].split("\n  "))
     assert "floor(D / s) + 1 (Table 3" in head and "payload shortens the flight time" in head
-    assert "default link budget, ground relays" in head
+    assert "XBee-PRO 900HP (default) link budget, ground relays" in head
 
 
 def test_unbounded_hops_get_a_note_pointing_to_radio(cli):

@@ -81,7 +81,8 @@ def _radio(meta):
     bound = meta.get("radio_bound")
     if bound == "link-budget":
         reach = meta.get("radio_range_km")
-        return (f"radio: hop <= {reach:.3g} km, {meta.get('radio')} link budget, {meta.get('relay')} relays"
+        name = "XBee-PRO 900HP (default)" if meta.get("radio") == "default" else meta.get("radio")
+        return (f"radio: hop <= {reach:.3g} km, {name} link budget, {meta.get('relay')} relays"
                 if reach is not None else f"radio: {meta.get('radio')} link budget, {meta.get('relay')} relays")
     if bound == "fixed":
         return f"radio: hop <= {meta['radio_range_km']:g} km (fixed range)"
