@@ -91,27 +91,22 @@ def payload_flight(drone, payload_kg, payload_model="speed"):
     tuple of float
         ``(speed, flight_time)`` [m/s], [s].
     """
-    from optim.model import chain
+    from optim.model import chain, feasibility
 
     name = f"drone {int(drone['drone_id'])} ({drone['model']})"
-    speed, flight_time = float(drone["speed"]), float(drone["flight_time"])
-    if not math.isfinite(speed):
-        raise InputError(f"{name} has no speed in the catalog: range unknown", parameter="drone",
-                         value=drone.get("_key", drone["drone_id"]))
+    speed, flight_time, mass = float(drone["speed"]), float(drone["flight_time"]), float(drone["mass"])
+    limit, mtow = float(drone["max_payload"]), float(drone["max_takeoff_mass"])
+    masks = feasibility.catalog_masks(speed, mass, limit, mtow, payload_kg)
+    figures = {"over_lift": f"{limit:g} kg", "over_mtow": f"{mtow:g} kg, drone {mass:g} kg"}
+    for rule in ("no_speed", "no_mass", "over_lift", "over_mtow"):  # the feasibility table's order and words
+        if masks[rule]:
+            reason = feasibility.REASONS[rule] + (f" ({figures[rule]})" if rule in figures else "")
+            if rule == "no_speed":
+                raise InputError(f"{name} has no speed in the catalog: {reason}", parameter="drone",
+                                 value=drone.get("_key", drone["drone_id"]))
+            raise InputError(f"{name}: {reason}", parameter="payload_kg", value=f"{payload_kg:g}")
     if payload_kg <= 0:
         return speed, flight_time
-    mass = float(drone["mass"])
-    if not math.isfinite(mass):
-        raise InputError(f"{name} has no mass in the catalog; Eq. 8 needs it to reduce the range",
-                         parameter="payload_kg", value=f"{payload_kg:g}")
-    limit = float(drone["max_payload"])
-    if math.isfinite(limit) and payload_kg > limit:
-        raise InputError(f"above the lift limit of {name} ({limit:g} kg): it cannot fly", parameter="payload_kg",
-                         value=f"{payload_kg:g}")
-    mtow = float(drone["max_takeoff_mass"])
-    if math.isfinite(mtow) and mass + payload_kg > mtow:
-        raise InputError(f"{name} would exceed its take-off mass limit ({mtow:g} kg)", parameter="payload_kg",
-                         value=f"{payload_kg:g}")
     v, tf = chain.payload_flight(speed, flight_time, chain.payload_range_ratio(mass, payload_kg), payload_model)
     return float(v), float(tf)
 

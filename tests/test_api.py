@@ -167,12 +167,12 @@ def test_simulator_payload_checks(tmp_path):
                     "1,Lifter,3000,11.1,20,50,1.0,300,1.3,0.4,test\n"
                     "2,Massless,3000,11.1,20,50,,300,,,test\n", encoding="utf-8")
     kw = {"cell": 25, "distance_km": 10, "drones": path}
-    with pytest.raises(InputError, match="above the lift limit") as info:
+    with pytest.raises(InputError, match=r"Lifter\): payload above max_payload_kg \(the lift limit.*\(0.4 kg\)") as info:
         optim.simulate_chain(drone=1, payload_kg=0.5, **kw)
     assert info.value.parameter == "payload_kg" and str(info.value).startswith("payload_kg 0.5: ")
-    with pytest.raises(InputError, match="take-off mass limit"):
+    with pytest.raises(InputError, match=r"take-off mass above max_takeoff_mass_kg \(1.3 kg, drone 1 kg\)"):
         optim.simulate_chain(drone=1, payload_kg=0.35, **kw)
-    with pytest.raises(InputError, match="no mass in the catalog"):
+    with pytest.raises(InputError, match="Massless\\): mass_kg unknown: the take-off mass is needed with a payload"):
         optim.simulate_chain(drone=2, payload_kg=0.1, **kw)
     light = optim.simulate_chain(drone=1, payload_kg=0.2, airborne=1000, **kw).summary
     empty = optim.simulate_chain(drone=1, airborne=1000, **kw).summary

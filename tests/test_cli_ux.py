@@ -229,7 +229,7 @@ def test_design_per_drone_and_counts_independent_of_the_objective(cli):
     for objective in ("tjt", "cost", "energy"):
         status, text, err = cli("design", *FINLAND, "--objective", objective, "--max-hops", "60")
         assert status == 0, err
-        heads[objective] = text.splitlines()[0]
+        heads[objective] = " ".join(text.split("Assumed:")[0].split("\n  "))  # the (wrapped) title
     counts = {o: h.split("(")[1].split(" designs evaluated")[0] for o, h in heads.items()}
     assert len(set(counts.values())) == 1, heads
     assert "without a price left out: --objective cost" in heads["cost"]

@@ -38,7 +38,7 @@ IMPLIED = {
     "design-resize-text": r"is not LO:HI \(two numbers, e\.g\. 0\.5:2\)",
     "simulate-bad-start": r"not an ISO-8601 date-time",
     "simulate-unknown-drone": r"no such drone id or model in the catalog",
-    "simulate-no-speed": r"has no speed in the catalog: range unknown",
+    "simulate-no-speed": r"speed_kmh unknown \(Table 1 gap\): flight range unknown",
     "simulate-missing-irradiance": r"cannot read \(No such file or directory\)",
     "spec-missing-file": r"no such spec file",
     "spec-catalog-missing": r"catalog file .* not found",

@@ -175,7 +175,9 @@ def _run(args):
     title = (f"Best designs by {args.objective}{per} for D = {args.distance:g} km, payload {args.payload:g} kg "
              f"({len(result.designs)} designs evaluated, {len(result.feasible)} feasible"
              f"{_unpriced(result, args.objective)}, {len(result.skipped)} drones skipped for missing data)")
-    title += "\n" + report.assumptions(meta)
+    import textwrap
+
+    title = textwrap.fill(title, width=report.WIDTH, subsequent_indent="  ") + "\n" + report.assumptions(meta)
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
     note = report.radio_note(meta, float((args.distance / top["hops"].astype(float)).max()) if len(top) else None)
     if note:
