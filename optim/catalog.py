@@ -1,7 +1,8 @@
 """Drone and solar-cell catalogs: bundled data, schema checks and conversion to SI.
 
 A catalog is a CSV file whose first lines are metadata comments ``# key: value`` (at least
-``catalog`` and ``version``), followed by a header row whose column names carry their unit
+``catalog`` and ``version``; optional in a catalog added to the bundled one, :func:`add_rows`),
+followed by a header row whose column names carry their unit
 (``battery_capacity_mAh``, ``speed_kmh``, ...). :func:`load_drones` and :func:`load_cells`
 check every cell against a schema (type, range, required or optional, unique ids), convert the
 values once to SI units and return a :class:`pandas.DataFrame` with the fixed columns listed in
