@@ -27,7 +27,8 @@ FLAG_FOR = {
     "dc_efficiency": "--dc-efficiency", "efficiency": "--dc-efficiency",
     "max_battery_mass_kg": "--max-battery-mass",
     "irradiance_w_m2": "--irradiance-W-m2", "tilt_deg": "--tilt", "azimuth_deg": "--azimuth",
-    "gantt_png": "--gantt", "hops_rule": "--hops", "sort": "--sort",
+    "gantt_png": "--gantt", "hops_rule": "--hops", "sort": "--sort", "radio_range": "--radio-range-km",
+    "panel_tiles": "--panel-tiles",
 }
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")

@@ -24,7 +24,9 @@ def resize_range(text):
     return lo, hi
 
 
-#: Scenario field -> the flag that sets it: messages of the design search name fields, the CLI shows flags.
+#: Scenario field -> the flag that sets it, for the text the design search still spells with field names: its
+#: explanation of an infeasible question (lines, not errors) and the few errors without ``parameter``.
+#: Scenario.check() errors carry ``parameter`` and are reported by optim.cli._errors like every other.
 FIELD_FLAGS = {
     "distance": "--distance", "payload": "--payload", "max_tjt": "--max-tjt", "budget": "--budget",
     "min_e_a2g": "--min-energy", "objective": "--objective", "resize": "--resize-battery", "max_hops": "--max-hops",

@@ -161,12 +161,17 @@ class Scenario:
     def check(self):
         """Raise :class:`InputError` for values out of range; return self.
 
-        Every message starts with the name of the offending field (``distance``, ``max_tjt``, ...);
-        a front end maps it to its own spelling (:data:`optim.cli.design.FIELD_FLAGS`).
+        Every error names the offending field in ``InputError.parameter`` (``distance``,
+        ``max_tjt``, ...), its message starting with it; a front end shows its own spelling (the
+        command line's flag, :mod:`optim.cli._errors`; a sweep's spec key, :mod:`optim.sweep.spec`).
         """
         def pos(name, v, zero=False):
             if v is None or not np.isfinite(v) or (v < 0 if zero else v <= 0):
-                raise InputError(f"{name}: got {v}; allowed: a finite number {'>=' if zero else '>'} 0")
+                raise InputError(f"got {v}; allowed: a finite number {'>=' if zero else '>'} 0", parameter=name)
+
+        def choice(name, v, allowed):
+            if v not in allowed:
+                raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{v}'")
         pos("distance", self.distance)
         pos("payload", self.payload, zero=True)
         if self.max_tjt is not None:
@@ -174,40 +179,37 @@ class Scenario:
         if self.budget is not None:
             pos("budget", self.budget)
         pos("min_e_a2g", self.min_e_a2g, zero=True)
-        if self.objective not in OBJECTIVES:
-            raise InputError(f"objective '{self.objective}': allowed: {'|'.join(OBJECTIVES)}")
+        choice("objective", self.objective, OBJECTIVES)
         if self.resize is not None:
             lo, hi = self.resize
             if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and hi > 0):
-                raise InputError(f"resize ({lo}, {hi}): allowed (lo, hi) with 0 <= lo <= hi, hi > 0")
+                raise InputError("allowed (lo, hi) with 0 <= lo <= hi, hi > 0", parameter="resize",
+                                 value=f"({lo}, {hi})")
         if self.max_hops is not None and int(self.max_hops) < 1:
-            raise InputError(f"max_hops {self.max_hops}: allowed: an integer >= 1")
+            raise InputError("allowed: an integer >= 1", parameter="max_hops", value=self.max_hops)
         if self.exponent not in node.EXPONENTS:
-            raise InputError(f"exponent {self.exponent}: allowed: 1 or 1.5")
-        if self.profile not in node.PROFILES:
-            raise InputError(f"profile '{self.profile}': allowed: {'|'.join(node.PROFILES)}")
+            raise InputError("allowed: 1 or 1.5", parameter="exponent", value=self.exponent)
+        choice("profile", self.profile, node.PROFILES)
         pos("height", self.height, zero=True)
         pos("climb_speed", self.climb_speed)
         if not 0 <= self.reserve < 1:
-            raise InputError(f"reserve {self.reserve}: allowed: 0 <= reserve < 1")
+            raise InputError("allowed: 0 <= reserve < 1", parameter="reserve", value=self.reserve)
         for name in ("charging_system_cost", "battery_cost_per_Wh", "panel_areal_density", "panel_price_per_area"):
             pos(name, getattr(self, name), zero=True)
         name = "panel_tiles" if self.panel_tiles is not None else "panel_areas"
         areas = getattr(self, name)
         if len(areas) == 0 or any(not np.isfinite(a) or a <= 0 for a in areas):
-            raise InputError(f"{name}: allowed: one or more values > 0")
-        if self.hops_rule not in chain.HOP_RULES:
-            raise InputError(f"hops_rule '{self.hops_rule}': allowed: {'|'.join(chain.HOP_RULES)}")
-        if self.payload_model not in chain.PAYLOAD_MODELS:
-            raise InputError(f"payload_model '{self.payload_model}': allowed: {'|'.join(chain.PAYLOAD_MODELS)}")
-        if self.sun not in SUNS:
-            raise InputError(f"sun '{self.sun}': allowed: {'|'.join(SUNS)}")
+            raise InputError("allowed: one or more values > 0", parameter=name)
+        choice("hops_rule", self.hops_rule, chain.HOP_RULES)
+        choice("payload_model", self.payload_model, chain.PAYLOAD_MODELS)
+        choice("sun", self.sun, SUNS)
         if self.sun == "clear-sky" and (self.site is None or self.start is None):
-            raise InputError("sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601)")
+            raise InputError("needs site (latitude, longitude[, altitude]) and start (ISO 8601)", parameter="sun",
+                             value="clear-sky")
         if self.radio_range is not None:
             pos("radio_range", self.radio_range)
         if not 0 < self.charge_efficiency <= 1:
-            raise InputError(f"charge_efficiency {self.charge_efficiency}: allowed: 0 < value <= 1")
+            raise InputError("allowed: 0 < value <= 1", parameter="charge_efficiency", value=self.charge_efficiency)
         return self
 
 
