@@ -281,3 +281,31 @@ def test_simulate_csv_carries_the_schedule(cli):
     frame, doc = pd.read_csv(io.StringIO(out)), json.loads(doc)
     assert len(frame) == len(doc["schedule"]) and set(frame["kind"]) == {r["kind"] for r in doc["schedule"]}
     assert frame["makespan_h"].to_numpy() == pytest.approx(doc["makespan_h"], rel=1e-9)  # CSV: 10 digits
+
+
+def test_own_cells_next_to_the_bundled_ones(cli, tmp_path):
+    own = tmp_path / "cells.csv"
+    own.write_text("cell_id,length_mm,width_mm,power_per_100cm2_W,rated_power_W,source\n"
+                   "26,125,125,2.0,3.3,own datasheet\n")
+    status, out, err = cli("rank", "--distance", "42", "--cell", "26", "--add-cells", own)
+    assert status == 0, err
+    # Table 2 convention: power per 100 cm2 = rated power / cell area; 3.3 W / 156.25 cm2 = 2.112 W/100 cm2
+    assert out.startswith("Drones with cell 26 (2.112 W/100 cm2)")
+    assert f"cells bundled + {own}" in " ".join(out.split("\n  "))
+    clash = tmp_path / "clash.csv"
+    clash.write_text(own.read_text().replace("\n26,", "\n25,"))
+    status, _, err = cli("rank", "--add-cells", clash)
+    assert status == 2 and "cell_id 25 is already in the catalog" in err
+
+
+def test_dawn_comes_before_sunrise_through_the_command_line(cli):
+    starts = {}
+    for word in ("dawn", "sunrise"):
+        status, out, err = cli(*CLEAR, "--start", f"{word}:2025-09-22", "--format", "json")
+        assert status == 0, err
+        starts[word] = pd.Timestamp(json.loads(out)["start"])
+    # near the equinox the sun climbs at about 15 deg/h x cos(66.5 deg) = 6 deg/h through the horizon, so
+    # civil dawn (-6 deg) precedes sunrise (-0.83 deg) by about 5.17 / 5.98 h = 52 min; the climb slows a
+    # little below the horizon, hence the bounds
+    minutes = (starts["sunrise"] - starts["dawn"]).total_seconds() / 60
+    assert 40 < minutes < 65, minutes
