@@ -82,6 +82,18 @@ def resolve_start(site, start):
 
     A date-time must name its zone (``Z`` or ``+03:00``): a bare time would silently be read as UTC
     while the user meant the site's clock. ``--site`` is checked first, so its error comes first.
+
+    Parameters
+    ----------
+    site : str or None
+        ``--site`` text, ``LAT,LON[,ALT]`` [deg], [deg], [m].
+    start : str or None
+        ``--start`` text: ISO 8601 with zone, or ``sunrise[:YYYY-MM-DD]`` / ``dawn[:YYYY-MM-DD]`` [-].
+
+    Returns
+    -------
+    str or None
+        The instant, ISO 8601 with zone [-].
     """
     from optim.errors import InputError
 
