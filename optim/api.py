@@ -196,8 +196,10 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
     Returns
     -------
     pandas.DataFrame
-        The ranking with the columns of ``optim rank --format json``; ``attrs["cell"]`` holds the
-        cell id and ``attrs["cell_W_per_100cm2"]`` its power [W/100 cm^2].
+        The ranking with the columns of ``optim rank --format json``: feasible chains first, ranked
+        1, 2, ...; infeasible and skipped drones have no rank (NA) and say why in ``reason``.
+        ``attrs["cell"]`` holds the cell id, ``attrs["cell_W_per_100cm2"]`` its power
+        [W/100 cm^2], ``attrs["meta"]`` what was assumed and ``attrs["warnings"]`` likely unit slips.
     """
     from optim.design import ranking
 
@@ -212,6 +214,7 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
         **_radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor,
                          overrides),
     )
+    table.loc[table["status"] != "ok", "rank"] = None  # ranks count the feasible chains only (listed first)
     table.attrs["cell"] = int(row["cell_id"])
     table.attrs["cell_W_per_100cm2"] = float(row["power_per_area"]) / 100.0
     from optim.api_meta import catalog_name, meta

@@ -215,8 +215,10 @@ def test_infeasible_drones_get_no_rank(cli):
     assert [int(r.split()[0]) for r in ranked] == list(range(1, len(ranked) + 1))
     assert unranked and all("TJT above --max-tjt" in r for r in unranked)
     _, as_json, _ = cli("rank", *FINLAND, "--max-tjt", "24", "--format", "json")
-    feasible = [r for r in json.loads(as_json) if r["feasible"]]
-    assert len(ranked) == len(feasible)
+    rows = json.loads(as_json)
+    feasible = [r for r in rows if r["feasible"]]
+    assert len(ranked) == len(feasible) and [r["rank"] for r in feasible] == list(range(1, len(feasible) + 1))
+    assert all(r["rank"] is None for r in rows if not r["feasible"])  # JSON says the same as the table
 
 
 def test_design_per_drone_and_counts_independent_of_the_objective(cli):
