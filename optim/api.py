@@ -27,7 +27,6 @@ References
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 from optim.errors import InputError
@@ -197,8 +196,10 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
     Returns
     -------
     pandas.DataFrame
-        The ranking with the columns of ``optim rank --format json``; ``attrs["cell"]`` holds the
-        cell id and ``attrs["cell_W_per_100cm2"]`` its power [W/100 cm^2].
+        The ranking with the columns of ``optim rank --format json``: feasible chains first, ranked
+        1, 2, ...; infeasible and skipped drones have no rank (NA) and say why in ``reason``.
+        ``attrs["cell"]`` holds the cell id, ``attrs["cell_W_per_100cm2"]`` its power
+        [W/100 cm^2], ``attrs["meta"]`` what was assumed and ``attrs["warnings"]`` likely unit slips.
     """
     from optim.design import ranking
 
@@ -213,8 +214,21 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
         **_radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor,
                          overrides),
     )
+    table.loc[table["status"] != "ok", "rank"] = None  # ranks count the feasible chains only (listed first)
     table.attrs["cell"] = int(row["cell_id"])
     table.attrs["cell_W_per_100cm2"] = float(row["power_per_area"]) / 100.0
+    from optim.api_meta import catalog_name, meta
+
+    bound = radio_range_km
+    if radio is not None and "radio_range_km" in table.columns and table["radio_range_km"].notna().any():
+        bound = float(table["radio_range_km"].max())
+    table.attrs["meta"] = meta(payload_model=payload_model, hops_rule=hops, radio=radio, radio_range_km=bound,
+                               relay=relay, panel_area_cm2=panel_area_cm2, cell=int(row["cell_id"]),
+                               drones=catalog_name(drones), cells=catalog_name(cells))
+    from optim.api_meta import implausible
+
+    table.attrs["warnings"] = implausible(distance_km=distance_km, payload_kg=payload_kg, masses_kg=drones["mass"],
+                                          ranges_km=drones["flight_range"] / 1e3)
     return table
 
 
@@ -248,119 +262,14 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
     """
     from optim.design import ranking
 
+    from optim.api_meta import catalog_name, meta
+
     drones, cells = load_catalogs(drones, cells)
-    return ranking.select(drones, cells, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
-                          hops=hops, payload_model=payload_model, charging_system_cost=charging_cost_usd)
-
-
-# ---- battery optimum ([2]) -----------------------------------------------------------------
-
-def _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_efficiency, climb_speed_m_s, objective,
-                   method):
-    for name, value in list(numbers.items()) + [("height_m", h) for h in heights]:
-        if not math.isfinite(value):
-            raise InputError(f"got {value}, allowed: a finite number", parameter=name)
-        if value <= 0:
-            raise InputError(f"got {value:g}, allowed: > 0", parameter=name)
-    if accel_m_s2 >= GRAVITY:
-        raise InputError(f"got {accel_m_s2:g} m/s^2, allowed: < g = {GRAVITY:g} m/s^2 "
-                         "(the deceleration thrust m(g - a) would vanish)", parameter="accel_m_s2")
-    if energy_density_wh_kg > 1000.0:
-        raise InputError(f"got {energy_density_wh_kg:g} Wh/kg, allowed: (0, 1000] Wh/kg",
-                         parameter="energy_density_wh_kg")
-    if dc_efficiency > 1.0:
-        raise InputError(f"got {dc_efficiency:g}, allowed: (0, 1]", parameter="dc_efficiency")
-    shortest = climb_speed_m_s ** 2 / accel_m_s2
-    for h in heights:
-        if h < shortest:
-            raise InputError(f"{h:g} m leaves no cruise phase in the climb profile; allowed: "
-                             f">= climb_speed^2 / accel = {shortest:g} m", parameter="height_m")
-    if objective != "energy" and method == "qp":
-        raise InputError(f"solves the quadratic E_A2G model only; objective '{objective}' needs bisection, approx "
-                         "or ipopt", parameter="method", value="qp")
-
-
-def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=DEFAULTS["airframe_mass_kg"],
-                     distance_km=DEFAULTS["battery_distance_km"], speed_m_s=DEFAULTS["speed_m_s"],
-                     climb_speed_m_s=DEFAULTS["climb_speed_m_s"], accel_m_s2=DEFAULTS["accel_m_s2"],
-                     energy_density_wh_kg=DEFAULTS["energy_density_wh_kg"], dc_efficiency=DEFAULTS["dc_efficiency"],
-                     max_battery_mass_kg=DEFAULTS["max_battery_mass_kg"], objective="energy", method="bisection",
-                     units="si", profile="round-trip"):
-    """The battery mass that maximises E_A2G, hover time or throughput ([2], Eqs. 5-14).
-
-    Parameters
-    ----------
-    height_m : float or sequence of float
-        Flight height(s) H [m].
-    airframe_mass_kg : float
-        Mass without battery m0 [kg].
-    distance_km : float
-        Horizontal distance D of one leg [km].
-    speed_m_s : float
-        Horizontal speed V [m/s].
-    climb_speed_m_s : float
-        Vertical speed V_v [m/s].
-    accel_m_s2 : float
-        Vertical acceleration a, 0 < a < g [m/s^2].
-    energy_density_wh_kg : float
-        Battery specific energy [Wh/kg].
-    dc_efficiency : float
-        DC-DC efficiency in (0, 1] [-].
-    max_battery_mass_kg : float
-        Upper bound of the battery mass [kg].
-    objective : {"energy", "hover-time", "throughput"}
-        What to maximise [-].
-    method : {"bisection", "approx", "ipopt", "qp"}
-        Solver: exact bisection + Newton, Eq. 14, CasADi/IPOPT, cvxpy QP of Eq. 13 [-].
-    units : {"si", "paper"}
-        Transmit-power term of Eq. 5: SI (10 W) or the paper's literal 10^(40/10) [-].
-    profile : {"round-trip", "one-way"}
-        Mission profile [-].
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per height with the columns of ``optim battery --format json`` [-].
-    """
-    heights = [float(h) for h in ([height_m] if isinstance(height_m, (int, float)) else height_m)]
-    if not heights:
-        raise InputError("allowed: at least one height", parameter="height_m")
-    numbers = {"airframe_mass_kg": airframe_mass_kg, "distance_km": distance_km, "speed_m_s": speed_m_s,
-               "climb_speed_m_s": climb_speed_m_s, "accel_m_s2": accel_m_s2,
-               "energy_density_wh_kg": energy_density_wh_kg, "dc_efficiency": dc_efficiency,
-               "max_battery_mass_kg": max_battery_mass_kg}
-    numbers = {k: float(v) for k, v in numbers.items()}
-    _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_efficiency, climb_speed_m_s, objective,
-                   method)
-
-    import numpy as np
-    import pandas as pd
-
-    from optim.design import battery
-    from optim.model import energy, link, propulsion
-
-    h = np.asarray(heights, dtype=float)
-    mission = battery.Mission(
-        height=h, airframe_mass=airframe_mass_kg, distance=distance_km * 1e3, speed=speed_m_s,
-        climb_speed=climb_speed_m_s, acceleration=accel_m_s2, energy_density=energy_density_wh_kg * energy.WH_PER_KG,
-        efficiency=dc_efficiency, max_battery_mass=max_battery_mass_kg, profile=profile,
-    )
-    result = battery.optimise(mission, method=method, objective=objective, units=units)
-    p_hover = propulsion.hover_power(airframe_mass_kg + result.battery_mass, mission.rotor)
-    e = result.e_a2g
-    return pd.DataFrame({
-        "height_m": h,
-        "battery_mass_kg": result.battery_mass,
-        "e_a2g_J": e,
-        "hover_time_s": e / p_hover,
-        "throughput_bits_per_Hz": link.achievable_rate(e, p_hover, h, units=units),
-        "objective": objective,
-        "method": result.method,
-        "units": units,
-        "status": result.status.astype(str),
-        "at_bound": result.at_bound.astype(str),
-        "iterations": result.iterations,
-    })
+    result = ranking.select(drones, cells, distance_km * 1e3, payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
+                            hops=hops, payload_model=payload_model, charging_system_cost=charging_cost_usd)
+    result.meta = meta(payload_model=payload_model, hops_rule=hops, drones=catalog_name(drones),
+                       cells=catalog_name(cells))
+    return result
 
 
 # ---- the design search -----------------------------------------------------------------------
@@ -387,6 +296,10 @@ class DesignResult:
         Designs simulated for ``tjt="simulated"`` [-].
     scenario : optim.design.search.Scenario
         The scenario in SI units [-].
+    meta : dict
+        What the designs assumed (:func:`optim.api_meta.meta`) [-].
+    warnings : list of str
+        Legal inputs that look like unit slips (:func:`optim.api_meta.implausible`) [-].
     """
 
     best: object
@@ -397,6 +310,8 @@ class DesignResult:
     infeasible: list = field(default_factory=list)
     simulated: int | None = None
     scenario: object = None
+    meta: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)
 
 
 def _site(sun, site, start):
@@ -543,7 +458,7 @@ def hover_endurance(designs, drones, exponent=1.0):
 
 
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
-               drones=None, cells=None, **scenario):
+               drones=None, cells=None, per="none", **scenario):
     """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.
 
     Parameters
@@ -558,6 +473,9 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         Also consider the rotorcraft entries (the battery paper's reference UAV) [-].
     drones, cells : str, Path or pandas.DataFrame, optional
         Catalogs [-].
+    per : {"none", "drone", "cell"}
+        Keep in ``best`` only the best design of each drone (or cell), so that the top designs
+        are not one drone with ten cells; ``rank`` keeps the place among all feasible designs [-].
     **scenario
         Keywords of :func:`design_scenario`: ``distance_km`` [km], ``payload_kg`` [kg],
         ``max_tjt_h`` [h], ``budget_usd`` [USD], ``min_energy_kj`` [kJ], ``objective``
@@ -584,20 +502,38 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
 
         rotor = load_rotorcraft()
     result = search.evaluate(drones, cells, sc, rotor)
+    from optim.api_meta import catalog_name, meta
+
     out = DesignResult(best=result.best.head(0).copy(), feasible=result.best, designs=result.designs,
-                       skipped=result.skipped, notes=list(result.notes), scenario=sc)
+                       skipped=result.skipped, notes=list(result.notes), scenario=sc, meta=meta(
+                           payload_model=sc.payload_model, hops_rule=sc.hops_rule, sun=sc.sun,
+                           site=sc.site, start=sc.start, radio=scenario.get("radio"),
+                           radio_range_km=None if sc.radio_range is None else sc.radio_range / 1e3,
+                           relay=scenario.get("relay", "ground"), resize_battery=sc.resize, exponent=sc.exponent,
+                           panel_area_cm2=[a * 1e4 for a in sc.panel_areas], panel_tiles=sc.panel_tiles,
+                           charge_efficiency=sc.charge_efficiency, objective=sc.objective,
+                           drones=catalog_name(drones), cells=catalog_name(cells)))
+    from optim.api_meta import implausible
+
+    out.warnings = implausible(distance_km=sc.distance / 1e3, payload_kg=sc.payload, masses_kg=drones["mass"],
+                               ranges_km=drones["flight_range"] / 1e3)
     if len(result.best) == 0:
         out.infeasible = list(search.explain_infeasible(drones, cells, sc, rotor))
         return out
+    if per not in ("none", "drone", "cell"):
+        raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
+    candidates = result.best if per == "none" else result.best.drop_duplicates(
+        "drone" if per == "drone" else "cell_id")
     if tjt == "simulated":
-        out.best, out.simulated = search.rank_simulated(result.best, drones, cells, sc, airborne, top)
+        out.best, out.simulated = search.rank_simulated(candidates, drones, cells, sc, airborne, top)
     else:
-        out.best = result.best.head(top).copy()
+        out.best = candidates.head(top).copy()
     if scenario.get("radio") and scenario.get("relay", "ground") == "hover" and len(out.best):
         out.best["hover_endurance_h"] = hover_endurance(out.best, drones, sc.exponent)
     return out
 
 
+from optim.api_battery import optimise_battery  # noqa: E402, F401  (re-exported; light imports)
 from optim.api_run import (  # noqa: E402, F401  (the second half of the API, re-exported; light imports)
     SimulationResult, SweepResult, best_per_scenario, pareto_front, run_study, run_sweep, simulate_chain,
     study_names,

@@ -32,6 +32,10 @@ class SimulationResult:
         The simulator's own result in SI units [-].
     drone, cell : pandas.Series
         The catalog rows simulated [-].
+    meta : dict
+        What the simulation assumed (:func:`optim.api_meta.meta`) [-].
+    warnings : list of str
+        Legal inputs that look like unit slips (:func:`optim.api_meta.implausible`) [-].
     """
 
     summary: dict
@@ -39,6 +43,8 @@ class SimulationResult:
     raw: object
     drone: object = field(repr=False, default=None)
     cell: object = field(repr=False, default=None)
+    meta: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)
 
 
 def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, tilt_deg, azimuth_deg,
@@ -85,27 +91,22 @@ def payload_flight(drone, payload_kg, payload_model="speed"):
     tuple of float
         ``(speed, flight_time)`` [m/s], [s].
     """
-    from optim.model import chain
+    from optim.model import chain, feasibility
 
     name = f"drone {int(drone['drone_id'])} ({drone['model']})"
-    speed, flight_time = float(drone["speed"]), float(drone["flight_time"])
-    if not math.isfinite(speed):
-        raise InputError(f"{name} has no speed in the catalog: range unknown", parameter="drone",
-                         value=drone.get("_key", drone["drone_id"]))
+    speed, flight_time, mass = float(drone["speed"]), float(drone["flight_time"]), float(drone["mass"])
+    limit, mtow = float(drone["max_payload"]), float(drone["max_takeoff_mass"])
+    masks = feasibility.catalog_masks(speed, mass, limit, mtow, payload_kg)
+    figures = {"over_lift": f"{limit:g} kg", "over_mtow": f"{mtow:g} kg, drone {mass:g} kg"}
+    for rule in ("no_speed", "no_mass", "over_lift", "over_mtow"):  # the feasibility table's order and words
+        if masks[rule]:
+            reason = feasibility.REASONS[rule] + (f" ({figures[rule]})" if rule in figures else "")
+            if rule == "no_speed":
+                raise InputError(f"{name} has no speed in the catalog: {reason}", parameter="drone",
+                                 value=drone.get("_key", drone["drone_id"]))
+            raise InputError(f"{name}: {reason}", parameter="payload_kg", value=f"{payload_kg:g}")
     if payload_kg <= 0:
         return speed, flight_time
-    mass = float(drone["mass"])
-    if not math.isfinite(mass):
-        raise InputError(f"{name} has no mass in the catalog; Eq. 8 needs it to reduce the range",
-                         parameter="payload_kg", value=f"{payload_kg:g}")
-    limit = float(drone["max_payload"])
-    if math.isfinite(limit) and payload_kg > limit:
-        raise InputError(f"above the lift limit of {name} ({limit:g} kg): it cannot fly", parameter="payload_kg",
-                         value=f"{payload_kg:g}")
-    mtow = float(drone["max_takeoff_mass"])
-    if math.isfinite(mtow) and mass + payload_kg > mtow:
-        raise InputError(f"{name} would exceed its take-off mass limit ({mtow:g} kg)", parameter="payload_kg",
-                         value=f"{payload_kg:g}")
     v, tf = chain.payload_flight(speed, flight_time, chain.payload_range_ratio(mass, payload_kg), payload_model)
     return float(v), float(tf)
 
@@ -172,6 +173,11 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
 
     if airborne is not None and airborne < 1:
         raise InputError("allowed: an integer >= 1", parameter="airborne", value=airborne)
+    if gantt_png:
+        folder = Path(gantt_png).parent
+        if not folder.is_dir():
+            raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
+                             parameter="gantt_png", value=str(gantt_png))
     drones, cells = load_catalogs(drones, cells)
     try:
         row = catalog.find_drone(drones, drone)
@@ -208,8 +214,18 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
         "difference_h": result.makespan_h - result.tjt_h,
     }
+    from optim.api_meta import catalog_name, implausible, meta
+
+    facts = meta(payload_model=payload_model, hops_rule=hops, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site,
+                 start=summary["start"], irradiance_csv=irradiance_csv, radio_range_km=radio_range_km,
+                 panel_area_cm2=panel_area_cm2, charge_efficiency=charge_efficiency,
+                 drones=catalog_name(drones), cells=catalog_name(cells))
+    if sun == "clear-sky":
+        facts["clear_sky_model"] = clear_sky_model
     return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
-                            cell=cell_row)
+                            cell=cell_row, meta=facts, warnings=implausible(
+                                distance_km=distance_km, payload_kg=payload_kg, masses_kg=[row["mass"]],
+                                ranges_km=[row["flight_range"] / 1e3], one=str(row["model"])))
 
 
 # ---- sweeps --------------------------------------------------------------------------------------
