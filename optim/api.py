@@ -97,10 +97,7 @@ def _cell_row(cells, cell):
 
     if cell is None:
         return best_cell(cells)
-    try:
-        return catalog.find_cell(cells, cell)
-    except InputError as exc:
-        raise InputError(exc.reason.split(": ", 1)[-1], parameter="cell", value=cell) from None
+    return catalog.find_cell(cells, cell)
 
 
 def _h(value):

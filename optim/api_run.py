@@ -179,10 +179,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
             raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
                              parameter="gantt_png", value=str(gantt_png))
     drones, cells = load_catalogs(drones, cells)
-    try:
-        row = catalog.find_drone(drones, drone)
-    except InputError as exc:
-        raise InputError(exc.reason.split(": ", 1)[-1], parameter="drone", value=drone) from None
+    row = catalog.find_drone(drones, drone)
     from optim.api import _cell_row
 
     cell_row = _cell_row(cells, cell)

@@ -441,9 +441,8 @@ def find_cell(cells_frame, cell_id):
     match = cells_frame[cells_frame["cell_id"] == int(cell_id)]
     if match.empty:
         ids = cells_frame["cell_id"].tolist()
-        raise InputError(f"--cell {cell_id}: no such cell; allowed: {min(ids)}-{max(ids)}"
-                         if ids == list(range(min(ids), max(ids) + 1))
-                         else f"--cell {cell_id}: no such cell; allowed: {', '.join(map(str, ids))}")
+        allowed = f"{min(ids)}-{max(ids)}" if ids == list(range(min(ids), max(ids) + 1)) else ", ".join(map(str, ids))
+        raise InputError(f"no such cell; allowed: {allowed}", parameter="cell", value=cell_id)
     return match.iloc[0]
 
 
@@ -462,7 +461,7 @@ def find_drone(drones_frame, key):
         close = [lower[m] for m in difflib.get_close_matches(text.lower(), list(lower), n=3, cutoff=0.5)]
         close += [n for n in names if text and text.lower() in n.lower() and n not in close][:3 - len(close)]
         hint = ("; closest: " + ", ".join(f"'{n}'" for n in close)) if close else ""
-        raise InputError(f"--drone {key}: no such drone id or model in the catalog{hint}")
+        raise InputError(f"no such drone id or model in the catalog{hint}", parameter="drone", value=key)
     return match.iloc[0]
 
 
