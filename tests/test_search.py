@@ -1,4 +1,9 @@
-"""The joint design search: the papers' winners, binding constraints and proofs of optimality."""
+"""The joint design search: the papers' winners, binding constraints and proofs of optimality.
+
+Every question here uses the paper's panel model (no panel mass, the flat 100 USD charging
+system of [1]), the model the papers' tables and these re-derivations assume; the catalog panel
+(mass rho_A A, cost fixed + p_A A), the search's default, is proved in tests/test_panel_search.py.
+"""
 
 import json
 
@@ -11,8 +16,13 @@ from optim.design import search
 from optim.design.ranking import best_cell, rank_drones
 
 
+def paper_scenario(**kw):
+    """A search question under the paper's panel model."""
+    return search.Scenario(panel_model="paper", **kw)
+
+
 def test_objective_tjt_gives_table3_winner(drones, cells):
-    best = search.evaluate(drones, cells, search.Scenario(objective="tjt")).best.iloc[0]
+    best = search.evaluate(drones, cells, paper_scenario(objective="tjt")).best.iloc[0]
     assert best["drone"] == "Yuneec Mantis Q" and best["cell_id"] == 25 and best["hops"] == 3
     assert round(best["tjt_h"], 2) == 13.99 and best["binding"] == "stock"
 
@@ -21,7 +31,7 @@ def test_objective_tjt_gives_table3_winner(drones, cells):
 def test_objective_cost_consistency_with_table8_and_table9_winners(drones, cells, payload, cost):
     """Consistency check, not evidence: the catalog prices were filled from Tables 8-9 of [1]; what
     this checks is the hop count (3 and 4) and that the search picks the cheapest chain."""
-    best = search.evaluate(drones, cells, search.Scenario(objective="cost", payload=payload)).best.iloc[0]
+    best = search.evaluate(drones, cells, paper_scenario(objective="cost", payload=payload)).best.iloc[0]
     assert best["drone"] == "Yuneec Mantis Q" and best["cost_usd"] == cost and best["cell_id"] == 25
 
 
@@ -29,7 +39,7 @@ def test_stock_battery_reproduces_chain_model_for_every_drone(drones, cells):
     """At stock battery, no payload, datasheet speed the node flies exactly the datasheet time:
     the smallest feasible n is Eq. (2) and the TJT is Eq. (3), for all 39 drones."""
     cell = cells[cells["cell_id"] == 25]
-    res = search.evaluate(drones, cell, search.Scenario(objective="tjt", max_hops=200))
+    res = search.evaluate(drones, cell, paper_scenario(objective="tjt", max_hops=200))
     per_drone = res.best.sort_values("hops").groupby("drone").first()
     ref = rank_drones(drones, best_cell(cells), 100e3).set_index("drone")
     ref = ref[ref["status"] != "skipped"]
@@ -39,7 +49,7 @@ def test_stock_battery_reproduces_chain_model_for_every_drone(drones, cells):
 
 
 def test_payload_uses_eq8_hops(drones, cells):
-    res = search.evaluate(drones, cells[cells["cell_id"] == 25], search.Scenario(objective="tjt", payload=0.2,
+    res = search.evaluate(drones, cells[cells["cell_id"] == 25], paper_scenario(objective="tjt", payload=0.2,
                                                                                   max_hops=400))
     first = res.best.sort_values("hops").groupby("drone").first()
     ref = rank_drones(drones, best_cell(cells), 100e3, 0.2).set_index("drone")
@@ -51,7 +61,7 @@ def test_payload_uses_eq8_hops(drones, cells):
 
 
 def test_resize_with_tjt_limit_sits_on_the_limit(drones, cells):
-    sc = search.Scenario(objective="energy", max_tjt=20 * 3600.0, resize=(0.5, 2.0))
+    sc = paper_scenario(objective="energy", max_tjt=20 * 3600.0, resize=(0.5, 2.0))
     best = search.evaluate(drones, cells, sc).best.iloc[0]
     assert best["binding"] == "max-tjt"
     assert best["tjt_h"] == pytest.approx(20.0, rel=1e-9)
@@ -64,7 +74,7 @@ def test_interior_optimum_of_the_reference_uav_has_zero_derivative(drones, cells
     from optim.rotorcraft_catalog import reference_uav
 
     uav = reference_uav()
-    sc = search.Scenario(distance=80e3, objective="energy", max_tjt=5000 * 3600.0, max_hops=1, height=100.0)
+    sc = paper_scenario(distance=80e3, objective="energy", max_tjt=5000 * 3600.0, max_hops=1, height=100.0)
     res = search.evaluate(drones.iloc[:0], cells[cells["cell_id"] == 25], sc, {"reference-uav": uav})
     row = res.best.iloc[0]
     assert row["model_kind"] == "rotor" and row["binding"] == "interior"
@@ -80,16 +90,16 @@ def test_unbounded_energy_question_is_refused(drones, cells):
     from optim.errors import InputError
 
     with pytest.raises(InputError, match="unbounded in the number of drones"):
-        search.evaluate(drones, cells, search.Scenario(objective="energy"))
+        search.evaluate(drones, cells, paper_scenario(objective="energy"))
 
 
 def test_infeasible_explained(drones, cells):
-    lines = search.explain_infeasible(drones, cells, search.Scenario(objective="tjt", max_tjt=5 * 3600.0))
+    lines = search.explain_infeasible(drones, cells, paper_scenario(objective="tjt", max_tjt=5 * 3600.0))
     assert lines == ["max_tjt excludes everything: it would have to be at least 13.99 h (Yuneec Mantis Q, 3 drones)"]
 
 
 def test_row_order_does_not_change_the_answer(drones, cells):
-    sc = search.Scenario(objective="energy", max_tjt=60 * 3600.0, resize=(0.5, 1.5), payload=0.1, exponent=1.5)
+    sc = paper_scenario(objective="energy", max_tjt=60 * 3600.0, resize=(0.5, 1.5), payload=0.1, exponent=1.5)
     a = search.evaluate(drones, cells, sc).best.iloc[:5]
     b = search.evaluate(drones.iloc[::-1], cells.iloc[::-1], sc).best.iloc[:5]
     cols = ["drone", "cell_id", "hops", "battery_mass_kg", "e_a2g_J"]
@@ -106,7 +116,7 @@ def _random_instances(drones, cells, count, seed, objective=None):
         d = with_mass.iloc[rng.choice(len(with_mass), size=2, replace=False)]
         c = cells.iloc[rng.choice(len(cells), size=1)]
         lo = rng.uniform(0.2, 1.0)
-        sc = search.Scenario(
+        sc = paper_scenario(
             distance=rng.uniform(5e3, 60e3), payload=float(rng.choice([0.0, 0.05, 0.1, 0.2])),
             max_tjt=rng.uniform(5, 200) * 3600.0, budget=None,
             objective=objective or str(rng.choice(["energy", "tjt"])),
@@ -223,14 +233,14 @@ def test_inner_battery_solve_equals_ipopt(drones, cells):
 def test_clear_sky_tjt_never_below_constant_sun_and_limit_binds(drones, cells):
     base = dict(objective="energy", max_tjt=200 * 3600.0, resize=(0.5, 2.0))
     sun = dict(sun="clear-sky", site=(69.65, 18.96, 0.0), start="2025-03-15T05:09:00+00:00")
-    const = search.evaluate(drones, cells, search.Scenario(**base)).best.iloc[0]
-    real = search.evaluate(drones, cells, search.Scenario(**base, **sun)).best.iloc[0]
+    const = search.evaluate(drones, cells, paper_scenario(**base)).best.iloc[0]
+    real = search.evaluate(drones, cells, paper_scenario(**base, **sun)).best.iloc[0]
     assert real["drone"] == "Yuneec Mantis Q" and real["binding"] == "max-tjt"
     assert real["tjt_h"] == pytest.approx(200.0, rel=1e-6)
     # less sun: the battery that fits the same limit is smaller, so less energy is left
     assert real["battery_mass_kg"] < const["battery_mass_kg"] and real["e_a2g_J"] < const["e_a2g_J"]
-    stock = search.evaluate(drones, cells, search.Scenario(objective="tjt", **sun)).best
-    stock_const = search.evaluate(drones, cells, search.Scenario(objective="tjt")).best
+    stock = search.evaluate(drones, cells, paper_scenario(objective="tjt", **sun)).best
+    stock_const = search.evaluate(drones, cells, paper_scenario(objective="tjt")).best
     merged = stock.merge(stock_const, on=["drone", "cell_id", "hops"], suffixes=("_real", "_const"))
     assert len(merged) > 0 and (merged["tjt_h_real"] >= merged["tjt_h_const"] - 1e-9).all()
 
@@ -239,12 +249,12 @@ def test_clear_sky_needs_site_and_start():
     from optim.errors import InputError
 
     with pytest.raises(InputError) as err:
-        search.Scenario(sun="clear-sky").check()
+        paper_scenario(sun="clear-sky").check()
     assert str(err.value) == "sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601)"
 
 
 def test_radio_range_bounds_the_hop_count(drones, cells):
-    res = search.evaluate(drones, cells[cells["cell_id"] == 25], search.Scenario(objective="tjt", radio_range=5e3,
+    res = search.evaluate(drones, cells[cells["cell_id"] == 25], paper_scenario(objective="tjt", radio_range=5e3,
                                                                                   max_hops=400))
     first = res.best.sort_values("hops").groupby("drone").first()
     mantis = first.loc["Yuneec Mantis Q"]
@@ -302,7 +312,7 @@ def test_discrete_optimum_equals_exhaustive_ipopt(drones, cells):
 def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones, cells):
     subset = drones[drones["drone_id"].isin([3, 13, 24, 28, 35])]
     c = cells[cells["cell_id"].isin([20, 25])]
-    sc = search.Scenario(objective="tjt", max_hops=14, distance=40e3)
+    sc = paper_scenario(objective="tjt", max_hops=14, distance=40e3)
     res = search.evaluate(subset, c, sc)
     top, examined = search.rank_simulated(res.best, subset, c, sc, airborne=1, top=4)
     rows = res.best.copy()

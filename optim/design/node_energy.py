@@ -78,7 +78,7 @@ def node_table(drones, scenario, rotorcraft=None):
     import pandas as pd
 
     needs_mass = (scenario.payload > 0 or scenario.resize is not None or scenario.height > 0
-                  or scenario.panel_areal_density > 0)
+                  or (scenario.panel_model == "catalog" and scenario.panel_areal_density != 0))
     skipped, keep = [], []
     for i, row in enumerate(drones.itertuples(index=False)):
         if not np.isfinite(row.speed):

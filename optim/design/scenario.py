@@ -24,6 +24,10 @@ MAX_DESIGNS = 50_000_000
 ENERGY_TOLERANCE = 1e-9
 #: Sun models of :attr:`Scenario.sun`.
 SUNS = ("constant", "clear-sky")
+#: Panel models of :attr:`Scenario.panel_model`: ``catalog`` (the panel has the catalog's mass and
+#: price per area; the design search's default) or ``paper`` (no panel mass, a flat charging-system
+#: cost: how [1] computes Tables 3-9).
+PANEL_MODELS = ("catalog", "paper")
 
 #: Columns of the design table returned by :func:`evaluate` (units in the names).
 DESIGN_COLUMNS = {
@@ -32,6 +36,9 @@ DESIGN_COLUMNS = {
     "model_kind": "[-] datasheet | rotor",
     "cell_id": "[-] solar cell id",
     "panel_area_cm2": "[cm2] panel area",
+    "panel_mass_kg": "[kg] panel mass rho_A A (0 under the paper panel model)",
+    "panel_binding": "[-] what fixes the panel area: fixed (a given area), or with a continuous range "
+                     "area-min, area-max, lift, mtow, hop, max-tjt, budget (see optim.design.search_panel)",
     "hops": "[-] number of drones n",
     "hop_length_km": "[km] D / n",
     "hop_limit": "[-] flight | radio: which bound sets the smallest hop count of this drone, cell and panel",
@@ -93,11 +100,23 @@ class Scenario:
         Charging system per node [USD].
     battery_cost_per_Wh : float
         Battery cost [USD/Wh] (0: the battery comes with the drone).
-    panel_areal_density : float
-        Panel mass per area where the cell catalog gives none [kg/m^2] (0: no source gives one
-        for the bundled cells, so the panel mass is not counted, as in the papers).
-    panel_price_per_area : float
-        Panel price per area where the cell catalog gives none [USD/m^2] (0, as above).
+    panel_model : str
+        ``catalog`` (default): the panel weighs rho_A A and its cells cost p_A A, rho_A and p_A
+        from the cell catalog (``panel_areal_density`` / ``panel_price_per_area`` of
+        :func:`optim.catalog.load_cells`, derived values included) or the overrides below; the
+        charging system costs ``charging_system_cost`` for the paper's 100 cm^2 panel of cell 25
+        and splits into a fixed part and the per-area part (:mod:`optim.model.panel`).
+        ``paper``: no panel mass and a flat ``charging_system_cost`` per node, as [1] computes
+        Tables 3-9 [-].
+    panel_areal_density : float or None
+        Panel mass per area for every cell, overriding the catalog [kg/m^2].
+    panel_price_per_area : float or None
+        Cell price per area for every cell, overriding the catalog [USD/m^2].
+    panel_area_range : tuple of float or None
+        (lo, hi): the panel area is a continuous decision in [lo, hi], solved exactly together
+        with the battery mass (:mod:`optim.design.search_panel`); replaces ``panel_areas`` [m^2].
+    max_panel_area : float or None
+        Largest panel a drone may carry, a user's lift limit on the panel [m^2].
     energy_density : float
         Battery specific energy used to estimate an unknown stock battery mass and for rotor
         entries [J/kg] (150 Wh/kg, [2]).
@@ -144,8 +163,11 @@ class Scenario:
     reserve: float = 0.0
     charging_system_cost: float = chain.PAPER_CHARGING_SYSTEM_COST
     battery_cost_per_Wh: float = 0.0
-    panel_areal_density: float = 0.0
-    panel_price_per_area: float = 0.0
+    panel_model: str = "catalog"
+    panel_areal_density: float | None = None
+    panel_price_per_area: float | None = None
+    panel_area_range: tuple | None = None
+    max_panel_area: float | None = None
     energy_density: float = 150.0 * 3600.0
     dc_efficiency: float = 0.9
     rotor_speed: float = 25.0
@@ -190,12 +212,24 @@ class Scenario:
         pos("climb_speed", self.climb_speed)
         if not 0 <= self.reserve < 1:
             raise InputError(f"reserve {self.reserve}: allowed: 0 <= reserve < 1")
-        for name in ("charging_system_cost", "battery_cost_per_Wh", "panel_areal_density", "panel_price_per_area"):
+        for name in ("charging_system_cost", "battery_cost_per_Wh"):
             pos(name, getattr(self, name), zero=True)
+        for name in ("panel_areal_density", "panel_price_per_area"):
+            if getattr(self, name) is not None:
+                pos(name, getattr(self, name), zero=True)
+        if self.panel_model not in PANEL_MODELS:
+            raise InputError(f"panel_model '{self.panel_model}': allowed: {'|'.join(PANEL_MODELS)}")
         name = "panel_tiles" if self.panel_tiles is not None else "panel_areas"
         areas = getattr(self, name)
         if len(areas) == 0 or any(not np.isfinite(a) or a <= 0 for a in areas):
             raise InputError(f"{name}: allowed: one or more values > 0")
+        if self.max_panel_area is not None:
+            pos("max_panel_area", self.max_panel_area)
+        if self.panel_area_range is not None:
+            lo, hi = (tuple(self.panel_area_range) + (np.nan, np.nan))[:2]
+            if len(self.panel_area_range) != 2 or not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo <= hi):
+                raise InputError(f"panel_area_range {tuple(self.panel_area_range)}: allowed: (lo, hi) with "
+                                 "0 < lo <= hi [m2]")
         if self.hops_rule not in chain.HOP_RULES:
             raise InputError(f"hops_rule '{self.hops_rule}': allowed: {'|'.join(chain.HOP_RULES)}")
         if self.payload_model not in chain.PAYLOAD_MODELS:

@@ -58,10 +58,69 @@ __all__ = ["DESIGN_COLUMNS", "ENERGY_TOLERANCE", "MAX_DESIGNS", "OBJECTIVES", "S
 # ------------------------------------------------------------------------------------------
 # the search
 # ------------------------------------------------------------------------------------------
-def _designs(nodes, cells, scenario):
-    """Expand nodes x cells x panel areas (the hop count is added later)."""
+def _panel_rates(cells, scenario):
+    """Per-cell areal density [kg/m^2], price per area [USD/m^2] and the charging system's fixed part [USD].
+
+    ``panel_model="paper"``: no mass, no per-area price, the flat ``charging_system_cost`` of [1].
+    ``catalog``: the override, else the catalog's value (derived ones included), else the derivation
+    rules of :mod:`optim.model.panel` (3 mm default thickness; 4 USD per rated W); the fixed part is
+    ``charging_system_cost`` less the cells of the paper's 100 cm^2 panel of cell 25.
+    """
+    from optim.model import panel
+
+    n_cells = len(cells)
+    if scenario.panel_model == "paper":
+        return np.zeros(n_cells), np.zeros(n_cells), scenario.charging_system_cost
+    ppa = cells["power_per_area"].to_numpy(float)
+
+    def column(name, fallback):
+        values = cells[name].to_numpy(float) if name in cells else np.full(n_cells, np.nan)
+        return np.where(np.isfinite(values), values, fallback)
+
+    density = column("panel_areal_density", panel.areal_density_from_thickness(np.full(n_cells, np.nan)))
+    price = column("panel_price_per_area", panel.price_per_area_from_power(ppa))
+    if scenario.panel_areal_density is not None:
+        density = np.full(n_cells, float(scenario.panel_areal_density))
+    if scenario.panel_price_per_area is not None:
+        price = np.full(n_cells, float(scenario.panel_price_per_area))
+        price_25 = float(scenario.panel_price_per_area)
+    else:
+        ids = cells["cell_id"].to_numpy(np.int64)
+        hit = np.flatnonzero((ids == 25) & np.isfinite(price))
+        price_25 = float(price[hit[0]]) if hit.size else panel.paper_cell_price_per_area()
+    try:
+        fixed = panel.charging_system_fixed_cost(price_25, scenario.charging_system_cost)
+    except InputError as err:
+        raise InputError(f"charging_system_cost {scenario.charging_system_cost:g}: below the cells of the paper's "
+                         f"100 cm2 panel of cell 25 ({price_25 * panel.PAPER_PANEL_AREA:.2f} USD at "
+                         f"{price_25:g} USD/m2); allowed: at least that, or panel_model paper",
+                         parameter="charging_system_cost") from err
+    return density, price, fixed
+
+
+def set_area(p, area, scenario):
+    """Set the panel area of design rows and everything that follows from it (in place; returns p).
+
+    Panel mass rho_A A joins the payload as extra mass (it shortens the hop through the node
+    model, Eq. 8 of [1] for alpha = 1); the cells' price p_A A joins the drone's price; the
+    charging power is the cell's power per area times A (Eq. 4 of [1] at ``irradiance_ratio``).
+    """
+    area = np.asarray(area, dtype=float)
+    p["panel_area"] = area
+    p["charging_power"] = chain.panel_power(p["power_density"], area, scenario.irradiance_ratio)
+    p["panel_mass"] = p["areal_density"] * area
+    p["extra_mass"] = scenario.payload + p["panel_mass"]
+    p["unit_price"] = p["price"] + p["panel_price"] * area  # drone and cells, without the fixed charging part
+    p["node_cost"] = p["unit_price"] + p["charging_fixed"]
+    return p
+
+
+def _designs(nodes, cells, scenario, areas=None):
+    """Expand nodes x cells x panel areas (the hop count is added later); ``areas`` overrides the scenario's."""
     n_nodes, n_cells = len(nodes["drone_id"]), len(cells)
-    if scenario.panel_tiles is not None:
+    if areas is not None:
+        area = np.broadcast_to(np.asarray(areas, dtype=float)[None, :], (n_cells, len(areas)))
+    elif scenario.panel_tiles is not None:
         tiles = np.asarray(scenario.panel_tiles, dtype=float)
         area = cells["cell_area"].to_numpy(float)[:, None] * tiles[None, :]  # (cells, k)
     else:
@@ -71,18 +130,13 @@ def _designs(nodes, cells, scenario):
     ni, ci, ai = np.meshgrid(np.arange(n_nodes), np.arange(n_cells), np.arange(k), indexing="ij")
     ni, ci, ai = ni.ravel(), ci.ravel(), ai.ravel()
     p = {key: (np.asarray(v)[ni] if key != "rotor" else [v[i] for i in ni]) for key, v in nodes.items()}
-    cell_density = cells["areal_density"].to_numpy(float)
-    cell_price = cells["price_per_area"].to_numpy(float)
+    density, price, fixed = _panel_rates(cells, scenario)
     p["cell_id"] = cells["cell_id"].to_numpy(np.int64)[ci]
-    p["panel_area"] = area[ci, ai]
-    p["charging_power"] = chain.panel_power(cells["power_per_area"].to_numpy(float)[ci], p["panel_area"],
-                                            scenario.irradiance_ratio)
-    density = np.where(np.isfinite(cell_density), cell_density, scenario.panel_areal_density)[ci]
-    price = np.where(np.isfinite(cell_price), cell_price, scenario.panel_price_per_area)[ci]
-    p["extra_mass"] = scenario.payload + density * p["panel_area"]
-    p["unit_price"] = p["price"] + price * p["panel_area"]  # drone and panel, without the charging system
-    p["node_cost"] = p["unit_price"] + scenario.charging_system_cost
-    return p
+    p["power_density"] = cells["power_per_area"].to_numpy(float)[ci]
+    p["areal_density"] = density[ci]
+    p["panel_price"] = price[ci]
+    p["charging_fixed"] = np.full(len(ci), float(fixed))
+    return set_area(p, area[ci, ai], scenario)
 
 
 def _hop_range(p, scenario, energy_model):
@@ -328,7 +382,7 @@ def _solve(p, scenario, n):
         tjt = sun(mb)
         t_c = np.full(len(n), np.nan)  # no single charge time under a real sun
     cost = chain.chain_cost(n, p["unit_price"] + scenario.battery_cost_per_Wh * e_b / 3600.0,
-                            scenario.charging_system_cost)  # Eq. 11 of [1]
+                            p["charging_fixed"])  # Eq. 11 of [1], the cells' price in the unit price
 
     unknown_price = ~np.isfinite(p["price"]) & (scenario.budget is not None)
 
@@ -339,8 +393,13 @@ def _solve(p, scenario, n):
             return ~(lower <= bounds[name] + 1e-12 * np.maximum(1.0, np.abs(bounds[name])))
 
     masks = {
-        "over_lift": feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], np.nan,
-                                               scenario.payload)["over_lift"],
+        # the load is payload plus panel; a relative 1e-12 keeps a panel sized exactly at the lift
+        # limit (search_panel) on the feasible side
+        **{k: v for k, v in feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], p["mtow"],
+                                                      p["extra_mass"] / (1 + 1e-12)).items()
+           if k in ("over_lift", "lift_unverified")},
+        "lift_unverified": feasibility.lift_unverified(p["extra_mass"] / (1 + 1e-12), p["max_payload"], p["mtow"])
+        & (p["kind"] == 0),  # rotor entries: Zeng's model gives the power at the loaded mass
         "over_mtow": violated("mtow"),
         "price_unknown": unknown_price,
         "over_budget": violated("budget") & ~unknown_price,
@@ -349,13 +408,14 @@ def _solve(p, scenario, n):
         "below_min_energy": ~energy_ok & (target > 0),
         "hop_unflyable": ~energy_ok & (target <= 0),
     }
-    _, reason = feasibility.classify(masks, (len(n),))
+    status, reason = feasibility.classify(masks, (len(n),))
     feasible = reason == ""
     mass = np.where(p["kind"] == 1, p["reference_mass"] + p["extra_mass"] + mb,
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
-            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass}
+            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass,
+            "status": status}
 
 
 def _frame(p, sol, n, scenario):
@@ -368,6 +428,8 @@ def _frame(p, sol, n, scenario):
         "model_kind": np.where(p["kind"] == 1, "rotor", "datasheet"),
         "cell_id": p["cell_id"],
         "panel_area_cm2": p["panel_area"] * 1e4,
+        "panel_mass_kg": p["panel_mass"],
+        "panel_binding": np.asarray(sol.get("panel_binding", np.full(len(n), "fixed", dtype=object)), dtype=object),
         "hops": n.astype(np.int64),
         "hop_length_km": scenario.distance / n / 1e3,
         "hop_limit": np.asarray(p["hop_limit"], dtype=object),
@@ -382,7 +444,7 @@ def _frame(p, sol, n, scenario):
         "e_a2g_J": sol["e_a2g"],
         "feasible": sol["feasible"],
         "binding": sol["binding"],
-        "status": np.where(sol["feasible"], "ok", "infeasible"),
+        "status": sol["status"],
         "reason": sol["reason"],
     })
 

@@ -11,6 +11,13 @@ Semantics (the same everywhere):
 - ``infeasible``: the design is computed and listed, but violates a physical limit of the drone or
   a limit the user set (``max_tjt``, ``budget``, ``max_hops``, ``min_e_a2g``). Limits are
   constraints: a design over ``max_tjt`` is kept and marked infeasible, never silently dropped.
+- ``lift unverified``: the lowest-precedence rule. The drone's catalog row has no lift limit
+  (neither ``max_payload_kg`` nor ``max_takeoff_mass_kg``) and the load it must carry (payload, and
+  in the design search the panel) is above :data:`ASSUMED_LIFT`, the 0.2 kg lifting capacity [1]
+  requires of every drone of its survey (Section 2, criteria of Table 1). Eq. (8) of [1] would still give a range for
+  any load (150 kg on a 0.25 kg drone), so such a design is computed and listed but never counted
+  feasible; a catalog's ``max_payload_kg`` or ``max_takeoff_mass_kg`` turns the question into a
+  hard limit (``over_lift``, ``over_mtow``).
 
 Reasons name catalog columns (``speed_kmh``, ``mass_kg``, ``max_payload_kg``,
 ``max_takeoff_mass_kg``, ``price_usd``) and parameters (``max_tjt``, ``budget``, ``max_hops``,
@@ -57,11 +64,17 @@ RULES = (
     Rule("over_max_hops", "infeasible", "hops above max_hops"),
     Rule("below_min_energy", "infeasible", "E_A2G below min_e_a2g"),
     Rule("hop_unflyable", "infeasible", "hop too long: the battery cannot fly it"),
+    Rule("lift_unverified", "lift unverified",
+         "lift unverified: load (payload, and the panel where its mass counts) above 0.2 kg, the lifting capacity [1] "
+         "asks of every surveyed drone, and the catalog gives neither max_payload_kg nor max_takeoff_mass_kg"),
 )
 #: Reason string of each rule, by name.
 REASONS = {r.name: r.reason for r in RULES}
 #: Status codes used by array kernels: index into this tuple [-].
-STATUS_NAMES = ("ok", "infeasible", "skipped")
+STATUS_NAMES = ("ok", "infeasible", "skipped", "lift unverified")
+#: Load a drone without a published lift limit is taken to carry: the lifting capacity of at least
+#: 0.2 kg that the selection method of [1] (Section 5, step 1) asks of every candidate [kg].
+ASSUMED_LIFT = 0.2
 
 
 def catalog_masks(speed, mass, max_payload, max_takeoff_mass, payload):
@@ -78,13 +91,13 @@ def catalog_masks(speed, mass, max_payload, max_takeoff_mass, payload):
     max_takeoff_mass : array_like
         MTOW, NaN where unknown [kg].
     payload : array_like
-        Payload per drone [kg].
+        Load carried beyond the datasheet mass: the payload, plus the panel where it is counted [kg].
 
     Returns
     -------
     dict
-        ``no_speed``, ``no_mass``, ``over_lift``, ``over_mtow`` boolean arrays, broadcast
-        together [-].
+        ``no_speed``, ``no_mass``, ``over_lift``, ``over_mtow``, ``lift_unverified`` boolean
+        arrays, broadcast together [-].
     """
     v, m, lift, mtow, m_p = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in
                                                   (speed, mass, max_payload, max_takeoff_mass, payload)))
@@ -94,7 +107,31 @@ def catalog_masks(speed, mass, max_payload, max_takeoff_mass, payload):
         "no_mass": loaded & ~np.isfinite(m),
         "over_lift": loaded & np.isfinite(lift) & (m_p > lift),
         "over_mtow": np.isfinite(mtow) & np.isfinite(m) & (m + m_p > mtow),
+        "lift_unverified": lift_unverified(m_p, lift, mtow),
     }
+
+
+def lift_unverified(load, max_payload, max_takeoff_mass):
+    """Mask of the ``lift unverified`` rule: no lift limit known and a load above :data:`ASSUMED_LIFT`.
+
+    Parameters
+    ----------
+    load : array_like
+        Load beyond the datasheet mass (payload and counted panel) [kg].
+    max_payload : array_like
+        Lift limit, NaN where unknown [kg].
+    max_takeoff_mass : array_like
+        MTOW, NaN where unknown [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        True where neither limit is known and ``load > 0.2 kg`` (relative tolerance 1e-9, so the
+        paper's own 0.2 kg payload stays verified) [-].
+    """
+    load = np.asarray(load, dtype=float)
+    known = np.isfinite(np.asarray(max_payload, dtype=float)) | np.isfinite(np.asarray(max_takeoff_mass, dtype=float))
+    return ~known & (load > ASSUMED_LIFT * (1.0 + 1e-9))
 
 
 def limit_masks(tjt=None, cost=None, hops=None, *, max_tjt=None, budget=None, max_hops=None):
@@ -175,14 +212,14 @@ def status_code(masks, shape=None):
     Returns
     -------
     numpy.ndarray
-        int8 codes: 0 ok, 1 infeasible, 2 skipped [-].
+        int8 codes: 0 ok, 1 infeasible, 2 skipped, 3 lift unverified; the first rule that applies
+        decides, as in :func:`classify` [-].
     """
     if shape is None:
         shape = np.broadcast_shapes(*(np.shape(m) for m in masks.values())) if masks else ()
     code = np.zeros(shape, dtype=np.int8)
-    for rule in RULES:
+    for rule in reversed(RULES):
         mask = masks.get(rule.name)
         if mask is not None:
-            value = STATUS_NAMES.index(rule.status)
-            code = np.maximum(code, np.where(np.broadcast_to(mask, shape), value, 0).astype(np.int8))
-    return code
+            code = np.where(np.broadcast_to(mask, shape), np.int8(STATUS_NAMES.index(rule.status)), code)
+    return code.astype(np.int8)

@@ -64,6 +64,9 @@ PRICE_PER_WATT = 4.0
 PAPER_CHARGING_SYSTEM_COST = 100.0
 #: Panel area of [1] (Section 3) [m^2].
 PAPER_PANEL_AREA = 0.01
+#: Cell 25 of [1] Table 2, the cell of its Tables 3-9: rated power [W] and area (39 x 39 mm) [m^2]
+#: (seed note 1, ``catalogs/cells.csv``).
+PAPER_CELL_RATED_POWER, PAPER_CELL_AREA = 0.25, 0.039 * 0.039
 #: Power temperature coefficient of crystalline silicon, PVWatts' "standard" module ([4],
 #: -0.47 %/C) [1/K].
 TEMPERATURE_COEFFICIENT = -0.0047
@@ -118,6 +121,22 @@ def price_per_area_from_power(power_per_area, price_per_watt=PRICE_PER_WATT):
         Price per area [USD/m^2].
     """
     return np.asarray(power_per_area, dtype=float) * _nonnegative(price_per_watt, "price_per_watt", "USD/W")
+
+
+def paper_cell_price_per_area(price_per_watt=PRICE_PER_WATT):
+    """Derived price per area of cell 25 ([1] Table 2: 0.25 W on 39 x 39 mm) [USD/m^2].
+
+    Parameters
+    ----------
+    price_per_watt : float
+        Price per rated watt [USD/W].
+
+    Returns
+    -------
+    float
+        About 657.5 USD/m^2 at 4 USD/W, i.e. 6.57 USD for the paper's 100 cm^2 panel [USD/m^2].
+    """
+    return float(price_per_area_from_power(PAPER_CELL_RATED_POWER / PAPER_CELL_AREA, price_per_watt))
 
 
 def panel_mass(area, areal_density):
