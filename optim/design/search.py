@@ -44,6 +44,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from optim.design import search_panel
 from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
@@ -220,16 +221,27 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     if len(nodes["drone_id"]) == 0:
         return SearchResult(pd.DataFrame(columns=list(DESIGN_COLUMNS)), pd.DataFrame(columns=list(DESIGN_COLUMNS)),
                             skipped, scenario, ["no drone has the data this question needs"])
-    p = _designs(nodes, cells, scenario)
+    search_panel.check_supported(scenario, rotorcraft)
+    if scenario.panel_area_range is None:
+        p = _designs(nodes, cells, scenario)
+        bounds_p = p
+    else:
+        # one row per drone x cell at the smallest panel (lightest: the longest hop, the cheapest
+        # node); the hop-count bounds take the largest panel's power (the fastest recharge)
+        area_lo, area_hi = _area_range(scenario)
+        p = _designs(nodes, cells, scenario, areas=(area_lo,))
+        bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
+                                                             scenario.irradiance_ratio))
     p["hop_length"] = np.full(len(p["drone_id"]), scenario.distance)
     em = Energy(p, scenario)
-    n_min, n_max = _hop_range(p, scenario, em)
+    n_min, n_max = _hop_range(bounds_p, scenario, em)
+    p["hop_limit"] = bounds_p["hop_limit"]
 
     if np.isinf(n_max).any():
         # beyond the best design found at the smallest n, no larger n can be better: TJT and cost
         # grow at least linearly in n, and E_A2G <= E_b <= (max_tjt - D/V) P_panel / (n - 1)
         first = np.where(np.isfinite(n_min), n_min, 1.0)
-        probe = _solve(p, scenario, first)
+        _, probe = _solve_rows(p, scenario, first)
         e_lo = em.battery_energy(p["battery_lo"])
         key = {"tjt": probe["tjt"], "cost": probe["cost"], "energy": -probe["e_a2g"]}[scenario.objective]
         good = probe["feasible"] & np.isfinite(key)
@@ -239,11 +251,11 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
                 if scenario.max_tjt is None or not incumbent < 0:
                     raise InputError("unbounded in the number of drones with this battery range; give "
                                      "{max_hops}", parameter="objective", value="energy", refs=("max_hops",))
-                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"]) * p["charging_power"]
-                                       / -incumbent * (1 + 1e-12))
+                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"])
+                                       * bounds_p["charging_power"] / -incumbent * (1 + 1e-12))
             elif scenario.objective == "tjt":
-                bound = 1.0 + np.floor((incumbent - scenario.distance / p["travel_speed"]) * p["charging_power"] / e_lo
-                                       * (1 + 1e-12))
+                bound = 1.0 + np.floor((incumbent - scenario.distance / p["travel_speed"]) * bounds_p["charging_power"]
+                                       / e_lo * (1 + 1e-12))
             else:
                 bound = np.floor(incumbent / (p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0)
                                  * (1 + 1e-12))
@@ -267,10 +279,35 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n = n_min[row] + (np.arange(total) - offsets[row])
     q = {key: (np.asarray(v)[row] if key != "rotor" else [v[i] for i in row]) for key, v in p.items()}
-    sol = _solve(q, scenario, n)
+    q, sol = _solve_rows(q, scenario, n)
     designs = _frame(q, sol, n, scenario)
     best = rank(designs, scenario.objective)
     return SearchResult(designs, best, skipped, scenario, notes)
+
+
+def _area_range(scenario):
+    """(lo, hi) of the continuous panel area, hi capped by ``max_panel_area`` [m^2]."""
+    lo, hi = (float(v) for v in scenario.panel_area_range)
+    if scenario.max_panel_area is not None:
+        hi = min(hi, float(scenario.max_panel_area))
+    return lo, hi
+
+
+def _solve_rows(p, scenario, n):
+    """The designs of rows ``p`` at hop counts ``n``: (rows at their panel area, solution).
+
+    With a given panel area this is :func:`_solve`; with ``panel_area_range`` the exact joint
+    optimum of area and battery comes first (:func:`optim.design.search_panel.panel_optimum`),
+    then :func:`_solve` at that area computes every column and the reasons.
+    """
+    if scenario.panel_area_range is None:
+        return p, _solve(p, scenario, n)
+    lo, hi = _area_range(scenario)
+    area, _, panel_binding = search_panel.panel_optimum(p, n, scenario, lo, hi)
+    q = set_area(dict(p), area, scenario)
+    sol = _solve(q, scenario, n)
+    sol["panel_binding"] = np.where(sol["feasible"], panel_binding, "")
+    return q, sol
 
 
 def _solve(p, scenario, n):
@@ -401,6 +438,8 @@ def _solve(p, scenario, n):
         "lift_unverified": feasibility.lift_unverified(p["extra_mass"] / (1 + 1e-12), p["max_payload"], p["mtow"])
         & (p["kind"] == 0),  # rotor entries: Zeng's model gives the power at the loaded mass
         "over_mtow": violated("mtow"),
+        "over_panel_area": (np.zeros(len(n), dtype=bool) if scenario.max_panel_area is None
+                            else p["panel_area"] > scenario.max_panel_area * (1 + 1e-12)),
         "price_unknown": unknown_price,
         "over_budget": violated("budget") & ~unknown_price,
         "over_max_tjt": violated("max-tjt") | real_sun_late,
