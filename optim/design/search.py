@@ -65,7 +65,9 @@ def _panel_rates(cells, scenario):
     ``panel_model="paper"``: no mass, no per-area price, the flat ``charging_system_cost`` of [1].
     ``catalog``: the override, else the catalog's value (derived ones included), else the derivation
     rules of :mod:`optim.model.panel` (3 mm default thickness; 4 USD per rated W); the fixed part is
-    ``charging_system_cost`` less the cells of the paper's 100 cm^2 panel of cell 25.
+    ``charging_system_cost`` less the cells of the paper's 100 cm^2 panel of cell 25 at its derived
+    price (:func:`optim.model.panel.paper_cell_price_per_area`, or the price override), whatever
+    cells the catalog holds.
     """
     from optim.model import panel
 
@@ -82,20 +84,18 @@ def _panel_rates(cells, scenario):
     price = column("panel_price_per_area", panel.price_per_area_from_power(ppa))
     if scenario.panel_areal_density is not None:
         density = np.full(n_cells, float(scenario.panel_areal_density))
+    # the split of [1]'s charging system uses the derived price of cell 25 (or the override)
+    price_25 = panel.paper_cell_price_per_area()
     if scenario.panel_price_per_area is not None:
         price = np.full(n_cells, float(scenario.panel_price_per_area))
         price_25 = float(scenario.panel_price_per_area)
-    else:
-        ids = cells["cell_id"].to_numpy(np.int64)
-        hit = np.flatnonzero((ids == 25) & np.isfinite(price))
-        price_25 = float(price[hit[0]]) if hit.size else panel.paper_cell_price_per_area()
     try:
         fixed = panel.charging_system_fixed_cost(price_25, scenario.charging_system_cost)
     except InputError as err:
-        raise InputError(f"charging_system_cost {scenario.charging_system_cost:g}: below the cells of the paper's "
-                         f"100 cm2 panel of cell 25 ({price_25 * panel.PAPER_PANEL_AREA:.2f} USD at "
-                         f"{price_25:g} USD/m2); allowed: at least that, or panel_model paper",
-                         parameter="charging_system_cost") from err
+        raise InputError(f"below the cells of the paper's 100 cm2 panel of cell 25 "
+                         f"({price_25 * panel.PAPER_PANEL_AREA:.2f} USD at {price_25:g} USD/m2); allowed: at least "
+                         "that, or {panel_model} paper", parameter="charging_system_cost",
+                         value=f"{scenario.charging_system_cost:g}", refs=("panel_model",)) from err
     return density, price, fixed
 
 

@@ -72,8 +72,8 @@ def check_supported(scenario, rotorcraft=None):
     if scenario.panel_tiles is not None:
         why.append("no panel_tiles")
     if why:
-        raise InputError(f"panel_area_range: the exact panel solve needs {', '.join(why)}; allowed: those, or "
-                         "discrete panel_areas", parameter="panel_area_range")
+        raise InputError(f"the exact panel solve needs {', '.join(why)}; allowed: those, or discrete "
+                         "{panel_areas}", parameter="panel_area_range", refs=("panel_areas",))
 
 
 def _half_planes(p, n, scenario, area_lo, area_hi):
