@@ -58,7 +58,11 @@ def paper_designs(payload_kg, model=None, drones=None, cells=None):
         return pd.DataFrame(columns=["table", "drone", "hops", "cost_usd_printed", "cost_usd", "tjt_h"])
     drones = catalog.drones() if drones is None else drones
     cells = catalog.cells() if cells is None else cells
-    model = {k: v for k, v in (model or {}).items() if k not in ("max_hops", "max_tjt", "budget", "objective")}
+    # the paper's designs under the paper's panel (100 cm^2, no panel mass, flat charging system)
+    model = {k: v for k, v in (model or {}).items()
+             if k not in ("max_hops", "max_tjt", "budget", "objective", "panel_area_range", "max_panel_area",
+                          "panel_areal_density", "panel_price_per_area")}
+    model["panel_model"] = "paper"
     out = []
     for table, payload, name, hops, printed in rows:
         d = drones[drones["model"] == name]

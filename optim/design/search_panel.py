@@ -124,7 +124,7 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     return a, b, c, terms
 
 
-def panel_optimum(p, n, scenario, area_lo, area_hi):
+def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
     """Exact optimal panel area of every design row (with the battery mass solved jointly).
 
     Parameters
@@ -137,6 +137,8 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
         The question (objective and limits) [-].
     area_lo, area_hi : array_like
         Area range of each row [m^2].
+    block : int
+        Rows solved at once (the vertex arrays are rows x 36 x 9) [-].
 
     Returns
     -------
@@ -149,8 +151,21 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
     rows = len(n)
     area_lo = np.broadcast_to(np.asarray(area_lo, dtype=float), (rows,))
     area_hi = np.broadcast_to(np.asarray(area_hi, dtype=float), (rows,))
+    if rows > block:
+        parts = []
+        for start in range(0, rows, block):
+            sl = slice(start, start + block)
+            q = {k: (v[sl] if isinstance(v, np.ndarray) and v.shape[:1] == (rows,) else v) for k, v in p.items()}
+            parts.append(panel_optimum(q, n[sl], scenario, area_lo[sl], area_hi[sl], block))
+        return tuple(np.concatenate([part[i] for part in parts]) for i in range(3))
     a, b, c, t = _half_planes(p, n, scenario, area_lo, area_hi)
-    pairs = [(i, j) for i in range(len(LIMITS)) for j in range(i + 1, len(LIMITS))]
+    # limits that bind no row of this block (no such limit, as max-tjt without a time limit) drop out
+    active = [j for j in range(len(LIMITS)) if np.isfinite(c[:, j]).any()]
+    a, b, c = a[:, active], b[:, active], c[:, active]
+    names = np.array([LIMITS[j] for j in active], dtype=object)
+    pairs = [(i, j) for i in range(len(active)) for j in range(i + 1, len(active))
+             if not (names[i].startswith("battery") and names[j].startswith("battery"))
+             and not ({names[i], names[j]} <= {"area-min", "area-max", "lift"})]  # parallel lines
     ii = np.array([i for i, _ in pairs])
     jj = np.array([j for _, j in pairs])
     ai, bi, ci, aj, bj, cj = a[:, ii], b[:, ii], c[:, ii], a[:, jj], b[:, jj], c[:, jj]
@@ -180,7 +195,6 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
     r = np.arange(rows)
     area = np.where(found, y[r, pick], area_lo)
     battery = np.where(found, x[r, pick], np.nan)
-    names = np.array(LIMITS, dtype=object)
     first, second = names[ii[pick]], names[jj[pick]]
     # which limit fixes the area: a line of the area alone (area-min, area-max, lift); else the
     # active line that is not the battery's own bound; else the two limits that meet there

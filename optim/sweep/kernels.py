@@ -54,7 +54,7 @@ def _schema():
              "payload_kg": pa.float64(), "max_tjt_h": pa.float64(), "budget_usd": pa.float64(),
              "min_energy_kJ": pa.float64(), "scenario_panel_area_cm2": pa.float64()}
     ints = {"drone_id", "cell_id", "hops"}
-    strings = {"drone", "model_kind", "binding", "status", "reason"}
+    strings = {"drone", "model_kind", "binding", "status", "reason", "hop_limit", "panel_binding"}
     for name in DESIGN_COLUMNS:
         types[name] = (pa.int64() if name in ints else pa.string() if name in strings
                        else pa.bool_() if name == "feasible" else pa.float64())

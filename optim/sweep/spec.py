@@ -42,7 +42,8 @@ AXES = {
 }
 MODEL_KEYS = ("objective", "resize", "exponent", "profile", "height_m", "max_hops", "battery_cost_per_Wh",
               "charging_cost_usd", "hops", "reserve", "irradiance_ratio", "sun", "site", "start",
-              "charge_efficiency", "radio_range_km")
+              "charge_efficiency", "radio_range_km", "panel_model", "panel_area_range_cm2", "max_panel_area_cm2",
+              "areal_density_kg_m2", "panel_price_usd_per_m2")
 CATALOG_KEYS = ("drones", "cells", "drone_ids", "cell_ids")
 RUN_KEYS = ("chunk_size", "kernel")
 TABLES = {"grid": tuple(AXES), "model": MODEL_KEYS, "catalogs": CATALOG_KEYS, "run": RUN_KEYS}
@@ -57,6 +58,9 @@ FIELD_KEYS = {
     "hops_rule": "[model] hops", "reserve": "[model] reserve", "irradiance_ratio": "[model] irradiance_ratio",
     "sun": "[model] sun", "site": "[model] site", "start": "[model] start",
     "charge_efficiency": "[model] charge_efficiency", "radio_range": "[model] radio_range_km",
+    "panel_model": "[model] panel_model", "panel_area_range": "[model] panel_area_range_cm2",
+    "max_panel_area": "[model] max_panel_area_cm2", "panel_areal_density": "[model] areal_density_kg_m2",
+    "panel_price_per_area": "[model] panel_price_usd_per_m2",
 }
 # the names Scenario.check has used for its fields in messages -> the field
 _MESSAGE_NAMES = {
@@ -361,6 +365,23 @@ def load_spec(path):
         model["charging_system_cost"] = ck.number("model", "charging_cost_usd", m["charging_cost_usd"], zero=True)
     if "hops" in m:
         model["hops_rule"] = ck.choice("model", "hops", m["hops"], chain.HOP_RULES)
+    if "panel_model" in m:
+        model["panel_model"] = ck.choice("model", "panel_model", m["panel_model"], ("catalog", "paper"))
+    if "panel_area_range_cm2" in m:
+        r = m["panel_area_range_cm2"]
+        if not isinstance(r, list) or len(r) != 2:
+            ck.fail("model", "panel_area_range_cm2", f"got {r!r}; allowed: [LO, HI] in cm2")
+        lo, hi = (ck.number("model", "panel_area_range_cm2", v) for v in r)
+        if lo > hi:
+            ck.fail("model", "panel_area_range_cm2", f"LO {lo:g} > HI {hi:g}; allowed: [LO, HI] with 0 < LO <= HI")
+        model["panel_area_range"] = (lo * 1e-4, hi * 1e-4)
+    if "max_panel_area_cm2" in m:
+        model["max_panel_area"] = ck.number("model", "max_panel_area_cm2", m["max_panel_area_cm2"]) * 1e-4
+    if "areal_density_kg_m2" in m:
+        model["panel_areal_density"] = ck.number("model", "areal_density_kg_m2", m["areal_density_kg_m2"], zero=True)
+    if "panel_price_usd_per_m2" in m:
+        model["panel_price_per_area"] = ck.number("model", "panel_price_usd_per_m2", m["panel_price_usd_per_m2"],
+                                                  zero=True)
     if "reserve" in m:
         res = ck.number("model", "reserve", m["reserve"], zero=True)
         if res >= 1:
