@@ -1,15 +1,21 @@
 """Cost versus total journey time: Pareto fronts over chain length and payload.
 
 Runs the sweep of ``studies/specs/cost_vs_tjt.toml`` (every bundled drone and cell, stock
-batteries, the paper's 100 cm^2 panel, D = 10-300 km, payload 0-0.5 kg) and writes, under its
-output folder only (default ``studies/output/cost_vs_tjt/``):
+batteries, the panel area a continuous decision in [5, 2500] cm^2 with its catalog mass and price,
+D = 25-200 km, payload 0 and 0.2 kg) and traces each (D, payload) front by the epsilon-constraint
+method: for every TJT limit of the spec the cheapest chain that meets it (objective ``cost``,
+solved exactly in panel area and battery per drone, cell and n by
+:mod:`optim.design.search_panel`). It writes, under its output folder only (default
+``studies/output/cost_vs_tjt/``):
 
 - ``sweep/``: the sweep itself (designs.parquet, pareto.csv, per-scenario figures, manifest.json);
 - ``cost_vs_tjt.png``: the headline figure, cost versus TJT at payload 0 and 0.2 kg for every D,
-  with the designs of Tables 8 and 9 of the selection paper [1] marked;
-- ``best_per_drone.csv``: per scenario and priced drone its fastest feasible design (the points of
-  the figure), with ``on_front``;
-- ``findings.md``: what the fronts say.
+  with the designs of Tables 8 and 9 of the selection paper [1] marked (computed under the
+  paper's panel model: 100 cm^2, no panel mass);
+- ``best_per_drone.csv``: per scenario (D, payload, TJT limit) and priced drone its cheapest
+  feasible design (the points of the figure), with ``on_front`` (non-dominated in its (D,
+  payload) over every TJT limit);
+- ``findings.md``: what the fronts say, next to the figure.
 
 Run ``python studies/cost_vs_tjt.py [--out DIR] [--small]`` or ``optim study cost-vs-tjt``.
 
@@ -36,10 +42,12 @@ SMALL_SPEC = """\
 [grid]
 distance_km = [25, 100]
 payload_kg = [0, 0.2]
-max_tjt_h = [200]
+max_tjt_h = [12, 100]
 
 [model]
-objective = "tjt"
+objective = "cost"
+panel_area_range_cm2 = [5, 2500]
+max_hops = 60
 
 [catalogs]
 drone_ids = {drone_ids}
@@ -61,7 +69,7 @@ def _small_drone_ids():
 
 
 def best_per_drone(designs):
-    """Fastest feasible priced design of every drone per scenario, and whether it is on the front.
+    """Cheapest feasible priced design of every drone per scenario, and whether it is on its front.
 
     Parameters
     ----------
@@ -71,22 +79,31 @@ def best_per_drone(designs):
     Returns
     -------
     pandas.DataFrame
-        Columns scenario_id [-], distance_km [km], payload_kg [kg], drone [-], cell_id [-],
-        hops [-], tjt_h [h], cost_usd [USD], e_a2g_J [J], on_front [-] (non-dominated in
-        (min tjt_h, min cost_usd) among these rows), sorted by scenario and TJT [-].
+        Columns scenario_id [-], distance_km [km], payload_kg [kg], max_tjt_h [h], drone [-],
+        cell_id [-], hops [-], panel_area_cm2 [cm2], panel_binding [-], tjt_h [h], cost_usd [USD],
+        e_a2g_J [J], on_front [-] (non-dominated in (min tjt_h, min cost_usd) among the rows of
+        the same distance and payload, every TJT limit together), sorted by scenario and cost [-].
     """
     from optim.design.pareto import nondominated_mask
 
     ok = designs[designs["feasible"] & designs["cost_usd"].notna()]
-    ok = ok.sort_values(["scenario_id", "drone", "tjt_h", "cost_usd", "cell_id", "hops"], kind="mergesort")
+    ok = ok.sort_values(["scenario_id", "drone", "cost_usd", "tjt_h", "cell_id", "hops"], kind="mergesort")
     best = ok.drop_duplicates(["scenario_id", "drone"], keep="first")
-    best = best[["scenario_id", "distance_km", "payload_kg", "drone", "cell_id", "hops", "tjt_h", "cost_usd",
-                 "e_a2g_J"]].copy()
+    best = best[["scenario_id", "distance_km", "payload_kg", "max_tjt_h", "drone", "cell_id", "hops",
+                 "panel_area_cm2", "panel_binding", "tjt_h", "cost_usd", "e_a2g_J"]].copy()
     best["on_front"] = False
-    for sid, group in best.groupby("scenario_id"):
+    for _, group in best.groupby(["distance_km", "payload_kg"]):
         mask = nondominated_mask(group[["tjt_h", "cost_usd"]].to_numpy(float), ["min", "min"])
         best.loc[group.index[mask], "on_front"] = True
-    return best.sort_values(["scenario_id", "tjt_h", "cost_usd", "drone"], kind="mergesort").reset_index(drop=True)
+    return best.sort_values(["scenario_id", "cost_usd", "tjt_h", "drone"], kind="mergesort").reset_index(drop=True)
+
+
+def front_designs(best):
+    """The distinct non-dominated designs of every (D, payload), fastest first [-]."""
+    f = best[best["on_front"]].copy()
+    f["area_key"] = f["panel_area_cm2"].round(6)
+    f = f.drop_duplicates(["distance_km", "payload_kg", "drone", "cell_id", "hops", "area_key"])
+    return f.drop(columns="area_key").sort_values(["distance_km", "payload_kg", "tjt_h"]).reset_index(drop=True)
 
 
 def figure(best, paper, path):
@@ -160,61 +177,76 @@ def figure(best, paper, path):
                 Line2D([], [], color="#d62728", marker="*", mec="black", ms=14, ls="none",
                        label="selection paper, Tables 8/9 (D = 100 km)", mfc="none")]
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=9, frameon=False)
-    fig.suptitle("Cost versus total journey time of solar-recharging relay chains: Pareto fronts "
+    fig.suptitle("Cost versus total journey time, panel area and battery solved per design: Pareto fronts "
                  "(lines) per chain length D", fontsize=12)
     fig.tight_layout(rect=(0, 0.08, 1, 0.96))
     save_figure(path, fig, dpi=130)
     plt.close(fig)
 
 
-def findings(best, paper, manifest):
-    """The text of findings.md [-]."""
+def findings(best, paper, manifest, spec_model=None, groups=None):
+    """The text of findings.md; ``groups`` lists every (D [km], payload [kg]) of the sweep [-]."""
     import numpy as np
 
     counts, timings = manifest["counts"], manifest["timings_s"]
-    lines = ["# Cost versus TJT: findings", "",
+    model = spec_model or {}
+    lo, hi = (a * 1e4 for a in model.get("panel_area_range", (np.nan, np.nan)))
+    front = front_designs(best)
+    lines = ["# Cost versus TJT with the panel as a decision: findings", "",
              f"Sweep: {counts['scenarios']} scenarios, {counts['designs_rows']} designs evaluated "
              f"({timings['total']:.1f} s in total, chunks {timings['chunks']:.1f} s); spec sha256 "
-             f"`{manifest['sha256'][:12]}`. Stock batteries, 100 cm^2 panel, TJT limit from the spec. Drones "
-             "without a price are left out of the cost fronts.", "",
-             "## Fronts (fastest design per priced drone; the non-dominated ones)", "",
-             "| D [km] | payload [kg] | front (drone x n: TJT h, cost USD) | drones compared |",
-             "|---:|---:|---|---:|"]
-    for (d, p), g in best.groupby(["distance_km", "payload_kg"]):
-        f = g[g["on_front"]]
-        text = "; ".join(f"{r.drone} x{int(r.hops)}: {r.tjt_h:.1f} h, {r.cost_usd:.0f}" for r in f.itertuples())
-        lines.append(f"| {d:g} | {p:g} | {text or 'none feasible'} | {len(g)} |")
-    lines += ["", "## The paper's Tables 8 and 9 (D = 100 km, cell 25)", "",
-              "| table | drone | n | cost printed [USD] | cost Eq. 11 [USD] | TJT toolkit [h] | on this front |",
-              "|---|---|---:|---:|---:|---:|---|"]
+             f"`{manifest['sha256'][:12]}`.", "",
+             f"Model: stock batteries; the panel area continuous in [{lo:g}, {hi:g}] cm^2 with the cell catalog's "
+             "mass per area (3.6 kg/m^2 for most cells, derived) and price per area (4 USD per rated W, derived), "
+             "the charging system's fixed part so that 100 cm^2 of cell 25 costs the paper's 100 USD; the panel "
+             "is payload (it shortens the hop) and counts against the lift limit, or against 0.2 kg where a drone "
+             "has none. Each point is the cheapest chain under one TJT limit of the spec (epsilon-constraint), "
+             "solved exactly in area and battery. Drones without a price are left out.", "",
+             "## Fronts: the non-dominated designs of each (D, payload)", "",
+             "| D [km] | payload [kg] | non-dominated designs | front (drone x n, cell, panel cm^2 (what fixes it): "
+             "TJT h, cost USD) |",
+             "|---:|---:|---:|---|"]
+    groups = sorted(set(groups or []) | set(zip(best["distance_km"], best["payload_kg"])))
+    for d, p in groups:
+        f = front[(front["distance_km"] == d) & (front["payload_kg"] == p)]
+        text = "; ".join(f"{r.drone} x{int(r.hops)}, cell {int(r.cell_id)}, {r.panel_area_cm2:.0f} cm2 "
+                         f"({r.panel_binding}): {r.tjt_h:.1f} h, {r.cost_usd:.0f}" for r in f.itertuples())
+        lines.append(f"| {d:g} | {p:g} | {len(f)} | {text or 'none feasible'} |")
+    lines += ["", "## The paper's Tables 8 and 9 (D = 100 km, cell 25, paper panel model)", "",
+              "| table | drone | n | cost printed [USD] | cost Eq. 11 [USD] | TJT toolkit [h] | same drone and n on "
+              "this front |", "|---|---|---:|---:|---:|---:|---|"]
     for payload, m in paper.items():
-        here = best[(best["distance_km"] == 100) & np.isclose(best["payload_kg"], payload)]
-        front = set(zip(here.loc[here["on_front"], "drone"], here.loc[here["on_front"], "hops"]))
+        here = front[(front["distance_km"] == 100) & np.isclose(front["payload_kg"], payload)]
+        on_front = set(zip(here["drone"], here["hops"]))
         for r in m.itertuples():
-            on = "yes" if (r.drone, r.hops) in front else "no"
+            on = "yes" if (r.drone, r.hops) in on_front else "no"
             lines.append(f"| {r.table} | {r.drone} | {r.hops} | {r.cost_usd_printed:.0f} | {r.cost_usd:.0f} | "
                          f"{r.tjt_h:.2f} | {on} |")
-    sizes = best.groupby(["distance_km", "payload_kg"])["on_front"].sum()
-    single = sorted({d for (d, _), n in sizes.items() if n == 1})
-    several = [(d, p, int(n)) for (d, p), n in sizes.items() if n > 1]
+    sizes = front.groupby(["distance_km", "payload_kg"]).size()
     lines += ["", "## Reading", ""]
-    if single:
-        lines.append(f"- A single design is both the fastest and the cheapest (a one-point front) for some payload at "
-                     f"D = {', '.join(f'{d:g}' for d in single)} km: there is no cost/TJT trade-off to make there "
-                     "among the catalog drones with stock batteries, only a choice of that drone.")
-    if several:
-        text = ", ".join(f"D {d:g} km / {p:g} kg: {n}" for d, p, n in several)
-        lines.append(f"- Real trade-offs (several non-dominated drones): {text}.")
-    for payload, m in paper.items():
-        here = best[(best["distance_km"] == 100) & np.isclose(best["payload_kg"], payload)]
-        front = set(zip(here.loc[here["on_front"], "drone"], here.loc[here["on_front"], "hops"]))
-        on = [f"{r.drone} n={r.hops}" for r in m.itertuples() if (r.drone, r.hops) in front]
-        off = [f"{r.drone} n={r.hops}" for r in m.itertuples() if (r.drone, r.hops) not in front]
-        if len(m):
-            lines.append(f"- Table {m['table'].iloc[0]} (payload {payload:g} kg): on the front "
-                         f"{', '.join(on) or 'none'}; dominated {', '.join(off) or 'none'}.")
-    misprint = [r for m in paper.values() for r in m.itertuples() if abs(r.cost_usd - r.cost_usd_printed) > 0.5]
-    for r in misprint:
+    if len(sizes):
+        lines.append(f"- Non-dominated designs per (D, payload): {sizes.min()} to {sizes.max()} "
+                     f"({', '.join(f'{d:g} km / {p:g} kg: {n}' for (d, p), n in sizes.items())}). "
+                     + ("A larger panel buys time (faster recharge) for money and range, so these fronts are "
+                        "trade-offs, not one design." if sizes.max() > 1 else
+                        "Every front is still a single design."))
+        empty = [(d, p) for d, p in groups if (d, p) not in sizes.index]
+        if empty:
+            lines.append("- No feasible priced design at " + ", ".join(f"{d:g} km / {p:g} kg" for d, p in empty)
+                         + ": with the payload at the 0.2 kg lift assumed for drones without a published limit "
+                           "(all priced drones of the catalog), any panel makes the load lift unverified.")
+        bind = front["panel_binding"].value_counts()
+        lines.append("- What fixes the panel on the fronts: " + ", ".join(f"{k} {v}" for k, v in bind.items())
+                     + " (max-tjt: the smallest panel that meets the time limit; lift: the 0.2 kg or catalog lift "
+                       "limit; hop: the largest panel that still makes n hops; area-min/area-max: the range).")
+        below = front[front["panel_area_cm2"] < hi * (1 - 1e-9)]
+        lines.append(f"- {len(below)} of {len(front)} front designs have a panel below the range's upper bound "
+                     f"({hi:g} cm^2).")
+        cap = model.get("max_hops")
+        if cap is not None:
+            lines.append(f"- Largest n on any front: {int(front['hops'].max())} (the spec caps n at {cap}; "
+                         f"{'the cap is not reached' if front['hops'].max() < cap else 'the cap is reached: widen it'}).")
+    for r in [r for m in paper.values() for r in m.itertuples() if abs(r.cost_usd - r.cost_usd_printed) > 0.5]:
         lines.append(f"- Table {r.table} prints {r.cost_usd_printed:.0f} USD for {r.drone} n={r.hops}; n x c0 "
                      f"(Eq. 11) gives {r.cost_usd:.0f} USD.")
     lines.append("")
@@ -257,13 +289,15 @@ def main(out=None, small=False):
         shutil.rmtree(folder)  # this study's own earlier sweep of another spec
     manifest = sweep.run_sweep(spec, folder, resume=True, progress=True)
     designs = pd.read_parquet(folder / "designs.parquet", columns=[
-        "scenario_id", "distance_km", "payload_kg", "drone", "cell_id", "hops", "tjt_h", "cost_usd", "e_a2g_J",
-        "feasible"])
+        "scenario_id", "distance_km", "payload_kg", "max_tjt_h", "drone", "cell_id", "hops", "panel_area_cm2",
+        "panel_binding", "tjt_h", "cost_usd", "e_a2g_J", "feasible"])
     best = best_per_drone(designs)
     paper = {p: paper_designs(p, spec.model) for p in FIGURE_PAYLOADS}
     write_csv(out / "best_per_drone.csv", best, float_format="%.10g")
     figure(best, paper, out / "cost_vs_tjt.png")
-    write_text(out / "findings.md", findings(best, paper, manifest))
+    groups = list(dict.fromkeys(zip(designs["distance_km"], designs["payload_kg"])))
+    write_text(out / "findings.md", findings(best, paper, manifest, spec.model, groups))
+    write_csv(out / "front.csv", front_designs(best), float_format="%.10g")
     write_text(out / "study.json", json.dumps({"spec": str(spec_path), "sha256": spec.sha256, "small": small},
                                               indent=2) + "\n")
     return out

@@ -27,6 +27,13 @@ def test_small_study(tmp_path):
     at100 = best[(best["distance_km"] == 100) & (best["payload_kg"] == 0) & best["on_front"]]
     assert ("Yuneec Mantis Q", 3) in set(zip(at100["drone"], at100["hops"]))
     text = (out / "findings.md").read_text()
+    # the panel is chosen: at 100 km / 0 kg the front has more than one design, each panel fixed by a named
+    # limit, and some below the range's upper bound
+    front = pd.read_csv(out / "front.csv")
+    f100 = front[(front["distance_km"] == 100) & (front["payload_kg"] == 0)]
+    assert len(f100) >= 2 and (f100["panel_area_cm2"] < 2500).any()
+    assert set(f100["panel_binding"]) <= {"max-tjt", "lift", "hop", "budget", "mtow", "area-min", "area-max"}
+    assert "| 100 | 0 | " + str(len(f100)) + " | " in text
     assert "| 8 | Yuneec Mantis Q | 3 | 1800 | 1800 | 13.99 | yes |" in text
     assert "3750" in text
     # a second run reuses the sweep and gives the same front
@@ -34,4 +41,5 @@ def test_small_study(tmp_path):
     module.main(out=out, small=True)
     assert (out / "sweep" / "pareto.csv").read_bytes() == first
     assert sorted(p.name for p in out.iterdir()) == sorted(
-        ["sweep", "cost_vs_tjt.png", "findings.md", "best_per_drone.csv", "spec_small.toml", "study.json"])
+        ["sweep", "cost_vs_tjt.png", "findings.md", "best_per_drone.csv", "front.csv", "spec_small.toml",
+         "study.json"])
