@@ -422,7 +422,9 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
                     profile="chain-hop", height_m=0.0, reserve=0.0, charging_cost_usd=DEFAULTS["charging_cost_usd"],
                     battery_cost_usd_per_wh=0.0, sun="constant", site=None, start=None, charge_efficiency=1.0,
                     radio_range_km=None, radio=None, relay="ground", antenna_height_m=DEFAULTS["antenna_height_m"],
-                    hover_height_m=DEFAULTS["hover_height_m"], hops="ceil", payload_model="speed"):
+                    hover_height_m=DEFAULTS["hover_height_m"], hops="ceil", payload_model="speed",
+                    panel_model="catalog", panel_area_range_cm2=None, max_panel_area_cm2=None,
+                    areal_density_kg_m2=None, panel_price_usd_per_m2=None):
     """The SI :class:`optim.design.search.Scenario` of the keywords of :func:`run_design`.
 
     Parameters
@@ -475,6 +477,17 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         With ``radio``: relays landed or hovering at ``hover_height_m`` [-].
     antenna_height_m, hover_height_m : float
         Antenna height of a landed node, height of a hovering relay [m].
+    panel_model : {"catalog", "paper"}
+        The panel has the cell catalog's mass and price per area (default), or none, as [1]'s
+        Tables 3-9 assume (:class:`optim.design.search.Scenario`) [-].
+    panel_area_range_cm2 : tuple of float, optional
+        (LO, HI): the panel area is solved exactly in this range, replacing ``panel_area_cm2`` [cm^2].
+    max_panel_area_cm2 : float, optional
+        Largest panel a drone may carry [cm^2].
+    areal_density_kg_m2 : float, optional
+        Panel mass per area for every cell, overriding the catalog [kg/m^2].
+    panel_price_usd_per_m2 : float, optional
+        Cell price per area for every cell, overriding the catalog [USD/m^2].
 
     Returns
     -------
@@ -501,6 +514,10 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         height=height_m, reserve=reserve, charging_system_cost=charging_cost_usd,
         battery_cost_per_Wh=battery_cost_usd_per_wh, sun=sun, site=site, start=start,
         charge_efficiency=charge_efficiency, radio_range=radio_range, hops_rule=hops, payload_model=payload_model,
+        panel_model=panel_model,
+        panel_area_range=None if panel_area_range_cm2 is None else tuple(a * 1e-4 for a in panel_area_range_cm2),
+        max_panel_area=None if max_panel_area_cm2 is None else max_panel_area_cm2 * 1e-4,
+        panel_areal_density=areal_density_kg_m2, panel_price_per_area=panel_price_usd_per_m2,
     )
 
 

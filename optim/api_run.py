@@ -103,6 +103,13 @@ def payload_flight(drone, payload_kg, payload_model="speed"):
         raise InputError(f"above the lift limit of {name} ({limit:g} kg): it cannot fly", parameter="payload_kg",
                          value=f"{payload_kg:g}")
     mtow = float(drone["max_takeoff_mass"])
+    from optim.model import feasibility
+
+    if feasibility.lift_unverified(payload_kg, limit, mtow):
+        raise InputError(f"lift unverified: {name} has neither max_payload_kg nor max_takeoff_mass_kg in the catalog "
+                         f"and a load above {feasibility.ASSUMED_LIFT:g} kg (the lifting capacity [1] asks of every "
+                         f"surveyed drone) is not taken as liftable; allowed: <= {feasibility.ASSUMED_LIFT:g} kg, or a "
+                         "catalog that gives the lift limit", parameter="payload_kg", value=f"{payload_kg:g}")
     if math.isfinite(mtow) and mass + payload_kg > mtow:
         raise InputError(f"{name} would exceed its take-off mass limit ({mtow:g} kg)", parameter="payload_kg",
                          value=f"{payload_kg:g}")

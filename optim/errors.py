@@ -12,6 +12,10 @@ class OptimError(Exception):
     """Base class of every error the toolkit raises on purpose."""
 
 
+class SolverError(OptimError):
+    """A numerical procedure of the toolkit did not finish (an iteration bound was reached)."""
+
+
 class InputError(OptimError, ValueError):
     """Bad user input: the message names the file, row, column, parameter or key and what is allowed.
 

@@ -93,7 +93,9 @@ def best_per_drone(designs):
                  "panel_area_cm2", "panel_binding", "tjt_h", "cost_usd", "e_a2g_J"]].copy()
     best["on_front"] = False
     for _, group in best.groupby(["distance_km", "payload_kg"]):
-        mask = nondominated_mask(group[["tjt_h", "cost_usd"]].to_numpy(float), ["min", "min"])
+        # compared at 1e-6 h and 1e-6 USD: designs that sit on the same TJT limit differ only by rounding
+        points = group[["tjt_h", "cost_usd"]].to_numpy(float).round(6)
+        mask = nondominated_mask(points, ["min", "min"])
         best.loc[group.index[mask], "on_front"] = True
     return best.sort_values(["scenario_id", "cost_usd", "tjt_h", "drone"], kind="mergesort").reset_index(drop=True)
 
@@ -226,10 +228,12 @@ def findings(best, paper, manifest, spec_model=None, groups=None):
     lines += ["", "## Reading", ""]
     if len(sizes):
         lines.append(f"- Non-dominated designs per (D, payload): {sizes.min()} to {sizes.max()} "
-                     f"({', '.join(f'{d:g} km / {p:g} kg: {n}' for (d, p), n in sizes.items())}). "
+                     f"({', '.join(f'{d:g} km / {p:g} kg: {n}' for (d, p), n in sizes.items())}), out of "
+                     f"{best['max_tjt_h'].nunique()} TJT limits sampled. "
                      + ("A larger panel buys time (faster recharge) for money and range, so these fronts are "
-                        "trade-offs, not one design." if sizes.max() > 1 else
-                        "Every front is still a single design."))
+                        "trade-offs, not one design: between the sampled limits the front is continuous (the "
+                        "cheapest panel slides with the limit), so the count grows with the number of limits "
+                        "sampled." if sizes.max() > 1 else "Every front is still a single design."))
         empty = [(d, p) for d, p in groups if (d, p) not in sizes.index]
         if empty:
             lines.append("- No feasible priced design at " + ", ".join(f"{d:g} km / {p:g} kg" for d, p in empty)

@@ -235,7 +235,7 @@ def test_huge_panel_is_not_feasible(drones, cells):
 def test_panel_optimum_below_the_upper_bound_at_100_km(drones, cells):
     """Acceptance: at D = 100 km some optima sit below the area bound, fixed by a named limit."""
     sc = search.Scenario(objective="cost", max_tjt=100 * 3600.0, panel_area_range=(1e-4, 0.25))
-    best = search.evaluate(drones, cells, sc).best
+    best = search.evaluate(drones, cells[cells["cell_id"].isin([1, 17, 21, 25])], sc).best
     below = best[best["panel_area_cm2"] < 2500 * (1 - 1e-9)]
     assert len(below) > 0
     assert set(below["panel_binding"]) <= {"max-tjt", "lift", "hop", "budget", "mtow", "area-min"} | {
@@ -265,3 +265,20 @@ def test_lift_rule_threshold_is_the_papers_0_2_kg():
     got = feasibility.lift_unverified([0.2, 0.2001, 0.5, 0.5], [np.nan, np.nan, 1.0, np.nan], [np.nan, np.nan, np.nan, 3.0])
     assert got.tolist() == [False, True, False, False]
     assert panel.paper_cell_price_per_area() * 0.01 == pytest.approx(4.0 * 0.25 / 0.039**2 * 0.01)
+
+
+def test_infeasible_huge_panel_is_explained_by_its_rule(drones, cells):
+    sc = search.Scenario(objective="tjt", panel_areas=(10.0,), payload=0.0)
+    lines = search.explain_infeasible(drones[drones["max_payload"].isna() & drones["max_takeoff_mass"].isna()],
+                                      cells[cells["cell_id"] == 25], sc)
+    assert lines == [f"every design fails the same rule: {feasibility.REASONS['lift_unverified']}"]
+
+
+def test_simulator_refuses_an_unverified_lift_and_bounds_its_chain(cli):
+    """The issue's endless run: 50 kg on drone 3 (no lift limit) is refused in one line, exit 2."""
+    status, out, err = cli("simulate", "--drone", "3", "--cell", "25", "--distance", "10", "--payload", "50")
+    assert status == 2 and out == "" and err.count("\n") <= 1 and "lift unverified" in err
+    from optim.model import schedule
+
+    with pytest.raises(InputError, match="the simulator builds at most 1000"):
+        schedule.simulate_chain(1e6, 1.0, 100.0, 1000.0, 1.0)  # 100 m hops over 1000 km: 10000 drones

@@ -23,6 +23,18 @@ def resize_range(text):
     return lo, hi
 
 
+def area_range(text):
+    """argparse type of ``LO:HI`` panel areas [cm2]: 0 < LO <= HI, finite."""
+    lo, sep, hi = text.partition(":")
+    try:
+        lo, hi = float(lo), float(hi)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two areas in cm2, e.g. 5:2500)") from None
+    if not sep or not (0 < lo <= hi < float("inf")):
+        raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 < LO <= HI, finite [cm2]")
+    return lo, hi
+
+
 #: Scenario field -> the flag that sets it: messages of the design search name fields, the CLI shows flags.
 FIELD_FLAGS = {
     "distance": "--distance", "payload": "--payload", "max_tjt": "--max-tjt", "budget": "--budget",
@@ -31,7 +43,9 @@ FIELD_FLAGS = {
     "height": "--height", "reserve": "--reserve", "charging_system_cost": "--charging-cost",
     "battery_cost_per_Wh": "--battery-cost", "sun": "--sun", "site": "--site", "start": "--start",
     "charge_efficiency": "--charge-efficiency", "radio_range": "--radio-range-km", "hops_rule": "--hops",
-    "payload_model": "--payload-model",
+    "payload_model": "--payload-model", "panel_model": "--panel-model", "panel_area_range": "--panel-area-range",
+    "max_panel_area": "--max-panel-area", "panel_areal_density": "--areal-density",
+    "panel_price_per_area": "--panel-price",
 }
 #: Field names replaced anywhere in a message (the others only where the message starts with them).
 _ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget")
@@ -101,6 +115,16 @@ def register(sub):
                    help="smallest hop count: ceil = Eq. 2 (default); paper = Table 3's floor(D/s)+1")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
                    help="a payload shortens the speed (default, as optim rank; reproduces Table 6) or the flight time")
+    p.add_argument("--panel-model", choices=("catalog", "paper"), default="catalog",
+                   help="the panel has the cell catalog's mass and price per area (default), or none, as the "
+                        "selection paper's tables")
+    p.add_argument("--panel-area-range", type=area_range, metavar="LO:HI",
+                   help="solve the panel area exactly in LO..HI cm2 (replaces --panel-area)")
+    p.add_argument("--max-panel-area", type=positive, metavar="CM2", help="largest panel a drone may carry")
+    p.add_argument("--areal-density", type=non_negative, metavar="KG_M2",
+                   help="panel mass per area for every cell (default: the cell catalog's)")
+    p.add_argument("--panel-price", type=non_negative, metavar="USD_M2",
+                   help="cell price per area for every cell (default: the cell catalog's)")
     p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
     add_catalogs(p)
     add_format(p)
@@ -135,7 +159,9 @@ def _run(args):
         radio_range_km=args.radio_range_km, radio=args.radio, relay=args.relay, hops=args.hops,
         payload_model=args.payload_model, antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
         rotorcraft=args.rotorcraft, tjt=args.tjt, airborne=args.airborne, top=args.top,
-        drones=args.drones, cells=args.cells,
+        drones=args.drones, cells=args.cells, panel_model=args.panel_model,
+        panel_area_range_cm2=args.panel_area_range, max_panel_area_cm2=args.max_panel_area,
+        areal_density_kg_m2=args.areal_density, panel_price_usd_per_m2=args.panel_price,
     )
     if result.infeasible:
         if args.format == "json":

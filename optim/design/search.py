@@ -569,7 +569,12 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
             out.append(f"min_e_a2g excludes everything: the most any design leaves is {top['e_a2g_J'] / 1e3:.3f} kJ "
                        f"({top['drone']})")
     if not out:
-        out.append("no single limit explains it: no design is feasible even with one limit removed")
+        reasons = evaluate(drones, cells, scenario, rotorcraft).designs["reason"]
+        reasons = reasons[reasons != ""].value_counts()
+        if len(reasons) == 1:
+            out.append(f"every design fails the same rule: {reasons.index[0]}")
+        else:
+            out.append("no single limit explains it: no design is feasible even with one limit removed")
     return out
 
 

@@ -75,7 +75,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from optim.model import chain
-from optim.errors import InputError
+from optim.errors import InputError, SolverError
 from optim.model.solar import PowerProfile, charge_end_time
 
 DEPARTURE_RULES = ("full", "hop")
@@ -94,6 +94,8 @@ SCHEDULE_COLUMNS = {
 
 #: Relative tolerance of the energy and radio-range comparisons [-].
 TOLERANCE = 1e-9
+#: Most drones a simulated chain may need: the event loop costs O(n^3) [-].
+MAX_SIMULATED_DRONES = 1000
 
 
 @dataclass(frozen=True)
@@ -257,6 +259,9 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         raise InputError(f"radio_range {radio:g}: allowed: a finite number > 0 m")
     spacing = min(flight_range, radio)
     n = int(chain.hop_count(distance, spacing, hops))
+    if n > MAX_SIMULATED_DRONES:
+        raise InputError(f"the chain needs {n} drones (hops of {spacing:g} m over {distance:g} m); the simulator "
+                         f"builds at most {MAX_SIMULATED_DRONES}", parameter="distance", value=f"{distance:g}")
     if airborne_limit is None:
         limit = n
     else:
@@ -350,7 +355,13 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         return max(hop_energy[slot[j]] - energy[j], 0.0)
 
     t = 0.0
+    # each drone flies at most n hops and waits for at most one ready event per landing: the loop
+    # handles at most 2 n^2 events; more means it does not advance
+    steps, max_steps = 0, 2 * n * n + 16
     while True:
+        steps += 1
+        if steps > max_steps:
+            raise SolverError(f"the chain simulation did not finish within {max_steps} events ({n} drones)")
         try_dispatch(t)
         if not events:
             break
