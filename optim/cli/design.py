@@ -11,26 +11,30 @@ from optim.api_defaults import DEFAULTS
 from optim.cli._common import add_catalogs, add_format, non_negative, positive, positive_int
 
 
-def resize_range(text):
-    """LO:HI battery mass range as fractions of the stock battery."""
+def _lo_hi(text, example, unit=""):
+    """Two numbers LO:HI, or an argparse error naming the example."""
     lo, sep, hi = text.partition(":")
     try:
         lo, hi = float(lo), float(hi)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers, e.g. 0.5:2)") from None
-    if not sep or not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
+        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})") from None
+    if not sep:
+        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})")
+    return lo, hi
+
+
+def resize_range(text):
+    """LO:HI battery mass range as fractions of the stock battery."""
+    lo, hi = _lo_hi(text, "0.5:2")
+    if not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 <= LO <= HI, HI > 0 and finite")
     return lo, hi
 
 
 def area_range(text):
-    """argparse type of ``LO:HI`` panel areas [cm2]: 0 < LO <= HI, finite."""
-    lo, sep, hi = text.partition(":")
-    try:
-        lo, hi = float(lo), float(hi)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two areas in cm2, e.g. 5:2500)") from None
-    if not sep or not (0 < lo <= hi < float("inf")):
+    """LO:HI panel areas [cm2]: 0 < LO <= HI, finite."""
+    lo, hi = _lo_hi(text, "5:2500", " in cm2")
+    if not (0 < lo <= hi < float("inf")):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 < LO <= HI, finite [cm2]")
     return lo, hi
 
