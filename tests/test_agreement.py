@@ -65,6 +65,7 @@ def path_select(drones, cells, D, payload, model, hops, budget):
 
 def path_search(drones, cells, D, payload, model, hops, budget):
     sc = search.Scenario(distance=D, payload=payload, max_tjt=MAX_TJT, budget=budget, objective="tjt", hops_rule=hops,
+                         panel_model="paper",  # rank is the paper's model: no panel mass
                          payload_model=model)
     d = search.evaluate(drones, cells[cells["cell_id"] == CELL], sc).designs
     first = d.sort_values("hops", kind="stable").groupby("drone_id").first()
@@ -177,7 +178,7 @@ def test_real_sun_tjt_and_makespan_mean_the_same_in_design_and_simulate(drones, 
     from optim.model import solar
 
     site, start = (69.65, 18.96, 0.0), "2025-03-15T05:09:00+00:00"
-    sc = search.Scenario(objective="tjt", sun="clear-sky", site=site, start=start)
+    sc = search.Scenario(objective="tjt", sun="clear-sky", site=site, start=start, panel_model="paper")
     c = cells[cells["cell_id"] == CELL]
     res = search.evaluate(drones, c, sc)
     top, _ = rank_simulated(res.best, drones, c, sc, airborne=1, top=1)

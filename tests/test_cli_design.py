@@ -1,4 +1,8 @@
-"""optim design: JSON fields, infeasibility report and bad input."""
+"""optim design: JSON fields, infeasibility report and bad input.
+
+Calls that check the selection paper's numbers pin `--panel-model paper` (no panel mass, flat 100 USD
+charging system); the design search counts the panel by default.
+"""
 
 import json
 
@@ -6,7 +10,7 @@ import pytest
 
 
 def test_design_json_fields(cli):
-    status, out, err = cli("design", "--objective", "cost", "--format", "json", "--top", "3")
+    status, out, err = cli("design", "--objective", "cost", "--format", "json", "--top", "3", "--panel-model", "paper")
     assert status == 0
     rows = json.loads(out)
     for key in ("drone", "cell_id", "panel_area_cm2", "hops", "battery_mass_kg", "tjt_h", "cost_usd", "e_a2g_J",
@@ -26,7 +30,7 @@ def test_design_nothing_feasible_says_which_limit(cli):
     status, out, _ = cli("design", "--max-tjt", "5")
     assert status == 1
     assert "--max-tjt excludes everything: it would have to be at least 13.99 h" in out
-    status, out, _ = cli("design", "--budget", "500", "--objective", "cost")
+    status, out, _ = cli("design", "--budget", "500", "--objective", "cost", "--panel-model", "paper")
     assert status == 1 and "--budget excludes everything: it would have to be at least 1800 USD" in out
 
 
@@ -63,7 +67,7 @@ def test_design_radio_bound_and_hovering_relays(cli):
 def test_design_payload_reading_matches_rank(cli):
     """design and rank read a payload the same way (default speed): Mantis Q, 0.2 kg, 100 km."""
     for model, hours in (("speed", 20.88), ("time", 20.30)):
-        status, out, _ = cli("design", "--payload", "0.2", "--payload-model", model, "--format", "json", "--top", "1")
+        status, out, _ = cli("design", "--payload", "0.2", "--payload-model", model, "--format", "json", "--top", "1", "--panel-model", "paper")
         design = json.loads(out)[0]
         status, out, _ = cli("rank", "--payload", "0.2", "--payload-model", model, "--format", "json")
         rank = json.loads(out)[0]
@@ -80,7 +84,7 @@ def test_design_errors_name_the_flags(cli):
 
 
 def test_design_tjt_simulated_ranks_by_the_simulator(cli):
-    status, out, _ = cli("design", "--tjt", "simulated", "--top", "3", "--format", "json")
+    status, out, _ = cli("design", "--tjt", "simulated", "--top", "3", "--format", "json", "--panel-model", "paper")
     rows = json.loads(out)
     assert status == 0 and [r["rank"] for r in rows] == [1, 2, 3]
     sims = [r["makespan_h"] for r in rows]

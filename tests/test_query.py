@@ -32,7 +32,7 @@ def mixed_sweep(tmp_path_factory):
     folder = tmp_path_factory.mktemp("mixed")
     spec = folder / "mixed.toml"
     spec.write_text('[grid]\ndistance_km = [50]\npayload_kg = [0, 0.2]\nmax_tjt_h = [300, 1]\n'
-                    '[model]\nobjective = "tjt"\n[catalogs]\ndrone_ids = [3, 6, 24]\ncell_ids = [25]\n')
+                    '[model]\nobjective = "tjt"\npanel_model = "paper"\n[catalogs]\ndrone_ids = [3, 6, 24]\ncell_ids = [25]\n')
     out = folder / "out"
     sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
     return out
