@@ -238,7 +238,10 @@ def test_results_independent_of_row_order(seed, objective, payload):
     sort = lambda f: f.sort_values(KEY, kind="mergesort").reset_index(drop=True)  # noqa: E731
     pd.testing.assert_frame_equal(sort(a.designs), sort(b.designs))
     col = "tjt_h" if objective == "tjt" else "cost_usd"
-    assert a.best[col].iloc[0] == b.best[col].iloc[0]
+    # with the panel counted, 0.2 kg of payload leaves drones without a lift limit nothing feasible
+    assert len(a.best) == len(b.best)
+    if len(a.best):
+        assert a.best[col].iloc[0] == b.best[col].iloc[0]
     ga = chain.chain_grid(drones, cells, [50e3, 100e3], [payload])
     gb = chain.chain_grid(shuffled_d, shuffled_c, [50e3, 100e3], [payload])
     gkey = ["drone_id", "cell_id", "distance", "payload"]
