@@ -170,3 +170,30 @@ def test_feasibility_table_precedence_and_codes():
     assert [feasibility.STATUS_NAMES[c] for c in codes] == status.tolist()
     # no reason names a command-line flag
     assert not any("--" in r.reason for r in feasibility.RULES)
+
+
+def test_lift_unverified_is_the_lowest_rule_and_codes_agree():
+    """Above 0.2 kg without a lift limit: 'lift unverified' unless a harder rule applies first."""
+    from optim.model import feasibility
+
+    masks = feasibility.catalog_masks(speed=10.0, mass=1.0, max_payload=[np.nan, np.nan, 1.0, np.nan],
+                                      max_takeoff_mass=[np.nan, np.nan, np.nan, 1.1], payload=[0.2, 0.5, 0.5, 0.5])
+    masks.update(feasibility.limit_masks(tjt=[1.0, 5.0, 1.0, 1.0], max_tjt=2.0))
+    status, reason = feasibility.classify(masks)
+    assert status.tolist() == ["ok", "infeasible", "ok", "infeasible"]  # TJT first; a known lift limit decides
+    assert reason.tolist()[1] == feasibility.REASONS["over_max_tjt"]
+    masks.pop("over_max_tjt")
+    status, reason = feasibility.classify(masks)
+    assert status.tolist() == ["ok", "lift unverified", "ok", "infeasible"]
+    assert reason[1] == feasibility.REASONS["lift_unverified"]
+    assert [feasibility.STATUS_NAMES[c] for c in feasibility.status_code(masks)] == status.tolist()
+
+
+def test_rank_marks_absurd_payloads_lift_unverified(drones, cells):
+    """The issue's `optim rank --distance 42 --payload 150`: no drone of the catalog gives a lift limit,
+    so every evaluated one is lift unverified; the paper's 0.2 kg keeps Tables 6-9 ok."""
+    heavy = rank_drones(drones, best_cell(cells), 42e3, 150.0)
+    evaluated = heavy[heavy["status"] != "skipped"]
+    assert len(evaluated) > 0 and (evaluated["status"] == "lift unverified").all() and not evaluated["feasible"].any()
+    paper = rank_drones(drones, best_cell(cells), D, 0.2)
+    assert (paper.loc[paper["status"] != "skipped", "status"] == "ok").all()
