@@ -1,7 +1,8 @@
 """Best design per chain length: a distance sweep collected into one DataFrame, plotted to PNG.
 
 For each chain length the design search (drone x cell x panel x hops, optimal battery) runs once
-with a payload of 0.2 kg; the rows are collected into one table, the best design per distance
+with a payload of 0.1 kg (the panel is counted too, and the bundled drones publish no lift limit:
+above 0.2 kg of payload and panel a design is "lift unverified"); the rows are collected into one table, the best design per distance
 is picked, and TJT and cost are plotted against the distance.
 
 Run ``python examples/distance_sweep.py [OUT_DIR]`` (a temporary folder by default). Writes
@@ -28,7 +29,7 @@ def main(out):
     out.mkdir(parents=True, exist_ok=True)
     tables = []
     for distance_km in DISTANCES_KM:
-        result = optim.run_design(distance_km=distance_km, payload_kg=0.2, top=5)
+        result = optim.run_design(distance_km=distance_km, payload_kg=0.1, top=5)
         tables.append(result.best.assign(distance_km=distance_km))
     designs = pd.concat(tables, ignore_index=True)
     best = optim.best_per_scenario(designs, by="distance_km", objective="tjt")
