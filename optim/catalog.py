@@ -75,6 +75,8 @@ DRONE_SCHEMA = (
     Column("max_payload_kg", "float", required=False, low=0, low_inclusive=True, high=1000,
            description="published lift limit"),
     Column("battery_mass_kg", "float", required=False, low=0, high=1000, description="stock battery mass"),
+    Column("max_panel_area_cm2", "float", required=False, low=0, high=1e6,
+           description="largest charging panel the airframe takes (a user's limit)"),
     Column("source", "str", description="where each figure of the row comes from"),
 )
 
@@ -279,7 +281,7 @@ def load_drones(path=None):
         ``battery_voltage`` [V], ``battery_energy`` [J] (E_0 = C_b U_b, [1] Eq. 4),
         ``battery_energy_Wh`` [Wh], ``flight_time`` [s], ``speed`` [m/s] (NaN where unknown),
         ``flight_range`` [m] (s = v t_f, [1] Table 1; NaN where the speed is unknown),
-        ``mass`` [kg], ``price_usd`` [USD], ``max_takeoff_mass`` [kg], ``max_payload`` [kg],
+        ``mass`` [kg], ``price_usd`` [USD], ``max_takeoff_mass`` [kg], ``max_payload`` [kg], ``max_panel_area`` [m^2],
         ``battery_mass`` [kg] (NaN where unknown), ``source`` [-].
 
         ``frame.attrs["catalog"]`` holds the file's metadata (name, version, date, path).
@@ -311,6 +313,7 @@ def load_drones(path=None):
         "max_takeoff_mass": f("max_takeoff_mass_kg"),
         "max_payload": f("max_payload_kg"),
         "battery_mass": f("battery_mass_kg"),
+        "max_panel_area": f("max_panel_area_cm2") * 1e-4,
         "source": pd.array(cols["source"], dtype="str"),
     })
     frame.attrs["catalog"] = {"name": "drones", "version": meta["version"],

@@ -282,3 +282,14 @@ def test_simulator_refuses_an_unverified_lift_and_bounds_its_chain(cli):
 
     with pytest.raises(InputError, match="the simulator builds at most 1000"):
         schedule.simulate_chain(1e6, 1.0, 100.0, 1000.0, 1.0)  # 100 m hops over 1000 km: 10000 drones
+
+
+def test_catalog_max_panel_area_caps_the_panel(drones, cells):
+    """A drone row's max_panel_area_cm2 caps the continuous area (binding area-max) and fails a larger fixed one."""
+    one = drones[drones["model"] == "Yuneec Mantis Q"].copy()
+    one["max_panel_area"] = 50e-4
+    c25 = cells[cells["cell_id"] == 25]
+    best = search.evaluate(one, c25, search.Scenario(objective="tjt", panel_area_range=(5e-4, 0.25))).best.iloc[0]
+    assert best["panel_area_cm2"] == pytest.approx(50.0, rel=1e-12) and best["panel_binding"] == "area-max"
+    fixed = search.evaluate(one, c25, search.Scenario(objective="tjt", panel_areas=(0.01,))).designs
+    assert (fixed["reason"] == feasibility.REASONS["over_panel_area"]).all()

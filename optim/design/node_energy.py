@@ -112,6 +112,8 @@ def node_table(drones, scenario, rotorcraft=None):
         "price": d["price_usd"].to_numpy(float),
         "mtow": d["max_takeoff_mass"].to_numpy(float),
         "max_payload": d["max_payload"].to_numpy(float),
+        "max_panel_area": (d["max_panel_area"].to_numpy(float) if "max_panel_area" in d
+                           else np.full(len(d), np.nan)),
         "battery_lo": stock_mass * (1.0 if scenario.resize is None else scenario.resize[0]),
         "battery_hi": stock_mass * (1.0 if scenario.resize is None else scenario.resize[1]),
         "rotor": [None] * len(d),
@@ -133,6 +135,7 @@ def node_table(drones, scenario, rotorcraft=None):
             "price": np.full(len(extra), np.nan),
             "mtow": np.full(len(extra), np.nan),
             "max_payload": np.full(len(extra), np.nan),
+            "max_panel_area": np.full(len(extra), np.nan),
             "battery_lo": np.zeros(len(extra)),
             "battery_hi": hi,
             "rotor": [r.rotor for r in extra],

@@ -293,6 +293,12 @@ def _area_range(scenario):
     return lo, hi
 
 
+def _panel_cap(p, scenario):
+    """Largest panel of each row: the drone catalog's ``max_panel_area_cm2`` and ``max_panel_area`` [m^2]."""
+    cap = np.where(np.isfinite(p["max_panel_area"]), p["max_panel_area"], np.inf)
+    return cap if scenario.max_panel_area is None else np.minimum(cap, scenario.max_panel_area)
+
+
 def _solve_rows(p, scenario, n):
     """The designs of rows ``p`` at hop counts ``n``: (rows at their panel area, solution).
 
@@ -303,7 +309,7 @@ def _solve_rows(p, scenario, n):
     if scenario.panel_area_range is None:
         return p, _solve(p, scenario, n)
     lo, hi = _area_range(scenario)
-    area, _, panel_binding = search_panel.panel_optimum(p, n, scenario, lo, hi)
+    area, _, panel_binding = search_panel.panel_optimum(p, n, scenario, lo, np.minimum(hi, _panel_cap(p, scenario)))
     q = set_area(dict(p), area, scenario)
     sol = _solve(q, scenario, n)
     sol["panel_binding"] = np.where(sol["feasible"], panel_binding, "")
@@ -438,8 +444,7 @@ def _solve(p, scenario, n):
         "lift_unverified": feasibility.lift_unverified(p["extra_mass"] / (1 + 1e-12), p["max_payload"], p["mtow"])
         & (p["kind"] == 0),  # rotor entries: Zeng's model gives the power at the loaded mass
         "over_mtow": violated("mtow"),
-        "over_panel_area": (np.zeros(len(n), dtype=bool) if scenario.max_panel_area is None
-                            else p["panel_area"] > scenario.max_panel_area * (1 + 1e-12)),
+        "over_panel_area": p["panel_area"] > _panel_cap(p, scenario) * (1 + 1e-12),
         "price_unknown": unknown_price,
         "over_budget": violated("budget") & ~unknown_price,
         "over_max_tjt": violated("max-tjt") | real_sun_late,

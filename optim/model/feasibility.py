@@ -58,7 +58,8 @@ RULES = (
     Rule("battery_estimate", "skipped", "estimated stock battery not lighter than the drone: energy_density too low"),
     Rule("over_lift", "infeasible", "payload above max_payload_kg (the lift limit; Eq. 8 would still give a range)"),
     Rule("over_mtow", "infeasible", "take-off mass above max_takeoff_mass_kg"),
-    Rule("over_panel_area", "infeasible", "panel above max_panel_area (the user's limit on the panel)"),
+    Rule("over_panel_area", "infeasible", "panel above max_panel_area_cm2 of the drone catalog or the max_panel_area "
+                                          "option"),
     Rule("over_max_tjt", "infeasible", "TJT above max_tjt"),
     Rule("price_unknown", "infeasible", "price_usd unknown: budget cannot be checked"),
     Rule("over_budget", "infeasible", "cost above budget"),
