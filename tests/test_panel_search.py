@@ -293,3 +293,21 @@ def test_catalog_max_panel_area_caps_the_panel(drones, cells):
     assert best["panel_area_cm2"] == pytest.approx(50.0, rel=1e-12) and best["panel_binding"] == "area-max"
     fixed = search.evaluate(one, c25, search.Scenario(objective="tjt", panel_areas=(0.01,))).designs
     assert (fixed["reason"] == feasibility.REASONS["over_panel_area"]).all()
+
+
+def test_sweep_spec_panel_keys(tmp_path):
+    from optim import sweep
+
+    base = '[grid]\ndistance_km = [50]\n[model]\nobjective = "cost"\nmax_hops = 10\n'
+    good = tmp_path / "good.toml"
+    good.write_text(base + 'panel_area_range_cm2 = [5, 500]\nareal_density_kg_m2 = 2.0\npanel_model = "catalog"\n')
+    spec = sweep.load_spec(good)
+    assert spec.model["panel_area_range"] == pytest.approx((5e-4, 5e-2)) and spec.model["panel_areal_density"] == 2.0
+    for extra, key in (("areal_density_kg_m2 = -1", "areal_density_kg_m2"),
+                       ("panel_price_usd_per_m2 = -5", "panel_price_usd_per_m2"),
+                       ("panel_area_range_cm2 = [500, 5]", "panel_area_range_cm2")):
+        bad = tmp_path / "bad.toml"
+        bad.write_text(base + extra + "\n")
+        with pytest.raises(InputError) as err:
+            sweep.load_spec(bad)
+        assert key in str(err.value) and "\n" not in str(err.value)
