@@ -197,3 +197,14 @@ def test_rank_marks_absurd_payloads_lift_unverified(drones, cells):
     assert len(evaluated) > 0 and (evaluated["status"] == "lift unverified").all() and not evaluated["feasible"].any()
     paper = rank_drones(drones, best_cell(cells), D, 0.2)
     assert (paper.loc[paper["status"] != "skipped", "status"] == "ok").all()
+
+
+def test_rank_limit_precedes_lift_unverified(drones, cells):
+    """The feasibility table's order in rank: a limit the user set is reported before 'lift unverified'."""
+    from optim.model import feasibility
+
+    r = rank_drones(drones, best_cell(cells), 42e3, 150.0, max_tjt=100 * 3600.0)
+    evaluated = r[r["status"] != "skipped"]
+    over = evaluated["tjt_h"] > 100
+    assert over.any() and (evaluated.loc[over, "reason"] == feasibility.REASONS["over_max_tjt"]).all()
+    assert (evaluated.loc[~over, "status"] == "lift unverified").all()

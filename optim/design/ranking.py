@@ -130,9 +130,10 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     evaluated = (out["status"] != "skipped").to_numpy()
     limits = feasibility.limit_masks(grid["tjt"].to_numpy(), out["cost_usd"].to_numpy(), out["hops"].to_numpy(),
                                      max_tjt=max_tjt, budget=budget)
-    # the catalog rules of chain_grid precede every limit in feasibility.RULES: limits decide only where ok
+    # the catalog rules of chain_grid precede every limit in feasibility.RULES (limits decide only where
+    # ok), except the lowest rule, lift unverified, which any limit precedes
     status, reasons = feasibility.classify(limits, (len(out),))
-    first = (out["status"] != "ok").to_numpy()
+    first = (out["status"] != "ok").to_numpy() & ~((out["status"] == "lift unverified").to_numpy() & (status != "ok"))
     status = np.where(first, out["status"].to_numpy(object), status)
     reasons = np.where(first, out["reason"].to_numpy(object), reasons)
     out["status"] = status
