@@ -97,8 +97,10 @@ def payload_flight(drone, payload_kg, payload_model="speed"):
     speed, flight_time, mass = float(drone["speed"]), float(drone["flight_time"]), float(drone["mass"])
     limit, mtow = float(drone["max_payload"]), float(drone["max_takeoff_mass"])
     masks = feasibility.catalog_masks(speed, mass, limit, mtow, payload_kg)
-    figures = {"over_lift": f"{limit:g} kg", "over_mtow": f"{mtow:g} kg, drone {mass:g} kg"}
-    for rule in ("no_speed", "no_mass", "over_lift", "over_mtow"):  # the feasibility table's order and words
+    figures = {"over_lift": f"{limit:g} kg", "over_mtow": f"{mtow:g} kg, drone {mass:g} kg",
+               "lift_unverified": f"no lift limit in the catalog; allowed: <= {feasibility.ASSUMED_LIFT:g} kg, or a "
+                                  "catalog that gives max_payload_kg or max_takeoff_mass_kg"}
+    for rule in ("no_speed", "no_mass", "over_lift", "over_mtow", "lift_unverified"):  # the table's order, words
         if masks[rule]:
             reason = feasibility.REASONS[rule] + (f" ({figures[rule]})" if rule in figures else "")
             if rule == "no_speed":

@@ -12,15 +12,31 @@ from optim.cli._common import (START_HELP, add_catalogs, add_format, catalogs, n
                                resolve_start)
 
 
-def resize_range(text):
-    """LO:HI battery mass range as fractions of the stock battery."""
+def _lo_hi(text, example, unit=""):
+    """Two numbers LO:HI, or an argparse error naming the example."""
     lo, sep, hi = text.partition(":")
     try:
         lo, hi = float(lo), float(hi)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers, e.g. 0.5:2)") from None
-    if not sep or not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
+        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})") from None
+    if not sep:
+        raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})")
+    return lo, hi
+
+
+def resize_range(text):
+    """LO:HI battery mass range as fractions of the stock battery."""
+    lo, hi = _lo_hi(text, "0.5:2")
+    if not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 <= LO <= HI, HI > 0 and finite")
+    return lo, hi
+
+
+def area_range(text):
+    """LO:HI panel areas [cm2]: 0 < LO <= HI, finite."""
+    lo, hi = _lo_hi(text, "5:2500", " in cm2")
+    if not (0 < lo <= hi < float("inf")):
+        raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 < LO <= HI, finite [cm2]")
     return lo, hi
 
 
@@ -34,7 +50,9 @@ FIELD_FLAGS = {
     "height": "--height", "reserve": "--reserve", "charging_system_cost": "--charging-cost",
     "battery_cost_per_Wh": "--battery-cost", "sun": "--sun", "site": "--site", "start": "--start",
     "charge_efficiency": "--charge-efficiency", "radio_range": "--radio-range-km", "hops_rule": "--hops",
-    "payload_model": "--payload-model",
+    "payload_model": "--payload-model", "panel_model": "--panel-model", "panel_area_range": "--panel-area-range",
+    "max_panel_area": "--max-panel-area", "panel_areal_density": "--areal-density",
+    "panel_price_per_area": "--panel-price",
 }
 #: Field names replaced anywhere in a message (the others only where the message starts with them).
 _ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget")
@@ -104,6 +122,16 @@ def register(sub):
                    help="smallest hop count: ceil = Eq. 2 (default); paper = Table 3's floor(D/s)+1")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
                    help="a payload shortens the speed (default, as optim rank; reproduces Table 6) or the flight time")
+    p.add_argument("--panel-model", choices=("catalog", "paper"), default="catalog",
+                   help="the panel has the cell catalog's mass and price per area (default), or none, as the "
+                        "selection paper's tables")
+    p.add_argument("--panel-area-range", type=area_range, metavar="LO:HI",
+                   help="solve the panel area exactly in LO..HI cm2 (replaces --panel-area)")
+    p.add_argument("--max-panel-area", type=positive, metavar="CM2", help="largest panel a drone may carry")
+    p.add_argument("--areal-density", type=non_negative, metavar="KG_M2",
+                   help="panel mass per area for every cell (default: the cell catalog's)")
+    p.add_argument("--panel-price", type=non_negative, metavar="USD_M2",
+                   help="cell price per area for every cell (default: the cell catalog's)")
     p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
     p.add_argument("--per", choices=("drone", "cell", "none"), default="none",
                    help="list only the best design of each drone (or cell), so the top K are not one drone with K "
@@ -145,7 +173,9 @@ def _run(args):
         radio_range_km=args.radio_range_km, radio=args.radio, relay=args.relay, hops=args.hops,
         payload_model=args.payload_model, antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
         rotorcraft=args.rotorcraft, tjt=args.tjt, airborne=args.airborne, top=args.top, per=args.per,
-        **catalogs(args),
+        **catalogs(args), panel_model=args.panel_model,
+        panel_area_range_cm2=args.panel_area_range, max_panel_area_cm2=args.max_panel_area,
+        areal_density_kg_m2=args.areal_density, panel_price_usd_per_m2=args.panel_price,
     )
     meta = dict(result.meta, per=args.per)
     if start_rule:

@@ -44,6 +44,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from optim.design import search_panel
 from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
@@ -58,10 +59,69 @@ __all__ = ["DESIGN_COLUMNS", "ENERGY_TOLERANCE", "MAX_DESIGNS", "OBJECTIVES", "S
 # ------------------------------------------------------------------------------------------
 # the search
 # ------------------------------------------------------------------------------------------
-def _designs(nodes, cells, scenario):
-    """Expand nodes x cells x panel areas (the hop count is added later)."""
+def _panel_rates(cells, scenario):
+    """Per-cell areal density [kg/m^2], price per area [USD/m^2] and the charging system's fixed part [USD].
+
+    ``panel_model="paper"``: no mass, no per-area price, the flat ``charging_system_cost`` of [1].
+    ``catalog``: the override, else the catalog's value (derived ones included), else the derivation
+    rules of :mod:`optim.model.panel` (3 mm default thickness; 4 USD per rated W); the fixed part is
+    ``charging_system_cost`` less the cells of the paper's 100 cm^2 panel of cell 25 at its derived
+    price (:func:`optim.model.panel.paper_cell_price_per_area`, or the price override), whatever
+    cells the catalog holds.
+    """
+    from optim.model import panel
+
+    n_cells = len(cells)
+    if scenario.panel_model == "paper":
+        return np.zeros(n_cells), np.zeros(n_cells), scenario.charging_system_cost
+    ppa = cells["power_per_area"].to_numpy(float)
+
+    def column(name, fallback):
+        values = cells[name].to_numpy(float) if name in cells else np.full(n_cells, np.nan)
+        return np.where(np.isfinite(values), values, fallback)
+
+    density = column("panel_areal_density", panel.areal_density_from_thickness(np.full(n_cells, np.nan)))
+    price = column("panel_price_per_area", panel.price_per_area_from_power(ppa))
+    if scenario.panel_areal_density is not None:
+        density = np.full(n_cells, float(scenario.panel_areal_density))
+    # the split of [1]'s charging system uses the derived price of cell 25 (or the override)
+    price_25 = panel.paper_cell_price_per_area()
+    if scenario.panel_price_per_area is not None:
+        price = np.full(n_cells, float(scenario.panel_price_per_area))
+        price_25 = float(scenario.panel_price_per_area)
+    try:
+        fixed = panel.charging_system_fixed_cost(price_25, scenario.charging_system_cost)
+    except InputError as err:
+        raise InputError(f"below the cells of the paper's 100 cm2 panel of cell 25 "
+                         f"({price_25 * panel.PAPER_PANEL_AREA:.2f} USD at {price_25:g} USD/m2); allowed: at least "
+                         "that, or {panel_model} paper", parameter="charging_system_cost",
+                         value=f"{scenario.charging_system_cost:g}", refs=("panel_model",)) from err
+    return density, price, fixed
+
+
+def set_area(p, area, scenario):
+    """Set the panel area of design rows and everything that follows from it (in place; returns p).
+
+    Panel mass rho_A A joins the payload as extra mass (it shortens the hop through the node
+    model, Eq. 8 of [1] for alpha = 1); the cells' price p_A A joins the drone's price; the
+    charging power is the cell's power per area times A (Eq. 4 of [1] at ``irradiance_ratio``).
+    """
+    area = np.asarray(area, dtype=float)
+    p["panel_area"] = area
+    p["charging_power"] = chain.panel_power(p["power_density"], area, scenario.irradiance_ratio)
+    p["panel_mass"] = p["areal_density"] * area
+    p["extra_mass"] = scenario.payload + p["panel_mass"]
+    p["unit_price"] = p["price"] + p["panel_price"] * area  # drone and cells, without the fixed charging part
+    p["node_cost"] = p["unit_price"] + p["charging_fixed"]
+    return p
+
+
+def _designs(nodes, cells, scenario, areas=None):
+    """Expand nodes x cells x panel areas (the hop count is added later); ``areas`` overrides the scenario's."""
     n_nodes, n_cells = len(nodes["drone_id"]), len(cells)
-    if scenario.panel_tiles is not None:
+    if areas is not None:
+        area = np.broadcast_to(np.asarray(areas, dtype=float)[None, :], (n_cells, len(areas)))
+    elif scenario.panel_tiles is not None:
         tiles = np.asarray(scenario.panel_tiles, dtype=float)
         area = cells["cell_area"].to_numpy(float)[:, None] * tiles[None, :]  # (cells, k)
     else:
@@ -71,18 +131,13 @@ def _designs(nodes, cells, scenario):
     ni, ci, ai = np.meshgrid(np.arange(n_nodes), np.arange(n_cells), np.arange(k), indexing="ij")
     ni, ci, ai = ni.ravel(), ci.ravel(), ai.ravel()
     p = {key: (np.asarray(v)[ni] if key != "rotor" else [v[i] for i in ni]) for key, v in nodes.items()}
-    cell_density = cells["areal_density"].to_numpy(float)
-    cell_price = cells["price_per_area"].to_numpy(float)
+    density, price, fixed = _panel_rates(cells, scenario)
     p["cell_id"] = cells["cell_id"].to_numpy(np.int64)[ci]
-    p["panel_area"] = area[ci, ai]
-    p["charging_power"] = chain.panel_power(cells["power_per_area"].to_numpy(float)[ci], p["panel_area"],
-                                            scenario.irradiance_ratio)
-    density = np.where(np.isfinite(cell_density), cell_density, scenario.panel_areal_density)[ci]
-    price = np.where(np.isfinite(cell_price), cell_price, scenario.panel_price_per_area)[ci]
-    p["extra_mass"] = scenario.payload + density * p["panel_area"]
-    p["unit_price"] = p["price"] + price * p["panel_area"]  # drone and panel, without the charging system
-    p["node_cost"] = p["unit_price"] + scenario.charging_system_cost
-    return p
+    p["power_density"] = cells["power_per_area"].to_numpy(float)[ci]
+    p["areal_density"] = density[ci]
+    p["panel_price"] = price[ci]
+    p["charging_fixed"] = np.full(len(ci), float(fixed))
+    return set_area(p, area[ci, ai], scenario)
 
 
 def _hop_range(p, scenario, energy_model):
@@ -166,16 +221,27 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     if len(nodes["drone_id"]) == 0:
         return SearchResult(pd.DataFrame(columns=list(DESIGN_COLUMNS)), pd.DataFrame(columns=list(DESIGN_COLUMNS)),
                             skipped, scenario, ["no drone has the data this question needs"])
-    p = _designs(nodes, cells, scenario)
+    search_panel.check_supported(scenario, rotorcraft)
+    if scenario.panel_area_range is None:
+        p = _designs(nodes, cells, scenario)
+        bounds_p = p
+    else:
+        # one row per drone x cell at the smallest panel (lightest: the longest hop, the cheapest
+        # node); the hop-count bounds take the largest panel's power (the fastest recharge)
+        area_lo, area_hi = _area_range(scenario)
+        p = _designs(nodes, cells, scenario, areas=(area_lo,))
+        bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
+                                                             scenario.irradiance_ratio))
     p["hop_length"] = np.full(len(p["drone_id"]), scenario.distance)
     em = Energy(p, scenario)
-    n_min, n_max = _hop_range(p, scenario, em)
+    n_min, n_max = _hop_range(bounds_p, scenario, em)
+    p["hop_limit"] = bounds_p["hop_limit"]
 
     if np.isinf(n_max).any():
         # beyond the best design found at the smallest n, no larger n can be better: TJT and cost
         # grow at least linearly in n, and E_A2G <= E_b <= (max_tjt - D/V) P_panel / (n - 1)
         first = np.where(np.isfinite(n_min), n_min, 1.0)
-        probe = _solve(p, scenario, first)
+        _, probe = _solve_rows(p, scenario, first)
         e_lo = em.battery_energy(p["battery_lo"])
         key = {"tjt": probe["tjt"], "cost": probe["cost"], "energy": -probe["e_a2g"]}[scenario.objective]
         good = probe["feasible"] & np.isfinite(key)
@@ -185,11 +251,11 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
                 if scenario.max_tjt is None or not incumbent < 0:
                     raise InputError("unbounded in the number of drones with this battery range; give "
                                      "{max_hops}", parameter="objective", value="energy", refs=("max_hops",))
-                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"]) * p["charging_power"]
-                                       / -incumbent * (1 + 1e-12))
+                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"])
+                                       * bounds_p["charging_power"] / -incumbent * (1 + 1e-12))
             elif scenario.objective == "tjt":
-                bound = 1.0 + np.floor((incumbent - scenario.distance / p["travel_speed"]) * p["charging_power"] / e_lo
-                                       * (1 + 1e-12))
+                bound = 1.0 + np.floor((incumbent - scenario.distance / p["travel_speed"]) * bounds_p["charging_power"]
+                                       / e_lo * (1 + 1e-12))
             else:
                 bound = np.floor(incumbent / (p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0)
                                  * (1 + 1e-12))
@@ -213,10 +279,41 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n = n_min[row] + (np.arange(total) - offsets[row])
     q = {key: (np.asarray(v)[row] if key != "rotor" else [v[i] for i in row]) for key, v in p.items()}
-    sol = _solve(q, scenario, n)
+    q, sol = _solve_rows(q, scenario, n)
     designs = _frame(q, sol, n, scenario)
     best = rank(designs, scenario.objective)
     return SearchResult(designs, best, skipped, scenario, notes)
+
+
+def _area_range(scenario):
+    """(lo, hi) of the continuous panel area, hi capped by ``max_panel_area`` [m^2]."""
+    lo, hi = (float(v) for v in scenario.panel_area_range)
+    if scenario.max_panel_area is not None:
+        hi = min(hi, float(scenario.max_panel_area))
+    return lo, hi
+
+
+def _panel_cap(p, scenario):
+    """Largest panel of each row: the drone catalog's ``max_panel_area_cm2`` and ``max_panel_area`` [m^2]."""
+    cap = np.where(np.isfinite(p["max_panel_area"]), p["max_panel_area"], np.inf)
+    return cap if scenario.max_panel_area is None else np.minimum(cap, scenario.max_panel_area)
+
+
+def _solve_rows(p, scenario, n):
+    """The designs of rows ``p`` at hop counts ``n``: (rows at their panel area, solution).
+
+    With a given panel area this is :func:`_solve`; with ``panel_area_range`` the exact joint
+    optimum of area and battery comes first (:func:`optim.design.search_panel.panel_optimum`),
+    then :func:`_solve` at that area computes every column and the reasons.
+    """
+    if scenario.panel_area_range is None:
+        return p, _solve(p, scenario, n)
+    lo, hi = _area_range(scenario)
+    area, _, panel_binding = search_panel.panel_optimum(p, n, scenario, lo, np.minimum(hi, _panel_cap(p, scenario)))
+    q = set_area(dict(p), area, scenario)
+    sol = _solve(q, scenario, n)
+    sol["panel_binding"] = np.where(sol["feasible"], panel_binding, "")
+    return q, sol
 
 
 def _solve(p, scenario, n):
@@ -328,7 +425,7 @@ def _solve(p, scenario, n):
         tjt = sun(mb)
         t_c = np.full(len(n), np.nan)  # no single charge time under a real sun
     cost = chain.chain_cost(n, p["unit_price"] + scenario.battery_cost_per_Wh * e_b / 3600.0,
-                            scenario.charging_system_cost)  # Eq. 11 of [1]
+                            p["charging_fixed"])  # Eq. 11 of [1], the cells' price in the unit price
 
     unknown_price = ~np.isfinite(p["price"]) & (scenario.budget is not None)
 
@@ -339,9 +436,15 @@ def _solve(p, scenario, n):
             return ~(lower <= bounds[name] + 1e-12 * np.maximum(1.0, np.abs(bounds[name])))
 
     masks = {
-        "over_lift": feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], np.nan,
-                                               scenario.payload)["over_lift"],
+        # the load is payload plus panel; a relative 1e-12 keeps a panel sized exactly at the lift
+        # limit (search_panel) on the feasible side
+        **{k: v for k, v in feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], p["mtow"],
+                                                      p["extra_mass"] / (1 + 1e-12)).items()
+           if k in ("over_lift", "lift_unverified")},
+        "lift_unverified": feasibility.lift_unverified(p["extra_mass"] / (1 + 1e-12), p["max_payload"], p["mtow"])
+        & (p["kind"] == 0),  # rotor entries: Zeng's model gives the power at the loaded mass
         "over_mtow": violated("mtow"),
+        "over_panel_area": p["panel_area"] > _panel_cap(p, scenario) * (1 + 1e-12),
         "price_unknown": unknown_price,
         "over_budget": violated("budget") & ~unknown_price,
         "over_max_tjt": violated("max-tjt") | real_sun_late,
@@ -349,13 +452,14 @@ def _solve(p, scenario, n):
         "below_min_energy": ~energy_ok & (target > 0),
         "hop_unflyable": ~energy_ok & (target <= 0),
     }
-    _, reason = feasibility.classify(masks, (len(n),))
+    status, reason = feasibility.classify(masks, (len(n),))
     feasible = reason == ""
     mass = np.where(p["kind"] == 1, p["reference_mass"] + p["extra_mass"] + mb,
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
-            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass}
+            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass,
+            "status": status}
 
 
 def _frame(p, sol, n, scenario):
@@ -368,6 +472,8 @@ def _frame(p, sol, n, scenario):
         "model_kind": np.where(p["kind"] == 1, "rotor", "datasheet"),
         "cell_id": p["cell_id"],
         "panel_area_cm2": p["panel_area"] * 1e4,
+        "panel_mass_kg": p["panel_mass"],
+        "panel_binding": np.asarray(sol.get("panel_binding", np.full(len(n), "fixed", dtype=object)), dtype=object),
         "hops": n.astype(np.int64),
         "hop_length_km": scenario.distance / n / 1e3,
         "hop_limit": np.asarray(p["hop_limit"], dtype=object),
@@ -382,7 +488,7 @@ def _frame(p, sol, n, scenario):
         "e_a2g_J": sol["e_a2g"],
         "feasible": sol["feasible"],
         "binding": sol["binding"],
-        "status": np.where(sol["feasible"], "ok", "infeasible"),
+        "status": sol["status"],
         "reason": sol["reason"],
     })
 
@@ -468,7 +574,12 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
             out.append(f"min_e_a2g excludes everything: the most any design leaves is {top['e_a2g_J'] / 1e3:.3f} kJ "
                        f"({top['drone']})")
     if not out:
-        out.append("no single limit explains it: no design is feasible even with one limit removed")
+        reasons = evaluate(drones, cells, scenario, rotorcraft).designs["reason"]
+        reasons = reasons[reasons != ""].value_counts()
+        if len(reasons) == 1:
+            out.append(f"every design fails the same rule: {reasons.index[0]}")
+        else:
+            out.append("no single limit explains it: no design is feasible even with one limit removed")
     return out
 
 
