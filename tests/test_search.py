@@ -240,7 +240,8 @@ def test_clear_sky_needs_site_and_start():
 
     with pytest.raises(InputError) as err:
         search.Scenario(sun="clear-sky").check()
-    assert str(err.value) == "sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601)"
+    assert str(err.value) == ("sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601) "
+                              "or start_window")
 
 
 def test_radio_range_bounds_the_hop_count(drones, cells):

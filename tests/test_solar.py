@@ -171,3 +171,76 @@ def test_bad_series_name_file_row_and_column(tmp_path, case, needle):
         solar_io.read_irradiance_csv(path)
     message = str(info.value)
     assert "\n" not in message and needle in message and "bad.csv" in message and "row" in message
+
+
+# ------------------------------------------------------------------------------------------
+# the lead's journey by cumulative energy (optim.model.charging) against event by event
+# ------------------------------------------------------------------------------------------
+def _journey_one_by_one(irradiance, scale, energy, flight, n, start):
+    """Independent path: each recharge by charge_end_time, one design and one hop at a time."""
+    profile = solar.PowerProfile.__new__(solar.PowerProfile)
+    profile.irradiance, profile.scale = irradiance, np.asarray(scale)
+    t = start
+    for k in range(1, int(n) + 1):
+        t += flight
+        if k < n:
+            t = float(solar.charge_end_time(energy, t, profile))
+    return t - start
+
+
+@pytest.mark.parametrize("which", ["clear-sky", "series-hold", "series-linear", "constant"])
+def test_lead_journey_time_matches_event_by_event(which):
+    import pandas as pd
+
+    from optim.model import charging
+
+    rng = np.random.default_rng(7)
+    if which == "clear-sky":
+        irr = solar.ClearSkyIrradiance(solar.Site(55.3, -160.5), "2025-09-01T00:00")
+    elif which == "constant":
+        irr = solar.ConstantIrradiance(800.0)
+    else:
+        times = pd.date_range("2025-03-01", periods=24 * 5, freq="h", tz="UTC")
+        hour = np.arange(times.size) % 24
+        values = np.clip(900 * np.sin((hour - 6) / 12 * np.pi), 0, None) * rng.uniform(0.2, 1.0, times.size)
+        irr = solar.SeriesIrradiance(times, values, hold=which == "series-hold")
+    size = 120
+    scale = rng.uniform(0.02, 0.08, size) * 1e-1
+    energy = rng.uniform(1e4, 2e5, size)
+    flight = rng.uniform(300, 4000, size)
+    n = rng.integers(1, 10, size)
+    start = rng.uniform(0, 3 * 86400, size)
+    got = charging.lead_journey_time(irr, scale, energy, flight, n, start)
+    ref = np.array([_journey_one_by_one(irr, *args) for args in zip(scale, energy, flight, n, start)])
+    np.testing.assert_allclose(got, ref, rtol=1e-9)
+    if which == "constant":  # Eq. 3 of [1]: n flights and n - 1 charges of E / P
+        np.testing.assert_allclose(got, n * flight + (n - 1) * energy / (scale * 800.0), rtol=1e-12)
+
+
+def test_lead_journey_time_per_hop_and_broadcast_over_starts():
+    from optim.model import charging
+
+    irr = solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "2025-06-01T00:00")
+    hops = np.array([1200.0, 1200.0, 500.0])
+    starts = np.arange(0.0, 86400.0, 3 * 3600.0)
+    grid = charging.lead_journey_time(irr, 1e-3, 5e4, hops, 3, starts[:, None], per_hop=True)
+    assert grid.shape == (starts.size, 1)
+    ref = []
+    for s in starts:
+        profile = solar.PowerProfile.__new__(solar.PowerProfile)
+        profile.irradiance, profile.scale = irr, np.asarray(1e-3)
+        t = s
+        for k, f in enumerate(hops):
+            t += f
+            if k < hops.size - 1:
+                t = float(solar.charge_end_time(5e4, t, profile))
+        ref.append(t - s)
+    np.testing.assert_allclose(grid[:, 0], ref, rtol=1e-9)
+
+
+def test_lead_journey_time_beyond_horizon_is_inf():
+    from optim.model import charging
+
+    irr = solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "2025-06-01T00:00")
+    tjt = charging.lead_journey_time(irr, 1e-3, [1e4, 1e9], 600.0, 3, 0.0, horizon=5 * 86400.0)
+    assert np.isfinite(tjt[0]) and np.isposinf(tjt[1])

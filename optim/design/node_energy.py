@@ -200,44 +200,59 @@ class SunTJT:
     """TJT under a real sun: the lead's schedule of n flights and n-1 full recharges.
 
     Eq. (3) of [1] is this schedule under a constant sun; here each recharge of E_b(m_b) ends
-    when the panel has gathered that energy from the clear-sky profile (charging pauses at
-    night), see :func:`optim.model.solar.charge_end_time`. The flights are the design's hops of
-    D / n at its travel speed. This is the definition of
-    :func:`optim.model.schedule.lead_schedule_tjt` (the simulator's ``tjt``), vectorised over
-    designs: ``optim simulate`` on the same chain (slots D / n) gives the same TJT.
+    when the panel has gathered that energy from the clear-sky or weather profile (charging
+    pauses at night), by :func:`optim.model.charging.lead_journey_time`, vectorised over designs
+    and starts. The flights are the design's equal hops of D / n at its travel speed:
+    ``optim simulate`` on the same chain (slots D / n, ``radio_range`` = D / n) gives the same TJT.
+    With several starts (a start window) the TJT of a design is the scenario's quantile over the
+    starts (:mod:`optim.design.robust`); :meth:`stats` gives the median, quantile and worst.
     """
 
     def __init__(self, p, n, scenario, em):
+        from optim.design import robust
         from optim.model import solar
 
-        lat, lon, *alt = scenario.site
-        site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0)
-        self.irradiance = solar.ClearSkyIrradiance(site, scenario.start)
-        self.profile = solar.PowerProfile(self.irradiance, p["charging_power"] / p["panel_area"]
-                                          / scenario.irradiance_ratio, p["panel_area"], scenario.charge_efficiency)
+        self.sun = robust.real_sun(scenario)
+        self.scale = (p["charging_power"] / scenario.irradiance_ratio * scenario.charge_efficiency
+                      / solar.REFERENCE_IRRADIANCE)
         self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
+        self.horizon = 2.0 * scenario.max_tjt if scenario.max_tjt is not None else None
 
-    def __call__(self, mb, rows=None):
-        """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all)."""
-        from optim.model import solar
+    def matrix(self, mb, rows=None):
+        """TJT [s] of every start (rows of the result) for the designs ``rows`` at battery masses ``mb``."""
+        from optim.model import charging
 
         rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
-        out = np.full(len(self.n), np.nan)
-        if rows.size == 0:
-            return out
         n = self.n[rows]
         e_b = self.em.battery_energy(np.broadcast_to(mb, (len(self.n),)))[rows]
-        profile = solar.PowerProfile.__new__(solar.PowerProfile)
-        profile.irradiance, profile.scale = self.irradiance, self.profile.scale[rows]
         flight = self.D / n / self.p["travel_speed"][rows]
-        t = np.zeros(len(n))
-        for k in range(1, int(n.max()) + 1):
-            t = t + np.where(k <= n, flight, 0.0)
-            charging = k < n
-            if charging.any():
-                t = solar.charge_end_time(np.where(charging, e_b, 0.0), t, profile)
-        out[rows] = t
+        horizon = charging.HORIZON if self.horizon is None else self.horizon
+        return charging.lead_journey_time(self.sun.irradiance, self.scale[rows], e_b, flight, n,
+                                          self.sun.offsets[:, None], horizon=horizon)
+
+    def __call__(self, mb, rows=None):
+        """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all): the
+        one start's, or the quantile over the window's starts."""
+        from optim.design import robust
+
+        out = np.full(len(self.n), np.nan)
+        rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
+        if rows.size == 0:
+            return out
+        tjt = self.matrix(mb, rows)
+        out[rows] = tjt[0] if self.sun.quantile is None else robust.tjt_quantiles(tjt, self.sun.quantile)[1]
         return out
+
+    def summary(self, mb):
+        """(TJT ranked on, (median, quantile, worst) or None) [s] of every design at ``mb``, from
+        one evaluation of all starts."""
+        from optim.design import robust
+
+        tjt = self.matrix(mb)
+        if self.sun.quantile is None:
+            return tjt[0], None
+        stats = robust.tjt_quantiles(tjt, self.sun.quantile)
+        return stats[1], stats
 
 
 def bisect(fun, lo, hi, iterations=80):

@@ -23,7 +23,7 @@ MAX_DESIGNS = 50_000_000
 #: Absolute tolerance on energies when checking that a hop closes [J].
 ENERGY_TOLERANCE = 1e-9
 #: Sun models of :attr:`Scenario.sun`.
-SUNS = ("constant", "clear-sky")
+SUNS = ("constant", "clear-sky", "weather")
 
 #: Columns of the design table returned by :func:`evaluate` (units in the names).
 DESIGN_COLUMNS = {
@@ -115,7 +115,19 @@ class Scenario:
     site : tuple or None
         (latitude [deg], longitude [deg], altitude [m]) for ``clear-sky``.
     start : str or None
-        ISO-8601 time the first drone leaves the base station, for ``clear-sky``.
+        ISO-8601 time the first drone leaves the base station, for ``clear-sky`` or ``weather``.
+    weather : str or None
+        Weather file (EPW, TMY3, PVGIS TMY, the toolkit's CSV) or ``sand-point``, for
+        ``sun="weather"`` (:mod:`optim.weather`).
+    start_window : tuple or None
+        (first, last) dates of the starts (instead of ``start``): the TJT of every start is
+        computed and designs are ranked on a quantile of it (:mod:`optim.design.robust`).
+    start_step : str
+        ``hourly`` or ``daily`` starts in the window.
+    quantile : float or None
+        Quantile of the starts' TJT ranked on, in (0, 1] (P90 by default) [-].
+    tilt, azimuth : float
+        Panel orientation under a real sun, flat by default [deg].
     charge_efficiency : float
         Fraction of the panel power stored in the battery [-].
     radio_range : float or None
@@ -154,6 +166,12 @@ class Scenario:
     sun: str = "constant"
     site: tuple | None = None
     start: str | None = None
+    weather: str | None = None
+    start_window: tuple | None = None
+    start_step: str = "hourly"
+    quantile: float | None = None
+    tilt: float = 0.0
+    azimuth: float = 180.0
     charge_efficiency: float = 1.0
     radio_range: float | None = None
     payload_model: str = "speed"
@@ -202,8 +220,22 @@ class Scenario:
             raise InputError(f"payload_model '{self.payload_model}': allowed: {'|'.join(chain.PAYLOAD_MODELS)}")
         if self.sun not in SUNS:
             raise InputError(f"sun '{self.sun}': allowed: {'|'.join(SUNS)}")
-        if self.sun == "clear-sky" and (self.site is None or self.start is None):
-            raise InputError("sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601)")
+        timed = self.start is not None or self.start_window is not None
+        if self.sun == "clear-sky" and (self.site is None or not timed):
+            raise InputError("sun clear-sky: needs site (latitude, longitude[, altitude]) and start (ISO 8601) "
+                             "or start_window")
+        if self.sun == "weather" and (self.weather is None or not timed):
+            raise InputError("sun weather: needs weather (a file or sand-point) and start or start_window")
+        if self.sun == "constant" and (self.weather is not None or self.start_window is not None):
+            raise InputError("sun constant: weather and start_window need a real sun (clear-sky or weather)")
+        if self.quantile is not None:
+            from optim.weather import check_quantile
+
+            check_quantile(self.quantile)
+        if not (np.isfinite(self.tilt) and 0 <= self.tilt <= 180):
+            raise InputError(f"tilt {self.tilt}: allowed: 0 to 180 deg")
+        if not (np.isfinite(self.azimuth) and 0 <= self.azimuth <= 360):
+            raise InputError(f"azimuth {self.azimuth}: allowed: 0 to 360 deg")
         if self.radio_range is not None:
             pos("radio_range", self.radio_range)
         if not 0 < self.charge_efficiency <= 1:

@@ -216,6 +216,8 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     sol = _solve(q, scenario, n)
     designs = _frame(q, sol, n, scenario)
     best = rank(designs, scenario.objective)
+    if sol["robust"].get("note"):
+        notes.append(sol["robust"]["note"])
     return SearchResult(designs, best, skipped, scenario, notes)
 
 
@@ -304,7 +306,7 @@ def _solve(p, scenario, n):
     if scenario.resize is None:
         binding = np.where(p["kind"] == 0, "stock", binding)
     real_sun_late = np.zeros(len(n), dtype=bool)
-    if scenario.sun == "clear-sky":
+    if scenario.sun != "constant":
         sun = SunTJT(p, n, scenario, em)
         if scenario.max_tjt is not None:
             # the real-sun TJT grows with the battery energy: lower the battery to meet the limit
@@ -324,9 +326,15 @@ def _solve(p, scenario, n):
     e_b = em.battery_energy(mb)
     t_c = chain.charge_time(e_b, p["charging_power"])
     tjt = chain.total_journey_time(D, p["travel_speed"], n, t_c)  # Eq. 3 of [1], the one implementation
-    if scenario.sun == "clear-sky":
-        tjt = sun(mb)
+    robust = {}
+    if scenario.sun != "constant":
+        tjt, stats = sun.summary(mb)
         t_c = np.full(len(n), np.nan)  # no single charge time under a real sun
+        if stats is not None:  # a start window: the quantile ranks, median and worst reported
+            p50, pq, worst = stats
+            robust = {"quantile": sun.sun.quantile, "p50": p50, "pq": pq, "worst": worst,
+                      "starts": len(sun.sun.offsets)}
+        robust["note"] = sun.sun.note
     cost = chain.chain_cost(n, p["unit_price"] + scenario.battery_cost_per_Wh * e_b / 3600.0,
                             scenario.charging_system_cost)  # Eq. 11 of [1]
 
@@ -355,14 +363,15 @@ def _solve(p, scenario, n):
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
-            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass}
+            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass,
+            "robust": robust}
 
 
 def _frame(p, sol, n, scenario):
     import pandas as pd
 
     stock = p["stock_battery_mass"]
-    return pd.DataFrame({
+    frame = pd.DataFrame({
         "drone_id": p["drone_id"],
         "drone": pd.array(np.asarray(p["drone"], dtype=object), dtype="str"),
         "model_kind": np.where(p["kind"] == 1, "rotor", "datasheet"),
@@ -385,6 +394,18 @@ def _frame(p, sol, n, scenario):
         "status": np.where(sol["feasible"], "ok", "infeasible"),
         "reason": sol["reason"],
     })
+    robust = sol["robust"]
+    if "quantile" in robust:  # robust ranking over a start window (optim.design.robust)
+        from optim.design.robust import quantile_label
+
+        at = frame.columns.get_loc("tjt_h") + 1
+        columns = {"tjt_p50_h": robust["p50"] / 3600.0, f"tjt_{quantile_label(robust['quantile'])}_h":
+                   robust["pq"] / 3600.0, "tjt_worst_h": robust["worst"] / 3600.0,
+                   "starts": np.full(len(frame), robust["starts"], dtype=np.int64)}
+        for k, (name, values) in enumerate(columns.items()):
+            if name not in frame.columns:
+                frame.insert(at + k, name, values)
+    return frame
 
 
 def rank(designs, objective):

@@ -192,6 +192,22 @@ class IrradianceProfile(abc.ABC):
     def inverse_cumulative(self, h):
         """Time [s] at which the cumulative irradiance reaches ``h`` [J/m^2]."""
 
+    def curve(self, t_end):
+        """H and its inverse valid on [0, t_end], for :mod:`optim.model.charging`.
+
+        Parameters
+        ----------
+        t_end : float
+            Latest time the caller needs [s].
+
+        Returns
+        -------
+        tuple
+            (H(t) [J/m^2], H^-1(h) [s]); the inverse is ``inf`` where ``h`` is not reached by
+            the covered time (never for a periodic or constant profile) [-].
+        """
+        return self.cumulative, self.inverse_cumulative
+
 
 class ConstantIrradiance(IrradianceProfile):
     """Endless sunshine of [1] (Section 3): a constant irradiance.
@@ -226,9 +242,16 @@ class _GridIrradiance(IrradianceProfile):
 
     has_night = True
 
+    #: True: each sample's irradiance is held over the following step (an hourly weather file's
+    #: hour); False: the trapezoidal mean of the step's two end samples.
+    hold = False
+
     def _set_grid(self, values):
         self.values = np.asarray(values, dtype=float)
-        step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
+        if self.hold:
+            step_energy = self.values[:-1] * self.step
+        else:
+            step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
         self.grid_cumulative = np.concatenate(([0.0], np.cumsum(step_energy)))
         self.peak = float(self.values.max())
 
@@ -318,6 +341,27 @@ class ClearSkyIrradiance(_GridIrradiance):
             self._ensure(float(np.max(t)))
         return self._cumulative_on_grid(t)
 
+    def curve(self, t_end):
+        """H and its inverse on [0, t_end]; the grid is extended (whole days) only as far as asked."""
+        t_end = min(float(t_end), MAX_HORIZON)
+
+        def cumulative(t):
+            t = np.asarray(t, dtype=float)
+            if t.size:
+                self._ensure(min(float(np.max(t)), t_end))
+            return self._cumulative_on_grid(t)
+
+        def inverse(h):
+            h = np.asarray(h, dtype=float)
+            wanted = h[np.isfinite(h)]
+            target = float(wanted.max()) if wanted.size else 0.0
+            while self.grid_cumulative[-1] < target and (self.values.size - 1) * self.step < t_end:
+                self._extend(max(self._days, 2))
+            top = float(self.grid_cumulative[-1])
+            return np.where(h <= top, self._inverse_on_grid(np.minimum(h, top)), np.inf)
+
+        return cumulative, inverse
+
     def inverse_cumulative(self, h):
         """First time [s] at which H reaches ``h`` [J/m^2] (extends the grid as needed)."""
         h = np.asarray(h, dtype=float)
@@ -344,6 +388,10 @@ class SeriesIrradiance(_GridIrradiance):
         Plane-of-array irradiance at ``times``, finite and >= 0 [W/m^2].
     start : str or pandas.Timestamp, optional
         Time origin t = 0; the first sample by default [-].
+    hold : bool
+        True: each value is held over its step (the hourly rows of a weather file, labelled by
+        the start of their hour); False (default): linear between samples (trapezoidal
+        energy) [-].
 
     Notes
     -----
@@ -351,9 +399,10 @@ class SeriesIrradiance(_GridIrradiance):
     to the first is part of the period), so a series of whole days describes any later day.
     """
 
-    def __init__(self, times, values, start=None):
+    def __init__(self, times, values, start=None, hold=False):
         import pandas as pd
 
+        self.hold = bool(hold)
         times = pd.DatetimeIndex(times)
         values = np.asarray(values, dtype=float)
         if values.size < 2 or values.size != len(times):
@@ -380,6 +429,8 @@ class SeriesIrradiance(_GridIrradiance):
         """Irradiance at times ``t`` [s] since start; returns [W/m^2]."""
         u = np.asarray(t, dtype=float) + self.offset
         u = u - np.floor(u / self.period) * self.period
+        if self.hold:
+            return self.values[np.clip(np.floor(u / self.step).astype(np.int64), 0, self.values.size - 2)]
         grid = np.arange(self.values.size) * self.step
         return np.interp(u, grid, self.values)
 

@@ -1,0 +1,274 @@
+"""Robust ranking under a real sun: the TJT of every design for every start of a window.
+
+Under clear sky or real weather the total journey time depends on when the first drone leaves:
+a journey started at dusk waits for the morning. For a start window (every hour or every day
+from its first to its last date) this module builds the sun once and the starts' offsets on it;
+:func:`optim.model.charging.lead_journey_time` then computes the TJT of all designs for all
+starts at once (shape starts x designs), and the ranking uses a quantile over the starts
+(P90 by default under weather), reported with the median and the worst start.
+
+Weather. The panel's power under a weather file is pvlib's plane-of-array irradiance and Faiman
+cell temperature with the PVWatts temperature coefficient (:func:`optim.model.panel.charging_power`),
+held over each hour of the file; it is linear in the cell's rated power and the area, so one
+"effective irradiance" series serves every design (its power scale is that of Eq. 4 of [1]). A
+typical meteorological year repeats: a start is matched to the typical year by month, day and
+hour (29 February reads 28 February) and a journey continues into the typical year's next days,
+across 31 December into 1 January. A measured series must contain every start; it is continued
+periodically past its end as :class:`optim.model.solar.SeriesIrradiance` documents.
+
+Quantile. ``tjt_pQ`` is :func:`numpy.quantile` (linear interpolation) of the starts' TJTs; a
+journey that does not end within the search horizon counts as infinitely long.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from optim.errors import InputError
+
+#: Start spacings of a window.
+START_STEPS = ("hourly", "daily")
+#: Default quantile under weather (P90) [-].
+DEFAULT_QUANTILE = 0.9
+#: The note a table over a typical year carries.
+TYPICAL_NOTE = "TMY: dates matched by month, day, hour"
+
+
+def quantile_label(quantile):
+    """Column stem of a quantile: 0.9 -> ``p90``, 0.5 -> ``p50``, 0.975 -> ``p97.5``, 1 -> ``p100``."""
+    return "p" + f"{100.0 * float(quantile):.6g}"
+
+
+def parse_window(window, name="start_window"):
+    """A start window ``FIRST:LAST`` (ISO dates or date-times) as a pair of strings.
+
+    Parameters
+    ----------
+    window : str or tuple
+        ``"2025-09-01:2025-09-30"`` or ``(first, last)``; a date-only ``LAST`` includes that whole
+        day [-].
+    name : str
+        Parameter name for messages [-].
+
+    Returns
+    -------
+    tuple
+        (first, last) as given [-].
+    """
+    if isinstance(window, str):
+        # split on the ':' between the dates, not inside a time of day
+        parts = window.split(":")
+        cut = next((i for i in range(1, len(parts)) if len(parts[i]) >= 8 and parts[i][:4].isdigit()
+                    and "-" in parts[i]), None)
+        if cut is None:
+            raise InputError(f"'{window}': allowed: FIRST:LAST, ISO dates such as 2025-09-01:2025-09-30",
+                             parameter=name)
+        window = (":".join(parts[:cut]), ":".join(parts[cut:]))
+    if len(window) != 2:
+        raise InputError(f"{window!r}: allowed: (first, last)", parameter=name)
+    return tuple(str(w).strip() for w in window)
+
+
+def start_times(window, step="hourly", tz="UTC", name="start_window"):
+    """The start instants of a window.
+
+    Parameters
+    ----------
+    window : str or tuple
+        See :func:`parse_window` [-].
+    step : {"hourly", "daily"}
+        Spacing of the starts [-].
+    tz : str or tzinfo
+        Time zone of dates given without one (a weather file's own) [-].
+    name : str
+        Parameter name for messages [-].
+
+    Returns
+    -------
+    pandas.DatetimeIndex
+        Timezone-aware starts, from the first instant up to (not including) the end [-].
+    """
+    import pandas as pd
+
+    if step not in START_STEPS:
+        raise InputError(f"'{step}': allowed: {'|'.join(START_STEPS)}", parameter="start_step")
+    first, last = parse_window(window, name)
+    bounds = []
+    for text in (first, last):
+        try:
+            stamp = pd.Timestamp(text)
+            if stamp is pd.NaT:
+                raise ValueError
+        except (ValueError, TypeError):
+            raise InputError(f"'{text}': not an ISO-8601 date or date-time", parameter=name) from None
+        date_only = "T" not in text and " " not in text
+        stamp = stamp.tz_localize(tz) if stamp.tzinfo is None else stamp
+        bounds.append((stamp, date_only))
+    (t0, _), (t1, whole_day) = bounds
+    if whole_day:
+        t1 = t1 + pd.Timedelta(days=1)
+    if not t1 > t0:
+        raise InputError(f"{first}:{last}: the last start must come after the first", parameter=name)
+    return pd.date_range(t0, t1, freq="h" if step == "hourly" else "D", inclusive="left")
+
+
+@dataclass
+class RealSun:
+    """The sun of a design question and its starts' offsets on it.
+
+    Attributes
+    ----------
+    irradiance : optim.model.solar.IrradianceProfile
+        Irradiance profile (effective irradiance under weather) [-].
+    offsets : numpy.ndarray
+        Start of each journey, seconds since the profile's start [s].
+    starts : pandas.DatetimeIndex
+        The start instants [-].
+    note : str
+        What a table should say about the dates ("" or :data:`TYPICAL_NOTE` ...) [-].
+    quantile : float or None
+        Quantile ranked on when there is more than one start [-].
+    """
+
+    irradiance: object
+    offsets: np.ndarray
+    starts: object
+    note: str = ""
+    quantile: float | None = None
+
+
+def _weather_offsets(weather, starts, name):
+    """Seconds from the first row of a weather series to each start (typical year: matched)."""
+    import pandas as pd
+
+    index = weather.data.index
+    local = starts.tz_convert(index.tz)
+    if weather.typical:
+        day = np.where((local.month == 2) & (local.day == 29), 28, local.day)
+        matched = pd.DatetimeIndex([pd.Timestamp(year=index[0].year, month=m, day=d, hour=h, minute=mi, second=s,
+                                                 tz=index.tz)
+                                    for m, d, h, mi, s in zip(local.month, day, local.hour, local.minute,
+                                                              local.second)])
+        return (matched - index[0]).total_seconds().to_numpy(float)
+    first, end = index[0], index[-1] + pd.Timedelta(hours=1)
+    if local.min() < first or local.max() >= end:
+        raise InputError(f"{local.min()} to {local.max()}: outside the dates of {weather.path} ({first} to "
+                         f"{end}); allowed: starts inside the file", parameter=name)
+    return (local - first).total_seconds().to_numpy(float)
+
+
+def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_model="faiman"):
+    """Effective irradiance series of a weather file (module docstring), held over each hour.
+
+    Parameters
+    ----------
+    weather : optim.weather.Weather
+        The file read [-].
+    site : tuple, optional
+        (latitude [deg], longitude [deg][, altitude [m]]); the file's own by default.
+    tilt, azimuth : float
+        Panel orientation, flat by default [deg].
+    temperature_model : str
+        ``faiman`` or ``none`` [-].
+
+    Returns
+    -------
+    optim.model.solar.SeriesIrradiance
+        Periodic series starting at the file's first hour [-].
+    """
+    from optim.model import panel, solar
+
+    if site is not None:
+        lat, lon, *alt = site
+        alt = alt[0] if alt else 0.0
+    else:
+        lat, lon, alt = weather.latitude, weather.longitude, weather.altitude
+    if not (math.isfinite(lat) and math.isfinite(lon)):
+        raise InputError(f"{weather.path} gives no latitude and longitude; give the site", parameter="site")
+    power = panel.charging_power(weather.data, solar.REFERENCE_IRRADIANCE, 1.0, lat, lon, alt, tilt=tilt,
+                                 azimuth=azimuth, temperature_model=temperature_model)
+    return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True)
+
+
+def real_sun(scenario):
+    """The :class:`RealSun` of a scenario under ``clear-sky`` or ``weather``.
+
+    Parameters
+    ----------
+    scenario : optim.design.scenario.Scenario
+        With ``sun``, ``site``, ``start`` or ``start_window``, ``weather``, ``tilt``,
+        ``azimuth``, ``quantile`` [-].
+
+    Returns
+    -------
+    RealSun
+        Profile, offsets, starts, note and quantile [-].
+    """
+    import pandas as pd
+
+    from optim.model import solar
+    from optim.solar_io import parse_time
+
+    window = scenario.start_window
+    if scenario.sun == "weather":
+        from optim import weather as weather_io
+
+        w = weather_io.read_weather(scenario.weather)
+        tz = w.data.index.tz
+        if window is not None:
+            starts = start_times(window, scenario.start_step, tz)
+        else:
+            stamp = pd.Timestamp(parse_time(scenario.start)) if scenario.start is not None else None
+            if stamp is None:
+                raise InputError("sun weather: needs {start} or {start_window}", parameter="start",
+                                 refs=("start", "start_window"))
+            starts = pd.DatetimeIndex([stamp])
+        offsets = _weather_offsets(w, starts, "start_window" if window is not None else "start")
+        irradiance = weather_irradiance(w, scenario.site, scenario.tilt, scenario.azimuth)
+        note = TYPICAL_NOTE if w.typical else ""
+        quantile = DEFAULT_QUANTILE if scenario.quantile is None else scenario.quantile
+    else:
+        lat, lon, *alt = scenario.site
+        site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0, tilt=scenario.tilt,
+                          azimuth=scenario.azimuth)
+        if window is not None:
+            starts = start_times(window, scenario.start_step, "UTC")
+        else:
+            starts = pd.DatetimeIndex([parse_time(scenario.start)])
+        origin = starts[0]
+        irradiance = solar.ClearSkyIrradiance(site, origin)
+        offsets = (starts - origin).total_seconds().to_numpy(float)
+        note = ""
+        quantile = DEFAULT_QUANTILE if scenario.quantile is None else scenario.quantile
+    return RealSun(irradiance, offsets, starts, note, quantile if len(starts) > 1 else None)
+
+
+def tjt_quantiles(tjt, quantile):
+    """Median, quantile and worst TJT over the starts (axis 0).
+
+    Parameters
+    ----------
+    tjt : numpy.ndarray
+        TJT of every start (rows) and design (columns) [s]; ``inf`` for a journey not over.
+    quantile : float
+        Quantile in (0, 1] [-].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (median, quantile, worst) per design [s]; :func:`numpy.quantile` with linear
+        interpolation, ``inf`` wherever the interpolation reaches an endless journey.
+    """
+    big = np.finfo(float).max / 4
+    finite = np.where(np.isposinf(tjt), big, tjt)
+    p50, pq = np.quantile(finite, [0.5, quantile], axis=0)
+    worst = np.max(tjt, axis=0)
+    back = lambda x: np.where(x >= big / 2, np.inf, x)  # noqa: E731
+    return back(p50), back(pq), worst

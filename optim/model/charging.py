@@ -1,0 +1,103 @@
+"""The lead drone's journey under any sun, vectorised over designs and start times.
+
+Under a power series P(t) the lead makes n flights and n - 1 recharges of its battery energy E
+([1] Fig. 2 and Eq. 3: every recharge is a full one). With C(t) the cumulative energy of the
+panel (piecewise linear on the profile's grid, periodic for a typical year), a recharge that
+starts when the lead lands at t_a ends at C^-1(C(t_a) + E): one :func:`numpy.searchsorted` on
+the cumulative array for all designs and starts at once, inside a loop over the hop index only
+(n <= max_hops). Under a constant power P this is D / v + (n - 1) E / P, Eq. 3 of [1].
+
+The irradiance profiles of :mod:`optim.model.solar` provide C per unit of power scale
+(``PowerProfile.scale`` [m^2]); their :meth:`~optim.model.solar.IrradianceProfile.curve` gives
+C and C^-1 on a horizon fixed once, so no profile is extended inside the loop.
+
+:func:`lead_journey_time` is the one implementation of the TJT under a real sun: the design
+search (:class:`optim.design.node_energy.SunTJT`), the robust ranking
+(:mod:`optim.design.robust`) and the simulator's lead schedule
+(:func:`optim.model.schedule.lead_schedule_tjt`) call it.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.errors import InputError
+
+#: Longest journey searched by default [s] (400 days).
+HORIZON = 400 * 86400.0
+
+
+def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, start=0.0, horizon=HORIZON,
+                      per_hop=False):
+    """Time the lead drone takes from the base station to D: n flights, n - 1 full recharges.
+
+    Parameters
+    ----------
+    irradiance : optim.model.solar.IrradianceProfile
+        The sun (constant, clear sky, or a series) [-].
+    scale : array_like
+        Power scale of each design, charging power / plane-of-array irradiance
+        (``PowerProfile.scale``) [m^2].
+    battery_energy : array_like
+        Energy E of each recharge, >= 0 [J].
+    flight_time : array_like
+        Duration of each of the lead's flights (a hop of D / n at the travel speed) [s]; with
+        ``per_hop`` an array whose last axis runs over the n flights (unequal hops) [s].
+    hops : array_like
+        Number of flights n >= 1 [-].
+    start : array_like
+        Departure from the base station, seconds since the profile's start [s]; broadcast with
+        the design arrays (e.g. shape (starts, 1) against (designs,)) [s].
+    horizon : float
+        Longest journey searched [s]; a journey not over by then is ``inf``.
+    per_hop : bool
+        True: ``flight_time[..., k]`` is the (k + 1)-th flight and ``hops`` must equal the length
+        of that axis [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Total journey time TJT = arrival at D - start [s], broadcast over the inputs; NaN where
+        an input is NaN, ``inf`` where the journey does not end within ``horizon``.
+    """
+    flights = np.asarray(flight_time, dtype=float)
+    first = flights[..., 0] if per_hop else flights
+    scale, energy, flight, n, t0 = np.broadcast_arrays(
+        *(np.asarray(x, dtype=float) for x in (scale, battery_energy, first, hops, start)))
+    if per_hop:
+        flights = np.broadcast_to(flights, flight.shape + flights.shape[-1:])
+        if np.any(np.isfinite(n) & (n != flights.shape[-1])):
+            raise InputError(f"hops: with per-hop flight times, allowed: {flights.shape[-1]} (their count)")
+        flight = np.where(np.all(np.isfinite(flights), axis=-1), flight, np.nan)
+    ok = (np.isfinite(scale) & (scale > 0) & np.isfinite(energy) & np.isfinite(flight) & np.isfinite(n)
+          & (n >= 1) & np.isfinite(t0))
+    if np.any(ok & ((energy < 0) | (t0 < 0) | (flight < 0))):
+        raise InputError("battery_energy, flight_time, start: allowed: finite values >= 0")
+    shape = ok.shape
+    ok, n, t0 = ok.ravel(), n.ravel(), t0.ravel()
+    need = (energy / np.where(scale > 0, scale, 1.0)).ravel()  # [J/m^2] of irradiance per recharge
+    flight = flight.ravel()
+    if per_hop:
+        flights = flights.reshape(-1, flights.shape[-1])
+    t = np.where(ok, t0, 0.0)
+    latest = float(t.max()) + horizon if t.size else horizon
+    cumulative, inverse = irradiance.curve(latest)
+    live = np.flatnonzero(ok)  # journeys still under way; shrinks as journeys end
+    k = 0
+    while live.size:
+        k += 1
+        t[live] += flights[live, k - 1] if per_hop else flight[live]
+        live = live[(n[live] > k) & np.isfinite(t[live])]
+        charging = live[need[live] > 0]
+        if charging.size:
+            arrive = t[charging]
+            end = inverse(cumulative(arrive) + need[charging])
+            t[charging] = np.where(arrive > latest, np.inf, np.maximum(end, arrive))
+    tjt = (t - np.where(ok, t0, 0.0)).reshape(shape)
+    tjt = np.where(tjt > horizon, np.inf, tjt)
+    ok = ok.reshape(shape)
+    return np.where(ok, tjt, np.nan)
