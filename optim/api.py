@@ -399,21 +399,53 @@ class DesignResult:
     scenario: object = None
 
 
-def _site(sun, site, start):
+def _site(sun, site, start, weather=None, start_window=None):
     if sun == "constant":
         if site is not None or start is not None:
             raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
+        for name, value in (("weather", weather), ("start_window", start_window)):
+            if value is not None:
+                raise InputError("only with {sun} clear-sky or weather", parameter=name, refs=("sun",))
         return None, None
-    if site is None or start is None:
-        raise InputError("{sun} clear-sky needs {site} LAT,LON[,ALT] and {start} ISO-DATETIME",
-                         parameter="site" if site is None else "start", refs=("sun", "site", "start"))
+    if sun == "weather" and weather is None:
+        raise InputError("{sun} weather needs {weather} FILE|sand-point", parameter="weather",
+                         refs=("sun", "weather"))
+    if sun == "clear-sky" and weather is not None:
+        raise InputError("only with {sun} weather", parameter="weather", refs=("sun",))
+    if (site is None and sun == "clear-sky") or (start is None and start_window is None):
+        raise InputError("{sun} " + sun + " needs " + ("{site} LAT,LON[,ALT] and " if sun == "clear-sky" else "")
+                         + "{start} ISO-DATETIME or {start_window} FIRST:LAST",
+                         parameter="site" if site is None and sun == "clear-sky" else "start",
+                         refs=("sun", "site", "start", "start_window"))
+    if start is not None and start_window is not None:
+        raise InputError("and {start_window}: give one of them", parameter="start", refs=("start_window",))
     from optim.solar_io import parse_site, parse_time
 
     if isinstance(site, str):
         s = parse_site(site)
         site = (s.latitude, s.longitude, s.altitude)
-    start = start.isoformat() if hasattr(start, "isoformat") else parse_time(start).isoformat()
-    return tuple(float(v) for v in site), start
+    if start is not None:
+        start = start.isoformat() if hasattr(start, "isoformat") else parse_time(start).isoformat()
+    return (None if site is None else tuple(float(v) for v in site)), start
+
+
+def _robust(sun, weather, start_window, start_step, quantile):
+    """Check the real-sun keywords: the weather file is read once here for its one-line errors."""
+    from optim.design import robust
+
+    window = None
+    if start_window is not None:
+        window = robust.parse_window(start_window)
+        robust.start_times(window, start_step)  # dates and step checked now, one line each
+    if quantile is not None:
+        from optim.weather import check_quantile
+
+        quantile = check_quantile(quantile)
+    if weather is not None:
+        from optim import weather as weather_io
+
+        weather = str(weather_io.resolve(weather)) if str(weather) not in weather_io.BUNDLED else str(weather)
+    return weather, window, quantile
 
 
 def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["payload_kg"], max_tjt_h=None,
@@ -422,7 +454,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
                     profile="chain-hop", height_m=0.0, reserve=0.0, charging_cost_usd=DEFAULTS["charging_cost_usd"],
                     battery_cost_usd_per_wh=0.0, sun="constant", site=None, start=None, charge_efficiency=1.0,
                     radio_range_km=None, radio=None, relay="ground", antenna_height_m=DEFAULTS["antenna_height_m"],
-                    hover_height_m=DEFAULTS["hover_height_m"], hops="ceil", payload_model="speed"):
+                    hover_height_m=DEFAULTS["hover_height_m"], hops="ceil", payload_model="speed", weather=None,
+                    start_window=None, start_step="hourly", quantile=None, tilt_deg=0.0, azimuth_deg=180.0):
     """The SI :class:`optim.design.search.Scenario` of the keywords of :func:`run_design`.
 
     Parameters
@@ -459,12 +492,24 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         Charging system per node [USD].
     battery_cost_usd_per_wh : float
         Battery cost [USD/Wh].
-    sun : {"constant", "clear-sky"}
-        The paper's endless sunshine, or the clear-sky sun of ``site`` from ``start`` [-].
+    sun : {"constant", "clear-sky", "weather"}
+        The paper's endless sunshine, the clear-sky sun of ``site``, or the ``weather`` file [-].
     site : str or tuple, optional
-        ``"LAT,LON[,ALT]"`` or (lat, lon, alt) [deg], [deg], [m].
+        ``"LAT,LON[,ALT]"`` or (lat, lon, alt) [deg], [deg], [m]; under weather the file's own
+        site by default.
     start : str or datetime, optional
-        Departure of the first drone, ISO-8601 (UTC if no zone) [-].
+        Departure of the first drone, ISO-8601 (UTC if no zone; under weather, the file's zone) [-].
+    weather : str or Path, optional
+        Weather file (EPW, TMY3, PVGIS TMY, the toolkit's CSV) or ``"sand-point"`` [-].
+    start_window : str or tuple, optional
+        ``"FIRST:LAST"`` dates of the starts instead of ``start``: every design's TJT for every
+        start, ranked on ``quantile`` (:mod:`optim.design.robust`) [-].
+    start_step : {"hourly", "daily"}
+        Spacing of the window's starts [-].
+    quantile : float, optional
+        Quantile of the starts' TJT ranked on, in (0, 1]; 0.9 (P90) by default [-].
+    tilt_deg, azimuth_deg : float
+        Panel tilt from horizontal and azimuth (180 = south) under a real sun [deg].
     charge_efficiency : float
         Fraction of the panel power stored [-].
     radio_range_km : float, optional
@@ -490,7 +535,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         from optim.model import radio as radio_model
 
         radio_range = float(radio_model.radio_range_for(radio, relay, antenna_height_m, hover_height_m))
-    site, start = _site(sun, site, start)
+    site, start = _site(sun, site, start, weather, start_window)
+    weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
     return search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
@@ -501,6 +547,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         height=height_m, reserve=reserve, charging_system_cost=charging_cost_usd,
         battery_cost_per_Wh=battery_cost_usd_per_wh, sun=sun, site=site, start=start,
         charge_efficiency=charge_efficiency, radio_range=radio_range, hops_rule=hops, payload_model=payload_model,
+        weather=weather, start_window=start_window, start_step=start_step, quantile=quantile, tilt=tilt_deg,
+        azimuth=azimuth_deg,
     )
 
 
@@ -564,7 +612,8 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         (``"tjt"`` by default, or ``"cost"``, ``"energy"``), ``resize_battery`` (LO, HI) [-],
         ``max_hops``, ``panel_area_cm2`` [cm^2], ``panel_tiles``, ``exponent``, ``profile``,
         ``height_m`` [m], ``reserve`` [-], ``charging_cost_usd`` [USD],
-        ``battery_cost_usd_per_wh`` [USD/Wh], ``sun``, ``site``, ``start``,
+        ``battery_cost_usd_per_wh`` [USD/Wh], ``sun``, ``site``, ``start``, ``weather``,
+        ``start_window``, ``start_step``, ``quantile`` [-], ``tilt_deg``, ``azimuth_deg`` [deg],
         ``charge_efficiency`` [-], ``radio_range_km`` [km], ``radio``, ``relay``,
         ``antenna_height_m`` [m], ``hover_height_m`` [m], ``hops`` (``"ceil"`` or ``"paper"``),
         ``payload_model`` (``"speed"``, the default, or ``"time"``).

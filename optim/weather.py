@@ -389,7 +389,7 @@ def check_quantile(quantile, name="quantile"):
     try:
         q = float(quantile)
     except (TypeError, ValueError):
-        raise InputError(f"{name} '{quantile}': not a number; allowed: a number in (0, 1]") from None
+        raise InputError(f"'{quantile}': not a number; allowed: a number in (0, 1]", parameter=name) from None
     if not (math.isfinite(q) and 0 < q <= 1):
-        raise InputError(f"{name} {quantile}: allowed: a number in (0, 1]")
+        raise InputError("allowed: a number in (0, 1]", parameter=name, value=quantile)
     return q

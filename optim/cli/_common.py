@@ -51,3 +51,27 @@ def add_format(parser, default="table"):
 def add_catalogs(parser):
     parser.add_argument("--drones", metavar="PATH", help="drone catalog CSV (default: bundled catalogs/drones.csv)")
     parser.add_argument("--cells", metavar="PATH", help="solar-cell catalog CSV (default: bundled catalogs/cells.csv)")
+
+
+def add_weather(parser, orientation=True):
+    """The real-weather options of every command that takes --sun: file, start window, quantile.
+
+    ``orientation`` also adds --tilt and --azimuth (a command that has them already passes False).
+    Values are checked by the API, so a bad one is one line naming its flag.
+    """
+    parser.add_argument("--weather", metavar="FILE",
+                        help="weather file for --sun weather: EPW, TMY3, PVGIS TMY or the toolkit's CSV, or "
+                             "'sand-point' (pvlib's bundled TMY3 of Sand Point, Alaska)")
+    parser.add_argument("--start-window", metavar="FIRST:LAST",
+                        help="starts from FIRST to LAST (ISO dates, e.g. 2025-09-01:2025-09-30) instead of --start: "
+                             "the TJT of every start, ranked by --quantile (a TMY matches dates by month, day, hour)")
+    parser.add_argument("--start-step", choices=("hourly", "daily"), default="hourly",
+                        help="spacing of the starts in --start-window (default hourly)")
+    parser.add_argument("--quantile", metavar="Q",
+                        help="quantile of the starts' TJT to rank by, in (0, 1] (default 0.9, P90); median and worst "
+                             "are reported too")
+    if orientation:
+        parser.add_argument("--tilt", type=non_negative, default=0.0, metavar="DEG",
+                            help="panel tilt under a real sun (default 0, flat on the landed drone)")
+        parser.add_argument("--azimuth", type=non_negative, default=180.0, metavar="DEG",
+                            help="panel azimuth under a real sun (default 180, south)")

@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, non_negative, positive, positive_int
+from optim.cli._common import add_catalogs, add_format, add_weather, non_negative, positive, positive_int
 
 
 def resize_range(text):
@@ -78,10 +78,14 @@ def register(sub):
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH", help="battery cost per Wh")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
-    p.add_argument("--sun", choices=("constant", "clear-sky"), default="constant",
-                   help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from --start")
-    p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for --sun clear-sky (degrees, metres)")
-    p.add_argument("--start", metavar="ISO-DATETIME", help="departure of the first drone for --sun clear-sky (UTC if no zone)")
+    p.add_argument("--sun", choices=("constant", "clear-sky", "weather"), default="constant",
+                   help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from "
+                        "--start; weather: the --weather file")
+    p.add_argument("--site", metavar="LAT,LON[,ALT]",
+                   help="site for --sun clear-sky (degrees, metres); for --sun weather the file's site by default")
+    p.add_argument("--start", metavar="ISO-DATETIME",
+                   help="departure of the first drone under a real sun (UTC if no zone; a weather file's zone)")
+    add_weather(p)
     p.add_argument("--charge-efficiency", type=positive, default=1.0, metavar="FRACTION",
                    help="fraction of the panel power stored (default 1)")
     p.add_argument("--tjt", choices=("closed-form", "simulated"), default="closed-form",
@@ -134,6 +138,8 @@ def _run(args):
         site=args.site, start=args.start, charge_efficiency=args.charge_efficiency,
         radio_range_km=args.radio_range_km, radio=args.radio, relay=args.relay, hops=args.hops,
         payload_model=args.payload_model, antenna_height_m=args.antenna_height, hover_height_m=args.hover_height,
+        weather=args.weather, start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
+        tilt_deg=args.tilt, azimuth_deg=args.azimuth,
         rotorcraft=args.rotorcraft, tjt=args.tjt, airborne=args.airborne, top=args.top,
         drones=args.drones, cells=args.cells,
     )
@@ -156,12 +162,21 @@ def _run(args):
             return 1
     if "hover_endurance_h" in top.columns:
         columns.append("hover_endurance_h")
+    robust = [c for c in top.columns if c.startswith("tjt_p") or c in ("tjt_worst_h", "starts")]
+    at = columns.index("tjt_h") + 1
+    columns[at:at] = [c for c in robust if c not in columns]
     if args.format in ("json", "csv"):
         report.emit(top, args.format)
         return 0
     title = (f"Best designs by {args.objective} for D = {args.distance:g} km, payload {args.payload:g} kg "
              f"({len(result.designs)} designs evaluated, {len(result.feasible)} feasible, "
              f"{len(result.skipped)} drones skipped for missing data)")
+    if robust:
+        title += f"; tjt_h is the {robust[1][4:-2].upper()} over {int(top['starts'].iloc[0])} starts"
+    from optim.design.robust import TYPICAL_NOTE
+
+    if TYPICAL_NOTE in result.notes:
+        title += f". {TYPICAL_NOTE}"
     report.emit(top[columns], "table", title=title, floatfmt="{:.4g}")
     if args.tjt == "simulated":
         print(f"makespan_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "

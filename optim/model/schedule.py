@@ -167,7 +167,7 @@ def lead_schedule_tjt(hop_times, battery_energy, power_profile):
 
     The one definition of TJT under any sun (the design search's real-sun TJT is this schedule on
     its hops of D / n): each recharge gathers a full battery E_0 from the profile, starting when
-    the lead lands (:func:`optim.model.solar.charge_end_time`).
+    the lead lands, by :func:`optim.model.charging.lead_journey_time` (the search's function).
 
     Parameters
     ----------
@@ -184,13 +184,12 @@ def lead_schedule_tjt(hop_times, battery_energy, power_profile):
         Time the lead lands at D [s]; under a constant power P it is sum(hop_times) +
         (n - 1) E_0 / P, i.e. Eq. 3 of [1].
     """
-    t = 0.0
+    from optim.model.charging import lead_journey_time
+
     hop_times = np.asarray(hop_times, dtype=float)
-    for k in range(hop_times.size):
-        t += hop_times[k]
-        if k < hop_times.size - 1:
-            t = float(charge_end_time(battery_energy, t, power_profile))
-    return t
+    tjt = lead_journey_time(power_profile.irradiance, power_profile.scale, battery_energy, hop_times,
+                            hop_times.size, per_hop=True)
+    return float(np.asarray(tjt).reshape(-1)[0])
 
 
 def _slots(distance, spacing, n):
