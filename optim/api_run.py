@@ -41,12 +41,31 @@ class SimulationResult:
     cell: object = field(repr=False, default=None)
 
 
+def _real_sun(sun, site, start, weather, start_window, start_step, quantile, clear_sky_model, tilt_deg,
+              azimuth_deg):
+    """The sun and starts of a simulation under weather or over a start window (optim.design.robust)."""
+    from types import SimpleNamespace
+
+    from optim.api import _robust, _site
+    from optim.design import robust
+
+    if sun not in ("clear-sky", "weather"):
+        raise InputError("only with {sun} clear-sky or weather", parameter="start_window", refs=("sun",))
+    site, start = _site(sun, site, start, weather, start_window)
+    weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
+    return robust.real_sun(SimpleNamespace(sun=sun, site=site, start=start, weather=weather,
+                                           start_window=start_window, start_step=start_step, quantile=quantile,
+                                           tilt=tilt_deg, azimuth=azimuth_deg, clear_sky_model=clear_sky_model))
+
+
 def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, tilt_deg, azimuth_deg,
-                   irradiance_csv, panel_area_cm2, charge_efficiency):
+                   irradiance_csv, panel_area_cm2, charge_efficiency, real=None):
     from optim import solar_io
     from optim.model import solar
 
     area = panel_area_cm2 * 1e-4
+    if real is not None:  # weather or a start window: the simulation starts at the first start
+        return solar.PowerProfile(real.from_start(0), float(cell["power_per_area"]), area, charge_efficiency)
     if sun == "constant":
         if site is not None or start is not None:
             raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
@@ -115,7 +134,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
                    irradiance_w_m2=_DEF["irradiance_w_m2"], site=None, start=None, clear_sky_model="ineichen",
                    tilt_deg=0.0, azimuth_deg=_DEF["azimuth_deg"], irradiance_csv=None,
                    panel_area_cm2=_DEF["panel_area_cm2"], charge_efficiency=1.0, gantt_png=None, drones=None,
-                   cells=None):
+                   cells=None, weather=None, start_window=None, start_step="hourly", quantile=None):
     """Simulate building one chain by the protocol of Fig. 2 of [1]; real sun optional.
 
     Parameters
@@ -138,8 +157,9 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         Radio range (default: the flight range) [km].
     departure_energy : {"full", "hop"}
         Energy a drone needs to leave [-].
-    sun : {"constant", "clear-sky", "series"}
-        Constant sun, pvlib clear sky at ``site``, or the ``irradiance_csv`` series [-].
+    sun : {"constant", "clear-sky", "series", "weather"}
+        Constant sun, pvlib clear sky at ``site``, the ``irradiance_csv`` series, or the
+        ``weather`` file [-].
     irradiance_w_m2 : float
         Constant-sun irradiance [W/m^2].
     site : str, optional
@@ -156,6 +176,17 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         Panel area [cm^2].
     charge_efficiency : float
         Fraction of the panel power stored [-].
+    weather : str or Path, optional
+        Weather file or ``"sand-point"`` (implies ``sun="weather"``); the panel's power is
+        pvlib's plane-of-array irradiance and cell temperature for each hour [-].
+    start_window : str or tuple, optional
+        ``"FIRST:LAST"`` instead of ``start``: the chain is simulated from the first start and
+        the lead's TJT of every start is summarised (``tjt_p50_h``, ``tjt_pQ_h``,
+        ``tjt_worst_h``, ``starts``) [-].
+    start_step : {"hourly", "daily"}
+        Spacing of the window's starts [-].
+    quantile : float, optional
+        Quantile of the starts' TJT, in (0, 1]; 0.9 by default [-].
     gantt_png : str or Path, optional
         Write a Gantt chart of the schedule there [-].
     drones, cells : str, Path or pandas.DataFrame, optional
@@ -185,10 +216,16 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     speed, flight_time = payload_flight(row, payload_kg, payload_model)
     if irradiance_csv:
         sun = "series"
+    if weather is not None and sun == "constant":
+        sun = "weather"  # a weather file implies the weather sun, as a CSV implies the series
+    real = None
+    if sun == "weather" or start_window is not None:
+        real = _real_sun(sun, site, start, weather, start_window, start_step, quantile, clear_sky_model,
+                         tilt_deg, azimuth_deg)
     profile = _power_profile(cell_row, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site, start=start,
                              clear_sky_model=clear_sky_model, tilt_deg=tilt_deg, azimuth_deg=azimuth_deg,
                              irradiance_csv=irradiance_csv, panel_area_cm2=panel_area_cm2,
-                             charge_efficiency=charge_efficiency)
+                             charge_efficiency=charge_efficiency, real=real)
     result = schedule.simulate_chain(
         distance_km * 1e3, speed, flight_time, float(row["battery_energy"]), profile, hops=hops,
         airborne_limit=airborne, radio_range=None if radio_range_km is None else radio_range_km * 1e3,
@@ -208,6 +245,21 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
         "difference_h": result.makespan_h - result.tjt_h,
     }
+    if real is not None and real.quantile is not None:  # the lead's TJT for every start of the window
+        import numpy as np
+
+        from optim.design.robust import quantile_label, tjt_quantiles
+        from optim.model.charging import lead_journey_time
+
+        hop_time = np.diff(result.slots) / speed
+        tjt = lead_journey_time(real.irradiance, profile.scale, float(row["battery_energy"]), hop_time,
+                                hop_time.size, real.offsets, per_hop=True)
+        p50, pq, worst = tjt_quantiles(tjt[:, None], real.quantile)
+        summary.update({"tjt_p50_h": float(p50[0]) / 3600.0,
+                        f"tjt_{quantile_label(real.quantile)}_h": float(pq[0]) / 3600.0,
+                        "tjt_worst_h": float(worst[0]) / 3600.0, "starts": int(tjt.size)})
+    if real is not None and real.note:
+        summary["note"] = real.note
     return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
                             cell=cell_row)
 

@@ -63,7 +63,8 @@ def add_weather(parser, orientation=True):
                         help="weather file for --sun weather: EPW, TMY3, PVGIS TMY or the toolkit's CSV, or "
                              "'sand-point' (pvlib's bundled TMY3 of Sand Point, Alaska)")
     parser.add_argument("--start-window", metavar="FIRST:LAST",
-                        help="starts from FIRST to LAST (ISO dates, e.g. 2025-09-01:2025-09-30) instead of --start: "
+                        help="starts from FIRST to LAST (ISO dates, e.g. 2025-09-01:2025-09-30; without a zone in the "
+                             "weather file's zone, UTC under clear sky) instead of --start: "
                              "the TJT of every start, ranked by --quantile (a TMY matches dates by month, day, hour)")
     parser.add_argument("--start-step", choices=("hourly", "daily"), default="hourly",
                         help="spacing of the starts in --start-window (default hourly)")

@@ -84,7 +84,7 @@ def register(sub):
     p.add_argument("--site", metavar="LAT,LON[,ALT]",
                    help="site for --sun clear-sky (degrees, metres); for --sun weather the file's site by default")
     p.add_argument("--start", metavar="ISO-DATETIME",
-                   help="departure of the first drone under a real sun (UTC if no zone; a weather file's zone)")
+                   help="departure of the first drone under a real sun (UTC if no zone)")
     add_weather(p)
     p.add_argument("--charge-efficiency", type=positive, default=1.0, metavar="FRACTION",
                    help="fraction of the panel power stored (default 1)")

@@ -6,7 +6,7 @@ Parses the flags, calls :func:`optim.simulate_chain` and prints.
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, fraction, non_negative, positive, positive_int
+from optim.cli._common import add_catalogs, add_format, add_weather, fraction, non_negative, positive, positive_int
 
 
 def register(sub):
@@ -30,8 +30,8 @@ def register(sub):
     p.add_argument("--radio-range-km", type=positive, metavar="R", help="radio range (default: the flight range)")
     p.add_argument("--departure-energy", choices=("full", "hop"), default="full",
                    help="a drone leaves with a full battery (default) or the hop's energy")
-    p.add_argument("--sun", choices=("constant", "clear-sky", "series"), default="constant",
-                   help="constant sun (default), pvlib clear sky at --site, or --irradiance CSV")
+    p.add_argument("--sun", choices=("constant", "clear-sky", "series", "weather"), default="constant",
+                   help="constant sun (default), pvlib clear sky at --site, --irradiance CSV, or the --weather file")
     p.add_argument("--irradiance-W-m2", dest="irradiance", type=positive, default=DEFAULTS["irradiance_w_m2"], metavar="G",
                    help="constant-sun irradiance (default 1000 W/m2)")
     p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for clear sky (degrees, metres)")
@@ -45,6 +45,7 @@ def register(sub):
     p.add_argument("--panel-area", type=positive, default=DEFAULTS["panel_area_cm2"], metavar="CM2", help="panel area (default 100 cm2)")
     p.add_argument("--charge-efficiency", type=fraction, default=1.0, metavar="F", help="charge efficiency (default 1)")
     p.add_argument("--gantt", metavar="PNG", help="write a Gantt chart of the schedule")
+    add_weather(p, orientation=False)
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
@@ -60,7 +61,8 @@ def run(args):
         departure_energy=args.departure_energy, sun=args.sun, irradiance_w_m2=args.irradiance, site=args.site,
         start=args.start, clear_sky_model=args.clear_sky_model, tilt_deg=args.tilt, azimuth_deg=args.azimuth,
         irradiance_csv=args.irradiance_csv, panel_area_cm2=args.panel_area, charge_efficiency=args.charge_efficiency,
-        gantt_png=args.gantt, drones=args.drones, cells=args.cells,
+        gantt_png=args.gantt, drones=args.drones, cells=args.cells, weather=args.weather,
+        start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
     )
     name = f"drone {sim.summary['drone_id']} ({sim.summary['model']})"
     if args.format == "json":
@@ -68,8 +70,10 @@ def run(args):
         return 0
     import pandas as pd
 
-    report.emit(pd.DataFrame([sim.summary]).drop(columns=["start"]), "csv" if args.format == "csv" else "table",
-                floatfmt="{:.4f}", title=f"Simulated chain: {name}, cell {args.cell}")
+    note = sim.summary.get("note", "")
+    title = f"Simulated chain: {name}, cell {args.cell}" + (f". {note}" if note else "")
+    report.emit(pd.DataFrame([sim.summary]).drop(columns=["start", "note"], errors="ignore"),
+                "csv" if args.format == "csv" else "table", floatfmt="{:.4f}", title=title)
     if args.format == "table":
         print()
         sched = sim.schedule.assign(start_h=sim.schedule["start_s"] / 3600, end_h=sim.schedule["end_s"] / 3600,

@@ -143,6 +143,16 @@ class RealSun:
     note: str = ""
     quantile: float | None = None
 
+    def from_start(self, k=0):
+        """The irradiance profile with t = 0 at start ``k`` (for the simulator) [-]."""
+        from optim.model import solar
+
+        if self.offsets[k] == 0:
+            return self.irradiance
+        if isinstance(self.irradiance, solar.SeriesIrradiance):
+            return self.irradiance.shifted(self.offsets[k])
+        return solar.ClearSkyIrradiance(self.irradiance.site, self.starts[k], step=self.irradiance.step)
+
 
 def _weather_offsets(weather, starts, name):
     """Seconds from the first row of a weather series to each start (typical year: matched)."""
@@ -197,6 +207,24 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
     return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True)
 
 
+_WEATHER = {}
+_IRRADIANCE = {}
+
+
+def _read_cached(source):
+    """:func:`optim.weather.read_weather`, kept while the file is unchanged (one search reads it once)."""
+    from optim import weather as weather_io
+
+    path = weather_io.resolve(source)
+    stat = path.stat()
+    key = (str(path), stat.st_mtime_ns, stat.st_size)
+    if key not in _WEATHER:
+        _WEATHER.clear()
+        _IRRADIANCE.clear()
+        _WEATHER[key] = weather_io.read_weather(source)
+    return _WEATHER[key]
+
+
 def real_sun(scenario):
     """The :class:`RealSun` of a scenario under ``clear-sky`` or ``weather``.
 
@@ -218,9 +246,7 @@ def real_sun(scenario):
 
     window = scenario.start_window
     if scenario.sun == "weather":
-        from optim import weather as weather_io
-
-        w = weather_io.read_weather(scenario.weather)
+        w = _read_cached(scenario.weather)
         tz = w.data.index.tz
         if window is not None:
             starts = start_times(window, scenario.start_step, tz)
@@ -231,13 +257,17 @@ def real_sun(scenario):
                                  refs=("start", "start_window"))
             starts = pd.DatetimeIndex([stamp])
         offsets = _weather_offsets(w, starts, "start_window" if window is not None else "start")
-        irradiance = weather_irradiance(w, scenario.site, scenario.tilt, scenario.azimuth)
+        key = (scenario.weather, scenario.site, scenario.tilt, scenario.azimuth)
+        if key not in _IRRADIANCE:
+            _IRRADIANCE.clear()
+            _IRRADIANCE[key] = weather_irradiance(w, scenario.site, scenario.tilt, scenario.azimuth)
+        irradiance = _IRRADIANCE[key]
         note = TYPICAL_NOTE if w.typical else ""
         quantile = DEFAULT_QUANTILE if scenario.quantile is None else scenario.quantile
     else:
         lat, lon, *alt = scenario.site
         site = solar.Site(latitude=lat, longitude=lon, altitude=alt[0] if alt else 0.0, tilt=scenario.tilt,
-                          azimuth=scenario.azimuth)
+                          azimuth=scenario.azimuth, model=getattr(scenario, "clear_sky_model", "ineichen"))
         if window is not None:
             starts = start_times(window, scenario.start_step, "UTC")
         else:

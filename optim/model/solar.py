@@ -420,6 +420,16 @@ class SeriesIrradiance(_GridIrradiance):
         self.period_energy = float(self.grid_cumulative[-1])
         self._h_offset = self._periodic_cumulative(self.offset)
 
+    def shifted(self, seconds):
+        """The same series with its time origin moved ``seconds`` [s] later (a later start)."""
+        import copy
+
+        out = copy.copy(self)
+        out.offset = self.offset + float(seconds)
+        out.start = self.start + _timedelta(seconds)
+        out._h_offset = self._periodic_cumulative(out.offset)
+        return out
+
     def _periodic_cumulative(self, u):
         u = np.asarray(u, dtype=float)
         cycles = np.floor(u / self.period)
@@ -448,6 +458,12 @@ class SeriesIrradiance(_GridIrradiance):
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
         return u - self.offset
+
+
+def _timedelta(seconds):
+    import pandas as pd
+
+    return pd.Timedelta(seconds=float(seconds))
 
 
 class PowerProfile:
