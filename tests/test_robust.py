@@ -1,0 +1,153 @@
+"""Robust ranking under a real sun (optim.design.robust): the TJT of every start of a window.
+
+References: Eq. 3 of [1] (the constant-sun TJT, a lower bound of any real sun's TJT at the same
+peak irradiance, since the charging power never exceeds its peak); :func:`numpy.quantile` over
+the starts computed one by one (a second path: one single-start search per start).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from optim import catalog
+from optim.design import robust, search
+from optim.errors import InputError
+
+WINDOW = ("2025-09-01", "2025-09-02")  # 48 hourly starts
+BASE = dict(distance=40e3, payload=0.15, max_hops=12, objective="tjt")
+KEYS = ["drone_id", "cell_id", "panel_area_cm2", "hops"]
+
+
+@pytest.fixture(scope="module")
+def catalogs():
+    return catalog.load_drones(), catalog.load_cells()
+
+
+@pytest.fixture(scope="module")
+def windowed(catalogs):
+    sc = search.Scenario(sun="weather", weather="sand-point", start_window=WINDOW, quantile=0.9, **BASE)
+    return search.evaluate(*catalogs, sc)
+
+
+def test_columns_and_note(windowed):
+    d = windowed.designs
+    for col in ("tjt_p50_h", "tjt_p90_h", "tjt_worst_h", "starts"):
+        assert col in d.columns
+    assert (d["starts"] == 48).all()
+    np.testing.assert_array_equal(d["tjt_h"], d["tjt_p90_h"])  # ranked on the quantile
+    ok = d[np.isfinite(d["tjt_worst_h"])]
+    assert (ok["tjt_p50_h"] <= ok["tjt_p90_h"] + 1e-12).all() and (ok["tjt_p90_h"] <= ok["tjt_worst_h"] + 1e-12).all()
+    assert robust.TYPICAL_NOTE in windowed.notes
+
+
+def test_quantile_equals_numpy_quantile_of_the_starts_one_by_one(catalogs, windowed):
+    """Second path: one single-start search per start instant, then numpy.quantile over them."""
+    w = robust._read_cached("sand-point")
+    starts = robust.start_times(WINDOW, "hourly", w.data.index.tz)
+    assert len(starts) == 48
+    one = []
+    for s in starts:
+        sc = search.Scenario(sun="weather", weather="sand-point", start=s.isoformat(), **BASE)
+        one.append(search.evaluate(*catalogs, sc).designs.set_index(KEYS)["tjt_h"])
+    table = np.vstack([o.loc[windowed.designs.set_index(KEYS).index].to_numpy() for o in one])
+    finite = np.all(np.isfinite(table), axis=0)
+    assert finite.sum() > 100
+    table = table[:, finite]
+    d = windowed.designs[finite]
+    np.testing.assert_allclose(d["tjt_p90_h"], np.quantile(table, 0.9, axis=0), rtol=1e-12)
+    np.testing.assert_allclose(d["tjt_p50_h"], np.quantile(table, 0.5, axis=0), rtol=1e-12)
+    np.testing.assert_allclose(d["tjt_worst_h"], table.max(axis=0), rtol=1e-12)
+
+
+@pytest.mark.parametrize("sun", ["weather", "clear-sky"])
+@pytest.mark.parametrize("q", [0.05, 0.5, 0.9, 1.0])
+def test_quantile_never_below_constant_sun_at_the_same_peak(catalogs, sun, q):
+    """The charging power never exceeds its peak, so every start's TJT >= Eq. 3 at the peak."""
+    kw = dict(weather="sand-point") if sun == "weather" else dict(site=(55.317, -160.517, 7.0))
+    sc = search.Scenario(sun=sun, start_window=WINDOW, quantile=q, **kw, **BASE)
+    real = search.evaluate(*catalogs, sc).designs
+    peak = robust.real_sun(sc).irradiance
+    if sun == "clear-sky":  # the grid the window's journeys use
+        peak.curve(60 * 86400.0)[0](np.array([40 * 86400.0]))
+    const = search.evaluate(*catalogs, search.Scenario(irradiance_ratio=peak.peak / 1000.0, **BASE)).designs
+    both = real.merge(const, on=KEYS, suffixes=("_real", "_const"))
+    assert len(both) == len(real) > 100
+    label = f"tjt_{robust.quantile_label(q)}_h"
+    assert (both[label] >= both["tjt_h_const"] * (1 - 1e-12)).all()
+    assert (both[label] > both["tjt_h_const"]).mean() > 0.9  # nights make it strictly longer
+
+
+def test_quantile_label():
+    assert [robust.quantile_label(q) for q in (0.9, 0.5, 1.0, 0.975)] == ["p90", "p50", "p100", "p97.5"]
+
+
+def test_tjt_quantiles_with_endless_journeys():
+    tjt = np.array([[1.0, 1.0], [2.0, np.inf], [3.0, np.inf]])
+    p50, pq, worst = robust.tjt_quantiles(tjt, 0.9)
+    assert p50.tolist() == [2.0, np.inf] and math.isclose(pq[0], np.quantile([1, 2, 3], 0.9))
+    assert worst.tolist() == [3.0, np.inf] and np.isposinf(pq[1])
+
+
+def test_window_parsing():
+    starts = robust.start_times("2025-09-01:2025-09-30", "daily")
+    assert len(starts) == 30 and starts[0].isoformat() == "2025-09-01T00:00:00+00:00"
+    assert len(robust.start_times("2025-09-01T06:00:2025-09-01T12:00")) == 6
+    with pytest.raises(InputError, match="^start_window: .*FIRST:LAST"):
+        robust.start_times("2025-09-01")
+    with pytest.raises(InputError, match="^start_window: .*must come after"):
+        robust.start_times("2025-09-02T00:00:2025-09-01T00:00")
+
+
+# ------------------------------------------------------------------------------------------
+# bad input: one line, exit 2, nothing written
+# ------------------------------------------------------------------------------------------
+CSV_OK = ("time,ghi_W_m2,temp_air_C,wind_speed_m_s\n2026-06-01T00:00Z,0,10,2\n2026-06-01T01:00Z,100,11,2\n"
+          "2026-06-01T02:00Z,300,12,3\n")
+
+
+def _bad(tmp_path):
+    def write(name, body):
+        path = tmp_path / name
+        path.write_text(body, encoding="utf-8")
+        return path
+
+    lines = CSV_OK.splitlines()
+    return {
+        "missing column": (write("m.csv", "time,temp_air_C\n2026-06-01T00:00Z,3\n2026-06-01T01:00Z,3\n"),
+                           ["--start", "2026-06-01T00:00Z"], "missing column ghi_W_m2"),
+        "gap": (write("g.csv", "\n".join(lines[:2] + lines[3:]) + "\n"), ["--start", "2026-06-01T00:00Z"],
+                "g.csv:3: a gap"),
+        "negative irradiance": (write("n.csv", CSV_OK.replace(",100,", ",-3,")), ["--start", "2026-06-01T00:00Z"],
+                                "column ghi_W_m2: -3 is negative"),
+        "window outside": (write("w.csv", CSV_OK), ["--start-window", "2026-06-01:2026-06-02"],
+                           "--start-window: 2026-06-01 00:00:00+00:00 to 2026-06-02 23:00:00+00:00: outside the dates"),
+        "unknown format": (write("u.csv", "hello,world\n1,2\n"), ["--start", "2026-06-01T00:00Z"],
+                           "unknown weather format"),
+        "quantile 0": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "0"],
+                       "--quantile 0: allowed: a number in (0, 1]"),
+        "quantile 1.5": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "1.5"],
+                         "--quantile 1.5: allowed: a number in (0, 1]"),
+        "quantile text": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "p90"],
+                          "--quantile: 'p90': not a number"),
+    }
+
+
+CASES = ["missing column", "gap", "negative irradiance", "window outside", "unknown format", "quantile 0",
+         "quantile 1.5", "quantile text"]
+
+
+@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("command", ["design", "simulate"])
+def test_bad_weather_input_one_line_exit_2_nothing_written(tmp_path, cli, case, command):
+    path, extra, message = _bad(tmp_path)[case]
+    before = sorted(p.name for p in tmp_path.iterdir())
+    out_png = tmp_path / "gantt.png"
+    argv = {"design": ["design", "--distance", "20", "--sun", "weather"],
+            "simulate": ["simulate", "--drone", "24", "--cell", "25", "--distance", "20", "--sun", "weather",
+                         "--gantt", out_png]}[command]
+    status, out, err = cli(*argv, "--weather", path, *extra)
+    assert status == 2 and out == "", (out, err)
+    assert err.count("\n") == 1 and message in err, err
+    assert err.startswith(f"optim {command}: error: ")
+    assert sorted(p.name for p in tmp_path.iterdir()) == before  # no half-written file
