@@ -302,3 +302,36 @@ def tjt_quantiles(tjt, quantile):
     worst = np.max(tjt, axis=0)
     back = lambda x: np.where(x >= big / 2, np.inf, x)  # noqa: E731
     return back(p50), back(pq), worst
+
+
+def tjt_by_start(designs, scenario, drones, cells):
+    """The TJT of every start for rows of a design table (datasheet drones), for plots of the spread.
+
+    Parameters
+    ----------
+    designs : pandas.DataFrame
+        Rows of :func:`optim.design.search.evaluate` (``drone_id``, ``cell_id``,
+        ``panel_area_cm2``, ``hops``, ``battery_energy_Wh``) [-].
+    scenario : optim.design.scenario.Scenario
+        The real-sun scenario the rows were evaluated under [-].
+    drones, cells : pandas.DataFrame
+        Catalogs (SI) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        TJT [s], shape (starts, rows): the matrix whose quantiles are the table's columns.
+    """
+    from optim.design.node_energy import travel_speed
+    from optim.model import chain, charging, solar
+
+    d = drones.set_index("drone_id").loc[designs["drone_id"].to_numpy()]
+    v = travel_speed(d["speed"].to_numpy(float), d["mass"].to_numpy(float), scenario.payload,
+                     scenario.payload_model)
+    ppa = cells.set_index("cell_id").loc[designs["cell_id"].to_numpy(), "power_per_area"].to_numpy(float)
+    area = designs["panel_area_cm2"].to_numpy(float) * 1e-4
+    scale = chain.panel_power(ppa, area) * scenario.charge_efficiency / solar.REFERENCE_IRRADIANCE
+    n = designs["hops"].to_numpy(float)
+    sun = real_sun(scenario)
+    return charging.lead_journey_time(sun.irradiance, scale, designs["battery_energy_Wh"].to_numpy(float) * 3600.0,
+                                      scenario.distance / n / v, n, sun.offsets[:, None])
