@@ -192,3 +192,52 @@ def test_real_sun_tjt_and_makespan_mean_the_same_in_design_and_simulate(drones, 
     row = top[(top["drone"] == best["drone"]) & (top["hops"] == best["hops"])].iloc[0]
     assert sim.makespan_h == pytest.approx(row["makespan_h"], rel=1e-12)
     assert sim.peak_sun_tjt_h < sim.makespan_h < sim.tjt_h  # the names are three different quantities
+
+
+# ------------------------------------------------------------------------------------------
+# real sun: design and simulate give the same tjt_h for the same chain (hops of D / n)
+# ------------------------------------------------------------------------------------------
+REAL_SUNS = {
+    "clear-sky": dict(sun="clear-sky", site="55.317,-160.517,7", start="2025-09-01T06:00:00+00:00"),
+    "weather": dict(sun="weather", weather="sand-point", start="2025-09-01T06:00:00+00:00"),
+    "weather-window": dict(sun="weather", weather="sand-point", start_window="2025-09-01:2025-09-02",
+                           quantile=0.9),
+}
+REAL_D_KM = 42.0
+
+
+def path_design_real(drones, cells, sun):
+    """``optim.run_design`` under a real sun: each drone at its smallest hop count, stock battery."""
+    import optim
+
+    res = optim.run_design(distance_km=REAL_D_KM, objective="tjt", max_hops=8, top=10**6, drones=drones,
+                           cells=cells[cells["cell_id"] == CELL], **REAL_SUNS[sun])
+    best = res.feasible.sort_values(["drone_id", "hops"]).drop_duplicates("drone_id")
+    cols = [c for c in ("tjt_h", "tjt_p50_h", "tjt_p90_h", "tjt_worst_h") if c in best.columns]
+    return best.set_index("drone_id")[["hops"] + cols]
+
+
+def path_simulate_real(drones, cells, sun, hops):
+    """``optim.simulate_chain`` on the design's chain: slots at D / n (``radio_range_km`` = D / n)."""
+    import optim
+
+    rows = []
+    for drone_id, n in hops.items():
+        sim = optim.simulate_chain(drone=int(drone_id), cell=CELL, distance_km=REAL_D_KM, airborne=None,
+                                   radio_range_km=REAL_D_KM / n, drones=drones, cells=cells, **REAL_SUNS[sun])
+        rows.append({"drone_id": drone_id, **{k: v for k, v in sim.summary.items()
+                                              if k == "hops" or k.startswith("tjt_")}})
+    return pd.DataFrame(rows).set_index("drone_id")
+
+
+@pytest.mark.parametrize("sun", list(REAL_SUNS))
+def test_real_sun_tjt_agrees_between_design_and_simulate(drones, cells, sun):
+    design = path_design_real(drones, cells, sun).head(6)
+    assert len(design) >= 3
+    sim = path_simulate_real(drones, cells, sun, design["hops"])
+    np.testing.assert_array_equal(sim["hops"], design["hops"])
+    if sun == "weather-window":  # design ranks on the P90: the simulator's summary over the same starts
+        for col in ("tjt_p50_h", "tjt_p90_h", "tjt_worst_h"):
+            np.testing.assert_allclose(sim[col], design[col], rtol=1e-12)
+    else:
+        np.testing.assert_allclose(sim["tjt_h"], design["tjt_h"], rtol=1e-12)
