@@ -26,7 +26,7 @@ KERNELS = ("search", "chain")
 #: Model keys the chain kernel uses (the others belong to the search model).
 CHAIN_MODEL_KEYS = ("hops", "charging_cost_usd", "irradiance_ratio", "max_hops", "radio_range_km")
 #: Sun models of ``[model] sun``.
-SUNS = ("constant", "clear-sky")
+SUNS = ("constant", "clear-sky", "weather")
 #: Largest chunk size [-].
 MAX_CHUNK_SIZE = 10_000
 MANIFEST_FORMAT = "optim-sweep/1"
@@ -42,7 +42,8 @@ AXES = {
 }
 MODEL_KEYS = ("objective", "resize", "exponent", "profile", "height_m", "max_hops", "battery_cost_per_Wh",
               "charging_cost_usd", "hops", "reserve", "irradiance_ratio", "sun", "site", "start",
-              "charge_efficiency", "radio_range_km")
+              "charge_efficiency", "radio_range_km", "weather", "start_window", "start_step", "quantile", "tilt_deg",
+              "azimuth_deg")
 CATALOG_KEYS = ("drones", "cells", "drone_ids", "cell_ids")
 RUN_KEYS = ("chunk_size", "kernel")
 TABLES = {"grid": tuple(AXES), "model": MODEL_KEYS, "catalogs": CATALOG_KEYS, "run": RUN_KEYS}
@@ -57,6 +58,8 @@ FIELD_KEYS = {
     "hops_rule": "[model] hops", "reserve": "[model] reserve", "irradiance_ratio": "[model] irradiance_ratio",
     "sun": "[model] sun", "site": "[model] site", "start": "[model] start",
     "charge_efficiency": "[model] charge_efficiency", "radio_range": "[model] radio_range_km",
+    "weather": "[model] weather", "start_window": "[model] start_window", "start_step": "[model] start_step",
+    "quantile": "[model] quantile", "tilt": "[model] tilt_deg", "azimuth": "[model] azimuth_deg",
 }
 # the names Scenario.check has used for its fields in messages -> the field
 _MESSAGE_NAMES = {
@@ -70,6 +73,45 @@ _MESSAGE_NAMES = {
 }
 _LEADING_NAME = re.compile(r"^(--[a-z][a-z0-9/\-]*|[a-z_][a-z0-9_]*)(?=[ :])")
 _FLAG = re.compile(r"--[a-z][a-z0-9\-]*")
+
+
+def _real_sun_keys(ck, m, model, path):
+    """[model] weather, start_window, start_step, quantile, tilt_deg, azimuth_deg (optim.design.robust)."""
+    from optim import weather as weather_io
+    from optim.design import robust
+
+    if "weather" in m:
+        value = m["weather"]
+        if not isinstance(value, str) or not value:
+            ck.fail("model", "weather", f"got {value!r}; allowed: a weather file path relative to the spec or "
+                    + ", ".join(weather_io.BUNDLED))
+        file = Path(value)
+        model["weather"] = value if value in weather_io.BUNDLED else str(
+            file if file.is_absolute() else (path.parent / file))
+        try:
+            weather_io.read_weather(model["weather"])
+        except InputError as exc:
+            ck.fail("model", "weather", str(exc))
+    if "start_step" in m:
+        model["start_step"] = ck.choice("model", "start_step", m["start_step"], robust.START_STEPS)
+    if "start_window" in m:
+        try:
+            model["start_window"] = robust.parse_window(m["start_window"] if isinstance(m["start_window"], str)
+                                                        else tuple(m["start_window"]))
+            robust.start_times(model["start_window"], model.get("start_step", "hourly"))
+        except (InputError, TypeError) as exc:
+            ck.fail("model", "start_window", f"{str(exc).split(': ', 1)[-1]}")
+    if "quantile" in m:
+        try:
+            model["quantile"] = weather_io.check_quantile(m["quantile"])
+        except InputError:
+            ck.fail("model", "quantile", f"got {m['quantile']!r}; allowed: a number in (0, 1]")
+    for key, field in (("tilt_deg", "tilt"), ("azimuth_deg", "azimuth")):
+        if key in m:
+            value = ck.number("model", key, m[key], zero=True)
+            if value > (180.0 if key == "tilt_deg" else 360.0):
+                ck.fail("model", key, f"got {value:g}; allowed: 0 to {180 if key == 'tilt_deg' else 360} deg")
+            model[field] = value
 
 
 def spec_message(exc):
@@ -399,8 +441,12 @@ def load_spec(path):
         model["charge_efficiency"] = eff
     if "radio_range_km" in m:
         model["radio_range"] = ck.number("model", "radio_range_km", m["radio_range_km"]) * 1e3
-    if model.get("sun") == "clear-sky" and ("site" not in model or "start" not in model):
-        ck.fail("model", "sun", "clear-sky needs site = [lat, lon] and start = \"ISO-8601\"")
+    _real_sun_keys(ck, m, model, path)
+    timed = "start" in model or "start_window" in model
+    if model.get("sun") == "clear-sky" and ("site" not in model or not timed):
+        ck.fail("model", "sun", "clear-sky needs site = [lat, lon] and start = \"ISO-8601\" (or start_window)")
+    if model.get("sun") == "weather" and ("weather" not in model or not timed):
+        ck.fail("model", "sun", "weather needs weather = \"FILE\" (or \"sand-point\") and start or start_window")
 
     c = raw.get("catalogs", {})
     paths = {}
