@@ -273,7 +273,11 @@ def real_sun(scenario):
         else:
             starts = pd.DatetimeIndex([parse_time(scenario.start)])
         origin = starts[0]
-        irradiance = solar.ClearSkyIrradiance(site, origin)
+        key = ("clear-sky", site, origin)
+        if key not in _IRRADIANCE:  # kept: one search builds the sun once, and its grid grows once
+            _IRRADIANCE.clear()
+            _IRRADIANCE[key] = solar.ClearSkyIrradiance(site, origin)
+        irradiance = _IRRADIANCE[key]
         offsets = (starts - origin).total_seconds().to_numpy(float)
         note = ""
         quantile = DEFAULT_QUANTILE if scenario.quantile is None else scenario.quantile

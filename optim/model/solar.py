@@ -356,7 +356,11 @@ class ClearSkyIrradiance(_GridIrradiance):
             wanted = h[np.isfinite(h)]
             target = float(wanted.max()) if wanted.size else 0.0
             while self.grid_cumulative[-1] < target and (self.values.size - 1) * self.step < t_end:
-                self._extend(max(self._days, 2))
+                # days still needed at the mean daily irradiance so far (+10 %), not a doubling
+                per_day = self.grid_cumulative[-1] / max(self._days, 1)
+                room = int(math.ceil((t_end - (self.values.size - 1) * self.step) / DAY))
+                days = int(math.ceil(1.1 * (target - self.grid_cumulative[-1]) / per_day)) + 1 if per_day > 0 else 2
+                self._extend(max(1, min(days, room, max(self._days, 2))))
             top = float(self.grid_cumulative[-1])
             return np.where(h <= top, self._inverse_on_grid(np.minimum(h, top)), np.inf)
 
