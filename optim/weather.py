@@ -389,7 +389,7 @@ def check_quantile(quantile, name="quantile"):
     try:
         q = float(quantile)
     except (TypeError, ValueError):
-        raise InputError(f"'{quantile}': not a number; allowed: a number in (0, 1]", parameter=name) from None
+        raise InputError("not a number; allowed: a number in (0, 1]", parameter=name, value=f"'{quantile}'") from None
     if not (math.isfinite(q) and 0 < q <= 1):
         raise InputError("allowed: a number in (0, 1]", parameter=name, value=quantile)
     return q

@@ -129,7 +129,7 @@ def _bad(tmp_path):
         "quantile 1.5": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "1.5"],
                          "--quantile 1.5: allowed: a number in (0, 1]"),
         "quantile text": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "p90"],
-                          "--quantile: 'p90': not a number"),
+                          "--quantile 'p90': not a number"),
     }
 
 

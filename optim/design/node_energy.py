@@ -205,7 +205,9 @@ class SunTJT:
     and starts. The flights are the design's equal hops of D / n at its travel speed:
     ``optim simulate`` on the same chain (slots D / n, ``radio_range`` = D / n) gives the same TJT.
     With several starts (a start window) the TJT of a design is the scenario's quantile over the
-    starts (:mod:`optim.design.robust`); :meth:`stats` gives the median, quantile and worst.
+    starts (:mod:`optim.design.robust`); :meth:`summary` also gives the median, quantile and worst.
+    With a ``max_tjt`` the journeys are searched up to twice that limit: a longer one is ``inf``
+    (it is over the limit either way).
     """
 
     def __init__(self, p, n, scenario, em):

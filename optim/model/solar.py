@@ -15,7 +15,9 @@ clear sky (:class:`ClearSkyIrradiance`)
     isotropic-sky transposition of ``pvlib.irradiance.get_total_irradiance``.
 measured series (:class:`SeriesIrradiance`, read by :func:`optim.solar_io.read_irradiance_csv`)
     A user CSV of plane-of-array (or, for a flat panel, global horizontal) irradiance on a
-    regular time grid, continued periodically beyond its end.
+    regular time grid, continued periodically beyond its end; or the hourly effective
+    irradiance of a weather file (:func:`optim.design.robust.weather_irradiance`), each value
+    held over its hour (``hold=True``), a typical year repeating.
 
 Cell efficiency is taken from the catalog: a cell rated ``power_per_area`` at the 1000 W/m^2
 reference delivers ``power_per_area x POA / 1000`` per square metre; an optional charge
@@ -31,6 +33,9 @@ linear interpolation inside the step, vectorised over energies, start times and 
 The charge ends at the first instant the energy is reached; at night the power is zero, H is
 flat and charging simply pauses until sunrise. The clear-sky profile is computed lazily, in
 whole-day blocks, for as many days as a charge needs (and kept for later calls).
+:meth:`IrradianceProfile.curve` hands H and its inverse on a fixed horizon to
+:func:`optim.model.charging.lead_journey_time`, the lead's whole journey for arrays of designs
+and starts.
 
 Times. Inside the module time is in seconds [s] since a profile's ``start`` instant. A start
 instant is an ISO-8601 string or timestamp; without a timezone it is taken as UTC.
