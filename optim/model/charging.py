@@ -86,17 +86,21 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
     t = np.where(ok, t0, 0.0)
     latest = float(t.max()) + horizon if t.size else horizon
     cumulative, inverse = irradiance.curve(latest)
-    live = np.flatnonzero(ok)  # journeys still under way; shrinks as journeys end
+    # the journeys still under way, compacted as they end: their index, time, hops left, need, flight
+    live = np.flatnonzero(ok)
+    t_live, n_live, need_live, f_live = t[live], n[live], need[live], flight[live]
     k = 0
     while live.size:
         k += 1
-        t[live] += flights[live, k - 1] if per_hop else flight[live]
-        live = live[(n[live] > k) & np.isfinite(t[live])]
-        charging = live[need[live] > 0]
-        if charging.size:
-            arrive = t[charging]
-            end = inverse(cumulative(arrive) + need[charging])
-            t[charging] = np.where(arrive > latest, np.inf, np.maximum(end, arrive))
+        t_live = t_live + (flights[live, k - 1] if per_hop else f_live)
+        over = (n_live <= k) | ~np.isfinite(t_live)
+        if over.any():
+            t[live[over]] = t_live[over]
+            keep = ~over
+            live, t_live, n_live, need_live, f_live = (x[keep] for x in (live, t_live, n_live, need_live, f_live))
+        if live.size:
+            end = inverse(cumulative(t_live) + need_live)
+            t_live = np.where(t_live > latest, np.inf, np.where(need_live > 0, np.maximum(end, t_live), t_live))
     tjt = (t - np.where(ok, t0, 0.0)).reshape(shape)
     tjt = np.where(tjt > horizon, np.inf, tjt)
     ok = ok.reshape(shape)
