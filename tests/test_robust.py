@@ -174,3 +174,44 @@ def test_api_keywords_reach_the_scenario():
     assert (sc.weather, sc.start_window, sc.quantile, sc.tilt, sc.azimuth) == (
         "sand-point", ("2025-09-01", "2025-09-01"), 0.5, 30.0, 180.0)
     assert (res.best["starts"] == 24).all() and "tjt_p50_h" in res.best.columns
+
+
+# ------------------------------------------------------------------------------------------
+# sweep specs: [model] weather, start_window, start_step, quantile, tilt_deg, azimuth_deg
+# ------------------------------------------------------------------------------------------
+SPEC = """[grid]
+distance_km = [40]
+[model]
+objective = "tjt"
+max_hops = 12
+sun = "weather"
+weather = "sand-point"
+start_window = "2025-09-01:2025-09-02"
+start_step = "daily"
+quantile = {quantile}
+tilt_deg = 20
+"""
+
+
+def test_sweep_spec_real_sun_keys(tmp_path):
+    from optim.sweep.spec import load_spec
+
+    path = tmp_path / "w.toml"
+    path.write_text(SPEC.format(quantile=0.75), encoding="utf-8")
+    spec = load_spec(path)
+    sc = spec.scenario(next(iter(spec.scenario_values())))
+    assert (sc.sun, sc.weather, sc.start_window, sc.start_step, sc.quantile, sc.tilt) == (
+        "weather", "sand-point", ("2025-09-01", "2025-09-02"), "daily", 0.75, 20.0)
+    res = search.evaluate(catalog.load_drones(), catalog.load_cells(), sc)
+    assert (res.designs["starts"] == 2).all()
+    np.testing.assert_array_equal(res.designs["tjt_h"], res.designs["tjt_p75_h"])
+
+
+@pytest.mark.parametrize("quantile, message", [("0", "[model] quantile: got 0; allowed: a number in (0, 1]"),
+                                               ("1.5", "[model] quantile: got 1.5; allowed: a number in (0, 1]")])
+def test_sweep_spec_bad_quantile_one_line(tmp_path, cli, quantile, message):
+    path = tmp_path / "w.toml"
+    path.write_text(SPEC.format(quantile=quantile), encoding="utf-8")
+    status, out, err = cli("sweep", path, "--out", tmp_path / "out")
+    assert status == 2 and out == "" and err.count("\n") == 1 and message in err, err
+    assert not (tmp_path / "out").exists()

@@ -134,7 +134,7 @@ class RealSun:
     note : str
         What a table should say about the dates ("" or :data:`TYPICAL_NOTE` ...) [-].
     quantile : float or None
-        Quantile ranked on when there is more than one start [-].
+        Quantile ranked on over a start window (None for a single start) [-].
     """
 
     irradiance: object
@@ -281,7 +281,7 @@ def real_sun(scenario):
         offsets = (starts - origin).total_seconds().to_numpy(float)
         note = ""
         quantile = DEFAULT_QUANTILE if scenario.quantile is None else scenario.quantile
-    return RealSun(irradiance, offsets, starts, note, quantile if len(starts) > 1 else None)
+    return RealSun(irradiance, offsets, starts, note, quantile if window is not None else None)
 
 
 def tjt_quantiles(tjt, quantile):
