@@ -500,7 +500,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     start : str or datetime, optional
         Departure of the first drone, ISO-8601 (UTC if no zone; under weather, the file's zone) [-].
     weather : str or Path, optional
-        Weather file (EPW, TMY3, PVGIS TMY, the toolkit's CSV) or ``"sand-point"`` [-].
+        Weather file (EPW, TMY3, PVGIS TMY, the toolkit's CSV) or ``"sand-point"``; implies
+        ``sun="weather"`` [-].
     start_window : str or tuple, optional
         ``"FIRST:LAST"`` dates of the starts instead of ``start``: every design's TJT for every
         start, ranked on ``quantile`` (:mod:`optim.design.robust`) [-].
@@ -535,6 +536,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         from optim.model import radio as radio_model
 
         radio_range = float(radio_model.radio_range_for(radio, relay, antenna_height_m, hover_height_m))
+    if weather is not None and sun == "constant":
+        sun = "weather"  # a weather file implies the weather sun (as in simulate_chain)
     site, start = _site(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
