@@ -8,8 +8,8 @@ from __future__ import annotations
 import argparse
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import (START_HELP, add_catalogs, add_format, catalogs, non_negative, positive, positive_int,
-                               resolve_start)
+from optim.cli._common import (START_HELP, add_catalogs, add_format, add_weather, catalogs, non_negative, positive,
+                               positive_int, resolve_start)
 
 
 def _lo_hi(text, example, unit=""):
@@ -99,14 +99,17 @@ def register(sub):
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH", help="battery cost per Wh")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
-    p.add_argument("--sun", choices=("constant", "clear-sky"), default="constant",
-                   help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from --start")
-    p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for --sun clear-sky (degrees, metres)")
-    p.add_argument("--start", metavar="ISO-DATETIME|sunrise[:DATE]|dawn[:DATE]", help=START_HELP + " (--sun clear-sky)")
+    p.add_argument("--sun", choices=("constant", "clear-sky", "weather"), default="constant",
+                   help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from "
+                        "--start; weather: the --weather file")
+    p.add_argument("--site", metavar="LAT,LON[,ALT]",
+                   help="site for --sun clear-sky (degrees, metres); for --sun weather the file's site by default")
+    p.add_argument("--start", metavar="ISO-DATETIME|sunrise[:DATE]|dawn[:DATE]", help=START_HELP + " (real sun)")
+    add_weather(p)
     p.add_argument("--charge-efficiency", type=positive, default=1.0, metavar="FRACTION",
                    help="fraction of the panel power stored (default 1)")
     p.add_argument("--tjt", choices=("closed-form", "simulated"), default="closed-form",
-                   help="closed-form: Eq. 3, or the lead's schedule under --sun clear-sky (default); simulated: also "
+                   help="closed-form: Eq. 3, or the lead's schedule under a real sun (default); simulated: also "
                         "simulate the printed designs by the Fig. 2 protocol with --airborne drones in the air")
     p.add_argument("--airborne", type=positive_int, default=DEFAULTS["airborne"], metavar="K",
                    help="drones airborne at once in --tjt simulated (default 1, as the paper)")
@@ -176,6 +179,8 @@ def _run(args):
         **catalogs(args), panel_model=args.panel_model,
         panel_area_range_cm2=args.panel_area_range, max_panel_area_cm2=args.max_panel_area,
         areal_density_kg_m2=args.areal_density, panel_price_usd_per_m2=args.panel_price,
+        weather=args.weather, start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
+        tilt_deg=args.tilt, azimuth_deg=args.azimuth,
     )
     meta = dict(result.meta, per=args.per)
     if start_rule:
@@ -200,6 +205,9 @@ def _run(args):
             return 1
     if "hover_endurance_h" in top.columns:
         columns.append("hover_endurance_h")
+    robust = [c for c in top.columns if c.startswith("tjt_p") or c in ("tjt_worst_h", "starts")]
+    at = columns.index("tjt_h") + 1
+    columns[at:at] = [c for c in robust if c not in columns]
     if args.format in ("json", "csv"):
         report.emit(report.with_meta(top, meta), args.format)
         return 0
@@ -207,6 +215,12 @@ def _run(args):
     title = (f"Best designs by {args.objective}{per} for D = {args.distance:g} km, payload {args.payload:g} kg "
              f"({len(result.designs)} designs evaluated, {len(result.feasible)} feasible"
              f"{_unpriced(result, args.objective)}, {len(result.skipped)} drones skipped for missing data)")
+    if robust:
+        title += f"; tjt_h is the {robust[1][4:-2].upper()} over {int(top['starts'].iloc[0])} starts"
+    from optim.design.robust import TYPICAL_NOTE
+
+    if TYPICAL_NOTE in result.notes:
+        title += f". {TYPICAL_NOTE}"
     import textwrap
 
     title = textwrap.fill(title, width=report.WIDTH, subsequent_indent="  ") + "\n" + report.assumptions(meta)

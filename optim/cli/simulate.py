@@ -6,8 +6,8 @@ Parses the flags, calls :func:`optim.simulate_chain` and prints.
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import (START_HELP, add_catalogs, add_format, catalogs, fraction, non_negative, positive,
-                               positive_int, resolve_start)
+from optim.cli._common import (START_HELP, add_catalogs, add_format, add_weather, catalogs, fraction, non_negative,
+                               positive, positive_int, resolve_start)
 
 
 def register(sub):
@@ -31,8 +31,8 @@ def register(sub):
     p.add_argument("--radio-range-km", type=positive, metavar="R", help="radio range (default: the flight range)")
     p.add_argument("--departure-energy", choices=("full", "hop"), default="full",
                    help="a drone leaves with a full battery (default) or the hop's energy")
-    p.add_argument("--sun", choices=("constant", "clear-sky", "series"), default="constant",
-                   help="constant sun (default), pvlib clear sky at --site, or --irradiance CSV")
+    p.add_argument("--sun", choices=("constant", "clear-sky", "series", "weather"), default="constant",
+                   help="constant sun (default), pvlib clear sky at --site, --irradiance CSV, or the --weather file")
     p.add_argument("--irradiance-W-m2", dest="irradiance", type=positive, default=DEFAULTS["irradiance_w_m2"], metavar="G",
                    help="constant-sun irradiance (default 1000 W/m2)")
     p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for clear sky (degrees, metres)")
@@ -46,6 +46,7 @@ def register(sub):
     p.add_argument("--panel-area", type=positive, default=DEFAULTS["panel_area_cm2"], metavar="CM2", help="panel area (default 100 cm2)")
     p.add_argument("--charge-efficiency", type=fraction, default=1.0, metavar="F", help="charge efficiency (default 1)")
     p.add_argument("--gantt", metavar="PNG", help="write a Gantt chart of the schedule (its folder must exist)")
+    add_weather(p, orientation=False)
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
@@ -62,7 +63,8 @@ def run(args):
         departure_energy=args.departure_energy, sun=args.sun, irradiance_w_m2=args.irradiance, site=args.site,
         start=start, clear_sky_model=args.clear_sky_model, tilt_deg=args.tilt, azimuth_deg=args.azimuth,
         irradiance_csv=args.irradiance_csv, panel_area_cm2=args.panel_area, charge_efficiency=args.charge_efficiency,
-        gantt_png=args.gantt, **catalogs(args),
+        gantt_png=args.gantt, **catalogs(args), weather=args.weather,
+        start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
     )
     meta = dict(sim.meta)
     if start is not None and start != args.start:
@@ -79,8 +81,10 @@ def run(args):
         frame = sim.schedule.assign(**{k: v for k, v in summary.items()})
         report.emit(report.with_meta(frame, meta), "csv")
         return 0
-    title = f"Simulated chain: {name}, cell {args.cell}\n" + report.assumptions(meta)
-    report.emit(pd.DataFrame([sim.summary]).drop(columns=["start"]), "table", floatfmt="{:.4f}", title=title)
+    note = sim.summary.get("note", "")
+    title = f"Simulated chain: {name}, cell {args.cell}" + (f". {note}" if note else "") + "\n" + report.assumptions(meta)
+    report.emit(pd.DataFrame([sim.summary]).drop(columns=["start", "note"], errors="ignore"), "table", floatfmt="{:.4f}",
+                title=title)
     print()
     sched = sim.schedule.assign(start_h=sim.schedule["start_s"] / 3600, end_h=sim.schedule["end_s"] / 3600,
                                 from_km=sim.schedule["from_m"] / 1e3, to_km=sim.schedule["to_m"] / 1e3)

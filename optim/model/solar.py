@@ -15,7 +15,9 @@ clear sky (:class:`ClearSkyIrradiance`)
     isotropic-sky transposition of ``pvlib.irradiance.get_total_irradiance``.
 measured series (:class:`SeriesIrradiance`, read by :func:`optim.solar_io.read_irradiance_csv`)
     A user CSV of plane-of-array (or, for a flat panel, global horizontal) irradiance on a
-    regular time grid, continued periodically beyond its end.
+    regular time grid, continued periodically beyond its end; or the hourly effective
+    irradiance of a weather file (:func:`optim.design.robust.weather_irradiance`), each value
+    held over its hour (``hold=True``), a typical year repeating.
 
 Cell efficiency is taken from the catalog: a cell rated ``power_per_area`` at the 1000 W/m^2
 reference delivers ``power_per_area x POA / 1000`` per square metre; an optional charge
@@ -31,6 +33,9 @@ linear interpolation inside the step, vectorised over energies, start times and 
 The charge ends at the first instant the energy is reached; at night the power is zero, H is
 flat and charging simply pauses until sunrise. The clear-sky profile is computed lazily, in
 whole-day blocks, for as many days as a charge needs (and kept for later calls).
+:meth:`IrradianceProfile.curve` hands H and its inverse on a fixed horizon to
+:func:`optim.model.charging.lead_journey_time`, the lead's whole journey for arrays of designs
+and starts.
 
 Times. Inside the module time is in seconds [s] since a profile's ``start`` instant. A start
 instant is an ISO-8601 string or timestamp; without a timezone it is taken as UTC.
@@ -192,6 +197,22 @@ class IrradianceProfile(abc.ABC):
     def inverse_cumulative(self, h):
         """Time [s] at which the cumulative irradiance reaches ``h`` [J/m^2]."""
 
+    def curve(self, t_end):
+        """H and its inverse valid on [0, t_end], for :mod:`optim.model.charging`.
+
+        Parameters
+        ----------
+        t_end : float
+            Latest time the caller needs [s].
+
+        Returns
+        -------
+        tuple
+            (H(t) [J/m^2], H^-1(h) [s]); the inverse is ``inf`` where ``h`` is not reached by
+            the covered time (never for a periodic or constant profile) [-].
+        """
+        return self.cumulative, self.inverse_cumulative
+
 
 class ConstantIrradiance(IrradianceProfile):
     """Endless sunshine of [1] (Section 3): a constant irradiance.
@@ -226,9 +247,16 @@ class _GridIrradiance(IrradianceProfile):
 
     has_night = True
 
+    #: True: each sample's irradiance is held over the following step (an hourly weather file's
+    #: hour); False: the trapezoidal mean of the step's two end samples.
+    hold = False
+
     def _set_grid(self, values):
         self.values = np.asarray(values, dtype=float)
-        step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
+        if self.hold:
+            step_energy = self.values[:-1] * self.step
+        else:
+            step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
         self.grid_cumulative = np.concatenate(([0.0], np.cumsum(step_energy)))
         self.peak = float(self.values.max())
 
@@ -318,6 +346,31 @@ class ClearSkyIrradiance(_GridIrradiance):
             self._ensure(float(np.max(t)))
         return self._cumulative_on_grid(t)
 
+    def curve(self, t_end):
+        """H and its inverse on [0, t_end]; the grid is extended (whole days) only as far as asked."""
+        t_end = min(float(t_end), MAX_HORIZON)
+
+        def cumulative(t):
+            t = np.asarray(t, dtype=float)
+            if t.size:
+                self._ensure(min(float(np.max(t)), t_end))
+            return self._cumulative_on_grid(t)
+
+        def inverse(h):
+            h = np.asarray(h, dtype=float)
+            wanted = h[np.isfinite(h)]
+            target = float(wanted.max()) if wanted.size else 0.0
+            while self.grid_cumulative[-1] < target and (self.values.size - 1) * self.step < t_end:
+                # days still needed at the mean daily irradiance so far (+10 %), not a doubling
+                per_day = self.grid_cumulative[-1] / max(self._days, 1)
+                room = int(math.ceil((t_end - (self.values.size - 1) * self.step) / DAY))
+                days = int(math.ceil(1.1 * (target - self.grid_cumulative[-1]) / per_day)) + 1 if per_day > 0 else 2
+                self._extend(max(1, min(days, room, max(self._days, 2))))
+            top = float(self.grid_cumulative[-1])
+            return np.where(h <= top, self._inverse_on_grid(np.minimum(h, top)), np.inf)
+
+        return cumulative, inverse
+
     def inverse_cumulative(self, h):
         """First time [s] at which H reaches ``h`` [J/m^2] (extends the grid as needed)."""
         h = np.asarray(h, dtype=float)
@@ -344,6 +397,10 @@ class SeriesIrradiance(_GridIrradiance):
         Plane-of-array irradiance at ``times``, finite and >= 0 [W/m^2].
     start : str or pandas.Timestamp, optional
         Time origin t = 0; the first sample by default [-].
+    hold : bool
+        True: each value is held over its step (the hourly rows of a weather file, labelled by
+        the start of their hour); False (default): linear between samples (trapezoidal
+        energy) [-].
 
     Notes
     -----
@@ -351,9 +408,10 @@ class SeriesIrradiance(_GridIrradiance):
     to the first is part of the period), so a series of whole days describes any later day.
     """
 
-    def __init__(self, times, values, start=None):
+    def __init__(self, times, values, start=None, hold=False):
         import pandas as pd
 
+        self.hold = bool(hold)
         times = pd.DatetimeIndex(times)
         values = np.asarray(values, dtype=float)
         if values.size < 2 or values.size != len(times):
@@ -371,6 +429,16 @@ class SeriesIrradiance(_GridIrradiance):
         self.period_energy = float(self.grid_cumulative[-1])
         self._h_offset = self._periodic_cumulative(self.offset)
 
+    def shifted(self, seconds):
+        """The same series with its time origin moved ``seconds`` [s] later (a later start)."""
+        import copy
+
+        out = copy.copy(self)
+        out.offset = self.offset + float(seconds)
+        out.start = self.start + _timedelta(seconds)
+        out._h_offset = self._periodic_cumulative(out.offset)
+        return out
+
     def _periodic_cumulative(self, u):
         u = np.asarray(u, dtype=float)
         cycles = np.floor(u / self.period)
@@ -380,6 +448,8 @@ class SeriesIrradiance(_GridIrradiance):
         """Irradiance at times ``t`` [s] since start; returns [W/m^2]."""
         u = np.asarray(t, dtype=float) + self.offset
         u = u - np.floor(u / self.period) * self.period
+        if self.hold:
+            return self.values[np.clip(np.floor(u / self.step).astype(np.int64), 0, self.values.size - 2)]
         grid = np.arange(self.values.size) * self.step
         return np.interp(u, grid, self.values)
 
@@ -397,6 +467,12 @@ class SeriesIrradiance(_GridIrradiance):
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
         return u - self.offset
+
+
+def _timedelta(seconds):
+    import pandas as pd
+
+    return pd.Timedelta(seconds=float(seconds))
 
 
 class PowerProfile:
