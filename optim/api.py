@@ -578,7 +578,13 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
                            relay=scenario.get("relay", "ground"), resize_battery=sc.resize, exponent=sc.exponent,
                            panel_area_cm2=[a * 1e4 for a in sc.panel_areas], panel_tiles=sc.panel_tiles,
                            charge_efficiency=sc.charge_efficiency, objective=sc.objective,
-                           drones=catalog_name(drones), cells=catalog_name(cells)))
+                           drones=catalog_name(drones), cells=catalog_name(cells), panel_model=sc.panel_model,
+                           panel_area_range_cm2=None if sc.panel_area_range is None else
+                           [a * 1e4 for a in sc.panel_area_range],
+                           weather=None if sc.weather is None else str(sc.weather),
+                           start_window=None if sc.start_window is None else list(sc.start_window),
+                           start_step=sc.start_step if sc.start_window is not None else None,
+                           quantile=sc.quantile, tilt_deg=sc.tilt, azimuth_deg=sc.azimuth))
     from optim.api_meta import implausible
 
     out.warnings = implausible(distance_km=sc.distance / 1e3, payload_kg=sc.payload, masses_kg=drones["mass"],

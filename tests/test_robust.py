@@ -158,8 +158,11 @@ def test_cli_design_robust_table(cli):
                            "--weather", "sand-point", "--start-window", "2025-09-01:2025-09-02", "--start-step",
                            "daily", "--quantile", "0.8", "--top", "3")
     assert status == 0, err
-    header, columns = out.splitlines()[:2]
+    lines = out.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.lstrip().startswith("rank "))
+    header, columns = " ".join(line.strip() for line in lines[:at]), lines[at]
     assert "TMY: dates matched by month, day, hour" in header and "P80 over 2 starts" in header
+    assert "weather file sand-point" in header and "ranked by the P80 TJT" in header
     for col in ("tjt_h", "tjt_p50_h", "tjt_p80_h", "tjt_worst_h", "starts"):
         assert col in columns.split()
 

@@ -64,11 +64,29 @@ _PAYLOAD = {"speed": "payload shortens the speed (Table 6 of [1])",
             "time": "payload shortens the flight time (text of [1])"}
 
 
+def _when(meta):
+    """When the chain starts: one start, or a window of starts ranked by a quantile."""
+    window = meta.get("start_window")
+    if window:
+        q = meta.get("quantile") or 0.9
+        return (f"{meta.get('start_step') or 'hourly'} starts {window[0]} to {window[-1]}, ranked by the "
+                f"P{100 * q:g} TJT (median and worst reported)")
+    return f"from {meta.get('start')}" + (f" ({meta['start_rule']})" if meta.get("start_rule") else "")
+
+
+def _orientation(meta):
+    tilt = meta.get("tilt_deg") or 0.0
+    return "flat" if not tilt else f"tilted {tilt:g} deg towards azimuth {meta.get('azimuth_deg', 180.0):g} deg"
+
+
 def _sun(meta):
     if meta.get("sun") == "clear-sky":
         text = f"sun: clear sky (pvlib{' ' + meta['clear_sky_model'] if meta.get('clear_sky_model') else ''}) " \
-               f"at {meta.get('site')} from {meta.get('start')}"
-        return text + (f" ({meta['start_rule']})" if meta.get("start_rule") else "")
+               f"at {meta.get('site')} {_when(meta)}"
+        return text
+    if meta.get("sun") == "weather":
+        return (f"sun: weather file {meta.get('weather')} (plane-of-array irradiance, Faiman cell temperature, "
+                f"PVWatts power; charging stops at night), {_when(meta)}")
     if meta.get("sun") == "series":
         return f"sun: measured series {meta.get('irradiance_csv')}"
     if meta.get("sun") == "constant":
@@ -108,9 +126,17 @@ def assumptions(meta):
         parts.append(f"battery: {meta['battery_model']}, E0 = capacity x voltage (Eq. 4 of [1]), {power}")
     if "panel" in meta:
         eta = meta.get("charge_efficiency", 1.0)
-        parts.append(f"panel: flat, {meta['panel'].replace('area_cm2 ', '').replace(' ', '/')}"
-                     f"{' cm2' if meta['panel'].startswith('area') else ' cells'}, cell power at 1000 W/m2 "
-                     f"(Table 2 of [1]), charge efficiency {eta:g}")
+        if meta.get("panel_area_range_cm2"):
+            lo, hi = meta["panel_area_range_cm2"]
+            size = f"area optimised in {lo:g}-{hi:g} cm2"
+        else:
+            size = (f"{meta['panel'].replace('area_cm2 ', '').replace(' ', '/')}"
+                    f"{' cm2' if meta['panel'].startswith('area') else ' cells'}")
+        weight = {"catalog": "mass and price per area from the cell catalog (derived values marked there), "
+                             "charging system fixed part + per-area part",
+                  "paper": "no panel mass, charging system 100 USD (as [1])"}.get(meta.get("panel_model"))
+        parts.append(f"panel: {_orientation(meta)}, {size}, cell power at 1000 W/m2 (Table 2 of [1]), charge efficiency {eta:g}"
+                     + (f", {weight}" if weight else ""))
     catalogs = f"catalogs: drones {meta.get('drones_catalog', 'bundled')}, cells {meta.get('cells_catalog', 'bundled')}"
     parts.append(catalogs)
     return textwrap.fill("Assumed: " + "; ".join(parts) + ".", width=WIDTH, subsequent_indent="  ",
