@@ -144,10 +144,8 @@ def panel_mass(area, areal_density):
 
     Parameters
     ----------
-    area : array_like
-        Panel area [m^2].
-    areal_density : array_like
-        Mass per area [kg/m^2].
+    area, areal_density : array_like
+        Panel area [m^2] and its mass per area rho_A [kg/m^2].
 
     Returns
     -------
@@ -337,10 +335,8 @@ def cell_power(poa, temp_cell, power_per_area, area, gamma=TEMPERATURE_COEFFICIE
 
     Parameters
     ----------
-    poa : array_like
-        Plane-of-array irradiance [W/m^2].
-    temp_cell : array_like
-        Cell temperature [C].
+    poa, temp_cell : array_like
+        Plane-of-array irradiance [W/m^2] and cell temperature [C] (:func:`cell_temperature`).
     power_per_area : array_like
         Rated power per area at 1000 W/m^2 and 25 C ([1] Table 2) [W/m^2].
     area : array_like
