@@ -270,7 +270,11 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     facts = meta(payload_model=payload_model, hops_rule=hops, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site,
                  start=summary["start"], irradiance_csv=irradiance_csv, radio_range_km=radio_range_km,
                  panel_area_cm2=panel_area_cm2, charge_efficiency=charge_efficiency,
-                 drones=catalog_name(drones), cells=catalog_name(cells))
+                 drones=catalog_name(drones), cells=catalog_name(cells), panel_model="paper",
+                 weather=None if weather is None else str(weather),
+                 start_window=None if start_window is None else str(start_window).split(":", 1),
+                 start_step=start_step if start_window is not None else None, quantile=quantile,
+                 tilt_deg=tilt_deg, azimuth_deg=azimuth_deg)
     if sun == "clear-sky":
         facts["clear_sky_model"] = clear_sky_model
     return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
