@@ -132,7 +132,7 @@ def path_api_design(drones, cells, D, payload, model, hops, budget):
     import optim
 
     result = optim.run_design(distance_km=D / 1e3, payload_kg=payload, max_tjt_h=MAX_TJT / 3600.0, budget_usd=budget,
-                              objective="tjt", hops=hops, payload_model=model, drones=drones,
+                              objective="tjt", hops=hops, payload_model=model, panel_model="paper", drones=drones,
                               cells=cells[cells["cell_id"] == CELL])
     return _first_design(result.designs)
 
@@ -168,8 +168,8 @@ def _spec(D, payload, model, hops, budget, kernel):
     if budget is not None:
         grid["budget_usd"] = [budget]
     model_keys = {"hops": hops, "payload_model": model}
-    if kernel == "search":
-        model_keys["objective"] = "tjt"
+    if kernel == "search":  # the chain kernel is the paper's model; the search's panel model pinned to it
+        model_keys.update(objective="tjt", panel_model="paper")
     return load_sweep_spec({"grid": grid, "model": model_keys,
                             "catalogs": {"cell_ids": [CELL]}, "run": {"kernel": kernel}})
 

@@ -407,6 +407,8 @@ def load_spec(path):
         model["charging_system_cost"] = ck.number("model", "charging_cost_usd", m["charging_cost_usd"], zero=True)
     if "hops" in m:
         model["hops_rule"] = ck.choice("model", "hops", m["hops"], chain.HOP_RULES)
+    if "payload_model" in m:
+        model["payload_model"] = ck.choice("model", "payload_model", m["payload_model"], chain.PAYLOAD_MODELS)
     if "panel_model" in m:
         model["panel_model"] = ck.choice("model", "panel_model", m["panel_model"], ("catalog", "paper"))
     if "panel_area_range_cm2" in m:
