@@ -1,8 +1,9 @@
 """Study: how much does the ranking of [1] move under a real sun, and under real weather?
 
 D = 100 km, the paper's payloads (0 kg, Tables 4-5, and 0.2 kg, Tables 6-7 of [1]), every
-catalog drone with cell 25 on the paper's 100 cm^2 panel and its stock battery, hop counts from
-the smallest (Eq. 2 of [1]) up to 12. Four rankings by TJT side by side:
+catalog drone with cell 25 on the paper's 100 cm^2 panel and its stock battery, the panel counted
+as the paper counts it (no mass, the 100 USD charging system: ``panel_model="paper"``, so the
+rankings differ by the sun alone), hop counts from the smallest (Eq. 2 of [1]) up to 12. Four rankings by TJT side by side:
 
 ``constant``   the paper's endless sunshine (Eq. 3 of [1]);
 ``clear_sky``  pvlib clear sky at Sand Point, Alaska (55.3 N), the median over the window's starts;
@@ -78,7 +79,8 @@ def main(out=None, small=False):
     for payload in PAYLOADS:
         merged = None
         for name, kw in suns.items():
-            sc = search.Scenario(distance=DISTANCE, payload=payload, objective="tjt", max_hops=12, **kw)
+            sc = search.Scenario(distance=DISTANCE, payload=payload, objective="tjt", max_hops=12, panel_model="paper",
+                                 **kw)
             res = search.evaluate(drones, cells, sc)
             best = res.best[KEYS + ["tjt_h"]].rename(columns={"tjt_h": f"{name}_h"})
             best[f"{name}_rank"] = np.arange(1, len(best) + 1)
