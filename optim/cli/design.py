@@ -55,7 +55,7 @@ FIELD_FLAGS = {
     "panel_price_per_area": "--panel-price",
 }
 #: Field names replaced anywhere in a message (the others only where the message starts with them).
-_ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget")
+_ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget", "panel_model")
 
 
 def to_flags(text):

@@ -598,6 +598,10 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
         reasons = reasons[reasons != ""].value_counts()
         if len(reasons) == 1:
             out.append(f"every design fails the same rule: {reasons.index[0]}")
+            if reasons.index[0].startswith("lift unverified") and scenario.panel_model == "catalog":
+                out.append("the panel's own mass counts here (panel_model catalog); panel_model paper leaves it out, "
+                           "as [1] does, and a drone catalog with max_payload_kg or max_takeoff_mass_kg sets the "
+                           "real lift limit")
         else:
             out.append("no single limit explains it: no design is feasible even with one limit removed")
     return out
