@@ -133,7 +133,8 @@ def figure(best, paper, path):
     distances = sorted(best["distance_km"].unique())
     colours = plt.cm.viridis(np.linspace(0.0, 0.9, max(len(distances), 1)))
     payloads = [p for p in FIGURE_PAYLOADS if np.isclose(best["payload_kg"], p).any()]
-    fig, axes = plt.subplots(1, len(payloads), figsize=(7.2 * len(payloads), 6.2), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(1, len(payloads), figsize=(max(9.0, 7.2 * len(payloads)), 6.6), squeeze=False,
+                             sharey=True)
     for ax, payload in zip(axes[0], payloads):
         here = best[np.isclose(best["payload_kg"], payload)]
         for colour, d in zip(colours, distances):
@@ -178,10 +179,10 @@ def figure(best, paper, path):
     handles += [Line2D([], [], color="0.5", marker="o", ls="none", alpha=0.4, label="fastest design of each drone"),
                 Line2D([], [], color="#d62728", marker="*", mec="black", ms=14, ls="none",
                        label="selection paper, Tables 8/9 (D = 100 km)", mfc="none")]
-    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=9, frameon=False)
-    fig.suptitle("Cost versus total journey time, panel area and battery solved per design: Pareto fronts "
-                 "(lines) per chain length D", fontsize=12)
-    fig.tight_layout(rect=(0, 0.08, 1, 0.96))
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=9, frameon=False)
+    fig.suptitle("Cost versus total journey time: Pareto fronts (lines) per chain length D\n"
+                 "panel area and battery solved exactly for each design", fontsize=12)
+    fig.tight_layout(rect=(0, 0.11, 1, 0.93))
     save_figure(path, fig, dpi=130)
     plt.close(fig)
 
