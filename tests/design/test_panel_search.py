@@ -271,7 +271,10 @@ def test_infeasible_huge_panel_is_explained_by_its_rule(drones, cells):
     sc = search.Scenario(objective="tjt", panel_areas=(10.0,), payload=0.0)
     lines = search.explain_infeasible(drones[drones["max_payload"].isna() & drones["max_takeoff_mass"].isna()],
                                       cells[cells["cell_id"] == 25], sc)
-    assert lines == [f"every design fails the same rule: {feasibility.REASONS['lift_unverified']}"]
+    assert lines[0] == f"every design fails the same rule: {feasibility.REASONS['lift_unverified']}"
+    assert lines[1:] == ["the panel's own mass counts here (panel_model catalog); panel_model paper leaves it out, "
+                         "as [1] does, and a drone catalog with max_payload_kg or max_takeoff_mass_kg sets the real "
+                         "lift limit"]
 
 
 def test_simulator_refuses_an_unverified_lift_and_bounds_its_chain(cli):
