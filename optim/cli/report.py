@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from optim.cli._common import _number, positive_int
+from optim.cli._common import _number, add_format, positive_int
 
 
 def non_negative_int(text):
@@ -27,6 +27,7 @@ def register(sub):
     p.add_argument("--max-schedules", type=non_negative_int, default=500, metavar="N",
                    help="most chain-building schedules embedded, cost-front designs in scenario order "
                         "(default 500; 0: none)")
+    add_format(p)
     p.set_defaults(run=run)
 
 
@@ -41,5 +42,13 @@ def run(args):
         raise InputError(f"--max-points {args.max_points}: allowed: an integer >= 10")
     t0 = time.perf_counter()
     path = write_report(args.dir, args.output, max_points=args.max_points, max_schedules=args.max_schedules)
-    print(f"wrote {path} ({os.path.getsize(path) / 1e6:.2f} MB, {time.perf_counter() - t0:.1f} s)")
+    size, seconds = os.path.getsize(path), time.perf_counter() - t0
+    if args.format == "table":
+        print(f"wrote {path} ({size / 1e6:.2f} MB, {seconds:.1f} s)")
+    else:
+        import pandas as pd
+
+        from optim.cli.tables import emit
+
+        emit(pd.DataFrame([{"report": str(path), "bytes": size, "seconds": seconds}]), args.format)
     return 0

@@ -7,6 +7,8 @@ Parses the flags and calls :func:`optim.run_study`; the studies are found by
 
 from __future__ import annotations
 
+from optim.cli._common import add_format
+
 
 def register(sub):
     p = sub.add_parser("study", help="run a batch study (reproductions of the papers, cost-vs-tjt, ...)",
@@ -17,12 +19,29 @@ def register(sub):
     p.add_argument("--out", metavar="DIR", help="output folder (default studies/output/NAME, under the working "
                                                 "directory when installed; with 'all': DIR/NAME)")
     p.add_argument("--small", action="store_true", help="run at a small size (seconds)")
+    add_format(p)
     p.set_defaults(run=run)
 
 
 def run(args):
+    import time
+
     import optim
 
-    optim.run_study(args.name, args.out, small=args.small,
-                    on_done=lambda name, folder: print(f"{name}: wrote {folder}", flush=True))
+    done, t0 = [], [time.perf_counter()]
+
+    def on_done(name, folder):
+        now = time.perf_counter()
+        done.append({"study": name, "folder": str(folder), "seconds": now - t0[0]})
+        t0[0] = now
+        if args.format == "table":  # progress as each study ends; csv and json print one table at the end
+            print(f"{name}: wrote {folder}", flush=True)
+
+    optim.run_study(args.name, args.out, small=args.small, on_done=on_done)
+    if args.format != "table":
+        import pandas as pd
+
+        from optim.cli.tables import emit
+
+        emit(pd.DataFrame(done, columns=["study", "folder", "seconds"]), args.format)
     return 0

@@ -311,3 +311,19 @@ def test_dawn_comes_before_sunrise_through_the_command_line(cli):
     # little below the horizon, hence the bounds
     minutes = (starts["sunrise"] - starts["dawn"]).total_seconds() / 60
     assert 40 < minutes < 65, minutes
+
+
+def test_study_and_report_offer_every_format(cli, tmp_path, small_sweep):
+    """`optim study` and `optim report` print their result as csv and json too (one table, no prose)."""
+    import json
+
+    status, out, err = cli("study", "battery-paper", "--small", "--out", tmp_path / "bp", "--format", "json")
+    assert status == 0, err
+    rows = json.loads(out)
+    assert [r["study"] for r in rows] == ["battery-paper"] and rows[0]["folder"] == str(tmp_path / "bp")
+    assert (tmp_path / "bp").is_dir() and rows[0]["seconds"] > 0
+    status, out, err = cli("report", small_sweep, "--output", tmp_path / "r.html", "--format", "csv")
+    assert status == 0, err
+    head, line = out.splitlines()
+    assert head == "report,bytes,seconds" and line.split(",")[:2] == [str(tmp_path / "r.html"),
+                                                                       str((tmp_path / "r.html").stat().st_size)]
