@@ -1,13 +1,41 @@
-"""Atomic output: a file is either written whole or not at all."""
+"""Atomic output: a file is either written whole or not at all.
+
+Files get the mode any program would give them, ``0o666`` less the process umask (a temporary
+file from :func:`tempfile.mkstemp` is private, ``0o600``, until it is renamed into place).
+"""
 
 from __future__ import annotations
 
 import os
 import tempfile
+import threading
 from contextlib import contextmanager
 from pathlib import Path
 
 from optim.errors import InputError
+
+
+_UMASK_LOCK = threading.Lock()
+
+
+def umask():
+    """The process umask [-] (on Linux read from /proc, without changing it)."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    with _UMASK_LOCK:  # elsewhere: set and restore it
+        value = os.umask(0o022)
+        os.umask(value)
+    return value
+
+
+def file_mode():
+    """Mode of a new file: ``0o666`` less the umask [-]."""
+    return 0o666 & ~umask()
 
 
 @contextmanager
@@ -23,7 +51,10 @@ def atomic_path(path):
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        os.close(fd)
+        try:
+            os.fchmod(fd, file_mode())
+        finally:
+            os.close(fd)
     except OSError as exc:
         raise InputError(f"{path}: cannot write here ({exc.strerror})") from None
     try:
