@@ -54,8 +54,8 @@ chunk_size = 1
 N_CHUNKS = 12
 
 
-def _sweep_cmd(spec, out, *extra):
-    return [sys.executable, "-m", "optim", "sweep", str(spec), "--out", str(out), "--quiet", *extra]
+def _sweep_cmd(spec, out, *extra):  # the sweep's own files: report.html is tested in test_report.py
+    return [sys.executable, "-m", "optim", "sweep", str(spec), "--out", str(out), "--quiet", "--no-report", *extra]
 
 
 def _run(spec, out, *extra):

@@ -10,6 +10,7 @@ import pytest
 
 from optim import sweep
 from optim.errors import InputError
+from optim.sweep.stop import Interrupted
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "studies" / "specs" / "small.toml"
@@ -119,9 +120,11 @@ def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
         return original(s, index)
 
     monkeypatch.setattr(sweep.engines, "run_chunk", dying)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt) as err:
         sweep.run_sweep(spec, target, progress=False, figures=False)
-    assert json.loads((target / "manifest.json").read_text())["status"] == "running"
+    assert isinstance(err.value, Interrupted) and (err.value.chunks_done, err.value.chunks_total) == (2, spec.n_chunks)
+    assert json.loads((target / "manifest.json").read_text())["status"] == "interrupted"
+    assert not list(target.rglob("*.tmp")) and not (target / ".optim-sweep.lock").exists()
     assert not (target / "pareto.csv").exists()
     assert not (target / "chunks" / "chunk-00002.parquet").exists()
     with pytest.raises(InputError, match="resume it"):

@@ -7,8 +7,9 @@ def register(sub):
     p = sub.add_parser(
         "sweep", help="sweep a grid of scenarios (TOML spec) into per-scenario Pareto fronts",
         description="Evaluate every scenario of a TOML spec (the product of its grids), chunk by chunk, and write "
-                    "designs.parquet, pareto.csv (tjt-cost and tjt-cost-energy fronts), figures and manifest.json. "
-                    "The spec is validated in full before anything is written. With --engine dask the chunks are "
+                    "designs.parquet, pareto.csv (tjt-cost and tjt-cost-energy fronts), figures, manifest.json and report.html. "
+                    "The spec is validated in full before anything is written; one sweep at a time writes into a folder, and "
+                    "Ctrl-C or SIGTERM stops it cleanly, to be continued with --resume. With --engine dask the chunks are "
                     "tasks on a Dask cluster (a LocalCluster of --workers processes, or the scheduler at "
                     "--scheduler); the outputs are byte-identical to --engine local.",
     )
@@ -16,6 +17,8 @@ def register(sub):
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or an earlier run with --resume)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run: keep its valid chunks")
     p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.add_argument("--no-report", dest="report", action="store_false",
+                   help="do not write DIR/report.html at the end (see optim report)")
     p.add_argument("--engine", choices=("local", "dask"), default="local",
                    help="local: in this process (default); dask: chunks as tasks on a Dask cluster")
     where = p.add_mutually_exclusive_group()
@@ -29,7 +32,7 @@ def register(sub):
 
 #: What to do about an output folder that cannot take the sweep, in flags.
 _REMEDIES = {"other": "use another --out", "other-or-empty": "use another --out or empty it",
-             "resume-or-other": "use --resume or another --out"}
+             "resume-or-other": "use --resume or another --out", "wait-or-other": "wait for it or use another --out"}
 
 
 class _Bar:
@@ -67,6 +70,7 @@ def run(args):
     import optim
     from optim.errors import InputError
     from optim.sweep import OutDirError
+    from optim.sweep.stop import Interrupted
 
     if args.engine != "dask" and (args.workers is not None or args.scheduler is not None):
         raise InputError("--workers/--scheduler: allowed only with --engine dask")
@@ -79,8 +83,26 @@ def run(args):
     except OutDirError as exc:
         remedy = "" if exc.remedy is None else f"; {_REMEDIES[exc.remedy]}"
         raise InputError(f"{exc.problem}{remedy}") from None
+    except Interrupted as exc:
+        print(f"\noptim sweep: {exc.describe()}, kept in {args.out}; resume with --resume", file=sys.stderr)
+        return exc.exit_code
     counts = result.manifest["counts"]
+    if args.report:
+        from optim.report import write_report
+
+        try:
+            write_report(args.out)
+        except KeyboardInterrupt:
+            print(f"\noptim sweep: the sweep is complete in {args.out}; report.html not written (optim report "
+                  f"{args.out} writes it)", file=sys.stderr)
+            return 130
+        except Exception as exc:  # noqa: BLE001 - the sweep's files are whole: say so in one line, exit non-zero
+            print(f"optim sweep: the sweep is complete in {args.out}, but report.html was not written "
+                  f"({type(exc).__name__}: {exc}); retry with optim report {args.out}, or skip it with --no-report",
+                  file=sys.stderr)
+            return 1
     if not args.quiet:
+        report = ", report.html" if args.report else ""
         print(f"{counts['scenarios']} scenarios, {counts['designs_rows']} design rows, "
-              f"{counts['pareto_rows']['tjt-cost']} tjt-cost front rows: wrote {args.out}")
+              f"{counts['pareto_rows']['tjt-cost']} tjt-cost front rows: wrote {args.out}{report}")
     return 0

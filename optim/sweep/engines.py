@@ -92,9 +92,13 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
         client = _dask_client(workers, scheduler, stack)
         futures = [client.submit(_remote_chunk, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
                                  pure=False) for index in todo]
-        for future in as_completed(futures):
-            index, rows, _ = future.result()
-            on_done(index, rows)
+        try:
+            for future in as_completed(futures):
+                index, rows, _ = future.result()
+                on_done(index, rows)
+        except BaseException:  # a stop or a failed task: no task keeps writing into the folder
+            client.cancel(futures)
+            raise
         level = [client.submit(_front_of, future, pure=False) for future in futures]
         while len(level) > 1:  # a deterministic pairwise tree in chunk order
             level = [client.submit(_merge_pair, spec, *level[k:k + 2], pure=False) if k + 1 < len(level)
@@ -242,18 +246,49 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
     Raises
     ------
     InputError
-        See :func:`optim.sweep.store.check_out_dir`; an unknown engine.
+        See :func:`optim.sweep.store.check_out_dir` (another process running a sweep into
+        ``out_dir`` included: :class:`optim.sweep.store.SweepLock`); an unknown engine.
+    optim.sweep.stop.Interrupted
+        A KeyboardInterrupt: SIGINT (Ctrl-C) or SIGTERM stopped the sweep. The complete chunks
+        stay on disk for ``resume=True``, no temporary file is left and the manifest's status is
+        ``interrupted`` (:mod:`optim.sweep.stop`).
     """
-    import optim
     from optim.errors import InputError
+    from optim.sweep.stop import Interrupted, stop_on_signals
 
     if engine not in ENGINES:
         raise InputError(f"engine: got {engine!r}; allowed: {' | '.join(ENGINES)}")
-    t0 = time.perf_counter()
     out = Path(out_dir)
     store.check_out_dir(spec, out, resume)
+    state = {}
+    with stop_on_signals():
+        with store.SweepLock(out):
+            store.check_out_dir(spec, out, resume, locked=True)  # again, now that nobody else can write
+            try:
+                return _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, state)
+            except KeyboardInterrupt as exc:
+                signum = exc.signum if isinstance(exc, Interrupted) else Interrupted().signum
+                _clean_up(out, state.get("manifest"))
+                done = len(_kept_chunks(spec, out, True)) if "manifest" in state else None  # the chunks on disk
+                raise Interrupted(signum, done, spec.n_chunks) from None
+
+
+def _clean_up(out, manifest):
+    """After a stop: no temporary file left, and the manifest says the run was interrupted."""
+    for stale in out.rglob(".*.tmp"):
+        stale.unlink(missing_ok=True)
+    if manifest is not None:
+        manifest["status"] = "interrupted"
+        store.write_manifest(out, manifest)
+
+
+def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, state):
+    """The body of :func:`run_sweep` (``state`` receives the meter and the manifest as they appear)."""
+    import optim
+
+    t0 = time.perf_counter()
     kernel = kernel_of(spec)
-    meter = Meter(spec.n_chunks, progress)
+    meter = state["meter"] = Meter(spec.n_chunks, progress)
     drones, cells = catalogs(spec)
     manifest = {
         "format": MANIFEST_FORMAT,
@@ -265,6 +300,7 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
         "catalogs": {"drones": dict(drones.attrs.get("catalog", {})), "cells": dict(cells.attrs.get("catalog", {}))},
         "engine": engine,
     }
+    state["manifest"] = manifest
     store.write_manifest(out, manifest)
     for stale in out.rglob(".*.tmp"):  # left by a run killed while writing (atomic writes never rename them)
         stale.unlink(missing_ok=True)

@@ -18,6 +18,7 @@ across the cells of a chain), where it pays; statistics for scenario_id only; Sn
 from __future__ import annotations
 
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -303,10 +304,118 @@ class OutDirError(InputError):
 
 #: What to do about an :class:`OutDirError`, in the library's words.
 REMEDIES = {"other": "choose another output folder", "other-or-empty": "choose another output folder or empty it",
-            "resume-or-other": "resume it (resume=True) or choose another output folder"}
+            "resume-or-other": "resume it (resume=True) or choose another output folder",
+            "wait-or-other": "wait for it to finish or choose another output folder"}
+
+#: The lock file of a running sweep, inside its output folder.
+LOCK_NAME = ".optim-sweep.lock"
 
 
-def check_out_dir(spec, out_dir, resume=False):
+def _holder(path):
+    """What a lock file says of its holder: 'pid N on HOST since TIME' (or 'another process') [-]."""
+    try:
+        info = json.loads(Path(path).read_text(encoding="utf-8"))
+        return f"pid {int(info['pid'])} on {info['host']} since {info['since']}"
+    except (OSError, ValueError, KeyError, TypeError):
+        return "another process"
+
+
+class SweepLock:
+    """An exclusive lock on an output folder, held while a sweep writes into it.
+
+    The lock is an advisory ``fcntl.flock`` on :data:`LOCK_NAME`, which also records the holder
+    (pid, host, start time) for the refusal message. The operating system releases it when its
+    process ends however it ends, so the file a killed run leaves behind is stale and blocks
+    nobody; a clean end removes it.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder (created if needed) [-].
+
+    Raises
+    ------
+    OutDirError
+        Another live process holds the folder (the message names it).
+    """
+
+    def __init__(self, out_dir):
+        self.path = Path(out_dir) / LOCK_NAME
+        self._fd = None
+
+    def acquire(self):
+        """Take the lock (see the class) [-]."""
+        import datetime
+        import fcntl
+        import socket
+
+        from optim.io import file_mode
+
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutDirError(f"{self.path.parent}: cannot write here ({exc.strerror})") from None
+        while True:
+            try:
+                fd = os.open(self.path, os.O_RDWR | os.O_CREAT, file_mode())
+            except OSError as exc:
+                raise OutDirError(f"{self.path.parent}: cannot write here ({exc.strerror})") from None
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                os.close(fd)
+                raise OutDirError(f"{self.path.parent}: a running sweep holds it ({_holder(self.path)})",
+                                  "wait-or-other") from None
+            try:  # the file we locked may have been removed by a holder finishing meanwhile
+                same = os.path.samestat(os.fstat(fd), os.stat(self.path))
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(fd)
+        since = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
+        info = json.dumps({"pid": os.getpid(), "host": socket.gethostname(), "since": since}) + "\n"
+        os.ftruncate(fd, 0)
+        os.write(fd, info.encode())
+        self._fd = fd
+        return self
+
+    def release(self):
+        """Remove the lock file and release the lock [-]."""
+        if self._fd is None:
+            return
+        try:
+            self.path.unlink(missing_ok=True)
+        finally:
+            os.close(self._fd)
+            self._fd = None
+
+    def __enter__(self):
+        return self.acquire()
+
+    def __exit__(self, *exc):
+        self.release()
+
+
+def holder_of(out_dir):
+    """'pid N on HOST since TIME' when a live process holds ``out_dir``'s lock, else None [-]."""
+    import fcntl
+
+    path = Path(out_dir) / LOCK_NAME
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except OSError:
+        return _holder(path)
+    finally:
+        os.close(fd)
+    return None
+
+
+def check_out_dir(spec, out_dir, resume=False, locked=False):
     """Refuse an output folder that cannot take this sweep.
 
     Parameters
@@ -317,17 +426,24 @@ def check_out_dir(spec, out_dir, resume=False):
         Output folder [-].
     resume : bool
         Continue an interrupted (or re-check a complete) run of the same sweep [-].
+    locked : bool
+        The caller holds the folder's :class:`SweepLock` (skip that check) [-].
 
     Raises
     ------
     OutDirError
-        The folder is a file, is not empty and holds no sweep, holds a different sweep, or holds
-        this sweep and ``resume`` is False.
+        The folder is a file, a running sweep holds it (:class:`SweepLock`), it is not empty and
+        holds no sweep, holds a different sweep, or holds this sweep and ``resume`` is False.
     """
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise OutDirError(f"{out}: exists and is not a folder")
-    if not out.exists() or not any(out.iterdir()):
+    if not out.exists():
+        return
+    holder = None if locked else holder_of(out)
+    if holder is not None:
+        raise OutDirError(f"{out}: a running sweep holds it ({holder})", "wait-or-other")
+    if not any(p.name != LOCK_NAME for p in out.iterdir()):  # a stale lock alone is an empty folder
         return
     manifest = read_manifest(out)
     if manifest is None:
