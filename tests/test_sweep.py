@@ -74,7 +74,8 @@ def test_pareto_rows_nondominated_and_rest_dominated(clean, front_name):
         fv = f[cols].to_numpy(float) * signs
         for i in range(len(fv)):
             assert not any(_dominates(fv[j], fv[i]) for j in range(len(fv)) if j != i)
-        rest = ok[~ok["design_id"].isin(f["design_id"])]
+        tied = {i for ids in f["tied_design_ids"] if isinstance(ids, str) for i in ids.split()}
+        rest = ok[~ok["design_id"].isin(f["design_id"]) & ~ok["design_id"].isin(tied)]
         rv = rest[cols].to_numpy(float) * signs
         # CSV round-trip at %.10g: compare with a relative tolerance
         fv_lo = fv - 1e-9 * np.abs(fv)
@@ -89,8 +90,90 @@ def test_pareto_sorted_and_fixed_format(clean):
     text = (out / "pareto.csv").read_text()
     assert "\r" not in text
     front = pd.read_csv(out / "pareto.csv")
-    key = front.assign(neg=-front["e_a2g_J"])[["front", "scenario_id", "tjt_h", "cost_usd", "neg", "design_id"]]
+    key = front.assign(neg=-front["e_a2g_J"])[["front", "scenario_id", "tjt_h", "cost_usd", "neg", "drone_id",
+                                               "cell_id", "panel_area_cm2", "hops"]]
     assert key.equals(key.sort_values(list(key.columns), kind="mergesort"))
+    assert list(front.columns[-2:]) == list(sweep.TIE_COLUMNS)
+
+
+# ---------------------------------------------------------------------------------------
+# exact ties: one row per tie, with its count and the other designs
+# ---------------------------------------------------------------------------------------
+NEAR = """[grid]
+distance_km = [5, 8, 100]
+payload_kg = [0, 0.2]
+
+[model]
+objective = "tjt"
+
+[catalogs]
+drone_ids = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
+cell_ids = [1, 25, 3, 12]
+
+[run]
+chunk_size = {chunk}
+"""
+
+
+@pytest.fixture(scope="module")
+def near(tmp_path_factory):
+    """A sweep where short chains need no recharge (n = 1): every cell gives the same design."""
+    folder = tmp_path_factory.mktemp("near")
+    outs = {}
+    for chunk in (1, 4):
+        path = folder / f"near{chunk}.toml"
+        path.write_text(NEAR.format(chunk=chunk), encoding="utf-8")
+        outs[chunk] = folder / f"run{chunk}"
+        sweep.run_sweep(sweep.load_spec(path), outs[chunk], figures=False)
+    return outs
+
+
+@pytest.mark.parametrize("front_name", list(sweep.FRONTS))
+def test_exact_ties_are_one_row_with_their_count(near, front_name):
+    """Re-derive each front by brute force from designs.parquet and group it by exact values."""
+    out = near[1]
+    designs = pd.read_parquet(out / "designs.parquet")
+    front = pd.read_csv(out / "pareto.csv", keep_default_na=False, dtype={"tied_design_ids": str})
+    front = front[front["front"] == front_name]
+    objectives = sweep.FRONTS[front_name]
+    cols, signs = list(objectives), np.array([1.0 if s == "min" else -1.0 for s in objectives.values()])
+    collapsed = 0
+    for sid, group in designs[designs["feasible"] & designs["cost_usd"].notna()].groupby("scenario_id"):
+        v = group[cols].to_numpy(float) * signs
+        dominated = [any(_dominates(v[j], v[i]) for j in range(len(v))) for i in range(len(v))]
+        on_front = group[~np.array(dominated)]
+        ties = on_front.groupby(cols, sort=False)
+        rows = front[front["scenario_id"] == sid]
+        assert len(rows) == ties.ngroups
+        for _, tie in ties:
+            first = tie.sort_values(list(sweep.kernels.DESIGN_KEY)).iloc[0]
+            row = rows[rows["design_id"] == first["design_id"]]
+            assert len(row) == 1, first["design_id"]
+            assert int(row["ties"].iloc[0]) == len(tie)
+            others = row["tied_design_ids"].iloc[0].split()
+            assert others == [d for d in tie.sort_values(list(sweep.kernels.DESIGN_KEY))["design_id"]][1:]
+            collapsed += len(tie) - 1
+    assert collapsed >= 3  # the spec has n = 1 ties: one per cell
+    assert (front["ties"] >= 1).all()
+
+
+def test_ties_collapse_whatever_the_chunking(near):
+    assert (near[1] / "pareto.csv").read_bytes() == (near[4] / "pareto.csv").read_bytes()
+    manifest = json.loads((near[1] / "manifest.json").read_text())
+    front = pd.read_csv(near[1] / "pareto.csv")
+    assert manifest["counts"]["pareto_rows"] == front.groupby("front").size().to_dict()
+
+
+def test_collapse_ties_keeps_nan_and_scenarios_apart():
+    from optim.sweep.store import collapse_ties
+
+    front = pd.DataFrame({"scenario_id": [0, 0, 0, 1, 1, 1], "design_id": ["a", "b", "c", "d", "e", "f"],
+                          "tjt_h": [1.0, 1.0, 2.0, 1.0, np.nan, np.nan], "cost_usd": [5.0, 5.0, 4.0, 5.0, 3.0, 3.0]})
+    out = collapse_ties(front, ["tjt_h", "cost_usd"])
+    assert out["design_id"].tolist() == ["a", "c", "d", "e", "f"]
+    assert out["ties"].tolist() == [2, 1, 1, 1, 1]
+    assert out["tied_design_ids"].tolist() == ["b", "", "", "", ""]
+    assert len(collapse_ties(front.iloc[:0], ["tjt_h"])) == 0
 
 
 def test_resume_after_deleting_chunks_and_outputs_is_byte_identical(clean, spec, tmp_path):

@@ -73,7 +73,11 @@ Output folder of :func:`run_sweep`:
 - ``designs.parquet``: every design of every scenario (:data:`SWEEP_COLUMNS`), chunks in order;
 - ``pareto.csv``: per scenario the non-dominated feasible designs of two fronts (column
   ``front``): ``tjt-cost`` (min tjt_h, min cost_usd) and ``tjt-cost-energy`` (min tjt_h,
-  min cost_usd, max e_a2g_J). Designs whose cost is unknown are left out of both;
+  min cost_usd, max e_a2g_J). Designs whose cost is unknown are left out of both. Designs of a
+  scenario with exactly the same objective values (e.g. one per cell when no recharge is needed,
+  n = 1) are one row: ``ties`` counts them and ``tied_design_ids`` names the others (all stay in
+  designs.parquet). Rows are sorted by front, scenario_id, the objectives, then drone_id,
+  cell_id, panel area and hops as numbers;
 - ``fronts_cost_tjt.png`` and ``fronts_energy_tjt.png``: one panel per scenario.
 """
 
@@ -89,14 +93,16 @@ from optim.sweep.progress import Lines, Progress
 from optim.sweep.spec import (AXES, CHAIN_MODEL_KEYS, FIELD_KEYS, KERNELS, MANIFEST_FORMAT, MAX_CHAIN_SCENARIOS,
                               MAX_CHUNK_SIZE, MAX_SCENARIOS, MODEL_KEYS, SUNS, TABLES, Spec, load_spec,
                               spec_message)
-from optim.sweep.store import FLOAT_FORMAT, REMEDIES, OutDirError, check_out_dir
+from optim.sweep.store import FLOAT_FORMAT, REMEDIES, TIE_COLUMNS, OutDirError, SweepLock, check_out_dir, collapse_ties
+from optim.sweep.stop import Interrupted
 
 __all__ = [
     "AXES", "CHAIN_COLUMNS", "CHAIN_FRONT_COLUMNS", "CHAIN_MODEL_KEYS", "ENGINES", "FIELD_KEYS", "FLOAT_FORMAT",
-    "FRONTS", "KERNELS", "KERNEL_TYPES", "MANIFEST_FORMAT", "MAX_CHAIN_SCENARIOS", "MAX_CHUNK_SIZE",
-    "MAX_SCENARIOS", "MODEL_KEYS", "PAPER_CELL_ID", "PAPER_DESIGNS", "PAPER_DISTANCE_KM", "PAPER_PANEL_AREA_CM2",
-    "REMEDIES", "SCENARIO_STATUSES", "SUNS", "SWEEP_COLUMNS", "TABLES", "ChainKernel", "Kernel", "Lines",
-    "OutDirError", "Progress", "SearchKernel", "Spec", "chain_options", "chain_scenarios", "check_out_dir",
-    "chunk_task", "evaluate_scenario", "kernel_of", "load_spec", "merge", "merge_chain", "paper_designs",
-    "run_chain_chunk", "run_chunk", "run_search_chunk", "run_sweep", "scenario_fronts", "spec_message",
+    "FRONTS", "KERNELS", "KERNEL_TYPES", "MANIFEST_FORMAT", "MAX_CHAIN_SCENARIOS", "MAX_CHUNK_SIZE", "MAX_SCENARIOS",
+    "MODEL_KEYS", "PAPER_CELL_ID", "PAPER_DESIGNS", "PAPER_DISTANCE_KM", "PAPER_PANEL_AREA_CM2", "REMEDIES",
+    "SCENARIO_STATUSES", "SUNS", "SWEEP_COLUMNS", "TABLES", "TIE_COLUMNS", "ChainKernel", "Interrupted", "Kernel",
+    "Lines", "OutDirError", "Progress", "SearchKernel", "Spec", "SweepLock", "chain_options", "chain_scenarios",
+    "check_out_dir", "chunk_task", "collapse_ties", "evaluate_scenario", "kernel_of", "load_spec", "merge",
+    "merge_chain", "paper_designs", "run_chain_chunk", "run_chunk", "run_search_chunk", "run_sweep",
+    "scenario_fronts", "spec_message",
 ]

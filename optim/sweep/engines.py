@@ -311,7 +311,7 @@ def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, sta
     front_columns = list(kernel.front_columns)
     with store.DesignsWriter(out / "designs.parquet", kernel.designs_schema(), spec,
                              kernel.dictionary_columns) as writer, \
-            store.ParetoWriter(out / "pareto.csv", tuple(kernel.fronts), front_columns) as pareto:
+            store.ParetoWriter(out / "pareto.csv", kernel.fronts, front_columns) as pareto:
         if engine == "dask":
             chunks = _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler)
         else:

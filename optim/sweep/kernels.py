@@ -39,6 +39,8 @@ SWEEP_COLUMNS = {
     "min_energy_kJ": "[kJ] least E_A2G per node",
     "scenario_panel_area_cm2": "[cm2] panel area of the scenario",
 }
+#: The numbers a design_id spells, in the order that breaks ties between front rows (numeric, not as text).
+DESIGN_KEY = ("drone_id", "cell_id", "panel_area_cm2", "hops")
 #: Status values of a row standing for a whole scenario without designs.
 SCENARIO_STATUSES = {"error": "the question is rejected (e.g. unbounded)",
                      "failed": "the solver raised one of the toolkit's errors",
@@ -158,7 +160,7 @@ def scenario_fronts(designs):
     -------
     pandas.DataFrame
         ``front`` (a key of :data:`FRONTS`) followed by the design columns, sorted by front,
-        scenario_id, then the objectives and design_id [-].
+        scenario_id, then the objectives and :data:`DESIGN_KEY` [-].
     """
     import pandas as pd
 
@@ -186,7 +188,7 @@ def _front_typed(frame):
 
 def _sort_front(frame):
     frame = frame.assign(_neg_e=-frame["e_a2g_J"])
-    frame = frame.sort_values(["front", "scenario_id", "tjt_h", "cost_usd", "_neg_e", "design_id"], kind="mergesort")
+    frame = frame.sort_values(["front", "scenario_id", "tjt_h", "cost_usd", "_neg_e", *DESIGN_KEY], kind="mergesort")
     return frame.drop(columns="_neg_e").reset_index(drop=True)
 
 
@@ -395,7 +397,7 @@ def _chain_design_ids(sid, drone_id, cell_id, area, hops):
 
 
 def _sort_chain_front(frame):
-    return frame.sort_values(["scenario_id", "tjt_h", "cost_usd", "design_id"], kind="mergesort").reset_index(drop=True)
+    return frame.sort_values(["scenario_id", "tjt_h", "cost_usd", *DESIGN_KEY], kind="mergesort").reset_index(drop=True)
 
 
 def merge_chain(fronts):
@@ -409,8 +411,9 @@ def merge_chain(fronts):
     Returns
     -------
     pandas.DataFrame
-        :data:`CHAIN_FRONT_COLUMNS`, sorted by scenario_id, tjt_h, cost_usd, design_id; every
-        non-dominated row kept (ties included), each design once [-].
+        :data:`CHAIN_FRONT_COLUMNS`, sorted by scenario_id, tjt_h, cost_usd, :data:`DESIGN_KEY`;
+        every non-dominated row kept (ties included: pareto.csv collapses them), each design
+        once [-].
     """
     import numpy as np
     import pandas as pd

@@ -6,7 +6,8 @@ Every file is written atomically (:func:`optim.io.atomic_path`): it is whole or 
   fronts, tagged in the footer with the sweep's hash, the chunk index and the row count, so a
   resumed run keeps exactly the complete chunks of the same sweep (:func:`chunk_rows`);
 - ``designs.parquet``: the chunks in order, written through one :class:`DesignsWriter`;
-- ``pareto.csv``: written column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
+- ``pareto.csv``: one row per exact tie (:func:`collapse_ties`, :data:`TIE_COLUMNS`), written
+  column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
   missing values empty, text quoted only where it holds a comma, a quote or a line break, ``\\n``
   line ends. Its bytes are the same whatever the engine, the worker count or the resumed chunks.
 
@@ -211,28 +212,88 @@ def csv_lines(frame, header):
     return head + text[0].as_py() + "\n"
 
 
+#: Columns pareto.csv adds to a kernel's front columns: how exact ties were collapsed.
+TIE_COLUMNS = {
+    "ties": "[-] designs of this scenario with exactly these objective values (this row stands for all of them)",
+    "tied_design_ids": "[-] the other ones' design_id, space-separated, in front order ('' when ties = 1); "
+                       "their rows are in designs.parquet",
+}
+
+
+def collapse_ties(front, objectives):
+    """One row per exact tie: front rows of one scenario with equal objective values.
+
+    The rows are sorted by scenario_id, then the objectives (as every kernel sorts its fronts),
+    so ties are neighbours; the first of each run stays and gets :data:`TIE_COLUMNS`. The result
+    depends only on the rows, never on how the scenarios were chunked.
+
+    Parameters
+    ----------
+    front : pandas.DataFrame
+        Sorted rows of one front (scenario_id, design_id and the objective columns) [-].
+    objectives : iterable of str
+        The front's objective columns [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The first row of each tie, with ``ties`` and ``tied_design_ids`` appended [-].
+    """
+    import numpy as np
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    n = len(front)
+    start = np.ones(n, dtype=bool)
+    if n > 1:
+        same = front["scenario_id"].to_numpy()[1:] == front["scenario_id"].to_numpy()[:-1]
+        for name in objectives:
+            values = front[name].to_numpy(dtype="float64", na_value=np.nan)
+            same &= values[1:] == values[:-1]  # NaN never ties
+        start[1:] = ~same
+    firsts = np.flatnonzero(start)
+    counts = np.diff(np.append(firsts, n))
+    kept = front.iloc[firsts].reset_index(drop=True)
+    tied = np.full(len(firsts), "", dtype=object)
+    many = np.flatnonzero(counts > 1)
+    if len(many):
+        ids = pa.array(front["design_id"].to_numpy(dtype=object), type=pa.string())
+        rows = np.concatenate([np.arange(firsts[k] + 1, firsts[k] + counts[k]) for k in many])
+        offsets = np.concatenate([[0], np.cumsum(counts[many] - 1)]).astype(np.int64)
+        lists = pa.LargeListArray.from_arrays(pa.array(offsets), ids.take(pa.array(rows)))
+        tied[many] = pc.binary_join(lists, " ").to_numpy(zero_copy_only=False)
+    kept["ties"] = counts.astype("int64")
+    kept["tied_design_ids"] = pd.array(tied, dtype="str")
+    return kept
+
+
 class ParetoWriter:
     """pareto.csv, grouped by front: each front's rows go to their own part file, joined on close.
 
     Chunks split the scenarios cleanly, so appending each chunk's merged front in chunk order
-    gives the rows sorted by front then scenario, as the merge of all fronts sorts them.
+    gives the rows sorted by front then scenario, as the merge of all fronts sorts them. Exact
+    ties are collapsed on the way (:func:`collapse_ties`), per scenario, so the bytes do not
+    depend on the chunking either.
 
     Parameters
     ----------
     path : Path
         pareto.csv [-].
-    front_names : tuple of str
-        Fronts in file order [-].
+    fronts : dict
+        Front name -> objectives, in file order [-].
     columns : list of str
-        Header [-].
+        The kernel's front columns (:data:`TIE_COLUMNS` follow them) [-].
     """
 
-    def __init__(self, path, front_names, columns):
+    def __init__(self, path, fronts, columns):
         import contextlib
 
         from optim.io import atomic_path
 
-        self.path, self.front_names, self.columns = Path(path), tuple(front_names), list(columns)
+        self.fronts = dict(fronts)
+        self.path, self.front_names = Path(path), tuple(self.fronts)
+        self.columns = list(columns) + list(TIE_COLUMNS)
         self.rows = {name: 0 for name in self.front_names}
         self._stack = contextlib.ExitStack()
         self._final = self._stack.enter_context(atomic_path(self.path))
@@ -249,6 +310,7 @@ class ParetoWriter:
         for name in self.front_names:
             part = front[front["front"] == name] if len(self.front_names) > 1 else front
             if len(part):
+                part = collapse_ties(part, self.fronts[name])
                 (self._parts.get(name) or self._handle).write(csv_lines(part, header=False))
                 self.rows[name] += len(part)
 
