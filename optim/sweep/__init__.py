@@ -78,7 +78,9 @@ Output folder of :func:`run_sweep`:
   n = 1) are one row: ``ties`` counts them and ``tied_design_ids`` names the others (all stay in
   designs.parquet). Rows are sorted by front, scenario_id, the objectives, then drone_id,
   cell_id, panel area and hops as numbers;
-- ``fronts_cost_tjt.png`` and ``fronts_energy_tjt.png``: one panel per scenario.
+- ``fronts_cost_tjt.png`` and ``fronts_energy_tjt.png`` (paged, ``-p2.png`` ..., beyond
+  :data:`optim.sweep.plots.PANELS_PER_PAGE` scenarios): one panel per scenario on shared axes;
+  ``fronts_cost_distance.png``: the fronts' cost against distance (:mod:`optim.sweep.plots`).
 """
 
 from __future__ import annotations

@@ -335,7 +335,7 @@ def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, sta
 
         front = pd.read_csv(out / "pareto.csv")
         designs_all = pd.read_parquet(out / "designs.parquet", columns=[
-            "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone", "hops", "cell_id", "panel_area_cm2"])
+            "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone"])
         figure_files = plot_fronts(spec, front, designs_all, out)
     values = spec.scenario_values() if not_evaluated else []
     failed = {int(sid): {"status": status, "reason": reason, "values": values[int(sid)]}

@@ -1,0 +1,103 @@
+"""The sweep's figures: every scenario drawn (paged), shared axes, what is left out labelled."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from optim import sweep
+from optim.sweep import plots
+
+SPEC = """[grid]
+distance_km = [{distances}]
+payload_kg = [0, 0.2]
+
+[catalogs]
+drone_ids = [1, 2, 3]
+cell_ids = [25]
+"""
+
+
+@pytest.fixture
+def drawn(tmp_path, monkeypatch):
+    """plot_fronts on synthetic tables of 2 x 16 = 32 scenarios; the figures are kept, not saved."""
+    path = tmp_path / "spec.toml"
+    path.write_text(SPEC.format(distances=", ".join(str(10 + 5 * k) for k in range(16))), encoding="utf-8")
+    spec = sweep.load_spec(path)
+    n = spec.n_scenarios
+    rows = []
+    for sid in range(n):
+        if sid == 5:
+            continue  # a scenario without a feasible design
+        for k in range(6):
+            rows.append({"scenario_id": sid, "feasible": True, "tjt_h": 1.0 + k + sid, "cost_usd": 1000.0 - 50 * k,
+                         "e_a2g_J": 1e3 * k, "drone": "A"})
+        rows.append({"scenario_id": sid, "feasible": True, "tjt_h": 2.0 + sid, "cost_usd": np.nan, "e_a2g_J": 9e3,
+                     "drone": "No Price"})
+    designs = pd.DataFrame(rows)
+    ok = designs[designs["cost_usd"].notna()]
+    front = pd.concat([ok.assign(front=name) for name in sweep.FRONTS], ignore_index=True)
+    front["distance_km"] = [spec.scenario_values()[s]["distance_km"] for s in front["scenario_id"]]
+    front["design_id"] = [f"s{s}-{k}" for k, s in enumerate(front["scenario_id"])]
+    front["ties"] = np.where(front["tjt_h"] == 1.0 + front["scenario_id"], 3, 1)
+    saved = {}
+
+    def keep(path, figure, **kwargs):
+        saved[path.name] = figure
+
+    monkeypatch.setattr("optim.io.save_figure", keep)
+    monkeypatch.setattr("matplotlib.pyplot.close", lambda fig: None)
+    files = plots.plot_fronts(spec, front, designs, tmp_path)
+    return spec, files, saved
+
+
+def _panel_titles(figure):
+    return [t.get_text() for ax in figure.axes if ax.get_visible() for t in ax.texts if t.get_position() == (0.5, 1.02)]
+
+
+def test_every_scenario_is_drawn_on_pages(drawn):
+    spec, files, saved = drawn
+    assert plots.PANELS_PER_PAGE < spec.n_scenarios <= 2 * plots.PANELS_PER_PAGE
+    assert files == ["fronts_cost_tjt.png", "fronts_cost_tjt-p2.png", "fronts_energy_tjt.png",
+                     "fronts_energy_tjt-p2.png", "fronts_cost_distance.png"]
+    values = spec.scenario_values()
+    for base in ("fronts_cost_tjt", "fronts_energy_tjt"):
+        titles = _panel_titles(saved[f"{base}.png"]) + _panel_titles(saved[f"{base}-p2.png"])
+        assert titles == [plots._title(v) for v in values]  # each scenario once, in order
+        assert "page 2 of 2" in saved[f"{base}-p2.png"]._suptitle.get_text()
+
+
+def test_panels_share_their_axes_across_pages(drawn):
+    _, _, saved = drawn
+    for base in ("fronts_cost_tjt", "fronts_energy_tjt"):
+        limits = {(ax.get_xlim(), ax.get_ylim()) for name in (f"{base}.png", f"{base}-p2.png")
+                  for ax in saved[name].axes if ax.get_visible()}
+        assert len(limits) == 1
+
+
+def test_exclusions_and_ties_are_labelled(drawn):
+    _, _, saved = drawn
+    energy = saved["fronts_energy_tjt.png"]
+    legend = [t.get_text() for t in energy.legends[0].get_texts()]
+    assert "drone without a price: not on the front" in legend
+    notes = " ".join(t.get_text() for t in energy.texts)
+    assert "31 feasible designs of drones without a price (No Price)" in notes and "infeasible" in notes
+    cost = saved["fronts_cost_tjt.png"]
+    assert "drone without a price: not on the front" not in [t.get_text() for t in cost.legends[0].get_texts()]
+    labels = [t.get_text() for ax in cost.axes for t in ax.texts]
+    assert labels.count("x3") == plots.PANELS_PER_PAGE - 1  # one tied point per panel, scenario 5 has none
+    assert "no feasible design" in labels
+    top = max(ax.get_position().y1 for ax in cost.axes if ax.get_visible())
+    assert top < cost._suptitle.get_position()[1]  # the title sits above the top row
+
+
+def test_cost_distance_summary_has_every_front_point(drawn):
+    spec, _, saved = drawn
+    fig = saved["fronts_cost_distance.png"]
+    ax = fig.axes[0]
+    points = ax.collections[0].get_offsets()
+    assert len(points) == (spec.n_scenarios - 1) * 6
+    lines = [line for line in ax.get_lines() if line.get_label().startswith("cheapest front design")]
+    assert [line.get_label() for line in lines] == ["cheapest front design: payload 0 kg",
+                                                    "cheapest front design: payload 0.2 kg"]
+    for line in lines:
+        assert np.allclose(line.get_ydata(), 750.0)  # the cheapest of each scenario's six
