@@ -107,7 +107,12 @@ def test_chain_front_is_the_brute_force_front(chain_spec, tmp_path):
             mask = nondominated_mask(ok[["tjt_h", "cost_usd"]].to_numpy())
             expected = {(d, c) for d, c in zip(ok["drone_id"][mask], ok["cell_id"][mask])}
         f = front[front["scenario_id"] == sid]
-        assert {(d, c) for d, c in zip(f["drone_id"], f["cell_id"])} == expected, sid
+        tied = [ids.split() if isinstance(ids, str) else [] for ids in f["tied_design_ids"]]
+        assert (f["ties"] == [1 + len(t) for t in tied]).all()
+        on_front = {(d, c) for d, c in zip(f["drone_id"], f["cell_id"])}
+        on_front |= {(int(i.split("-")[1][1:]), int(i.split("-")[2][1:])) for t in tied for i in t}  # s-d-c-a-n
+        assert on_front == expected, sid
+        assert len(on_front) == f["ties"].sum()
 
 
 def test_chain_kernel_equals_chain_grid(drones, cells):

@@ -4,8 +4,8 @@
 engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
 is computed (the chunk files are written for a later resume, never read back), writing one chunk
 in a background thread while it computes the next; the dask engine
-runs chunk tasks on the workers, reduces their fronts pairwise on the cluster and assembles
-designs.parquet from the chunk files. Both write the same bytes.
+runs chunk tasks on the workers, reduces their fronts pairwise on the cluster and appends the
+chunk files to designs.parquet in order as they complete. Both write the same bytes.
 """
 
 from __future__ import annotations
@@ -180,32 +180,44 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
 
 
 def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler):
-    """The missing chunks on a Dask cluster, then designs.parquet from the chunk files [-]."""
+    """The missing chunks on a Dask cluster; designs.parquet grows from the chunk files meanwhile.
+
+    Each chunk file is appended to designs.parquet as soon as it and every chunk before it are
+    complete, so the serial assembly overlaps the workers' computing instead of following it.
+    """
     chunks = {index: (rows, True) for index, rows in kept.items()}
     fronts = []
     for index in sorted(kept):
-        reused = _read_kept(spec, out, index)
-        if reused is None:
-            del chunks[index]
+        front = store.read_chunk_table(store.chunk_paths(out, index)[1], spec, index)
+        if front is None or store.chunk_rows(store.chunk_paths(out, index)[0], spec, index) is None:
+            del chunks[index]  # went bad since it was listed: computed again
             continue
-        meter.keep(reused[0].num_rows)
-        fronts.append(reused[1])
+        meter.keep(chunks[index][0])
+        fronts.append(store.front_frame(front))
     todo = [i for i in range(spec.n_chunks) if i not in chunks]
+    written = [0]  # chunks appended to designs.parquet, in order
+
+    def append_ready():
+        while written[0] < spec.n_chunks and written[0] in chunks:
+            index = written[0]
+            designs = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
+            if designs is None:
+                from optim.errors import InputError
+
+                raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the "
+                                 "output folder must be on a file system every worker shares")
+            writer.write(designs)
+            not_evaluated.extend(kernel.not_evaluated(designs))
+            written[0] += 1
 
     def done(index, rows):
         chunks[index] = (rows, False)
         meter.step(rows)
+        append_ready()
 
+    append_ready()  # the kept chunks before the first missing one
     computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
-    for index in range(spec.n_chunks):
-        designs = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
-        if designs is None:
-            from optim.errors import InputError
-
-            raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the output "
-                             "folder must be on a file system every worker shares")
-        writer.write(designs)
-        not_evaluated.extend(kernel.not_evaluated(designs))
+    append_ready()
     front = kernel.merge(fronts + ([computed] if computed is not None else []))
     pareto.write(front)
     return chunks
