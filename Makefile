@@ -1,13 +1,14 @@
 # make demo  : create .venv, install, run the main job on the bundled catalogs
 # make test  : create .venv, install, run the whole test suite
-# make bench : create .venv, install, run the benchmarks (minutes)
+# make bench : create .venv, install, run the benchmarks (minutes); make bench ARGS=--huge adds the
+#              1e9-design sweep (or make bench-huge for that one alone)
 # make check : the quick lane: every test but the slow ones (under a minute)
 PYTHON ?= python3.11
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test check bench clean
+.PHONY: demo test check bench bench-huge clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "make: $(PYTHON) not found; set PYTHON=/path/to/python3.11"; exit 2; }
@@ -27,8 +28,13 @@ test: $(STAMP)
 check: $(STAMP)
 	$(PY) -m pytest -q -m 'not slow'
 
+ARGS ?=
+
 bench: $(STAMP)
-	$(PY) benchmarks/run.py
+	$(PY) benchmarks/run.py $(ARGS)
+
+bench-huge: $(STAMP)
+	$(PY) benchmarks/run.py --huge --only huge --out benchmarks/results/bench-huge.json
 
 clean:
 	rm -rf $(VENV) out
