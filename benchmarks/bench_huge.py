@@ -1,8 +1,9 @@
 """Benchmark (``--huge`` only): a chain-kernel sweep of 1.03e9 designs, its rate and peak memory.
 
 ``large.toml`` with 100 distances (10 to 1000 km) and 29 panel areas (10 to 290 cm^2):
-765,600 scenarios x 54 drones x 25 cells = 1.03e9 designs, ``chunk_size = 200``. ``optim sweep``
-runs in a fresh child (every file written: chunk files, designs.parquet, pareto.csv); the row
+765,600 scenarios x 54 drones x 25 cells = 1.03e9 designs, ``chunk_size = 200``. ``optim sweep
+--no-report`` runs in a fresh child (every file written: chunk files, designs.parquet,
+pareto.csv), then ``optim report`` on its folder in another (time and peak in the note); the row
 gives its wall time, designs/s and peak resident set size (``ru_maxrss`` of the child), target
 under 400 MiB, against ``large.toml`` itself (1.4e7 designs) as the baseline. It needs about
 1 GB of disk in the temporary folder and minutes.
@@ -46,9 +47,11 @@ def run(small=False):
         n_ref = sweep.load_spec(ref).n_scenarios * per
         t, rss = _sweep_child(path, Path(tmp) / "huge")
         size = sum(p.stat().st_size for p in (Path(tmp) / "huge").rglob("*") if p.is_file())
+        t_report, rss_report = _sweep_child(path, Path(tmp) / "huge", ("report", "{out}"))
     return [{"name": f"huge chain sweep, {n:.3g} designs (optim sweep, all files)", "toolkit_s": t,
              "baseline": f"{ref.name}, {n_ref:.3g} designs", "baseline_s": t_ref,
              "ratio": rss / rss_ref, "n": n,
              "note": f"{n / t / 1e6:.2f} M designs/s end to end; peak RSS {rss:.0f} MiB (target < 400) vs {rss_ref:.0f} "
                      f"MiB for {ref.name} (ratio = RSS ratio); {spec.n_chunks} chunks of {spec.chunk_size} scenarios; "
-                     f"{size / 2**20:.0f} MiB written"}]
+                     f"{size / 2**20:.0f} MiB written; then optim report: {t_report:.1f} s, peak RSS "
+                     f"{rss_report:.0f} MiB"}]

@@ -9,8 +9,8 @@ Rows (times: median of several runs, ``time.perf_counter``, same process unless 
   with :mod:`math`, design by design, then a sort-and-scan front per scenario) over the first 74 scenarios
   (99,900 designs), scaled per design; both fronts are checked equal first. ratio = speed-up,
   target >= 100.
-- ``large.toml from the spec``: ``optim sweep studies/specs/large.toml`` (1.4e7 designs, every
-  file written) in a subprocess, against the in-memory kernel on the same designs.
+- ``large.toml from the spec``: ``optim sweep studies/specs/large.toml --no-report`` (1.4e7
+  designs, every file written) in a subprocess, against the in-memory kernel on the same designs.
 - ``peak memory, 1e8-design sweep``: ``optim sweep`` of a 1.03e8-design chain spec in a
   subprocess, peak resident set size (``resource.getrusage(RUSAGE_CHILDREN).ru_maxrss`` of a
   fresh child per run) against the same sweep with 1/7 of the scenarios, same chunk size.
@@ -97,13 +97,15 @@ def _chain_spec(folder, n_areas):
     return path
 
 
-def _sweep_child(spec, out):
-    """Wall time [s] and peak RSS [MiB] of ``optim sweep SPEC --out OUT`` in a fresh child."""
+def _sweep_child(spec, out, command=("sweep", "{spec}", "--out", "{out}", "--quiet", "--no-report")):
+    """Wall time [s] and peak RSS [MiB] of ``optim sweep SPEC --out OUT --no-report`` (or ``command``,
+    with ``{spec}`` and ``{out}`` filled in) in a fresh child."""
+    argv = [part.format(spec=spec, out=out) for part in command]
     code = ("import resource, subprocess, sys, time; t = time.perf_counter(); "
-            "subprocess.run([sys.executable, '-m', 'optim', 'sweep', sys.argv[1], '--out', sys.argv[2], '--quiet'], "
+            "subprocess.run([sys.executable, '-m', 'optim', *sys.argv[1:]], "
             "check=True); print(time.perf_counter() - t, "
             "resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024)")
-    out_text = subprocess.run([sys.executable, "-c", code, str(spec), str(out)], check=True, capture_output=True,
+    out_text = subprocess.run([sys.executable, "-c", code, *argv], check=True, capture_output=True,
                               text=True).stdout
     wall, rss = out_text.split()
     return float(wall), float(rss)
@@ -114,7 +116,7 @@ def _kill_and_resume(spec_path, folder, spec, t_clean):
     import signal
 
     clean, killed = folder / "large-0", folder / "killed"
-    argv = [sys.executable, "-m", "optim", "sweep", str(spec_path), "--out", str(killed), "--quiet"]
+    argv = [sys.executable, "-m", "optim", "sweep", str(spec_path), "--out", str(killed), "--quiet", "--no-report"]
     proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     target = max(1, spec.n_chunks // 3)
     deadline = time.monotonic() + 600
