@@ -102,7 +102,7 @@ def _sweep_child(spec, out, command=("sweep", "{spec}", "--out", "{out}", "--qui
     with ``{spec}`` and ``{out}`` filled in) in a fresh child."""
     argv = [part.format(spec=spec, out=out) for part in command]
     code = ("import resource, subprocess, sys, time; t = time.perf_counter(); "
-            "subprocess.run([sys.executable, '-m', 'optim', *sys.argv[1:]], "
+            "subprocess.run([sys.executable, '-m', 'optim', *sys.argv[1:]], stdout=subprocess.DEVNULL, "
             "check=True); print(time.perf_counter() - t, "
             "resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024)")
     out_text = subprocess.run([sys.executable, "-c", code, *argv], check=True, capture_output=True,
