@@ -207,3 +207,27 @@ def test_library_stop_is_a_keyboard_interrupt_and_restores_handlers(tmp_path, mo
     assert signal.getsignal(signal.SIGTERM) is before
     assert _leftovers(out) == []
     assert json.loads((out / "manifest.json").read_text())["status"] == "interrupted"
+
+
+def test_ctrl_c_at_a_terminal_stops_a_dask_sweep_cleanly(spec_path, clean, tmp_path):
+    """Ctrl-C reaches the whole process group, LocalCluster workers included: one line, no traceback."""
+    out = tmp_path / "run"
+    proc = subprocess.Popen(_cmd(spec_path, out, "--engine", "dask", "--workers", "2"), cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not (out / "chunks" / "front-00002.parquet").exists():
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.01)
+        os.killpg(proc.pid, signal.SIGINT)  # as a terminal does
+        _, stderr = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+        proc.communicate()
+    assert proc.returncode == 130, stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].endswith("resume with --resume"), stderr
+    assert _leftovers(out) == []
+    done = _run(spec_path, out, "--resume")
+    assert done.returncode == 0, done.stderr
+    assert (out / "pareto.csv").read_bytes() == (clean / "pareto.csv").read_bytes()

@@ -58,14 +58,24 @@ def _dask_client(workers, scheduler, stack):
     """A dask.distributed Client: a quiet LocalCluster of ``workers`` processes, or ``scheduler``."""
     import logging
     import os
+    import signal
+    import threading
 
     from dask.distributed import Client, LocalCluster
 
     if scheduler is not None:
         return stack.enter_context(Client(scheduler, timeout="30s"))
-    cluster = stack.enter_context(LocalCluster(
-        n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
-        silence_logs=logging.ERROR))
+    # The workers are started with SIGINT ignored (they keep it): Ctrl-C at a terminal reaches the
+    # whole process group, and only this process should answer it, by stopping the sweep cleanly.
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        cluster = stack.enter_context(LocalCluster(
+            n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
+            silence_logs=logging.ERROR))
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
     return stack.enter_context(Client(cluster))
 
 
