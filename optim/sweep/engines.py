@@ -4,8 +4,8 @@
 engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
 is computed (the chunk files are written for a later resume, never read back), writing one chunk
 in a background thread while it computes the next; the dask engine
-runs chunk tasks on the workers, reduces their fronts pairwise on the cluster and assembles
-designs.parquet from the chunk files. Both write the same bytes.
+runs chunk tasks on the workers, reduces their fronts pairwise on the cluster and appends the
+chunk files to designs.parquet in order as they complete. Both write the same bytes.
 """
 
 from __future__ import annotations
@@ -58,14 +58,24 @@ def _dask_client(workers, scheduler, stack):
     """A dask.distributed Client: a quiet LocalCluster of ``workers`` processes, or ``scheduler``."""
     import logging
     import os
+    import signal
+    import threading
 
     from dask.distributed import Client, LocalCluster
 
     if scheduler is not None:
         return stack.enter_context(Client(scheduler, timeout="30s"))
-    cluster = stack.enter_context(LocalCluster(
-        n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
-        silence_logs=logging.ERROR))
+    # The workers are started with SIGINT ignored (they keep it): Ctrl-C at a terminal reaches the
+    # whole process group, and only this process should answer it, by stopping the sweep cleanly.
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        cluster = stack.enter_context(LocalCluster(
+            n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
+            silence_logs=logging.ERROR))
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
     return stack.enter_context(Client(cluster))
 
 
@@ -92,9 +102,13 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
         client = _dask_client(workers, scheduler, stack)
         futures = [client.submit(_remote_chunk, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
                                  pure=False) for index in todo]
-        for future in as_completed(futures):
-            index, rows, _ = future.result()
-            on_done(index, rows)
+        try:
+            for future in as_completed(futures):
+                index, rows, _ = future.result()
+                on_done(index, rows)
+        except BaseException:  # a stop or a failed task: no task keeps writing into the folder
+            client.cancel(futures)
+            raise
         level = [client.submit(_front_of, future, pure=False) for future in futures]
         while len(level) > 1:  # a deterministic pairwise tree in chunk order
             level = [client.submit(_merge_pair, spec, *level[k:k + 2], pure=False) if k + 1 < len(level)
@@ -176,32 +190,44 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
 
 
 def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler):
-    """The missing chunks on a Dask cluster, then designs.parquet from the chunk files [-]."""
+    """The missing chunks on a Dask cluster; designs.parquet grows from the chunk files meanwhile.
+
+    Each chunk file is appended to designs.parquet as soon as it and every chunk before it are
+    complete, so the serial assembly overlaps the workers' computing instead of following it.
+    """
     chunks = {index: (rows, True) for index, rows in kept.items()}
     fronts = []
     for index in sorted(kept):
-        reused = _read_kept(spec, out, index)
-        if reused is None:
-            del chunks[index]
+        front = store.read_chunk_table(store.chunk_paths(out, index)[1], spec, index)
+        if front is None or store.chunk_rows(store.chunk_paths(out, index)[0], spec, index) is None:
+            del chunks[index]  # went bad since it was listed: computed again
             continue
-        meter.keep(reused[0].num_rows)
-        fronts.append(reused[1])
+        meter.keep(chunks[index][0])
+        fronts.append(store.front_frame(front))
     todo = [i for i in range(spec.n_chunks) if i not in chunks]
+    written = [0]  # chunks appended to designs.parquet, in order
+
+    def append_ready():
+        while written[0] < spec.n_chunks and written[0] in chunks:
+            index = written[0]
+            designs = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
+            if designs is None:
+                from optim.errors import InputError
+
+                raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the "
+                                 "output folder must be on a file system every worker shares")
+            writer.write(designs)
+            not_evaluated.extend(kernel.not_evaluated(designs))
+            written[0] += 1
 
     def done(index, rows):
         chunks[index] = (rows, False)
         meter.step(rows)
+        append_ready()
 
+    append_ready()  # the kept chunks before the first missing one
     computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
-    for index in range(spec.n_chunks):
-        designs = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
-        if designs is None:
-            from optim.errors import InputError
-
-            raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the output "
-                             "folder must be on a file system every worker shares")
-        writer.write(designs)
-        not_evaluated.extend(kernel.not_evaluated(designs))
+    append_ready()
     front = kernel.merge(fronts + ([computed] if computed is not None else []))
     pareto.write(front)
     return chunks
@@ -242,18 +268,49 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
     Raises
     ------
     InputError
-        See :func:`optim.sweep.store.check_out_dir`; an unknown engine.
+        See :func:`optim.sweep.store.check_out_dir` (another process running a sweep into
+        ``out_dir`` included: :class:`optim.sweep.store.SweepLock`); an unknown engine.
+    optim.sweep.stop.Interrupted
+        A KeyboardInterrupt: SIGINT (Ctrl-C) or SIGTERM stopped the sweep. The complete chunks
+        stay on disk for ``resume=True``, no temporary file is left and the manifest's status is
+        ``interrupted`` (:mod:`optim.sweep.stop`).
     """
-    import optim
     from optim.errors import InputError
+    from optim.sweep.stop import Interrupted, stop_on_signals
 
     if engine not in ENGINES:
         raise InputError(f"engine: got {engine!r}; allowed: {' | '.join(ENGINES)}")
-    t0 = time.perf_counter()
     out = Path(out_dir)
     store.check_out_dir(spec, out, resume)
+    state = {}
+    with stop_on_signals():
+        with store.SweepLock(out):
+            store.check_out_dir(spec, out, resume, locked=True)  # again, now that nobody else can write
+            try:
+                return _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, state)
+            except KeyboardInterrupt as exc:
+                signum = exc.signum if isinstance(exc, Interrupted) else Interrupted().signum
+                _clean_up(out, state.get("manifest"))
+                done = len(_kept_chunks(spec, out, True)) if "manifest" in state else None  # the chunks on disk
+                raise Interrupted(signum, done, spec.n_chunks) from None
+
+
+def _clean_up(out, manifest):
+    """After a stop: no temporary file left, and the manifest says the run was interrupted."""
+    for stale in out.rglob(".*.tmp"):
+        stale.unlink(missing_ok=True)
+    if manifest is not None:
+        manifest["status"] = "interrupted"
+        store.write_manifest(out, manifest)
+
+
+def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, state):
+    """The body of :func:`run_sweep` (``state`` receives the meter and the manifest as they appear)."""
+    import optim
+
+    t0 = time.perf_counter()
     kernel = kernel_of(spec)
-    meter = Meter(spec.n_chunks, progress)
+    meter = state["meter"] = Meter(spec.n_chunks, progress)
     drones, cells = catalogs(spec)
     manifest = {
         "format": MANIFEST_FORMAT,
@@ -265,6 +322,7 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
         "catalogs": {"drones": dict(drones.attrs.get("catalog", {})), "cells": dict(cells.attrs.get("catalog", {}))},
         "engine": engine,
     }
+    state["manifest"] = manifest
     store.write_manifest(out, manifest)
     for stale in out.rglob(".*.tmp"):  # left by a run killed while writing (atomic writes never rename them)
         stale.unlink(missing_ok=True)
@@ -275,7 +333,7 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
     front_columns = list(kernel.front_columns)
     with store.DesignsWriter(out / "designs.parquet", kernel.designs_schema(), spec,
                              kernel.dictionary_columns) as writer, \
-            store.ParetoWriter(out / "pareto.csv", tuple(kernel.fronts), front_columns) as pareto:
+            store.ParetoWriter(out / "pareto.csv", kernel.fronts, front_columns) as pareto:
         if engine == "dask":
             chunks = _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler)
         else:
@@ -299,7 +357,7 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
 
         front = pd.read_csv(out / "pareto.csv")
         designs_all = pd.read_parquet(out / "designs.parquet", columns=[
-            "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone", "hops", "cell_id", "panel_area_cm2"])
+            "scenario_id", "feasible", "tjt_h", "cost_usd", "e_a2g_J", "drone"])
         figure_files = plot_fronts(spec, front, designs_all, out)
     values = spec.scenario_values() if not_evaluated else []
     failed = {int(sid): {"status": status, "reason": reason, "values": values[int(sid)]}

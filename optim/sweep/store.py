@@ -6,7 +6,8 @@ Every file is written atomically (:func:`optim.io.atomic_path`): it is whole or 
   fronts, tagged in the footer with the sweep's hash, the chunk index and the row count, so a
   resumed run keeps exactly the complete chunks of the same sweep (:func:`chunk_rows`);
 - ``designs.parquet``: the chunks in order, written through one :class:`DesignsWriter`;
-- ``pareto.csv``: written column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
+- ``pareto.csv``: one row per exact tie (:func:`collapse_ties`, :data:`TIE_COLUMNS`), written
+  column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
   missing values empty, text quoted only where it holds a comma, a quote or a line break, ``\\n``
   line ends. Its bytes are the same whatever the engine, the worker count or the resumed chunks.
 
@@ -18,6 +19,7 @@ across the cells of a chain), where it pays; statistics for scenario_id only; Sn
 from __future__ import annotations
 
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -210,28 +212,88 @@ def csv_lines(frame, header):
     return head + text[0].as_py() + "\n"
 
 
+#: Columns pareto.csv adds to a kernel's front columns: how exact ties were collapsed.
+TIE_COLUMNS = {
+    "ties": "[-] designs of this scenario with exactly these objective values (this row stands for all of them)",
+    "tied_design_ids": "[-] the other ones' design_id, space-separated, in front order ('' when ties = 1); "
+                       "their rows are in designs.parquet",
+}
+
+
+def collapse_ties(front, objectives):
+    """One row per exact tie: front rows of one scenario with equal objective values.
+
+    The rows are sorted by scenario_id, then the objectives (as every kernel sorts its fronts),
+    so ties are neighbours; the first of each run stays and gets :data:`TIE_COLUMNS`. The result
+    depends only on the rows, never on how the scenarios were chunked.
+
+    Parameters
+    ----------
+    front : pandas.DataFrame
+        Sorted rows of one front (scenario_id, design_id and the objective columns) [-].
+    objectives : iterable of str
+        The front's objective columns [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The first row of each tie, with ``ties`` and ``tied_design_ids`` appended [-].
+    """
+    import numpy as np
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    n = len(front)
+    start = np.ones(n, dtype=bool)
+    if n > 1:
+        same = front["scenario_id"].to_numpy()[1:] == front["scenario_id"].to_numpy()[:-1]
+        for name in objectives:
+            values = front[name].to_numpy(dtype="float64", na_value=np.nan)
+            same &= values[1:] == values[:-1]  # NaN never ties
+        start[1:] = ~same
+    firsts = np.flatnonzero(start)
+    counts = np.diff(np.append(firsts, n))
+    kept = front.iloc[firsts].reset_index(drop=True)
+    tied = np.full(len(firsts), "", dtype=object)
+    many = np.flatnonzero(counts > 1)
+    if len(many):
+        ids = pa.array(front["design_id"].to_numpy(dtype=object), type=pa.string())
+        rows = np.concatenate([np.arange(firsts[k] + 1, firsts[k] + counts[k]) for k in many])
+        offsets = np.concatenate([[0], np.cumsum(counts[many] - 1)]).astype(np.int64)
+        lists = pa.LargeListArray.from_arrays(pa.array(offsets), ids.take(pa.array(rows)))
+        tied[many] = pc.binary_join(lists, " ").to_numpy(zero_copy_only=False)
+    kept["ties"] = counts.astype("int64")
+    kept["tied_design_ids"] = pd.array(tied, dtype="str")
+    return kept
+
+
 class ParetoWriter:
     """pareto.csv, grouped by front: each front's rows go to their own part file, joined on close.
 
     Chunks split the scenarios cleanly, so appending each chunk's merged front in chunk order
-    gives the rows sorted by front then scenario, as the merge of all fronts sorts them.
+    gives the rows sorted by front then scenario, as the merge of all fronts sorts them. Exact
+    ties are collapsed on the way (:func:`collapse_ties`), per scenario, so the bytes do not
+    depend on the chunking either.
 
     Parameters
     ----------
     path : Path
         pareto.csv [-].
-    front_names : tuple of str
-        Fronts in file order [-].
+    fronts : dict
+        Front name -> objectives, in file order [-].
     columns : list of str
-        Header [-].
+        The kernel's front columns (:data:`TIE_COLUMNS` follow them) [-].
     """
 
-    def __init__(self, path, front_names, columns):
+    def __init__(self, path, fronts, columns):
         import contextlib
 
         from optim.io import atomic_path
 
-        self.path, self.front_names, self.columns = Path(path), tuple(front_names), list(columns)
+        self.fronts = dict(fronts)
+        self.path, self.front_names = Path(path), tuple(self.fronts)
+        self.columns = list(columns) + list(TIE_COLUMNS)
         self.rows = {name: 0 for name in self.front_names}
         self._stack = contextlib.ExitStack()
         self._final = self._stack.enter_context(atomic_path(self.path))
@@ -248,6 +310,7 @@ class ParetoWriter:
         for name in self.front_names:
             part = front[front["front"] == name] if len(self.front_names) > 1 else front
             if len(part):
+                part = collapse_ties(part, self.fronts[name])
                 (self._parts.get(name) or self._handle).write(csv_lines(part, header=False))
                 self.rows[name] += len(part)
 
@@ -303,10 +366,118 @@ class OutDirError(InputError):
 
 #: What to do about an :class:`OutDirError`, in the library's words.
 REMEDIES = {"other": "choose another output folder", "other-or-empty": "choose another output folder or empty it",
-            "resume-or-other": "resume it (resume=True) or choose another output folder"}
+            "resume-or-other": "resume it (resume=True) or choose another output folder",
+            "wait-or-other": "wait for it to finish or choose another output folder"}
+
+#: The lock file of a running sweep, inside its output folder.
+LOCK_NAME = ".optim-sweep.lock"
 
 
-def check_out_dir(spec, out_dir, resume=False):
+def _holder(path):
+    """What a lock file says of its holder: 'pid N on HOST since TIME' (or 'another process') [-]."""
+    try:
+        info = json.loads(Path(path).read_text(encoding="utf-8"))
+        return f"pid {int(info['pid'])} on {info['host']} since {info['since']}"
+    except (OSError, ValueError, KeyError, TypeError):
+        return "another process"
+
+
+class SweepLock:
+    """An exclusive lock on an output folder, held while a sweep writes into it.
+
+    The lock is an advisory ``fcntl.flock`` on :data:`LOCK_NAME`, which also records the holder
+    (pid, host, start time) for the refusal message. The operating system releases it when its
+    process ends however it ends, so the file a killed run leaves behind is stale and blocks
+    nobody; a clean end removes it.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output folder (created if needed) [-].
+
+    Raises
+    ------
+    OutDirError
+        Another live process holds the folder (the message names it).
+    """
+
+    def __init__(self, out_dir):
+        self.path = Path(out_dir) / LOCK_NAME
+        self._fd = None
+
+    def acquire(self):
+        """Take the lock (see the class) [-]."""
+        import datetime
+        import fcntl
+        import socket
+
+        from optim.io import file_mode
+
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutDirError(f"{self.path.parent}: cannot write here ({exc.strerror})") from None
+        while True:
+            try:
+                fd = os.open(self.path, os.O_RDWR | os.O_CREAT, file_mode())
+            except OSError as exc:
+                raise OutDirError(f"{self.path.parent}: cannot write here ({exc.strerror})") from None
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                os.close(fd)
+                raise OutDirError(f"{self.path.parent}: a running sweep holds it ({_holder(self.path)})",
+                                  "wait-or-other") from None
+            try:  # the file we locked may have been removed by a holder finishing meanwhile
+                same = os.path.samestat(os.fstat(fd), os.stat(self.path))
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(fd)
+        since = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
+        info = json.dumps({"pid": os.getpid(), "host": socket.gethostname(), "since": since}) + "\n"
+        os.ftruncate(fd, 0)
+        os.write(fd, info.encode())
+        self._fd = fd
+        return self
+
+    def release(self):
+        """Remove the lock file and release the lock [-]."""
+        if self._fd is None:
+            return
+        try:
+            self.path.unlink(missing_ok=True)
+        finally:
+            os.close(self._fd)
+            self._fd = None
+
+    def __enter__(self):
+        return self.acquire()
+
+    def __exit__(self, *exc):
+        self.release()
+
+
+def holder_of(out_dir):
+    """'pid N on HOST since TIME' when a live process holds ``out_dir``'s lock, else None [-]."""
+    import fcntl
+
+    path = Path(out_dir) / LOCK_NAME
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except OSError:
+        return _holder(path)
+    finally:
+        os.close(fd)
+    return None
+
+
+def check_out_dir(spec, out_dir, resume=False, locked=False):
     """Refuse an output folder that cannot take this sweep.
 
     Parameters
@@ -317,17 +488,24 @@ def check_out_dir(spec, out_dir, resume=False):
         Output folder [-].
     resume : bool
         Continue an interrupted (or re-check a complete) run of the same sweep [-].
+    locked : bool
+        The caller holds the folder's :class:`SweepLock` (skip that check) [-].
 
     Raises
     ------
     OutDirError
-        The folder is a file, is not empty and holds no sweep, holds a different sweep, or holds
-        this sweep and ``resume`` is False.
+        The folder is a file, a running sweep holds it (:class:`SweepLock`), it is not empty and
+        holds no sweep, holds a different sweep, or holds this sweep and ``resume`` is False.
     """
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise OutDirError(f"{out}: exists and is not a folder")
-    if not out.exists() or not any(out.iterdir()):
+    if not out.exists():
+        return
+    holder = None if locked else holder_of(out)
+    if holder is not None:
+        raise OutDirError(f"{out}: a running sweep holds it ({holder})", "wait-or-other")
+    if not any(p.name != LOCK_NAME for p in out.iterdir()):  # a stale lock alone is an empty folder
         return
     manifest = read_manifest(out)
     if manifest is None:
