@@ -65,7 +65,7 @@ def small_sweep(tmp_path_factory):
 SLOW_FILES = {
     "test_agreement.py", "test_benchmarks.py", "test_examples.py", "test_hardening_dask.py",
     "test_hardening_faults.py", "test_packaging.py", "test_report_browser.py", "test_sweep_cluster.py",
-    "test_sweep_dask.py", "test_sweep_large.py",
+    "test_sweep_dask.py", "test_sweep_large.py", "test_sweep_signals.py",
 }
 #: Single slow tests in otherwise quick files (name without parameters).
 SLOW_TESTS = {

@@ -385,7 +385,10 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
                 heapq.heappush(events, (ready_time[j], order, 1, j))
 
     if np.any(slot != final):
-        raise AssertionError("the simulation stopped before the chain was complete")
+        # no drone may move without breaking a link and none is charging: the protocol is stuck
+        raise SolverError(f"the chain simulation stopped with {int(np.sum(slot != final))} of {n} drones short of "
+                          "their slots: no move keeps every link of the chain (radio range "
+                          f"{radio:g} m, slots every {spacing:g} m)")
     makespan = float(land_time.max())
     for j in range(n):
         end = min(full_time[j], makespan)

@@ -15,7 +15,7 @@ import json
 import math
 from pathlib import Path
 
-from optim.errors import InputError
+from optim.errors import InputError, OptimError
 
 #: Folder of the template and the inlined plotly.js bundle (plotly.js-basic-dist-min 4.1.1, MIT).
 ASSETS = Path(__file__).with_name("assets")
@@ -241,7 +241,7 @@ def _schedules(front, manifest, max_schedules=MAX_SCHEDULES):
             scenario = search.Scenario(distance=row.distance_km * 1e3, payload=row.payload_kg,
                                        panel_areas=(row.panel_area_cm2 * 1e-4,), **model)
             result = search.simulate_design(row, drones, cells, scenario, airborne=1)
-        except (KeyError, TypeError, ValueError, InputError) as exc:
+        except OptimError as exc:  # an input the simulator refuses, or a chain it cannot complete
             why[row.design_id] = f"not simulated ({exc})"
             continue
         if result is None:

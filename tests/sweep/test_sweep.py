@@ -12,7 +12,7 @@ from optim import sweep
 from optim.errors import InputError
 from optim.sweep.stop import Interrupted
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SMALL = ROOT / "studies" / "specs" / "small.toml"
 
 

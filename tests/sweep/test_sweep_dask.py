@@ -14,7 +14,7 @@ from optim.design import fastchain
 from optim.errors import InputError
 from optim.design.pareto import nondominated_mask
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SMALL = ROOT / "studies" / "specs" / "small.toml"
 LARGE = ROOT / "studies" / "specs" / "large.toml"
 CHAIN = """\

@@ -33,7 +33,7 @@ from optim import sweep
 from optim.design import search
 from optim.errors import OptimError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SPEC = """[grid]
 distance_km = [50, 100, 200]
 payload_kg = [0, 0.1, 0.2, 0.3]

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from optim import sweep
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 LARGE = ROOT / "studies" / "specs" / "large.toml"
 
 

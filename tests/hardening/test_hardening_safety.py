@@ -19,7 +19,7 @@ from optim import catalog, sweep
 from optim import rotorcraft_catalog as propulsion
 from optim.errors import InputError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SMALL = ROOT / "studies" / "specs" / "small.toml"
 HEAD = "# catalog: drones\n# version: 1\n"
 COLS = "drone_id,model,battery_capacity_mAh,battery_voltage_V,flight_time_min,speed_kmh,mass_kg,price_usd,source\n"
