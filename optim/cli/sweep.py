@@ -17,6 +17,8 @@ def register(sub):
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or an earlier run with --resume)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run: keep its valid chunks")
     p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.add_argument("--format", choices=("table", "csv", "json"), default="table",
+                   help="the closing counts as a line (table, default) or one csv/json row on stdout")
     p.add_argument("--no-report", dest="report", action="store_false",
                    help="do not write DIR/report.html at the end (see optim report)")
     p.add_argument("--engine", choices=("local", "dask"), default="local",
@@ -66,6 +68,7 @@ def progress_for(stream, quiet):
 
 def run(args):
     import sys
+    from pathlib import Path
 
     import optim
     from optim.errors import InputError
@@ -101,7 +104,16 @@ def run(args):
                   f"({type(exc).__name__}: {exc}); retry with optim report {args.out}, or skip it with --no-report",
                   file=sys.stderr)
             return 1
-    if not args.quiet:
+    if args.format != "table":  # one row of counts, the same facts as the table line
+        import pandas as pd
+
+        from optim.cli.tables import emit
+
+        row = {"out": str(args.out), "scenarios": counts["scenarios"], "designs_rows": counts["designs_rows"],
+               **{f"pareto_rows_{k}": v for k, v in counts["pareto_rows"].items()},
+               "report": str(Path(args.out) / "report.html") if args.report else None}
+        emit(pd.DataFrame([row]), args.format)
+    elif not args.quiet:
         report = ", report.html" if args.report else ""
         print(f"{counts['scenarios']} scenarios, {counts['designs_rows']} design rows, "
               f"{counts['pareto_rows']['tjt-cost']} tjt-cost front rows: wrote {args.out}{report}")

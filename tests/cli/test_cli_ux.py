@@ -327,3 +327,17 @@ def test_study_and_report_offer_every_format(cli, tmp_path, small_sweep):
     head, line = out.splitlines()
     assert head == "report,bytes,seconds" and line.split(",")[:2] == [str(tmp_path / "r.html"),
                                                                        str((tmp_path / "r.html").stat().st_size)]
+
+
+def test_sweep_closing_counts_as_json(cli, tmp_path, root):
+    """`optim sweep --format json`: the closing counts as one row, the same figures as the manifest."""
+    import json
+
+    out = tmp_path / "s"
+    status, text, err = cli("sweep", root / "studies" / "specs" / "small.toml", "--out", out, "--format", "json",
+                            "--no-report", "--quiet")
+    assert status == 0, err
+    (row,) = json.loads(text)
+    counts = json.loads((out / "manifest.json").read_text())["counts"]
+    assert (row["scenarios"], row["designs_rows"]) == (counts["scenarios"], counts["designs_rows"])
+    assert row["pareto_rows_tjt-cost"] == counts["pareto_rows"]["tjt-cost"] and row["report"] is None
