@@ -105,6 +105,7 @@ payload_kg = [0, 0.2]
 
 [model]
 objective = "tjt"
+panel_model = "paper"   # the panel weighs and costs nothing here, so with n = 1 the cell does not matter
 
 [catalogs]
 drone_ids = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
