@@ -82,9 +82,11 @@ def test_charge_end_time_is_vectorised_and_inverts_the_energy():
 def test_real_sun_charge_never_faster_than_constant_sun_at_peak(energy, start_h, lat):
     irr = _profile(lat)
     real = solar.PowerProfile(irr, CELL25)
-    constant = solar.constant_power_profile(CELL25, irradiance=irr.peak)
     t0 = start_h * 3600.0
-    assert float(solar.charge_end_time(energy, t0, real)) >= float(solar.charge_end_time(energy, t0, constant)) - 1e-6
+    end_real = float(solar.charge_end_time(energy, t0, real))
+    # the clear-sky grid grows by the days a charge needs: its peak is taken over the days it now covers
+    constant = solar.constant_power_profile(CELL25, irradiance=irr.peak)
+    assert end_real >= float(solar.charge_end_time(energy, t0, constant)) - 1e-6
 
 
 _PROFILES = {}
