@@ -65,12 +65,16 @@ def small_sweep(tmp_path_factory):
 SLOW_FILES = {
     "test_agreement.py", "test_benchmarks.py", "test_examples.py", "test_hardening_dask.py",
     "test_hardening_faults.py", "test_packaging.py", "test_report_browser.py", "test_sweep_cluster.py",
-    "test_sweep_dask.py", "test_sweep_large.py", "test_sweep_signals.py",
+    "test_sweep_dask.py", "test_sweep_large.py", "test_sweep_signals.py", "test_sweep_plots.py",
 }
 #: Single slow tests in otherwise quick files (name without parameters).
 SLOW_TESTS = {
     "test_discrete_optimum_equals_exhaustive_ipopt", "test_clear_sky_tjt_never_below_constant_sun_and_limit_binds",
     "test_tampered_manifest_cannot_send_reads_or_writes_outside", "test_search_equals_brute_force_grid_on_200_instances",
+    "test_quantile_never_below_constant_sun_at_the_same_peak", "test_exact_panel_equals_brute_force_grid_on_random_instances",
+    "test_exact_panel_equals_ipopt_over_the_continuous_pair", "test_inner_battery_solve_equals_ipopt",
+    "test_bisection_agrees_with_ipopt_on_random_sets", "test_a_whole_sweep_runs_no_code",
+    "test_every_sweep_output_is_inside_out",
 }
 
 
