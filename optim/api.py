@@ -484,44 +484,6 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     )
 
 
-def hover_endurance(designs, drones, exponent=1.0):
-    """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
-
-    The hover power of a datasheet drone is its calibrated power at the design's mass (the
-    datasheet's E_0 / t_f at the datasheet mass, Eq. 8 of [1] with the mass exponent); a
-    hovering relay cannot recharge while airborne.
-
-    Parameters
-    ----------
-    designs : pandas.DataFrame
-        Rows of :attr:`DesignResult.best` [-].
-    drones : pandas.DataFrame
-        The drone catalog (SI) [-].
-    exponent : float
-        Mass exponent of the datasheet power model [-].
-
-    Returns
-    -------
-    list of float
-        Endurance per design, NaN for non-datasheet models [h].
-    """
-    import numpy as np
-
-    from optim.model import node
-
-    by_model = drones.set_index("model")
-    out = []
-    for row in designs.itertuples(index=False):
-        if row.model_kind != "datasheet":
-            out.append(np.nan)
-            continue
-        d = by_model.loc[row.drone]
-        ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
-        power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], exponent)
-        out.append(float(row.e_a2g_J / power / 3600.0))
-    return out
-
-
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
                drones=None, cells=None, per="none", **scenario):
     """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.
@@ -607,6 +569,6 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
 
 from optim.api_battery import optimise_battery  # noqa: E402, F401  (re-exported; light imports)
 from optim.api_run import (  # noqa: E402, F401  (the second half of the API, re-exported; light imports)
-    SimulationResult, SweepResult, best_per_scenario, pareto_front, run_study, run_sweep, simulate_chain,
-    study_names,
+    SimulationResult, SweepResult, best_per_scenario, hover_endurance, pareto_front, run_study, run_sweep,
+    simulate_chain, study_names,
 )

@@ -283,6 +283,46 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
                                 ranges_km=[row["flight_range"] / 1e3], one=str(row["model"])))
 
 
+# ---- hovering relays -------------------------------------------------------------------------
+
+def hover_endurance(designs, drones, exponent=1.0):
+    """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
+
+    The hover power of a datasheet drone is its calibrated power at the design's mass (the
+    datasheet's E_0 / t_f at the datasheet mass, Eq. 8 of [1] with the mass exponent); a
+    hovering relay cannot recharge while airborne.
+
+    Parameters
+    ----------
+    designs : pandas.DataFrame
+        Rows of :attr:`DesignResult.best` [-].
+    drones : pandas.DataFrame
+        The drone catalog (SI) [-].
+    exponent : float
+        Mass exponent of the datasheet power model [-].
+
+    Returns
+    -------
+    list of float
+        Endurance per design, NaN for non-datasheet models [h].
+    """
+    import numpy as np
+
+    from optim.model import node
+
+    by_model = drones.set_index("model")
+    out = []
+    for row in designs.itertuples(index=False):
+        if row.model_kind != "datasheet":
+            out.append(np.nan)
+            continue
+        d = by_model.loc[row.drone]
+        ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
+        power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], exponent)
+        out.append(float(row.e_a2g_J / power / 3600.0))
+    return out
+
+
 # ---- sweeps --------------------------------------------------------------------------------------
 
 @dataclass

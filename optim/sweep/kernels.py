@@ -18,6 +18,7 @@ propagates.
 
 from __future__ import annotations
 
+import abc
 import math
 
 from optim.errors import InputError, OptimError
@@ -461,7 +462,7 @@ def merge(fronts):
 # ------------------------------------------------------------------------------------------
 # the protocol
 # ------------------------------------------------------------------------------------------
-class Kernel:
+class Kernel(abc.ABC):
     """What the store and the engines need of a kernel.
 
     Attributes
@@ -487,21 +488,21 @@ class Kernel:
     fronts: dict = {}
     figures = False
 
+    @abc.abstractmethod
     def run_chunk(self, spec, index):
         """(designs, local fronts) of chunk ``index`` (a pure function of its arguments) [-]."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def merge(self, fronts):
         """The front of the union of fronts (a reduction: order and grouping do not matter) [-]."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def designs_schema(self):
         """pyarrow.Schema of designs.parquet and of the chunk files [-]."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def front_schema(self):
         """pyarrow.Schema of the chunk front files [-]."""
-        raise NotImplementedError
 
     def designs_table(self, designs):
         """A chunk's designs as a pyarrow.Table of :meth:`designs_schema` [-]."""
