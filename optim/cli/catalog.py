@@ -27,7 +27,11 @@ def register(sub):
                       help="table (catalog units), csv (the file itself, to copy) or json (default table)")
     path = verbs.add_parser("path", help="print the path of the bundled catalog files")
     path.add_argument("kind", nargs="?", choices=KINDS, help="one of them (default: both)")
+    path.add_argument("--format", choices=("table", "csv", "json"), default="table",
+                      help="one path a line (table, default), or csv/json rows of kind and path")
     check = verbs.add_parser("validate", help="check a catalog file as the other commands read it")
+    check.add_argument("--format", choices=("table", "csv", "json"), default="table",
+                       help="the verdict as a line (table, default), or one csv/json row")
     check.add_argument("file", metavar="PATH", help="the catalog file")
     check.add_argument("--kind", choices=KINDS,
                        help="drones or cells (default: the '# catalog:' line, else the id column of the header)")
@@ -47,8 +51,21 @@ def _bundled(kind):
     return catalog.catalog_dir() / f"{kind}.csv"
 
 
+def _rows(rows, fmt):
+    """Print rows (dicts) as csv or json through the one table writer [-]."""
+    import pandas as pd
+
+    from optim.cli import tables
+
+    tables.emit(pd.DataFrame(rows), fmt)
+
+
 def _path(args):
-    for kind in (args.kind,) if args.kind else KINDS:
+    kinds = (args.kind,) if args.kind else KINDS
+    if args.format != "table":
+        _rows([{"kind": kind, "path": str(_bundled(kind))} for kind in kinds], args.format)
+        return 0
+    for kind in kinds:
         print(_bundled(kind))
     return 0
 
@@ -116,10 +133,18 @@ def _validate(args):
     if args.added:
         base = catalog.drones() if kind == "drones" else catalog.cells()
         frame = catalog.add_rows(base, args.file, kind)
+        if args.format != "table":
+            _rows([{"file": args.file, "kind": kind, "valid": True, "new_rows": len(frame) - len(base),
+                    "merged_rows": len(frame)}], args.format)
+            return 0
         print(f"{args.file}: valid {kind} catalog to add: {len(frame) - len(base)} new rows, "
               f"{len(frame)} {kind} in the merged catalog")
         return 0
     frame = (catalog.load_drones if kind == "drones" else catalog.load_cells)(args.file)
     meta = frame.attrs.get("catalog", {})
+    if args.format != "table":
+        _rows([{"file": args.file, "kind": kind, "valid": True, "rows": len(frame),
+                "version": meta.get("version")}], args.format)
+        return 0
     print(f"{args.file}: valid {kind} catalog, {len(frame)} rows (version {meta.get('version', '?')})")
     return 0

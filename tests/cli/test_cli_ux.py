@@ -341,3 +341,16 @@ def test_sweep_closing_counts_as_json(cli, tmp_path, root):
     counts = json.loads((out / "manifest.json").read_text())["counts"]
     assert (row["scenarios"], row["designs_rows"]) == (counts["scenarios"], counts["designs_rows"])
     assert row["pareto_rows_tjt-cost"] == counts["pareto_rows"]["tjt-cost"] and row["report"] is None
+
+
+def test_catalog_path_and_validate_offer_every_format(cli, root):
+    import json
+
+    status, out, err = cli("catalog", "path", "--format", "json")
+    assert status == 0, err
+    assert {r["kind"]: r["path"] for r in json.loads(out)} == {
+        k: str(__import__("optim.catalog").catalog.catalog_dir() / f"{k}.csv") for k in ("drones", "cells")}
+    status, out, err = cli("catalog", "validate", root / "catalogs" / "cells.csv", "--format", "csv")
+    assert status == 0, err
+    head, line = out.splitlines()
+    assert head == "file,kind,valid,rows,version" and ",cells,True,25," in line
