@@ -79,6 +79,41 @@ def _dask_client(workers, scheduler, stack):
     return stack.enter_context(Client(cluster))
 
 
+class _StopNoise:
+    """Keeps distributed's shutdown noise off the one-line stop message.
+
+    ``distributed.utils.sync`` schedules ``cancel`` on its loop when a KeyboardInterrupt reaches
+    the waiting thread; if that happens before the awaited call started, ``cancel`` raises a
+    NameError that tornado logs as a traceback. After a stop, the transfers still in flight fail
+    as the cluster closes and are logged the same way. Nothing is left running (the sweep cancels
+    every task itself), so those records are dropped; any other record passes.
+    """
+
+    LOGGERS = ("tornado.application", "distributed")
+
+    def __init__(self):
+        self.stopping = False
+
+    def filter(self, record):
+        if self.stopping:
+            return False
+        exc = record.exc_info[1] if record.exc_info else None
+        return not (isinstance(exc, NameError) and "'future'" in str(exc))
+
+    def __enter__(self):
+        import logging
+
+        for name in self.LOGGERS:
+            logging.getLogger(name).addFilter(self)
+        return self
+
+    def __exit__(self, *exc):
+        import logging
+
+        for name in self.LOGGERS:
+            logging.getLogger(name).removeFilter(self)
+
+
 def _merge_pair(spec, *fronts):
     return kernel_of(spec).merge(list(fronts))
 
@@ -99,6 +134,7 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
     with contextlib.ExitStack() as stack:
         from dask.distributed import as_completed
 
+        noise = stack.enter_context(_StopNoise())  # entered first: it stays until the cluster is closed
         client = _dask_client(workers, scheduler, stack)
         futures = [client.submit(_remote_chunk, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
                                  pure=False) for index in todo]
@@ -107,6 +143,7 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
                 index, rows, _ = future.result()
                 on_done(index, rows)
         except BaseException:  # a stop or a failed task: no task keeps writing into the folder
+            noise.stopping = True
             client.cancel(futures)
             raise
         level = [client.submit(_front_of, future, pure=False) for future in futures]
