@@ -64,7 +64,8 @@ def python_loop(cat, sc, opts):
                 if not math.isfinite(v0) or (m_p > 0 and not math.isfinite(m)):
                     continue  # skipped: no range
                 over = (math.isfinite(mtow) and math.isfinite(m) and m + m_p > mtow) or (
-                    m_p > 0 and math.isfinite(lift) and m_p > lift)
+                    m_p > 0 and math.isfinite(lift) and m_p > lift) or (
+                    not math.isfinite(lift) and not math.isfinite(mtow) and m_p > 0.2 * (1 + 1e-9))  # unverified
                 v = v0 * (m / (m + m_p) if m_p > 0 else 1.0)
                 q = D / (v * t0)
                 near = round(q)

@@ -88,7 +88,15 @@ def write_csv(path, frame, **kwargs):
 
 
 def save_figure(path, figure, **kwargs):
-    """Save a matplotlib figure atomically (format from the final suffix)."""
+    """Save a matplotlib figure atomically (format from the final suffix), then close it.
+
+    The figure is closed even when the write fails, so a failed plot leaves no open figure.
+    """
+    import matplotlib.pyplot as plt
+
     path = Path(path)
-    with atomic_path(path) as tmp:
-        figure.savefig(tmp, format=path.suffix.lstrip(".") or "png", **kwargs)
+    try:
+        with atomic_path(path) as tmp:
+            figure.savefig(tmp, format=path.suffix.lstrip(".") or "png", **kwargs)
+    finally:
+        plt.close(figure)

@@ -83,5 +83,4 @@ def gantt_chart(result, path, title=None):
     fig.tight_layout()
     path = Path(path)
     save_figure(path, fig)
-    plt.close(fig)
     return path

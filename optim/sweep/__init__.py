@@ -74,7 +74,7 @@ Output folder of :func:`run_sweep`:
 
 - ``manifest.json``: the spec, its hash, catalogs, version, status, timings, counts, chunks
   (written first, so an interrupted sweep can be resumed);
-- ``chunks/chunk-NNNNN.parquet`` and ``chunks/front-NNNNN.parquet``: each chunk's designs and
+- ``chunks/chunk-NNNNN.arrow`` and ``chunks/front-NNNNN.parquet``: each chunk's designs and
   local fronts;
 - ``designs.parquet``: every design of every scenario (:data:`SWEEP_COLUMNS`), chunks in order;
 - ``pareto.csv``: per scenario the non-dominated feasible designs of two fronts (column

@@ -217,7 +217,6 @@ def _draw_page(spec, values, ids, by_scenario, fronts, marks, out_dir, name, tit
                    ncol=len(handles), fontsize=7, frameon=False)
     fig.text(0.5, top + 0.25 / height, excluded, ha="center", fontsize=6.5, color="0.3")
     save_figure(Path(out_dir) / name, fig, dpi=100)
-    plt.close(fig)
 
 
 def _plot_cost_distance(spec, values, front, out_dir):
@@ -265,7 +264,6 @@ def _plot_cost_distance(spec, values, front, out_dir):
     _plain_log_ticks(ax)
     fig.tight_layout()
     save_figure(Path(out_dir) / name, fig, dpi=110)
-    plt.close(fig)
     return name
 
 

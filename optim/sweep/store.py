@@ -2,9 +2,11 @@
 
 Every file is written atomically (:func:`optim.io.atomic_path`): it is whole or absent.
 
-- ``chunks/chunk-NNNNN.parquet`` and ``chunks/front-NNNNN.parquet``: a chunk's designs and local
-  fronts, tagged in the footer with the sweep's hash, the chunk index and the row count, so a
-  resumed run keeps exactly the complete chunks of the same sweep (:func:`chunk_rows`);
+- ``chunks/chunk-NNNNN.arrow`` and ``chunks/front-NNNNN.parquet``: a chunk's designs (an Arrow IPC
+  file, LZ4: written and read back at memory speed, it is the checkpoint a resumed run keeps, not
+  an output) and its local fronts, tagged in the footer with the sweep's hash, the chunk index and
+  the row count, so a resumed run keeps exactly the complete chunks of the same sweep
+  (:func:`chunk_rows`);
 - ``designs.parquet``: the chunks in order, written through one :class:`DesignsWriter`;
 - ``pareto.csv``: one row per exact tie (:func:`collapse_ties`, :data:`TIE_COLUMNS`), written
   column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
@@ -32,7 +34,7 @@ FLOAT_FORMAT = "%.10g"
 def chunk_paths(out_dir, index):
     """(designs file, front file) of chunk ``index`` [-]."""
     folder = Path(out_dir) / "chunks"
-    return folder / f"chunk-{index:05d}.parquet", folder / f"front-{index:05d}.parquet"
+    return folder / f"chunk-{index:05d}.arrow", folder / f"front-{index:05d}.parquet"
 
 
 def _parquet_options(schema, dictionary):
@@ -43,17 +45,26 @@ def _parquet_options(schema, dictionary):
 def write_chunk_file(path, table, spec, index, dictionary=()):
     """Write one chunk file (a pyarrow.Table), tagged with the sweep hash, chunk index and rows.
 
-    ``dictionary``: the columns to dictionary-encode [-].
+    A ``.arrow`` path is written as an Arrow IPC file with LZ4 buffers (no re-encoding: about 4x
+    faster to write than Parquet and memory-mapped to read); any other as Parquet with
+    ``dictionary`` the columns to dictionary-encode [-].
     """
-    import pyarrow.parquet as pq
-
     from optim.io import atomic_path
 
     meta = {b"optim_sweep_sha256": spec.sha256.encode(), b"optim_chunk": str(index).encode(),
             b"optim_rows": str(table.num_rows).encode()}
     table = table.replace_schema_metadata(meta)
     with atomic_path(path) as tmp:
-        pq.write_table(table, tmp, **_parquet_options(table.schema, dictionary))
+        if Path(path).suffix == ".arrow":
+            import pyarrow as pa
+
+            options = pa.ipc.IpcWriteOptions(compression="lz4")
+            with pa.OSFile(str(tmp), "wb") as sink, pa.ipc.new_file(sink, table.schema, options=options) as ipc:
+                ipc.write_table(table)
+        else:
+            import pyarrow.parquet as pq
+
+            pq.write_table(table, tmp, **_parquet_options(table.schema, dictionary))
 
 
 def _tagged(meta, spec, index, rows):
@@ -62,23 +73,37 @@ def _tagged(meta, spec, index, rows):
             and kv.get(b"optim_rows") == str(rows).encode())
 
 
+def _open_arrow(path):
+    import pyarrow as pa
+
+    return pa.ipc.open_file(pa.memory_map(str(path), "r"))
+
+
 def chunk_rows(path, spec, index):
     """Rows of a chunk file when it is complete and of this sweep (footer only), else None [-]."""
-    import pyarrow.parquet as pq
-
     try:
-        meta = pq.ParquetFile(path).metadata
+        if Path(path).suffix == ".arrow":
+            reader = _open_arrow(path)
+            meta, rows = reader.schema.metadata, reader.count_rows()
+        else:
+            import pyarrow.parquet as pq
+
+            parquet = pq.ParquetFile(path).metadata
+            meta, rows = parquet.metadata, parquet.num_rows
     except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
         return None
-    return meta.num_rows if _tagged(meta.metadata, spec, index, meta.num_rows) else None
+    return rows if _tagged(meta, spec, index, rows) else None
 
 
 def read_chunk_table(path, spec, index):
     """A chunk file's pyarrow.Table when it is complete and of this sweep, else None [-]."""
-    import pyarrow.parquet as pq
-
     try:
-        table = pq.read_table(path)
+        if Path(path).suffix == ".arrow":
+            table = _open_arrow(path).read_all()
+        else:
+            import pyarrow.parquet as pq
+
+            table = pq.read_table(path)
     except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
         return None
     if not _tagged(table.schema.metadata, spec, index, table.num_rows):

@@ -44,10 +44,15 @@ def drawn(tmp_path, monkeypatch):
     def keep(path, figure, **kwargs):
         saved[path.name] = figure
 
+    import matplotlib.pyplot as plt
+
+    close = plt.close
     monkeypatch.setattr("optim.io.save_figure", keep)
     monkeypatch.setattr("matplotlib.pyplot.close", lambda fig: None)
     files = plots.plot_fronts(spec, front, designs, tmp_path)
-    return spec, files, saved
+    yield spec, files, saved
+    for figure in saved.values():  # kept for the test, closed after it
+        close(figure)
 
 
 def _panel_titles(figure):
