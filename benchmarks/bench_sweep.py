@@ -112,6 +112,51 @@ def _sweep_child(spec, out, command=("sweep", "{spec}", "--out", "{out}", "--qui
     return float(wall), float(rss)
 
 
+def _in_process(spec, tmp, t_front, designs, repeats):
+    """run_sweep in this process (imports done) against the fronts-only kernel, the sweep's own
+    chunk kernel in memory (every chunk's designs table and front, no file) and the Parquet write
+    of the same designs table alone (the floor any sweep that writes designs.parquet pays)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from optim import sweep
+    from optim.sweep import engines, kernels, store
+
+    kernel = kernels.kernel_of(spec)
+    runs = iter(range(10 ** 6))
+    t_sweep, _ = median_time(lambda: sweep.run_sweep(spec, Path(tmp) / f"in-process-{next(runs)}", progress=False,
+                                                     figures=False), repeats)
+
+    def chunks():
+        tables = []
+        for index in range(spec.n_chunks):
+            table, front = engines.run_chunk(spec, index)
+            tables.append(kernel.designs_table(table))
+            kernel.merge([front])
+        return tables
+
+    t_chunks, tables = median_time(chunks, repeats)
+    table = pa.concat_tables(tables)
+    del tables
+    options = store._parquet_options(table.schema, kernel.dictionary_columns)
+    t_write, _ = median_time(lambda: pq.write_table(table, Path(tmp) / "floor.parquet",
+                                                    row_group_size=spec.chunk_size * (designs // spec.n_scenarios),
+                                                    **options), repeats)
+    del table
+    note = (f"end to end in this process {t_sweep:.2f} s: the fronts-only kernel {t_front:.3f} s, the chunk kernel "
+            f"(designs tables + fronts, no file) {t_chunks:.2f} s, the Parquet write of designs.parquet alone "
+            f"{t_write:.2f} s (both run at once, on two threads)")
+    return [{"name": f"{spec.path.name} end to end in process / fronts-only kernel", "toolkit_s": t_sweep,
+             "baseline": "fastchain.sweep_front in memory", "baseline_s": t_front, "ratio": t_sweep / t_front,
+             "n": designs, "note": "target <= 3; " + note},
+            {"name": f"{spec.path.name} end to end in process / the sweep's chunk kernel in memory",
+             "toolkit_s": t_sweep, "baseline": "every chunk's designs table and front, no file",
+             "baseline_s": t_chunks, "ratio": t_sweep / t_chunks, "n": designs, "note": note},
+            {"name": f"{spec.path.name} end to end in process / Parquet write of its designs alone",
+             "toolkit_s": t_sweep, "baseline": "pyarrow write_table, the same settings", "baseline_s": t_write,
+             "ratio": t_sweep / t_write, "n": designs, "note": note}]
+
+
 def _kill_and_resume(spec_path, folder, spec, t_clean):
     """SIGKILL ``optim sweep`` once a third of its chunks exist, ``--resume``, compare with a clean run."""
     import signal
@@ -201,7 +246,8 @@ def run(small=False):
                      "baseline": "the kernel in memory on the same designs", "baseline_s": t_mem,
                      "ratio": t_spec / t_mem, "n": designs,
                      "note": f"{designs:.3g} designs, {designs / t_spec / 1e6:.2f} M designs/s end to end incl. "
-                             "interpreter start-up, parquet chunks, designs.parquet, pareto.csv"})
+                             "interpreter start-up, chunk checkpoints, designs.parquet, pareto.csv"})
+        rows.extend(_in_process(spec, tmp, t_mem, designs, 1 if small else 3))
 
         rows.append(_kill_and_resume(spec_path, Path(tmp), spec, t_spec))
 
