@@ -1,7 +1,8 @@
 """A site and its clear sky: solar position and clear-sky irradiance from pvlib [1].
 
-:class:`Site` holds a place and a panel orientation; :func:`clear_sky_irradiance` gives the
-clear-sky GHI/DNI/DHI (Ineichen-Perez [2] with pvlib's Linke turbidity climatology, or the
+:class:`Site` holds a place and a panel orientation; :func:`clear_sky_arrays` (and
+:func:`clear_sky_irradiance`, the same as a frame) gives the solar position (pvlib's NREL SPA [3],
+:func:`solar_position`) and the clear-sky GHI/DNI/DHI (Ineichen-Perez [2] with pvlib's Linke turbidity climatology, or the
 data-free Haurwitz or simplified Solis models) and the plane-of-array irradiance (isotropic-sky
 transposition) at given instants. :mod:`optim.model.solar` samples it into charging profiles;
 the names are also reachable as ``optim.model.solar.<name>``.
@@ -10,6 +11,8 @@ References
 ----------
 .. [1] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, J. Open Source Softw. 3(29) (2018) 884.
 .. [2] P. Ineichen, R. Perez, Solar Energy 73 (2002) 151-157.
+.. [3] I. Reda, A. Andreas, "Solar position algorithm for solar radiation applications",
+   Solar Energy 76 (2004) 577-589.
 """
 
 from __future__ import annotations
@@ -24,6 +27,8 @@ from optim.errors import InputError
 
 #: Clear-sky models accepted by :class:`Site`.
 CLEAR_SKY_MODELS = ("ineichen", "haurwitz", "simplified_solis")
+#: Spacing of the knots of the interpolated geocentric solar terms in :func:`solar_position` [s].
+KNOT_STEP = 3600.0
 
 @dataclass(frozen=True)
 class Site:
@@ -72,8 +77,173 @@ class Site:
             raise InputError(f"site model '{self.model}': allowed: {'|'.join(CLEAR_SKY_MODELS)}")
 
 
-def clear_sky_irradiance(site, times):
+def solar_position(site, unixtime):
+    """Apparent zenith, zenith, apparent elevation and azimuth of the sun: pvlib's NREL SPA [3].
+
+    The result is :func:`pvlib.solarposition.get_solarposition` (``nrel_numpy``, pvlib's
+    defaults: pressure from the altitude, 12 C, delta_t 67 s) evaluated in two parts. The
+    geocentric terms, which change with the Earth's orbit, the Moon and nutation (periods of
+    days and longer: right ascension, declination, the nutation of sidereal time, the
+    equatorial parallax), are evaluated by pvlib's SPA functions on knots every
+    :data:`KNOT_STEP` and interpolated by cubic Lagrange polynomials; the sidereal time, the
+    hour angle and everything topocentric are evaluated at every instant by pvlib's SPA
+    functions. The interpolation error is below 1e-10 deg (a test compares against pvlib at
+    every minute of a year), under floating-point noise of the SPA's own degree-valued sums.
+
+    Parameters
+    ----------
+    site : Site
+        Location (latitude, longitude [deg], altitude [m]) [-].
+    unixtime : array_like
+        Instants, seconds since 1970-01-01 00:00 UTC [s].
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        ``apparent_zenith``, ``zenith``, ``apparent_elevation``, ``azimuth`` [deg].
+    """
+    from pvlib import atmosphere, spa
+
+    t = np.asarray(unixtime, dtype=float)
+    if t.size == 0:
+        return {k: np.empty(t.shape) for k in ("apparent_zenith", "zenith", "apparent_elevation", "azimuth")}
+    lat, lon, elev = site.latitude, site.longitude, site.altitude
+    pressure = atmosphere.alt2pres(elev) / 100.0  # [hPa], as pvlib's spa_python passes it
+    first = math.floor(float(t.min()) / KNOT_STEP) - 1
+    count = math.floor(float(t.max()) / KNOT_STEP) - first + 3
+    knots = (first + np.arange(count)) * KNOT_STEP
+    slow = _geocentric(spa, knots)  # (knots, 4): alpha (unwrapped), delta, xi, nutation of sidereal time
+    u = t / KNOT_STEP - first
+    i = np.clip(np.floor(u).astype(np.int64), 1, count - 3)
+    f = (u - i)[..., None]
+    at = lambda k: slow[i + k]  # noqa: E731
+    inter = (at(-1) * (-f * (f - 1.0) * (f - 2.0) / 6.0) + at(0) * ((f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0)
+             + at(1) * (-(f + 1.0) * f * (f - 2.0) / 2.0) + at(2) * ((f + 1.0) * f * (f - 1.0) / 6.0))
+    alpha, delta, xi, nut = (inter[..., k] for k in range(4))
+    jd = spa.julian_day(t)
+    v = spa.mean_sidereal_time(jd, spa.julian_century(jd)) + nut
+    H = spa.local_hour_angle(v, lon, alpha % 360.0)
+    u_t = spa.uterm(lat)
+    x, y = spa.xterm(u_t, lat, elev), spa.yterm(u_t, lat, elev)
+    delta_alpha = spa.parallax_sun_right_ascension(x, xi, H, delta)
+    delta_prime = spa.topocentric_sun_declination(delta, x, y, xi, delta_alpha, H)
+    H_prime = spa.topocentric_local_hour_angle(H, delta_alpha)
+    e0 = spa.topocentric_elevation_angle_without_atmosphere(lat, delta_prime, H_prime)
+    e = spa.topocentric_elevation_angle(e0, spa.atmospheric_refraction_correction(pressure, 12.0, e0, 0.5667))
+    gamma = spa.topocentric_astronomers_azimuth(H_prime, delta_prime, lat)
+    return {"apparent_zenith": spa.topocentric_zenith_angle(e), "zenith": spa.topocentric_zenith_angle(e0),
+            "apparent_elevation": e, "azimuth": spa.topocentric_azimuth_angle(gamma)}
+
+
+def _geocentric(spa, unixtime):
+    """pvlib's SPA up to the geocentric sun (delta_t 67 s): columns alpha (unwrapped) [deg],
+    delta [deg], equatorial parallax xi [deg] and the nutation term of sidereal time [deg]."""
+    jd = spa.julian_day(unixtime)
+    jce = spa.julian_ephemeris_century(spa.julian_ephemeris_day(jd, 67.0))
+    jme = spa.julian_ephemeris_millennium(jce)
+    R = spa.heliocentric_radius_vector(jme)
+    theta = spa.geocentric_longitude(spa.heliocentric_longitude(jme))
+    beta = spa.geocentric_latitude(spa.heliocentric_latitude(jme))
+    x = [fun(jce) for fun in (spa.mean_elongation, spa.mean_anomaly_sun, spa.mean_anomaly_moon,
+                              spa.moon_argument_latitude, spa.moon_ascending_longitude)]
+    nutation = np.empty((2, len(jce)))
+    spa.longitude_obliquity_nutation(jce, *x, nutation)
+    delta_psi, delta_eps = nutation
+    epsilon = spa.true_ecliptic_obliquity(spa.mean_ecliptic_obliquity(jme), delta_eps)
+    lamd = spa.apparent_sun_longitude(theta, delta_psi, spa.aberration_correction(R))
+    alpha = np.rad2deg(np.unwrap(np.deg2rad(spa.geocentric_sun_right_ascension(lamd, epsilon, beta))))
+    delta = spa.geocentric_sun_declination(lamd, epsilon, beta)
+    nut = spa.apparent_sidereal_time(0.0, delta_psi, epsilon)  # delta_psi cos(epsilon)
+    return np.stack((alpha, delta, spa.equatorial_horizontal_parallax(R), nut), axis=-1)
+
+
+def clear_sky_arrays(site, unixtime):
     """Clear-sky and plane-of-array irradiance of a site at given instants (pvlib [1]).
+
+    The solar position is :func:`solar_position`; the clear sky is pvlib's ``Location.get_clearsky``
+    chain (Kasten-Young air mass, Linke turbidity of the UTC day, Spencer's extraterrestrial
+    irradiance of the day of year), evaluated for the instants with the sun up.
+
+    Parameters
+    ----------
+    site : Site
+        Location, clear-sky model and panel orientation [-].
+    unixtime : array_like
+        Instants, seconds since 1970-01-01 00:00 UTC [s].
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        ``zenith`` [deg] (apparent), ``azimuth`` [deg], ``ghi``, ``dni``, ``dhi`` and ``poa``
+        [W/m^2]; irradiance is zero while the sun is down.
+    """
+    import pvlib
+
+    t = np.asarray(unixtime, dtype=float)
+    position = solar_position(site, t)
+    zenith, azimuth = position["apparent_zenith"], position["azimuth"]
+    up = zenith < 90.0
+    out = {"zenith": zenith, "azimuth": azimuth}
+    out.update({k: np.zeros(t.shape) for k in ("ghi", "dni", "dhi", "poa")})
+    if not up.any():
+        return out
+    z, az, when = zenith[up], azimuth[up], t[up]
+    doy, linke = _daily(site, when)
+    dni_extra = pvlib.irradiance.get_extra_radiation(doy)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        if site.model == "ineichen":
+            airmass = pvlib.atmosphere.get_absolute_airmass(
+                pvlib.atmosphere.get_relative_airmass(z, "kastenyoung1989"), pvlib.atmosphere.alt2pres(site.altitude))
+            sky = pvlib.clearsky.ineichen(z, airmass, linke, altitude=site.altitude, dni_extra=dni_extra)
+        elif site.model == "simplified_solis":
+            sky = pvlib.clearsky.simplified_solis(position["apparent_elevation"][up],
+                                                  pressure=pvlib.atmosphere.alt2pres(site.altitude),
+                                                  dni_extra=dni_extra)
+        else:
+            import pandas as pd
+
+            ghi = pvlib.clearsky.haurwitz(pd.Series(z))["ghi"].to_numpy(float)
+            split = pvlib.irradiance.erbs(ghi, z, doy)
+            sky = {"ghi": ghi, "dni": split["dni"], "dhi": split["dhi"]}
+        sky = {k: _nonnegative(sky[k]) for k in ("ghi", "dni", "dhi")}
+        if site.tilt == 0.0:
+            poa = sky["ghi"]
+        else:
+            total = pvlib.irradiance.get_total_irradiance(
+                site.tilt, site.azimuth, z, az, sky["dni"], sky["ghi"], sky["dhi"], albedo=site.albedo,
+                model="isotropic")
+            poa = _nonnegative(total["poa_global"])
+    for k, v in (*sky.items(), ("poa", poa)):
+        out[k][up] = v
+    return out
+
+
+def _nonnegative(values):
+    """NaN (the sun too low for a model) as 0 and negative values clipped to 0 [W/m^2]."""
+    values = np.asarray(values, dtype=float)
+    return np.maximum(np.where(np.isnan(values), 0.0, values), 0.0)
+
+
+def _daily(site, unixtime):
+    """Day of year (UTC) [-] and pvlib's interpolated Linke turbidity [-] of each instant's UTC day."""
+    import pandas as pd
+    import pvlib
+
+    day = np.floor(unixtime / 86400.0).astype(np.int64)
+    days, index = np.unique(day, return_inverse=True)
+    stamps = pd.DatetimeIndex(pd.to_datetime(days * 86400, unit="s", utc=True))
+    doy = stamps.day_of_year.to_numpy(float)[index]
+    if site.model != "ineichen":
+        return doy, None
+    with warnings.catch_warnings():  # pvlib reads DatetimeIndex.dayofyear
+        warnings.simplefilter("ignore", getattr(pd.errors, "Pandas4Warning", DeprecationWarning))
+        linke = pvlib.clearsky.lookup_linke_turbidity(stamps, site.latitude, site.longitude).to_numpy(float)
+    return doy, linke[index]
+
+
+def clear_sky_irradiance(site, times):
+    """Clear-sky and plane-of-array irradiance of a site at given instants, as a frame.
 
     Parameters
     ----------
@@ -85,38 +255,11 @@ def clear_sky_irradiance(site, times):
     Returns
     -------
     pandas.DataFrame
-        Indexed by ``times`` with columns ``zenith`` [deg] (apparent), ``azimuth`` [deg],
-        ``ghi``, ``dni``, ``dhi`` and ``poa`` [W/m^2]; irradiance is zero at night.
+        Indexed by ``times``, the columns of :func:`clear_sky_arrays` [deg] and [W/m^2].
     """
     import pandas as pd
-    import pvlib
 
-    location = pvlib.location.Location(site.latitude, site.longitude, altitude=site.altitude)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", category=pd.errors.Pandas4Warning)
-        position = location.get_solarposition(times)
-        if site.model == "ineichen":
-            sky = location.get_clearsky(times, model="ineichen", solar_position=position)
-        elif site.model == "simplified_solis":
-            sky = location.get_clearsky(times, model="simplified_solis", solar_position=position)
-        else:
-            ghi = location.get_clearsky(times, model="haurwitz", solar_position=position)["ghi"]
-            split = pvlib.irradiance.erbs(ghi, position["apparent_zenith"], times)
-            sky = pd.DataFrame({"ghi": ghi, "dni": split["dni"], "dhi": split["dhi"]})
-        sky = sky.fillna(0.0).clip(lower=0.0)
-        if site.tilt == 0.0:
-            poa = sky["ghi"].to_numpy(float)
-        else:
-            total = pvlib.irradiance.get_total_irradiance(
-                site.tilt, site.azimuth, position["apparent_zenith"], position["azimuth"],
-                sky["dni"], sky["ghi"], sky["dhi"], albedo=site.albedo, model="isotropic")
-            poa = total["poa_global"].fillna(0.0).clip(lower=0.0).to_numpy(float)
-    up = position["apparent_zenith"].to_numpy(float) < 90.0
-    return pd.DataFrame({
-        "zenith": position["apparent_zenith"].to_numpy(float),
-        "azimuth": position["azimuth"].to_numpy(float),
-        "ghi": np.where(up, sky["ghi"].to_numpy(float), 0.0),
-        "dni": np.where(up, sky["dni"].to_numpy(float), 0.0),
-        "dhi": np.where(up, sky["dhi"].to_numpy(float), 0.0),
-        "poa": np.where(up, poa, 0.0),
-    }, index=times)
+    times = pd.DatetimeIndex(times)
+    epoch = pd.Timestamp("1970-01-01", tz="UTC")
+    unixtime = np.asarray((times.tz_convert("UTC") - epoch) / pd.Timedelta("1s"), dtype=float)
+    return pd.DataFrame(clear_sky_arrays(site, unixtime), index=times)

@@ -58,7 +58,7 @@ import math
 import numpy as np
 
 from optim.errors import InputError
-from optim.model.clear_sky import CLEAR_SKY_MODELS, Site, clear_sky_irradiance  # noqa: F401 (re-exported)
+from optim.model.clear_sky import CLEAR_SKY_MODELS, Site, clear_sky_arrays, clear_sky_irradiance  # noqa: F401 (re-exported)
 from optim.solar_io import parse_time
 
 #: Irradiance at which cells are rated (standard test conditions) [W/m^2].
@@ -215,19 +215,17 @@ class ClearSkyIrradiance(_GridIrradiance):
             raise InputError(f"step: got {step} s, allowed: a number in (0, 3600] s")
         self.site = site
         self.start = parse_time(start)
+        self._unixtime = _unixtime(self.start)
         self.step = float(step)
         self._days = 0
         self._set_grid(np.zeros(1))
         self._extend(2)
 
     def _extend(self, days):
-        import pandas as pd
-
         per_day = int(round(DAY / self.step))
         first = self.values.size if self._days else 0
         count = self._days * per_day + days * per_day + 1 - first
-        times = self.start + pd.to_timedelta((first + np.arange(count)) * self.step, unit="s")
-        poa = clear_sky_irradiance(self.site, pd.DatetimeIndex(times))["poa"].to_numpy(float)
+        poa = clear_sky_arrays(self.site, self._unixtime + (first + np.arange(count)) * self.step)["poa"]
         values = poa if not self._days else np.concatenate((self.values, poa))
         self._days += days
         self._set_grid(values)
@@ -367,6 +365,13 @@ class SeriesIrradiance(_GridIrradiance):
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
         return u - self.offset
+
+
+def _unixtime(stamp):
+    """Seconds since 1970-01-01 00:00 UTC of a timezone-aware timestamp [s]."""
+    import pandas as pd
+
+    return float((stamp - pd.Timestamp("1970-01-01", tz="UTC")) / pd.Timedelta("1s"))
 
 
 def _timedelta(seconds):

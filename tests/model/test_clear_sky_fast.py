@@ -1,0 +1,110 @@
+"""The clear sky at the speed of a constant sun, checked against pvlib's own chain and the answers
+recorded before :func:`optim.model.clear_sky.solar_position` replaced pvlib's per-instant SPA.
+
+``data/clear_sky_designs.npz`` holds every design column of three searches (Tromsø from
+15 March, the bundled catalogs: the ``optim design --sun clear-sky`` example; a tilted panel at
+650 m in Madrid with a TJT limit; a Berlin start window of 24 starts, median TJT), written by the
+implementation that called ``pvlib.location.Location.get_solarposition`` and ``get_clearsky`` for
+every minute of the grid (commit 92404de).
+"""
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from optim import api
+from optim.model import clear_sky, solar
+
+DATA = Path(__file__).parent / "data" / "clear_sky_designs.npz"
+CASES = {
+    "tromso": dict(sun="clear-sky", site=(69.65, 18.96), start="2025-03-15T05:09Z"),
+    "madrid-tilt": dict(sun="clear-sky", site=(40.0, -3.7, 650.0), start="2025-06-01T00:00Z", tilt_deg=30.0,
+                        azimuth_deg=160.0, max_tjt_h=500.0, distance_km=60.0),
+    "berlin-window": dict(sun="clear-sky", site=(52.4, 13.05), start_window="2025-09-01:2025-09-01",
+                          start_step="hourly", quantile=0.5, distance_km=40.0, payload_kg=0.1),
+}
+#: The answers may move by floating-point noise only: 1e-9 relative (the brief's bound on TJT).
+RTOL = 1e-9
+
+
+def _pvlib_chain(site, times):
+    """The former implementation: pvlib's Location at every instant (an independent path)."""
+    import pvlib
+
+    location = pvlib.location.Location(site.latitude, site.longitude, altitude=site.altitude)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        position = location.get_solarposition(times)
+        if site.model == "haurwitz":
+            ghi = location.get_clearsky(times, model="haurwitz", solar_position=position)["ghi"]
+            split = pvlib.irradiance.erbs(ghi, position["apparent_zenith"], times)
+            sky = pd.DataFrame({"ghi": ghi, "dni": split["dni"], "dhi": split["dhi"]})
+        else:
+            sky = location.get_clearsky(times, model=site.model, solar_position=position)
+        sky = sky.fillna(0.0).clip(lower=0.0)
+        if site.tilt == 0.0:
+            poa = sky["ghi"].to_numpy(float)
+        else:
+            poa = pvlib.irradiance.get_total_irradiance(
+                site.tilt, site.azimuth, position["apparent_zenith"], position["azimuth"], sky["dni"], sky["ghi"],
+                sky["dhi"], albedo=site.albedo, model="isotropic")["poa_global"].fillna(0.0).clip(lower=0.0)
+    up = position["apparent_zenith"].to_numpy(float) < 90.0
+    return position, np.where(up, np.asarray(poa, dtype=float), 0.0)
+
+
+@pytest.mark.parametrize("site", [
+    clear_sky.Site(69.65, 18.96),
+    clear_sky.Site(40.0, -3.7, 650.0, tilt=30.0, azimuth=160.0),
+    clear_sky.Site(-33.9, 151.2, model="haurwitz", tilt=20.0, azimuth=0.0),
+    clear_sky.Site(0.5, -78.0, 2800.0, model="simplified_solis"),
+], ids=["tromso", "madrid-tilt", "sydney-haurwitz", "quito-solis"])
+def test_every_minute_of_a_year_matches_pvlib(site):
+    # 2025-03-15 to 2026-04-19: both equinoxes, both solstices, a wrap of the right ascension
+    times = pd.Timestamp("2025-03-15T05:09Z") + pd.to_timedelta(np.arange(400 * 1440) * 60.0, unit="s")
+    position, poa = _pvlib_chain(site, times)
+    fast = clear_sky.clear_sky_irradiance(site, times)
+    # 1e-9 deg: pvlib's own rounding noise is about 3e-10 deg (module docstring)
+    assert np.abs(fast["zenith"].to_numpy() - position["apparent_zenith"].to_numpy()).max() < 1e-9
+    # the azimuth as an arc on the sky (d_azimuth x cos(elevation)): it is undefined at the zenith
+    daz = (fast["azimuth"].to_numpy() - position["azimuth"].to_numpy() + 180.0) % 360.0 - 180.0
+    assert np.abs(daz * np.cos(np.radians(position["elevation"].to_numpy()))).max() < 1e-9
+    assert np.array_equal(fast["poa"].to_numpy() > 0, poa > 0)
+    # irradiance within 1e-8 W/m2 (a 1e-9 deg zenith moves it by less near the horizon)
+    np.testing.assert_allclose(fast["poa"].to_numpy(), poa, rtol=0, atol=1e-7)
+
+
+def test_solar_position_of_few_and_unordered_instants_matches_pvlib():
+    import pvlib
+
+    site = clear_sky.Site(52.4, 13.05, 40.0)
+    times = pd.DatetimeIndex(["2025-12-21T11:00Z", "2025-06-21T03:30Z", "2024-02-29T23:59Z"])
+    ref = pvlib.location.Location(52.4, 13.05, altitude=40.0).get_solarposition(times)
+    unix = np.asarray((times - pd.Timestamp("1970-01-01", tz="UTC")) / pd.Timedelta("1s"))
+    got = clear_sky.solar_position(site, unix)
+    for key in ("apparent_zenith", "zenith", "apparent_elevation", "azimuth"):
+        np.testing.assert_allclose(got[key], ref[key].to_numpy(), rtol=0, atol=1e-9)
+
+
+def _recorded():
+    with np.load(DATA) as data:
+        out = {}
+        for key in data.files:
+            case, column = key.split("/")
+            out.setdefault(case, {})[column] = data[key]
+        return out
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_designs_unchanged_from_the_recorded_answers(case):
+    designs = api.run_design(**CASES[case]).designs
+    want = _recorded()[case]
+    assert len(designs) == len(want["tjt_h"])
+    for column, values in want.items():
+        got = designs[column].to_numpy()
+        if values.dtype.kind == "U":
+            assert np.array_equal(got.astype(str), values), column
+        else:
+            np.testing.assert_allclose(got.astype(float), values, rtol=RTOL, atol=0, equal_nan=True, err_msg=column)
