@@ -94,6 +94,10 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
         k += 1
         t_live = t_live + (flights[live, k - 1] if per_hop else f_live)
         over = (n_live <= k) | ~np.isfinite(t_live)
+        if k & (k - 1) == 0 and live.size:  # k = 1, 2, 4, ...: the journeys that cannot end in time
+            late = _beyond(cumulative, inverse, t_live, n_live - k, need_live, t0[live] + horizon)
+            t_live = np.where(late, np.inf, t_live)
+            over |= late
         if over.any():
             t[live[over]] = t_live[over]
             keep = ~over
@@ -105,3 +109,21 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
     tjt = np.where(tjt > horizon, np.inf, tjt)
     ok = ok.reshape(shape)
     return np.where(ok, tjt, np.nan)
+
+
+def _beyond(cumulative, inverse, t, recharges, need, end):
+    """True where a journey at ``t`` [s] with ``recharges`` [-] of ``need`` [J/m^2] left cannot
+    arrive by ``end`` [s] (then set to ``inf``).
+
+    However short its flights, the lead lands at least ``recharges`` times from ``t`` on and
+    each recharge gathers ``need`` after the energy H had reached at its start, so it arrives no
+    earlier than H^-1(H(t) + recharges x need): past ``end`` its TJT is over the horizon, as the
+    full schedule would find.
+    """
+    late = np.zeros(t.shape, dtype=bool)
+    ask = (recharges >= 1) & (need > 0) & np.isfinite(t)
+    if ask.any():
+        earliest = inverse(cumulative(t[ask]) + recharges[ask] * need[ask])
+        # a margin of 1e-9 relative: a journey within rounding of the horizon is scheduled in full
+        late[ask] = earliest > end[ask] * (1.0 + 1e-9) + 1e-9
+    return late

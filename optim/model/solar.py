@@ -69,6 +69,8 @@ PROFILE_STEP = 60.0
 DAY = 86400.0
 #: Longest charge the lazily extended clear-sky profile searches before giving up [s].
 MAX_HORIZON = 400 * DAY
+#: Keys of one inverse from which the grid's index table is used, and its levels per grid point [-].
+TABLE_KEYS, TABLE_BUCKETS = 20000, 2
 
 
 class IrradianceProfile(abc.ABC):
@@ -151,13 +153,19 @@ class _GridIrradiance(IrradianceProfile):
     #: hour); False: the trapezoidal mean of the step's two end samples.
     hold = False
 
-    def _set_grid(self, values):
+    def _set_grid(self, values, kept=0):
+        """Samples [W/m^2] and their cumulative H [J/m^2]; the first ``kept`` samples are the
+        current grid's, so their H is reused and the running sum continues from it."""
         self.values = np.asarray(values, dtype=float)
+        v = self.values[max(kept - 1, 0):]
         if self.hold:
-            step_energy = self.values[:-1] * self.step
+            step_energy = v[:-1] * self.step
         else:
-            step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
-        self.grid_cumulative = np.concatenate(([0.0], np.cumsum(step_energy)))
+            step_energy = 0.5 * (v[1:] + v[:-1]) * self.step
+        if not kept:
+            self._table = None  # a new grid: the index table of :meth:`_first_at_least` is stale
+        head = self.grid_cumulative[:kept] if kept else np.zeros(1)
+        self.grid_cumulative = np.concatenate((head[:-1], np.cumsum(np.concatenate((head[-1:], step_energy)))))
         self.peak = float(self.values.max())
 
     def _locate(self, t):
@@ -173,11 +181,41 @@ class _GridIrradiance(IrradianceProfile):
     def _inverse_on_grid(self, h):
         h = np.asarray(h, dtype=float)
         c = self.grid_cumulative
-        j = np.clip(np.searchsorted(c, h, side="left"), 1, c.size - 1)
+        j = np.clip(self._first_at_least(h), 1, c.size - 1)
         rise = c[j] - c[j - 1]
         with np.errstate(invalid="ignore", divide="ignore"):
             frac = np.where(rise > 0, (h - c[j - 1]) / rise, 1.0)
         return np.where(h <= 0, 0.0, (j - 1 + np.clip(frac, 0.0, 1.0)) * self.step)
+
+    def _first_at_least(self, h):
+        """Index of the first grid point with H >= ``h`` [J/m^2]: ``numpy.searchsorted(H, h, "left")``.
+
+        For many keys at once (the journeys of a sweep's designs) a table of that index at
+        :data:`TABLE_BUCKETS` x the grid size equally spaced levels of H answers most keys with
+        one comparison: between two levels whose indices differ by at most one, the answer is
+        one of the two. The other keys (dim hours, a grid grown since the table) are searched.
+        """
+        c = self.grid_cumulative
+        if h.size < TABLE_KEYS or not c[-1] > 0:
+            return np.searchsorted(c, h, side="left")
+        table = getattr(self, "_table", None)
+        if table is None or c.size > 1.5 * table[0]:
+            buckets = TABLE_BUCKETS * c.size
+            width = float(c[-1]) / buckets
+            table = self._table = (c.size, buckets, width,
+                                   np.searchsorted(c, np.arange(buckets + 1) * width, side="left"))
+        _, buckets, width, first = table
+        with np.errstate(invalid="ignore"):
+            b = np.floor(h / width)
+            ok = (b >= 0) & (b < buckets)
+        b = np.where(ok, b, 0).astype(np.int64)
+        lo, hi = first[b], first[b + 1]
+        ok &= (hi - lo <= 1) & (b * width <= h) & (h <= (b + 1) * width)
+        j = np.where(c[np.minimum(lo, c.size - 1)] >= h, lo, hi)
+        if not ok.all():
+            rest = ~ok
+            j[rest] = np.searchsorted(c, h[rest], side="left")
+        return j
 
     def irradiance(self, t):
         """Irradiance at times ``t`` [s] since start (linear between samples); returns [W/m^2]."""
@@ -227,8 +265,8 @@ class ClearSkyIrradiance(_GridIrradiance):
         count = self._days * per_day + days * per_day + 1 - first
         poa = clear_sky_arrays(self.site, self._unixtime + (first + np.arange(count)) * self.step)["poa"]
         values = poa if not self._days else np.concatenate((self.values, poa))
+        self._set_grid(values, kept=first)
         self._days += days
-        self._set_grid(values)
 
     def _ensure(self, t_end):
         while (self.values.size - 1) * self.step < t_end:

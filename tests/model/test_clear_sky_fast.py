@@ -3,9 +3,11 @@ recorded before :func:`optim.model.clear_sky.solar_position` replaced pvlib's pe
 
 ``data/clear_sky_designs.npz`` holds every design column of three searches (Tromsø from
 15 March, the bundled catalogs: the ``optim design --sun clear-sky`` example; a tilted panel at
-650 m in Madrid with a TJT limit; a Berlin start window of 24 starts, median TJT), written by the
-implementation that called ``pvlib.location.Location.get_solarposition`` and ``get_clearsky`` for
-every minute of the grid (commit 92404de).
+650 m in Madrid with a TJT limit; a Berlin start window of 24 starts, median TJT) and of three
+scenarios of ``studies/specs/clear_sky.toml`` (for the largest, 278,620 designs, every fourth
+design and the columns that depend on the sun: not cost and E_A2G), written by the implementation that called
+``pvlib.location.Location.get_solarposition`` and ``get_clearsky`` for every minute of the grid
+and scheduled every journey to its end or the horizon (commit 92404de).
 """
 
 import warnings
@@ -97,6 +99,15 @@ def _recorded():
         return out
 
 
+def _sampled(designs, case):
+    """The recorded rows of ``designs``: all, or every k-th of a large scenario (``rows/<case>``)."""
+    rows = _recorded().get("rows", {}).get(case)
+    if rows is None:
+        return designs
+    assert len(designs) == rows[0]
+    return designs.iloc[::rows[1]]
+
+
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_designs_unchanged_from_the_recorded_answers(case):
     designs = api.run_design(**CASES[case]).designs
@@ -108,3 +119,60 @@ def test_designs_unchanged_from_the_recorded_answers(case):
             assert np.array_equal(got.astype(str), values), column
         else:
             np.testing.assert_allclose(got.astype(float), values, rtol=RTOL, atol=0, equal_nan=True, err_msg=column)
+
+
+SPEC = Path(__file__).parents[2] / "studies" / "specs" / "clear_sky.toml"
+
+
+@pytest.mark.parametrize("scenario", [0, 1, 46])
+def test_sweep_scenarios_unchanged_from_the_recorded_answers(scenario):
+    # 0: 25 km, max_tjt 500 h; 1: the same at 5000 h (278,620 designs, up to 1,500 hops, most of
+    # them past the 10,000 h horizon); 46: 200 km with 0.3 kg at 500 h
+    from optim.sweep import kernels
+    from optim.sweep.spec import load_spec
+
+    spec = load_spec(SPEC)
+    designs = _sampled(kernels.evaluate_scenario(spec, scenario), f"sweep-{scenario}")
+    want = _recorded()[f"sweep-{scenario}"]
+    assert len(designs) == len(want["tjt_h"])
+    for column, values in want.items():
+        got = designs[column].to_numpy()
+        if values.dtype.kind == "U":
+            assert np.array_equal(got.astype(str), values), column
+        else:
+            np.testing.assert_allclose(got.astype(float), values, rtol=RTOL, atol=0, equal_nan=True, err_msg=column)
+
+
+def test_index_table_is_searchsorted():
+    sun = solar.ClearSkyIrradiance(solar.Site(52.4, 13.05), "2025-10-01T00:00Z")
+    sun._ensure(30 * 86400.0)
+    c = sun.grid_cumulative
+    rng = np.random.default_rng(3)
+    keys = np.concatenate((rng.uniform(-1.0, 1.1 * c[-1], 60000), c[rng.integers(0, c.size, 20000)],
+                           [0.0, c[-1], np.nan, np.inf, -np.inf]))
+    assert keys.size >= solar.TABLE_KEYS
+    np.testing.assert_array_equal(sun._first_at_least(keys), np.searchsorted(c, keys, side="left"))
+
+
+def test_journeys_match_a_hop_by_hop_schedule():
+    # an independent schedule: one design at a time, hop by hop, to the end (no early stop)
+    from optim.model import charging
+
+    sun = solar.ClearSkyIrradiance(solar.Site(52.4, 13.05), "2025-10-01T00:00Z")
+    rng = np.random.default_rng(7)
+    size = 30000  # enough keys for the index table
+    n = rng.integers(1, 60, size).astype(float)
+    need = rng.uniform(0.0, 4e6, size)  # up to about a clear October day per recharge [J/m2]
+    flight = rng.uniform(0.0, 4000.0, size)
+    start = rng.uniform(0.0, 2 * 86400.0, size)
+    horizon = 20 * 86400.0
+    tjt = charging.lead_journey_time(sun, 1.0, need, flight, n, start, horizon=horizon)
+    assert np.isinf(tjt).sum() > 1000 and np.isfinite(tjt).sum() > 1000
+    for i in rng.choice(size, 150, replace=False):
+        t = start[i]
+        for k in range(int(n[i])):
+            t += flight[i]
+            if k < n[i] - 1 and need[i] > 0:
+                t = max(float(sun.inverse_cumulative(sun.cumulative(t) + need[i])), t)
+        want = t - start[i] if t - start[i] <= horizon else np.inf
+        assert tjt[i] == pytest.approx(want, rel=1e-12) or (np.isinf(want) and np.isinf(tjt[i])), i
