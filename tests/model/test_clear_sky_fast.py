@@ -99,6 +99,17 @@ def _recorded():
         return out
 
 
+def _assert_recorded(designs, want):
+    """Every recorded column equal (strings) or within :data:`RTOL` (numbers, NaN where NaN)."""
+    assert len(designs) == len(want["tjt_h"])
+    for column, values in want.items():
+        got = designs[column].to_numpy()
+        if values.dtype.kind == "U":
+            assert np.array_equal(got.astype(str), values), column
+        else:
+            np.testing.assert_allclose(got.astype(float), values, rtol=RTOL, atol=0, equal_nan=True, err_msg=column)
+
+
 def _sampled(designs, case):
     """The recorded rows of ``designs``: all, or every k-th of a large scenario (``rows/<case>``)."""
     rows = _recorded().get("rows", {}).get(case)
@@ -112,13 +123,7 @@ def _sampled(designs, case):
 def test_designs_unchanged_from_the_recorded_answers(case):
     designs = api.run_design(**CASES[case]).designs
     want = _recorded()[case]
-    assert len(designs) == len(want["tjt_h"])
-    for column, values in want.items():
-        got = designs[column].to_numpy()
-        if values.dtype.kind == "U":
-            assert np.array_equal(got.astype(str), values), column
-        else:
-            np.testing.assert_allclose(got.astype(float), values, rtol=RTOL, atol=0, equal_nan=True, err_msg=column)
+    _assert_recorded(designs, want)
 
 
 SPEC = Path(__file__).parents[2] / "studies" / "specs" / "clear_sky.toml"
@@ -134,13 +139,7 @@ def test_sweep_scenarios_unchanged_from_the_recorded_answers(scenario):
     spec = load_spec(SPEC)
     designs = _sampled(kernels.evaluate_scenario(spec, scenario), f"sweep-{scenario}")
     want = _recorded()[f"sweep-{scenario}"]
-    assert len(designs) == len(want["tjt_h"])
-    for column, values in want.items():
-        got = designs[column].to_numpy()
-        if values.dtype.kind == "U":
-            assert np.array_equal(got.astype(str), values), column
-        else:
-            np.testing.assert_allclose(got.astype(float), values, rtol=RTOL, atol=0, equal_nan=True, err_msg=column)
+    _assert_recorded(designs, want)
 
 
 def test_index_table_is_searchsorted():
