@@ -227,13 +227,21 @@ class SunTJT:
         """TJT [s] of every start (rows of the result) for the designs ``rows`` at battery masses ``mb``."""
         from optim.model import charging
 
-        rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
+        everyone = rows is None
+        mb = np.array(np.broadcast_to(mb, (len(self.n),)), dtype=float)
+        last = getattr(self, "_last", None)
+        if everyone and last is not None and np.array_equal(last[0], mb, equal_nan=True):
+            return last[1]  # the limit check and the summary ask for the same batteries
+        rows = np.arange(len(self.n)) if everyone else np.asarray(rows)
         n = self.n[rows]
-        e_b = self.em.battery_energy(np.broadcast_to(mb, (len(self.n),)))[rows]
+        e_b = self.em.battery_energy(mb)[rows]
         flight = self.D / n / self.p["travel_speed"][rows]
         horizon = charging.HORIZON if self.horizon is None else self.horizon
-        return charging.lead_journey_time(self.sun.irradiance, self.scale[rows], e_b, flight, n,
-                                          self.sun.offsets[:, None], horizon=horizon)
+        tjt = charging.lead_journey_time(self.sun.irradiance, self.scale[rows], e_b, flight, n,
+                                         self.sun.offsets[:, None], horizon=horizon)
+        if everyone:
+            self._last = (mb, tjt)
+        return tjt
 
     def __call__(self, mb, rows=None):
         """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all): the

@@ -86,25 +86,35 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
     t = np.where(ok, t0, 0.0)
     latest = float(t.max()) + horizon if t.size else horizon
     cumulative, inverse = irradiance.curve(latest)
-    # the journeys still under way, compacted as they end: their index, time, hops left, need, flight
+    # the journeys still under way, by hop count so that those ending at hop k are a prefix: their
+    # index, time, hops, need, flight and horizon; cut off as they end
     live = np.flatnonzero(ok)
-    t_live, n_live, need_live, f_live = t[live], n[live], need[live], flight[live]
+    live = live[np.argsort(n[live], kind="stable")]
+    t_live, n_live, need_live, f_live, end_live = t[live], n[live], need[live], flight[live], t0[live] + horizon
+    charged = bool(np.all(need_live > 0))
     k = 0
     while live.size:
         k += 1
         t_live = t_live + (flights[live, k - 1] if per_hop else f_live)
-        over = (n_live <= k) | ~np.isfinite(t_live)
-        if k & (k - 1) == 0 and live.size:  # k = 1, 2, 4, ...: the journeys that cannot end in time
-            late = _beyond(cumulative, inverse, t_live, n_live - k, need_live, t0[live] + horizon)
+        done = int(np.searchsorted(n_live, k, side="right"))  # n <= k: arrived
+        late = ~np.isfinite(t_live)
+        if k & (k - 1) == 0:  # k = 1, 2, 4, ...: the journeys that cannot end in time
+            late |= _beyond(cumulative, inverse, t_live, n_live - k, need_live, end_live)
+        if late.any():
             t_live = np.where(late, np.inf, t_live)
-            over |= late
-        if over.any():
-            t[live[over]] = t_live[over]
-            keep = ~over
-            live, t_live, n_live, need_live, f_live = (x[keep] for x in (live, t_live, n_live, need_live, f_live))
+            late[:done] = True
+            t[live[late]] = t_live[late]
+            keep = ~late
+            live, t_live, n_live, need_live, f_live, end_live = (
+                x[keep] for x in (live, t_live, n_live, need_live, f_live, end_live))
+        elif done:
+            t[live[:done]] = t_live[:done]
+            live, t_live, n_live, need_live, f_live, end_live = (
+                x[done:] for x in (live, t_live, n_live, need_live, f_live, end_live))
         if live.size:
             end = inverse(cumulative(t_live) + need_live)
-            t_live = np.where(t_live > latest, np.inf, np.where(need_live > 0, np.maximum(end, t_live), t_live))
+            end = np.maximum(end, t_live) if charged else np.where(need_live > 0, np.maximum(end, t_live), t_live)
+            t_live = np.where(t_live > latest, np.inf, end)
     tjt = (t - np.where(ok, t0, 0.0)).reshape(shape)
     tjt = np.where(tjt > horizon, np.inf, tjt)
     ok = ok.reshape(shape)

@@ -69,7 +69,8 @@ PROFILE_STEP = 60.0
 DAY = 86400.0
 #: Longest charge the lazily extended clear-sky profile searches before giving up [s].
 MAX_HORIZON = 400 * DAY
-#: Keys of one inverse from which the grid's index table is used, and its levels per grid point [-].
+#: Keys of one inverse from which the grid's index table is built (once built, it serves any
+#: 256 keys or more), and its levels per grid point [-].
 TABLE_KEYS, TABLE_BUCKETS = 20000, 2
 
 
@@ -170,7 +171,7 @@ class _GridIrradiance(IrradianceProfile):
 
     def _locate(self, t):
         t = np.asarray(t, dtype=float)
-        index = np.clip(np.floor(t / self.step).astype(np.int64), 0, self.values.size - 2)
+        index = np.minimum(np.maximum(np.floor(t / self.step), 0.0), self.values.size - 2).astype(np.int64)
         return t, index
 
     def _cumulative_on_grid(self, t):
@@ -181,11 +182,12 @@ class _GridIrradiance(IrradianceProfile):
     def _inverse_on_grid(self, h):
         h = np.asarray(h, dtype=float)
         c = self.grid_cumulative
-        j = np.clip(self._first_at_least(h), 1, c.size - 1)
-        rise = c[j] - c[j - 1]
+        j = np.minimum(np.maximum(self._first_at_least(h), 1), c.size - 1)
+        below = c[j - 1]
+        rise = c[j] - below
         with np.errstate(invalid="ignore", divide="ignore"):
-            frac = np.where(rise > 0, (h - c[j - 1]) / rise, 1.0)
-        return np.where(h <= 0, 0.0, (j - 1 + np.clip(frac, 0.0, 1.0)) * self.step)
+            frac = np.where(rise > 0, (h - below) / rise, 1.0)
+        return np.where(h <= 0, 0.0, (j - 1 + np.minimum(np.maximum(frac, 0.0), 1.0)) * self.step)
 
     def _first_at_least(self, h):
         """Index of the first grid point with H >= ``h`` [J/m^2]: ``numpy.searchsorted(H, h, "left")``.
@@ -196,10 +198,11 @@ class _GridIrradiance(IrradianceProfile):
         one of the two. The other keys (dim hours, a grid grown since the table) are searched.
         """
         c = self.grid_cumulative
-        if h.size < TABLE_KEYS or not c[-1] > 0:
-            return np.searchsorted(c, h, side="left")
         table = getattr(self, "_table", None)
-        if table is None or c.size > 1.5 * table[0]:
+        current = table is not None and c.size <= 1.5 * table[0]
+        if h.size < (TABLE_KEYS if not current else 256) or not c[-1] > 0:
+            return np.searchsorted(c, h, side="left")
+        if not current:
             buckets = TABLE_BUCKETS * c.size
             width = float(c[-1]) / buckets
             table = self._table = (c.size, buckets, width,
@@ -294,8 +297,11 @@ class ClearSkyIrradiance(_GridIrradiance):
 
         def inverse(h):
             h = np.asarray(h, dtype=float)
-            wanted = h[np.isfinite(h)]
-            target = float(wanted.max()) if wanted.size else 0.0
+            target = float(h.max()) if h.size else 0.0
+            finite = math.isfinite(target)
+            if not finite:
+                wanted = h[np.isfinite(h)]
+                target = float(wanted.max()) if wanted.size else 0.0
             while self.grid_cumulative[-1] < target and (self.values.size - 1) * self.step < t_end:
                 # days still needed at the mean daily irradiance so far (+10 %), not a doubling
                 per_day = self.grid_cumulative[-1] / max(self._days, 1)
@@ -303,6 +309,8 @@ class ClearSkyIrradiance(_GridIrradiance):
                 days = int(math.ceil(1.1 * (target - self.grid_cumulative[-1]) / per_day)) + 1 if per_day > 0 else 2
                 self._extend(max(1, min(days, room, max(self._days, 2))))
             top = float(self.grid_cumulative[-1])
+            if finite and target <= top:
+                return self._inverse_on_grid(h)
             return np.where(h <= top, self._inverse_on_grid(np.minimum(h, top)), np.inf)
 
         return cumulative, inverse
