@@ -4,7 +4,7 @@ recorded before :func:`optim.model.clear_sky.solar_position` replaced pvlib's pe
 ``data/clear_sky_designs.npz`` holds every design column of three searches (Tromsø from
 15 March, the bundled catalogs: the ``optim design --sun clear-sky`` example; a tilted panel at
 650 m in Madrid with a TJT limit; a Berlin start window of 24 starts, median TJT) and of three
-scenarios of ``studies/specs/clear_sky.toml`` (for the largest, 278,620 designs, every fourth
+scenarios of a Tromsø sweep (:data:`SWEEP`; for the largest, 278,620 designs, every fourth
 design and the columns that depend on the sun: not cost and E_A2G), written by the implementation that called
 ``pvlib.location.Location.get_solarposition`` and ``get_clearsky`` for every minute of the grid
 and scheduled every journey to its end or the horizon (commit 92404de).
@@ -126,20 +126,19 @@ def test_designs_unchanged_from_the_recorded_answers(case):
     _assert_recorded(designs, want)
 
 
-SPEC = Path(__file__).parents[2] / "studies" / "specs" / "clear_sky.toml"
+#: Three scenarios of a Tromsø sweep as first recorded (``[model]`` sun clear-sky, site and start as in
+#: ``studies/specs/clear_sky.toml``): 25 km at 500 h; 25 km at 5000 h (278,620 designs, up to 1,500
+#: hops, most of them past the 10,000 h horizon); 200 km with 0.3 kg at 500 h.
+SWEEP = {0: dict(distance_km=25.0, payload_kg=0.0, max_tjt_h=500.0),
+         1: dict(distance_km=25.0, payload_kg=0.0, max_tjt_h=5000.0),
+         46: dict(distance_km=200.0, payload_kg=0.3, max_tjt_h=500.0)}
 
 
-@pytest.mark.parametrize("scenario", [0, 1, 46])
+@pytest.mark.parametrize("scenario", sorted(SWEEP))
 def test_sweep_scenarios_unchanged_from_the_recorded_answers(scenario):
-    # 0: 25 km, max_tjt 500 h; 1: the same at 5000 h (278,620 designs, up to 1,500 hops, most of
-    # them past the 10,000 h horizon); 46: 200 km with 0.3 kg at 500 h
-    from optim.sweep import kernels
-    from optim.sweep.spec import load_spec
-
-    spec = load_spec(SPEC)
-    designs = _sampled(kernels.evaluate_scenario(spec, scenario), f"sweep-{scenario}")
-    want = _recorded()[f"sweep-{scenario}"]
-    _assert_recorded(designs, want)
+    designs = api.run_design(sun="clear-sky", site=(69.65, 18.96), start="2025-03-15T05:09:00+00:00",
+                             **SWEEP[scenario]).designs
+    _assert_recorded(_sampled(designs, f"sweep-{scenario}"), _recorded()[f"sweep-{scenario}"])
 
 
 def test_index_table_is_searchsorted():
