@@ -249,10 +249,11 @@ class SunTJT:
         from optim.design import robust
 
         out = np.full(len(self.n), np.nan)
-        rows = np.arange(len(self.n)) if rows is None else np.asarray(rows)
+        everyone = rows is None
+        rows = np.arange(len(self.n)) if everyone else np.asarray(rows)
         if rows.size == 0:
             return out
-        tjt = self.matrix(mb, rows)
+        tjt = self.matrix(mb, None if everyone else rows)
         out[rows] = tjt[0] if self.sun.quantile is None else robust.tjt_quantiles(tjt, self.sun.quantile)[1]
         return out
 
