@@ -7,6 +7,11 @@ starts when the lead lands at t_a ends at C^-1(C(t_a) + E): one :func:`numpy.sea
 the cumulative array for all designs and starts at once, inside a loop over the hop index only
 (n <= max_hops). Under a constant power P this is D / v + (n - 1) E / P, Eq. 3 of [1].
 
+The journeys run sorted by n, so those that arrive at hop k leave the arrays as a prefix. At
+hops 1, 2, 4, 8, ... a journey that cannot arrive within the horizon however short its remaining
+flights (:func:`_beyond`: C^-1(C(t) + recharges left x E) past it) is stopped as ``inf``, the
+answer its full schedule would give; most designs of a sweep with a TJT limit end that way.
+
 The irradiance profiles of :mod:`optim.model.solar` provide C per unit of power scale
 (``PowerProfile.scale`` [m^2]); their :meth:`~optim.model.solar.IrradianceProfile.curve` gives
 C and C^-1 on a horizon fixed once, so no profile is extended inside the loop.
