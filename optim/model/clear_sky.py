@@ -1,10 +1,10 @@
 """A site and its clear sky: solar position and clear-sky irradiance from pvlib [1].
 
 :class:`Site` holds a place and a panel orientation; :func:`clear_sky_arrays` (and
-:func:`clear_sky_irradiance`, the same as a frame) gives the solar position (pvlib's NREL SPA [3],
-:func:`solar_position`) and the clear-sky GHI/DNI/DHI (Ineichen-Perez [2] with pvlib's Linke turbidity climatology, or the
-data-free Haurwitz or simplified Solis models) and the plane-of-array irradiance (isotropic-sky
-transposition) at given instants. :mod:`optim.model.solar` samples it into charging profiles;
+:func:`clear_sky_irradiance`, the same as a frame) gives the solar position (pvlib's NREL SPA
+[3], :func:`solar_position`), the clear-sky GHI/DNI/DHI (Ineichen-Perez [2] with pvlib's Linke
+turbidity climatology, or the data-free Haurwitz or simplified Solis models) and the
+plane-of-array irradiance (isotropic-sky transposition) at given instants. :mod:`optim.model.solar` samples it into charging profiles;
 the names are also reachable as ``optim.model.solar.<name>``.
 
 References
@@ -87,8 +87,9 @@ def solar_position(site, unixtime):
     equatorial parallax), are evaluated by pvlib's SPA functions on knots every
     :data:`KNOT_STEP` and interpolated by cubic Lagrange polynomials; the sidereal time, the
     hour angle and everything topocentric are evaluated at every instant by pvlib's SPA
-    functions. The interpolation error is below 1e-10 deg (a test compares against pvlib at
-    every minute of a year), under floating-point noise of the SPA's own degree-valued sums.
+    functions. It agrees with pvlib to 1e-9 deg (a test compares every minute of a year): about
+    3e-10 deg whatever the knot step from 300 s to 7200 s, so the rounding of pvlib's own
+    per-instant sums, not the interpolation (under 1e-12 deg at hourly knots).
 
     Parameters
     ----------

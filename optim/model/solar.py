@@ -171,7 +171,7 @@ class _GridIrradiance(IrradianceProfile):
 
     def _locate(self, t):
         t = np.asarray(t, dtype=float)
-        index = np.minimum(np.maximum(np.floor(t / self.step), 0.0), self.values.size - 2).astype(np.int64)
+        index = np.fmin(np.fmax(np.floor(t / self.step), 0.0), self.values.size - 2).astype(np.int64)
         return t, index
 
     def _cumulative_on_grid(self, t):
@@ -207,13 +207,14 @@ class _GridIrradiance(IrradianceProfile):
             width = float(c[-1]) / buckets
             table = self._table = (c.size, buckets, width,
                                    np.searchsorted(c, np.arange(buckets + 1) * width, side="left"))
-        _, buckets, width, first = table
+        size, buckets, width, first = table
         with np.errstate(invalid="ignore"):
             b = np.floor(h / width)
             ok = (b >= 0) & (b < buckets)
         b = np.where(ok, b, 0).astype(np.int64)
         lo, hi = first[b], first[b + 1]
-        ok &= (hi - lo <= 1) & (b * width <= h) & (h <= (b + 1) * width)
+        # within the grid the table was built on (a grown grid keeps it as its prefix)
+        ok &= (hi - lo <= 1) & (hi < size) & (b * width <= h) & (h <= (b + 1) * width)
         j = np.where(c[np.minimum(lo, c.size - 1)] >= h, lo, hi)
         if not ok.all():
             rest = ~ok

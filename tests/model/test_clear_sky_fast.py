@@ -174,3 +174,16 @@ def test_journeys_match_a_hop_by_hop_schedule():
                 t = max(float(sun.inverse_cumulative(sun.cumulative(t) + need[i])), t)
         want = t - start[i] if t - start[i] <= horizon else np.inf
         assert tjt[i] == pytest.approx(want, rel=1e-12) or (np.isinf(want) and np.isinf(tjt[i])), i
+
+
+def test_index_table_of_a_grown_grid_is_searchsorted():
+    sun = solar.ClearSkyIrradiance(solar.Site(69.65, 18.96), "2025-03-15T05:09Z")
+    sun._ensure(10 * 86400.0)
+    rng = np.random.default_rng(5)
+    sun._first_at_least(rng.uniform(0.0, sun.grid_cumulative[-1], solar.TABLE_KEYS))  # the table, 10 days
+    sun._extend(4)  # the grid grows by less than half: the table is kept
+    c = sun.grid_cumulative
+    old_top = sun._table[2] * sun._table[1]
+    keys = np.concatenate((rng.uniform(0.0, c[-1], 5000), np.nextafter(old_top, [-np.inf, np.inf]),
+                           np.linspace(old_top * (1 - 1e-12), old_top * (1 + 1e-12), 101)))
+    np.testing.assert_array_equal(sun._first_at_least(keys), np.searchsorted(c, keys, side="left"))
