@@ -77,7 +77,7 @@ class Site:
             raise InputError(f"site model '{self.model}': allowed: {'|'.join(CLEAR_SKY_MODELS)}")
 
 
-def solar_position(site, unixtime):
+def solar_position(site, unixtime, azimuth=True):
     """Apparent zenith, zenith, apparent elevation and azimuth of the sun: pvlib's NREL SPA [3].
 
     The result is :func:`pvlib.solarposition.get_solarposition` (``nrel_numpy``, pvlib's
@@ -85,7 +85,8 @@ def solar_position(site, unixtime):
     geocentric terms, which change with the Earth's orbit, the Moon and nutation (periods of
     days and longer: right ascension, declination, the nutation of sidereal time, the
     equatorial parallax), are evaluated by pvlib's SPA functions on knots every
-    :data:`KNOT_STEP` and interpolated by cubic Lagrange polynomials; the sidereal time, the
+    :data:`KNOT_STEP` from the first instant and interpolated by cubic Lagrange polynomials
+    (on a regular grid of instants, one small matrix product per term); the sidereal time, the
     hour angle and everything topocentric are evaluated at every instant by pvlib's SPA
     functions. It agrees with pvlib to 1e-9 deg (a test compares every minute of a year): about
     3e-10 deg whatever the knot step from 300 s to 7200 s, so the rounding of pvlib's own
@@ -97,30 +98,23 @@ def solar_position(site, unixtime):
         Location (latitude, longitude [deg], altitude [m]) [-].
     unixtime : array_like
         Instants, seconds since 1970-01-01 00:00 UTC [s].
+    azimuth : bool
+        Also the azimuth (not needed for a flat panel) [-].
 
     Returns
     -------
     dict of numpy.ndarray
-        ``apparent_zenith``, ``zenith``, ``apparent_elevation``, ``azimuth`` [deg].
+        ``apparent_zenith``, ``zenith``, ``apparent_elevation`` and (if asked) ``azimuth`` [deg].
     """
     from pvlib import atmosphere, spa
 
-    t = np.asarray(unixtime, dtype=float)
+    t = np.asarray(unixtime, dtype=float).ravel()
+    shape = np.shape(unixtime)
     if t.size == 0:
-        return {k: np.empty(t.shape) for k in ("apparent_zenith", "zenith", "apparent_elevation", "azimuth")}
+        return {k: np.empty(shape) for k in ("apparent_zenith", "zenith", "apparent_elevation", "azimuth")}
     lat, lon, elev = site.latitude, site.longitude, site.altitude
     pressure = atmosphere.alt2pres(elev) / 100.0  # [hPa], as pvlib's spa_python passes it
-    first = math.floor(float(t.min()) / KNOT_STEP) - 1
-    count = math.floor(float(t.max()) / KNOT_STEP) - first + 3
-    knots = (first + np.arange(count)) * KNOT_STEP
-    slow = _geocentric(spa, knots)  # (knots, 4): alpha (unwrapped), delta, xi, nutation of sidereal time
-    u = t / KNOT_STEP - first
-    i = np.clip(np.floor(u).astype(np.int64), 1, count - 3)
-    f = (u - i)[..., None]
-    at = lambda k: slow[i + k]  # noqa: E731
-    inter = (at(-1) * (-f * (f - 1.0) * (f - 2.0) / 6.0) + at(0) * ((f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0)
-             + at(1) * (-(f + 1.0) * f * (f - 2.0) / 2.0) + at(2) * ((f + 1.0) * f * (f - 1.0) / 6.0))
-    alpha, delta, xi, nut = (inter[..., k] for k in range(4))
+    alpha, delta, xi, nut = _interpolated_geocentric(spa, t)
     jd = spa.julian_day(t)
     v = spa.mean_sidereal_time(jd, spa.julian_century(jd)) + nut
     H = spa.local_hour_angle(v, lon, alpha % 360.0)
@@ -131,9 +125,42 @@ def solar_position(site, unixtime):
     H_prime = spa.topocentric_local_hour_angle(H, delta_alpha)
     e0 = spa.topocentric_elevation_angle_without_atmosphere(lat, delta_prime, H_prime)
     e = spa.topocentric_elevation_angle(e0, spa.atmospheric_refraction_correction(pressure, 12.0, e0, 0.5667))
-    gamma = spa.topocentric_astronomers_azimuth(H_prime, delta_prime, lat)
-    return {"apparent_zenith": spa.topocentric_zenith_angle(e), "zenith": spa.topocentric_zenith_angle(e0),
-            "apparent_elevation": e, "azimuth": spa.topocentric_azimuth_angle(gamma)}
+    out = {"apparent_zenith": spa.topocentric_zenith_angle(e), "zenith": spa.topocentric_zenith_angle(e0),
+           "apparent_elevation": e}
+    if azimuth:
+        out["azimuth"] = spa.topocentric_azimuth_angle(spa.topocentric_astronomers_azimuth(H_prime, delta_prime, lat))
+    return {k: v.reshape(shape) for k, v in out.items()}
+
+
+def _lagrange(f):
+    """Weights of the cubic through knots -1, 0, 1, 2 at fractions ``f`` in [0, 1) [-]: shape f.shape + (4,)."""
+    f = np.asarray(f, dtype=float)[..., None]
+    return np.concatenate((-f * (f - 1.0) * (f - 2.0) / 6.0, (f + 1.0) * (f - 1.0) * (f - 2.0) / 2.0,
+                           -(f + 1.0) * f * (f - 2.0) / 2.0, (f + 1.0) * f * (f - 1.0) / 6.0), axis=-1)
+
+
+def _interpolated_geocentric(spa, t):
+    """The four geocentric terms of :func:`_geocentric` at instants ``t`` [s], interpolated."""
+    origin = float(t.min()) - KNOT_STEP  # knot q at origin + q KNOT_STEP; an instant uses q - 1 .. q + 2
+    step = t[1] - t[0] if t.size > 1 else 0.0
+    per_knot = KNOT_STEP / step if step > 0 else 0.0
+    regular = (per_knot >= 1 and per_knot == round(per_knot) and t[0] == origin + KNOT_STEP
+               and bool(np.all(np.diff(t) == step)))
+    if regular:  # instants t0 + k step: the weights of the P = KNOT_STEP / step phases, one product per term
+        P = int(per_knot)
+        intervals = -(-t.size // P)
+        slow = _geocentric(spa, origin + np.arange(intervals + 3) * KNOT_STEP)
+        windows = np.lib.stride_tricks.sliding_window_view(slow, 4, axis=0)  # (intervals, 4 terms, 4 knots)
+        weights = _lagrange(np.arange(P) / P)  # (P, 4 knots)
+        inter = np.einsum("itk,pk->tip", windows, weights).reshape(4, -1)[:, :t.size]
+        return tuple(inter)
+    u = (t - origin) / KNOT_STEP
+    count = int(math.floor(float(u.max()))) + 3
+    slow = _geocentric(spa, origin + np.arange(count) * KNOT_STEP)
+    i = np.clip(np.floor(u).astype(np.int64), 1, count - 3)
+    w = _lagrange(u - i)
+    inter = sum(slow[i + k] * w[:, k + 1, None] for k in (-1, 0, 1, 2))
+    return tuple(inter.T)
 
 
 def _geocentric(spa, unixtime):
@@ -158,7 +185,7 @@ def _geocentric(spa, unixtime):
     return np.stack((alpha, delta, spa.equatorial_horizontal_parallax(R), nut), axis=-1)
 
 
-def clear_sky_arrays(site, unixtime):
+def clear_sky_arrays(site, unixtime, poa_only=False):
     """Clear-sky and plane-of-array irradiance of a site at given instants (pvlib [1]).
 
     The solar position is :func:`solar_position`; the clear sky is pvlib's ``Location.get_clearsky``
@@ -170,25 +197,27 @@ def clear_sky_arrays(site, unixtime):
     site : Site
         Location, clear-sky model and panel orientation [-].
     unixtime : array_like
-        Instants, seconds since 1970-01-01 00:00 UTC [s].
+        Instants, seconds since 1970-01-01 00:00 UTC, one axis [s].
+    poa_only : bool
+        Only ``poa`` (the charging profiles' need) [-].
 
     Returns
     -------
     dict of numpy.ndarray
         ``zenith`` [deg] (apparent), ``azimuth`` [deg], ``ghi``, ``dni``, ``dhi`` and ``poa``
-        [W/m^2]; irradiance is zero while the sun is down.
+        [W/m^2] (or ``poa`` alone); irradiance is zero while the sun is down.
     """
     import pvlib
 
     t = np.asarray(unixtime, dtype=float)
-    position = solar_position(site, t)
-    zenith, azimuth = position["apparent_zenith"], position["azimuth"]
+    position = solar_position(site, t, azimuth=not (poa_only and site.tilt == 0.0))
+    zenith = position["apparent_zenith"]
     up = zenith < 90.0
-    out = {"zenith": zenith, "azimuth": azimuth}
-    out.update({k: np.zeros(t.shape) for k in ("ghi", "dni", "dhi", "poa")})
+    out = {} if poa_only else {"zenith": zenith, "azimuth": position["azimuth"]}
+    out.update({k: np.zeros(t.shape) for k in (("poa",) if poa_only else ("ghi", "dni", "dhi", "poa"))})
     if not up.any():
         return out
-    z, az, when = zenith[up], azimuth[up], t[up]
+    z, when = zenith[up], t[up]
     doy, linke = _daily(site, when)
     dni_extra = pvlib.irradiance.get_extra_radiation(doy)
     with warnings.catch_warnings():
@@ -212,11 +241,12 @@ def clear_sky_arrays(site, unixtime):
             poa = sky["ghi"]
         else:
             total = pvlib.irradiance.get_total_irradiance(
-                site.tilt, site.azimuth, z, az, sky["dni"], sky["ghi"], sky["dhi"], albedo=site.albedo,
+                site.tilt, site.azimuth, z, position["azimuth"][up], sky["dni"], sky["ghi"], sky["dhi"], albedo=site.albedo,
                 model="isotropic")
             poa = _nonnegative(total["poa_global"])
     for k, v in (*sky.items(), ("poa", poa)):
-        out[k][up] = v
+        if k in out:
+            out[k][up] = v
     return out
 
 

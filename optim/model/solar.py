@@ -267,7 +267,7 @@ class ClearSkyIrradiance(_GridIrradiance):
         per_day = int(round(DAY / self.step))
         first = self.values.size if self._days else 0
         count = self._days * per_day + days * per_day + 1 - first
-        poa = clear_sky_arrays(self.site, self._unixtime + (first + np.arange(count)) * self.step)["poa"]
+        poa = clear_sky_arrays(self.site, self._unixtime + (first + np.arange(count)) * self.step, poa_only=True)["poa"]
         values = poa if not self._days else np.concatenate((self.values, poa))
         self._set_grid(values, kept=first)
         self._days += days

@@ -187,3 +187,17 @@ def test_index_table_of_a_grown_grid_is_searchsorted():
     keys = np.concatenate((rng.uniform(0.0, c[-1], 5000), np.nextafter(old_top, [-np.inf, np.inf]),
                            np.linspace(old_top * (1 - 1e-12), old_top * (1 + 1e-12), 101)))
     np.testing.assert_array_equal(sun._first_at_least(keys), np.searchsorted(c, keys, side="left"))
+
+
+def test_grid_whose_step_does_not_divide_the_knots_and_poa_alone():
+    # 7 s steps: not a divisor of the knot step, so the general interpolation; 60 s: the regular one
+    site = clear_sky.Site(40.0, -3.7, 650.0, tilt=30.0, azimuth=160.0)
+    for step in (7.0, 60.0):
+        times = pd.Timestamp("2025-06-20T18:00Z") + pd.to_timedelta(np.arange(int(86400 / step)) * step, unit="s")
+        position, poa = _pvlib_chain(site, times)
+        fast = clear_sky.clear_sky_irradiance(site, times)
+        assert np.abs(fast["zenith"].to_numpy() - position["apparent_zenith"].to_numpy()).max() < 1e-9
+        np.testing.assert_allclose(fast["poa"].to_numpy(), poa, rtol=0, atol=1e-7)
+        unix = np.asarray((times - pd.Timestamp("1970-01-01", tz="UTC")) / pd.Timedelta("1s"))
+        alone = clear_sky.clear_sky_arrays(site, unix, poa_only=True)
+        assert list(alone) == ["poa"] and np.array_equal(alone["poa"], fast["poa"].to_numpy())
