@@ -64,7 +64,8 @@ def run(small=False):
              "note": "target ratio <= 3; Tromsø from 2025-03-15T05:09Z, bundled catalogs, median of fresh processes"}]
 
     spec = load_spec(SPEC)
-    constant = dataclasses.replace(spec, model={k: v for k, v in spec.model.items() if k not in ("sun", "site", "start")})
+    constant = dataclasses.replace(spec, model={k: v for k, v in spec.model.items()
+                                                if k not in ("sun", "site", "start")})
     scenarios = [0] if small else None  # --small: the first scenario only
     t_sweep, n_sweep = _chunks(spec, scenarios)
     t_base, n_base = _chunks(constant, scenarios)

@@ -4,8 +4,9 @@
 :func:`clear_sky_irradiance`, the same as a frame) gives the solar position (pvlib's NREL SPA
 [3], :func:`solar_position`), the clear-sky GHI/DNI/DHI (Ineichen-Perez [2] with pvlib's Linke
 turbidity climatology, or the data-free Haurwitz or simplified Solis models) and the
-plane-of-array irradiance (isotropic-sky transposition) at given instants. :mod:`optim.model.solar` samples it into charging profiles;
-the names are also reachable as ``optim.model.solar.<name>``.
+plane-of-array irradiance (isotropic-sky transposition) at given instants.
+:mod:`optim.model.solar` samples it into charging profiles; the names are also reachable as
+``optim.model.solar.<name>``.
 
 References
 ----------
@@ -241,8 +242,8 @@ def clear_sky_arrays(site, unixtime, poa_only=False):
             poa = sky["ghi"]
         else:
             total = pvlib.irradiance.get_total_irradiance(
-                site.tilt, site.azimuth, z, position["azimuth"][up], sky["dni"], sky["ghi"], sky["dhi"], albedo=site.albedo,
-                model="isotropic")
+                site.tilt, site.azimuth, z, position["azimuth"][up], sky["dni"], sky["ghi"], sky["dhi"],
+                albedo=site.albedo, model="isotropic")
             poa = _nonnegative(total["poa_global"])
     for k, v in (*sky.items(), ("poa", poa)):
         if k in out:

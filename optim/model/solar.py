@@ -58,7 +58,12 @@ import math
 import numpy as np
 
 from optim.errors import InputError
-from optim.model.clear_sky import CLEAR_SKY_MODELS, Site, clear_sky_arrays, clear_sky_irradiance  # noqa: F401 (re-exported)
+from optim.model.clear_sky import (  # noqa: F401 (re-exported)
+    CLEAR_SKY_MODELS,
+    Site,
+    clear_sky_arrays,
+    clear_sky_irradiance,
+)
 from optim.solar_io import parse_time
 
 #: Irradiance at which cells are rated (standard test conditions) [W/m^2].
