@@ -7,6 +7,11 @@ starts when the lead lands at t_a ends at C^-1(C(t_a) + E): one :func:`numpy.sea
 the cumulative array for all designs and starts at once, inside a loop over the hop index only
 (n <= max_hops). Under a constant power P this is D / v + (n - 1) E / P, Eq. 3 of [1].
 
+The journeys run sorted by n, so those that arrive at hop k leave the arrays as a prefix. At
+hops 1, 2, 4, 8, ... a journey that cannot arrive within the horizon however short its remaining
+flights (:func:`_beyond`: C^-1(C(t) + recharges left x E) past it) is stopped as ``inf``, the
+answer its full schedule would give; most designs of a sweep with a TJT limit end that way.
+
 The irradiance profiles of :mod:`optim.model.solar` provide C per unit of power scale
 (``PowerProfile.scale`` [m^2]); their :meth:`~optim.model.solar.IrradianceProfile.curve` gives
 C and C^-1 on a horizon fixed once, so no profile is extended inside the loop.
@@ -86,22 +91,54 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
     t = np.where(ok, t0, 0.0)
     latest = float(t.max()) + horizon if t.size else horizon
     cumulative, inverse = irradiance.curve(latest)
-    # the journeys still under way, compacted as they end: their index, time, hops left, need, flight
+    # the journeys still under way, by hop count so that those ending at hop k are a prefix: their
+    # index, time, hops, need, flight and horizon; cut off as they end
     live = np.flatnonzero(ok)
-    t_live, n_live, need_live, f_live = t[live], n[live], need[live], flight[live]
+    live = live[np.argsort(n[live], kind="stable")]
+    t_live, n_live, need_live, f_live, end_live = t[live], n[live], need[live], flight[live], t0[live] + horizon
+    charged = bool(np.all(need_live > 0))
     k = 0
     while live.size:
         k += 1
         t_live = t_live + (flights[live, k - 1] if per_hop else f_live)
-        over = (n_live <= k) | ~np.isfinite(t_live)
-        if over.any():
-            t[live[over]] = t_live[over]
-            keep = ~over
-            live, t_live, n_live, need_live, f_live = (x[keep] for x in (live, t_live, n_live, need_live, f_live))
+        done = int(np.searchsorted(n_live, k, side="right"))  # n <= k: arrived
+        late = ~np.isfinite(t_live)
+        if k & (k - 1) == 0:  # k = 1, 2, 4, ...: the journeys that cannot end in time
+            late |= _beyond(cumulative, inverse, t_live, n_live - k, need_live, end_live)
+        if late.any():
+            t_live = np.where(late, np.inf, t_live)
+            late[:done] = True
+            t[live[late]] = t_live[late]
+            keep = ~late
+            live, t_live, n_live, need_live, f_live, end_live = (
+                x[keep] for x in (live, t_live, n_live, need_live, f_live, end_live))
+        elif done:
+            t[live[:done]] = t_live[:done]
+            live, t_live, n_live, need_live, f_live, end_live = (
+                x[done:] for x in (live, t_live, n_live, need_live, f_live, end_live))
         if live.size:
             end = inverse(cumulative(t_live) + need_live)
-            t_live = np.where(t_live > latest, np.inf, np.where(need_live > 0, np.maximum(end, t_live), t_live))
+            end = np.maximum(end, t_live) if charged else np.where(need_live > 0, np.maximum(end, t_live), t_live)
+            t_live = np.where(t_live > latest, np.inf, end)
     tjt = (t - np.where(ok, t0, 0.0)).reshape(shape)
     tjt = np.where(tjt > horizon, np.inf, tjt)
     ok = ok.reshape(shape)
     return np.where(ok, tjt, np.nan)
+
+
+def _beyond(cumulative, inverse, t, recharges, need, end):
+    """True where a journey at ``t`` [s] with ``recharges`` [-] of ``need`` [J/m^2] left cannot
+    arrive by ``end`` [s] (then set to ``inf``).
+
+    However short its flights, the lead lands at least ``recharges`` times from ``t`` on and
+    each recharge gathers ``need`` after the energy H had reached at its start, so it arrives no
+    earlier than H^-1(H(t) + recharges x need): past ``end`` its TJT is over the horizon, as the
+    full schedule would find.
+    """
+    late = np.zeros(t.shape, dtype=bool)
+    ask = (recharges >= 1) & (need > 0) & np.isfinite(t)
+    if ask.any():
+        earliest = inverse(cumulative(t[ask]) + recharges[ask] * need[ask])
+        # a margin of 1e-9 relative: a journey within rounding of the horizon is scheduled in full
+        late[ask] = earliest > end[ask] * (1.0 + 1e-9) + 1e-9
+    return late

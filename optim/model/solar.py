@@ -58,7 +58,12 @@ import math
 import numpy as np
 
 from optim.errors import InputError
-from optim.model.clear_sky import CLEAR_SKY_MODELS, Site, clear_sky_irradiance  # noqa: F401 (re-exported)
+from optim.model.clear_sky import (  # noqa: F401 (re-exported)
+    CLEAR_SKY_MODELS,
+    Site,
+    clear_sky_arrays,
+    clear_sky_irradiance,
+)
 from optim.solar_io import parse_time
 
 #: Irradiance at which cells are rated (standard test conditions) [W/m^2].
@@ -69,6 +74,9 @@ PROFILE_STEP = 60.0
 DAY = 86400.0
 #: Longest charge the lazily extended clear-sky profile searches before giving up [s].
 MAX_HORIZON = 400 * DAY
+#: Keys of one inverse from which the grid's index table is built (once built, it serves any
+#: 256 keys or more), and its levels per grid point [-].
+TABLE_KEYS, TABLE_BUCKETS = 20000, 2
 
 
 class IrradianceProfile(abc.ABC):
@@ -151,18 +159,24 @@ class _GridIrradiance(IrradianceProfile):
     #: hour); False: the trapezoidal mean of the step's two end samples.
     hold = False
 
-    def _set_grid(self, values):
+    def _set_grid(self, values, kept=0):
+        """Samples [W/m^2] and their cumulative H [J/m^2]; the first ``kept`` samples are the
+        current grid's, so their H is reused and the running sum continues from it."""
         self.values = np.asarray(values, dtype=float)
+        v = self.values[max(kept - 1, 0):]
         if self.hold:
-            step_energy = self.values[:-1] * self.step
+            step_energy = v[:-1] * self.step
         else:
-            step_energy = 0.5 * (self.values[1:] + self.values[:-1]) * self.step
-        self.grid_cumulative = np.concatenate(([0.0], np.cumsum(step_energy)))
+            step_energy = 0.5 * (v[1:] + v[:-1]) * self.step
+        if not kept:
+            self._table = None  # a new grid: the index table of :meth:`_first_at_least` is stale
+        head = self.grid_cumulative[:kept] if kept else np.zeros(1)
+        self.grid_cumulative = np.concatenate((head[:-1], np.cumsum(np.concatenate((head[-1:], step_energy)))))
         self.peak = float(self.values.max())
 
     def _locate(self, t):
         t = np.asarray(t, dtype=float)
-        index = np.clip(np.floor(t / self.step).astype(np.int64), 0, self.values.size - 2)
+        index = np.fmin(np.fmax(np.floor(t / self.step), 0.0), self.values.size - 2).astype(np.int64)
         return t, index
 
     def _cumulative_on_grid(self, t):
@@ -173,11 +187,44 @@ class _GridIrradiance(IrradianceProfile):
     def _inverse_on_grid(self, h):
         h = np.asarray(h, dtype=float)
         c = self.grid_cumulative
-        j = np.clip(np.searchsorted(c, h, side="left"), 1, c.size - 1)
-        rise = c[j] - c[j - 1]
+        j = np.minimum(np.maximum(self._first_at_least(h), 1), c.size - 1)
+        below = c[j - 1]
+        rise = c[j] - below
         with np.errstate(invalid="ignore", divide="ignore"):
-            frac = np.where(rise > 0, (h - c[j - 1]) / rise, 1.0)
-        return np.where(h <= 0, 0.0, (j - 1 + np.clip(frac, 0.0, 1.0)) * self.step)
+            frac = np.where(rise > 0, (h - below) / rise, 1.0)
+        return np.where(h <= 0, 0.0, (j - 1 + np.minimum(np.maximum(frac, 0.0), 1.0)) * self.step)
+
+    def _first_at_least(self, h):
+        """Index of the first grid point with H >= ``h`` [J/m^2]: ``numpy.searchsorted(H, h, "left")``.
+
+        For many keys at once (the journeys of a sweep's designs) a table of that index at
+        :data:`TABLE_BUCKETS` x the grid size equally spaced levels of H answers most keys with
+        one comparison: between two levels whose indices differ by at most one, the answer is
+        one of the two. The other keys (dim hours, a grid grown since the table) are searched.
+        """
+        c = self.grid_cumulative
+        table = getattr(self, "_table", None)
+        current = table is not None and c.size <= 1.5 * table[0]
+        if h.size < (TABLE_KEYS if not current else 256) or not c[-1] > 0:
+            return np.searchsorted(c, h, side="left")
+        if not current:
+            buckets = TABLE_BUCKETS * c.size
+            width = float(c[-1]) / buckets
+            table = self._table = (c.size, buckets, width,
+                                   np.searchsorted(c, np.arange(buckets + 1) * width, side="left"))
+        size, buckets, width, first = table
+        with np.errstate(invalid="ignore"):
+            b = np.floor(h / width)
+            ok = (b >= 0) & (b < buckets)
+        b = np.where(ok, b, 0).astype(np.int64)
+        lo, hi = first[b], first[b + 1]
+        # within the grid the table was built on (a grown grid keeps it as its prefix)
+        ok &= (hi - lo <= 1) & (hi < size) & (b * width <= h) & (h <= (b + 1) * width)
+        j = np.where(c[np.minimum(lo, c.size - 1)] >= h, lo, hi)
+        if not ok.all():
+            rest = ~ok
+            j[rest] = np.searchsorted(c, h[rest], side="left")
+        return j
 
     def irradiance(self, t):
         """Irradiance at times ``t`` [s] since start (linear between samples); returns [W/m^2]."""
@@ -215,22 +262,20 @@ class ClearSkyIrradiance(_GridIrradiance):
             raise InputError(f"step: got {step} s, allowed: a number in (0, 3600] s")
         self.site = site
         self.start = parse_time(start)
+        self._unixtime = _unixtime(self.start)
         self.step = float(step)
         self._days = 0
         self._set_grid(np.zeros(1))
         self._extend(2)
 
     def _extend(self, days):
-        import pandas as pd
-
         per_day = int(round(DAY / self.step))
         first = self.values.size if self._days else 0
         count = self._days * per_day + days * per_day + 1 - first
-        times = self.start + pd.to_timedelta((first + np.arange(count)) * self.step, unit="s")
-        poa = clear_sky_irradiance(self.site, pd.DatetimeIndex(times))["poa"].to_numpy(float)
+        poa = clear_sky_arrays(self.site, self._unixtime + (first + np.arange(count)) * self.step, poa_only=True)["poa"]
         values = poa if not self._days else np.concatenate((self.values, poa))
+        self._set_grid(values, kept=first)
         self._days += days
-        self._set_grid(values)
 
     def _ensure(self, t_end):
         while (self.values.size - 1) * self.step < t_end:
@@ -258,8 +303,11 @@ class ClearSkyIrradiance(_GridIrradiance):
 
         def inverse(h):
             h = np.asarray(h, dtype=float)
-            wanted = h[np.isfinite(h)]
-            target = float(wanted.max()) if wanted.size else 0.0
+            target = float(h.max()) if h.size else 0.0
+            finite = math.isfinite(target)
+            if not finite:
+                wanted = h[np.isfinite(h)]
+                target = float(wanted.max()) if wanted.size else 0.0
             while self.grid_cumulative[-1] < target and (self.values.size - 1) * self.step < t_end:
                 # days still needed at the mean daily irradiance so far (+10 %), not a doubling
                 per_day = self.grid_cumulative[-1] / max(self._days, 1)
@@ -267,6 +315,8 @@ class ClearSkyIrradiance(_GridIrradiance):
                 days = int(math.ceil(1.1 * (target - self.grid_cumulative[-1]) / per_day)) + 1 if per_day > 0 else 2
                 self._extend(max(1, min(days, room, max(self._days, 2))))
             top = float(self.grid_cumulative[-1])
+            if finite and target <= top:
+                return self._inverse_on_grid(h)
             return np.where(h <= top, self._inverse_on_grid(np.minimum(h, top)), np.inf)
 
         return cumulative, inverse
@@ -367,6 +417,13 @@ class SeriesIrradiance(_GridIrradiance):
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
         return u - self.offset
+
+
+def _unixtime(stamp):
+    """Seconds since 1970-01-01 00:00 UTC of a timezone-aware timestamp [s]."""
+    import pandas as pd
+
+    return float((stamp - pd.Timestamp("1970-01-01", tz="UTC")) / pd.Timedelta("1s"))
 
 
 def _timedelta(seconds):
