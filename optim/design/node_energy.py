@@ -260,19 +260,48 @@ class SunTJT:
         return stats[1], stats
 
 
-def bisect(fun, lo, hi, iterations=80):
-    """Vectorised bisection for the sign change of ``fun`` (positive at lo, negative at hi)."""
+def bisect(fun, lo, hi, iterations=80, groups=None):
+    """Vectorised bisection for the sign change of ``fun`` (positive at lo, negative at hi).
+
+    Parameters
+    ----------
+    fun : callable
+        Elementwise function of the midpoints [-].
+    lo, hi : numpy.ndarray
+        Brackets [-].
+    iterations : int
+        Most halvings [-].
+    groups : numpy.ndarray of int, optional
+        Group of every row (the scenario of a chunk, :mod:`optim.design.search_batch`): a group
+        stops halving once all its rows have converged, so each group's rows take exactly the
+        steps they take when bisected alone [-]. Default: one group.
+
+    Returns
+    -------
+    numpy.ndarray
+        Midpoints of the final brackets [-].
+    """
     lo, hi = lo.copy(), hi.copy()
+    live = None  # rows still halving (None: all)
     for _ in range(iterations):
         mid = 0.5 * (lo + hi)
         positive = fun(mid) > 0
-        lo = np.where(positive, mid, lo)
-        hi = np.where(positive, hi, mid)
-        if np.all(hi - lo <= 1e-13 * np.maximum(1.0, np.abs(hi))):
+        if live is None:
+            lo = np.where(positive, mid, lo)
+            hi = np.where(positive, hi, mid)
+        else:
+            lo = np.where(positive & live, mid, lo)
+            hi = np.where(positive | ~live, hi, mid)
+        converged = hi - lo <= 1e-13 * np.maximum(1.0, np.abs(hi))
+        if groups is None:
+            if np.all(converged):
+                break
+            continue
+        open_groups = np.bincount(groups, weights=~converged) > 0
+        if not open_groups.any():
             break
+        live = open_groups[groups]
     return 0.5 * (lo + hi)
-
-
 
 
 def argmax(em, lo, hi):
@@ -282,7 +311,8 @@ def argmax(em, lo, hi):
     inner = (de_lo > 0) & (de_hi < 0)
     x = np.where(de_lo <= 0, lo, hi)
     if inner.any():
-        mid = bisect(lambda m: np.where(inner, em(m)[1], -1.0), np.where(inner, lo, 0.0), np.where(inner, hi, 1.0))
+        mid = bisect(lambda m: np.where(inner, em(m)[1], -1.0), np.where(inner, lo, 0.0), np.where(inner, hi, 1.0),
+                     groups=em.p.get("group"))
         x = np.where(inner, mid, x)
     return x
 

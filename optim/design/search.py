@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from optim.design import search_panel
+from optim.design import search_batch, search_panel
 from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
@@ -109,7 +109,7 @@ def set_area(p, area, scenario):
     p["panel_area"] = area
     p["charging_power"] = chain.panel_power(p["power_density"], area, scenario.irradiance_ratio)
     p["panel_mass"] = p["areal_density"] * area
-    p["extra_mass"] = scenario.payload + p["panel_mass"]
+    p["extra_mass"] = p["s_payload"] + p["panel_mass"]
     p["unit_price"] = p["price"] + p["panel_price"] * area  # drone and cells, without the fixed charging part
     p["node_cost"] = p["unit_price"] + p["charging_fixed"]
     return p
@@ -136,58 +136,8 @@ def _designs(nodes, cells, scenario, areas=None):
     p["areal_density"] = density[ci]
     p["panel_price"] = price[ci]
     p["charging_fixed"] = np.full(len(ci), float(fixed))
+    p.update(search_batch.scenario_columns(scenario, len(ci)))
     return set_area(p, area[ci, ai], scenario)
-
-
-def _hop_range(p, scenario, energy_model):
-    """Smallest and largest hop count worth evaluating per design row."""
-    D = scenario.distance
-    # longest flyable hop: datasheet model at the best battery of the range, with alpha = 1
-    # closed form; otherwise found by bisection on the hop length.
-    probe = dict(p)
-    lo, hi = p["battery_lo"], p["battery_hi"]
-
-    def margin(hop_length):
-        q = dict(probe, hop_length=hop_length)
-        em = Energy(q, scenario)
-        best = np.maximum(em(lo)[0], em(hi)[0])
-        if scenario.exponent != 1.0 or em.rotor_idx.size:
-            mid = argmax(em, lo, hi)
-            best = np.maximum(best, em(mid)[0])
-        return best - scenario.min_e_a2g
-
-    # the longest flyable hop s (bisection to ~1e-13 relative on [1 mm, 2 D]), then Eq. (2) of [1]
-    # (or the paper rule) through chain.hop_count, whose tolerant ceiling absorbs the bisection's
-    # residual: the same n as rank for the same node. s >= 2 D gives n = 1 under both rules.
-    small = np.full(len(lo), 1e-3)
-    big = np.full(len(lo), 2.0 * D)
-    ok_small = margin(small) >= -ENERGY_TOLERANCE
-    ok_big = margin(big) >= -ENERGY_TOLERANCE
-    longest = np.where(ok_big, big, bisect(margin, small, big, 100))
-    n_min = chain.hop_count(D, longest, scenario.hops_rule)
-    n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
-    p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
-    if scenario.radio_range is not None:
-        n_radio = chain.hop_count(D, scenario.radio_range, scenario.hops_rule)
-        radio_binds = np.isfinite(n_min) & (n_radio > n_min)
-        p["hop_limit"][radio_binds] = "radio"
-        n_min = np.where(np.isfinite(n_min), np.maximum(n_min, n_radio), n_min)
-    # upper bound from the limits (battery at its lightest, which is the cheapest and fastest)
-    e_lo = energy_model.battery_energy(lo)
-    speed = p["travel_speed"]
-    n_max = np.full(len(lo), np.inf)
-    if scenario.max_hops is not None:
-        n_max = np.minimum(n_max, scenario.max_hops)
-    if scenario.max_tjt is not None:
-        with np.errstate(divide="ignore", invalid="ignore"):
-            slack = scenario.max_tjt - D / speed
-            n_t = np.where(e_lo > 0, 1.0 + np.floor(slack * p["charging_power"] / e_lo * (1 + 1e-12)), np.inf)
-        n_max = np.minimum(n_max, np.where(slack < 0, 0.0, n_t))
-    if scenario.budget is not None:
-        c_lo = p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0
-        with np.errstate(invalid="ignore"):
-            n_max = np.minimum(n_max, np.where(np.isfinite(c_lo), np.floor(scenario.budget / c_lo * (1 + 1e-12)), 0.0))
-    return n_min, n_max
 
 
 def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None):
@@ -209,80 +159,16 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
     """
     import pandas as pd
 
-    scenario.check()
-    if (scenario.objective == "energy" and scenario.max_tjt is None and scenario.budget is None
-            and scenario.max_hops is None):
-        raise InputError("unbounded in the number of drones (shorter hops always leave more energy); give "
-                         "{max_tjt}, {budget} or {max_hops}", parameter="objective", value="energy",
-                         refs=("max_tjt", "budget", "max_hops"))
-    nodes, skipped = node_table(drones, scenario, rotorcraft)
-    notes = []
-    if len(nodes["drone_id"]) == 0:
+    p, bounds_p, skipped = search_batch.scenario_rows(drones, cells, scenario, rotorcraft)
+    if p is None:
         return SearchResult(pd.DataFrame(columns=list(DESIGN_COLUMNS)), pd.DataFrame(columns=list(DESIGN_COLUMNS)),
                             skipped, scenario, ["no drone has the data this question needs"])
-    search_panel.check_supported(scenario, rotorcraft)
-    if scenario.panel_area_range is None:
-        p = _designs(nodes, cells, scenario)
-        bounds_p = p
-    else:
-        # one row per drone x cell at the smallest panel (lightest: the longest hop, the cheapest
-        # node); the hop-count bounds take the largest panel's power (the fastest recharge)
-        area_lo, area_hi = _area_range(scenario)
-        p = _designs(nodes, cells, scenario, areas=(area_lo,))
-        bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
-                                                             scenario.irradiance_ratio))
-    p["hop_length"] = np.full(len(p["drone_id"]), scenario.distance)
-    em = Energy(p, scenario)
-    n_min, n_max = _hop_range(bounds_p, scenario, em)
-    p["hop_limit"] = bounds_p["hop_limit"]
-
-    if np.isinf(n_max).any():
-        # beyond the best design found at the smallest n, no larger n can be better: TJT and cost
-        # grow at least linearly in n, and E_A2G <= E_b <= (max_tjt - D/V) P_panel / (n - 1)
-        first = np.where(np.isfinite(n_min), n_min, 1.0)
-        _, probe = _solve_rows(p, scenario, first)
-        e_lo = em.battery_energy(p["battery_lo"])
-        key = {"tjt": probe["tjt"], "cost": probe["cost"], "energy": -probe["e_a2g"]}[scenario.objective]
-        good = probe["feasible"] & np.isfinite(key)
-        incumbent = key[good].min() if good.any() else np.nan
-        with np.errstate(divide="ignore", invalid="ignore"):
-            if scenario.objective == "energy":
-                if scenario.max_tjt is None or not incumbent < 0:
-                    raise InputError("unbounded in the number of drones with this battery range; give "
-                                     "{max_hops}", parameter="objective", value="energy", refs=("max_hops",))
-                bound = 1.0 + np.floor((scenario.max_tjt - scenario.distance / p["travel_speed"])
-                                       * bounds_p["charging_power"] / -incumbent * (1 + 1e-12))
-            elif scenario.objective == "tjt":
-                bound = 1.0 + np.floor((incumbent - scenario.distance / p["travel_speed"]) * bounds_p["charging_power"]
-                                       / e_lo * (1 + 1e-12))
-            else:
-                bound = np.floor(incumbent / (p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0)
-                                 * (1 + 1e-12))
-        if not good.any():
-            bound = first  # nothing flies at its smallest n: more hops cannot help the objective's rows
-        if np.isinf(bound[np.isinf(n_max)]).any():
-            raise InputError(f"objective {scenario.objective}: the number of drones is unbounded with a battery "
-                             "range starting at 0; give max_hops")
-        bound = np.where(np.isnan(bound), first, bound)
-        n_max = np.where(np.isinf(n_max), np.maximum(bound, first), n_max)  # every row keeps its smallest n
-    # the smallest n of every row is always evaluated, so a design over a limit is listed infeasible
-    # with its reason (limits are constraints, optim.model.feasibility), never silently absent
-    n_max = np.where(np.isfinite(n_min), np.maximum(n_max, n_min), 0)
-    n_min = np.where(np.isfinite(n_min), n_min, 1)
-    counts = np.maximum(n_max - n_min + 1, 0).astype(np.int64)
-    total = int(counts.sum())
-    if total > MAX_DESIGNS:
-        raise InputError(f"max_hops: {total} designs to evaluate, more than {MAX_DESIGNS}; tighten max_tjt, budget "
-                         "or max_hops")
-    row = np.repeat(np.arange(len(counts)), counts)
-    offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    n = n_min[row] + (np.arange(total) - offsets[row])
-    q = {key: (np.asarray(v)[row] if key != "rotor" else [v[i] for i in row]) for key, v in p.items()}
-    q, sol = _solve_rows(q, scenario, n)
+    q, sol, n, errors = search_batch.solve(p, bounds_p, scenario)
+    if errors:
+        raise errors[0]
     designs = _frame(q, sol, n, scenario)
     best = rank(designs, scenario.objective)
-    if sol["robust"].get("note"):
-        notes.append(sol["robust"]["note"])
+    notes = [sol["robust"]["note"]] if sol["robust"].get("note") else []
     return SearchResult(designs, best, skipped, scenario, notes)
 
 
@@ -333,7 +219,7 @@ def _solve(p, scenario, n):
     :func:`optim.model.chain.chain_cost`, and the reasons come from :mod:`optim.model.feasibility`.
     """
     p = dict(p)
-    D = scenario.distance
+    D = p["s_distance"]
     n = np.asarray(n, dtype=float)
     p["hop_length"] = D / n
     em = Energy(p, scenario)
@@ -354,12 +240,12 @@ def _solve(p, scenario, n):
 
     with np.errstate(divide="ignore", invalid="ignore"):
         if scenario.max_tjt is not None:
-            slack = scenario.max_tjt - D / p["travel_speed"]
+            slack = p["s_max_tjt"] - D / p["travel_speed"]
             m_t = np.where(n > 1, slack * p["charging_power"] / ((n - 1) * e_per_kg), np.where(slack >= 0, np.inf, -np.inf))
             tighten(m_t * (1 + 1e-12), "max-tjt")
         if scenario.budget is not None:
             c_kg = scenario.battery_cost_per_Wh * e_per_kg / 3600.0
-            room = scenario.budget / n - p["node_cost"]
+            room = p["s_budget"] / n - p["node_cost"]
             m_c = np.where(c_kg > 0, room / c_kg, np.where(room >= -1e-9, np.inf, -np.inf))
             m_c = np.where(np.isnan(room), -np.inf, m_c)  # unknown price: budget cannot be met
             tighten(m_c * (1 + 1e-12), "budget")
@@ -379,7 +265,7 @@ def _solve(p, scenario, n):
     # concave E_A2G on [lo, hi]: maximiser, then the interval where E_A2G >= min_e_a2g
     x_star = argmax(em, lo, hi)
     e_star = em(x_star)[0]
-    target = scenario.min_e_a2g
+    target = p["s_min_e_a2g"]
     tol = ENERGY_TOLERANCE * np.maximum(1.0, np.abs(em.battery_energy(np.maximum(hi, 1e-12))))
     energy_ok = e_star >= target - tol
     e_lo = em(lo)[0]
@@ -387,7 +273,8 @@ def _solve(p, scenario, n):
     need_root = energy_ok & np.isnan(a)
     if need_root.any():
         f = lambda m: em(m)[0] - target  # noqa: E731
-        root = bisect(lambda m: -f(m), np.where(need_root, lo, 0.0), np.where(need_root, x_star, 1.0))
+        root = bisect(lambda m: -f(m), np.where(need_root, lo, 0.0), np.where(need_root, x_star, 1.0),
+                      groups=p.get("group"))
         a = np.where(need_root, root, a)
     span = 1e-12 * np.maximum(1.0, hi)
     if scenario.objective == "energy":
@@ -482,7 +369,7 @@ def _frame(p, sol, n, scenario):
         "panel_mass_kg": p["panel_mass"],
         "panel_binding": np.asarray(sol.get("panel_binding", np.full(len(n), "fixed", dtype=object)), dtype=object),
         "hops": n.astype(np.int64),
-        "hop_length_km": scenario.distance / n / 1e3,
+        "hop_length_km": p["s_distance"] / n / 1e3,
         "hop_limit": np.asarray(p["hop_limit"], dtype=object),
         "battery_mass_kg": sol["battery_mass"],
         "battery_ratio": sol["battery_mass"] / stock,

@@ -80,14 +80,14 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     """Coefficients (a, b, c) of the limits a x + b y <= c, each (rows, len(LIMITS)), and the objective terms."""
     rows = len(n)
     n = np.asarray(n, dtype=float)
-    D = scenario.distance
+    D = p["s_distance"]
     with np.errstate(divide="ignore", invalid="ignore"):
         e = p["stock_energy"] / p["stock_battery_mass"]
         e_r = (1.0 - scenario.reserve) * e
         legs = node.profile_legs(scenario.profile)
         tau = D / n / p["speed"] + (scenario.height / scenario.climb_speed if scenario.height > 0 else 0.0)
         k = legs * (p["reference_power"] * tau / p["reference_mass"] + node.GRAVITY * scenario.height)
-        m0 = p["reference_mass"] - p["stock_battery_mass"] + scenario.payload
+        m0 = p["reference_mass"] - p["stock_battery_mass"] + p["s_payload"]
         rho = p["areal_density"]
         power_per_area = p["charging_power"] / p["panel_area"]
     a = np.zeros((rows, len(LIMITS)))
@@ -104,18 +104,18 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     put("area-max", 0.0, 1.0, area_hi)
     lift = np.where(np.isfinite(p["max_payload"]), p["max_payload"],
                     np.where(np.isfinite(p["mtow"]), np.inf, feasibility.ASSUMED_LIFT))
-    put("lift", 0.0, np.where(np.isfinite(lift), rho, 0.0), lift - scenario.payload)
-    put("hop", -(e_r - k), k * rho, -k * m0 - scenario.min_e_a2g)
+    put("lift", 0.0, np.where(np.isfinite(lift), rho, 0.0), lift - p["s_payload"])
+    put("hop", -(e_r - k), k * rho, -k * m0 - p["s_min_e_a2g"])
     finite_mtow = np.isfinite(p["mtow"])
     put("mtow", np.where(finite_mtow, 1.0, 0.0), np.where(finite_mtow, rho, 0.0),
         np.where(finite_mtow, p["mtow"] - m0, np.inf))
     if scenario.max_tjt is not None:
-        slack = scenario.max_tjt - D / p["travel_speed"]
+        slack = p["s_max_tjt"] - D / p["travel_speed"]
         put("max-tjt", (n - 1.0) * e, -slack * power_per_area, 0.0)
     if scenario.budget is not None:
         c_kg = scenario.battery_cost_per_Wh * e / 3600.0
         known = np.isfinite(p["price"])
-        room = scenario.budget - n * (p["price"] + p["charging_fixed"])
+        room = p["s_budget"] - n * (p["price"] + p["charging_fixed"])
         put("budget", np.where(known, n * c_kg, 0.0), np.where(known, n * p["panel_price"], 0.0),
             np.where(known, room, np.inf))
     terms = {"e_slope": e_r - k, "e_area": -k * rho, "e_const": -k * m0, "tjt_num": (n - 1.0) * e,

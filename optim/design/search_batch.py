@@ -1,0 +1,328 @@
+"""The design search of many scenarios at once: one flat set of design rows for a whole chunk.
+
+:func:`optim.design.search.evaluate` answers one :class:`~optim.design.scenario.Scenario`. A sweep
+asks many that differ only in the grid's values (:data:`SCENARIO_FIELDS` and the panel area);
+:func:`evaluate_chunk` stacks the discrete choices (drone x cell x panel x n) of all of them into
+one set of rows and solves the battery optimum (and, with ``panel_area_range``, the exact panel
+area of :mod:`optim.design.search_panel`) once, with the same functions: every row carries its
+scenario's values as columns ``s_distance``, ``s_payload``, ``s_max_tjt``, ``s_budget`` and
+``s_min_e_a2g``, and its scenario number as ``group``.
+
+The single-scenario search is this module with one group, so the two give the same designs. The
+only couplings between rows of one scenario are kept per group: the bisections of
+:func:`optim.design.node_energy.bisect` stop per group (so a row takes the same steps as when its
+scenario is solved alone), the incumbent that bounds the hop count of an unbounded row is the best
+design of its own scenario, and a scenario's errors (unbounded, too many designs) drop that
+scenario's rows and are reported for it alone.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.design import search_panel
+from optim.design.node_energy import Energy, argmax, bisect, node_table
+from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
+from optim.errors import InputError
+from optim.model import chain
+
+#: Scenario fields that may differ between the scenarios of one chunk, stored per row as ``s_<field>`` [-].
+SCENARIO_FIELDS = ("distance", "payload", "max_tjt", "budget", "min_e_a2g")
+
+
+def scenario_columns(scenario, rows, group=0):
+    """Per-row columns of one scenario: ``s_<field>`` of :data:`SCENARIO_FIELDS` (NaN for None) and ``group``.
+
+    Parameters
+    ----------
+    scenario : optim.design.scenario.Scenario
+        The question [-].
+    rows : int
+        Number of design rows [-].
+    group : int
+        Scenario number within the batch [-].
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        SI values as in :class:`~optim.design.scenario.Scenario` [m, kg, s, USD, J], ``group`` [-].
+    """
+    out = {f"s_{name}": np.full(rows, np.nan if getattr(scenario, name) is None else float(getattr(scenario, name)))
+           for name in SCENARIO_FIELDS}
+    out["group"] = np.full(rows, group, dtype=np.int64)
+    return out
+
+
+def take(p, index):
+    """Rows ``index`` of a design table ``p`` (dict of arrays; ``rotor`` is a list) [-]."""
+    out = {}
+    for key, value in p.items():
+        if key == "rotor":
+            out[key] = ([value[i] for i in index] if any(r is not None for r in value)
+                        else [None] * len(np.arange(len(value))[index]))
+        else:
+            out[key] = np.asarray(value)[index]
+    return out
+
+
+def concat(tables):
+    """Rows of several design tables, one after the other [-]."""
+    keys = tables[0].keys()
+    return {key: ([r for t in tables for r in t[key]] if key == "rotor" else np.concatenate([t[key] for t in tables]))
+            for key in keys}
+
+
+def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0):
+    """The discrete design rows of one scenario before the hop count is chosen.
+
+    Parameters
+    ----------
+    drones, cells : pandas.DataFrame
+        Catalogs (SI) [-].
+    scenario : optim.design.scenario.Scenario
+        The question [-].
+    rotorcraft : dict, optional
+        Rotor entries to include [-].
+    group : int
+        Scenario number within the batch [-].
+
+    Returns
+    -------
+    tuple
+        (p, bounds_p, skipped): the rows (dict of arrays), the rows the hop-count bounds are
+        computed on (the largest panel's power under ``panel_area_range``) and the drones left
+        out (pandas.DataFrame); p and bounds_p are None when no drone has the data [-].
+
+    Raises
+    ------
+    InputError
+        The scenario's own checks, an energy objective without a bound on n, an unsupported
+        continuous panel, a charging-system cost below its cells.
+    """
+    from optim.design import search
+
+    scenario.check()
+    if (scenario.objective == "energy" and scenario.max_tjt is None and scenario.budget is None
+            and scenario.max_hops is None):
+        raise InputError("unbounded in the number of drones (shorter hops always leave more energy); give "
+                         "{max_tjt}, {budget} or {max_hops}", parameter="objective", value="energy",
+                         refs=("max_tjt", "budget", "max_hops"))
+    nodes, skipped = node_table(drones, scenario, rotorcraft)
+    if len(nodes["drone_id"]) == 0:
+        return None, None, skipped
+    search_panel.check_supported(scenario, rotorcraft)
+    if scenario.panel_area_range is None:
+        p = search._designs(nodes, cells, scenario)
+        bounds_p = p
+    else:
+        # one row per drone x cell at the smallest panel (lightest: the longest hop, the cheapest
+        # node); the hop-count bounds take the largest panel's power (the fastest recharge)
+        area_lo, area_hi = search._area_range(scenario)
+        p = search._designs(nodes, cells, scenario, areas=(area_lo,))
+        bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
+                                                             scenario.irradiance_ratio))
+    p["group"][:] = group
+    p["hop_length"] = p["s_distance"].copy()
+    return p, bounds_p, skipped
+
+
+def _hop_range(p, scenario, energy_model):
+    """Smallest and largest hop count worth evaluating per design row."""
+    D = p["s_distance"]
+    # longest flyable hop: datasheet model at the best battery of the range, with alpha = 1
+    # closed form; otherwise found by bisection on the hop length.
+    probe = dict(p)
+    lo, hi = p["battery_lo"], p["battery_hi"]
+
+    def margin(hop_length):
+        q = dict(probe, hop_length=hop_length)
+        em = Energy(q, scenario)
+        best = np.maximum(em(lo)[0], em(hi)[0])
+        if scenario.exponent != 1.0 or em.rotor_idx.size:
+            mid = argmax(em, lo, hi)
+            best = np.maximum(best, em(mid)[0])
+        return best - p["s_min_e_a2g"]
+
+    # the longest flyable hop s (bisection to ~1e-13 relative on [1 mm, 2 D]), then Eq. (2) of [1]
+    # (or the paper rule) through chain.hop_count, whose tolerant ceiling absorbs the bisection's
+    # residual: the same n as rank for the same node. s >= 2 D gives n = 1 under both rules.
+    small = np.full(len(lo), 1e-3)
+    big = 2.0 * D
+    ok_small = margin(small) >= -ENERGY_TOLERANCE
+    ok_big = margin(big) >= -ENERGY_TOLERANCE
+    longest = np.where(ok_big, big, bisect(margin, small, big, 100, groups=p["group"]))
+    n_min = chain.hop_count(D, longest, scenario.hops_rule)
+    n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
+    p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
+    if scenario.radio_range is not None:
+        n_radio = chain.hop_count(D, scenario.radio_range, scenario.hops_rule)
+        radio_binds = np.isfinite(n_min) & (n_radio > n_min)
+        p["hop_limit"][radio_binds] = "radio"
+        n_min = np.where(np.isfinite(n_min), np.maximum(n_min, n_radio), n_min)
+    # upper bound from the limits (battery at its lightest, which is the cheapest and fastest)
+    e_lo = energy_model.battery_energy(lo)
+    speed = p["travel_speed"]
+    n_max = np.full(len(lo), np.inf)
+    if scenario.max_hops is not None:
+        n_max = np.minimum(n_max, scenario.max_hops)
+    if scenario.max_tjt is not None:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slack = p["s_max_tjt"] - D / speed
+            n_t = np.where(e_lo > 0, 1.0 + np.floor(slack * p["charging_power"] / e_lo * (1 + 1e-12)), np.inf)
+        n_max = np.minimum(n_max, np.where(slack < 0, 0.0, n_t))
+    if scenario.budget is not None:
+        c_lo = p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0
+        with np.errstate(invalid="ignore"):
+            n_max = np.minimum(n_max, np.where(np.isfinite(c_lo), np.floor(p["s_budget"] / c_lo * (1 + 1e-12)), 0.0))
+    return n_min, n_max
+
+
+def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors):
+    """Finite n_max for rows without one: no larger n beats the best design of the row's scenario.
+
+    TJT and cost grow at least linearly in n, and E_A2G <= E_b <= (max_tjt - D/V) P_panel / (n - 1),
+    so the incumbent at every row's smallest n bounds n. Rows of a scenario that stays unbounded get
+    its error in ``errors`` (group -> InputError). Returns the new n_max.
+    """
+    from optim.design import search
+
+    g = p["group"]
+    unbounded = np.isinf(n_max)
+    open_groups = np.bincount(g, weights=unbounded, minlength=n_groups) > 0
+    if not open_groups.any():
+        return n_max
+    sel = np.flatnonzero(open_groups[g])
+    sub = take(p, sel)
+    gs = g[sel]
+    first = np.where(np.isfinite(n_min), n_min, 1.0)[sel]
+    _, probe = search._solve_rows(sub, scenario, first)
+    e_lo = em.battery_energy(p["battery_lo"])[sel]
+    key = {"tjt": probe["tjt"], "cost": probe["cost"], "energy": -probe["e_a2g"]}[scenario.objective]
+    good = probe["feasible"] & np.isfinite(key)
+    any_good = np.bincount(gs, weights=good, minlength=n_groups) > 0
+    incumbent = np.full(n_groups, np.inf)
+    np.minimum.at(incumbent, gs[good], key[good])
+    incumbent = np.where(any_good, incumbent, np.nan)
+    inc = incumbent[gs]
+    D, speed, power = sub["s_distance"], sub["travel_speed"], bounds_p["charging_power"][sel]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if scenario.objective == "energy":
+            with np.errstate(invalid="ignore"):
+                stuck = np.full(n_groups, True) if scenario.max_tjt is None else ~(incumbent < 0)
+            for group in np.flatnonzero(open_groups & stuck):
+                errors.setdefault(int(group), InputError(
+                    "unbounded in the number of drones with this battery range; give {max_hops}",
+                    parameter="objective", value="energy", refs=("max_hops",)))
+            bound = 1.0 + np.floor((sub["s_max_tjt"] - D / speed) * power / -inc * (1 + 1e-12))
+        elif scenario.objective == "tjt":
+            bound = 1.0 + np.floor((inc - D / speed) * power / e_lo * (1 + 1e-12))
+        else:
+            bound = np.floor(inc / (sub["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0) * (1 + 1e-12))
+    bound = np.where(any_good[gs], bound, first)  # nothing flies at its smallest n: more hops cannot help
+    still = np.bincount(gs, weights=np.isinf(bound) & unbounded[sel], minlength=n_groups) > 0
+    for group in np.flatnonzero(still):
+        errors.setdefault(int(group), InputError(
+            f"objective {scenario.objective}: the number of drones is unbounded with a battery range starting at 0; "
+            "give max_hops"))
+    bound = np.where(np.isnan(bound), first, bound)
+    n_max = n_max.copy()
+    n_max[sel] = np.where(unbounded[sel], np.maximum(bound, first), n_max[sel])  # every row keeps its smallest n
+    return n_max
+
+
+def solve(p, bounds_p, scenario, n_groups=1):
+    """Every hop count worth evaluating of every row, each with its optimal battery (and panel).
+
+    Parameters
+    ----------
+    p, bounds_p : dict of numpy.ndarray
+        Rows of :func:`scenario_rows` (of one scenario, or of several joined by :func:`concat`) [-].
+    scenario : optim.design.scenario.Scenario
+        The question; its :data:`SCENARIO_FIELDS` are read from the rows, the rest must be shared
+        by all of them [-].
+    n_groups : int
+        Number of scenarios (groups) [-].
+
+    Returns
+    -------
+    tuple
+        (q, sol, n, errors): the design rows, the solution of
+        :func:`optim.design.search._solve_rows`, the hop counts [-] and group -> InputError of the
+        scenarios that have no answer (their rows are left out).
+    """
+    from optim.design import search
+
+    g = p["group"]
+    em = Energy(p, scenario)
+    n_min, n_max = _hop_range(bounds_p, scenario, em)
+    p["hop_limit"] = bounds_p["hop_limit"]
+    errors = {}
+    n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors)
+    # the smallest n of every row is always evaluated, so a design over a limit is listed infeasible
+    # with its reason (limits are constraints, optim.model.feasibility), never silently absent
+    n_max = np.where(np.isfinite(n_min), np.maximum(n_max, n_min), 0)
+    n_min = np.where(np.isfinite(n_min), n_min, 1)
+    counts = np.maximum(n_max - n_min + 1, 0).astype(np.int64)
+    totals = np.bincount(g, weights=counts, minlength=n_groups)
+    for group in np.flatnonzero(totals > MAX_DESIGNS):
+        errors.setdefault(int(group), InputError(
+            f"max_hops: {int(totals[group])} designs to evaluate, more than {MAX_DESIGNS}; tighten max_tjt, budget "
+            "or max_hops"))
+    if errors:
+        counts[np.isin(g, list(errors))] = 0
+    total = int(counts.sum())
+    row = np.repeat(np.arange(len(counts)), counts)
+    offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    n = n_min[row] + (np.arange(total) - offsets[row])
+    q, sol = search._solve_rows(take(p, row), scenario, n)
+    return q, sol, n, errors
+
+
+def evaluate_chunk(drones, cells, scenarios):
+    """The designs of several scenarios that differ only in :data:`SCENARIO_FIELDS` and the panel area.
+
+    Parameters
+    ----------
+    drones, cells : pandas.DataFrame
+        Catalogs (SI) [-].
+    scenarios : list of optim.design.scenario.Scenario
+        The questions (constant sun; the same model otherwise) [-].
+
+    Returns
+    -------
+    tuple
+        (q, sol, n, outcome): the design rows of all scenarios in scenario order (``q["group"]``
+        the position in ``scenarios``), their solution and hop counts as :func:`solve`, and per
+        scenario None (its designs are rows) or the :class:`optim.errors.OptimError` that stands
+        for it, or the string ``"no drone has the data this question needs"`` [-].
+    """
+    from optim.errors import OptimError
+
+    if any(s.sun != "constant" for s in scenarios):
+        raise ValueError("evaluate_chunk: constant sun only")
+    outcome = [None] * len(scenarios)
+    parts, bound_parts, model = [], [], None
+    for group, scenario in enumerate(scenarios):
+        try:
+            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group)
+        except OptimError as exc:
+            outcome[group] = exc
+            continue
+        if p is None:
+            outcome[group] = "no drone has the data this question needs"
+            continue
+        parts.append(p)
+        bound_parts.append(bounds_p)
+        model = scenario if model is None else model
+    if not parts:
+        return None, None, None, outcome
+    p = concat(parts)
+    bounds_p = p if all(b is q for b, q in zip(bound_parts, parts)) else dict(concat(bound_parts), group=p["group"])
+    q, sol, n, errors = solve(p, bounds_p, model, len(scenarios))
+    for group, exc in errors.items():
+        outcome[group] = exc
+    return q, sol, n, outcome
