@@ -356,14 +356,28 @@ def _solve(p, scenario, n):
             "status": status, "robust": robust}
 
 
-def _frame(p, sol, n, scenario):
-    import pandas as pd
+def design_columns(p, sol, n):
+    """The columns of :data:`DESIGN_COLUMNS` of solved design rows, as numpy arrays (strings as objects).
 
+    Parameters
+    ----------
+    p : dict of numpy.ndarray
+        Design rows (with the per-row scenario columns of :mod:`optim.design.search_batch`) [-].
+    sol : dict
+        Their solution by :func:`_solve_rows` [-].
+    n : numpy.ndarray
+        Hop counts [-].
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        Column name -> values, in the units of :data:`DESIGN_COLUMNS` [-].
+    """
     stock = p["stock_battery_mass"]
-    frame = pd.DataFrame({
+    return {
         "drone_id": p["drone_id"],
-        "drone": pd.array(np.asarray(p["drone"], dtype=object), dtype="str"),
-        "model_kind": np.where(p["kind"] == 1, "rotor", "datasheet"),
+        "drone": np.asarray(p["drone"], dtype=object),
+        "model_kind": np.where(p["kind"] == 1, "rotor", "datasheet").astype(object),
         "cell_id": p["cell_id"],
         "panel_area_cm2": p["panel_area"] * 1e4,
         "panel_mass_kg": p["panel_mass"],
@@ -384,7 +398,16 @@ def _frame(p, sol, n, scenario):
         "binding": sol["binding"],
         "status": sol["status"],
         "reason": sol["reason"],
-    })
+    }
+
+
+def _frame(p, sol, n, scenario):
+    import pandas as pd
+
+    columns = design_columns(p, sol, n)
+    columns["drone"] = pd.array(columns["drone"], dtype="str")
+    columns["model_kind"] = np.where(p["kind"] == 1, "rotor", "datasheet")
+    frame = pd.DataFrame(columns)
     robust = sol["robust"]
     if "quantile" in robust:  # robust ranking over a start window (optim.design.robust)
         from optim.design.robust import quantile_label

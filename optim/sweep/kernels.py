@@ -4,8 +4,9 @@ One protocol, :class:`Kernel`; the rest of the package asks the spec's kernel
 (:func:`kernel_of`) for its columns, its chunk evaluation, its fronts and their merge, and never
 branches on the kernel's name.
 
-- :class:`SearchKernel` (``kernel = "search"``): :func:`optim.design.search.evaluate` per
-  scenario (battery optimum, every hop count), :data:`SWEEP_COLUMNS` +
+- :class:`SearchKernel` (``kernel = "search"``): the design search of
+  :mod:`optim.design.search_batch` over all the scenarios of a chunk at once (battery optimum,
+  every hop count; :func:`evaluate_scenario` is one scenario), :data:`SWEEP_COLUMNS` +
   :data:`optim.design.search.DESIGN_COLUMNS`, fronts :data:`FRONTS`.
 - :class:`ChainKernel` (``kernel = "chain"``): the closed-form chain model of the selection paper
   vectorised in :mod:`optim.design.fastchain`, :data:`CHAIN_COLUMNS`, front ``tjt-cost``
@@ -206,22 +207,19 @@ def run_chunk(spec, chunk_index):
     Returns
     -------
     tuple
-        (designs of the chunk's scenarios in scenario order, their local fronts): two
-        pandas.DataFrame for the search kernel; a pyarrow.Table (:data:`CHAIN_COLUMNS`) and a
+        (designs of the chunk's scenarios in scenario order, their local fronts): a
+        pyarrow.Table (:func:`_schema`) and a pandas.DataFrame for the search kernel; a pyarrow.Table (:data:`CHAIN_COLUMNS`) and a
         pandas.DataFrame (:data:`CHAIN_FRONT_COLUMNS`) for the chain kernel [-].
     """
     return kernel_of(spec).run_chunk(spec, chunk_index)
 
 
 def run_search_chunk(spec, chunk_index):
-    """One chunk of a ``kernel = "search"`` sweep: (designs, local fronts), two pandas.DataFrame [-]."""
-    import pandas as pd
+    """One chunk of a ``kernel = "search"`` sweep: (designs as a pyarrow.Table, local fronts as a
+    pandas.DataFrame), every scenario of the chunk solved at once (:mod:`optim.sweep.search_kernel`) [-]."""
+    from optim.sweep import search_kernel
 
-    drones, cells = catalogs(spec)
-    first, stop = spec.chunk_range(chunk_index)
-    designs = pd.concat([evaluate_scenario(spec, s, drones, cells) for s in range(first, stop)], ignore_index=True)
-    designs = _typed(designs)
-    return designs, scenario_fronts(designs)
+    return search_kernel.run_search_chunk(spec, chunk_index)
 
 
 from optim.sweep.chain_kernel import (  # noqa: E402, F401  (the chain kernel's functions, re-exported)
@@ -331,7 +329,7 @@ class Kernel(abc.ABC):
 
 
 class SearchKernel(Kernel):
-    """``kernel = "search"``: :func:`optim.design.search.evaluate` per scenario."""
+    """``kernel = "search"``: the design search over the scenarios of a chunk at once."""
 
     name = "search"
     fronts = FRONTS

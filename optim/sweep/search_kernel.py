@@ -1,0 +1,213 @@
+"""One chunk of a ``kernel = "search"`` sweep, all its scenarios solved at once.
+
+The scenarios of a chunk differ only in the grid's values, so their discrete designs are one flat
+set of rows for :func:`optim.design.search_batch.evaluate_chunk` (the battery optimum and the exact
+panel area vectorised over the whole chunk), and the chunk's table is built column by column
+(:func:`chunk_table`, no Python loop over designs) with the rows, ids and types that
+:func:`optim.sweep.kernels.evaluate_scenario` gives scenario by scenario. Under a real sun, or when
+the joint solve raises one of the toolkit's errors, the chunk is evaluated scenario by scenario, so
+a failing scenario is recorded alone and the sweep goes on.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from optim.errors import InputError, OptimError
+from optim.sweep.spec import catalogs, spec_message
+
+
+def _per_scenario(spec, first, stop, drones, cells):
+    """The chunk's designs by :func:`optim.sweep.kernels.evaluate_scenario` (pyarrow.Table) [-]."""
+    import pandas as pd
+
+    from optim.sweep import kernels
+
+    frame = kernels._typed(pd.concat([kernels.evaluate_scenario(spec, s, drones, cells) for s in range(first, stop)],
+                                     ignore_index=True))
+    return kernels.SearchKernel().designs_table(frame)
+
+
+def run_search_chunk(spec, chunk_index):
+    """One chunk of a ``kernel = "search"`` sweep.
+
+    Parameters
+    ----------
+    spec : optim.sweep.spec.Spec
+        The sweep [-].
+    chunk_index : int
+        Chunk number [-].
+
+    Returns
+    -------
+    tuple
+        (designs as a pyarrow.Table of :func:`optim.sweep.kernels._schema`, local fronts as a
+        pandas.DataFrame of :func:`optim.sweep.kernels.scenario_fronts`) [-].
+    """
+    from optim.design import search_batch
+
+    drones, cells = catalogs(spec)
+    first, stop = spec.chunk_range(chunk_index)
+    values = spec.scenario_values()[first:stop]
+    scenarios = [spec.scenario(v) for v in values]
+    if any(s.sun != "constant" for s in scenarios):
+        table = _per_scenario(spec, first, stop, drones, cells)
+    else:
+        try:
+            q, sol, n, outcome = search_batch.evaluate_chunk(drones, cells, scenarios)
+        except OptimError:  # a solver failure: scenario by scenario, so only the failing one is marked
+            table = _per_scenario(spec, first, stop, drones, cells)
+        else:
+            table = chunk_table(first, values, q, sol, n, outcome)
+    return table, chunk_fronts(table)
+
+
+def _outcome_row(outcome):
+    """(status, reason) of a scenario without designs, as :func:`optim.sweep.kernels.evaluate_scenario` [-]."""
+    if outcome is None:
+        return "empty", "no designs"
+    if isinstance(outcome, str):
+        return "empty", outcome
+    if isinstance(outcome, InputError):
+        return "error", spec_message(outcome)
+    return "failed", f"{type(outcome).__name__}: {spec_message(outcome)}"
+
+
+def _strings(values, fmt):
+    """pyarrow string array of ``fmt(v)`` for every v, formatting each distinct value once [-]."""
+    import pyarrow as pa
+
+    unique, inverse = np.unique(values, return_inverse=True)
+    return pa.array([fmt(u) for u in unique.tolist()], type=pa.string()).take(pa.array(inverse.ravel()))
+
+
+def design_ids(scenario_id, drone_id, cell_id, panel_area_cm2, hops):
+    """``s<scenario:05d>-d<drone>-c<cell>-a<area:g>-n<hops>`` of every row (the area rounded to 1e-6 cm2) [-]."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    parts = [_strings(scenario_id, lambda v: f"s{v:05d}"), _strings(drone_id, lambda v: f"-d{v}"),
+             _strings(cell_id, lambda v: f"-c{v}"), _strings(np.round(panel_area_cm2, 6), lambda v: f"-a{v:g}"),
+             _strings(hops, lambda v: f"-n{v}")]
+    if len(scenario_id) == 0:
+        return pa.array([], type=pa.string())
+    return pc.binary_join_element_wise(*parts, "")
+
+
+def chunk_table(first, values, q, sol, n, outcome):
+    """The designs of a chunk as a pyarrow.Table of :func:`optim.sweep.kernels._schema`.
+
+    Parameters
+    ----------
+    first : int
+        Scenario id of the chunk's first scenario [-].
+    values : list of dict
+        The chunk's grid points (:meth:`optim.sweep.spec.Spec.scenario_values`) [-].
+    q, sol, n, outcome
+        The output of :func:`optim.design.search_batch.evaluate_chunk` [-].
+
+    Returns
+    -------
+    pyarrow.Table
+        Per scenario its designs, or one row with status error | failed | empty [-].
+    """
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    from optim.design.search import design_columns
+    from optim.sweep import kernels
+
+    schema = kernels._schema()
+    n_groups = len(values)
+    columns = design_columns(q, sol, n) if q is not None else None
+    group = q["group"] if q is not None else np.zeros(0, dtype=np.int64)
+    missing = np.flatnonzero(np.bincount(group, minlength=n_groups) == 0)
+    order = np.argsort(np.concatenate([group, missing]), kind="stable")
+    placeholder = order >= len(group)  # rows standing for a scenario without designs
+    design_row = np.where(placeholder, 0, order)
+    scenario = np.concatenate([group, missing])[order]
+    rows = len(order)
+    head = [kernels._scenario_columns(first + i, v) for i, v in enumerate(values)]
+    filled = {name: np.array([h[name] for h in head], dtype=float)[scenario]
+              for name in kernels.SWEEP_COLUMNS if name not in ("scenario_id", "design_id")}
+    filled["scenario_id"] = (first + scenario).astype(np.int64)
+    text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)}
+    for j in np.flatnonzero(placeholder):
+        text["status"][j], text["reason"][j] = _outcome_row(outcome[scenario[j]])
+    arrays = []
+    for field in schema:
+        name = field.name
+        if name in filled:
+            arrays.append(pa.array(filled[name], type=field.type, from_pandas=True))
+            continue
+        if name == "design_id":
+            ids = (design_ids(filled["scenario_id"], columns["drone_id"][design_row], columns["cell_id"][design_row],
+                              columns["panel_area_cm2"][design_row], columns["hops"][design_row])
+                   if columns is not None else pa.array([""] * rows, type=pa.string()))
+            if placeholder.any():
+                ids = pc.if_else(pa.array(placeholder), pa.scalar("", pa.string()), ids)
+            arrays.append(ids)
+            continue
+        if columns is None:
+            value = None
+        else:
+            value = columns[name][design_row]
+        if pa.types.is_string(field.type):
+            out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
+            if name in text:
+                out[placeholder] = text[name][placeholder]
+            else:
+                out[placeholder] = ""
+            arrays.append(pa.array(out, type=pa.string()))
+        elif pa.types.is_boolean(field.type):
+            out = np.zeros(rows, dtype=bool) if value is None else np.where(placeholder, False, value)
+            arrays.append(pa.array(out, type=pa.bool_()))
+        elif pa.types.is_integer(field.type):
+            out = np.zeros(rows, dtype=np.int64) if value is None else value.astype(np.int64)
+            arrays.append(pa.array(out, type=field.type, mask=placeholder))
+        else:
+            out = np.full(rows, np.nan) if value is None else np.where(placeholder, np.nan, value.astype(float))
+            arrays.append(pa.array(out, type=field.type, from_pandas=True))
+    return pa.Table.from_arrays(arrays, schema=schema)
+
+
+def chunk_fronts(table):
+    """Per-scenario fronts (:data:`optim.sweep.kernels.FRONTS`) of a chunk's designs (pyarrow.Table).
+
+    The same rows and order as :func:`optim.sweep.kernels.scenario_fronts` of the table as a
+    DataFrame; only the front rows are converted to pandas.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``front`` then the design columns [-].
+    """
+    import pandas as pd
+
+    from optim.design.pareto import _objective_columns, nondominated_mask
+    from optim.sweep import kernels
+
+    def column(name):
+        return table.column(name).to_numpy(zero_copy_only=False)
+
+    feasible = column("feasible").astype(bool)
+    cost = column("cost_usd").astype(float)
+    ok = np.flatnonzero(feasible & ~np.isnan(cost))
+    scenario = column("scenario_id")[ok]
+    bounds = np.flatnonzero(np.diff(scenario)) + 1
+    starts, stops = np.concatenate([[0], bounds]), np.concatenate([bounds, [len(ok)]])
+    picked, names = [], []
+    for name, objectives in kernels.FRONTS.items():
+        cols, senses = _objective_columns(objectives)
+        values = np.column_stack([column(c)[ok].astype(float) for c in cols])
+        for a, b in zip(starts, stops):
+            if b <= a:
+                continue
+            keep = ok[a:b][nondominated_mask(values[a:b], senses, keep_duplicates=True)]
+            picked.append(keep)
+            names.append(np.full(len(keep), name, dtype=object))
+    if not picked or sum(len(k) for k in picked) == 0:
+        return kernels._sort_front(pd.DataFrame(columns=["front"] + kernels._columns()).pipe(kernels._front_typed))
+    frame = table.take(np.concatenate(picked)).to_pandas()
+    frame.insert(0, "front", np.concatenate(names))
+    return kernels._sort_front(kernels._front_typed(frame))
