@@ -76,7 +76,7 @@ def concat(tables):
             for key in keys}
 
 
-def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0):
+def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None):
     """The discrete design rows of one scenario before the hop count is chosen.
 
     Parameters
@@ -89,6 +89,9 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0):
         Rotor entries to include [-].
     group : int
         Scenario number within the batch [-].
+    nodes : tuple, optional
+        (nodes, skipped) of :func:`optim.design.node_energy.node_table` for this scenario, when
+        known (scenarios of a chunk with the same payload share it) [-].
 
     Returns
     -------
@@ -111,7 +114,7 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0):
         raise InputError("unbounded in the number of drones (shorter hops always leave more energy); give "
                          "{max_tjt}, {budget} or {max_hops}", parameter="objective", value="energy",
                          refs=("max_tjt", "budget", "max_hops"))
-    nodes, skipped = node_table(drones, scenario, rotorcraft)
+    nodes, skipped = node_table(drones, scenario, rotorcraft) if nodes is None else nodes
     if len(nodes["drone_id"]) == 0:
         return None, None, skipped
     search_panel.check_supported(scenario, rotorcraft)
@@ -306,9 +309,12 @@ def evaluate_chunk(drones, cells, scenarios):
         raise ValueError("evaluate_chunk: constant sun only")
     outcome = [None] * len(scenarios)
     parts, bound_parts, model = [], [], None
+    tables = {}  # payload -> node table: the only field of a chunk's scenarios node_table reads
     for group, scenario in enumerate(scenarios):
         try:
-            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group)
+            if scenario.payload not in tables:
+                tables[scenario.payload] = node_table(drones, scenario)
+            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group, nodes=tables[scenario.payload])
         except OptimError as exc:
             outcome[group] = exc
             continue

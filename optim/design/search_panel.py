@@ -124,7 +124,7 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     return a, b, c, terms
 
 
-def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
+def panel_optimum(p, n, scenario, area_lo, area_hi, block=2_000):
     """Exact optimal panel area of every design row (with the battery mass solved jointly).
 
     Parameters
@@ -138,7 +138,7 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
     area_lo, area_hi : array_like
         Area range of each row [m^2].
     block : int
-        Rows solved at once (the vertex arrays are rows x 36 x 9) [-].
+        Rows solved at once (the vertex arrays are rows x 36; small enough to stay in the cache) [-].
 
     Returns
     -------
@@ -175,12 +175,17 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
         ok = np.isfinite(ci) & np.isfinite(cj) & (np.abs(det) > 1e-14 * scale)
         x = np.where(ok, (ci * bj - cj * bi) / det, np.nan)
         y = np.where(ok, (ai * cj - aj * ci) / det, np.nan)
-        # every limit at every vertex: (rows, vertices, limits)
-        lhs = a[:, None, :] * x[:, :, None] + b[:, None, :] * y[:, :, None]
-        slack = c[:, None, :] - lhs
-        tol = VERTEX_TOLERANCE * (np.abs(a[:, None, :] * x[:, :, None]) + np.abs(b[:, None, :] * y[:, :, None])
-                                  + np.where(np.isfinite(c), np.abs(c), 0.0)[:, None, :])
-        feasible = ok & (y > 0) & np.all(slack >= -tol, axis=2)
+        # every limit at every vertex (rows, vertices), one limit at a time; a vertex no row of
+        # the block can use is dropped (the order of the others, hence the pick, is kept)
+        feasible = ok & (y > 0)
+        c_abs = np.where(np.isfinite(c), np.abs(c), 0.0)
+        for j in range(a.shape[1]):
+            live = feasible.any(axis=0)
+            if not live.all():
+                live[np.argmax(live)] = True  # at least one vertex, all infeasible if none is live
+                x, y, feasible, ii, jj = x[:, live], y[:, live], feasible[:, live], ii[live], jj[live]
+            ax, by = a[:, j, None] * x, b[:, j, None] * y
+            feasible &= c[:, j, None] - (ax + by) >= -(VERTEX_TOLERANCE * (np.abs(ax) + np.abs(by) + c_abs[:, j, None]))
         energy = t["e_slope"][:, None] * x + t["e_area"][:, None] * y + t["e_const"][:, None]
         tjt = t["tjt_num"][:, None] * x / (t["tjt_den"][:, None] * y)
         cost = t["cost_x"][:, None] * x + t["cost_y"][:, None] * y
@@ -195,12 +200,11 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
     r = np.arange(rows)
     area = np.where(found, y[r, pick], area_lo)
     battery = np.where(found, x[r, pick], np.nan)
-    first, second = names[ii[pick]], names[jj[pick]]
     # which limit fixes the area: a line of the area alone (area-min, area-max, lift); else the
     # active line that is not the battery's own bound; else the two limits that meet there
     area_only = {"area-min", "area-max", "lift"}
-    binding = np.array([f if f in area_only else s if s in area_only else s if f.startswith("battery")
-                        else f if s.startswith("battery") else f"{f}+{s}" for f, s in zip(first, second)],
-                       dtype=object)
-    binding = np.where(found, binding, "").astype(object)
+    pair_binding = np.array([f if f in area_only else s if s in area_only else s if f.startswith("battery")
+                             else f if s.startswith("battery") else f"{f}+{s}" for f, s in zip(names[ii], names[jj])],
+                            dtype=object)
+    binding = np.where(found, pair_binding[pick], "").astype(object)
     return area, battery, binding
