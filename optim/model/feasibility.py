@@ -189,15 +189,14 @@ def classify(masks, shape=None):
     """
     if shape is None:
         shape = np.broadcast_shapes(*(np.shape(m) for m in masks.values())) if masks else ()
-    status = np.full(shape, "ok", dtype=object)
-    reason = np.full(shape, "", dtype=object)
-    for rule in reversed(RULES):
-        mask = masks.get(rule.name)
-        if mask is None:
-            continue
-        mask = np.broadcast_to(mask, shape)
-        status = np.where(mask, rule.status, status)
-        reason = np.where(mask, rule.reason, reason)
+    # the index of the first rule that applies (len(RULES): none), then its strings in one lookup
+    code = np.full(shape, len(RULES), dtype=np.int16)
+    for k in reversed(range(len(RULES))):
+        mask = masks.get(RULES[k].name)
+        if mask is not None:
+            code = np.where(np.broadcast_to(mask, shape), np.int16(k), code)
+    status = np.asarray(np.array([rule.status for rule in RULES] + ["ok"], dtype=object)[code], dtype=object)
+    reason = np.asarray(np.array([rule.reason for rule in RULES] + [""], dtype=object)[code], dtype=object)
     return status, reason
 
 

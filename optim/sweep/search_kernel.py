@@ -29,21 +29,8 @@ def _per_scenario(spec, first, stop, drones, cells):
 
 
 def run_search_chunk(spec, chunk_index):
-    """One chunk of a ``kernel = "search"`` sweep.
-
-    Parameters
-    ----------
-    spec : optim.sweep.spec.Spec
-        The sweep [-].
-    chunk_index : int
-        Chunk number [-].
-
-    Returns
-    -------
-    tuple
-        (designs as a pyarrow.Table of :func:`optim.sweep.kernels._schema`, local fronts as a
-        pandas.DataFrame of :func:`optim.sweep.kernels.scenario_fronts`) [-].
-    """
+    """(designs as a pyarrow.Table of :func:`optim.sweep.kernels._schema`, local fronts as a pandas.DataFrame)
+    of chunk ``chunk_index`` of the sweep ``spec`` [-]."""
     from optim.design import search_batch
 
     drones, cells = catalogs(spec)
@@ -77,7 +64,14 @@ def _strings(values, fmt):
     """pyarrow string array of ``fmt(v)`` for every v, formatting each distinct value once [-]."""
     import pyarrow as pa
 
-    unique, inverse = np.unique(values, return_inverse=True)
+    values = np.asarray(values)
+    if values.dtype.kind in "iu" and values.size and 0 <= values.min() and values.max() < 1_000_000:
+        unique = np.flatnonzero(np.bincount(values))  # small non-negative ids: a lookup, no sort
+        lookup = np.zeros(unique[-1] + 1, dtype=np.int64)
+        lookup[unique] = np.arange(len(unique))
+        inverse = lookup[values]
+    else:
+        unique, inverse = np.unique(values, return_inverse=True)
     return pa.array([fmt(u) for u in unique.tolist()], type=pa.string()).take(pa.array(inverse.ravel()))
 
 

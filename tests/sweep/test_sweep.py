@@ -303,7 +303,8 @@ def test_spec_hash_is_canonical(tmp_path):
 def test_run_chunk_is_pure_and_fronts_merge(spec):
     a_designs, a_front = sweep.run_chunk(spec, 1)
     b_designs, b_front = sweep.run_chunk(spec, 1)
-    pd.testing.assert_frame_equal(a_designs, b_designs)
+    assert a_designs.num_rows > 0 and a_designs.equals(b_designs)  # pyarrow.Table: same schema and values
+    pd.testing.assert_frame_equal(a_front, b_front)
     fronts = [sweep.run_chunk(spec, i)[1] for i in range(spec.n_chunks)]
     merged = sweep.merge(fronts[::-1])
     assert merged.equals(sweep.merge(fronts))
