@@ -26,6 +26,7 @@ import time
 import types
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -158,19 +159,28 @@ class SolverError(OptimError):
     """A solver failure the toolkit raises on purpose (an OptimError that is not bad input)."""
 
 
+def _rows_of(p, distance, payload, max_tjt=None):
+    """Some design rows of the battery solve (search._solve, shared by the per-scenario search and
+    the sweep's chunks) belong to the scenario with these values."""
+    hit = (p["s_distance"] == distance) & (p["s_payload"] == payload)
+    if max_tjt is not None:
+        hit &= p["s_max_tjt"] == max_tjt
+    return bool(np.any(hit))
+
+
 @pytest.mark.parametrize("failure", [SolverError("IPOPT: Maximum_Iterations_Exceeded"),
                                      SolverError("bisection did not converge in 80 iterations")],
                          ids=["raises", "no-convergence"])
 def test_solver_failure_recorded_and_sweep_goes_on(failure, tmp_path, cli, monkeypatch):
-    original = search.evaluate
+    original = search._solve
 
-    def flaky(drones, cells, scenario, *args, **kwargs):
+    def flaky(p, scenario, n):
         # scenario 2 of small.toml (the sweep's scenarios carry its 300 h limit)
-        if scenario.distance == 100e3 and scenario.payload == 0.0 and scenario.max_tjt == 300 * 3600.0:
+        if _rows_of(p, 100e3, 0.0, 300 * 3600.0):
             raise failure
-        return original(drones, cells, scenario, *args, **kwargs)
+        return original(p, scenario, n)
 
-    monkeypatch.setattr(search, "evaluate", flaky)
+    monkeypatch.setattr(search, "_solve", flaky)
     status, out, err = cli("sweep", SMALL, "--out", tmp_path / "o", "--quiet")
     assert status == 0, err
     designs = pd.read_parquet(tmp_path / "o" / "designs.parquet")
@@ -197,14 +207,14 @@ def test_solver_failure_recorded_and_sweep_goes_on(failure, tmp_path, cli, monke
 def test_programming_error_in_the_kernel_stops_the_sweep(bug, tmp_path, monkeypatch):
     """An exception that is not the toolkit's own is a bug: it propagates (the CLI exits non-zero),
     no scenario is recorded as 'failed' and no pareto.csv is written."""
-    original = search.evaluate
+    original = search._solve
 
-    def buggy(drones, cells, scenario, *args, **kwargs):
-        if scenario.distance == 100e3 and scenario.payload == 0.0:
+    def buggy(p, scenario, n):
+        if _rows_of(p, 100e3, 0.0):
             raise bug
-        return original(drones, cells, scenario, *args, **kwargs)
+        return original(p, scenario, n)
 
-    monkeypatch.setattr(search, "evaluate", buggy)
+    monkeypatch.setattr(search, "_solve", buggy)
     out = tmp_path / "o"
     with pytest.raises(type(bug), match=str(bug)):
         sweep.run_sweep(sweep.load_spec(SMALL), out, figures=False)
@@ -217,7 +227,7 @@ def test_programming_error_exits_non_zero(tmp_path):
     """The same through the command line, in a child process: exit status 1 with the traceback."""
     code = ("import sys; from optim.design import search; from optim.cli import main\n"
             "def buggy(*a, **k): raise ZeroDivisionError('float division by zero')\n"
-            "search.evaluate = buggy\n"
+            "search._solve = buggy\n"
             f"sys.exit(main(['sweep', {str(SMALL)!r}, '--out', {str(tmp_path / 'o')!r}, '--quiet']))\n")
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 1, (done.returncode, done.stderr)
@@ -228,14 +238,14 @@ def test_programming_error_exits_non_zero(tmp_path):
 def test_solver_failure_while_marking_the_paper_designs_does_not_abort(tmp_path, cli, monkeypatch):
     """The figures mark the paper's Table 8/9 designs with the same solver: if it fails there too,
     the sweep still completes (the marks are left out) instead of ending in a traceback."""
-    original = search.evaluate
+    original = search._solve
 
-    def flaky(drones, cells, scenario, *args, **kwargs):
-        if scenario.distance == 100e3 and scenario.payload == 0.0:
+    def flaky(p, scenario, n):
+        if _rows_of(p, 100e3, 0.0):
             raise SolverError("IPOPT: Maximum_Iterations_Exceeded")
-        return original(drones, cells, scenario, *args, **kwargs)
+        return original(p, scenario, n)
 
-    monkeypatch.setattr(search, "evaluate", flaky)
+    monkeypatch.setattr(search, "_solve", flaky)
     status, out, err = cli("sweep", SMALL, "--out", tmp_path / "o", "--quiet")
     assert status == 0, err
     designs = pd.read_parquet(tmp_path / "o" / "designs.parquet")
@@ -249,7 +259,7 @@ def test_nonconverged_designs_are_not_counted_feasible(tmp_path, cli, monkeypatc
 
     def nan_for_some(p, scenario, n):
         sol = original(p, scenario, n)
-        if scenario.distance == 50e3:
+        if np.all(p["s_distance"] == 50e3):
             for key, value in sol.items():
                 if hasattr(value, "dtype") and value.dtype.kind == "f":
                     value[::2] = float("nan")

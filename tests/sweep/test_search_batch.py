@@ -191,3 +191,33 @@ def test_design_ids_match_the_format():
     ids = search_kernel.design_ids(np.array([3, 12345]), np.array([7, 81]), np.array([25, 1]),
                                    np.array([100.0, 1234.56789012]), np.array([4, 60]))
     assert ids.to_pylist() == [f"s{3:05d}-d7-c25-a{100.0:g}-n4", f"s12345-d81-c1-a{round(1234.56789012, 6):g}-n60"]
+
+
+def test_a_solver_failure_marks_only_its_scenario(tmp_path, monkeypatch):
+    """One of the toolkit's errors in the joint solve: the chunk is solved scenario by scenario, the
+    failing scenario is one 'failed' row and the others are what they are without the failure."""
+    from optim.design import search
+    from optim.errors import OptimError
+
+    spec = _spec(tmp_path, *SHAPES[0][:2], 4)
+    clean, _ = search_kernel.run_search_chunk(spec, 0)
+    original = search._solve
+
+    def flaky(p, scenario, n):
+        if np.any((p["s_distance"] == 100e3) & (p["s_payload"] == 0.2)):
+            raise OptimError("bisection did not converge")
+        return original(p, scenario, n)
+
+    monkeypatch.setattr(search, "_solve", flaky)
+    table, front = search_kernel.run_search_chunk(spec, 0)
+    import pyarrow.compute as pc
+
+    failed = table.filter(pc.equal(table.column("scenario_id"), 3))
+    assert failed.column("status").to_pylist() == ["failed"]
+    assert failed.column("reason").to_pylist() == ["OptimError: bisection did not converge"]
+
+    def others(t):
+        return t.filter(pc.not_equal(t.column("scenario_id"), 3)).replace_schema_metadata(None).combine_chunks()
+
+    assert others(clean).num_rows > 0 and others(table).equals(others(clean))
+    assert 3 not in set(front["scenario_id"])
