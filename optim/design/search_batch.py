@@ -133,8 +133,29 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None)
     return p, bounds_p, skipped
 
 
-def _hop_range(p, scenario, energy_model):
-    """Smallest and largest hop count worth evaluating per design row."""
+#: Columns that decide the longest flyable hop of a row (with its scenario's distance): rows of
+#: scenarios that agree in all of them (e.g. differing only in max_tjt or budget) share its bisection.
+FLIGHT_COLUMNS = ("s_distance", "s_min_e_a2g", "extra_mass", "battery_lo", "battery_hi", "drone_id", "cell_id")
+
+
+def _flight_sources(p):
+    """For every row, the row of the first scenario asking the same flight question, or None if all differ [-]."""
+    g = p["group"]
+    counts = np.bincount(g)
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    first_of = {}
+    source_group = np.arange(len(counts))
+    for group in np.flatnonzero(counts):
+        rows = slice(starts[group], starts[group] + counts[group])
+        key = tuple(np.asarray(p[name][rows]).tobytes() for name in FLIGHT_COLUMNS)
+        source_group[group] = first_of.setdefault(key, group)
+    if (source_group == np.arange(len(counts))).all():
+        return None
+    return starts[source_group[g]] + (np.arange(len(g)) - starts[g])
+
+
+def _flight_hops(p, scenario):
+    """Smallest hop count of every row (flight range, then the radio range) and what sets it."""
     D = p["s_distance"]
     # longest flyable hop: datasheet model at the best battery of the range, with alpha = 1
     # closed form; otherwise found by bisection on the hop length.
@@ -166,6 +187,21 @@ def _hop_range(p, scenario, energy_model):
         radio_binds = np.isfinite(n_min) & (n_radio > n_min)
         p["hop_limit"][radio_binds] = "radio"
         n_min = np.where(np.isfinite(n_min), np.maximum(n_min, n_radio), n_min)
+    return n_min, p["hop_limit"]
+
+
+def _hop_range(p, scenario, energy_model):
+    """Smallest and largest hop count worth evaluating per design row."""
+    D = p["s_distance"]
+    lo = p["battery_lo"]
+    sources = _flight_sources(p)
+    if sources is None:
+        n_min, p["hop_limit"] = _flight_hops(p, scenario)
+    else:  # the bisection on the hop length once per distinct flight question, exactly as alone
+        solved = np.unique(sources)
+        n_solved, limit_solved = _flight_hops(take(p, solved), scenario)
+        at = np.searchsorted(solved, sources)
+        n_min, p["hop_limit"] = n_solved[at], limit_solved[at]
     # upper bound from the limits (battery at its lightest, which is the cheapest and fastest)
     e_lo = energy_model.battery_energy(lo)
     speed = p["travel_speed"]

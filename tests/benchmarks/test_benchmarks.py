@@ -21,6 +21,7 @@ def test_benchmarks_run_small(root, tmp_path):
             "chain sweep (evaluation + feasibility + front) vs numpy a*b+c", "chain sweep vs plain Python loop",
             "dask engine scaling, 1 vs 2 workers"} <= names
     assert any(n.startswith("peak memory, ") for n in names)
+    assert any(n.startswith("search kernel, one chunk of ") for n in names)
     for r in rows:
         assert r["toolkit_s"] > 0 and r["baseline_s"] > 0 and r["ratio"] > 0 and r["n"] > 0, r
     for name in names:
