@@ -121,6 +121,7 @@ def chunk_table(first, values, q, sol, n, outcome):
     design_row = np.where(placeholder, 0, order)
     scenario = np.concatenate([group, missing])[order]
     rows = len(order)
+    some_missing = bool(placeholder.any())
     head = [kernels._scenario_columns(first + i, v) for i, v in enumerate(values)]
     filled = {name: np.array([h[name] for h in head], dtype=float)[scenario]
               for name in kernels.SWEEP_COLUMNS if name not in ("scenario_id", "design_id")}
@@ -145,13 +146,15 @@ def chunk_table(first, values, q, sol, n, outcome):
         if columns is None:
             value = None
         else:
-            value = columns[name][design_row]
+            value = columns[name][design_row] if some_missing else columns[name]
         if pa.types.is_string(field.type):
-            out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
-            if name in text:
-                out[placeholder] = text[name][placeholder]
+            if value is None:
+                out = np.full(rows, "", dtype=object)
+            elif some_missing:
+                out = np.asarray(value, dtype=object).copy()
+                out[placeholder] = text[name][placeholder] if name in text else ""
             else:
-                out[placeholder] = ""
+                out = value
             arrays.append(pa.array(out, type=pa.string()))
         elif pa.types.is_boolean(field.type):
             out = np.zeros(rows, dtype=bool) if value is None else np.where(placeholder, False, value)
