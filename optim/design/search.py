@@ -26,7 +26,8 @@ Payload reading: the node's travel speed v (the D/v term of the TJT) follows
 its energy per metre, hence E_A2G and the hop count, is the same under both readings.
 
 Modules: :mod:`optim.design.scenario` (the question and its checks), :mod:`optim.design.node_energy`
-(the node model), this module (the enumeration and the exact battery solve),
+(the node model), :mod:`optim.design.search_batch` (the rows, the hop-count range and their
+expansion, for one scenario or for many at once), this module (the exact battery solve and the table),
 :mod:`optim.design.simulated` (the simulated makespan of a design).
 
 The ``binding`` column names what fixes the chosen battery mass: ``stock`` (no resizing),
