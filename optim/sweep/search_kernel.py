@@ -148,13 +148,11 @@ def chunk_table(first, values, q, sol, n, outcome):
         else:
             value = columns[name][design_row] if some_missing else columns[name]
         if pa.types.is_string(field.type):
-            if value is None:
-                out = np.full(rows, "", dtype=object)
-            elif some_missing:
-                out = np.asarray(value, dtype=object).copy()
-                out[placeholder] = text[name][placeholder] if name in text else ""
-            else:
+            if not some_missing:
                 out = value
+            else:
+                out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
+                out[placeholder] = text[name][placeholder] if name in text else ""
             arrays.append(pa.array(out, type=pa.string()))
         elif pa.types.is_boolean(field.type):
             out = np.zeros(rows, dtype=bool) if value is None else np.where(placeholder, False, value)

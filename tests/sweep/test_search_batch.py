@@ -165,6 +165,22 @@ def test_a_rejected_scenario_is_one_error_row_among_the_others(tmp_path):
     _assert_same(table, _per_scenario(spec, 0)[0], 0.0)
 
 
+def test_a_chunk_of_rejected_scenarios_only(tmp_path):
+    """Every scenario of the chunk rejected (an energy objective without any bound on n): one error
+    row each, with the message, as scenario by scenario."""
+    spec = _spec(tmp_path, "all-rejected", """
+        [grid]
+        distance_km = [50, 100]
+        payload_kg = [0, 0.2]
+        [model]
+        objective = "energy"
+        """, 4)
+    table, front = search_kernel.run_search_chunk(spec, 0)
+    assert table.column("status").to_pylist() == ["error"] * 4 and len(front) == 0
+    assert all("unbounded in the number of drones" in r for r in table.column("reason").to_pylist())
+    _assert_same(table, _per_scenario(spec, 0)[0], 0.0)
+
+
 def test_identical_bits(tmp_path):
     """On the bundled catalogs the chunk and the per-scenario path agree exactly (no tolerance)."""
     for name, body, chunk in SHAPES[:3]:
