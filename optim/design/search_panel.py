@@ -80,14 +80,14 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     """Coefficients (a, b, c) of the limits a x + b y <= c, each (rows, len(LIMITS)), and the objective terms."""
     rows = len(n)
     n = np.asarray(n, dtype=float)
-    D = scenario.distance
+    D = p["s_distance"]
     with np.errstate(divide="ignore", invalid="ignore"):
         e = p["stock_energy"] / p["stock_battery_mass"]
         e_r = (1.0 - scenario.reserve) * e
         legs = node.profile_legs(scenario.profile)
         tau = D / n / p["speed"] + (scenario.height / scenario.climb_speed if scenario.height > 0 else 0.0)
         k = legs * (p["reference_power"] * tau / p["reference_mass"] + node.GRAVITY * scenario.height)
-        m0 = p["reference_mass"] - p["stock_battery_mass"] + scenario.payload
+        m0 = p["reference_mass"] - p["stock_battery_mass"] + p["s_payload"]
         rho = p["areal_density"]
         power_per_area = p["charging_power"] / p["panel_area"]
     a = np.zeros((rows, len(LIMITS)))
@@ -104,18 +104,18 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     put("area-max", 0.0, 1.0, area_hi)
     lift = np.where(np.isfinite(p["max_payload"]), p["max_payload"],
                     np.where(np.isfinite(p["mtow"]), np.inf, feasibility.ASSUMED_LIFT))
-    put("lift", 0.0, np.where(np.isfinite(lift), rho, 0.0), lift - scenario.payload)
-    put("hop", -(e_r - k), k * rho, -k * m0 - scenario.min_e_a2g)
+    put("lift", 0.0, np.where(np.isfinite(lift), rho, 0.0), lift - p["s_payload"])
+    put("hop", -(e_r - k), k * rho, -k * m0 - p["s_min_e_a2g"])
     finite_mtow = np.isfinite(p["mtow"])
     put("mtow", np.where(finite_mtow, 1.0, 0.0), np.where(finite_mtow, rho, 0.0),
         np.where(finite_mtow, p["mtow"] - m0, np.inf))
     if scenario.max_tjt is not None:
-        slack = scenario.max_tjt - D / p["travel_speed"]
+        slack = p["s_max_tjt"] - D / p["travel_speed"]
         put("max-tjt", (n - 1.0) * e, -slack * power_per_area, 0.0)
     if scenario.budget is not None:
         c_kg = scenario.battery_cost_per_Wh * e / 3600.0
         known = np.isfinite(p["price"])
-        room = scenario.budget - n * (p["price"] + p["charging_fixed"])
+        room = p["s_budget"] - n * (p["price"] + p["charging_fixed"])
         put("budget", np.where(known, n * c_kg, 0.0), np.where(known, n * p["panel_price"], 0.0),
             np.where(known, room, np.inf))
     terms = {"e_slope": e_r - k, "e_area": -k * rho, "e_const": -k * m0, "tjt_num": (n - 1.0) * e,
@@ -124,7 +124,7 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     return a, b, c, terms
 
 
-def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
+def panel_optimum(p, n, scenario, area_lo, area_hi, block=2_000):
     """Exact optimal panel area of every design row (with the battery mass solved jointly).
 
     Parameters
@@ -138,7 +138,7 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
     area_lo, area_hi : array_like
         Area range of each row [m^2].
     block : int
-        Rows solved at once (the vertex arrays are rows x 36 x 9) [-].
+        Rows solved at once (the vertex arrays are rows x 36; small enough to stay in the cache) [-].
 
     Returns
     -------
@@ -175,12 +175,17 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
         ok = np.isfinite(ci) & np.isfinite(cj) & (np.abs(det) > 1e-14 * scale)
         x = np.where(ok, (ci * bj - cj * bi) / det, np.nan)
         y = np.where(ok, (ai * cj - aj * ci) / det, np.nan)
-        # every limit at every vertex: (rows, vertices, limits)
-        lhs = a[:, None, :] * x[:, :, None] + b[:, None, :] * y[:, :, None]
-        slack = c[:, None, :] - lhs
-        tol = VERTEX_TOLERANCE * (np.abs(a[:, None, :] * x[:, :, None]) + np.abs(b[:, None, :] * y[:, :, None])
-                                  + np.where(np.isfinite(c), np.abs(c), 0.0)[:, None, :])
-        feasible = ok & (y > 0) & np.all(slack >= -tol, axis=2)
+        # every limit at every vertex (rows, vertices), one limit at a time; a vertex no row of
+        # the block can use is dropped (the order of the others, hence the pick, is kept)
+        feasible = ok & (y > 0)
+        c_abs = np.where(np.isfinite(c), np.abs(c), 0.0)
+        for j in range(a.shape[1]):
+            live = feasible.any(axis=0)
+            if not live.all():
+                live[np.argmax(live)] = True  # at least one vertex, all infeasible if none is live
+                x, y, feasible, ii, jj = x[:, live], y[:, live], feasible[:, live], ii[live], jj[live]
+            ax, by = a[:, j, None] * x, b[:, j, None] * y
+            feasible &= c[:, j, None] - (ax + by) >= -(VERTEX_TOLERANCE * (np.abs(ax) + np.abs(by) + c_abs[:, j, None]))
         energy = t["e_slope"][:, None] * x + t["e_area"][:, None] * y + t["e_const"][:, None]
         tjt = t["tjt_num"][:, None] * x / (t["tjt_den"][:, None] * y)
         cost = t["cost_x"][:, None] * x + t["cost_y"][:, None] * y
@@ -195,12 +200,11 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=20_000):
     r = np.arange(rows)
     area = np.where(found, y[r, pick], area_lo)
     battery = np.where(found, x[r, pick], np.nan)
-    first, second = names[ii[pick]], names[jj[pick]]
     # which limit fixes the area: a line of the area alone (area-min, area-max, lift); else the
     # active line that is not the battery's own bound; else the two limits that meet there
     area_only = {"area-min", "area-max", "lift"}
-    binding = np.array([f if f in area_only else s if s in area_only else s if f.startswith("battery")
-                        else f if s.startswith("battery") else f"{f}+{s}" for f, s in zip(first, second)],
-                       dtype=object)
-    binding = np.where(found, binding, "").astype(object)
+    pair_binding = np.array([f if f in area_only else s if s in area_only else s if f.startswith("battery")
+                             else f if s.startswith("battery") else f"{f}+{s}" for f, s in zip(names[ii], names[jj])],
+                            dtype=object)
+    binding = np.where(found, pair_binding[pick], "").astype(object)
     return area, battery, binding
