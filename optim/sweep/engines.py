@@ -376,6 +376,8 @@ def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, sta
         else:
             chunks = _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated)
     t_chunks = time.perf_counter() - t_chunks
+    for stale in (out / "chunks").glob(".*.tmp"):  # of a worker killed mid-write (its task ran again elsewhere)
+        stale.unlink(missing_ok=True)
     n_kept = sum(1 for _, reused in chunks.values() if reused)
     n_designs = sum(rows for rows, _ in chunks.values())
     chunk_list = []
