@@ -22,11 +22,14 @@ demo: $(STAMP)
 	$(VENV)/bin/optim rank --distance 100 --cell 25 --hops paper
 	$(VENV)/bin/optim study cost-vs-tjt
 
+# Tests run on TEST_WORKERS processes (pytest-xdist); TEST_WORKERS=0 runs them in this process.
+TEST_WORKERS ?= 2
+
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n $(TEST_WORKERS)
 
 check: $(STAMP)
-	$(PY) -m pytest -q -m 'not slow'
+	$(PY) -m pytest -q -n $(TEST_WORKERS) -m 'not slow'
 
 ARGS ?=
 
