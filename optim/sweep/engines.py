@@ -4,7 +4,8 @@
 engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
 is computed (the chunk files are written for a later resume, never read back), writing one chunk
 in a background thread while it computes the next; the dask engine
-runs chunk tasks on the workers, reduces their fronts pairwise on the cluster and appends the
+runs chunk tasks on the workers, reduces their fronts pairwise on the cluster (a concatenation when
+the chunks' scenarios are disjoint, :func:`union_of_fronts`) and appends the
 chunk files to designs.parquet in order as they complete. Both write the same bytes.
 """
 
@@ -49,19 +50,47 @@ def chunk_task(spec, out_dir, index):
 
 
 def _remote_chunk(spec, out_dir, index):
-    """:func:`chunk_task` on a worker: (index, rows, front); the designs stay in their file."""
+    """:func:`chunk_task` on a worker: (index, rows, merged front); the designs stay in their file."""
     index, designs, front = chunk_task(spec, out_dir, index)
-    return index, designs.num_rows, front
+    return index, designs.num_rows, kernel_of(spec).merge([front])
+
+
+def union_of_fronts(kernel, fronts):
+    """The front of the union of merged fronts (``kernel.merge`` outputs or chunk fronts merged alone).
+
+    Chunks split the scenarios cleanly and a front is per scenario, so when the fronts' scenario
+    ranges are disjoint and in order the union's front is their concatenation (the same rows,
+    each front's rows in scenario order, as :class:`optim.sweep.store.ParetoWriter` writes them);
+    otherwise ``kernel.merge`` reduces them.
+
+    Parameters
+    ----------
+    kernel : Kernel
+        The sweep's kernel [-].
+    fronts : list of pandas.DataFrame
+        Merged fronts [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        The front of their union [-].
+    """
+    import pandas as pd
+
+    full = [f for f in fronts if len(f)]
+    spans = [(int(f["scenario_id"].min()), int(f["scenario_id"].max())) for f in full]
+    if full and all(a[1] < b[0] for a, b in zip(spans, spans[1:])):
+        return full[0] if len(full) == 1 else pd.concat(full, ignore_index=True)
+    return kernel.merge(list(fronts))
 
 
 def _dask_client(workers, scheduler, stack):
     """A dask.distributed Client: a quiet LocalCluster of ``workers`` processes, or ``scheduler``."""
-    import logging
     import os
     import signal
     import threading
 
-    from dask.distributed import Client, LocalCluster
+    from dask.distributed import Client
 
     if scheduler is not None:
         return stack.enter_context(Client(scheduler, timeout="30s"))
@@ -70,13 +99,42 @@ def _dask_client(workers, scheduler, stack):
     main = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
     try:
-        cluster = stack.enter_context(LocalCluster(
-            n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=":0",
-            silence_logs=logging.ERROR))
+        cluster = stack.enter_context(local_cluster(workers or os.cpu_count() or 1))
     finally:
         if main:
             signal.signal(signal.SIGINT, previous)
     return stack.enter_context(Client(cluster))
+
+
+#: Worker environment of :func:`local_cluster`: dask sets ``MALLOC_TRIM_THRESHOLD_=65536`` in the
+#: workers it spawns, which turns off glibc's dynamic mmap threshold, so every large temporary
+#: array is mapped and faulted in anew; the search kernel then runs about 1.3x slower per chunk
+#: (measured in ``benchmarks/bench_scaling.py``). None leaves the variable unset (glibc's default).
+WORKER_ENVIRON = {"MALLOC_TRIM_THRESHOLD_": None}
+
+
+def local_cluster(workers):
+    """The LocalCluster the dask engine starts: ``workers`` processes of one thread, quiet, no fixed port.
+
+    Parameters
+    ----------
+    workers : int
+        Worker processes [-].
+
+    Returns
+    -------
+    distributed.LocalCluster
+        Running; close it (or use it as a context manager) [-].
+    """
+    import logging
+
+    import dask
+    from dask.distributed import LocalCluster
+
+    environ = {f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_ENVIRON.items()}
+    with dask.config.set(environ):
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
+                            silence_logs=logging.ERROR)
 
 
 class _StopNoise:
@@ -115,7 +173,7 @@ class _StopNoise:
 
 
 def _merge_pair(spec, *fronts):
-    return kernel_of(spec).merge(list(fronts))
+    return union_of_fronts(kernel_of(spec), list(fronts))
 
 
 def _front_of(result):
@@ -240,7 +298,7 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
             del chunks[index]  # went bad since it was listed: computed again
             continue
         meter.keep(chunks[index][0])
-        fronts.append(store.front_frame(front))
+        fronts.append(kernel.merge([store.front_frame(front)]))
     todo = [i for i in range(spec.n_chunks) if i not in chunks]
     written = [0]  # chunks appended to designs.parquet, in order
 
@@ -265,8 +323,9 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
     append_ready()  # the kept chunks before the first missing one
     computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
     append_ready()
-    front = kernel.merge(fronts + ([computed] if computed is not None else []))
-    pareto.write(front)
+    if computed is not None:
+        fronts.append(computed)
+    pareto.write(union_of_fronts(kernel, sorted(fronts, key=lambda f: f["scenario_id"].min() if len(f) else -1)))
     return chunks
 
 
