@@ -119,7 +119,7 @@ def plot_fronts(spec, front, designs, out_dir):
     drones, _ = catalogs(spec)
     marks = {p: paper_designs(p, spec.model, drones).dropna(subset=["tjt_h"]) for p in (0.0, 0.2)}
     excluded = _excluded_note(unpriced)
-    jobs = []
+    files = []
     for base, ycol, kind, ylabel, word in _KINDS:
         scale = 1e-3 if ycol == "e_a2g_J" else 1.0
         log_y = ycol == "cost_usd"
@@ -131,45 +131,11 @@ def plot_fronts(spec, front, designs, out_dir):
             title = (f"{word} versus TJT per scenario, front '{kind}'"
                      + (f" (page {page + 1} of {len(pages)}: scenarios {ids.start}-{ids.stop - 1} of "
                         f"{len(values)})" if len(pages) > 1 else ""))
-            mine = {sid: by_scenario[sid] for sid in ids if sid in by_scenario}  # only the page's data travels
-            theirs = {sid: fronts[kind][sid] for sid in ids if sid in fronts[kind]}
-            jobs.append((_draw_page, (spec, values, ids, mine, theirs, marks, out_dir, name, title, ycol, ylabel,
-                                      scale, log_y, xlim, ylim, excluded)))
-    jobs.append((_plot_cost_distance, (spec, values, front, out_dir)))
-    return _run_jobs(jobs)
-
-
-#: Processes drawing the figure files at once: None for one per CPU where the process may fork
-#: (a single thread, a platform with fork), 1 to draw them in this process [-].
-PAGE_PROCESSES = None
-
-
-def _call(job):
-    function, args = job
-    return function(*args)
-
-
-def _run_jobs(jobs):
-    """Draw the figure files, each a job (function, args) returning its file name, in job order.
-
-    Matplotlib's time is Python time, one figure at a time; on a machine with several cores the
-    files are drawn by forked processes (each writes its own file atomically), as many as cores.
-    """
-    import multiprocessing
-    import os
-    import threading
-
-    processes = PAGE_PROCESSES
-    if processes is None:
-        can_fork = "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1
-        processes = min(os.cpu_count() or 1, len(jobs)) if can_fork else 1
-    if processes <= 1 or len(jobs) <= 1:
-        return [_call(job) for job in jobs]
-    import matplotlib.pyplot  # noqa: F401  (imported once, before the fork)
-    from concurrent.futures import ProcessPoolExecutor
-
-    with ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context("fork")) as pool:
-        return list(pool.map(_call, jobs))
+            _draw_page(spec, values, ids, by_scenario, fronts[kind], marks, out_dir, name, title, ycol, ylabel,
+                       scale, log_y, xlim, ylim, excluded)
+            files.append(name)
+    files.append(_plot_cost_distance(spec, values, front, out_dir))
+    return files
 
 
 def _excluded_note(unpriced):
@@ -251,7 +217,6 @@ def _draw_page(spec, values, ids, by_scenario, fronts, marks, out_dir, name, tit
                    ncol=len(handles), fontsize=7, frameon=False)
     fig.text(0.5, top + 0.25 / height, excluded, ha="center", fontsize=6.5, color="0.3")
     save_figure(Path(out_dir) / name, fig, dpi=100)
-    return name
 
 
 def _plot_cost_distance(spec, values, front, out_dir):

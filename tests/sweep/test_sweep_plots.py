@@ -49,7 +49,6 @@ def drawn(tmp_path, monkeypatch):
     close = plt.close
     monkeypatch.setattr("optim.io.save_figure", keep)
     monkeypatch.setattr("matplotlib.pyplot.close", lambda fig: None)
-    monkeypatch.setattr(plots, "PAGE_PROCESSES", 1)  # drawn here, so the figures can be kept
     files = plots.plot_fronts(spec, front, designs, tmp_path)
     yield spec, files, saved
     for figure in saved.values():  # kept for the test, closed after it
