@@ -153,7 +153,6 @@ def _plot_fig2(curves, optima, path):
     fig.suptitle("Fig. 2 of the battery-weight paper: $m_0$ = 5.5 kg, D = 40 km, V = 25 m/s, "
                  "$V_v$ = 4 m/s, a = 2 m/s$^2$, 150 Wh/kg, $\\eta$ = 0.9")
     save_figure(path, fig, dpi=130)
-    plt.close(fig)
 
 
 def _plot_fig3(table, path):
@@ -189,7 +188,6 @@ def _plot_fig3(table, path):
         ax.legend(fontsize=7.5)
     fig.suptitle("Fig. 3 of the battery-weight paper: optimum battery mass by Eq. (14) and exactly")
     save_figure(path, fig, dpi=130)
-    plt.close(fig)
 
 
 def _comparison(optima):

@@ -184,7 +184,6 @@ def figure(best, paper, path):
                  "panel area and battery solved exactly for each design", fontsize=12)
     fig.tight_layout(rect=(0, 0.11, 1, 0.93))
     save_figure(path, fig, dpi=130)
-    plt.close(fig)
 
 
 def findings(best, paper, manifest, spec_model=None, groups=None):

@@ -135,7 +135,6 @@ def main(out=None, small=False):
         ax.set_axisbelow(True)
     fig.tight_layout()
     save_figure(out / "difference.png", fig)
-    plt.close(fig)
 
     worst = ceil.loc[ceil["k1_minus_eq3_h"].idxmax()]
     d = catalog.find_drone(drones, int(worst["drone_id"]))

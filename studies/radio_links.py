@@ -123,7 +123,6 @@ def figure(table, path):
     ax.grid(alpha=0.3, which="both")
     ax.legend(loc="upper left")
     io.save_figure(path, fig, dpi=130)
-    plt.close(fig)
 
 
 def _spearman(a, b):

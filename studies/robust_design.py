@@ -123,7 +123,6 @@ def main(out=None, small=False):
     fig.suptitle("Sand Point TMY3, September starts (TMY: dates matched by month, day, hour)", fontsize=9)
     fig.tight_layout()
     save_figure(out / "tjt_distribution.png", fig, dpi=120)
-    plt.close(fig)
 
     lines = [
         "# Robust design under real weather (Sand Point, Alaska, 55.3 N)",

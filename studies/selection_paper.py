@@ -193,7 +193,6 @@ def figure5(drones, cells, path):
     ax.set_title("Total journey time over D = 100 km (100 cm² panel, endless sunshine)")
     fig.colorbar(im, ax=ax, label="TJT [h] (log scale)")
     io.save_figure(path, fig, dpi=130)
-    plt.close(fig)
 
 
 def figure10(path):
@@ -221,7 +220,6 @@ def figure10(path):
     ax.set_title("Eq. (9): R_d = 1 − 1 / (1 + m_p / m_d)")
     ax.grid(alpha=0.3)
     io.save_figure(path, fig, dpi=130)
-    plt.close(fig)
 
 
 def main(out=None, small=False):
