@@ -167,20 +167,15 @@ def _chain_front_frame(spec, cat, values, first, s, d, c, tjt_h, cost, hops):
 
 
 def _chain_design_ids(sid, drone_id, cell_id, area, hops):
-    """``s<scenario:05d>-d<drone>-c<cell>-a<area rounded to 1e-6, %g>-n<hops>``, column-wise [-]."""
+    """The design ids of front rows (:func:`optim.sweep.search_kernel.design_ids`) as a pandas string array [-]."""
     import numpy as np
     import pandas as pd
-    import pyarrow as pa
-    import pyarrow.compute as pc
 
-    def text(ints):
-        return pa.array(np.asarray(ints, dtype=np.int64)).cast(pa.string())
+    from optim.sweep.search_kernel import design_ids
 
-    unique, where = np.unique(area, return_inverse=True)  # a few panel areas: each formatted once
-    area_text = pa.array([f"{round(x, 6):g}" for x in unique.tolist()], type=pa.string()).take(
-        pa.array(where.reshape(-1)))
-    ids = pc.binary_join_element_wise("s", pc.utf8_lpad(text(sid), 5, "0"), "-d", text(drone_id), "-c",
-                                      text(cell_id), "-a", area_text, "-n", text(hops), "")
+    ids = design_ids(np.asarray(sid, dtype=np.int64), np.asarray(drone_id, dtype=np.int64),
+                     np.asarray(cell_id, dtype=np.int64), np.asarray(area, dtype=float),
+                     np.asarray(hops, dtype=np.int64))
     return pd.array(ids.to_numpy(zero_copy_only=False), dtype="str")
 
 
