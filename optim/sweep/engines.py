@@ -3,7 +3,7 @@
 :func:`chunk_task` (compute one chunk and write its two files) is the unit of work of every
 engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
 is computed (the chunk files are written for a later resume, never read back), writing one chunk
-in a background thread while it computes the next; the dask engine
+in two background threads (designs.parquet, checkpoints) while it computes the next; the dask engine
 runs chunk tasks on the workers, reduces their fronts pairwise on the cluster (a concatenation when
 the chunks' scenarios are disjoint, :func:`union_of_fronts`) and appends the
 chunk files to designs.parquet in order as they complete. Both write the same bytes.
@@ -235,38 +235,39 @@ def _read_kept(spec, out, index):
     return designs, store.front_frame(front)
 
 
-def _write_computed(spec, out, kernel, index, designs, front, writer):
+def _write_checkpoint(spec, out, kernel, index, designs, front):
     designs_path, front_path = store.chunk_paths(out, index)
     store.write_chunk_file(front_path, kernel.front_table(front), spec, index, kernel.dictionary_columns)
     store.write_chunk_file(designs_path, designs, spec, index, kernel.dictionary_columns)
-    writer.write(designs)
 
 
 def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
     """Every chunk in order, streamed into the writers; returns chunk index -> (rows, kept).
 
-    The Parquet writes of a chunk (its two files and its row group of designs.parquet) run in
-    one background thread while the next chunk is computed: at most two chunks are in memory,
-    files are written in chunk order, and a write error stops the sweep at the next chunk.
+    The writes of a chunk run in two background threads while the next chunk is computed: one
+    appends its row group to designs.parquet, the other writes its two checkpoint files (both
+    encoders release the GIL). At most two chunks are in memory, files are written in chunk
+    order, and a write error stops the sweep at the next chunk.
     """
     from concurrent.futures import ThreadPoolExecutor
 
     chunks = {}
-    pending = None
-    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="optim-sweep-write") as pool:
+    pending = []
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="optim-sweep-designs") as designs_pool, \
+            ThreadPoolExecutor(max_workers=1, thread_name_prefix="optim-sweep-checkpoint") as checkpoint_pool:
         try:
             for index in range(spec.n_chunks):
                 reused = _read_kept(spec, out, index) if index in kept else None
                 if reused is None:
                     designs, front = run_chunk(spec, index)
                     designs = kernel.designs_table(designs)
-                    job = (_write_computed, spec, out, kernel, index, designs, front, writer)
                 else:
                     designs, front = reused
-                    job = (writer.write, designs)
-                if pending is not None:
-                    pending.result()  # the previous chunk is on disk (or its error is raised here)
-                pending = pool.submit(*job)
+                for job in pending:
+                    job.result()  # the previous chunk is on disk (or its error is raised here)
+                pending = [designs_pool.submit(writer.write, designs)]
+                if reused is None:
+                    pending.append(checkpoint_pool.submit(_write_checkpoint, spec, out, kernel, index, designs, front))
                 pareto.write(kernel.merge([front]))
                 not_evaluated.extend(kernel.not_evaluated(designs))
                 chunks[index] = (designs.num_rows, reused is not None)
@@ -274,12 +275,12 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
                     meter.step(designs.num_rows)
                 else:
                     meter.keep(designs.num_rows)
-                del designs, front, job
-            if pending is not None:
-                pending.result()
+                del designs, front
+            for job in pending:
+                job.result()
         except BaseException:
-            if pending is not None:  # let the chunk being written finish whole before unwinding
-                pending.exception()
+            for job in pending:  # let the chunk being written finish whole before unwinding
+                job.exception()
             raise
     return chunks
 
