@@ -17,7 +17,8 @@ def test_benchmarks_run_small(root, tmp_path):
     expected = {p.stem for p in (root / "benchmarks").glob("bench_*.py")}
     assert modules == expected and {"bench_sweep", "bench_scaling"} <= modules
     names = {r["name"] for r in rows}
-    assert {"optim --help start-up", "design search, bundled catalogs, one scenario",
+    assert {"optim --help start-up", "optim design --distance 42, bundled catalogs",
+            "design search, bundled catalogs, one scenario",
             "chain sweep (evaluation + feasibility + front) vs numpy a*b+c", "chain sweep vs plain Python loop",
             "dask engine scaling, 1 vs 2 workers"} <= names
     assert any(n.startswith("peak memory, ") for n in names)
