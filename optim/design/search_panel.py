@@ -29,8 +29,9 @@ monotone: ``tjt`` wants the largest area the limits allow, ``cost`` the smallest
 binding limit. The feasible set is a convex polygon and all three objectives are linear or
 linear-fractional on it, so an optimum sits at a vertex: at an end of the area interval or
 where two limits bind together. :func:`panel_optimum` enumerates the vertices of every design's
-polygon (all pairs of limit lines, vectorised over designs; no grid over the area) and keeps the
-best feasible one by the search's lexicographic order (objective, then TJT, cost, E_A2G).
+polygon (all pairs of limit lines, one compiled loop over the designs in
+:mod:`optim.design.panel_vertices`; no grid over the area) and keeps the best feasible one by the
+search's lexicographic order (objective, then TJT, cost, E_A2G).
 
 References
 ----------
@@ -77,7 +78,7 @@ def check_supported(scenario, rotorcraft=None):
 
 
 def _half_planes(p, n, scenario, area_lo, area_hi):
-    """Coefficients (a, b, c) of the limits a x + b y <= c, each (rows, len(LIMITS)), and the objective terms."""
+    """Coefficients (a, b, c) of the limits a x + b y <= c, each (len(LIMITS), rows), and the objective terms."""
     rows = len(n)
     n = np.asarray(n, dtype=float)
     D = p["s_distance"]
@@ -90,13 +91,13 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
         m0 = p["reference_mass"] - p["stock_battery_mass"] + p["s_payload"]
         rho = p["areal_density"]
         power_per_area = p["charging_power"] / p["panel_area"]
-    a = np.zeros((rows, len(LIMITS)))
+    a = np.zeros((len(LIMITS), rows))
     b = np.zeros_like(a)
     c = np.full_like(a, np.inf)
 
     def put(name, av, bv, cv):
         j = LIMITS.index(name)
-        a[:, j], b[:, j], c[:, j] = av, bv, cv
+        a[j], b[j], c[j] = av, bv, cv
 
     put("battery-min", -1.0, 0.0, -p["battery_lo"])
     put("battery-max", 1.0, 0.0, p["battery_hi"])
@@ -124,7 +125,7 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     return a, b, c, terms
 
 
-def panel_optimum(p, n, scenario, area_lo, area_hi, block=2_000):
+def panel_optimum(p, n, scenario, area_lo, area_hi):
     """Exact optimal panel area of every design row (with the battery mass solved jointly).
 
     Parameters
@@ -137,8 +138,6 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=2_000):
         The question (objective and limits) [-].
     area_lo, area_hi : array_like
         Area range of each row [m^2].
-    block : int
-        Rows solved at once (the vertex arrays are rows x 36; small enough to stay in the cache) [-].
 
     Returns
     -------
@@ -146,65 +145,54 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=2_000):
         (area [m^2], battery mass [kg], binding [-]): the optimal vertex; where no (m_b, A) meets
         every limit, area ``area_lo``, battery NaN and binding '' (the search then lists the
         design infeasible at its smallest panel, with its reason).
+
+    Notes
+    -----
+    The vertices of every row are enumerated by the compiled loop of
+    :func:`optim.design.panel_vertices.best_vertices` (all pairs of limit lines, every limit
+    checked at every vertex within :data:`VERTEX_TOLERANCE`, relative).
     """
+    from optim.design import panel_vertices
+
     n = np.asarray(n, dtype=float)
     rows = len(n)
     area_lo = np.broadcast_to(np.asarray(area_lo, dtype=float), (rows,))
     area_hi = np.broadcast_to(np.asarray(area_hi, dtype=float), (rows,))
-    if rows > block:
-        parts = []
-        for start in range(0, rows, block):
-            sl = slice(start, start + block)
-            q = {k: (v[sl] if isinstance(v, np.ndarray) and v.shape[:1] == (rows,) else v) for k, v in p.items()}
-            parts.append(panel_optimum(q, n[sl], scenario, area_lo[sl], area_hi[sl], block))
-        return tuple(np.concatenate([part[i] for part in parts]) for i in range(3))
     a, b, c, t = _half_planes(p, n, scenario, area_lo, area_hi)
-    # limits that bind no row of this block (no such limit, as max-tjt without a time limit) drop out
-    active = [j for j in range(len(LIMITS)) if np.isfinite(c[:, j]).any()]
-    a, b, c = a[:, active], b[:, active], c[:, active]
-    names = np.array([LIMITS[j] for j in active], dtype=object)
-    pairs = [(i, j) for i in range(len(active)) for j in range(i + 1, len(active))
-             if not (names[i].startswith("battery") and names[j].startswith("battery"))
-             and not ({names[i], names[j]} <= {"area-min", "area-max", "lift"})]  # parallel lines
-    ii = np.array([i for i, _ in pairs])
-    jj = np.array([j for _, j in pairs])
-    ai, bi, ci, aj, bj, cj = a[:, ii], b[:, ii], c[:, ii], a[:, jj], b[:, jj], c[:, jj]
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        det = ai * bj - aj * bi
-        scale = np.abs(ai * bj) + np.abs(aj * bi)
-        ok = np.isfinite(ci) & np.isfinite(cj) & (np.abs(det) > 1e-14 * scale)
-        x = np.where(ok, (ci * bj - cj * bi) / det, np.nan)
-        y = np.where(ok, (ai * cj - aj * ci) / det, np.nan)
-        # every limit at every vertex (rows, vertices), one limit at a time; a vertex no row of
-        # the block can use is dropped (the order of the others, hence the pick, is kept)
-        feasible = ok & (y > 0)
-        c_abs = np.where(np.isfinite(c), np.abs(c), 0.0)
-        for j in range(a.shape[1]):
-            live = feasible.any(axis=0)
-            if not live.all():
-                live[np.argmax(live)] = True  # at least one vertex, all infeasible if none is live
-                x, y, feasible, ii, jj = x[:, live], y[:, live], feasible[:, live], ii[live], jj[live]
-            ax, by = a[:, j, None] * x, b[:, j, None] * y
-            feasible &= c[:, j, None] - (ax + by) >= -(VERTEX_TOLERANCE * (np.abs(ax) + np.abs(by) + c_abs[:, j, None]))
-        energy = t["e_slope"][:, None] * x + t["e_area"][:, None] * y + t["e_const"][:, None]
-        tjt = t["tjt_num"][:, None] * x / (t["tjt_den"][:, None] * y)
-        cost = t["cost_x"][:, None] * x + t["cost_y"][:, None] * y
-    keys = {"energy": (-energy, tjt, cost), "tjt": (tjt, cost, -energy), "cost": (cost, tjt, -energy)}
-    mask = feasible.copy()
-    for key in keys[scenario.objective]:
-        key = np.where(np.isfinite(key), key, np.inf)
-        best = np.min(np.where(mask, key, np.inf), axis=1, keepdims=True)
-        mask &= key <= best + 1e-12 * np.maximum(1.0, np.abs(best))
-    found = mask.any(axis=1)
-    pick = np.argmax(mask, axis=1)
-    r = np.arange(rows)
-    area = np.where(found, y[r, pick], area_lo)
-    battery = np.where(found, x[r, pick], np.nan)
-    # which limit fixes the area: a line of the area alone (area-min, area-max, lift); else the
-    # active line that is not the battery's own bound; else the two limits that meet there
-    area_only = {"area-min", "area-max", "lift"}
-    pair_binding = np.array([f if f in area_only else s if s in area_only else s if f.startswith("battery")
-                             else f if s.startswith("battery") else f"{f}+{s}" for f, s in zip(names[ii], names[jj])],
-                            dtype=object)
-    binding = np.where(found, pair_binding[pick], "").astype(object)
+    terms = np.empty((len(TERMS), rows))
+    for j, k in enumerate(TERMS):
+        terms[j] = t[k]
+    pick, battery, area = panel_vertices.best_vertices(a, b, c, terms, PAIRS, scenario.objective, VERTEX_TOLERANCE)
+    found = pick >= 0
+    area = np.where(found, area, area_lo)
+    binding = np.where(found, PAIR_BINDING[np.maximum(pick, 0)], "").astype(object)
     return area, battery, binding
+
+
+def _pair_binding(first, second):
+    """Which limit fixes the area at the vertex of two limit lines: a line of the area alone
+    (area-min, area-max, lift); else the line that is not the battery's own bound; else both [-]."""
+    area_only = {"area-min", "area-max", "lift"}
+    if first in area_only:
+        return first
+    if second in area_only or first.startswith("battery"):
+        return second
+    return first if second.startswith("battery") else f"{first}+{second}"
+
+
+def _limit_pairs():
+    """(pairs, 2) indices into :data:`LIMITS` of the limit lines that can meet at a vertex: not
+    two battery bounds and not two lines of the area alone (parallel) [-]."""
+    area_only = {"area-min", "area-max", "lift"}
+    out = [(i, j) for i in range(len(LIMITS)) for j in range(i + 1, len(LIMITS))
+           if not (LIMITS[i].startswith("battery") and LIMITS[j].startswith("battery"))
+           and not ({LIMITS[i], LIMITS[j]} <= area_only)]
+    return np.array(out, dtype=np.int64)
+
+
+#: Objective terms of :func:`_half_planes`, in the column order of the compiled loop [-].
+TERMS = ("e_slope", "e_area", "e_const", "tjt_num", "tjt_den", "cost_x", "cost_y")
+#: Limit pairs whose intersections are the candidate vertices, in enumeration order [-].
+PAIRS = _limit_pairs()
+#: ``panel_binding`` of the vertex of each pair of :data:`PAIRS` [-].
+PAIR_BINDING = np.array([_pair_binding(LIMITS[i], LIMITS[j]) for i, j in PAIRS], dtype=object)

@@ -45,7 +45,7 @@ def test_facade_names_do_not_clash_with_the_sub_packages():
 
 def test_import_optim_is_light_and_help_lists_the_api():
     code = ("import sys, pydoc, optim; heavy = {'numpy', 'pandas', 'scipy', 'cvxpy', 'casadi', 'matplotlib', "
-            "'pvlib', 'dask'}; print(sorted(heavy & set(sys.modules)))")
+            "'pvlib', 'dask', 'numba'}; print(sorted(heavy & set(sys.modules)))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
     text = subprocess.run([sys.executable, "-c", "import pydoc, optim; print(pydoc.plain(pydoc.render_doc(optim)))"],

@@ -10,7 +10,7 @@ import pytest
 
 def test_help_imports_nothing_heavy():
     code = ("import sys, optim.cli; optim.cli.build_parser().format_help(); "
-            "heavy = {'numpy', 'pandas', 'scipy', 'cvxpy', 'casadi', 'matplotlib', 'pvlib', 'dask'}; "
+            "heavy = {'numpy', 'pandas', 'scipy', 'cvxpy', 'casadi', 'matplotlib', 'pvlib', 'dask', 'numba'}; "
             "print(sorted(heavy & set(sys.modules)))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
