@@ -60,32 +60,15 @@ def _outcome_row(outcome):
     return "failed", f"{type(outcome).__name__}: {spec_message(outcome)}"
 
 
-def _strings(values, fmt):
-    """pyarrow string array of ``fmt(v)`` for every v, formatting each distinct value once [-]."""
-    import pyarrow as pa
-
-    values = np.asarray(values)
-    if values.dtype.kind in "iu" and values.size and 0 <= values.min() and values.max() < 1_000_000:
-        unique = np.flatnonzero(np.bincount(values))  # small non-negative ids: a lookup, no sort
-        lookup = np.zeros(unique[-1] + 1, dtype=np.int64)
-        lookup[unique] = np.arange(len(unique))
-        inverse = lookup[values]
-    else:
-        unique, inverse = np.unique(values, return_inverse=True)
-    return pa.array([fmt(u) for u in unique.tolist()], type=pa.string()).take(pa.array(inverse.ravel()))
-
-
 def design_ids(scenario_id, drone_id, cell_id, panel_area_cm2, hops):
-    """``s<scenario:05d>-d<drone>-c<cell>-a<area:g>-n<hops>`` of every row (the area rounded to 1e-6 cm2) [-]."""
-    import pyarrow as pa
-    import pyarrow.compute as pc
+    """``s<scenario:05d>-d<drone>-c<cell>-a<area:g>-n<hops>`` of every row (the area rounded to 1e-6 cm2) [-].
 
-    parts = [_strings(scenario_id, lambda v: f"s{v:05d}"), _strings(drone_id, lambda v: f"-d{v}"),
-             _strings(cell_id, lambda v: f"-c{v}"), _strings(np.round(panel_area_cm2, 6), lambda v: f"-a{v:g}"),
-             _strings(hops, lambda v: f"-n{v}")]
-    if len(scenario_id) == 0:
-        return pa.array([], type=pa.string())
-    return pc.binary_join_element_wise(*parts, "")
+    The bytes are written by the compiled loops of :mod:`optim.sweep.id_bytes` (pyarrow.StringArray).
+    """
+    from optim.sweep import id_bytes
+
+    return id_bytes.design_ids(scenario_id, drone_id, cell_id, np.round(np.asarray(panel_area_cm2, dtype=float), 6),
+                               hops)
 
 
 def chunk_table(first, values, q, sol, n, outcome):
