@@ -24,77 +24,140 @@ OBJECTIVES = ("energy", "tjt", "cost")
 
 
 @numba.njit(cache=True, nogil=True)
-def _best_vertices(a, b, c, terms, pair_i, pair_j, objective, tolerance, out_pick, out_x, out_y):  # pragma: no cover
+def _keys(terms, r, x, y, objective):  # pragma: no cover
+    """(first, second, third) key of the vertex (x, y) of row r, non-finite as inf."""
+    energy = terms[0, r] * x + terms[1, r] * y + terms[2, r]
+    tjt = terms[3, r] * x / (terms[4, r] * y)
+    cost = terms[5, r] * x + terms[6, r] * y
+    if objective == 0:
+        k0, k1, k2 = -energy, tjt, cost
+    elif objective == 1:
+        k0, k1, k2 = tjt, cost, -energy
+    else:
+        k0, k1, k2 = cost, tjt, -energy
+    return (k0 if np.isfinite(k0) else np.inf, k1 if np.isfinite(k1) else np.inf,
+            k2 if np.isfinite(k2) else np.inf)
+
+
+@numba.njit(cache=True, nogil=True)
+def _within(key, best):  # pragma: no cover
+    """Whether ``key`` ties with or beats ``best`` (1e-12 relative) [-]."""
+    return key <= best + 1e-12 * max(1.0, abs(best))
+
+
+@numba.njit(cache=True, nogil=True)
+def _empty_box(a, b, c, r, tolerance):  # pragma: no cover
+    """Whether row r provably has no vertex that passes every limit check.
+
+    A vertex that passes the check of a bound x <= c (a = 1, b = 0; likewise x >= -c, y <= c,
+    y >= -c) lies within c + 3 tol |c| of it, so the bounds give a box around every feasible
+    vertex; a limit whose smallest a x + b y over that box exceeds c by twice the check's
+    tolerance (the rounding of the check itself far below it) cuts every vertex off.
+    """
+    limits = a.shape[0]
+    inf = np.inf
+    x_lo, x_hi, y_lo, y_hi = -inf, inf, -inf, inf
+    for k in range(limits):
+        ak, bk, ck = a[k, r], b[k, r], c[k, r]
+        if not np.isfinite(ck):
+            continue
+        slack = 4.0 * tolerance * abs(ck)
+        if bk == 0.0 and ak == 1.0:
+            x_hi = min(x_hi, ck + slack)
+        elif bk == 0.0 and ak == -1.0:
+            x_lo = max(x_lo, -ck - slack)
+        elif ak == 0.0 and bk == 1.0:
+            y_hi = min(y_hi, ck + slack)
+        elif ak == 0.0 and bk == -1.0:
+            y_lo = max(y_lo, -ck - slack)
+    if not (np.isfinite(x_lo) and np.isfinite(x_hi) and np.isfinite(y_lo) and np.isfinite(y_hi)):
+        return False
+    x_abs = max(abs(x_lo), abs(x_hi))
+    y_abs = max(abs(y_lo), abs(y_hi))
+    for k in range(limits):
+        ak, bk, ck = a[k, r], b[k, r], c[k, r]
+        if not (np.isfinite(ck) and np.isfinite(ak) and np.isfinite(bk)):
+            continue
+        least = (ak * x_lo if ak > 0 else ak * x_hi) + (bk * y_lo if bk > 0 else bk * y_hi)
+        size = abs(ak) * x_abs + abs(bk) * y_abs + abs(ck)
+        if least > ck + 2.0 * tolerance * size:
+            return True
+    return False
+
+
+@numba.njit(cache=True, nogil=True)
+def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, tolerance, out_pick, out_x,
+                   out_y):  # pragma: no cover
     limits, rows = a.shape
     n_pairs = pair_i.shape[0]
     xs = np.empty(n_pairs)
     ys = np.empty(n_pairs)
     keys = np.empty((3, n_pairs))
     mask = np.empty(n_pairs, dtype=np.bool_)
+    present = np.empty(limits, dtype=np.int64)  # limits that can cut a vertex (not c = inf with a = b = 0)
     inf = np.inf
     for r in range(rows):
+        out_pick[r] = -1
+        if _empty_box(a, b, c, r, tolerance):
+            continue
+        n_present = 0
+        for k in check_order:  # the limits that cut most vertices first: the same verdict, sooner
+            if not (c[k, r] == inf and a[k, r] == 0.0 and b[k, r] == 0.0):
+                present[n_present] = k
+                n_present += 1
+        best = inf  # the best first key among the feasible vertices so far
         any_feasible = False
         for v in range(n_pairs):
+            mask[v] = False
             i, j = pair_i[v], pair_j[v]
             ai, bi, ci, aj, bj, cj = a[i, r], b[i, r], c[i, r], a[j, r], b[j, r], c[j, r]
             det = ai * bj - aj * bi
             scale = abs(ai * bj) + abs(aj * bi)
-            ok = np.isfinite(ci) and np.isfinite(cj) and abs(det) > 1e-14 * scale
-            if not ok:
-                mask[v] = False
+            if not (np.isfinite(ci) and np.isfinite(cj) and abs(det) > 1e-14 * scale):
+                continue
+            y = (ai * cj - aj * ci) / det
+            if not y > 0:
                 continue
             x = (ci * bj - cj * bi) / det
-            y = (ai * cj - aj * ci) / det
-            feasible = y > 0
-            if feasible:
-                for k in range(limits):
-                    ck = c[k, r]
-                    ax = a[k, r] * x
-                    by = b[k, r] * y
-                    c_abs = abs(ck) if np.isfinite(ck) else 0.0
-                    if not (ck - (ax + by) >= -(tolerance * (abs(ax) + abs(by) + c_abs))):
-                        feasible = False
-                        break
-            mask[v] = feasible
+            if best < inf and not _within(_keys(terms, r, x, y, objective)[0], best):
+                continue  # worse than a feasible vertex beyond the tie tolerance: never picked
+            feasible = True
+            for p in range(n_present):
+                k = present[p]
+                ck = c[k, r]
+                ax = a[k, r] * x
+                by = b[k, r] * y
+                c_abs = abs(ck) if np.isfinite(ck) else 0.0
+                if not (ck - (ax + by) >= -(tolerance * (abs(ax) + abs(by) + c_abs))):
+                    feasible = False
+                    break
             if not feasible:
                 continue
+            mask[v] = True
             any_feasible = True
             xs[v], ys[v] = x, y
-            energy = terms[0, r] * x + terms[1, r] * y + terms[2, r]
-            tjt = terms[3, r] * x / (terms[4, r] * y)
-            cost = terms[5, r] * x + terms[6, r] * y
-            if objective == 0:
-                k0, k1, k2 = -energy, tjt, cost
-            elif objective == 1:
-                k0, k1, k2 = tjt, cost, -energy
-            else:
-                k0, k1, k2 = cost, tjt, -energy
-            keys[0, v] = k0 if np.isfinite(k0) else inf
-            keys[1, v] = k1 if np.isfinite(k1) else inf
-            keys[2, v] = k2 if np.isfinite(k2) else inf
+            keys[0, v], keys[1, v], keys[2, v] = _keys(terms, r, x, y, objective)
+            best = min(best, keys[0, v])
         if not any_feasible:
-            out_pick[r] = -1
             continue
+        # the search's lexicographic order over the feasible vertices: the best first key, then
+        # among those within the tolerance the best second key, then the third
         for level in range(3):
             best = inf
             for v in range(n_pairs):
                 if mask[v] and keys[level, v] < best:
                     best = keys[level, v]
-            limit = best + 1e-12 * max(1.0, abs(best))
             for v in range(n_pairs):
-                if mask[v] and not (keys[level, v] <= limit):
+                if mask[v] and not _within(keys[level, v], best):
                     mask[v] = False
-        pick = -1
         for v in range(n_pairs):
             if mask[v]:
-                pick = v
+                out_pick[r] = v
+                out_x[r], out_y[r] = xs[v], ys[v]
                 break
-        out_pick[r] = pick
-        if pick >= 0:
-            out_x[r], out_y[r] = xs[pick], ys[pick]
 
 
-def best_vertices(a, b, c, terms, pair_index, objective, tolerance):
+def best_vertices(a, b, c, terms, pair_index, objective, tolerance, check_order=None):
     """The best feasible vertex of every row's polygon.
 
     Parameters
@@ -110,6 +173,9 @@ def best_vertices(a, b, c, terms, pair_index, objective, tolerance):
         What is optimised first [-].
     tolerance : float
         Relative tolerance of a vertex on a limit line [-].
+    check_order : numpy.ndarray of int, optional
+        The limits in the order they are checked at a vertex (those that cut most vertices
+        first; any order gives the same verdict) [-]. Default: their column order.
 
     Returns
     -------
@@ -125,5 +191,6 @@ def best_vertices(a, b, c, terms, pair_index, objective, tolerance):
         _best_vertices(np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float),
                        np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(terms, dtype=float),
                        np.ascontiguousarray(pair_index[:, 0]), np.ascontiguousarray(pair_index[:, 1]),
+                       np.arange(a.shape[0]) if check_order is None else np.asarray(check_order, dtype=np.int64),
                        OBJECTIVES.index(objective), float(tolerance), pick, x, y)
     return pick, x, y

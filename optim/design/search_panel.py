@@ -162,7 +162,8 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
     terms = np.empty((len(TERMS), rows))
     for j, k in enumerate(TERMS):
         terms[j] = t[k]
-    pick, battery, area = panel_vertices.best_vertices(a, b, c, terms, PAIRS, scenario.objective, VERTEX_TOLERANCE)
+    pick, battery, area = panel_vertices.best_vertices(a, b, c, terms, PAIRS, scenario.objective, VERTEX_TOLERANCE,
+                                                       CHECK_ORDER)
     found = pick >= 0
     area = np.where(found, area, area_lo)
     binding = np.where(found, PAIR_BINDING[np.maximum(pick, 0)], "").astype(object)
@@ -194,5 +195,9 @@ def _limit_pairs():
 TERMS = ("e_slope", "e_area", "e_const", "tjt_num", "tjt_den", "cost_x", "cost_y")
 #: Limit pairs whose intersections are the candidate vertices, in enumeration order [-].
 PAIRS = _limit_pairs()
+#: The limits in the order they are checked at a vertex: those that cut most vertices of the
+#: bundled catalogs' rows first (any order gives the same verdict) [-].
+CHECK_ORDER = np.array([LIMITS.index(name) for name in ("lift", "battery-min", "max-tjt", "hop", "battery-max",
+                                                        "area-max", "area-min", "mtow", "budget")])
 #: ``panel_binding`` of the vertex of each pair of :data:`PAIRS` [-].
 PAIR_BINDING = np.array([_pair_binding(LIMITS[i], LIMITS[j]) for i, j in PAIRS], dtype=object)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from optim.design import panel_vertices, search, search_batch, search_panel
-from optim.design.search_panel import LIMITS, PAIRS, TERMS, VERTEX_TOLERANCE
+from optim.design.search_panel import CHECK_ORDER, LIMITS, PAIRS, TERMS, VERTEX_TOLERANCE
 
 
 def _reference(a, b, c, t, objective, block=2_000):
@@ -63,7 +63,7 @@ def _compare(a, b, c, t, objective):
     """Compiled and reference picks of limits (a, b, c), each (limits, rows), and terms t."""
     rows = a.shape[1]
     terms = np.stack([np.broadcast_to(t[k], (rows,)) for k in TERMS])
-    pick, x, y = panel_vertices.best_vertices(a, b, c, terms, PAIRS, objective, VERTEX_TOLERANCE)
+    pick, x, y = panel_vertices.best_vertices(a, b, c, terms, PAIRS, objective, VERTEX_TOLERANCE, CHECK_ORDER)
     ref_pick, ref_x, ref_y = _reference(a.T, b.T, c.T, {k: np.broadcast_to(t[k], (rows,)) for k in TERMS}, objective)
     np.testing.assert_array_equal(pick, ref_pick)
     np.testing.assert_allclose(x, ref_x, rtol=1e-12, atol=0)
@@ -161,6 +161,9 @@ def test_identical_picks_on_random_rows(objective, ties):
     a, b, c, t = _random_planes(rng, 50_000, ties)
     pick = _compare(a, b, c, t, objective)
     assert 0.05 < (pick >= 0).mean() < 0.95
+    terms = np.stack([t[k] for k in TERMS])
+    in_column_order = panel_vertices.best_vertices(a, b, c, terms, PAIRS, objective, VERTEX_TOLERANCE)[0]
+    np.testing.assert_array_equal(in_column_order, pick)  # the order of the checks changes no verdict
     assert len(np.unique(pick)) > 10  # many different vertices picked
 
 
