@@ -378,11 +378,12 @@ def design_columns(p, sol, n):
     return {
         "drone_id": p["drone_id"],
         "drone": np.asarray(p["drone"], dtype=object),
-        "model_kind": np.where(p["kind"] == 1, "rotor", "datasheet").astype(object),
+        "model_kind": np.array(["datasheet", "rotor"], dtype=object)[(p["kind"] == 1).astype(np.intp)],
         "cell_id": p["cell_id"],
         "panel_area_cm2": p["panel_area"] * 1e4,
         "panel_mass_kg": p["panel_mass"],
-        "panel_binding": np.asarray(sol.get("panel_binding", np.full(len(n), "fixed", dtype=object)), dtype=object),
+        "panel_binding": (np.asarray(sol["panel_binding"], dtype=object) if "panel_binding" in sol
+                          else np.full(len(n), "fixed", dtype=object)),
         "hops": n.astype(np.int64),
         "hop_length_km": p["s_distance"] / n / 1e3,
         "hop_limit": np.asarray(p["hop_limit"], dtype=object),

@@ -71,6 +71,27 @@ def design_ids(scenario_id, drone_id, cell_id, panel_area_cm2, hops):
                                hops)
 
 
+def _string_array(values):
+    """pyarrow string array of an object array of str, each run of equal values converted once [-].
+
+    The string columns of a chunk (drone, binding, status, ...) change value only every few
+    hundred rows, so the run heads are converted and taken along the runs; values that change
+    often are converted one by one.
+    """
+    import pyarrow as pa
+
+    values = np.asarray(values, dtype=object)
+    if len(values) < 2:
+        return pa.array(values, type=pa.string())
+    change = np.empty(len(values), dtype=bool)
+    change[0] = True
+    np.not_equal(values[1:], values[:-1], out=change[1:])
+    heads = np.flatnonzero(change)
+    if len(heads) > len(values) // 8:
+        return pa.array(values, type=pa.string())
+    return pa.array(values[heads], type=pa.string()).take(np.cumsum(change) - 1)
+
+
 def chunk_table(first, values, q, sol, n, outcome):
     """The designs of a chunk as a pyarrow.Table of :func:`optim.sweep.kernels._schema`.
 
@@ -109,7 +130,7 @@ def chunk_table(first, values, q, sol, n, outcome):
     filled = {name: np.array([h[name] for h in head], dtype=float)[scenario]
               for name in kernels.SWEEP_COLUMNS if name not in ("scenario_id", "design_id")}
     filled["scenario_id"] = (first + scenario).astype(np.int64)
-    text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)}
+    text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)} if some_missing else {}
     for j in np.flatnonzero(placeholder):
         text["status"][j], text["reason"][j] = _outcome_row(outcome[scenario[j]])
     arrays = []
@@ -136,15 +157,17 @@ def chunk_table(first, values, q, sol, n, outcome):
             else:
                 out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
                 out[placeholder] = text[name][placeholder] if name in text else ""
-            arrays.append(pa.array(out, type=pa.string()))
+            arrays.append(_string_array(out))
         elif pa.types.is_boolean(field.type):
-            out = np.zeros(rows, dtype=bool) if value is None else np.where(placeholder, False, value)
+            out = (np.zeros(rows, dtype=bool) if value is None else
+                   np.where(placeholder, False, value) if some_missing else np.asarray(value, dtype=bool))
             arrays.append(pa.array(out, type=pa.bool_()))
         elif pa.types.is_integer(field.type):
-            out = np.zeros(rows, dtype=np.int64) if value is None else value.astype(np.int64)
-            arrays.append(pa.array(out, type=field.type, mask=placeholder))
+            out = np.zeros(rows, dtype=np.int64) if value is None else value.astype(np.int64, copy=False)
+            arrays.append(pa.array(out, type=field.type, mask=placeholder if some_missing else None))
         else:
-            out = np.full(rows, np.nan) if value is None else np.where(placeholder, np.nan, value.astype(float))
+            out = (np.full(rows, np.nan) if value is None else np.where(placeholder, np.nan, value.astype(float))
+                   if some_missing else value.astype(float, copy=False))
             arrays.append(pa.array(out, type=field.type, from_pandas=True))
     return pa.Table.from_arrays(arrays, schema=schema)
 
