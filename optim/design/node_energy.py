@@ -148,12 +148,18 @@ def node_table(drones, scenario, rotorcraft=None):
 # energy of a design as a function of battery mass
 # ------------------------------------------------------------------------------------------
 class Energy:
-    """E_A2G(m_b) and dE_A2G/dm_b for a flat set of designs (datasheet and rotor mixed)."""
+    """E_A2G(m_b) and dE_A2G/dm_b for a flat set of designs (datasheet and rotor mixed).
+
+    The last evaluation is kept: the exact battery solve asks for the same masses several times
+    (the range's ends, the maximiser, the pick; all one mass with a stock battery), and each is
+    computed once. The design rows ``p`` must not change while the instance is used.
+    """
 
     def __init__(self, p, scenario):
         self.p, self.s = p, scenario
         self.legs = node.profile_legs(scenario.profile)
         self.rotor_idx = np.flatnonzero(p["kind"] == 1)
+        self._last = None  # (masses, (E_A2G, dE_A2G/dm_b)) of the last call
 
     def battery_energy(self, mb):
         p, s = self.p, self.s
@@ -162,6 +168,14 @@ class Energy:
         return np.where(p["kind"] == 0, datasheet, rotor)
 
     def __call__(self, mb):
+        last = self._last
+        if last is not None and _same(last[0], mb):
+            return last[1]
+        result = self._evaluate(mb)
+        self._last = (np.array(mb, dtype=float), result)
+        return result
+
+    def _evaluate(self, mb):
         p, s = self.p, self.s
         with np.errstate(invalid="ignore", divide="ignore"):
             e, de = node.datasheet_available_energy(
@@ -181,6 +195,18 @@ class Energy:
         for i in self.rotor_idx:
             groups.setdefault(id(self.p["rotor"][i]), (self.p["rotor"][i], []))[1].append(i)
         return [(r, np.asarray(ix)) for r, ix in groups.values()]
+
+
+def _same(kept, mb):
+    """Whether ``mb`` holds the values of the kept masses (NaN equal to NaN) [-]."""
+    mb = np.asarray(mb)
+    if mb.shape != kept.shape:
+        return False
+    if mb.size > 64:  # a few sample rows first: a bisection's new midpoints differ at once
+        step = mb.size // 16
+        if not np.array_equal(kept.ravel()[::step], mb.ravel()[::step], equal_nan=True):
+            return False
+    return np.array_equal(kept, mb, equal_nan=True)
 
 
 def _rotor_energy(mb, p, idx, s, rotor, legs):

@@ -200,7 +200,7 @@ def _solve_rows(p, scenario, n):
     area, _, panel_binding = search_panel.panel_optimum(p, n, scenario, lo, np.minimum(hi, _panel_cap(p, scenario)))
     q = set_area(dict(p), area, scenario)
     sol = _solve(q, scenario, n)
-    sol["panel_binding"] = np.where(sol["feasible"], panel_binding, "")
+    sol["panel_binding"] = np.where(sol["feasible"], panel_binding, feasibility.label(""))
     return q, sol
 
 
@@ -227,7 +227,7 @@ def _solve(p, scenario, n):
     lo0, hi0 = p["battery_lo"].astype(float), p["battery_hi"].astype(float)
     e_per_kg = em.battery_energy(np.ones_like(lo0))  # E_b is linear in m_b
     upper = hi0.copy()
-    upper_name = np.full(len(n), "battery-max" if scenario.resize is not None else "stock", dtype=object)
+    upper_name = feasibility.labels(len(n), "battery-max" if scenario.resize is not None else "stock")
     upper_name[p["kind"] == 1] = "battery-max"
 
     bounds = {}  # every limit's own upper bound, so each violated rule is known (not only the binding one)
@@ -255,7 +255,7 @@ def _solve(p, scenario, n):
         m_w = np.where(np.isfinite(p["mtow"]), p["mtow"] - base_mass, np.inf)
         tighten(m_w, "mtow")
     lower = lo0
-    lower_name = np.full(len(n), "battery-min" if scenario.resize is not None else "stock", dtype=object)
+    lower_name = feasibility.labels(len(n), "battery-min" if scenario.resize is not None else "stock")
     lower_name[p["kind"] == 1] = "battery-min"
     # for the stock battery, lower == upper; keep within float noise
     with np.errstate(invalid="ignore"):  # upper = -inf (a limit no battery meets): not ok
@@ -282,13 +282,13 @@ def _solve(p, scenario, n):
         mb = x_star
         at_hi = x_star >= hi - span
         at_lo = x_star <= lo + span
-        binding = np.where(at_hi & ~at_lo, upper_name, np.where(at_lo & ~at_hi, lower_name, "interior"))
+        binding = np.where(at_hi & ~at_lo, upper_name, np.where(at_lo & ~at_hi, lower_name, feasibility.label("interior")))
         binding = np.where(at_hi & at_lo, np.where(upper < hi0, upper_name, lower_name), binding)
     else:
         mb = np.where(np.isnan(a), lo, a)
-        binding = np.where(~np.isnan(a) & (a > lo + span), "min-energy", lower_name)
+        binding = np.where(~np.isnan(a) & (a > lo + span), feasibility.label("min-energy"), lower_name)
     if scenario.resize is None:
-        binding = np.where(p["kind"] == 0, "stock", binding)
+        binding = np.where(p["kind"] == 0, feasibility.label("stock"), binding)
     real_sun_late = np.zeros(len(n), dtype=bool)
     if scenario.sun != "constant":
         sun = SunTJT(p, n, scenario, em)
@@ -303,7 +303,7 @@ def _solve(p, scenario, n):
                     fixed = bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0),
                                     np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0), 60)
                     mb = np.where(can, fixed, mb)
-                    binding = np.where(can, "max-tjt", binding)
+                    binding = np.where(can, feasibility.label("max-tjt"), binding)
                 late = late & ~can
             real_sun_late = late
     e, _ = em(mb)
@@ -353,7 +353,7 @@ def _solve(p, scenario, n):
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
-            "feasible": feasible, "binding": np.where(feasible, binding, ""), "reason": reason, "mass": mass,
+            "feasible": feasible, "binding": np.where(feasible, binding, feasibility.label("")), "reason": reason, "mass": mass,
             "status": status, "robust": robust}
 
 
@@ -383,7 +383,7 @@ def design_columns(p, sol, n):
         "panel_area_cm2": p["panel_area"] * 1e4,
         "panel_mass_kg": p["panel_mass"],
         "panel_binding": (np.asarray(sol["panel_binding"], dtype=object) if "panel_binding" in sol
-                          else np.full(len(n), "fixed", dtype=object)),
+                          else feasibility.labels(len(n), "fixed")),
         "hops": n.astype(np.int64),
         "hop_length_km": p["s_distance"] / n / 1e3,
         "hop_limit": np.asarray(p["hop_limit"], dtype=object),

@@ -28,7 +28,7 @@ from optim.design import search_panel
 from optim.design.node_energy import Energy, argmax, bisect, node_table
 from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
 from optim.errors import InputError
-from optim.model import chain
+from optim.model import chain, feasibility
 
 #: Scenario fields that may differ between the scenarios of one chunk, stored per row as ``s_<field>`` [-].
 SCENARIO_FIELDS = ("distance", "payload", "max_tjt", "budget", "min_e_a2g")
@@ -181,7 +181,7 @@ def _flight_hops(p, scenario):
     longest = np.where(ok_big, big, bisect(margin, small, big, 100, groups=p["group"]))
     n_min = chain.hop_count(D, longest, scenario.hops_rule)
     n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
-    p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
+    p["hop_limit"] = feasibility.labels(len(lo), "flight")
     if scenario.radio_range is not None:
         n_radio = chain.hop_count(D, scenario.radio_range, scenario.hops_rule)
         radio_binds = np.isfinite(n_min) & (n_radio > n_min)

@@ -166,7 +166,7 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
                                                        CHECK_ORDER)
     found = pick >= 0
     area = np.where(found, area, area_lo)
-    binding = np.where(found, PAIR_BINDING[np.maximum(pick, 0)], "").astype(object)
+    binding = np.where(found, PAIR_BINDING[np.maximum(pick, 0)], feasibility.label(""))
     return area, battery, binding
 
 

@@ -171,6 +171,37 @@ def limit_masks(tjt=None, cost=None, hops=None, *, max_tjt=None, budget=None, ma
     return out
 
 
+def label(text):
+    """A 0-d object array of ``text``, for ``np.where`` over object arrays of labels [-].
+
+    ``np.where(mask, labels, "")`` and ``np.full(n, "x", dtype=object)`` make a new ``str`` per
+    element; a 0-d object array (and :func:`labels`) shares the one object.
+
+    Parameters
+    ----------
+    text : str
+        The label [-].
+    """
+    out = np.empty((), dtype=object)
+    out[()] = text
+    return out
+
+
+def labels(size, text):
+    """An object array of ``size`` times the one ``str`` ``text`` [-].
+
+    Parameters
+    ----------
+    size : int
+        Length [-].
+    text : str
+        The label [-].
+    """
+    out = np.empty(size, dtype=object)
+    out.fill(text)
+    return out
+
+
 def classify(masks, shape=None):
     """Status and reason of every design from rule masks: the first rule of :data:`RULES` that applies.
 
