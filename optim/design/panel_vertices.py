@@ -94,7 +94,11 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
     ys = np.empty(n_pairs)
     keys = np.empty((3, n_pairs))
     mask = np.empty(n_pairs, dtype=np.bool_)
-    present = np.empty(limits, dtype=np.int64)  # limits that can cut a vertex (not c = inf with a = b = 0)
+    # the row's limits that can cut a vertex (not c = inf with a = b = 0), in check order
+    pa = np.empty(limits)
+    pb = np.empty(limits)
+    pc = np.empty(limits)
+    pc_abs = np.empty(limits)
     inf = np.inf
     for r in range(rows):
         out_pick[r] = -1
@@ -103,17 +107,21 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
         n_present = 0
         for k in check_order:  # the limits that cut most vertices first: the same verdict, sooner
             if not (c[k, r] == inf and a[k, r] == 0.0 and b[k, r] == 0.0):
-                present[n_present] = k
+                pa[n_present], pb[n_present], pc[n_present] = a[k, r], b[k, r], c[k, r]
+                pc_abs[n_present] = abs(c[k, r]) if np.isfinite(c[k, r]) else 0.0
                 n_present += 1
         best = inf  # the best first key among the feasible vertices so far
         any_feasible = False
         for v in range(n_pairs):
             mask[v] = False
             i, j = pair_i[v], pair_j[v]
-            ai, bi, ci, aj, bj, cj = a[i, r], b[i, r], c[i, r], a[j, r], b[j, r], c[j, r]
+            ci, cj = c[i, r], c[j, r]
+            if not (np.isfinite(ci) and np.isfinite(cj)):
+                continue
+            ai, bi, aj, bj = a[i, r], b[i, r], a[j, r], b[j, r]
             det = ai * bj - aj * bi
             scale = abs(ai * bj) + abs(aj * bi)
-            if not (np.isfinite(ci) and np.isfinite(cj) and abs(det) > 1e-14 * scale):
+            if not abs(det) > 1e-14 * scale:
                 continue
             y = (ai * cj - aj * ci) / det
             if not y > 0:
@@ -122,13 +130,10 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
             if best < inf and not _within(_keys(terms, r, x, y, objective)[0], best):
                 continue  # worse than a feasible vertex beyond the tie tolerance: never picked
             feasible = True
-            for p in range(n_present):
-                k = present[p]
-                ck = c[k, r]
-                ax = a[k, r] * x
-                by = b[k, r] * y
-                c_abs = abs(ck) if np.isfinite(ck) else 0.0
-                if not (ck - (ax + by) >= -(tolerance * (abs(ax) + abs(by) + c_abs))):
+            for k in range(n_present):
+                ax = pa[k] * x
+                by = pb[k] * y
+                if not (pc[k] - (ax + by) >= -(tolerance * (abs(ax) + abs(by) + pc_abs[k]))):
                     feasible = False
                     break
             if not feasible:

@@ -116,8 +116,26 @@ def set_area(p, area, scenario):
     return p
 
 
-def _designs(nodes, cells, scenario, areas=None):
-    """Expand nodes x cells x panel areas (the hop count is added later); ``areas`` overrides the scenario's."""
+#: Scenario fields :func:`_panel_rates` reads (with the cells) [-].
+PANEL_RATE_FIELDS = ("panel_model", "panel_areal_density", "panel_price_per_area", "charging_system_cost")
+
+
+def _cell_rates(cells, scenario, cache=None):
+    """(cell_id, power per area, areal density, price per area, fixed part) of the cells under the
+    scenario's panel model, from ``cache`` (a dict kept by the caller for one cell catalog) when known."""
+    key = tuple(getattr(scenario, name) for name in PANEL_RATE_FIELDS)
+    if cache is not None and key in cache:
+        return cache[key]
+    density, price, fixed = _panel_rates(cells, scenario)
+    rates = (cells["cell_id"].to_numpy(np.int64), cells["power_per_area"].to_numpy(float), density, price, fixed)
+    if cache is not None:
+        cache[key] = rates
+    return rates
+
+
+def _designs(nodes, cells, scenario, areas=None, cache=None):
+    """Expand nodes x cells x panel areas (the hop count is added later); ``areas`` overrides the
+    scenario's; ``cache``: see :func:`_cell_rates`."""
     n_nodes, n_cells = len(nodes["drone_id"]), len(cells)
     if areas is not None:
         area = np.broadcast_to(np.asarray(areas, dtype=float)[None, :], (n_cells, len(areas)))
@@ -131,9 +149,9 @@ def _designs(nodes, cells, scenario, areas=None):
     ni, ci, ai = np.meshgrid(np.arange(n_nodes), np.arange(n_cells), np.arange(k), indexing="ij")
     ni, ci, ai = ni.ravel(), ci.ravel(), ai.ravel()
     p = {key: (np.asarray(v)[ni] if key != "rotor" else [v[i] for i in ni]) for key, v in nodes.items()}
-    density, price, fixed = _panel_rates(cells, scenario)
-    p["cell_id"] = cells["cell_id"].to_numpy(np.int64)[ci]
-    p["power_density"] = cells["power_per_area"].to_numpy(float)[ci]
+    cell_id, power_density, density, price, fixed = _cell_rates(cells, scenario, cache)
+    p["cell_id"] = cell_id[ci]
+    p["power_density"] = power_density[ci]
     p["areal_density"] = density[ci]
     p["panel_price"] = price[ci]
     p["charging_fixed"] = np.full(len(ci), float(fixed))

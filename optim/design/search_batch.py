@@ -76,7 +76,7 @@ def concat(tables):
             for key in keys}
 
 
-def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None):
+def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None, cache=None):
     """The discrete design rows of one scenario before the hop count is chosen.
 
     Parameters
@@ -92,6 +92,9 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None)
     nodes : tuple, optional
         (nodes, skipped) of :func:`optim.design.node_energy.node_table` for this scenario, when
         known (scenarios of a chunk with the same payload share it) [-].
+    cache : dict, optional
+        The cells' rates by panel model, kept across the scenarios of one cell catalog
+        (:func:`optim.design.search._cell_rates`) [-].
 
     Returns
     -------
@@ -119,13 +122,13 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None)
         return None, None, skipped
     search_panel.check_supported(scenario, rotorcraft)
     if scenario.panel_area_range is None:
-        p = search._designs(nodes, cells, scenario)
+        p = search._designs(nodes, cells, scenario, cache=cache)
         bounds_p = p
     else:
         # one row per drone x cell at the smallest panel (lightest: the longest hop, the cheapest
         # node); the hop-count bounds take the largest panel's power (the fastest recharge)
         area_lo, area_hi = search._area_range(scenario)
-        p = search._designs(nodes, cells, scenario, areas=(area_lo,))
+        p = search._designs(nodes, cells, scenario, areas=(area_lo,), cache=cache)
         bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
                                                              scenario.irradiance_ratio))
     p["group"][:] = group
@@ -346,11 +349,13 @@ def evaluate_chunk(drones, cells, scenarios):
     outcome = [None] * len(scenarios)
     parts, bound_parts, model = [], [], None
     tables = {}  # payload -> node table: the only field of a chunk's scenarios node_table reads
+    rates = {}  # the cells' rates by panel model (search._cell_rates)
     for group, scenario in enumerate(scenarios):
         try:
             if scenario.payload not in tables:
                 tables[scenario.payload] = node_table(drones, scenario)
-            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group, nodes=tables[scenario.payload])
+            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group, nodes=tables[scenario.payload],
+                                            cache=rates)
         except OptimError as exc:
             outcome[group] = exc
             continue

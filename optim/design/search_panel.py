@@ -125,7 +125,7 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
     return a, b, c, terms
 
 
-def panel_optimum(p, n, scenario, area_lo, area_hi):
+def panel_optimum(p, n, scenario, area_lo, area_hi, block=8_192):
     """Exact optimal panel area of every design row (with the battery mass solved jointly).
 
     Parameters
@@ -138,6 +138,8 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
         The question (objective and limits) [-].
     area_lo, area_hi : array_like
         Area range of each row [m^2].
+    block : int
+        Rows whose coefficients are computed and solved at once [-].
 
     Returns
     -------
@@ -158,12 +160,17 @@ def panel_optimum(p, n, scenario, area_lo, area_hi):
     rows = len(n)
     area_lo = np.broadcast_to(np.asarray(area_lo, dtype=float), (rows,))
     area_hi = np.broadcast_to(np.asarray(area_hi, dtype=float), (rows,))
-    a, b, c, t = _half_planes(p, n, scenario, area_lo, area_hi)
-    terms = np.empty((len(TERMS), rows))
-    for j, k in enumerate(TERMS):
-        terms[j] = t[k]
-    pick, battery, area = panel_vertices.best_vertices(a, b, c, terms, PAIRS, scenario.objective, VERTEX_TOLERANCE,
-                                                       CHECK_ORDER)
+    pick = np.empty(rows, dtype=np.int64)
+    battery, area = np.empty(rows), np.empty(rows)
+    for start in range(0, rows, block):  # blocks whose coefficients stay in the cache
+        sl = slice(start, min(start + block, rows))
+        q = {k: (v[sl] if isinstance(v, np.ndarray) and v.shape[:1] == (rows,) else v) for k, v in p.items()}
+        a, b, c, t = _half_planes(q, n[sl], scenario, area_lo[sl], area_hi[sl])
+        terms = np.empty((len(TERMS), sl.stop - start))
+        for j, k in enumerate(TERMS):
+            terms[j] = t[k]
+        pick[sl], battery[sl], area[sl] = panel_vertices.best_vertices(a, b, c, terms, PAIRS, scenario.objective,
+                                                                       VERTEX_TOLERANCE, CHECK_ORDER)
     found = pick >= 0
     area = np.where(found, area, area_lo)
     binding = np.where(found, PAIR_BINDING[np.maximum(pick, 0)], feasibility.label(""))
