@@ -24,23 +24,27 @@ import numpy as np
 def _g_parts(v, mantissa, fraction, ok):  # pragma: no cover
     """Per value: the 6 significant digits without trailing zeros (mantissa), the digits after the
     point (fraction) and whether these are exactly ``f"{v:g}"`` (ok)."""
+    powers = np.array([1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9])  # exact in binary
+    steps = np.array([1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5])  # 10^(e + 1) for e = -4 .. 4
     for r in range(v.shape[0]):
         x = v[r]
         ok[r] = False
-        if not (np.isfinite(x) and x > 0.0):
-            continue
-        e = int(np.floor(np.log10(x)))
-        if e < -4 or e > 5:
-            continue
+        if not (np.isfinite(x) and 1e-4 <= x < 1e6):
+            continue  # zero, negative, not finite or written in exponent form: Python
+        # the decimal exponent e, 10^e <= x < 10^(e + 1); one off near a power of ten (the
+        # thresholds below 1 are not exact) gives either the same digits or an m out of range
+        e = -4
+        while e < 5 and x >= steps[e + 4]:
+            e += 1
         k = 5 - e  # x * 10^k: 10^k is exact in binary (0 <= k <= 9), one rounding in the product
-        s = x * 10.0 ** k
+        s = x * powers[k]
         whole = np.floor(s)
         frac = s - whole
         if abs(frac - 0.5) <= 1e-6:
             continue  # a tie to within the product's rounding: the binary value decides (Python)
         m = int(whole) + (1 if frac > 0.5 else 0)
         if m < 100_000 or m > 999_999:
-            continue  # log10 off by one near a power of ten, or rounded up to one: Python
+            continue  # the exponent one too small near a power of ten, or rounded up to one: Python
         while k > 0 and m % 10 == 0:
             m //= 10
             k -= 1
@@ -51,8 +55,9 @@ def _g_parts(v, mantissa, fraction, ok):  # pragma: no cover
 def _int_length(v, width):  # pragma: no cover
     n = 1
     a = -v if v < 0 else v
-    while a >= 10:
-        a //= 10
+    bound = 10
+    while n < 19 and a >= bound:
+        bound *= 10
         n += 1
     if v < 0:
         n += 1
