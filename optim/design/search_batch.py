@@ -69,6 +69,19 @@ def take(p, index):
     return out
 
 
+def repeat(p, counts):
+    """Every row of a design table ``p`` repeated ``counts`` times in place (``take`` of
+    ``np.repeat(np.arange(rows), counts)``, without the index) [-]."""
+    out = {}
+    for key, value in p.items():
+        if key == "rotor":
+            out[key] = ([r for r, c in zip(value, counts.tolist()) for _ in range(c)]
+                        if any(r is not None for r in value) else [None] * int(np.sum(counts)))
+        else:
+            out[key] = np.repeat(np.asarray(value), counts)
+    return out
+
+
 def concat(tables):
     """Rows of several design tables, one after the other [-]."""
     keys = tables[0].keys()
@@ -320,7 +333,7 @@ def solve(p, bounds_p, scenario, n_groups=1):
     row = np.repeat(np.arange(len(counts)), counts)
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n = n_min[row] + (np.arange(total) - offsets[row])
-    q, sol = search._solve_rows(take(p, row), scenario, n)
+    q, sol = search._solve_rows(repeat(p, counts), scenario, n)
     return q, sol, n, errors
 
 

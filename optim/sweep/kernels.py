@@ -73,9 +73,11 @@ def _columns():
 
 def _typed(frame):
     """Fix the dtypes of a sweep table (nullable integers for failed-scenario rows)."""
+    import numpy as np
     import pandas as pd
 
     frame = frame.reindex(columns=_columns())
+    text = pd.Series([], dtype="str").dtype
     out = {}
     for field in _schema():
         s = frame[field.name]
@@ -83,11 +85,13 @@ def _typed(frame):
         if kind == "int64":
             out[field.name] = pd.array(s, dtype="Int64") if field.name not in ("scenario_id",) else s.astype("int64")
         elif kind == "string":
-            out[field.name] = s.astype(object).where(s.notna(), "").astype("str")
+            # a column already of text without NA (a typed table's) is kept as it is
+            keep = s.dtype == text and not s.isna().any()
+            out[field.name] = s if keep else s.astype(object).where(s.notna(), "").astype("str")
         elif kind == "bool":
-            out[field.name] = s.fillna(False).astype(bool)
+            out[field.name] = s if s.dtype == bool else s.fillna(False).astype(bool)
         else:
-            out[field.name] = pd.to_numeric(s, errors="coerce").astype("float64")
+            out[field.name] = s if s.dtype == np.float64 else pd.to_numeric(s, errors="coerce").astype("float64")
     return pd.DataFrame(out)
 
 
