@@ -56,6 +56,49 @@ def _per_scenario(spec):
     return kernels.SearchKernel().designs_table(frame), kernels.scenario_fronts(frame)
 
 
+def _chunk_parts(spec):
+    """Seconds of one chunk's steps (run_search_chunk's three calls): the solve (of it the exact
+    panel area and the battery), the table, the fronts."""
+    import time
+
+    from optim.design import search, search_batch, search_panel
+    from optim.sweep import search_kernel
+    from optim.sweep.spec import catalogs
+
+    spent = {}
+
+    def timed(module, name):
+        function = getattr(module, name)
+
+        def wrapper(*args):
+            start = time.perf_counter()
+            out = function(*args)
+            spent[name] = spent.get(name, 0.0) + time.perf_counter() - start
+            return out
+        return function, wrapper
+
+    patched = [(m, n, *timed(m, n)) for m, n in ((search_panel, "panel_optimum"), (search, "_solve"))]
+    try:
+        for module, name, _, wrapper in patched:
+            setattr(module, name, wrapper)
+        drones, cells = catalogs(spec)
+        first, stop = spec.chunk_range(0)
+        values = spec.scenario_values()[first:stop]
+        t0 = time.perf_counter()
+        out = search_batch.evaluate_chunk(drones, cells, [spec.scenario(v) for v in values])
+        t1 = time.perf_counter()
+        table = search_kernel.chunk_table(first, values, *out)
+        t2 = time.perf_counter()
+        search_kernel.chunk_fronts(table)
+        t3 = time.perf_counter()
+    finally:
+        for module, name, function, _ in patched:
+            setattr(module, name, function)
+    panel = f"panel area {spent['panel_optimum']:.3f} s, " if "panel_optimum" in spent else ""
+    return (f"solve {t1 - t0:.3f} s ({panel}battery {spent.get('_solve', 0.0):.3f} s), table {t2 - t1:.3f} s, "
+            f"fronts {t3 - t2:.3f} s")
+
+
 def run(small=False):
     from optim import catalog
     from optim.design import search
@@ -77,6 +120,7 @@ def run(small=False):
             search_kernel.run_search_chunk(spec, 0)  # warm: imports and the catalogs' cache
             t_chunk, (table, _) = median_time(lambda: search_kernel.run_search_chunk(spec, 0), 1 if small else 3)
             t_single, _ = median_time(lambda: _per_scenario(spec), 1)
+            parts = _chunk_parts(spec)
             rate = table.num_rows / t_chunk
             rows.append({
                 "name": f"search kernel, one chunk of {spec.n_scenarios} scenarios ({name})", "toolkit_s": t_chunk,
@@ -84,5 +128,5 @@ def run(small=False):
                             "scenario by scenario", "baseline_s": t_single, "ratio": rate / TARGET,
                 "n": table.num_rows,
                 "note": f"{rate:.3g} designs/s, {rate:.3g} designs/s/core (one process), "
-                        f"{t_single / t_chunk:.2f}x the per-scenario path"})
+                        f"{t_single / t_chunk:.2f}x the per-scenario path; one run: {parts}"})
     return rows
