@@ -71,12 +71,13 @@ def design_ids(scenario_id, drone_id, cell_id, panel_area_cm2, hops):
                                hops)
 
 
-def _string_array(values):
+def _string_array(values, key=None):
     """pyarrow string array of an object array of str, each run of equal values converted once [-].
 
     The string columns of a chunk (drone, binding, status, ...) change value only every few
     hundred rows, so the run heads are converted and taken along the runs; values that change
-    often are converted one by one.
+    often are converted one by one. ``key``: integers equal wherever the values are (the drone
+    id of the drone's name), compared instead of the strings.
     """
     import pyarrow as pa
 
@@ -85,7 +86,10 @@ def _string_array(values):
         return pa.array(values, type=pa.string())
     change = np.empty(len(values), dtype=bool)
     change[0] = True
-    np.not_equal(values[1:], values[:-1], out=change[1:])
+    if key is None:
+        np.not_equal(values[1:], values[:-1], out=change[1:])
+    else:
+        np.not_equal(key[1:], key[:-1], out=change[1:])
     heads = np.flatnonzero(change)
     if len(heads) > len(values) // 8:
         return pa.array(values, type=pa.string())
@@ -152,12 +156,18 @@ def chunk_table(first, values, q, sol, n, outcome):
         else:
             value = columns[name][design_row] if some_missing else columns[name]
         if pa.types.is_string(field.type):
-            if not some_missing:
-                out = value
-            else:
+            key = None
+            if some_missing:
                 out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
                 out[placeholder] = text[name][placeholder] if name in text else ""
-            arrays.append(_string_array(out))
+            else:
+                out = value
+                # the catalog's drone ids are unique (optim.catalog); rotor entries have none
+                if name == "drone" and (columns["drone_id"] >= 0).all():
+                    key = columns["drone_id"]
+                elif name == "model_kind":
+                    key = q["kind"]
+            arrays.append(_string_array(out, key))
         elif pa.types.is_boolean(field.type):
             out = (np.zeros(rows, dtype=bool) if value is None else
                    np.where(placeholder, False, value) if some_missing else np.asarray(value, dtype=bool))
