@@ -198,15 +198,15 @@ class Energy:
 
 
 def _same(kept, mb):
-    """Whether ``mb`` holds the values of the kept masses (NaN equal to NaN) [-]."""
+    """Whether ``mb`` holds the values of the kept masses (a NaN mass never matches: computed again) [-]."""
     mb = np.asarray(mb)
     if mb.shape != kept.shape:
         return False
     if mb.size > 64:  # a few sample rows first: a bisection's new midpoints differ at once
         step = mb.size // 16
-        if not np.array_equal(kept.ravel()[::step], mb.ravel()[::step], equal_nan=True):
+        if not np.array_equal(kept.ravel()[::step], mb.ravel()[::step]):
             return False
-    return np.array_equal(kept, mb, equal_nan=True)
+    return np.array_equal(kept, mb)
 
 
 def _rotor_energy(mb, p, idx, s, rotor, legs):
