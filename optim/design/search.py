@@ -365,14 +365,15 @@ def _solve(p, scenario, n):
         "below_min_energy": ~energy_ok & (target > 0),
         "hop_unflyable": ~energy_ok & (target <= 0),
     }
-    status, reason = feasibility.classify(masks, (len(n),))
+    rule = feasibility.rule_codes(masks, (len(n),))
+    status, reason = feasibility.code_labels(rule)
     feasible = reason == ""
     mass = np.where(p["kind"] == 1, p["reference_mass"] + p["extra_mass"] + mb,
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
             "feasible": feasible, "binding": np.where(feasible, binding, feasibility.label("")), "reason": reason, "mass": mass,
-            "status": status, "robust": robust}
+            "status": status, "rule": rule, "robust": robust}
 
 
 def design_columns(p, sol, n):

@@ -72,6 +72,9 @@ RULES = (
 )
 #: Reason string of each rule, by name.
 REASONS = {r.name: r.reason for r in RULES}
+#: ``status`` and ``reason`` of each code of :func:`rule_codes` (the last: no rule applies) [-].
+CODE_STATUS = tuple(rule.status for rule in RULES) + ("ok",)
+CODE_REASON = tuple(rule.reason for rule in RULES) + ("",)
 #: Status codes used by array kernels: index into this tuple [-].
 STATUS_NAMES = ("ok", "infeasible", "skipped", "lift unverified")
 #: Load a drone without a published lift limit is taken to carry: the lifting capacity of at least
@@ -202,6 +205,31 @@ def labels(size, text):
     return out
 
 
+def rule_codes(masks, shape=None):
+    """The first rule of :data:`RULES` that applies to every design, as its index (``len(RULES)``: none).
+
+    Parameters
+    ----------
+    masks : dict
+        Rule name -> boolean array (any subset of :data:`RULES`) [-].
+    shape : tuple, optional
+        Output shape; by default the masks' broadcast shape [-].
+
+    Returns
+    -------
+    numpy.ndarray of int16
+        Index into :data:`CODE_STATUS` and :data:`CODE_REASON` [-].
+    """
+    if shape is None:
+        shape = np.broadcast_shapes(*(np.shape(m) for m in masks.values())) if masks else ()
+    code = np.full(shape, len(RULES), dtype=np.int16)
+    for k in reversed(range(len(RULES))):
+        mask = masks.get(RULES[k].name)
+        if mask is not None:
+            code = np.where(np.broadcast_to(mask, shape), np.int16(k), code)
+    return code
+
+
 def classify(masks, shape=None):
     """Status and reason of every design from rule masks: the first rule of :data:`RULES` that applies.
 
@@ -216,18 +244,21 @@ def classify(masks, shape=None):
     -------
     tuple of numpy.ndarray
         (status: object array of ``ok``/``infeasible``/``skipped``, reason: object array,
-        '' where ok) [-].
+        '' where ok) [-]; :func:`rule_codes` gives the rule as an index.
     """
-    if shape is None:
-        shape = np.broadcast_shapes(*(np.shape(m) for m in masks.values())) if masks else ()
-    # the index of the first rule that applies (len(RULES): none), then its strings in one lookup
-    code = np.full(shape, len(RULES), dtype=np.int16)
-    for k in reversed(range(len(RULES))):
-        mask = masks.get(RULES[k].name)
-        if mask is not None:
-            code = np.where(np.broadcast_to(mask, shape), np.int16(k), code)
-    status = np.asarray(np.array([rule.status for rule in RULES] + ["ok"], dtype=object)[code], dtype=object)
-    reason = np.asarray(np.array([rule.reason for rule in RULES] + [""], dtype=object)[code], dtype=object)
+    return code_labels(rule_codes(masks, shape))
+
+
+def code_labels(code):
+    """(status, reason) object arrays of the rule codes of :func:`rule_codes` [-].
+
+    Parameters
+    ----------
+    code : numpy.ndarray of int
+        Rule codes [-].
+    """
+    status = np.asarray(np.array(CODE_STATUS, dtype=object)[code], dtype=object)
+    reason = np.asarray(np.array(CODE_REASON, dtype=object)[code], dtype=object)
     return status, reason
 
 

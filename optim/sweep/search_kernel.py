@@ -117,6 +117,7 @@ def chunk_table(first, values, q, sol, n, outcome):
     import pyarrow.compute as pc
 
     from optim.design.search import design_columns
+    from optim.model import feasibility
     from optim.sweep import kernels
 
     schema = kernels._schema()
@@ -144,9 +145,12 @@ def chunk_table(first, values, q, sol, n, outcome):
             arrays.append(pa.array(filled[name], type=field.type, from_pandas=True))
             continue
         if name == "design_id":
-            ids = (design_ids(filled["scenario_id"], columns["drone_id"][design_row], columns["cell_id"][design_row],
-                              columns["panel_area_cm2"][design_row], columns["hops"][design_row])
-                   if columns is not None else pa.array([""] * rows, type=pa.string()))
+            if columns is None:
+                ids = pa.array([""] * rows, type=pa.string())
+            else:
+                at = (lambda v: v[design_row]) if some_missing else (lambda v: v)
+                ids = design_ids(filled["scenario_id"], at(columns["drone_id"]), at(columns["cell_id"]),
+                                 at(columns["panel_area_cm2"]), at(columns["hops"]))
             if placeholder.any():
                 ids = pc.if_else(pa.array(placeholder), pa.scalar("", pa.string()), ids)
             arrays.append(ids)
@@ -167,6 +171,10 @@ def chunk_table(first, values, q, sol, n, outcome):
                     key = columns["drone_id"]
                 elif name == "model_kind":
                     key = q["kind"]
+                elif name in ("status", "reason") and "rule" in sol:  # the rule's labels, taken by its code
+                    labels = feasibility.CODE_STATUS if name == "status" else feasibility.CODE_REASON
+                    arrays.append(pa.array(labels, type=pa.string()).take(sol["rule"]))
+                    continue
             arrays.append(_string_array(out, key))
         elif pa.types.is_boolean(field.type):
             out = (np.zeros(rows, dtype=bool) if value is None else
