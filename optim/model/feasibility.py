@@ -235,10 +235,8 @@ def classify(masks, shape=None):
 
     Parameters
     ----------
-    masks : dict
-        Rule name -> boolean array (any subset of :data:`RULES`) [-].
-    shape : tuple, optional
-        Output shape; by default the masks' broadcast shape [-].
+    masks, shape
+        As :func:`rule_codes` (rule name -> boolean array; the output shape) [-].
 
     Returns
     -------
