@@ -28,7 +28,7 @@ from optim.design import search_panel
 from optim.design.node_energy import Energy, argmax, bisect, node_table
 from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
 from optim.errors import InputError
-from optim.model import chain
+from optim.model import chain, feasibility
 
 #: Scenario fields that may differ between the scenarios of one chunk, stored per row as ``s_<field>`` [-].
 SCENARIO_FIELDS = ("distance", "payload", "max_tjt", "budget", "min_e_a2g")
@@ -69,6 +69,19 @@ def take(p, index):
     return out
 
 
+def repeat(p, counts):
+    """Every row of a design table ``p`` repeated ``counts`` times in place (``take`` of
+    ``np.repeat(np.arange(rows), counts)``, without the index) [-]."""
+    out = {}
+    for key, value in p.items():
+        if key == "rotor":
+            out[key] = ([r for r, c in zip(value, counts.tolist()) for _ in range(c)]
+                        if any(r is not None for r in value) else [None] * int(np.sum(counts)))
+        else:
+            out[key] = np.repeat(np.asarray(value), counts)
+    return out
+
+
 def concat(tables):
     """Rows of several design tables, one after the other [-]."""
     keys = tables[0].keys()
@@ -76,7 +89,7 @@ def concat(tables):
             for key in keys}
 
 
-def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None):
+def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None, cache=None):
     """The discrete design rows of one scenario before the hop count is chosen.
 
     Parameters
@@ -92,6 +105,9 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None)
     nodes : tuple, optional
         (nodes, skipped) of :func:`optim.design.node_energy.node_table` for this scenario, when
         known (scenarios of a chunk with the same payload share it) [-].
+    cache : dict, optional
+        The cells' rates by panel model, kept across the scenarios of one cell catalog
+        (:func:`optim.design.search._cell_rates`) [-].
 
     Returns
     -------
@@ -119,13 +135,13 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None)
         return None, None, skipped
     search_panel.check_supported(scenario, rotorcraft)
     if scenario.panel_area_range is None:
-        p = search._designs(nodes, cells, scenario)
+        p = search._designs(nodes, cells, scenario, cache=cache)
         bounds_p = p
     else:
         # one row per drone x cell at the smallest panel (lightest: the longest hop, the cheapest
         # node); the hop-count bounds take the largest panel's power (the fastest recharge)
         area_lo, area_hi = search._area_range(scenario)
-        p = search._designs(nodes, cells, scenario, areas=(area_lo,))
+        p = search._designs(nodes, cells, scenario, areas=(area_lo,), cache=cache)
         bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
                                                              scenario.irradiance_ratio))
     p["group"][:] = group
@@ -181,7 +197,7 @@ def _flight_hops(p, scenario):
     longest = np.where(ok_big, big, bisect(margin, small, big, 100, groups=p["group"]))
     n_min = chain.hop_count(D, longest, scenario.hops_rule)
     n_min = np.where(ok_small, n_min, np.inf)  # cannot close even a 1 m hop
-    p["hop_limit"] = np.full(len(lo), "flight", dtype=object)
+    p["hop_limit"] = feasibility.labels(len(lo), "flight")
     if scenario.radio_range is not None:
         n_radio = chain.hop_count(D, scenario.radio_range, scenario.hops_rule)
         radio_binds = np.isfinite(n_min) & (n_radio > n_min)
@@ -317,7 +333,7 @@ def solve(p, bounds_p, scenario, n_groups=1):
     row = np.repeat(np.arange(len(counts)), counts)
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n = n_min[row] + (np.arange(total) - offsets[row])
-    q, sol = search._solve_rows(take(p, row), scenario, n)
+    q, sol = search._solve_rows(repeat(p, counts), scenario, n)
     return q, sol, n, errors
 
 
@@ -346,11 +362,13 @@ def evaluate_chunk(drones, cells, scenarios):
     outcome = [None] * len(scenarios)
     parts, bound_parts, model = [], [], None
     tables = {}  # payload -> node table: the only field of a chunk's scenarios node_table reads
+    rates = {}  # the cells' rates by panel model (search._cell_rates)
     for group, scenario in enumerate(scenarios):
         try:
             if scenario.payload not in tables:
                 tables[scenario.payload] = node_table(drones, scenario)
-            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group, nodes=tables[scenario.payload])
+            p, bounds_p, _ = scenario_rows(drones, cells, scenario, group=group, nodes=tables[scenario.payload],
+                                            cache=rates)
         except OptimError as exc:
             outcome[group] = exc
             continue

@@ -60,32 +60,40 @@ def _outcome_row(outcome):
     return "failed", f"{type(outcome).__name__}: {spec_message(outcome)}"
 
 
-def _strings(values, fmt):
-    """pyarrow string array of ``fmt(v)`` for every v, formatting each distinct value once [-]."""
-    import pyarrow as pa
-
-    values = np.asarray(values)
-    if values.dtype.kind in "iu" and values.size and 0 <= values.min() and values.max() < 1_000_000:
-        unique = np.flatnonzero(np.bincount(values))  # small non-negative ids: a lookup, no sort
-        lookup = np.zeros(unique[-1] + 1, dtype=np.int64)
-        lookup[unique] = np.arange(len(unique))
-        inverse = lookup[values]
-    else:
-        unique, inverse = np.unique(values, return_inverse=True)
-    return pa.array([fmt(u) for u in unique.tolist()], type=pa.string()).take(pa.array(inverse.ravel()))
-
-
 def design_ids(scenario_id, drone_id, cell_id, panel_area_cm2, hops):
-    """``s<scenario:05d>-d<drone>-c<cell>-a<area:g>-n<hops>`` of every row (the area rounded to 1e-6 cm2) [-]."""
-    import pyarrow as pa
-    import pyarrow.compute as pc
+    """``s<scenario:05d>-d<drone>-c<cell>-a<area:g>-n<hops>`` of every row (the area rounded to 1e-6 cm2) [-].
 
-    parts = [_strings(scenario_id, lambda v: f"s{v:05d}"), _strings(drone_id, lambda v: f"-d{v}"),
-             _strings(cell_id, lambda v: f"-c{v}"), _strings(np.round(panel_area_cm2, 6), lambda v: f"-a{v:g}"),
-             _strings(hops, lambda v: f"-n{v}")]
-    if len(scenario_id) == 0:
-        return pa.array([], type=pa.string())
-    return pc.binary_join_element_wise(*parts, "")
+    The bytes are written by the compiled loops of :mod:`optim.sweep.id_bytes` (pyarrow.StringArray).
+    """
+    from optim.sweep import id_bytes
+
+    return id_bytes.design_ids(scenario_id, drone_id, cell_id, np.round(np.asarray(panel_area_cm2, dtype=float), 6),
+                               hops)
+
+
+def _string_array(values, key=None):
+    """pyarrow string array of an object array of str, each run of equal values converted once [-].
+
+    The string columns of a chunk (drone, binding, status, ...) change value only every few
+    hundred rows, so the run heads are converted and taken along the runs; values that change
+    often are converted one by one. ``key``: integers equal wherever the values are (the drone
+    id of the drone's name), compared instead of the strings.
+    """
+    import pyarrow as pa
+
+    values = np.asarray(values, dtype=object)
+    if len(values) < 2:
+        return pa.array(values, type=pa.string())
+    change = np.empty(len(values), dtype=bool)
+    change[0] = True
+    if key is None:
+        np.not_equal(values[1:], values[:-1], out=change[1:])
+    else:
+        np.not_equal(key[1:], key[:-1], out=change[1:])
+    heads = np.flatnonzero(change)
+    if len(heads) > len(values) // 8:
+        return pa.array(values, type=pa.string())
+    return pa.array(values[heads], type=pa.string()).take(np.cumsum(change) - 1)
 
 
 def chunk_table(first, values, q, sol, n, outcome):
@@ -109,6 +117,7 @@ def chunk_table(first, values, q, sol, n, outcome):
     import pyarrow.compute as pc
 
     from optim.design.search import design_columns
+    from optim.model import feasibility
     from optim.sweep import kernels
 
     schema = kernels._schema()
@@ -126,7 +135,7 @@ def chunk_table(first, values, q, sol, n, outcome):
     filled = {name: np.array([h[name] for h in head], dtype=float)[scenario]
               for name in kernels.SWEEP_COLUMNS if name not in ("scenario_id", "design_id")}
     filled["scenario_id"] = (first + scenario).astype(np.int64)
-    text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)}
+    text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)} if some_missing else {}
     for j in np.flatnonzero(placeholder):
         text["status"][j], text["reason"][j] = _outcome_row(outcome[scenario[j]])
     arrays = []
@@ -136,9 +145,12 @@ def chunk_table(first, values, q, sol, n, outcome):
             arrays.append(pa.array(filled[name], type=field.type, from_pandas=True))
             continue
         if name == "design_id":
-            ids = (design_ids(filled["scenario_id"], columns["drone_id"][design_row], columns["cell_id"][design_row],
-                              columns["panel_area_cm2"][design_row], columns["hops"][design_row])
-                   if columns is not None else pa.array([""] * rows, type=pa.string()))
+            if columns is None:
+                ids = pa.array([""] * rows, type=pa.string())
+            else:
+                at = (lambda v: v[design_row]) if some_missing else (lambda v: v)
+                ids = design_ids(filled["scenario_id"], at(columns["drone_id"]), at(columns["cell_id"]),
+                                 at(columns["panel_area_cm2"]), at(columns["hops"]))
             if placeholder.any():
                 ids = pc.if_else(pa.array(placeholder), pa.scalar("", pa.string()), ids)
             arrays.append(ids)
@@ -148,20 +160,32 @@ def chunk_table(first, values, q, sol, n, outcome):
         else:
             value = columns[name][design_row] if some_missing else columns[name]
         if pa.types.is_string(field.type):
-            if not some_missing:
-                out = value
-            else:
+            key = None
+            if some_missing:
                 out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
                 out[placeholder] = text[name][placeholder] if name in text else ""
-            arrays.append(pa.array(out, type=pa.string()))
+            else:
+                out = value
+                # the catalog's drone ids are unique (optim.catalog); rotor entries have none
+                if name == "drone" and (columns["drone_id"] >= 0).all():
+                    key = columns["drone_id"]
+                elif name == "model_kind":
+                    key = q["kind"]
+                elif name in ("status", "reason") and "rule" in sol:  # the rule's labels, taken by its code
+                    labels = feasibility.CODE_STATUS if name == "status" else feasibility.CODE_REASON
+                    arrays.append(pa.array(labels, type=pa.string()).take(sol["rule"]))
+                    continue
+            arrays.append(_string_array(out, key))
         elif pa.types.is_boolean(field.type):
-            out = np.zeros(rows, dtype=bool) if value is None else np.where(placeholder, False, value)
+            out = (np.zeros(rows, dtype=bool) if value is None else
+                   np.where(placeholder, False, value) if some_missing else np.asarray(value, dtype=bool))
             arrays.append(pa.array(out, type=pa.bool_()))
         elif pa.types.is_integer(field.type):
-            out = np.zeros(rows, dtype=np.int64) if value is None else value.astype(np.int64)
-            arrays.append(pa.array(out, type=field.type, mask=placeholder))
+            out = np.zeros(rows, dtype=np.int64) if value is None else value.astype(np.int64, copy=False)
+            arrays.append(pa.array(out, type=field.type, mask=placeholder if some_missing else None))
         else:
-            out = np.full(rows, np.nan) if value is None else np.where(placeholder, np.nan, value.astype(float))
+            out = (np.full(rows, np.nan) if value is None else np.where(placeholder, np.nan, value.astype(float))
+                   if some_missing else value.astype(float, copy=False))
             arrays.append(pa.array(out, type=field.type, from_pandas=True))
     return pa.Table.from_arrays(arrays, schema=schema)
 

@@ -1,0 +1,201 @@
+"""The vertex enumeration of :func:`optim.design.search_panel.panel_optimum`, as one compiled loop.
+
+Every design row has a convex polygon of feasible (battery mass x, panel area y) cut out by the
+limit lines a x + b y <= c of :func:`optim.design.search_panel._half_planes`; its optimum sits at
+a vertex. :func:`best_vertices` visits the rows one by one: every pair of limit lines of
+:data:`~optim.design.search_panel.PAIRS` is intersected, each intersection is checked against every limit with the vertex
+tolerance, and the best feasible vertex by the search's lexicographic order (objective, then TJT,
+cost, E_A2G, ties within 1e-12 relative) is kept, the first pair in that order among equals.
+This is arithmetic on the coefficients only (no physics) with the same floating-point operations,
+in the same order, as the numpy enumeration the tests check it against.
+
+The module imports numba, so it is imported only by :func:`~optim.design.search_panel.panel_optimum`
+(never at ``import optim``); the loop is compiled on the first call and cached on disk
+(``cache=True``), so later processes load it compiled.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+#: Objectives in the order of the kernel's ``objective`` code [-].
+OBJECTIVES = ("energy", "tjt", "cost")
+
+
+@numba.njit(cache=True, nogil=True)
+def _keys(terms, r, x, y, objective):  # pragma: no cover
+    """(first, second, third) key of the vertex (x, y) of row r, non-finite as inf."""
+    energy = terms[0, r] * x + terms[1, r] * y + terms[2, r]
+    tjt = terms[3, r] * x / (terms[4, r] * y)
+    cost = terms[5, r] * x + terms[6, r] * y
+    if objective == 0:
+        k0, k1, k2 = -energy, tjt, cost
+    elif objective == 1:
+        k0, k1, k2 = tjt, cost, -energy
+    else:
+        k0, k1, k2 = cost, tjt, -energy
+    return (k0 if np.isfinite(k0) else np.inf, k1 if np.isfinite(k1) else np.inf,
+            k2 if np.isfinite(k2) else np.inf)
+
+
+@numba.njit(cache=True, nogil=True)
+def _within(key, best):  # pragma: no cover
+    """Whether ``key`` ties with or beats ``best`` (1e-12 relative) [-]."""
+    return key <= best + 1e-12 * max(1.0, abs(best))
+
+
+@numba.njit(cache=True, nogil=True)
+def _empty_box(a, b, c, r, tolerance):  # pragma: no cover
+    """Whether row r provably has no vertex that passes every limit check.
+
+    A vertex that passes the check of a bound x <= c (a = 1, b = 0; likewise x >= -c, y <= c,
+    y >= -c) lies within c + 3 tol |c| of it, so the bounds give a box around every feasible
+    vertex; a limit whose smallest a x + b y over that box exceeds c by twice the check's
+    tolerance (the rounding of the check itself far below it) cuts every vertex off.
+    """
+    limits = a.shape[0]
+    inf = np.inf
+    x_lo, x_hi, y_lo, y_hi = -inf, inf, -inf, inf
+    for k in range(limits):
+        ak, bk, ck = a[k, r], b[k, r], c[k, r]
+        if not np.isfinite(ck):
+            continue
+        slack = 4.0 * tolerance * abs(ck)
+        if bk == 0.0 and ak == 1.0:
+            x_hi = min(x_hi, ck + slack)
+        elif bk == 0.0 and ak == -1.0:
+            x_lo = max(x_lo, -ck - slack)
+        elif ak == 0.0 and bk == 1.0:
+            y_hi = min(y_hi, ck + slack)
+        elif ak == 0.0 and bk == -1.0:
+            y_lo = max(y_lo, -ck - slack)
+    if not (np.isfinite(x_lo) and np.isfinite(x_hi) and np.isfinite(y_lo) and np.isfinite(y_hi)):
+        return False
+    x_abs = max(abs(x_lo), abs(x_hi))
+    y_abs = max(abs(y_lo), abs(y_hi))
+    for k in range(limits):
+        ak, bk, ck = a[k, r], b[k, r], c[k, r]
+        if not (np.isfinite(ck) and np.isfinite(ak) and np.isfinite(bk)):
+            continue
+        least = (ak * x_lo if ak > 0 else ak * x_hi) + (bk * y_lo if bk > 0 else bk * y_hi)
+        size = abs(ak) * x_abs + abs(bk) * y_abs + abs(ck)
+        if least > ck + 2.0 * tolerance * size:
+            return True
+    return False
+
+
+@numba.njit(cache=True, nogil=True)
+def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, tolerance, out_pick, out_x,
+                   out_y):  # pragma: no cover
+    limits, rows = a.shape
+    n_pairs = pair_i.shape[0]
+    xs = np.empty(n_pairs)
+    ys = np.empty(n_pairs)
+    keys = np.empty((3, n_pairs))
+    mask = np.empty(n_pairs, dtype=np.bool_)
+    # the row's limits that can cut a vertex (not c = inf with a = b = 0), in check order
+    pa = np.empty(limits)
+    pb = np.empty(limits)
+    pc = np.empty(limits)
+    pc_abs = np.empty(limits)
+    inf = np.inf
+    for r in range(rows):
+        out_pick[r] = -1
+        if _empty_box(a, b, c, r, tolerance):
+            continue
+        n_present = 0
+        for k in check_order:  # the limits that cut most vertices first: the same verdict, sooner
+            if not (c[k, r] == inf and a[k, r] == 0.0 and b[k, r] == 0.0):
+                pa[n_present], pb[n_present], pc[n_present] = a[k, r], b[k, r], c[k, r]
+                pc_abs[n_present] = abs(c[k, r]) if np.isfinite(c[k, r]) else 0.0
+                n_present += 1
+        best = inf  # the best first key among the feasible vertices so far
+        any_feasible = False
+        for v in range(n_pairs):
+            mask[v] = False
+            i, j = pair_i[v], pair_j[v]
+            ci, cj = c[i, r], c[j, r]
+            if not (np.isfinite(ci) and np.isfinite(cj)):
+                continue
+            ai, bi, aj, bj = a[i, r], b[i, r], a[j, r], b[j, r]
+            det = ai * bj - aj * bi
+            scale = abs(ai * bj) + abs(aj * bi)
+            if not abs(det) > 1e-14 * scale:
+                continue
+            y = (ai * cj - aj * ci) / det
+            if not y > 0:
+                continue
+            x = (ci * bj - cj * bi) / det
+            if best < inf and not _within(_keys(terms, r, x, y, objective)[0], best):
+                continue  # worse than a feasible vertex beyond the tie tolerance: never picked
+            feasible = True
+            for k in range(n_present):
+                ax = pa[k] * x
+                by = pb[k] * y
+                if not (pc[k] - (ax + by) >= -(tolerance * (abs(ax) + abs(by) + pc_abs[k]))):
+                    feasible = False
+                    break
+            if not feasible:
+                continue
+            mask[v] = True
+            any_feasible = True
+            xs[v], ys[v] = x, y
+            keys[0, v], keys[1, v], keys[2, v] = _keys(terms, r, x, y, objective)
+            best = min(best, keys[0, v])
+        if not any_feasible:
+            continue
+        # the search's lexicographic order over the feasible vertices: the best first key, then
+        # among those within the tolerance the best second key, then the third
+        for level in range(3):
+            best = inf
+            for v in range(n_pairs):
+                if mask[v] and keys[level, v] < best:
+                    best = keys[level, v]
+            for v in range(n_pairs):
+                if mask[v] and not _within(keys[level, v], best):
+                    mask[v] = False
+        for v in range(n_pairs):
+            if mask[v]:
+                out_pick[r] = v
+                out_x[r], out_y[r] = xs[v], ys[v]
+                break
+
+
+def best_vertices(a, b, c, terms, pair_index, objective, tolerance, check_order=None):
+    """The best feasible vertex of every row's polygon.
+
+    Parameters
+    ----------
+    a, b, c : numpy.ndarray
+        (limits, rows) coefficients of the limits a x + b y <= c (c = inf: no such limit)
+        [-, -, -] (units of each limit).
+    terms : numpy.ndarray
+        (7, rows): E_A2G = t0 x + t1 y + t2, TJT = t3 x / (t4 y), cost = t5 x + t6 y [-].
+    pair_index : numpy.ndarray
+        (pairs, 2) limit pairs, :data:`optim.design.search_panel.PAIRS` [-].
+    objective : {"energy", "tjt", "cost"}
+        What is optimised first [-].
+    tolerance : float
+        Relative tolerance of a vertex on a limit line [-].
+    check_order : numpy.ndarray of int, optional
+        The limits in the order they are checked at a vertex (those that cut most vertices
+        first; any order gives the same verdict) [-]. Default: their column order.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (pick [-]: index into ``pair_index``, -1 where no vertex is feasible; battery mass x [kg];
+        area y [m^2]; x and y NaN where pick is -1).
+    """
+    rows = a.shape[1]
+    pick = np.full(rows, -1, dtype=np.int64)
+    x = np.full(rows, np.nan)
+    y = np.full(rows, np.nan)
+    if rows:
+        _best_vertices(np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float),
+                       np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(terms, dtype=float),
+                       np.ascontiguousarray(pair_index[:, 0]), np.ascontiguousarray(pair_index[:, 1]),
+                       np.arange(a.shape[0]) if check_order is None else np.asarray(check_order, dtype=np.int64),
+                       OBJECTIVES.index(objective), float(tolerance), pick, x, y)
+    return pick, x, y
