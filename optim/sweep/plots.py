@@ -26,6 +26,12 @@ from optim.sweep.spec import catalogs
 PANELS_PER_PAGE = 30
 #: Most background design points drawn per panel (a deterministic thinning) [-].
 MAX_CLOUD_POINTS = 2000
+#: Length of the tick marks of the scenario panels [pt].
+_TICK_POINTS = 3.5
+#: Resolution of the PNG files [dots per inch].
+DPI = 100
+#: PNG writer options: fast zlib compression (the files are about a third larger, drawn the same) [-].
+PNG_OPTIONS = {"compress_level": 1}
 #: Most scenario groups given their own colour and legend entry in the cost-distance figure [-].
 MAX_GROUPS = 10
 
@@ -105,10 +111,6 @@ def plot_fronts(spec, front, designs, out_dir):
     list of str
         Files written, relative to ``out_dir`` [-].
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-
     values = spec.scenario_values()
     ok = designs[designs["feasible"].astype(bool)]
     unpriced = ok[ok["cost_usd"].isna()]
@@ -119,7 +121,7 @@ def plot_fronts(spec, front, designs, out_dir):
     drones, _ = catalogs(spec)
     marks = {p: paper_designs(p, spec.model, drones).dropna(subset=["tjt_h"]) for p in (0.0, 0.2)}
     excluded = _excluded_note(unpriced)
-    files = []
+    files, sheets = [], {}
     for base, ycol, kind, ylabel, word in _KINDS:
         scale = 1e-3 if ycol == "e_a2g_J" else 1.0
         log_y = ycol == "cost_usd"
@@ -131,7 +133,10 @@ def plot_fronts(spec, front, designs, out_dir):
             title = (f"{word} versus TJT per scenario, front '{kind}'"
                      + (f" (page {page + 1} of {len(pages)}: scenarios {ids.start}-{ids.stop - 1} of "
                         f"{len(values)})" if len(pages) > 1 else ""))
-            _draw_page(spec, values, ids, by_scenario, fronts[kind], marks, out_dir, name, title, ycol, ylabel,
+            cols = min(6, len(ids))
+            shape = (-(-len(ids) // cols), cols)
+            sheet = sheets.get(shape) or sheets.setdefault(shape, _Sheet(*shape))
+            _draw_page(sheet, spec, values, ids, by_scenario, fronts[kind], marks, out_dir, name, title, ycol, ylabel,
                        scale, log_y, xlim, ylim, excluded)
             files.append(name)
     files.append(_plot_cost_distance(spec, values, front, out_dir))
@@ -148,96 +153,191 @@ def _excluded_note(unpriced):
             f"price ({shown}): no cost, drawn as x in the E_A2G figures")
 
 
-def _draw_page(spec, values, ids, by_scenario, fronts, marks, out_dir, name, title, ycol, ylabel, scale, log_y,
-               xlim, ylim, excluded):
-    import matplotlib.pyplot as plt
+def _draw_page(sheet, spec, values, ids, by_scenario, fronts, marks, out_dir, name, title, ycol, ylabel, scale,
+               log_y, xlim, ylim, excluded):
+    import numpy as np
+    from matplotlib.transforms import offset_copy
 
     from optim.io import save_figure
 
-    cols = min(6, len(ids))
-    rows = -(-len(ids) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(2.9 * cols + 0.6, 2.3 * rows + 1.3), squeeze=False,
-                             sharex=True, sharey=True)
-    handles = {}
-    ax0 = axes.flat[0]
-    ax0.set_xscale("log")
-    if log_y:
-        ax0.set_yscale("log")
-    if xlim is not None:
-        ax0.set_xlim(*xlim)
-    if ylim is not None:
-        ax0.set_ylim(*ylim)
-    for ax in axes.flat:  # the limits are shared and set: drawing need not autoscale each artist
-        ax.set_autoscale_on(False)
-    for ax, sid in zip(axes.flat, ids):
+    sheet.clear()
+    sheet.frame(len(ids), log_y, xlim, ylim)
+    drawn, handles = sheet.drawn, {}
+    for ax, panel_title, sid in zip(sheet.axes, sheet.titles, ids):
         mine = by_scenario.get(sid)
         f = fronts.get(sid)
         if mine is not None:
-            cloud = _thin(mine[mine["cost_usd"].notna()])  # the front is drawn over its own designs
+            priced = mine["cost_usd"].notna().to_numpy()
+            cloud = _thin(mine[priced])  # the front is drawn over its own designs
             if len(cloud):  # Line2D markers draw far faster than a scatter collection
-                handles["feasible designs (a known price)"] = ax.plot(
-                    cloud["tjt_h"], cloud[ycol] * scale, ls="none", marker=".", ms=2, mew=0, color="0.75")[0]
-            off = _thin(mine[mine["cost_usd"].isna()])
+                handles["feasible designs (a known price)"] = line = ax.plot(
+                    cloud["tjt_h"].to_numpy(), cloud[ycol].to_numpy() * scale, ls="none", marker=".", ms=2, mew=0,
+                    color="0.75")[0]
+                drawn.append(line)
+            off = _thin(mine[~priced])
             if ycol != "cost_usd" and len(off):
-                handles["drone without a price: not on the front"] = ax.plot(
-                    off["tjt_h"], off[ycol] * scale, ls="none", marker="x", ms=2.5, mew=0.5, color="C1")[0]
+                handles["drone without a price: not on the front"] = line = ax.plot(
+                    off["tjt_h"].to_numpy(), off[ycol].to_numpy() * scale, ls="none", marker="x", ms=2.5, mew=0.5,
+                    color="C1")[0]
+                drawn.append(line)
+        else:
+            drawn.append(ax.text(0.5, 0.5, "no feasible design", ha="center", va="center", transform=ax.transAxes,
+                                 fontsize=7))
         if f is not None and len(f):
-            label = "front (pareto.csv)"
+            x, y, ties = f["tjt_h"].to_numpy(), f[ycol].to_numpy() * scale, f["ties"].to_numpy()
             if ycol == "cost_usd":
-                handles[label] = ax.step(f["tjt_h"], f[ycol], where="post", color="C0", lw=1.2, marker="o", ms=3.5)[0]
+                line = ax.step(x, y, where="post", color="C0", lw=1.2, marker="o", ms=3.5)[0]
             else:
-                handles[label] = ax.plot(f["tjt_h"], f[ycol] * scale, ls="none", color="C0", marker="o", ms=3.5)[0]
-            for r in f[f["ties"] > 1].itertuples():
-                ax.annotate(f"x{r.ties}", (r.tjt_h, getattr(r, ycol) * scale), fontsize=6, color="C0",
-                            xytext=(4, 1), textcoords="offset points")
+                line = ax.plot(x, y, ls="none", color="C0", marker="o", ms=3.5)[0]
+            handles["front (pareto.csv)"] = line
+            drawn.append(line)
+            tied = np.flatnonzero(ties > 1)
+            if tied.size:
+                beside = offset_copy(ax.transData, fig=sheet.fig, x=4, y=1, units="points")
+                drawn.extend(ax.text(x[i], y[i], f"x{ties[i]}", transform=beside, fontsize=6, color="C0")
+                             for i in tied)
         paper = _paper_marks(spec, values[sid])
         if paper is not None and ycol == "cost_usd" and len(marks[paper]):
             m = marks[paper]
-            handles["paper Tables 8/9 (selection paper [1])"] = ax.scatter(
-                m["tjt_h"], m["cost_usd_printed"], marker="*", s=70, color="C3", zorder=5)
-        if mine is None:
-            ax.text(0.5, 0.5, "no feasible design", ha="center", va="center", transform=ax.transAxes, fontsize=7)
-        ax.text(0.5, 1.02, _title(values[sid]), transform=ax.transAxes, ha="center", va="bottom",
-                fontsize=6.5)  # not set_title: placing a title measures the tick labels of every panel
-        ax.tick_params(labelsize=6)
-        ax.grid(True, alpha=0.3)
-    for ax in axes.flat:
-        _plain_log_ticks(ax)
-    for ax in list(axes.flat)[len(ids):]:
-        ax.set_visible(False)
-    width, height = fig.get_size_inches()
-    top = 1 - 0.95 / height  # fixed margins in inches: room for the title, legend and note (no tight_layout:
-    fig.subplots_adjust(left=0.75 / width, right=1 - 0.15 / width, bottom=0.55 / height, top=top,  # it would
-                        wspace=0.08, hspace=0.28)  # measure every tick of every panel, seconds per page)
-    fig.supxlabel("TJT [h]", fontsize=8, y=0.1 / height, va="bottom")
-    fig.supylabel(ylabel, fontsize=8, x=0.1 / width, ha="left")
-    fig.suptitle(title, fontsize=9, y=1 - 0.1 / height, va="top")
+            handles["paper Tables 8/9 (selection paper [1])"] = points = ax.scatter(
+                m["tjt_h"].to_numpy(), m["cost_usd_printed"].to_numpy(), marker="*", s=70, color="C3", zorder=5)
+            drawn.append(points)
+        panel_title.set_text(_title(values[sid]))
+    height = sheet.fig.get_size_inches()[1]
+    sheet.ylabel.set_text(ylabel)
+    sheet.suptitle.set_text(title)
+    sheet.note.set_text(excluded)
     if handles:
-        fig.legend(list(handles.values()), list(handles), loc="lower center", bbox_to_anchor=(0.5, top + 0.4 / height),
-                   ncol=len(handles), fontsize=7, frameon=False)
-    fig.text(0.5, top + 0.25 / height, excluded, ha="center", fontsize=6.5, color="0.3")
-    save_figure(Path(out_dir) / name, fig, dpi=100)
+        sheet.legend = sheet.fig.legend(list(handles.values()), list(handles), loc="lower center",
+                                        bbox_to_anchor=(0.5, sheet.top + 0.4 / height), ncol=len(handles),
+                                        fontsize=7, frameon=False)
+    save_figure(Path(out_dir) / name, sheet.fig, dpi=DPI, pil_kwargs=PNG_OPTIONS)
+
+
+def _ticks(lim, log):
+    """Major tick values inside ``lim``, computed once for every panel of a kind [-]."""
+    import numpy as np
+    from matplotlib.ticker import LogLocator, MaxNLocator
+
+    if lim is None:
+        return np.array([])
+    lo, hi = min(lim), max(lim)
+    locator = LogLocator(numticks=6) if log else MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10])
+    values = np.asarray(locator.tick_values(lo, hi), dtype=float)
+    values = values[(values >= lo) & (values <= hi)]
+    if log and values.size < 2:  # less than a decade shown: 1-2-5 steps
+        values = np.asarray(LogLocator(subs=(1.0, 2.0, 5.0), numticks=12).tick_values(lo, hi), dtype=float)
+        values = values[(values >= lo) & (values <= hi)]
+    return values
+
+
+class _Sheet:
+    """A figure of ``rows`` x ``cols`` scenario panels, drawn again for every page of that shape.
+
+    The axes, titles and figure texts are made once; a page replaces only what it draws. No axis
+    ticks: the tick values are computed once from the shared limits (:func:`_ticks`) and drawn as
+    one grid collection and one line of tick marks per panel, labelled on the outer panels (left
+    column, lowest panel of each column). No pyplot, no layout engine (fixed margins in inches),
+    text drawn one string at a time (:mod:`optim.fast_agg`).
+    """
+
+    def __init__(self, rows, cols):
+        from matplotlib.ticker import NullLocator
+        from matplotlib.transforms import ScaledTranslation
+
+        from optim.fast_agg import new_figure
+
+        self.rows, self.cols = rows, cols
+        self.fig = fig = new_figure((2.9 * cols + 0.6, 2.3 * rows + 1.3), dpi=DPI)
+        width, height = fig.get_size_inches()
+        self.top = top = 1 - 0.95 / height  # room for the title, legend and note
+        self.axes = list(fig.subplots(rows, cols, squeeze=False, gridspec_kw=dict(
+            left=0.75 / width, right=1 - 0.15 / width, bottom=0.55 / height, top=top, wspace=0.08,
+            hspace=0.28)).flat)
+        self.titles = []
+        pad = _TICK_POINTS + 2.0  # tick labels beyond the tick marks [pt]
+        self.below = ScaledTranslation(0, -pad / 72, fig.dpi_scale_trans)
+        self.beside = ScaledTranslation(-pad / 72, 0, fig.dpi_scale_trans)
+        for ax in self.axes:
+            ax.set_autoscale_on(False)  # the limits are shared and set: drawing need not autoscale each artist
+            ax.set_xscale("log")
+            for axis in (ax.xaxis, ax.yaxis):
+                axis.set_major_locator(NullLocator())
+                axis.set_minor_locator(NullLocator())
+            self.titles.append(ax.text(0.5, 1.02, "", transform=ax.transAxes, ha="center", va="bottom",
+                                       fontsize=6.5))  # not set_title: placing a title measures the tick labels
+        fig.supxlabel("TJT [h]", fontsize=8, y=0.1 / height, va="bottom")
+        self.ylabel = fig.supylabel("", fontsize=8, x=0.1 / width, ha="left")
+        self.suptitle = fig.suptitle("", fontsize=9, y=1 - 0.1 / height, va="top")
+        self.note = fig.text(0.5, top + 0.25 / height, "", ha="center", fontsize=6.5, color="0.3")
+        self.legend = None
+        self.drawn = []  # what the last page drew, removed before the next
+
+    def clear(self):
+        """Remove what the last page drew."""
+        for artist in self.drawn:
+            artist.remove()
+        self.drawn = []
+        if self.legend is not None:
+            self.legend.remove()
+            self.legend = None
+
+    def frame(self, n, log_y, xlim, ylim):
+        """Scales, limits, grid, tick marks and tick labels of the first ``n`` panels; the others hidden."""
+        from matplotlib.collections import LineCollection
+        from matplotlib.markers import TICKDOWN, TICKLEFT
+        from matplotlib.ticker import NullLocator
+
+        xticks, yticks = _ticks(xlim, True), _ticks(ylim, log_y)
+        (x0, x1), (y0, y1) = xlim or (1.0, 10.0), ylim or ((1.0, 10.0) if log_y else (0.0, 1.0))
+        grid = [[(x, y0), (x, y1)] for x in xticks] + [[(x0, y), (x1, y)] for y in yticks]
+        marks = dict(ls="none", ms=_TICK_POINTS, mew=0.8, color="k", clip_on=False)
+        for k, ax in enumerate(self.axes):
+            ax.set_visible(k < n)
+            if k >= n:
+                continue
+            if ax.get_yscale() != ("log" if log_y else "linear"):
+                ax.set_yscale("log" if log_y else "linear")
+                ax.yaxis.set_major_locator(NullLocator())  # a new scale brings its own locators
+                ax.yaxis.set_minor_locator(NullLocator())
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(y0, y1)
+            along_x, along_y = ax.get_xaxis_transform(), ax.get_yaxis_transform()  # data x / axes y, and back
+            self.drawn += [ax.add_collection(LineCollection(grid, colors="#b0b0b0", linewidths=0.8, alpha=0.3,
+                                                            zorder=1.5), autolim=False),
+                           *ax.plot(xticks, [0.0] * len(xticks), transform=along_x, marker=TICKDOWN, **marks),
+                           *ax.plot([0.0] * len(yticks), yticks, transform=along_y, marker=TICKLEFT, **marks)]
+            if k + self.cols >= n:  # the lowest panel of its column
+                self.drawn += [ax.text(x, 0, _plain(x), transform=along_x + self.below, ha="center", va="top",
+                                       fontsize=6) for x in xticks]
+            if k % self.cols == 0:
+                self.drawn += [ax.text(0, y, _plain(y), transform=along_y + self.beside, ha="right", va="center",
+                                       fontsize=6) for y in yticks]
 
 
 def _plot_cost_distance(spec, values, front, out_dir):
     """fronts_cost_distance.png: the tjt-cost front points, cost against distance [-]."""
-    import matplotlib.pyplot as plt
     import numpy as np
     import pandas as pd
     from matplotlib.colors import LogNorm
 
+    from optim.fast_agg import new_figure
     from optim.io import save_figure
 
     name = "fronts_cost_distance.png"
     f = front[front["front"] == "tjt-cost"]
-    fig, ax = plt.subplots(figsize=(8.5, 5.6))
+    width, height = 8.5, 5.6
+    fig = new_figure((width, height), dpi=110)
+    left, bottom, right, top = 0.85 / width, 0.6 / height, 1 - 1.35 / width, 1 - 0.45 / height  # fixed margins [in]
+    ax = fig.add_axes((left, bottom, right - left, top - bottom))
     varying = [axis for axis, grid in spec.grid.items() if axis != "distance_km" and len(grid) > 1]
     if len(f):
         tjt = f["tjt_h"].to_numpy(float)
         norm = LogNorm(vmin=max(tjt.min(), 1e-6), vmax=max(tjt.max(), tjt.min() * 1.01, 1e-6))
-        points = ax.scatter(f["distance_km"], f["cost_usd"], c=tjt, norm=norm, cmap="viridis", s=14, zorder=3,
-                            lw=0, label="front design (colour: TJT)")
-        fig.colorbar(points, ax=ax, label="TJT [h]")
+        points = ax.scatter(f["distance_km"].to_numpy(), f["cost_usd"].to_numpy(), c=tjt, norm=norm, cmap="viridis",
+                            s=14, zorder=3, lw=0, label="front design (colour: TJT)")
+        fig.colorbar(points, cax=fig.add_axes((right + 0.3 / width, bottom, 0.2 / width, top - bottom)),
+                     label="TJT [h]")
         cheapest = f.loc[f.groupby("scenario_id", sort=True)["cost_usd"].idxmin()]
         group_of = pd.Series([_title(values[s], varying) if varying else "all scenarios"
                               for s in cheapest["scenario_id"]], index=cheapest.index)
@@ -245,9 +345,10 @@ def _plot_cost_distance(spec, values, front, out_dir):
         for k, group in enumerate(groups):
             rows = cheapest[group_of == group].sort_values("distance_km")
             own = k < MAX_GROUPS
-            ax.plot(rows["distance_km"], rows["cost_usd"], color=f"C{k % 10}" if own else "0.7", lw=1.2 if own else 0.6,
-                    zorder=2, label=(f"cheapest front design: {group}" if own else
-                                     (f"... {len(groups) - MAX_GROUPS} more groups (grey)" if k == MAX_GROUPS else None)))
+            ax.plot(rows["distance_km"].to_numpy(), rows["cost_usd"].to_numpy(), color=f"C{k % 10}" if own else "0.7",
+                    lw=1.2 if own else 0.6, zorder=2, label=(
+                        f"cheapest front design: {group}" if own else
+                        (f"... {len(groups) - MAX_GROUPS} more groups (grey)" if k == MAX_GROUPS else None)))
         ties = int((f["ties"] - 1).sum()) if "ties" in f else 0
         note = (f"{len(f)} front rows of {f['scenario_id'].nunique()} scenarios"
                 + (f" standing for {len(f) + ties} designs (exact ties collapsed)" if ties else ""))
@@ -262,18 +363,21 @@ def _plot_cost_distance(spec, values, front, out_dir):
     ax.set_title("Front of cost versus TJT ('tjt-cost'): cost against distance, every scenario", fontsize=10)
     ax.grid(True, alpha=0.3)
     _plain_log_ticks(ax)
-    fig.tight_layout()
-    save_figure(Path(out_dir) / name, fig, dpi=110)
+    save_figure(Path(out_dir) / name, fig, dpi=110, pil_kwargs=PNG_OPTIONS)
     return name
 
 
+def _plain(value, _=None):
+    """A tick label: the plain number [-]."""
+    return f"{value:g}"
+
+
 def _plain_log_ticks(ax):
-    """Plain-number major tick labels and no minor ticks on log axes (each costs time to lay out)."""
-    from matplotlib.ticker import FuncFormatter, NullLocator
+    """Fixed plain-number major ticks (:func:`_ticks` of the current limits) and no minor ticks on log axes."""
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
-    fmt = FuncFormatter(lambda v, _: f"{v:g}")
-    for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+    for axis, scale, lim in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()), (ax.yaxis, ax.get_yscale(), ax.get_ylim())):
         if scale == "log":
-            axis.set_major_formatter(fmt)
+            axis.set_major_locator(FixedLocator(_ticks(lim, True)))
+            axis.set_major_formatter(FuncFormatter(_plain))
             axis.set_minor_locator(NullLocator())
-

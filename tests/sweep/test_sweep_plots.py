@@ -1,5 +1,7 @@
 """The sweep's figures: every scenario drawn (paged), shared axes, what is left out labelled."""
 
+import pickle
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -19,7 +21,10 @@ cell_ids = [25]
 
 @pytest.fixture
 def drawn(tmp_path, monkeypatch):
-    """plot_fronts on synthetic tables of 2 x 16 = 32 scenarios; the figures are kept, not saved."""
+    """plot_fronts on synthetic tables of 2 x 16 = 32 scenarios; each page is kept as saved, not written.
+
+    Pages of one shape are drawn on one figure in turn, so each is kept as a copy (pickled) taken when
+    it is saved."""
     path = tmp_path / "spec.toml"
     path.write_text(SPEC.format(distances=", ".join(str(10 + 5 * k) for k in range(16))), encoding="utf-8")
     spec = sweep.load_spec(path)
@@ -42,17 +47,11 @@ def drawn(tmp_path, monkeypatch):
     saved = {}
 
     def keep(path, figure, **kwargs):
-        saved[path.name] = figure
+        saved[path.name] = pickle.loads(pickle.dumps(figure))
 
-    import matplotlib.pyplot as plt
-
-    close = plt.close
     monkeypatch.setattr("optim.io.save_figure", keep)
-    monkeypatch.setattr("matplotlib.pyplot.close", lambda fig: None)
     files = plots.plot_fronts(spec, front, designs, tmp_path)
-    yield spec, files, saved
-    for figure in saved.values():  # kept for the test, closed after it
-        close(figure)
+    return spec, files, saved
 
 
 def _panel_titles(figure):

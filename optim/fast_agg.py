@@ -1,0 +1,68 @@
+"""Agg figures that draw each text string in one FreeType call (import where a figure is drawn).
+
+matplotlib 3.11's Agg renderer places and rasterises text one glyph at a time in Python, about
+0.1 ms a glyph: the scenario panels of a sweep, with a title each, spent most of their drawing
+time there. :func:`new_figure` gives a :class:`matplotlib.figure.Figure` on an Agg canvas whose
+renderer lays out a string and rasterises it in one call (``FT2Font.set_text`` and
+``draw_glyphs_to_bitmap``, the path matplotlib's Agg renderer took before 3.11), then composites it
+like any text (``draw_text_image``, rotation included). Layout, sizes and positions are
+matplotlib's own; mathtext and fonts without the call fall back to the standard renderer. The
+figure belongs to no pyplot figure manager: nothing to close, and it may be drawn again after a
+save.
+"""
+
+from __future__ import annotations
+
+import math
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
+from matplotlib.figure import Figure
+
+
+class _Renderer(RendererAgg):
+    """RendererAgg whose plain text is drawn one string at a time."""
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        font = self._prepare_font(prop)
+        if ismath or not hasattr(font, "draw_glyphs_to_bitmap"):
+            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        font.set_text(s, 0, flags=get_hinting_flag())  # angle 0: the bitmap is rotated when composited
+        font.draw_glyphs_to_bitmap(antialiased=gc.get_antialiased())
+        descent = font.get_descent() / 64.0
+        xo, yo = font.get_bitmap_offset()
+        x = round(x + xo / 64.0 + descent * math.sin(math.radians(angle)))
+        y = round(y + yo / 64.0 + descent * math.cos(math.radians(angle)))
+        self._renderer.draw_text_image(font.get_image(), x, y + 1, angle, gc)
+        return None
+
+
+class _Canvas(FigureCanvasAgg):
+    """FigureCanvasAgg drawing through :class:`_Renderer` (kept while size and dpi stay)."""
+
+    def get_renderer(self):
+        w, h = self.get_width_height(physical=True)
+        key = w, h, self.figure.dpi
+        if self._lastKey != key:
+            self.renderer = _Renderer(w, h, self.figure.dpi)
+            self._lastKey = key
+        return self.renderer
+
+
+def new_figure(figsize, dpi=100):
+    """A figure on the fast-text Agg canvas.
+
+    Parameters
+    ----------
+    figsize : tuple of float
+        Width and height [in].
+    dpi : float
+        Resolution the figure is laid out at (save at the same to keep the renderer) [dots per inch].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure, its canvas attached [-].
+    """
+    figure = Figure(figsize=figsize, dpi=dpi)
+    _Canvas(figure)
+    return figure
