@@ -5,7 +5,8 @@ matplotlib 3.11's Agg renderer places and rasterises text one glyph at a time in
 time there. :func:`new_figure` gives a :class:`matplotlib.figure.Figure` on an Agg canvas whose
 renderer lays out a string and rasterises it in one call (``FT2Font.set_text`` and
 ``draw_glyphs_to_bitmap``, the path matplotlib's Agg renderer took before 3.11), then composites it
-like any text (``draw_text_image``, rotation included). Layout, sizes and positions are
+like any text (``draw_text_image``, rotation included); a string drawn again in the same font (a
+tick label, a title on the next page) reuses its bitmap. Layout, sizes and positions are
 matplotlib's own; mathtext and fonts without the call fall back to the standard renderer. The
 figure belongs to no pyplot figure manager: nothing to close, and it may be drawn again after a
 save.
@@ -20,19 +21,34 @@ from matplotlib.figure import Figure
 
 
 class _Renderer(RendererAgg):
-    """RendererAgg whose plain text is drawn one string at a time."""
+    """RendererAgg whose plain text is drawn one string at a time, each bitmap rasterised once."""
+
+    #: Most string bitmaps kept per renderer [-].
+    MAX_CACHED = 4096
+
+    def __init__(self, width, height, dpi):
+        super().__init__(width, height, dpi)
+        self._bitmaps = {}
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
-        font = self._prepare_font(prop)
-        if ismath or not hasattr(font, "draw_glyphs_to_bitmap"):
-            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
-        font.set_text(s, 0, flags=get_hinting_flag())  # angle 0: the bitmap is rotated when composited
-        font.draw_glyphs_to_bitmap(antialiased=gc.get_antialiased())
-        descent = font.get_descent() / 64.0
-        xo, yo = font.get_bitmap_offset()
-        x = round(x + xo / 64.0 + descent * math.sin(math.radians(angle)))
-        y = round(y + yo / 64.0 + descent * math.cos(math.radians(angle)))
-        self._renderer.draw_text_image(font.get_image(), x, y + 1, angle, gc)
+        key = (s, tuple(prop.get_family()), prop.get_style(), prop.get_variant(), prop.get_weight(),
+               prop.get_stretch(), prop.get_size_in_points(), prop.get_file(), bool(gc.get_antialiased()))
+        bitmap = None if ismath else self._bitmaps.get(key)
+        if bitmap is None:
+            font = self._prepare_font(prop)
+            if ismath or not hasattr(font, "draw_glyphs_to_bitmap"):
+                return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+            font.set_text(s, 0, flags=get_hinting_flag())  # angle 0: the bitmap is rotated when composited
+            font.draw_glyphs_to_bitmap(antialiased=gc.get_antialiased())
+            xo, yo = font.get_bitmap_offset()
+            bitmap = (font.get_image(), xo / 64.0, yo / 64.0, font.get_descent() / 64.0)
+            if len(self._bitmaps) >= self.MAX_CACHED:
+                self._bitmaps.clear()
+            self._bitmaps[key] = bitmap
+        image, xo, yo, descent = bitmap
+        x = round(x + xo + descent * math.sin(math.radians(angle)))
+        y = round(y + yo + descent * math.cos(math.radians(angle)))
+        self._renderer.draw_text_image(image, x, y + 1, angle, gc)
         return None
 
 

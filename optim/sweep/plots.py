@@ -88,10 +88,6 @@ def _limits(values, log):
     return lo - pad, hi + pad
 
 
-def _thin(frame):
-    return frame if len(frame) <= MAX_CLOUD_POINTS else frame.iloc[::-(-len(frame) // MAX_CLOUD_POINTS)]
-
-
 def plot_fronts(spec, front, designs, out_dir):
     """Draw the sweep's figures (see the module documentation).
 
@@ -114,10 +110,7 @@ def plot_fronts(spec, front, designs, out_dir):
     values = spec.scenario_values()
     ok = designs[designs["feasible"].astype(bool)]
     unpriced = ok[ok["cost_usd"].isna()]
-    numbers = ok[["scenario_id", "tjt_h", "cost_usd", "e_a2g_J"]]  # text columns cost time in every take
-    by_scenario = {sid: g for sid, g in numbers.groupby("scenario_id", sort=False)}
-    fronts = {kind: {sid: g.sort_values("tjt_h", kind="stable") for sid, g in front[front["front"] == kind]
-                     .groupby("scenario_id", sort=False)} for _, _, kind, _, _ in _KINDS}
+    clouds = _per_scenario(ok, ["tjt_h", "cost_usd", "e_a2g_J"])
     drones, _ = catalogs(spec)
     marks = {p: paper_designs(p, spec.model, drones).dropna(subset=["tjt_h"]) for p in (0.0, 0.2)}
     excluded = _excluded_note(unpriced)
@@ -127,6 +120,8 @@ def plot_fronts(spec, front, designs, out_dir):
         log_y = ycol == "cost_usd"
         xlim = _limits(ok["tjt_h"], True)
         ylim = _limits((ok[ycol].dropna() * scale), log_y)
+        fronts = _per_scenario(front[front["front"] == kind].sort_values(["scenario_id", "tjt_h"], kind="stable"),
+                               ["tjt_h", ycol, "ties"])
         pages = _pages(len(values))
         for page, ids in enumerate(pages):
             name = _page_name(base, page)
@@ -136,11 +131,23 @@ def plot_fronts(spec, front, designs, out_dir):
             cols = min(6, len(ids))
             shape = (-(-len(ids) // cols), cols)
             sheet = sheets.get(shape) or sheets.setdefault(shape, _Sheet(*shape))
-            _draw_page(sheet, spec, values, ids, by_scenario, fronts[kind], marks, out_dir, name, title, ycol, ylabel,
-                       scale, log_y, xlim, ylim, excluded)
+            _draw_page(sheet, spec, values, ids, clouds, fronts, marks, out_dir, name, title, ycol, ylabel, scale,
+                       log_y, xlim, ylim, excluded)
             files.append(name)
     files.append(_plot_cost_distance(spec, values, front, out_dir))
     return files
+
+
+def _per_scenario(table, columns):
+    """Scenario id -> {column: float array} of the rows of ``table``, in their order [-]."""
+    import numpy as np
+
+    sid = table["scenario_id"].to_numpy()
+    order = np.argsort(sid, kind="stable")
+    arrays = {c: table[c].to_numpy(dtype=float)[order] for c in columns}  # no text columns: numbers only
+    ids, starts = np.unique(sid[order], return_index=True)
+    stops = np.append(starts[1:], len(order))
+    return {int(s): {c: v[a:b] for c, v in arrays.items()} for s, a, b in zip(ids, starts, stops)}
 
 
 def _excluded_note(unpriced):
@@ -153,56 +160,48 @@ def _excluded_note(unpriced):
             f"price ({shown}): no cost, drawn as x in the E_A2G figures")
 
 
-def _draw_page(sheet, spec, values, ids, by_scenario, fronts, marks, out_dir, name, title, ycol, ylabel, scale,
-               log_y, xlim, ylim, excluded):
+def _thin(n):
+    """Slice keeping at most MAX_CLOUD_POINTS of ``n`` points, evenly (a deterministic thinning) [-]."""
+    return slice(None, None, -(-n // MAX_CLOUD_POINTS)) if n > MAX_CLOUD_POINTS else slice(None)
+
+
+def _draw_page(sheet, spec, values, ids, clouds, fronts, marks, out_dir, name, title, ycol, ylabel, scale, log_y,
+               xlim, ylim, excluded):
     import numpy as np
-    from matplotlib.transforms import offset_copy
 
     from optim.io import save_figure
 
     sheet.clear()
     sheet.frame(len(ids), log_y, xlim, ylim)
-    drawn, handles = sheet.drawn, {}
-    for ax, panel_title, sid in zip(sheet.axes, sheet.titles, ids):
-        mine = by_scenario.get(sid)
-        f = fronts.get(sid)
+    handles = {}
+    for panel, sid in zip(sheet.panels, ids):
+        mine, f = clouds.get(sid), fronts.get(sid)
+        for line in (panel.cloud, panel.off, panel.front, panel.paper):
+            line.set_visible(False)
         if mine is not None:
-            priced = mine["cost_usd"].notna().to_numpy()
-            cloud = _thin(mine[priced])  # the front is drawn over its own designs
-            if len(cloud):  # Line2D markers draw far faster than a scatter collection
-                handles["feasible designs (a known price)"] = line = ax.plot(
-                    cloud["tjt_h"].to_numpy(), cloud[ycol].to_numpy() * scale, ls="none", marker=".", ms=2, mew=0,
-                    color="0.75")[0]
-                drawn.append(line)
-            off = _thin(mine[~priced])
-            if ycol != "cost_usd" and len(off):
-                handles["drone without a price: not on the front"] = line = ax.plot(
-                    off["tjt_h"].to_numpy(), off[ycol].to_numpy() * scale, ls="none", marker="x", ms=2.5, mew=0.5,
-                    color="C1")[0]
-                drawn.append(line)
-        else:
-            drawn.append(ax.text(0.5, 0.5, "no feasible design", ha="center", va="center", transform=ax.transAxes,
-                                 fontsize=7))
-        if f is not None and len(f):
-            x, y, ties = f["tjt_h"].to_numpy(), f[ycol].to_numpy() * scale, f["ties"].to_numpy()
-            if ycol == "cost_usd":
-                line = ax.step(x, y, where="post", color="C0", lw=1.2, marker="o", ms=3.5)[0]
-            else:
-                line = ax.plot(x, y, ls="none", color="C0", marker="o", ms=3.5)[0]
-            handles["front (pareto.csv)"] = line
-            drawn.append(line)
-            tied = np.flatnonzero(ties > 1)
-            if tied.size:
-                beside = offset_copy(ax.transData, fig=sheet.fig, x=4, y=1, units="points")
-                drawn.extend(ax.text(x[i], y[i], f"x{ties[i]}", transform=beside, fontsize=6, color="C0")
-                             for i in tied)
+            priced = ~np.isnan(mine["cost_usd"])
+            x, y = mine["tjt_h"][priced], mine[ycol][priced] * scale  # the front is drawn over its own designs
+            if x.size:  # Line2D markers draw far faster than a scatter collection
+                keep = _thin(x.size)
+                handles["feasible designs (a known price)"] = panel.show(panel.cloud, x[keep], y[keep])
+            x, y = mine["tjt_h"][~priced], mine[ycol][~priced] * scale
+            if ycol != "cost_usd" and x.size:
+                keep = _thin(x.size)
+                handles["drone without a price: not on the front"] = panel.show(panel.off, x[keep], y[keep])
+        panel.empty.set_text("" if mine is not None else "no feasible design")
+        if f is not None and f["tjt_h"].size:
+            x, y, ties = f["tjt_h"], f[ycol] * scale, f["ties"]
+            panel.front.set_drawstyle("steps-post" if ycol == "cost_usd" else "default")
+            panel.front.set_linestyle("-" if ycol == "cost_usd" else "none")
+            handles["front (pareto.csv)"] = panel.show(panel.front, x, y)
+            sheet.drawn += [panel.ax.text(x[i], y[i], f"x{int(ties[i])}", transform=panel.beside, fontsize=6,
+                                          color="C0") for i in np.flatnonzero(ties > 1)]
         paper = _paper_marks(spec, values[sid])
         if paper is not None and ycol == "cost_usd" and len(marks[paper]):
             m = marks[paper]
-            handles["paper Tables 8/9 (selection paper [1])"] = points = ax.scatter(
-                m["tjt_h"].to_numpy(), m["cost_usd_printed"].to_numpy(), marker="*", s=70, color="C3", zorder=5)
-            drawn.append(points)
-        panel_title.set_text(_title(values[sid]))
+            handles["paper Tables 8/9 (selection paper [1])"] = panel.show(
+                panel.paper, m["tjt_h"].to_numpy(), m["cost_usd_printed"].to_numpy())
+        panel.title.set_text(_title(values[sid]))
     height = sheet.fig.get_size_inches()[1]
     sheet.ylabel.set_text(ylabel)
     sheet.suptitle.set_text(title)
@@ -231,50 +230,82 @@ def _ticks(lim, log):
     return values
 
 
+class _Panel:
+    """The artists of one scenario panel, made once and given new data on every page."""
+
+    def __init__(self, ax, fig, tick_pad):
+        from matplotlib.collections import LineCollection
+        from matplotlib.lines import Line2D
+        from matplotlib.markers import TICKDOWN, TICKLEFT
+        from matplotlib.transforms import ScaledTranslation, offset_copy
+
+        self.ax = ax
+        ax.set_autoscale_on(False)  # the limits are shared and set: drawing need not autoscale each artist
+        ax.set_xscale("log")
+        self.no_axis_ticks()
+        self.along_x, self.along_y = ax.get_xaxis_transform(), ax.get_yaxis_transform()  # data x / axes y, back
+        self.below = self.along_x + ScaledTranslation(0, -tick_pad / 72, fig.dpi_scale_trans)
+        self.left = self.along_y + ScaledTranslation(-tick_pad / 72, 0, fig.dpi_scale_trans)
+        self.beside = offset_copy(ax.transData, fig=fig, x=4, y=1, units="points")  # tie labels
+        self.grid = ax.add_collection(LineCollection([], colors="#b0b0b0", linewidths=0.8, alpha=0.3, zorder=1.5),
+                                      autolim=False)
+        marks = dict(ls="none", ms=_TICK_POINTS, mew=0.8, color="k", clip_on=False)
+        self.xmarks = ax.add_line(Line2D([], [], transform=self.along_x, marker=TICKDOWN, **marks))
+        self.ymarks = ax.add_line(Line2D([], [], transform=self.along_y, marker=TICKLEFT, **marks))
+        self.cloud = ax.add_line(Line2D([], [], ls="none", marker=".", ms=2, mew=0, color="0.75"))
+        self.off = ax.add_line(Line2D([], [], ls="none", marker="x", ms=2.5, mew=0.5, color="C1"))
+        self.front = ax.add_line(Line2D([], [], color="C0", lw=1.2, marker="o", ms=3.5))
+        self.paper = ax.add_line(Line2D([], [], ls="none", marker="*", ms=70 ** 0.5, mew=1.0, color="C3", zorder=5))
+        self.empty = ax.text(0.5, 0.5, "", ha="center", va="center", transform=ax.transAxes, fontsize=7)
+        self.title = ax.text(0.5, 1.02, "", transform=ax.transAxes, ha="center", va="bottom",
+                             fontsize=6.5)  # not set_title: placing a title measures the tick labels
+
+    def no_axis_ticks(self):
+        """No matplotlib ticks on either axis (a new scale brings its own locators)."""
+        from matplotlib.ticker import NullLocator
+
+        for axis in (self.ax.xaxis, self.ax.yaxis):
+            axis.set_major_locator(NullLocator())
+            axis.set_minor_locator(NullLocator())
+
+    @staticmethod
+    def show(line, x, y):
+        """Give ``line`` its data and show it; returns it (a legend handle) [-]."""
+        line.set_data(x, y)
+        line.set_visible(True)
+        return line
+
+
 class _Sheet:
     """A figure of ``rows`` x ``cols`` scenario panels, drawn again for every page of that shape.
 
-    The axes, titles and figure texts are made once; a page replaces only what it draws. No axis
-    ticks: the tick values are computed once from the shared limits (:func:`_ticks`) and drawn as
-    one grid collection and one line of tick marks per panel, labelled on the outer panels (left
-    column, lowest panel of each column). No pyplot, no layout engine (fixed margins in inches),
-    text drawn one string at a time (:mod:`optim.fast_agg`).
+    The axes and their artists (:class:`_Panel`), titles and figure texts are made once; a page gives
+    them new data and adds only its tick and tie labels. No axis ticks: the tick values are computed
+    once from the shared limits (:func:`_ticks`) and drawn as one grid collection and one line of
+    tick marks per panel, labelled on the outer panels (left column, lowest panel of each column).
+    No pyplot, no layout engine (fixed margins in inches), text drawn one string at a time
+    (:mod:`optim.fast_agg`).
     """
 
     def __init__(self, rows, cols):
-        from matplotlib.ticker import NullLocator
-        from matplotlib.transforms import ScaledTranslation
-
         from optim.fast_agg import new_figure
 
         self.rows, self.cols = rows, cols
         self.fig = fig = new_figure((2.9 * cols + 0.6, 2.3 * rows + 1.3), dpi=DPI)
         width, height = fig.get_size_inches()
         self.top = top = 1 - 0.95 / height  # room for the title, legend and note
-        self.axes = list(fig.subplots(rows, cols, squeeze=False, gridspec_kw=dict(
-            left=0.75 / width, right=1 - 0.15 / width, bottom=0.55 / height, top=top, wspace=0.08,
-            hspace=0.28)).flat)
-        self.titles = []
-        pad = _TICK_POINTS + 2.0  # tick labels beyond the tick marks [pt]
-        self.below = ScaledTranslation(0, -pad / 72, fig.dpi_scale_trans)
-        self.beside = ScaledTranslation(-pad / 72, 0, fig.dpi_scale_trans)
-        for ax in self.axes:
-            ax.set_autoscale_on(False)  # the limits are shared and set: drawing need not autoscale each artist
-            ax.set_xscale("log")
-            for axis in (ax.xaxis, ax.yaxis):
-                axis.set_major_locator(NullLocator())
-                axis.set_minor_locator(NullLocator())
-            self.titles.append(ax.text(0.5, 1.02, "", transform=ax.transAxes, ha="center", va="bottom",
-                                       fontsize=6.5))  # not set_title: placing a title measures the tick labels
+        axes = fig.subplots(rows, cols, squeeze=False, gridspec_kw=dict(
+            left=0.75 / width, right=1 - 0.15 / width, bottom=0.55 / height, top=top, wspace=0.08, hspace=0.28))
+        self.panels = [_Panel(ax, fig, _TICK_POINTS + 2.0) for ax in axes.flat]
         fig.supxlabel("TJT [h]", fontsize=8, y=0.1 / height, va="bottom")
         self.ylabel = fig.supylabel("", fontsize=8, x=0.1 / width, ha="left")
         self.suptitle = fig.suptitle("", fontsize=9, y=1 - 0.1 / height, va="top")
         self.note = fig.text(0.5, top + 0.25 / height, "", ha="center", fontsize=6.5, color="0.3")
         self.legend = None
-        self.drawn = []  # what the last page drew, removed before the next
+        self.drawn = []  # the tick and tie labels of the last page, removed before the next
 
     def clear(self):
-        """Remove what the last page drew."""
+        """Remove the labels and the legend of the last page."""
         for artist in self.drawn:
             artist.remove()
         self.drawn = []
@@ -284,35 +315,29 @@ class _Sheet:
 
     def frame(self, n, log_y, xlim, ylim):
         """Scales, limits, grid, tick marks and tick labels of the first ``n`` panels; the others hidden."""
-        from matplotlib.collections import LineCollection
-        from matplotlib.markers import TICKDOWN, TICKLEFT
-        from matplotlib.ticker import NullLocator
-
         xticks, yticks = _ticks(xlim, True), _ticks(ylim, log_y)
         (x0, x1), (y0, y1) = xlim or (1.0, 10.0), ylim or ((1.0, 10.0) if log_y else (0.0, 1.0))
         grid = [[(x, y0), (x, y1)] for x in xticks] + [[(x0, y), (x1, y)] for y in yticks]
-        marks = dict(ls="none", ms=_TICK_POINTS, mew=0.8, color="k", clip_on=False)
-        for k, ax in enumerate(self.axes):
+        for k, panel in enumerate(self.panels):
+            ax = panel.ax
             ax.set_visible(k < n)
             if k >= n:
                 continue
             if ax.get_yscale() != ("log" if log_y else "linear"):
                 ax.set_yscale("log" if log_y else "linear")
-                ax.yaxis.set_major_locator(NullLocator())  # a new scale brings its own locators
-                ax.yaxis.set_minor_locator(NullLocator())
-            ax.set_xlim(x0, x1)
-            ax.set_ylim(y0, y1)
-            along_x, along_y = ax.get_xaxis_transform(), ax.get_yaxis_transform()  # data x / axes y, and back
-            self.drawn += [ax.add_collection(LineCollection(grid, colors="#b0b0b0", linewidths=0.8, alpha=0.3,
-                                                            zorder=1.5), autolim=False),
-                           *ax.plot(xticks, [0.0] * len(xticks), transform=along_x, marker=TICKDOWN, **marks),
-                           *ax.plot([0.0] * len(yticks), yticks, transform=along_y, marker=TICKLEFT, **marks)]
+                panel.no_axis_ticks()
+            if ax.get_xlim() != (x0, x1) or ax.get_ylim() != (y0, y1):
+                ax.set_xlim(x0, x1)
+                ax.set_ylim(y0, y1)
+            panel.grid.set_segments(grid)
+            panel.xmarks.set_data(xticks, [0.0] * len(xticks))
+            panel.ymarks.set_data([0.0] * len(yticks), yticks)
             if k + self.cols >= n:  # the lowest panel of its column
-                self.drawn += [ax.text(x, 0, _plain(x), transform=along_x + self.below, ha="center", va="top",
-                                       fontsize=6) for x in xticks]
+                self.drawn += [ax.text(x, 0, _plain(x), transform=panel.below, ha="center", va="top", fontsize=6)
+                               for x in xticks]
             if k % self.cols == 0:
-                self.drawn += [ax.text(0, y, _plain(y), transform=along_y + self.beside, ha="right", va="center",
-                                       fontsize=6) for y in yticks]
+                self.drawn += [ax.text(0, y, _plain(y), transform=panel.left, ha="right", va="center", fontsize=6)
+                               for y in yticks]
 
 
 def _plot_cost_distance(spec, values, front, out_dir):
