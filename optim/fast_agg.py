@@ -6,22 +6,27 @@ time there. :func:`new_figure` gives a :class:`matplotlib.figure.Figure` on an A
 renderer lays out a string and rasterises it in one call (``FT2Font.set_text`` and
 ``draw_glyphs_to_bitmap``, the path matplotlib's Agg renderer took before 3.11), then composites it
 like any text (``draw_text_image``, rotation included); a string drawn again in the same font (a
-tick label, a title on the next page) reuses its bitmap. Layout, sizes and positions are
-matplotlib's own; mathtext and fonts without the call fall back to the standard renderer. The
-figure belongs to no pyplot figure manager: nothing to close, and it may be drawn again after a
-save.
+tick label, a title on the next page) reuses its bitmap, and so does drawing a string measured
+for its layout. Sizes and positions are matplotlib's own; mathtext, TeX and a matplotlib without
+the call fall back to the standard renderer. The figure belongs to no pyplot figure manager:
+nothing to close, and it may be drawn again after a save.
 """
 
 from __future__ import annotations
 
 import math
 
+import matplotlib as mpl
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.figure import Figure
+from matplotlib.ft2font import FT2Font
+
+#: Whether this matplotlib can rasterise a whole string in one call (else its own text drawing) [-].
+_FAST = hasattr(FT2Font, "draw_glyphs_to_bitmap") and hasattr(FT2Font, "get_image")
 
 
 class _Renderer(RendererAgg):
-    """RendererAgg whose plain text is drawn one string at a time, each bitmap rasterised once."""
+    """RendererAgg whose plain text is laid out and rasterised once per string, font and size."""
 
     #: Most string bitmaps kept per renderer [-].
     MAX_CACHED = 4096
@@ -30,22 +35,32 @@ class _Renderer(RendererAgg):
         super().__init__(width, height, dpi)
         self._bitmaps = {}
 
-    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+    def _bitmap(self, s, prop, antialiased):
+        """(coverage image, x and y offset [px], descent [px], width [px], height [px]) of a string."""
         key = (s, tuple(prop.get_family()), prop.get_style(), prop.get_variant(), prop.get_weight(),
-               prop.get_stretch(), prop.get_size_in_points(), prop.get_file(), bool(gc.get_antialiased()))
-        bitmap = None if ismath else self._bitmaps.get(key)
+               prop.get_stretch(), prop.get_size_in_points(), prop.get_file(), bool(antialiased))
+        bitmap = self._bitmaps.get(key)
         if bitmap is None:
             font = self._prepare_font(prop)
-            if ismath or not hasattr(font, "draw_glyphs_to_bitmap"):
-                return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
             font.set_text(s, 0, flags=get_hinting_flag())  # angle 0: the bitmap is rotated when composited
-            font.draw_glyphs_to_bitmap(antialiased=gc.get_antialiased())
-            xo, yo = font.get_bitmap_offset()
-            bitmap = (font.get_image(), xo / 64.0, yo / 64.0, font.get_descent() / 64.0)
+            font.draw_glyphs_to_bitmap(antialiased=bool(antialiased))
+            (xo, yo), (w, h) = font.get_bitmap_offset(), font.get_width_height()
+            bitmap = (font.get_image(), xo / 64.0, yo / 64.0, font.get_descent() / 64.0, w / 64.0, h / 64.0)
             if len(self._bitmaps) >= self.MAX_CACHED:
                 self._bitmaps.clear()
             self._bitmaps[key] = bitmap
-        image, xo, yo, descent = bitmap
+        return bitmap
+
+    def get_text_width_height_descent(self, s, prop, ismath):
+        if ismath or not _FAST:  # mathtext and TeX: matplotlib's own
+            return super().get_text_width_height_descent(s, prop, ismath)
+        _, _, _, descent, w, h = self._bitmap(s, prop, mpl.rcParams["text.antialiased"])
+        return w, h, descent  # measured when first laid out: drawing it reuses the bitmap
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if ismath or not _FAST:
+            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        image, xo, yo, descent, _, _ = self._bitmap(s, prop, gc.get_antialiased())
         x = round(x + xo + descent * math.sin(math.radians(angle)))
         y = round(y + yo + descent * math.cos(math.radians(angle)))
         self._renderer.draw_text_image(image, x, y + 1, angle, gc)

@@ -7,6 +7,7 @@ file from :func:`tempfile.mkstemp` is private, ``0o600``, until it is renamed in
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
 import threading
 from contextlib import contextmanager
@@ -90,13 +91,15 @@ def write_csv(path, frame, **kwargs):
 def save_figure(path, figure, **kwargs):
     """Save a matplotlib figure atomically (format from the final suffix), then close it.
 
-    The figure is closed even when the write fails, so a failed plot leaves no open figure.
+    The figure is closed even when the write fails, so a failed plot leaves no open figure. A
+    figure made without pyplot (no figure manager, e.g. :func:`optim.fast_agg.new_figure`) has
+    nothing to close: pyplot is not imported for it.
     """
-    import matplotlib.pyplot as plt
-
     path = Path(path)
     try:
         with atomic_path(path) as tmp:
             figure.savefig(tmp, format=path.suffix.lstrip(".") or "png", **kwargs)
     finally:
-        plt.close(figure)
+        pyplot = sys.modules.get("matplotlib.pyplot")  # only pyplot's own figures can be open
+        if pyplot is not None:
+            pyplot.close(figure)

@@ -115,6 +115,14 @@ def plot_fronts(spec, front, designs, out_dir):
     marks = {p: paper_designs(p, spec.model, drones).dropna(subset=["tjt_h"]) for p in (0.0, 0.2)}
     excluded = _excluded_note(unpriced)
     files, sheets = [], {}
+    with _PageWriter() as writer:
+        _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, files, sheets, writer)
+        files.append(_plot_cost_distance(spec, values, front, out_dir, writer))
+    return files
+
+
+def _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, files, sheets, writer):
+    """Every page of both front figures, appended to ``files`` [-]."""
     for base, ycol, kind, ylabel, word in _KINDS:
         scale = 1e-3 if ycol == "e_a2g_J" else 1.0
         log_y = ycol == "cost_usd"
@@ -131,11 +139,10 @@ def plot_fronts(spec, front, designs, out_dir):
             cols = min(6, len(ids))
             shape = (-(-len(ids) // cols), cols)
             sheet = sheets.get(shape) or sheets.setdefault(shape, _Sheet(*shape))
-            _draw_page(sheet, spec, values, ids, clouds, fronts, marks, out_dir, name, title, ycol, ylabel, scale,
-                       log_y, xlim, ylim, excluded)
+            _draw_page(sheet, spec, values, ids, clouds, fronts, marks, name, title, ycol, ylabel, scale, log_y, xlim,
+                       ylim, excluded)
+            writer.save(Path(out_dir) / name, sheet.fig)
             files.append(name)
-    files.append(_plot_cost_distance(spec, values, front, out_dir))
-    return files
 
 
 def _per_scenario(table, columns):
@@ -165,11 +172,9 @@ def _thin(n):
     return slice(None, None, -(-n // MAX_CLOUD_POINTS)) if n > MAX_CLOUD_POINTS else slice(None)
 
 
-def _draw_page(sheet, spec, values, ids, clouds, fronts, marks, out_dir, name, title, ycol, ylabel, scale, log_y,
-               xlim, ylim, excluded):
+def _draw_page(sheet, spec, values, ids, clouds, fronts, marks, name, title, ycol, ylabel, scale, log_y, xlim, ylim,
+               excluded):
     import numpy as np
-
-    from optim.io import save_figure
 
     sheet.clear()
     sheet.frame(len(ids), log_y, xlim, ylim)
@@ -210,7 +215,48 @@ def _draw_page(sheet, spec, values, ids, clouds, fronts, marks, out_dir, name, t
         sheet.legend = sheet.fig.legend(list(handles.values()), list(handles), loc="lower center",
                                         bbox_to_anchor=(0.5, sheet.top + 0.4 / height), ncol=len(handles),
                                         fontsize=7, frameon=False)
-    save_figure(Path(out_dir) / name, sheet.fig, dpi=DPI, pil_kwargs=PNG_OPTIONS)
+
+
+class _PageWriter:
+    """Writes each drawn page to its PNG file in a worker thread while the next page is drawn.
+
+    The page is drawn here (Agg), its pixels copied (the next page draws over the buffer); the
+    thread compresses and writes them, the file written atomically (:func:`optim.io.atomic_path`):
+    the same bytes ``savefig`` writes. zlib releases the GIL, so the compression overlaps the next
+    page's drawing. Leaving the ``with`` block waits for every write and raises the first error.
+    """
+
+    def __enter__(self):
+        from concurrent.futures import ThreadPoolExecutor
+
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="optim-png")
+        self._writes = []
+        return self
+
+    def save(self, path, figure):
+        """Draw ``figure`` and queue its PNG at ``path`` [-]."""
+        import numpy as np
+
+        figure.canvas.draw()
+        pixels = np.array(figure.canvas.buffer_rgba())  # a copy: the next page draws over the buffer
+        self._writes.append(self._pool.submit(_write_png, path, pixels, figure.dpi))
+
+    def __exit__(self, *exc):
+        self._pool.shutdown(wait=True)  # on an error too: no write left running, each whole or not at all
+        if exc[0] is None:
+            for write in self._writes:
+                write.result()
+        return False
+
+
+def _write_png(path, pixels, dpi):
+    """Write RGBA ``pixels`` to ``path`` as a PNG, atomically [-]."""
+    from matplotlib.image import imsave
+
+    from optim.io import atomic_path
+
+    with atomic_path(path) as tmp:
+        imsave(tmp, memoryview(pixels), format="png", origin="upper", dpi=dpi, pil_kwargs=dict(PNG_OPTIONS))
 
 
 def _ticks(lim, log):
@@ -340,14 +386,14 @@ class _Sheet:
                                for y in yticks]
 
 
-def _plot_cost_distance(spec, values, front, out_dir):
+def _plot_cost_distance(spec, values, front, out_dir, writer):
     """fronts_cost_distance.png: the tjt-cost front points, cost against distance [-]."""
     import numpy as np
     import pandas as pd
     from matplotlib.colors import LogNorm
+    from matplotlib.ticker import FixedLocator, FuncFormatter
 
     from optim.fast_agg import new_figure
-    from optim.io import save_figure
 
     name = "fronts_cost_distance.png"
     f = front[front["front"] == "tjt-cost"]
@@ -361,8 +407,10 @@ def _plot_cost_distance(spec, values, front, out_dir):
         norm = LogNorm(vmin=max(tjt.min(), 1e-6), vmax=max(tjt.max(), tjt.min() * 1.01, 1e-6))
         points = ax.scatter(f["distance_km"].to_numpy(), f["cost_usd"].to_numpy(), c=tjt, norm=norm, cmap="viridis",
                             s=14, zorder=3, lw=0, label="front design (colour: TJT)")
-        fig.colorbar(points, cax=fig.add_axes((right + 0.3 / width, bottom, 0.2 / width, top - bottom)),
-                     label="TJT [h]")
+        colorbar = fig.colorbar(points, cax=fig.add_axes((right + 0.3 / width, bottom, 0.2 / width, top - bottom)),
+                                label="TJT [h]", ticks=_ticks((norm.vmin, norm.vmax), True),
+                                format=FuncFormatter(_plain))  # plain numbers: no mathtext to lay out
+        colorbar.minorticks_off()
         cheapest = f.loc[f.groupby("scenario_id", sort=True)["cost_usd"].idxmin()]
         group_of = pd.Series([_title(values[s], varying) if varying else "all scenarios"
                               for s in cheapest["scenario_id"]], index=cheapest.index)
@@ -388,7 +436,11 @@ def _plot_cost_distance(spec, values, front, out_dir):
     ax.set_title("Front of cost versus TJT ('tjt-cost'): cost against distance, every scenario", fontsize=10)
     ax.grid(True, alpha=0.3)
     _plain_log_ticks(ax)
-    save_figure(Path(out_dir) / name, fig, dpi=110, pil_kwargs=PNG_OPTIONS)
+    distances = np.unique(f["distance_km"].to_numpy(float))
+    if 0 < distances.size <= 8:  # few chain lengths: a tick at each
+        ax.xaxis.set_major_locator(FixedLocator(distances))
+        ax.xaxis.set_major_formatter(FuncFormatter(_plain))
+    writer.save(Path(out_dir) / name, fig)
     return name
 
 

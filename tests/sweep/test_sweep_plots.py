@@ -46,10 +46,10 @@ def drawn(tmp_path, monkeypatch):
     front["ties"] = np.where(front["tjt_h"] == 1.0 + front["scenario_id"], 3, 1)
     saved = {}
 
-    def keep(path, figure, **kwargs):
+    def keep(writer, path, figure):
         saved[path.name] = pickle.loads(pickle.dumps(figure))
 
-    monkeypatch.setattr("optim.io.save_figure", keep)
+    monkeypatch.setattr(plots._PageWriter, "save", keep)
     files = plots.plot_fronts(spec, front, designs, tmp_path)
     return spec, files, saved
 
