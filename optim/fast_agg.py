@@ -5,16 +5,14 @@ matplotlib 3.11's Agg renderer places and rasterises text one glyph at a time in
 time there. :func:`new_figure` gives a :class:`matplotlib.figure.Figure` on an Agg canvas whose
 renderer lays out a string and rasterises it in one call (``FT2Font.set_text`` and
 ``draw_glyphs_to_bitmap``, the path matplotlib's Agg renderer took before 3.11), then composites it
-like any text (``draw_text_image``, rotation included); a string drawn again in the same font (a
-tick label, a title on the next page) reuses its bitmap, and so does drawing a string measured
-for its layout. Sizes and positions are matplotlib's own; mathtext, TeX and a matplotlib without
-the call fall back to the standard renderer. The figure belongs to no pyplot figure manager:
+like any text (``draw_text_image``); a string drawn again in the same font (a tick label, a title
+on the next page) reuses its bitmap, and so does drawing a string measured for its layout. Sizes
+and positions are matplotlib's own; rotated text, mathtext, TeX and a matplotlib without the call
+are drawn by matplotlib's renderer. The figure belongs to no pyplot figure manager:
 nothing to close, and it may be drawn again after a save.
 """
 
 from __future__ import annotations
-
-import math
 
 import matplotlib as mpl
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
@@ -58,12 +56,10 @@ class _Renderer(RendererAgg):
         return w, h, descent  # measured when first laid out: drawing it reuses the bitmap
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
-        if ismath or not _FAST:
+        if ismath or not _FAST or angle % 360:  # rotated: matplotlib rotates each glyph, not a bitmap
             return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
         image, xo, yo, descent, _, _ = self._bitmap(s, prop, gc.get_antialiased())
-        x = round(x + xo + descent * math.sin(math.radians(angle)))
-        y = round(y + yo + descent * math.cos(math.radians(angle)))
-        self._renderer.draw_text_image(image, x, y + 1, angle, gc)
+        self._renderer.draw_text_image(image, round(x + xo), round(y + yo + descent) + 1, 0, gc)
         return None
 
 

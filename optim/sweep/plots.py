@@ -270,8 +270,10 @@ def _ticks(lim, log):
     locator = LogLocator(numticks=6) if log else MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10])
     values = np.asarray(locator.tick_values(lo, hi), dtype=float)
     values = values[(values >= lo) & (values <= hi)]
-    if log and values.size < 2:  # less than a decade shown: 1-2-5 steps
-        values = np.asarray(LogLocator(subs=(1.0, 2.0, 5.0), numticks=12).tick_values(lo, hi), dtype=float)
+    for subs in ((1.0, 2.0, 5.0), np.arange(1.0, 10.0)):  # less than a decade shown: 1-2-5, then every digit
+        if not log or values.size >= 2:
+            break
+        values = np.asarray(LogLocator(subs=subs, numticks=12).tick_values(lo, hi), dtype=float)
         values = values[(values >= lo) & (values <= hi)]
     return values
 

@@ -21,12 +21,17 @@ cell_ids = [25]
 
 @pytest.fixture
 def drawn(tmp_path, monkeypatch):
-    """plot_fronts on synthetic tables of 2 x 16 = 32 scenarios; each page is kept as saved, not written.
+    """plot_fronts on synthetic tables of 2 x 16 = 32 scenarios; each page is kept as saved, not written."""
+    return _draw(tmp_path, monkeypatch, 16)
+
+
+def _draw(tmp_path, monkeypatch, n_distances):
+    """plot_fronts on 2 x ``n_distances`` synthetic scenarios: (spec, files, {file: figure as saved}).
 
     Pages of one shape are drawn on one figure in turn, so each is kept as a copy (pickled) taken when
     it is saved."""
     path = tmp_path / "spec.toml"
-    path.write_text(SPEC.format(distances=", ".join(str(10 + 5 * k) for k in range(16))), encoding="utf-8")
+    path.write_text(SPEC.format(distances=", ".join(str(10 + 5 * k) for k in range(n_distances))), encoding="utf-8")
     spec = sweep.load_spec(path)
     n = spec.n_scenarios
     rows = []
@@ -105,3 +110,45 @@ def test_cost_distance_summary_has_every_front_point(drawn):
                                                     "cheapest front design: payload 0.2 kg"]
     for line in lines:
         assert np.allclose(line.get_ydata(), 750.0)  # the cheapest of each scenario's six
+
+
+def _tick_labels(ax, ha):
+    """(value written, position along the axis) of the numeric labels of ``ax`` aligned ``ha``."""
+    out = []
+    for t in ax.texts:
+        try:
+            value = float(t.get_text())
+        except ValueError:
+            continue  # titles, tie counts, "no feasible design"
+        if t.get_ha() == ha:
+            x, y = t.get_position()
+            out.append((value, x if ha == "center" else y))
+    return out
+
+
+@pytest.mark.parametrize("n_distances", [16, 20])
+def test_outer_panels_carry_the_tick_labels(tmp_path, monkeypatch, n_distances):
+    """Left column: y labels; the lowest panel of each column: x labels; inner panels none. Each label
+    sits at the value it writes, inside the shared limits, two or more per labelled axis. With 40
+    scenarios page 2 has 10 panels: the last two columns end on its first row."""
+    spec, files, saved = _draw(tmp_path, monkeypatch, n_distances)
+    pages = [name for name in files if name != "fronts_cost_distance.png"]
+    assert sum(len([ax for ax in saved[name].axes if ax.get_visible()]) for name in pages) == 2 * spec.n_scenarios
+    for name in pages:
+        figure = saved[name]
+        visible = [ax for ax in figure.axes if ax.get_visible()]
+        cols = len({round(ax.get_position().x0, 6) for ax in figure.axes})
+        for k, ax in enumerate(visible):
+            left, lowest = k % cols == 0, k + cols >= len(visible)
+            for ha, labelled, lim in (("right", left, ax.get_ylim()), ("center", lowest, ax.get_xlim())):
+                labels = _tick_labels(ax, ha)
+                if not labelled:
+                    assert labels == [], (name, k, ha)
+                    continue
+                assert len(labels) >= 2, (name, k, ha, labels)
+                for value, at in labels:
+                    assert value == pytest.approx(at, rel=1e-12) and min(lim) <= at <= max(lim), (name, k, value, at)
+    if n_distances == 20:
+        lowest = [k for k, ax in enumerate(a for a in saved["fronts_cost_tjt-p2.png"].axes if a.get_visible())
+                  if _tick_labels(ax, "center")]
+        assert lowest == [4, 5, 6, 7, 8, 9]
