@@ -121,20 +121,20 @@ def figure(best, paper, path):
         PNG to write [-].
     """
     import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import numpy as np
     from matplotlib.lines import Line2D
     from matplotlib.ticker import FuncFormatter, NullFormatter
 
+    from optim.fast_agg import new_figure
     from optim.io import save_figure
 
     distances = sorted(best["distance_km"].unique())
-    colours = plt.cm.viridis(np.linspace(0.0, 0.9, max(len(distances), 1)))
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, max(len(distances), 1)))
     payloads = [p for p in FIGURE_PAYLOADS if np.isclose(best["payload_kg"], p).any()]
-    fig, axes = plt.subplots(1, len(payloads), figsize=(max(9.0, 7.2 * len(payloads)), 6.6), squeeze=False,
-                             sharey=True)
+    width, height = max(9.0, 7.2 * len(payloads)), 6.6
+    fig = new_figure((width, height), dpi=130)  # fixed margins [in], no layout engine: one draw, at the save
+    axes = fig.subplots(1, max(len(payloads), 1), squeeze=False, sharey=True, gridspec_kw=dict(
+        left=0.9 / width, right=1 - 0.2 / width, bottom=1.3 / height, top=1 - 1.0 / height, wspace=0.06))
     for ax, payload in zip(axes[0], payloads):
         here = best[np.isclose(best["payload_kg"], payload)]
         for colour, d in zip(colours, distances):
@@ -181,9 +181,9 @@ def figure(best, paper, path):
                        label="selection paper, Tables 8/9 (D = 100 km)", mfc="none")]
     fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=9, frameon=False)
     fig.suptitle("Cost versus total journey time: Pareto fronts (lines) per chain length D\n"
-                 "panel area and battery solved exactly for each design", fontsize=12)
-    fig.tight_layout(rect=(0, 0.11, 1, 0.93))
-    save_figure(path, fig, dpi=130)
+                 "panel area and battery solved exactly for each design", fontsize=12, y=1 - 0.12 / height,
+                 va="top")
+    save_figure(path, fig, dpi=130, pil_kwargs={"compress_level": 1})
 
 
 def findings(best, paper, manifest, spec_model=None, groups=None):
