@@ -30,7 +30,8 @@ MAX_CLOUD_POINTS = 2000
 _TICK_POINTS = 3.5
 #: Resolution of the PNG files [dots per inch].
 DPI = 100
-#: PNG writer options: fast zlib compression (the files are about a third larger, drawn the same) [-].
+#: PNG writer options: zlib's fastest level (files about 40 % larger than at its default level 6,
+#: compressed in three quarters of the time; pixels the same) [-].
 PNG_OPTIONS = {"compress_level": 1}
 #: Most scenario groups given their own colour and legend entry in the cost-distance figure [-].
 MAX_GROUPS = 10
@@ -114,15 +115,15 @@ def plot_fronts(spec, front, designs, out_dir):
     drones, _ = catalogs(spec)
     marks = {p: paper_designs(p, spec.model, drones).dropna(subset=["tjt_h"]) for p in (0.0, 0.2)}
     excluded = _excluded_note(unpriced)
-    files, sheets = [], {}
     with _PageWriter() as writer:
-        _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, files, sheets, writer)
+        files = _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, writer)
         files.append(_plot_cost_distance(spec, values, front, out_dir, writer))
     return files
 
 
-def _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, files, sheets, writer):
-    """Every page of both front figures, appended to ``files`` [-]."""
+def _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, writer):
+    """Draw every page of both front figures, one :class:`_Sheet` per page shape; return the file names [-]."""
+    files, sheets = [], {}
     for base, ycol, kind, ylabel, word in _KINDS:
         scale = 1e-3 if ycol == "e_a2g_J" else 1.0
         log_y = ycol == "cost_usd"
@@ -139,10 +140,11 @@ def _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, files
             cols = min(6, len(ids))
             shape = (-(-len(ids) // cols), cols)
             sheet = sheets.get(shape) or sheets.setdefault(shape, _Sheet(*shape))
-            _draw_page(sheet, spec, values, ids, clouds, fronts, marks, name, title, ycol, ylabel, scale, log_y, xlim,
-                       ylim, excluded)
+            _draw_page(sheet, spec, values, ids, clouds, fronts, marks, title, ycol, ylabel, scale, log_y, xlim, ylim,
+                       excluded)
             writer.save(Path(out_dir) / name, sheet.fig)
             files.append(name)
+    return files
 
 
 def _per_scenario(table, columns):
@@ -172,8 +174,13 @@ def _thin(n):
     return slice(None, None, -(-n // MAX_CLOUD_POINTS)) if n > MAX_CLOUD_POINTS else slice(None)
 
 
-def _draw_page(sheet, spec, values, ids, clouds, fronts, marks, name, title, ycol, ylabel, scale, log_y, xlim, ylim,
+def _draw_page(sheet, spec, values, ids, clouds, fronts, marks, title, ycol, ylabel, scale, log_y, xlim, ylim,
                excluded):
+    """Give ``sheet`` the panels of scenarios ``ids`` (``clouds``/``fronts`` from :func:`_per_scenario`).
+
+    ``ycol`` is drawn times ``scale`` on a log (``log_y``) or linear axis within the shared ``xlim`` and
+    ``ylim``; ``title``, ``ylabel`` and ``excluded`` are the page's texts [-].
+    """
     import numpy as np
 
     sheet.clear()
@@ -282,6 +289,7 @@ class _Panel:
     """The artists of one scenario panel, made once and given new data on every page."""
 
     def __init__(self, ax, fig, tick_pad):
+        """Artists of ``ax`` in ``fig``; tick labels ``tick_pad`` beyond the axes [pt]."""
         from matplotlib.collections import LineCollection
         from matplotlib.lines import Line2D
         from matplotlib.markers import TICKDOWN, TICKLEFT
