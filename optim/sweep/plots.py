@@ -17,6 +17,7 @@ payload 0 or 0.2 kg) carry the paper's designs as marks (:mod:`optim.design.pape
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
 
 from optim.design.paper import PAPER_CELL_ID, PAPER_DISTANCE_KM, PAPER_PANEL_AREA_CM2, paper_designs
@@ -115,10 +116,29 @@ def plot_fronts(spec, front, designs, out_dir):
     drones, _ = catalogs(spec)
     marks = {p: paper_designs(p, spec.model, drones).dropna(subset=["tjt_h"]) for p in (0.0, 0.2)}
     excluded = _excluded_note(unpriced)
-    with _PageWriter() as writer:
+    with _collector_paused(), _PageWriter() as writer:
         files = _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, writer)
         files.append(_plot_cost_distance(spec, values, front, out_dir, writer))
     return files
+
+
+@contextmanager
+def _collector_paused():
+    """Python's cyclic garbage collector off while drawing, back as it was after.
+
+    Drawing makes many short-lived objects, each batch triggering collections that walk the whole
+    heap (the sweep's tables included): about a tenth of the drawing time. The cycles made meanwhile
+    are collected after.
+    """
+    import gc
+
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def _draw_pages(spec, values, ok, clouds, front, marks, excluded, out_dir, writer):
