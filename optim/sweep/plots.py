@@ -319,6 +319,8 @@ class _Panel:
         ax.set_autoscale_on(False)  # the limits are shared and set: drawing need not autoscale each artist
         ax.set_xscale("log")
         self.no_axis_ticks()
+        for hidden in (ax.xaxis, ax.yaxis, ax.patch):  # nothing to draw on these (white on white for the patch,
+            hidden.set_visible(False)  # which still clips): skipping them saves about a fifth of a page
         self.along_x, self.along_y = ax.get_xaxis_transform(), ax.get_yaxis_transform()  # data x / axes y, back
         self.below = self.along_x + ScaledTranslation(0, -tick_pad / 72, fig.dpi_scale_trans)
         self.left = self.along_y + ScaledTranslation(-tick_pad / 72, 0, fig.dpi_scale_trans)
