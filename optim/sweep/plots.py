@@ -13,6 +13,12 @@ Every page of a kind shares its axes' limits, so panels and pages compare at a g
 point that stands for several exactly tied designs (pareto.csv ``ties``) is labelled with the
 count. Scenarios that match the selection paper's Tables 8/9 (D = 100 km, cell 25, 100 cm^2,
 payload 0 or 0.2 kg) carry the paper's designs as marks (:mod:`optim.design.paper`).
+
+Drawn for speed, in one process: one figure per page shape drawn again for every page, its panel
+artists made once (:class:`_Sheet`); tick values computed once from the shared limits and labelled
+on the outer panels only; fixed margins (no layout engine); text drawn a string at a time
+(:mod:`optim.fast_agg`); each page compressed to PNG in a worker thread while the next is drawn
+(:class:`_PageWriter`).
 """
 
 from __future__ import annotations
