@@ -40,7 +40,7 @@ class _Renderer(RendererAgg):
         bitmap = self._bitmaps.get(key)
         if bitmap is None:
             font = self._prepare_font(prop)
-            font.set_text(s, 0, flags=get_hinting_flag())  # angle 0: the bitmap is rotated when composited
+            font.set_text(s, 0, flags=get_hinting_flag())  # unrotated: the layout is measured, and drawn, at 0
             font.draw_glyphs_to_bitmap(antialiased=bool(antialiased))
             (xo, yo), (w, h) = font.get_bitmap_offset(), font.get_width_height()
             bitmap = (font.get_image(), xo / 64.0, yo / 64.0, font.get_descent() / 64.0, w / 64.0, h / 64.0)
