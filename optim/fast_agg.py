@@ -20,7 +20,8 @@ from matplotlib.figure import Figure
 from matplotlib.ft2font import FT2Font
 
 #: Whether this matplotlib can rasterise a whole string in one call (else its own text drawing) [-].
-_FAST = hasattr(FT2Font, "draw_glyphs_to_bitmap") and hasattr(FT2Font, "get_image")
+_FAST = all(hasattr(FT2Font, name) for name in ("set_text", "draw_glyphs_to_bitmap", "get_image", "get_bitmap_offset")) \
+    and hasattr(RendererAgg, "_prepare_font")
 
 
 class _Renderer(RendererAgg):
