@@ -12,6 +12,8 @@ Rows:
   about 1.2 million designs) computed in this process from a cold start (the clear-sky series
   built once, as in a sweep's worker), nothing written; ratio = designs/s / 1e5, target >= 1.
   The baseline column is the same spec under constant sun.
+- ``weather sweep designs/s``: the same for ``studies/specs/weather.toml`` (16 scenarios, about
+  430,000 designs under the Sand Point TMY3 year, one start), target >= 1e5 designs/s.
 """
 
 import statistics
@@ -22,6 +24,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEC = ROOT / "studies" / "specs" / "clear_sky.toml"
+WEATHER = ROOT / "studies" / "specs" / "weather.toml"
 CLEAR_SKY = ["--sun", "clear-sky", "--site", "69.65,18.96", "--start", "2025-03-15T05:09Z"]
 TARGET_RATE = 1e5
 
@@ -63,17 +66,18 @@ def run(small=False):
              "n": 1 if small else 5,
              "note": "target ratio <= 3; Tromsø from 2025-03-15T05:09Z, bundled catalogs, median of fresh processes"}]
 
-    spec = load_spec(SPEC)
-    constant = dataclasses.replace(spec, model={k: v for k, v in spec.model.items()
-                                                if k not in ("sun", "site", "start")})
-    scenarios = [0] if small else None  # --small: the first scenario only
-    t_sweep, n_sweep = _chunks(spec, scenarios)
-    t_base, n_base = _chunks(constant, scenarios)
-    rate = n_sweep / t_sweep
-    rows.append({"name": "clear-sky sweep designs/s", "toolkit_s": t_sweep,
-                 "baseline": "the same chunks under constant sun", "baseline_s": t_base, "ratio": rate / TARGET_RATE,
-                 "n": n_sweep,
-                 "note": f"target ratio >= 1 (1e5 designs/s); {rate:.3g} designs/s under clear sky, "
-                         f"{n_base / t_base:.3g} under constant sun; {spec.n_scenarios if scenarios is None else 1} "
-                         f"scenarios of {SPEC.name}, computed, not written"})
+    for title, path in (("clear-sky", SPEC), ("weather", WEATHER)):
+        spec = load_spec(path)
+        constant = dataclasses.replace(spec, model={k: v for k, v in spec.model.items()
+                                                    if k not in ("sun", "site", "start", "weather")})
+        scenarios = [0] if small else None  # --small: the first scenario only
+        t_sweep, n_sweep = _chunks(spec, scenarios)
+        t_base, n_base = _chunks(constant, scenarios)
+        rate = n_sweep / t_sweep
+        rows.append({"name": f"{title} sweep designs/s", "toolkit_s": t_sweep,
+                     "baseline": "the same chunks under constant sun", "baseline_s": t_base,
+                     "ratio": rate / TARGET_RATE, "n": n_sweep,
+                     "note": f"target ratio >= 1 (1e5 designs/s); {rate:.3g} designs/s under {title}, "
+                             f"{n_base / t_base:.3g} under constant sun; {spec.n_scenarios if scenarios is None else 1} "
+                             f"scenarios of {path.name}, computed, not written"})
     return rows
