@@ -66,6 +66,8 @@ __all__ = ["merge_fronts", "nondominated_mask", "pareto_front"]
 
 # Below this many rows the pre-filter is not worth its passes.
 _PREFILTER_MIN_ROWS = 20_000
+#: Rows from which the 3-objective sweep is run compiled even when numba is not yet loaded [-].
+COMPILED_FROM = 2_000_000
 # Rows in the strided sample used to choose pivots.
 _SAMPLE_ROWS = 8192
 _PREFILTER_MAX_PASSES = 12
@@ -322,10 +324,22 @@ def _front_2d(x, y, keep_duplicates):
     return np.sort(np.minimum.reduceat(order[positions], np.flatnonzero(first)))
 
 
+def _compiled_front(rows):
+    """Whether the compiled sweep (:mod:`optim.design.pareto_loops`) runs: numba is loaded
+    already, or ``rows`` [-] are enough to repay loading it (about 0.5 s)."""
+    import sys
+
+    return "numba" in sys.modules or rows >= COMPILED_FROM
+
+
 def _front_3d(values, keep_duplicates):
     """Positions (ascending) of the non-dominated points of NaN-free 3-column minimisation data."""
     x, y, z = values[:, 0], values[:, 1], values[:, 2]
     order = np.lexsort((z, y, x))
+    if _compiled_front(len(order)):
+        from optim.design.pareto_loops import front_3d_sorted
+
+        return np.sort(order[front_3d_sorted(x[order], y[order], z[order], keep_duplicates)])
     xs = x[order].tolist()
     ys = y[order].tolist()
     zs = z[order].tolist()

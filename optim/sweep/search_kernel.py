@@ -60,15 +60,49 @@ def _outcome_row(outcome):
     return "failed", f"{type(outcome).__name__}: {spec_message(outcome)}"
 
 
+#: Rows from which design ids are written by the compiled loops even when numba is not yet
+#: loaded (loading it costs a process about 0.5 s and 100 MiB; the chain kernel names only its
+#: front rows) [-].
+COMPILED_IDS_FROM = 100_000
+
+
 def design_ids(scenario_id, drone_id, cell_id, panel_area_cm2, hops):
     """``s<scenario:05d>-d<drone>-c<cell>-a<area:g>-n<hops>`` of every row (the area rounded to 1e-6 cm2) [-].
 
-    The bytes are written by the compiled loops of :mod:`optim.sweep.id_bytes` (pyarrow.StringArray).
+    The bytes are written by the compiled loops of :mod:`optim.sweep.id_bytes` (pyarrow.StringArray)
+    in a process that has numba loaded or for many rows; else each distinct part is formatted by
+    Python once and the parts joined by pyarrow (the same strings: tested).
     """
+    import sys
+
+    area = np.round(np.asarray(panel_area_cm2, dtype=float), 6)
+    if len(area) < COMPILED_IDS_FROM and "numba" not in sys.modules:
+        return _joined_ids(scenario_id, drone_id, cell_id, area, hops)
     from optim.sweep import id_bytes
 
-    return id_bytes.design_ids(scenario_id, drone_id, cell_id, np.round(np.asarray(panel_area_cm2, dtype=float), 6),
-                               hops)
+    return id_bytes.design_ids(scenario_id, drone_id, cell_id, area, hops)
+
+
+def _strings(values, fmt):
+    """pyarrow string array of ``fmt(v)`` for every v, formatting each distinct value once [-]."""
+    import pyarrow as pa
+
+    values = np.asarray(values)
+    unique, inverse = np.unique(values, return_inverse=True)
+    return pa.array([fmt(u) for u in unique.tolist()], type=pa.string()).take(pa.array(inverse.ravel()))
+
+
+def _joined_ids(scenario_id, drone_id, cell_id, area, hops):
+    """:func:`design_ids` by Python's formatting of each distinct part and a pyarrow join [-]."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    if len(area) == 0:
+        return pa.array([], type=pa.string())
+    parts = [_strings(scenario_id, lambda v: f"s{v:05d}"), _strings(drone_id, lambda v: f"-d{v}"),
+             _strings(cell_id, lambda v: f"-c{v}"), _strings(area, lambda v: f"-a{v:g}"),
+             _strings(hops, lambda v: f"-n{v}")]
+    return pc.binary_join_element_wise(*parts, "")
 
 
 def _string_array(values, key=None):

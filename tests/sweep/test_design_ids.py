@@ -19,11 +19,15 @@ def _python_ids(scenario, drone, cell, area, hops):
 
 
 def _check(scenario, drone, cell, area, hops):
-    got = search_kernel.design_ids(scenario, drone, cell, area, hops).to_pylist()
+    """Both ways of writing ids (compiled loops; Python parts joined by pyarrow) give Python's strings."""
     want = _python_ids(scenario, drone, cell, area, hops)
-    bad = [(g, w) for g, w in zip(got, want) if g != w]
-    assert not bad, bad[:5]
-    assert len(got) == len(want)
+    rounded = np.round(np.asarray(area, dtype=float), 6)
+    for got in (search_kernel.design_ids(scenario, drone, cell, area, hops).to_pylist(),
+                id_bytes.design_ids(scenario, drone, cell, rounded, hops).to_pylist(),
+                search_kernel._joined_ids(scenario, drone, cell, rounded, hops).to_pylist()):
+        bad = [(g, w) for g, w in zip(got, want) if g != w]
+        assert not bad, bad[:5]
+        assert len(got) == len(want)
 
 
 def test_random_values_over_twelve_decades():
@@ -55,6 +59,17 @@ def test_edge_values(value):
 def test_no_rows():
     ids = search_kernel.design_ids(*(np.zeros(0, dtype=np.int64),) * 3, np.zeros(0), np.zeros(0, dtype=np.int64))
     assert len(ids) == 0
+    assert len(search_kernel._joined_ids(*(np.zeros(0, dtype=np.int64),) * 3, np.zeros(0),
+                                         np.zeros(0, dtype=np.int64))) == 0
+
+
+def test_few_ids_are_written_without_loading_numba(monkeypatch):
+    import sys
+
+    monkeypatch.delitem(sys.modules, "numba", raising=False)
+    monkeypatch.setattr(id_bytes, "design_ids", lambda *a: pytest.fail("the compiled loops ran"))
+    ids = search_kernel.design_ids(np.array([3]), np.array([7]), np.array([25]), np.array([123.4567891]), np.array([2]))
+    assert ids.to_pylist() == ["s00003-d7-c25-a123.457-n2"]
 
 
 FIXED_PANEL = """
