@@ -15,19 +15,7 @@ TARGET = 1e6
 #: fixed-panel question with a resized battery (exponent 1.5: bisections for the optimum).
 CHUNKS = {
     "cost-vs-TJT grid, continuous panel": (ROOT / "studies" / "specs" / "cost_vs_tjt.toml").read_text(),
-    "fixed panel, resized battery": """
-[grid]
-distance_km = [25, 50, 100, 200]
-payload_kg = [0, 0.1, 0.2]
-max_tjt_h = [24, 100]
-budget_usd = [3000, 20000]
-
-[model]
-objective = "tjt"
-resize = [0.5, 2.0]
-exponent = 1.5
-max_hops = 60
-""",
+    "fixed panel, resized battery": (ROOT / "studies" / "specs" / "fixed_panel.toml").read_text(),
 }
 
 

@@ -72,22 +72,6 @@ def test_few_ids_are_written_without_loading_numba(monkeypatch):
     assert ids.to_pylist() == ["s00003-d7-c25-a123.457-n2"]
 
 
-FIXED_PANEL = """
-[grid]
-distance_km = [25, 50, 100, 200]
-payload_kg = [0, 0.1, 0.2]
-max_tjt_h = [24, 100]
-budget_usd = [3000, 20000]
-
-[model]
-objective = "tjt"
-resize = [0.5, 2.0]
-exponent = 1.5
-max_hops = 60
-
-[run]
-chunk_size = 10000
-"""
 
 
 @pytest.mark.parametrize("which", ["cost_vs_tjt", "fixed_panel"])
@@ -98,7 +82,7 @@ def test_every_row_of_the_bundled_chunks(root, tmp_path, which):
         text = (root / "studies" / "specs" / "cost_vs_tjt.toml").read_text().replace("chunk_size = 4",
                                                                                        "chunk_size = 10000")
     else:
-        text = FIXED_PANEL
+        text = (root / "studies" / "specs" / "fixed_panel.toml").read_text()
     path = tmp_path / "spec.toml"
     path.write_text(text)
     import pyarrow.compute as pc
