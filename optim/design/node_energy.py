@@ -8,6 +8,8 @@ lead's schedule under a real sun.
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing Available
+   Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
 """
 
 from __future__ import annotations
@@ -162,8 +164,12 @@ class Energy:
         self._last = None  # (masses, (E_A2G, dE_A2G/dm_b)) of the last call
 
     def battery_energy(self, mb):
+        """E_b(m_b) [J] of every design at battery masses ``mb`` [kg]: E_0 m_b / m_b0 (datasheet) or
+        rho_e eta_DC m_b (rotor, Eq. 1 of [2])."""
         p, s = self.p, self.s
         datasheet = p["stock_energy"] * mb / p["stock_battery_mass"]
+        if not self.rotor_idx.size:
+            return datasheet
         rotor = s.energy_density * s.dc_efficiency * mb
         return np.where(p["kind"] == 0, datasheet, rotor)
 

@@ -242,7 +242,7 @@ def _solve(p, scenario, n):
     n = np.asarray(n, dtype=float)
     p["hop_length"] = D / n
     em = Energy(p, scenario)
-    lo0, hi0 = p["battery_lo"].astype(float), p["battery_hi"].astype(float)
+    lo0, hi0 = np.asarray(p["battery_lo"], dtype=float), np.asarray(p["battery_hi"], dtype=float)
     e_per_kg = em.battery_energy(np.ones_like(lo0))  # E_b is linear in m_b
     upper = hi0.copy()
     upper_name = feasibility.labels(len(n), "battery-max" if scenario.resize is not None else "stock")
@@ -367,13 +367,17 @@ def _solve(p, scenario, n):
     }
     rule = feasibility.rule_codes(masks, (len(n),))
     status, reason = feasibility.code_labels(rule)
-    feasible = reason == ""
+    feasible = _CODE_FEASIBLE[rule]  # reason == "", by the rule's code
     mass = np.where(p["kind"] == 1, p["reference_mass"] + p["extra_mass"] + mb,
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
             "feasible": feasible, "binding": np.where(feasible, binding, feasibility.label("")), "reason": reason, "mass": mass,
             "status": status, "rule": rule, "robust": robust}
+
+
+#: Whether each rule code of :func:`optim.model.feasibility.rule_codes` leaves a design feasible (no reason) [-].
+_CODE_FEASIBLE = np.array([reason == "" for reason in feasibility.CODE_REASON])
 
 
 def design_columns(p, sol, n):

@@ -77,8 +77,11 @@ def check_supported(scenario, rotorcraft=None):
                          "{panel_areas}", parameter="panel_area_range", refs=("panel_areas",))
 
 
-def _half_planes(p, n, scenario, area_lo, area_hi):
-    """Coefficients (a, b, c) of the limits a x + b y <= c, each (len(LIMITS), rows), and the objective terms."""
+def _half_planes(p, n, scenario, area_lo, area_hi, out=None):
+    """Coefficients (a, b, c) of the limits a x + b y <= c, each (len(LIMITS), rows), and the objective terms.
+
+    ``out``: three (len(LIMITS), rows) arrays to write a, b and c into (every entry is written) [-].
+    """
     rows = len(n)
     n = np.asarray(n, dtype=float)
     D = p["s_distance"]
@@ -91,9 +94,10 @@ def _half_planes(p, n, scenario, area_lo, area_hi):
         m0 = p["reference_mass"] - p["stock_battery_mass"] + p["s_payload"]
         rho = p["areal_density"]
         power_per_area = p["charging_power"] / p["panel_area"]
-    a = np.zeros((len(LIMITS), rows))
-    b = np.zeros_like(a)
-    c = np.full_like(a, np.inf)
+    if out is None:
+        out = tuple(np.empty((len(LIMITS), rows)) for _ in range(3))
+    a, b, c = out
+    a[...], b[...], c[...] = 0.0, 0.0, np.inf  # absent limits: no line
 
     def put(name, av, bv, cv):
         j = LIMITS.index(name)
@@ -162,19 +166,21 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=8_192):
     area_hi = np.broadcast_to(np.asarray(area_hi, dtype=float), (rows,))
     pick = np.empty(rows, dtype=np.int64)
     battery, area = np.empty(rows), np.empty(rows)
+    planes = tuple(np.empty((len(LIMITS), min(block, rows))) for _ in range(3))  # reused by every block
+    terms = np.empty((len(TERMS), min(block, rows)))
     for start in range(0, rows, block):  # blocks whose coefficients stay in the cache
         sl = slice(start, min(start + block, rows))
+        size = sl.stop - start
         q = {k: (v[sl] if isinstance(v, np.ndarray) and v.shape[:1] == (rows,) else v) for k, v in p.items()}
-        a, b, c, t = _half_planes(q, n[sl], scenario, area_lo[sl], area_hi[sl])
-        terms = np.empty((len(TERMS), sl.stop - start))
+        a, b, c, t = _half_planes(q, n[sl], scenario, area_lo[sl], area_hi[sl],
+                                  out=tuple(plane[:, :size] for plane in planes))
         for j, k in enumerate(TERMS):
-            terms[j] = t[k]
-        pick[sl], battery[sl], area[sl] = panel_vertices.best_vertices(a, b, c, terms, PAIRS, scenario.objective,
-                                                                       VERTEX_TOLERANCE, CHECK_ORDER)
-    found = pick >= 0
-    area = np.where(found, area, area_lo)
-    binding = np.where(found, PAIR_BINDING[np.maximum(pick, 0)], feasibility.label(""))
-    return area, battery, binding
+            terms[j, :size] = t[k]
+        pick[sl], battery[sl], area[sl] = panel_vertices.best_vertices(a, b, c, terms[:, :size], PAIRS,
+                                                                       scenario.objective, VERTEX_TOLERANCE,
+                                                                       CHECK_ORDER)
+    area = np.where(pick >= 0, area, area_lo)
+    return area, battery, BINDING[pick]
 
 
 def _pair_binding(first, second):
@@ -208,3 +214,5 @@ CHECK_ORDER = np.array([LIMITS.index(name) for name in ("lift", "battery-min", "
                                                         "area-max", "area-min", "mtow", "budget")])
 #: ``panel_binding`` of the vertex of each pair of :data:`PAIRS` [-].
 PAIR_BINDING = np.array([_pair_binding(LIMITS[i], LIMITS[j]) for i, j in PAIRS], dtype=object)
+#: :data:`PAIR_BINDING` and last '' (no vertex): the binding of a pick, -1 included [-].
+BINDING = np.array([*PAIR_BINDING, ""], dtype=object)
