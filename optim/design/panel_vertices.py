@@ -45,44 +45,60 @@ def _within(key, best):  # pragma: no cover
     return key <= best + 1e-12 * max(1.0, abs(best))
 
 
-@numba.njit(cache=True, nogil=True)
-def _empty_box(a, b, c, r, tolerance):  # pragma: no cover
-    """Whether row r provably has no vertex that passes every limit check.
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _empty_rows(a, b, c, tolerance):  # pragma: no cover
+    """Whether each row provably has no vertex that passes every limit check [-].
 
     A vertex that passes the check of a bound x <= c (a = 1, b = 0; likewise x >= -c, y <= c,
     y >= -c) lies within c + 3 tol |c| of it, so the bounds give a box around every feasible
-    vertex; a limit whose smallest a x + b y over that box exceeds c by twice the check's
-    tolerance (the rounding of the check itself far below it) cuts every vertex off.
+    vertex (rows without all four bounds are not decided here). A vertex in that box that passes
+    the check of another limit a x + b y <= c has a x + b y <= c + 2 tol s, s = |a| max|x| +
+    |b| max|y| + |c| over the box (the check's own tolerance, and its rounding far below tol s).
+    So a limit whose smallest a x + b y over the box exceeds c + 2 tol s cuts every vertex off;
+    and each limit with b != 0 bounds y over the box's x range: y <= (c + 2 tol s - min a x) / b
+    for b > 0, y >= the same for b < 0, taken here with 3 tol s (the rounding of the ratio, a few
+    ulp of 3 s / |b|, within the extra tol s / |b|). Bounds on y that cross, or a largest y not
+    above 0 (every vertex has y > 0), leave nothing. The loops run over the rows of one limit at
+    a time, without branches.
     """
-    limits = a.shape[0]
+    limits, rows = a.shape
     inf = np.inf
-    x_lo, x_hi, y_lo, y_hi = -inf, inf, -inf, inf
+    x_lo, x_hi = np.full(rows, -inf), np.full(rows, inf)
+    y_lo, y_hi = np.full(rows, -inf), np.full(rows, inf)
     for k in range(limits):
-        ak, bk, ck = a[k, r], b[k, r], c[k, r]
-        if not np.isfinite(ck):
-            continue
-        slack = 4.0 * tolerance * abs(ck)
-        if bk == 0.0 and ak == 1.0:
-            x_hi = min(x_hi, ck + slack)
-        elif bk == 0.0 and ak == -1.0:
-            x_lo = max(x_lo, -ck - slack)
-        elif ak == 0.0 and bk == 1.0:
-            y_hi = min(y_hi, ck + slack)
-        elif ak == 0.0 and bk == -1.0:
-            y_lo = max(y_lo, -ck - slack)
-    if not (np.isfinite(x_lo) and np.isfinite(x_hi) and np.isfinite(y_lo) and np.isfinite(y_hi)):
-        return False
-    x_abs = max(abs(x_lo), abs(x_hi))
-    y_abs = max(abs(y_lo), abs(y_hi))
+        ak_row, bk_row, ck_row = a[k], b[k], c[k]
+        for r in range(rows):
+            ak, bk, ck = ak_row[r], bk_row[r], ck_row[r]
+            finite = np.isfinite(ck)
+            slack = 4.0 * tolerance * abs(ck)
+            above, below = ck + slack, -ck - slack
+            xh, xl, yh, yl = x_hi[r], x_lo[r], y_hi[r], y_lo[r]
+            x_hi[r] = above if (finite & (bk == 0.0) & (ak == 1.0) & (above < xh)) else xh
+            x_lo[r] = below if (finite & (bk == 0.0) & (ak == -1.0) & (below > xl)) else xl
+            y_hi[r] = above if (finite & (ak == 0.0) & (bk == 1.0) & (above < yh)) else yh
+            y_lo[r] = below if (finite & (ak == 0.0) & (bk == -1.0) & (below > yl)) else yl
+    x_abs = np.maximum(np.abs(x_lo), np.abs(x_hi))
+    y_abs = np.maximum(np.abs(y_lo), np.abs(y_hi))
+    y_least, y_most = y_lo.copy(), y_hi.copy()  # bounds on y of every vertex that passes all checks
+    cut = np.zeros(rows, dtype=np.bool_)
     for k in range(limits):
-        ak, bk, ck = a[k, r], b[k, r], c[k, r]
-        if not (np.isfinite(ck) and np.isfinite(ak) and np.isfinite(bk)):
-            continue
-        least = (ak * x_lo if ak > 0 else ak * x_hi) + (bk * y_lo if bk > 0 else bk * y_hi)
-        size = abs(ak) * x_abs + abs(bk) * y_abs + abs(ck)
-        if least > ck + 2.0 * tolerance * size:
-            return True
-    return False
+        ak_row, bk_row, ck_row = a[k], b[k], c[k]
+        for r in range(rows):
+            ak, bk, ck = ak_row[r], bk_row[r], ck_row[r]
+            use = np.isfinite(ck) & np.isfinite(ak) & np.isfinite(bk)
+            least_x = ak * x_lo[r] if ak > 0 else ak * x_hi[r]
+            least = least_x + (bk * y_lo[r] if bk > 0 else bk * y_hi[r])
+            size = abs(ak) * x_abs[r] + abs(bk) * y_abs[r] + abs(ck)
+            cut[r] = cut[r] | (use & (least > ck + 2.0 * tolerance * size))
+            bound = (ck + 3.0 * tolerance * size - least_x) / bk  # inf or NaN where b = 0: not used
+            most, least_y = y_most[r], y_least[r]
+            y_most[r] = bound if (use & (bk > 0) & (bound < most)) else most
+            y_least[r] = bound if (use & (bk < 0) & (bound > least_y)) else least_y
+    empty = np.empty(rows, dtype=np.bool_)
+    for r in range(rows):
+        boxed = np.isfinite(x_lo[r]) & np.isfinite(x_hi[r]) & np.isfinite(y_lo[r]) & np.isfinite(y_hi[r])
+        empty[r] = boxed & (cut[r] | (y_least[r] > y_most[r]) | ~(y_most[r] > 0))
+    return empty
 
 
 @numba.njit(cache=True, nogil=True)
@@ -90,6 +106,8 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
                    out_y):  # pragma: no cover
     limits, rows = a.shape
     n_pairs = pair_i.shape[0]
+    # the feasible vertices of the row, in pair order: pair, coordinates, keys
+    found = np.empty(n_pairs, dtype=np.int64)
     xs = np.empty(n_pairs)
     ys = np.empty(n_pairs)
     keys = np.empty((3, n_pairs))
@@ -100,9 +118,10 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
     pc = np.empty(limits)
     pc_abs = np.empty(limits)
     inf = np.inf
+    empty = _empty_rows(a, b, c, tolerance)
     for r in range(rows):
         out_pick[r] = -1
-        if _empty_box(a, b, c, r, tolerance):
+        if empty[r]:
             continue
         n_present = 0
         for k in check_order:  # the limits that cut most vertices first: the same verdict, sooner
@@ -111,9 +130,8 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
                 pc_abs[n_present] = abs(c[k, r]) if np.isfinite(c[k, r]) else 0.0
                 n_present += 1
         best = inf  # the best first key among the feasible vertices so far
-        any_feasible = False
+        n_found = 0
         for v in range(n_pairs):
-            mask[v] = False
             i, j = pair_i[v], pair_j[v]
             ci, cj = c[i, r], c[j, r]
             if not (np.isfinite(ci) and np.isfinite(cj)):
@@ -138,27 +156,27 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
                     break
             if not feasible:
                 continue
-            mask[v] = True
-            any_feasible = True
-            xs[v], ys[v] = x, y
-            keys[0, v], keys[1, v], keys[2, v] = _keys(terms, r, x, y, objective)
-            best = min(best, keys[0, v])
-        if not any_feasible:
+            found[n_found], xs[n_found], ys[n_found] = v, x, y
+            keys[0, n_found], keys[1, n_found], keys[2, n_found] = _keys(terms, r, x, y, objective)
+            mask[n_found] = True
+            best = min(best, keys[0, n_found])
+            n_found += 1
+        if n_found == 0:
             continue
         # the search's lexicographic order over the feasible vertices: the best first key, then
         # among those within the tolerance the best second key, then the third
         for level in range(3):
             best = inf
-            for v in range(n_pairs):
-                if mask[v] and keys[level, v] < best:
-                    best = keys[level, v]
-            for v in range(n_pairs):
-                if mask[v] and not _within(keys[level, v], best):
-                    mask[v] = False
-        for v in range(n_pairs):
-            if mask[v]:
-                out_pick[r] = v
-                out_x[r], out_y[r] = xs[v], ys[v]
+            for f in range(n_found):
+                if mask[f] and keys[level, f] < best:
+                    best = keys[level, f]
+            for f in range(n_found):
+                if mask[f] and not _within(keys[level, f], best):
+                    mask[f] = False
+        for f in range(n_found):
+            if mask[f]:
+                out_pick[r] = found[f]
+                out_x[r], out_y[r] = xs[f], ys[f]
                 break
 
 
