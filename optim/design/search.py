@@ -245,8 +245,9 @@ def _solve(p, scenario, n):
     lo0, hi0 = np.asarray(p["battery_lo"], dtype=float), np.asarray(p["battery_hi"], dtype=float)
     e_per_kg = em.battery_energy(np.ones_like(lo0))  # E_b is linear in m_b
     upper = hi0.copy()
-    upper_name = feasibility.labels(len(n), "battery-max" if scenario.resize is not None else "stock")
-    upper_name[p["kind"] == 1] = "battery-max"
+    # what binds, as codes into BINDINGS (one string array at the end)
+    upper_name = np.full(len(n), _BIND["battery-max" if scenario.resize is not None else "stock"])
+    upper_name[p["kind"] == 1] = _BIND["battery-max"]
 
     bounds = {}  # every limit's own upper bound, so each violated rule is known (not only the binding one)
 
@@ -255,7 +256,7 @@ def _solve(p, scenario, n):
         bounds[name] = bound
         better = bound < upper
         upper = np.where(better, bound, upper)
-        upper_name[better] = name
+        upper_name[better] = _BIND[name]
 
     with np.errstate(divide="ignore", invalid="ignore"):
         if scenario.max_tjt is not None:
@@ -273,8 +274,8 @@ def _solve(p, scenario, n):
         m_w = np.where(np.isfinite(p["mtow"]), p["mtow"] - base_mass, np.inf)
         tighten(m_w, "mtow")
     lower = lo0
-    lower_name = feasibility.labels(len(n), "battery-min" if scenario.resize is not None else "stock")
-    lower_name[p["kind"] == 1] = "battery-min"
+    lower_name = np.full(len(n), _BIND["battery-min" if scenario.resize is not None else "stock"])
+    lower_name[p["kind"] == 1] = _BIND["battery-min"]
     # for the stock battery, lower == upper; keep within float noise
     with np.errstate(invalid="ignore"):  # upper = -inf (a limit no battery meets): not ok
         box_ok = lower <= upper + 1e-12 * np.maximum(1.0, np.abs(upper))
@@ -300,13 +301,13 @@ def _solve(p, scenario, n):
         mb = x_star
         at_hi = x_star >= hi - span
         at_lo = x_star <= lo + span
-        binding = np.where(at_hi & ~at_lo, upper_name, np.where(at_lo & ~at_hi, lower_name, feasibility.label("interior")))
+        binding = np.where(at_hi & ~at_lo, upper_name, np.where(at_lo & ~at_hi, lower_name, _BIND["interior"]))
         binding = np.where(at_hi & at_lo, np.where(upper < hi0, upper_name, lower_name), binding)
     else:
         mb = np.where(np.isnan(a), lo, a)
-        binding = np.where(~np.isnan(a) & (a > lo + span), feasibility.label("min-energy"), lower_name)
+        binding = np.where(~np.isnan(a) & (a > lo + span), _BIND["min-energy"], lower_name)
     if scenario.resize is None:
-        binding = np.where(p["kind"] == 0, feasibility.label("stock"), binding)
+        binding = np.where(p["kind"] == 0, _BIND["stock"], binding)
     real_sun_late = np.zeros(len(n), dtype=bool)
     if scenario.sun != "constant":
         sun = SunTJT(p, n, scenario, em)
@@ -321,7 +322,7 @@ def _solve(p, scenario, n):
                     fixed = bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0),
                                     np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0), 60)
                     mb = np.where(can, fixed, mb)
-                    binding = np.where(can, feasibility.label("max-tjt"), binding)
+                    binding = np.where(can, _BIND["max-tjt"], binding)
                 late = late & ~can
             real_sun_late = late
     e, _ = em(mb)
@@ -348,13 +349,12 @@ def _solve(p, scenario, n):
         with np.errstate(invalid="ignore"):
             return ~(lower <= bounds[name] + 1e-12 * np.maximum(1.0, np.abs(bounds[name])))
 
+    # the load is payload plus panel; a relative 1e-12 keeps a panel sized exactly at the lift
+    # limit (search_panel) on the feasible side
+    load = p["extra_mass"] / (1 + 1e-12)
     masks = {
-        # the load is payload plus panel; a relative 1e-12 keeps a panel sized exactly at the lift
-        # limit (search_panel) on the feasible side
-        **{k: v for k, v in feasibility.catalog_masks(p["speed"], np.nan, p["max_payload"], p["mtow"],
-                                                      p["extra_mass"] / (1 + 1e-12)).items()
-           if k in ("over_lift", "lift_unverified")},
-        "lift_unverified": feasibility.lift_unverified(p["extra_mass"] / (1 + 1e-12), p["max_payload"], p["mtow"])
+        "over_lift": feasibility.over_lift(load, p["max_payload"]),
+        "lift_unverified": feasibility.lift_unverified(load, p["max_payload"], p["mtow"])
         & (p["kind"] == 0),  # rotor entries: Zeng's model gives the power at the loaded mass
         "over_mtow": violated("mtow"),
         "over_panel_area": p["panel_area"] > _panel_cap(p, scenario) * (1 + 1e-12),
@@ -372,10 +372,15 @@ def _solve(p, scenario, n):
                     p["reference_mass"] + p["extra_mass"] + mb - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
-            "feasible": feasible, "binding": np.where(feasible, binding, feasibility.label("")), "reason": reason, "mass": mass,
+            "feasible": feasible, "binding": BINDINGS[np.where(feasible, binding, _BIND[""])], "reason": reason, "mass": mass,
             "status": status, "rule": rule, "robust": robust}
 
 
+#: The ``binding`` labels of :func:`_solve` ('' where infeasible) [-].
+BINDINGS = np.array(["", "stock", "interior", "battery-min", "battery-max", "max-tjt", "budget", "mtow", "min-energy"],
+                    dtype=object)
+#: Label -> its code into :data:`BINDINGS` [-].
+_BIND = {name: np.int8(code) for code, name in enumerate(BINDINGS)}
 #: Whether each rule code of :func:`optim.model.feasibility.rule_codes` leaves a design feasible (no reason) [-].
 _CODE_FEASIBLE = np.array([reason == "" for reason in feasibility.CODE_REASON])
 

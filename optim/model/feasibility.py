@@ -110,10 +110,30 @@ def catalog_masks(speed, mass, max_payload, max_takeoff_mass, payload):
     return {
         "no_speed": ~np.isfinite(v),
         "no_mass": loaded & ~np.isfinite(m),
-        "over_lift": loaded & np.isfinite(lift) & (m_p > lift),
+        "over_lift": over_lift(m_p, lift),
         "over_mtow": np.isfinite(mtow) & np.isfinite(m) & (m + m_p > mtow),
         "lift_unverified": lift_unverified(m_p, lift, mtow),
     }
+
+
+def over_lift(load, max_payload):
+    """Mask of the ``over lift`` rule: a load above the published lift limit.
+
+    Parameters
+    ----------
+    load : array_like
+        Load beyond the datasheet mass (payload and counted panel) [kg].
+    max_payload : array_like
+        Lift limit, NaN where unknown [kg].
+
+    Returns
+    -------
+    numpy.ndarray
+        True where ``load > 0`` and the limit is known and below the load [-].
+    """
+    load = np.asarray(load, dtype=float)
+    lift = np.asarray(max_payload, dtype=float)
+    return (load > 0) & np.isfinite(lift) & (load > lift)
 
 
 def lift_unverified(load, max_payload, max_takeoff_mass):
