@@ -117,20 +117,8 @@ def catalog_masks(speed, mass, max_payload, max_takeoff_mass, payload):
 
 
 def over_lift(load, max_payload):
-    """Mask of the ``over lift`` rule: a load above the published lift limit.
-
-    Parameters
-    ----------
-    load : array_like
-        Load beyond the datasheet mass (payload and counted panel) [kg].
-    max_payload : array_like
-        Lift limit, NaN where unknown [kg].
-
-    Returns
-    -------
-    numpy.ndarray
-        True where ``load > 0`` and the limit is known and below the load [-].
-    """
+    """Mask of the ``over lift`` rule: a positive ``load`` (payload and counted panel) [kg] above the
+    published lift limit ``max_payload`` (NaN where unknown) [kg]; broadcast together [-]."""
     load = np.asarray(load, dtype=float)
     lift = np.asarray(max_payload, dtype=float)
     return (load > 0) & np.isfinite(lift) & (load > lift)
