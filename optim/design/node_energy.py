@@ -81,15 +81,12 @@ def node_table(drones, scenario, rotorcraft=None):
 
     needs_mass = (scenario.payload > 0 or scenario.resize is not None or scenario.height > 0
                   or (scenario.panel_model == "catalog" and scenario.panel_areal_density != 0))
-    skipped, keep = [], []
-    for i, row in enumerate(drones.itertuples(index=False)):
-        if not np.isfinite(row.speed):
-            skipped.append((row.drone_id, row.model, feasibility.REASONS["no_speed"]))
-        elif needs_mass and not np.isfinite(row.mass):
-            skipped.append((row.drone_id, row.model, feasibility.REASONS["no_mass"]))
-        else:
-            keep.append(i)
-    d = drones.iloc[keep]
+    no_speed = ~np.isfinite(drones["speed"].to_numpy(float))
+    no_mass = ~no_speed & needs_mass & ~np.isfinite(drones["mass"].to_numpy(float))
+    ids, models = drones["drone_id"].tolist(), drones["model"].tolist()
+    skipped = [(ids[i], models[i], feasibility.REASONS["no_speed" if no_speed[i] else "no_mass"])
+               for i in np.flatnonzero(no_speed | no_mass)]
+    d = drones.iloc[np.flatnonzero(~(no_speed | no_mass))]
     e0 = d["battery_energy"].to_numpy(float)
     stock_mass = np.where(np.isfinite(d["battery_mass"].to_numpy(float)), d["battery_mass"].to_numpy(float),
                           e0 / scenario.energy_density)
