@@ -171,3 +171,28 @@ def test_empty_rows():
     a = np.zeros((len(LIMITS), 0))
     pick, x, y = panel_vertices.best_vertices(a, a, a, np.zeros((len(TERMS), 0)), PAIRS, "cost", VERTEX_TOLERANCE)
     assert pick.shape == x.shape == y.shape == (0,)
+
+
+@pytest.mark.parametrize("ties", [False, True])
+def test_rows_found_empty_have_no_feasible_vertex(drones, cells, monkeypatch, ties):
+    """The compiled loop skips the rows its bounds prove empty: the reference finds no vertex in any
+    of them, and on the bundled rows (stock batteries: a near-point battery range) the bounds decide
+    most rows without a vertex."""
+    rng = np.random.default_rng(29 + ties)
+    a, b, c, t = _random_planes(rng, 20_000, ties)
+    empty = panel_vertices._empty_rows(a, b, c, VERTEX_TOLERANCE)
+    ref_pick = _reference(a.T, b.T, c.T, t, "cost")[0]
+    assert (ref_pick[empty] == -1).all() and empty.any()
+    sc = search.Scenario(objective="cost", max_tjt=24 * 3600.0, panel_area_range=(5e-4, 0.25),
+                         panel_model="catalog", max_hops=60, payload=0.2 * ties)
+    decided = none = 0
+    for p, n, scenario, lo, hi in _chunk_rows(drones, cells, [sc], monkeypatch):
+        rows = len(n)
+        a, b, c, t = search_panel._half_planes(p, np.asarray(n, float), scenario, np.broadcast_to(lo, (rows,)),
+                                               np.broadcast_to(hi, (rows,)))
+        empty = panel_vertices._empty_rows(a, b, c, VERTEX_TOLERANCE)
+        ref_pick = _reference(a.T, b.T, c.T, {k: np.broadcast_to(t[k], (rows,)) for k in TERMS}, "cost")[0]
+        assert (ref_pick[empty] == -1).all()
+        decided += int(empty.sum())
+        none += int((ref_pick == -1).sum())
+    assert none > 0 and decided > 0.9 * none
