@@ -94,6 +94,10 @@ def _half_planes(p, n, scenario, area_lo, area_hi, out=None):
         m0 = p["reference_mass"] - p["stock_battery_mass"] + p["s_payload"]
         rho = p["areal_density"]
         power_per_area = p["charging_power"] / p["panel_area"]
+        # E_A2G = (e_r - k) x - k rho y - k m0, and the TJT's numerator (n - 1) e x: each computed once
+        e_slope, minus_k = e_r - k, -k
+        e_const = minus_k * m0
+        tjt_num = (n - 1.0) * e
     if out is None:
         out = tuple(np.empty((len(LIMITS), rows)) for _ in range(3))
     a, b, c = out
@@ -110,20 +114,20 @@ def _half_planes(p, n, scenario, area_lo, area_hi, out=None):
     lift = np.where(np.isfinite(p["max_payload"]), p["max_payload"],
                     np.where(np.isfinite(p["mtow"]), np.inf, feasibility.ASSUMED_LIFT))
     put("lift", 0.0, np.where(np.isfinite(lift), rho, 0.0), lift - p["s_payload"])
-    put("hop", -(e_r - k), k * rho, -k * m0 - p["s_min_e_a2g"])
+    put("hop", -e_slope, k * rho, e_const - p["s_min_e_a2g"])
     finite_mtow = np.isfinite(p["mtow"])
     put("mtow", np.where(finite_mtow, 1.0, 0.0), np.where(finite_mtow, rho, 0.0),
         np.where(finite_mtow, p["mtow"] - m0, np.inf))
     if scenario.max_tjt is not None:
         slack = p["s_max_tjt"] - D / p["travel_speed"]
-        put("max-tjt", (n - 1.0) * e, -slack * power_per_area, 0.0)
+        put("max-tjt", tjt_num, -slack * power_per_area, 0.0)
     if scenario.budget is not None:
         c_kg = scenario.battery_cost_per_Wh * e / 3600.0
         known = np.isfinite(p["price"])
         room = p["s_budget"] - n * (p["price"] + p["charging_fixed"])
         put("budget", np.where(known, n * c_kg, 0.0), np.where(known, n * p["panel_price"], 0.0),
             np.where(known, room, np.inf))
-    terms = {"e_slope": e_r - k, "e_area": -k * rho, "e_const": -k * m0, "tjt_num": (n - 1.0) * e,
+    terms = {"e_slope": e_slope, "e_area": minus_k * rho, "e_const": e_const, "tjt_num": tjt_num,
              "tjt_den": power_per_area, "cost_x": n * scenario.battery_cost_per_Wh * e / 3600.0,
              "cost_y": n * p["panel_price"]}
     return a, b, c, terms
