@@ -135,7 +135,15 @@ def _cell_rates(cells, scenario, cache=None):
 
 def _designs(nodes, cells, scenario, areas=None, cache=None):
     """Expand nodes x cells x panel areas (the hop count is added later); ``areas`` overrides the
-    scenario's; ``cache``: see :func:`_cell_rates`."""
+    scenario's; ``cache``: see :func:`_cell_rates`; it also keeps the rows of each node table, panel
+    setting and payload, which scenarios differing only in their other scenario columns share."""
+    key = None
+    if cache is not None:
+        key = ("designs", id(nodes), repr((areas, scenario.panel_tiles, scenario.panel_areas)), scenario.payload,
+               scenario.irradiance_ratio, *(getattr(scenario, name) for name in PANEL_RATE_FIELDS))
+        if key in cache:
+            rows = cache[key][1]
+            return dict(rows, **search_batch.scenario_columns(scenario, len(rows["cell_id"])))
     n_nodes, n_cells = len(nodes["drone_id"]), len(cells)
     if areas is not None:
         area = np.broadcast_to(np.asarray(areas, dtype=float)[None, :], (n_cells, len(areas)))
@@ -156,7 +164,10 @@ def _designs(nodes, cells, scenario, areas=None, cache=None):
     p["panel_price"] = price[ci]
     p["charging_fixed"] = np.full(len(ci), float(fixed))
     p.update(search_batch.scenario_columns(scenario, len(ci)))
-    return set_area(p, area[ci, ai], scenario)
+    p = set_area(p, area[ci, ai], scenario)
+    if key is not None:
+        cache[key] = (nodes, dict(p))  # the node table kept alive: its id stays its own
+    return p
 
 
 def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None):
