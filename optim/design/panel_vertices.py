@@ -6,6 +6,8 @@ a vertex. :func:`best_vertices` visits the rows one by one: every pair of limit 
 :data:`~optim.design.search_panel.PAIRS` is intersected, each intersection is checked against every limit with the vertex
 tolerance, and the best feasible vertex by the search's lexicographic order (objective, then TJT,
 cost, E_A2G, ties within 1e-12 relative) is kept, the first pair in that order among equals.
+Rows whose bounds prove that no vertex can pass the checks (:func:`_empty_rows`, one pass over
+all rows; with a stock battery most rows without a feasible vertex) are not enumerated.
 This is arithmetic on the coefficients only (no physics) with the same floating-point operations,
 in the same order, as the numpy enumeration the tests check it against.
 

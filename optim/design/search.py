@@ -234,10 +234,9 @@ def _solve_rows(p, scenario, n):
 
 
 def _by_kind(kind, rotor, datasheet):
-    """``rotor`` where ``kind`` is 1 (rotor entries), else ``datasheet()`` (computed once; without
-    rotor rows ``rotor`` is not read) [-]."""
-    values = datasheet()
-    return values if not (kind == 1).any() else np.where(kind == 1, rotor, values)
+    """``rotor`` where ``kind`` is 1 (rotor entries), else ``datasheet``: ``datasheet`` itself
+    without rotor rows [-]."""
+    return datasheet if not (kind == 1).any() else np.where(kind == 1, rotor, datasheet)
 
 
 def _solve(p, scenario, n):
@@ -287,8 +286,8 @@ def _solve(p, scenario, n):
             m_c = np.where(c_kg > 0, room / c_kg, np.where(room >= -1e-9, np.inf, -np.inf))
             m_c = np.where(np.isnan(room), -np.inf, m_c)  # unknown price: budget cannot be met
             tighten(m_c * (1 + 1e-12), "budget")
-        base_mass = p["reference_mass"] + p["extra_mass"]
-        base_mass = _by_kind(p["kind"], base_mass, lambda: base_mass - p["stock_battery_mass"])
+        loaded = p["reference_mass"] + p["extra_mass"]
+        base_mass = _by_kind(p["kind"], loaded, loaded - p["stock_battery_mass"])
         m_w = np.where(np.isfinite(p["mtow"]), p["mtow"] - base_mass, np.inf)
         tighten(m_w, "mtow")
     lower = lo0
@@ -387,7 +386,7 @@ def _solve(p, scenario, n):
     status, reason = feasibility.code_labels(rule)
     feasible = _CODE_FEASIBLE[rule]  # reason == "", by the rule's code
     mass = p["reference_mass"] + p["extra_mass"] + mb
-    mass = _by_kind(p["kind"], mass, lambda: mass - p["stock_battery_mass"])
+    mass = _by_kind(p["kind"], mass, mass - p["stock_battery_mass"])
     mass = np.where(p["mass_known"], mass, np.nan)
     return {"battery_mass": mb, "e_a2g": e, "battery_energy": e_b, "charge_time": t_c, "tjt": tjt, "cost": cost,
             "feasible": feasible, "binding": BINDINGS[np.where(feasible, binding, _BIND[""])], "reason": reason, "mass": mass,
