@@ -146,6 +146,11 @@ def node_table(drones, scenario, rotorcraft=None):
 # ------------------------------------------------------------------------------------------
 # energy of a design as a function of battery mass
 # ------------------------------------------------------------------------------------------
+#: Design columns the node model reads (with ``rotor``) [-].
+ENERGY_COLUMNS = ("kind", "stock_energy", "stock_battery_mass", "reference_mass", "reference_power", "extra_mass",
+                  "hop_length", "speed")
+
+
 class Energy:
     """E_A2G(m_b) and dE_A2G/dm_b for a flat set of designs (datasheet and rotor mixed).
 
@@ -169,6 +174,12 @@ class Energy:
             return datasheet
         rotor = s.energy_density * s.dc_efficiency * mb
         return np.where(p["kind"] == 0, datasheet, rotor)
+
+    def subset(self, index):
+        """The model of the designs ``index`` alone: row by row the same values [-]."""
+        p = {key: np.asarray(self.p[key])[index] for key in ENERGY_COLUMNS}
+        p["rotor"] = [self.p["rotor"][i] for i in index] if self.rotor_idx.size else [None] * len(p["kind"])
+        return Energy(p, self.s)
 
     def __call__(self, mb):
         last = self._last
@@ -348,9 +359,15 @@ def argmax(em, lo, hi):
     de_hi = em(hi)[1]
     inner = (de_lo > 0) & (de_hi < 0)
     x = np.where(de_lo <= 0, lo, hi)
-    if inner.any():
-        mid = bisect(lambda m: np.where(inner, em(m)[1], -1.0), np.where(inner, lo, 0.0), np.where(inner, hi, 1.0),
-                     groups=em.p.get("group"))
+    if inner.any():  # the other rows halve [0, 1] in the same steps whatever their values: -1, not computed
+        rows = np.flatnonzero(inner)
+        sub = em.subset(rows)
+
+        def slope(m):
+            out = np.full(len(m), -1.0)
+            out[rows] = sub(m[rows])[1]
+            return out
+        mid = bisect(slope, np.where(inner, lo, 0.0), np.where(inner, hi, 1.0), groups=em.p.get("group"))
         x = np.where(inner, mid, x)
     return x
 

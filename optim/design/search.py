@@ -308,10 +308,15 @@ def _solve(p, scenario, n):
     e_lo = em(lo)[0]
     a = np.where(e_lo >= target - tol, lo, np.nan)
     need_root = energy_ok & np.isnan(a)
-    if need_root.any():
-        f = lambda m: em(m)[0] - target  # noqa: E731
-        root = bisect(lambda m: -f(m), np.where(need_root, lo, 0.0), np.where(need_root, x_star, 1.0),
-                      groups=p.get("group"))
+    if need_root.any():  # the other rows halve [0, 1] in the same steps whatever their values: -1, not computed
+        rows = np.flatnonzero(need_root)
+        sub, sub_target = em.subset(rows), target[rows]
+
+        def short(m):  # positive below the target
+            out = np.full(len(m), -1.0)
+            out[rows] = -(sub(m[rows])[0] - sub_target)
+            return out
+        root = bisect(short, np.where(need_root, lo, 0.0), np.where(need_root, x_star, 1.0), groups=p.get("group"))
         a = np.where(need_root, root, a)
     span = 1e-12 * np.maximum(1.0, hi)
     if scenario.objective == "energy":
