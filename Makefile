@@ -8,7 +8,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test check bench bench-huge clean
+.PHONY: demo test check bench bench-huge clean bytecode
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "make: $(PYTHON) not found; set PYTHON=/path/to/python3.11"; exit 2; }
@@ -17,7 +17,13 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[test,bench]'
 	@touch $(STAMP)
 
-demo: $(STAMP)
+# The package's bytecode, written here as a non-editable pip install writes it: where
+# PYTHONDONTWRITEBYTECODE is set (CI machines, containers) Python would otherwise compile every
+# optim module from source at each start (about 40 ms of `optim design`). Fresh files are skipped.
+bytecode: $(STAMP)
+	@$(PY) -m compileall -q -j0 optim >/dev/null
+
+demo: bytecode
 	$(VENV)/bin/optim study selection-paper
 	$(VENV)/bin/optim rank --distance 100 --cell 25 --hops paper
 	$(VENV)/bin/optim study cost-vs-tjt
@@ -25,18 +31,18 @@ demo: $(STAMP)
 # Tests run on TEST_WORKERS processes (pytest-xdist); TEST_WORKERS=0 runs them in this process.
 TEST_WORKERS ?= 2
 
-test: $(STAMP)
+test: bytecode
 	$(PY) -m pytest -q -n $(TEST_WORKERS)
 
-check: $(STAMP)
+check: bytecode
 	$(PY) -m pytest -q -n $(TEST_WORKERS) -m 'not slow'
 
 ARGS ?=
 
-bench: $(STAMP)
+bench: bytecode
 	$(PY) benchmarks/run.py $(ARGS)
 
-bench-huge: $(STAMP)
+bench-huge: bytecode
 	$(PY) benchmarks/run.py --huge --only huge --out benchmarks/results/bench-huge.json
 
 clean:
