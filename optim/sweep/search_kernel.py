@@ -105,29 +105,89 @@ def _joined_ids(scenario_id, drone_id, cell_id, area, hops):
     return pc.binary_join_element_wise(*parts, "")
 
 
+def _object_keys(values):
+    """Integers equal wherever two elements of a contiguous object array are the same object, or None.
+
+    The addresses of the elements: one object is one string, so equal addresses mean equal values
+    (equal strings held by different objects only start more runs). None where numpy does not
+    lend the array's buffer.
+    """
+    try:
+        return np.frombuffer(values, dtype=np.intp)
+    except (TypeError, ValueError, BufferError):
+        return None
+
+
+def _run_heads(key):
+    """Start of every run of equal values of ``key`` (an array of at least one element) [-]."""
+    change = np.empty(len(key), dtype=bool)
+    change[0] = True
+    np.not_equal(key[1:], key[:-1], out=change[1:])
+    return np.flatnonzero(change)
+
+
+def _run_decoded(head_values, heads, rows):
+    """The string array of ``rows`` rows that repeats ``head_values[i]`` from ``heads[i]`` to the next head [-]."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    ends = np.empty(len(heads), dtype=np.int64)
+    ends[:-1] = heads[1:]
+    ends[-1] = rows
+    return pc.run_end_decode(pa.RunEndEncodedArray.from_arrays(pa.array(ends), head_values))
+
+
 def _string_array(values, key=None):
     """pyarrow string array of an object array of str, each run of equal values converted once [-].
 
     The string columns of a chunk (drone, binding, status, ...) change value only every few
-    hundred rows, so the run heads are converted and taken along the runs; values that change
+    hundred rows, so the run heads are converted and repeated along the runs; values that change
     often are converted one by one. ``key``: integers equal wherever the values are (the drone
-    id of the drone's name), compared instead of the strings.
+    id of the drone's name), compared instead of the strings; without it the runs are those of
+    the same string object (:func:`_object_keys`), else of equal strings.
     """
     import pyarrow as pa
 
-    values = np.asarray(values, dtype=object)
+    values = np.ascontiguousarray(values, dtype=object)
     if len(values) < 2:
         return pa.array(values, type=pa.string())
-    change = np.empty(len(values), dtype=bool)
-    change[0] = True
     if key is None:
-        np.not_equal(values[1:], values[:-1], out=change[1:])
-    else:
-        np.not_equal(key[1:], key[:-1], out=change[1:])
-    heads = np.flatnonzero(change)
+        key = _object_keys(values)
+    heads = _run_heads(values if key is None else key)
     if len(heads) > len(values) // 8:
         return pa.array(values, type=pa.string())
-    return pa.array(values[heads], type=pa.string()).take(np.cumsum(change) - 1)
+    return _run_decoded(pa.array(values[heads], type=pa.string()), heads, len(values))
+
+
+def _coded_strings(labels, code):
+    """pyarrow string array of ``labels[code]`` (a tuple of str and integer codes) [-]."""
+    import pyarrow as pa
+
+    table = pa.array(labels, type=pa.string())
+    code = np.asarray(code)
+    if len(code) < 2:
+        return table.take(code)
+    heads = _run_heads(code)
+    if len(heads) > len(code) // 8:
+        return table.take(code)
+    return _run_decoded(table.take(code[heads]), heads, len(code))
+
+
+def _float_array(values):
+    """pyarrow float64 array of a numpy array, NaN as null (``pa.array(..., from_pandas=True)``) [-].
+
+    Without NaN the numpy buffer is used as it is; with NaN a validity bitmap is added to it.
+    """
+    import pyarrow as pa
+
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    nan = np.isnan(values)
+    nulls = int(np.count_nonzero(nan))
+    if nulls == 0:
+        return pa.array(values, type=pa.float64())
+    valid = np.packbits(~nan, bitorder="little")
+    return pa.Array.from_buffers(pa.float64(), len(values), [pa.py_buffer(valid), pa.py_buffer(values)],
+                                 null_count=nulls)
 
 
 def chunk_table(first, values, q, sol, n, outcome):
@@ -158,58 +218,68 @@ def chunk_table(first, values, q, sol, n, outcome):
     n_groups = len(values)
     columns = design_columns(q, sol, n) if q is not None else None
     group = q["group"] if q is not None else np.zeros(0, dtype=np.int64)
-    missing = np.flatnonzero(np.bincount(group, minlength=n_groups) == 0)
-    order = np.argsort(np.concatenate([group, missing]), kind="stable")
-    placeholder = order >= len(group)  # rows standing for a scenario without designs
-    design_row = np.where(placeholder, 0, order)
-    scenario = np.concatenate([group, missing])[order]
-    rows = len(order)
-    some_missing = bool(placeholder.any())
+    counts = np.bincount(group, minlength=n_groups)
     head = [kernels._scenario_columns(first + i, v) for i, v in enumerate(values)]
-    filled = {name: np.array([h[name] for h in head], dtype=float)[scenario]
-              for name in kernels.SWEEP_COLUMNS if name not in ("scenario_id", "design_id")}
-    filled["scenario_id"] = (first + scenario).astype(np.int64)
-    text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)} if some_missing else {}
-    for j in np.flatnonzero(placeholder):
-        text["status"][j], text["reason"][j] = _outcome_row(outcome[scenario[j]])
+    per_scenario = {name: np.array([h[name] for h in head], dtype=float)
+                    for name in kernels.SWEEP_COLUMNS if name not in ("scenario_id", "design_id")}
+    some_missing = bool((counts == 0).any())
+    if not some_missing and (len(group) < 2 or bool((group[1:] >= group[:-1]).all())):
+        # every scenario has designs and the rows come scenario by scenario: the rows as they are
+        rows, reorder = len(group), False
+        placeholder = None
+        filled = {name: np.repeat(v, counts) for name, v in per_scenario.items()}
+        filled["scenario_id"] = np.repeat(np.arange(first, first + n_groups, dtype=np.int64), counts)
+    else:
+        missing = np.flatnonzero(counts == 0)
+        order = np.argsort(np.concatenate([group, missing]), kind="stable")
+        placeholder = order >= len(group)  # rows standing for a scenario without designs
+        design_row = np.where(placeholder, 0, order)
+        scenario = np.concatenate([group, missing])[order]
+        rows, reorder = len(order), True
+        filled = {name: v[scenario] for name, v in per_scenario.items()}
+        filled["scenario_id"] = (first + scenario).astype(np.int64)
+        text = {"status": np.full(rows, "", dtype=object), "reason": np.full(rows, "", dtype=object)}
+        for j in np.flatnonzero(placeholder):
+            text["status"][j], text["reason"][j] = _outcome_row(outcome[scenario[j]])
     arrays = []
     for field in schema:
         name = field.name
         if name in filled:
-            arrays.append(pa.array(filled[name], type=field.type, from_pandas=True))
+            arrays.append(_float_array(filled[name]) if pa.types.is_floating(field.type)
+                          else pa.array(filled[name], type=field.type))
             continue
         if name == "design_id":
             if columns is None:
                 ids = pa.array([""] * rows, type=pa.string())
             else:
-                at = (lambda v: v[design_row]) if some_missing else (lambda v: v)
+                at = (lambda v: v[design_row]) if reorder else (lambda v: v)
                 ids = design_ids(filled["scenario_id"], at(columns["drone_id"]), at(columns["cell_id"]),
                                  at(columns["panel_area_cm2"]), at(columns["hops"]))
-            if placeholder.any():
+            if some_missing:
                 ids = pc.if_else(pa.array(placeholder), pa.scalar("", pa.string()), ids)
             arrays.append(ids)
             continue
         if columns is None:
             value = None
         else:
-            value = columns[name][design_row] if some_missing else columns[name]
+            value = columns[name][design_row] if reorder else columns[name]
         if pa.types.is_string(field.type):
-            key = None
-            if some_missing:
+            if reorder:
                 out = np.full(rows, "", dtype=object) if value is None else np.asarray(value, dtype=object).copy()
-                out[placeholder] = text[name][placeholder] if name in text else ""
+                if some_missing:
+                    out[placeholder] = text[name][placeholder] if name in text else ""
+                arrays.append(_string_array(out))
+            elif name in ("status", "reason") and "rule" in sol:  # the rule's labels, taken by its code
+                labels = feasibility.CODE_STATUS if name == "status" else feasibility.CODE_REASON
+                arrays.append(_coded_strings(labels, sol["rule"]))
             else:
-                out = value
+                key = None
                 # the catalog's drone ids are unique (optim.catalog); rotor entries have none
                 if name == "drone" and (columns["drone_id"] >= 0).all():
                     key = columns["drone_id"]
                 elif name == "model_kind":
                     key = q["kind"]
-                elif name in ("status", "reason") and "rule" in sol:  # the rule's labels, taken by its code
-                    labels = feasibility.CODE_STATUS if name == "status" else feasibility.CODE_REASON
-                    arrays.append(pa.array(labels, type=pa.string()).take(sol["rule"]))
-                    continue
-            arrays.append(_string_array(out, key))
+                arrays.append(_string_array(value, key))
         elif pa.types.is_boolean(field.type):
             out = (np.zeros(rows, dtype=bool) if value is None else
                    np.where(placeholder, False, value) if some_missing else np.asarray(value, dtype=bool))
@@ -220,7 +290,7 @@ def chunk_table(first, values, q, sol, n, outcome):
         else:
             out = (np.full(rows, np.nan) if value is None else np.where(placeholder, np.nan, value.astype(float))
                    if some_missing else value.astype(float, copy=False))
-            arrays.append(pa.array(out, type=field.type, from_pandas=True))
+            arrays.append(_float_array(out))
     return pa.Table.from_arrays(arrays, schema=schema)
 
 
