@@ -48,6 +48,24 @@ def test_random_values_over_twelve_decades():
     assert (~ok[fixed]).sum() > 100  # and the doubtful ones do occur
 
 
+def test_long_and_sparse_parts():
+    """Parts longer than 8 bytes (copied in blocks of 16) and ids spread wider than the rows (a table
+    of the distinct values) against Python's formatting; both layouts of the same rows agree."""
+    rng = np.random.default_rng(7)
+    rows = 20_000
+    area = 10.0 ** rng.uniform(-2, 5, rows)
+    wide = (rng.integers(0, 10**8, rows), rng.integers(-10**12, 10**12, rows), rng.integers(0, 10**6, rows),
+            area, rng.integers(1, 10**9, rows))
+    _check(*wide)
+    codes, _, _, _, stride = id_bytes._part_tables([np.asarray(a, dtype=np.int64) for a in wide[:3] + wide[4:]])
+    assert stride == 16 and max(len(c) for c in codes) == rows
+    # narrow spans: an entry for every integer of the span, copied as one 8-byte word
+    narrow = (rng.integers(40, 60, rows), rng.integers(-1, 12, rows), rng.integers(1, 26, rows), area,
+              rng.integers(1, 300, rows))
+    _check(*narrow)
+    assert id_bytes._part_tables([np.asarray(a, dtype=np.int64) for a in narrow[:3] + narrow[4:]])[4] == 8
+
+
 @pytest.mark.parametrize("value", [0.0, -0.0, -3.25, 1e-5, 9.99999e-5, 9.999995e-5, 1e-4, 0.1, 1.0, 5.0, 10.0, 100.0,
                                    999999.0, 999999.4, 999999.5, 1e6, 1e7, 123456.5, 2500.0, 0.000125, 1234.565,
                                    np.nan, np.inf, -np.inf, 5e-7, 4e-7])
