@@ -298,7 +298,9 @@ def chunk_fronts(table):
     """Per-scenario fronts (:data:`optim.sweep.kernels.FRONTS`) of a chunk's designs (pyarrow.Table).
 
     The same rows and order as :func:`optim.sweep.kernels.scenario_fronts` of the table as a
-    DataFrame; only the front rows are converted to pandas.
+    DataFrame: the front rows are sorted here by the keys of :func:`optim.sweep.kernels._sort_front`
+    (a stable sort, as its mergesort) and only they are converted to pandas, to the types of
+    :func:`optim.sweep.kernels._front_typed`.
 
     Returns
     -------
@@ -306,6 +308,7 @@ def chunk_fronts(table):
         ``front`` then the design columns [-].
     """
     import pandas as pd
+    import pyarrow as pa
 
     from optim.design.pareto import _objective_columns, nondominated_mask
     from optim.sweep import kernels
@@ -316,21 +319,36 @@ def chunk_fronts(table):
     feasible = column("feasible").astype(bool)
     cost = column("cost_usd").astype(float)
     ok = np.flatnonzero(feasible & ~np.isnan(cost))
+    at_ok = {"cost_usd": cost[ok]}
+    for objectives in kernels.FRONTS.values():
+        for name in objectives:
+            if name not in at_ok:
+                at_ok[name] = column(name)[ok].astype(float)
     scenario = column("scenario_id")[ok]
     bounds = np.flatnonzero(np.diff(scenario)) + 1
     starts, stops = np.concatenate([[0], bounds]), np.concatenate([bounds, [len(ok)]])
-    picked, names = [], []
-    for name, objectives in kernels.FRONTS.items():
+    picked, front = [], []
+    for k, objectives in enumerate(kernels.FRONTS.values()):
         cols, senses = _objective_columns(objectives)
-        values = np.column_stack([column(c)[ok].astype(float) for c in cols])
+        values = np.column_stack([at_ok[c] for c in cols])
         for a, b in zip(starts, stops):
             if b <= a:
                 continue
-            keep = ok[a:b][nondominated_mask(values[a:b], senses, keep_duplicates=True)]
+            keep = np.flatnonzero(nondominated_mask(values[a:b], senses, keep_duplicates=True)) + a
             picked.append(keep)
-            names.append(np.full(len(keep), name, dtype=object))
+            front.append(np.full(len(keep), k))
     if not picked or sum(len(k) for k in picked) == 0:
         return kernels._sort_front(pd.DataFrame(columns=["front"] + kernels._columns()).pipe(kernels._front_typed))
-    frame = table.take(np.concatenate(picked)).to_pandas()
-    frame.insert(0, "front", np.concatenate(names))
-    return kernels._sort_front(kernels._front_typed(frame))
+    at, front = np.concatenate(picked), np.concatenate(front)  # positions among ok, which front
+    names = list(kernels.FRONTS)
+    rank = np.argsort(np.argsort(np.array(names, dtype=object), kind="stable"), kind="stable")
+    rows = ok[at]
+    keys = [rank[front], scenario[at], at_ok["tjt_h"][at], at_ok["cost_usd"][at], -at_ok["e_a2g_J"][at]]
+    picked = table.take(rows)
+    keys += [picked.column(name).to_numpy(zero_copy_only=False) for name in kernels.DESIGN_KEY]
+    order = np.lexsort(keys[::-1])
+    # the types of kernels._typed: integers nullable (Int64) but the scenario id, text as str
+    frame = picked.take(order).to_pandas(types_mapper=lambda t: pd.Int64Dtype() if pa.types.is_integer(t) else None)
+    frame["scenario_id"] = frame["scenario_id"].astype(np.int64)
+    frame.insert(0, "front", pd.array(np.array(names, dtype=object)[front[order]], dtype="str"))
+    return frame
