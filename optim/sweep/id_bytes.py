@@ -29,27 +29,28 @@ def _g_parts(v, mantissa, fraction, ok):  # pragma: no cover
     point (fraction) and whether these are exactly ``f"{v:g}"`` (ok)."""
     powers = np.array([1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9])  # exact in binary
     steps = np.array([1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5])  # 10^(e + 1) for e = -4 .. 4
+    ten = np.uint64(10)
     for r in range(v.shape[0]):
         x = v[r]
         ok[r] = False
         if not (np.isfinite(x) and 1e-4 <= x < 1e6):
             continue  # zero, negative, not finite or written in exponent form: Python
-        # the decimal exponent e, 10^e <= x < 10^(e + 1); one off near a power of ten (the
-        # thresholds below 1 are not exact) gives either the same digits or an m out of range
-        e = -4
-        while e < 5 and x >= steps[e + 4]:
-            e += 1
-        k = 5 - e  # x * 10^k: 10^k is exact in binary (0 <= k <= 9), one rounding in the product
+        # the decimal exponent e, 10^e <= x < 10^(e + 1), as the count of thresholds passed (no
+        # branch); one off near a power of ten (the thresholds below 1 are not exact) gives either
+        # the same digits or an m out of range
+        k = 9  # k = 5 - e: x * 10^k, 10^k exact in binary (0 <= k <= 9), one rounding in the product
+        for i in range(9):
+            k -= x >= steps[i]
         s = x * powers[k]
         whole = np.floor(s)
         frac = s - whole
         if abs(frac - 0.5) <= 1e-6:
             continue  # a tie to within the product's rounding: the binary value decides (Python)
-        m = int(whole) + (1 if frac > 0.5 else 0)
+        m = np.uint64(whole) + np.uint64(frac > 0.5)
         if m < 100_000 or m > 999_999:
             continue  # the exponent one too small near a power of ten, or rounded up to one: Python
-        while k > 0 and m % 10 == 0:
-            m //= 10
+        while k > 0 and m % ten == 0:
+            m //= ten
             k -= 1
         mantissa[r], fraction[r], ok[r] = m, k, True
 
