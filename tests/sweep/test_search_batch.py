@@ -237,3 +237,51 @@ def test_a_solver_failure_marks_only_its_scenario(tmp_path, monkeypatch):
 
     assert others(clean).num_rows > 0 and others(table).equals(others(clean))
     assert 3 not in set(front["scenario_id"])
+
+
+def _ipc_bytes(table):
+    """The Arrow IPC file of a table as a chunk is written (LZ4 buffers) [-]."""
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_file(sink, table.schema, options=pa.ipc.IpcWriteOptions(compression="lz4")) as writer:
+        writer.write_table(table)
+    return sink.getvalue().to_pybytes()
+
+
+def test_float_columns_are_the_arrays_pandas_conversion_gives():
+    """NaN becomes null as with pa.array(..., from_pandas=True), to the byte of the chunk file."""
+    rng = np.random.default_rng(3)
+    some = rng.random(1000)
+    some[rng.random(1000) < 0.3] = np.nan
+    for values in (some, np.full(17, np.nan), np.array([0.0, -0.0, np.inf, -np.inf, 1e-300]), np.zeros(0),
+                   rng.random(2000)[::2]):
+        got = search_kernel._float_array(values)
+        want = pa.array(values, type=pa.float64(), from_pandas=True)
+        assert got.equals(want) and got.null_count == want.null_count
+        assert _ipc_bytes(pa.table({"x": got})) == _ipc_bytes(pa.table({"x": want}))
+
+
+def test_string_columns_from_runs_equal_the_values():
+    """Runs found on object identity, on an integer key or on the values give the strings themselves,
+    equal strings held by distinct objects included."""
+    rng = np.random.default_rng(4)
+    labels = ["ok", "".join(["o", "k"]), "infeasible", "", "lift unverified"]  # two objects for "ok"
+    values = np.empty(5000, dtype=object)
+    values[:] = [labels[i] for i in np.repeat(rng.integers(0, len(labels), 50), 100)]
+    want = pa.array(values.tolist(), type=pa.string())
+    assert search_kernel._string_array(values).equals(want)
+    assert search_kernel._string_array(values[::3]).equals(pa.array(values[::3].tolist(), type=pa.string()))
+    code = rng.integers(0, 3, 4000).repeat(2)
+    assert search_kernel._coded_strings(("a", "bb", ""), code).to_pylist() == [("a", "bb", "")[c] for c in code]
+    changing = np.array([str(i) for i in range(100)], dtype=object)  # every row a new value
+    assert search_kernel._string_array(changing).to_pylist() == changing.tolist()
+    assert search_kernel._string_array(np.array(["x"], dtype=object)).to_pylist() == ["x"]
+
+
+def test_chunk_fronts_equal_the_scenario_fronts_of_the_table(tmp_path):
+    """The chunk's fronts are kernels.scenario_fronts of its table as a DataFrame: rows, order and dtypes."""
+    for name, body, chunk in SHAPES:
+        spec = _spec(tmp_path, name, body, chunk)
+        table, front = search_kernel.run_search_chunk(spec, 0)
+        want = kernels.scenario_fronts(kernels._typed(table.to_pandas()))
+        pd.testing.assert_frame_equal(front, want, check_exact=True)
+        assert list(front.dtypes) == list(want.dtypes)
