@@ -57,8 +57,8 @@ def test_long_and_sparse_parts():
     wide = (rng.integers(0, 10**8, rows), rng.integers(-10**12, 10**12, rows), rng.integers(0, 10**6, rows),
             area, rng.integers(1, 10**9, rows))
     _check(*wide)
-    codes, _, _, _, stride = id_bytes._part_tables([np.asarray(a, dtype=np.int64) for a in wide[:3] + wide[4:]])
-    assert stride == 16 and max(len(c) for c in codes) == rows
+    _, _, lengths, _, stride = id_bytes._part_tables([np.asarray(a, dtype=np.int64) for a in wide[:3] + wide[4:]])
+    assert stride == 16 and len(lengths) <= 4 * rows  # entries of the distinct values, not of the spans
     # narrow spans: an entry for every integer of the span, copied as one 8-byte word
     narrow = (rng.integers(40, 60, rows), rng.integers(-1, 12, rows), rng.integers(1, 26, rows), area,
               rng.integers(1, 300, rows))
