@@ -471,21 +471,21 @@ def nondominated_mask(objectives, sense=None, *, keep_duplicates=True):
         index = np.flatnonzero(~np.isnan(values).any(axis=1))
     if len(index) == 0:
         return mask
-    candidates = values[index] * signs
-    if n_objectives == 1:
-        positions = _front_1d(candidates[:, 0], keep_duplicates)
-    elif n_objectives == 2:
-        positions = _front_2d(
-            np.ascontiguousarray(candidates[:, 0]),
-            np.ascontiguousarray(candidates[:, 1]),
-            keep_duplicates,
-        )
-    elif n_objectives == 3:
-        positions = _front_3d(candidates, keep_duplicates)
-    else:
-        positions = _front_blocks(candidates, keep_duplicates)
-    mask[index[positions]] = True
+    mask[index[_front_positions(values[index] * signs, keep_duplicates)]] = True
     return mask
+
+
+def _front_positions(candidates, keep_duplicates):
+    """Positions (ascending) of the non-dominated rows of NaN-free minimisation data (N >= 1, k >= 1)."""
+    n_objectives = candidates.shape[1]
+    if n_objectives == 1:
+        return _front_1d(candidates[:, 0], keep_duplicates)
+    if n_objectives == 2:
+        return _front_2d(np.ascontiguousarray(candidates[:, 0]), np.ascontiguousarray(candidates[:, 1]),
+                         keep_duplicates)
+    if n_objectives == 3:
+        return _front_3d(candidates, keep_duplicates)
+    return _front_blocks(candidates, keep_duplicates)
 
 
 def _objective_columns(objectives):

@@ -310,7 +310,8 @@ def chunk_fronts(table):
     import pandas as pd
     import pyarrow as pa
 
-    from optim.design.pareto import _objective_columns, nondominated_mask
+    from optim.design.pareto import _objective_columns
+    from optim.design.pareto_groups import grouped_nondominated_mask
     from optim.sweep import kernels
 
     def column(name):
@@ -325,18 +326,14 @@ def chunk_fronts(table):
             if name not in at_ok:
                 at_ok[name] = column(name)[ok].astype(float)
     scenario = column("scenario_id")[ok]
-    bounds = np.flatnonzero(np.diff(scenario)) + 1
-    starts, stops = np.concatenate([[0], bounds]), np.concatenate([bounds, [len(ok)]])
+    starts = np.concatenate([[0], np.flatnonzero(np.diff(scenario)) + 1])  # each scenario's first row among ok
     picked, front = [], []
     for k, objectives in enumerate(kernels.FRONTS.values()):
         cols, senses = _objective_columns(objectives)
         values = np.column_stack([at_ok[c] for c in cols])
-        for a, b in zip(starts, stops):
-            if b <= a:
-                continue
-            keep = np.flatnonzero(nondominated_mask(values[a:b], senses, keep_duplicates=True)) + a
-            picked.append(keep)
-            front.append(np.full(len(keep), k))
+        keep = np.flatnonzero(grouped_nondominated_mask(values, starts, senses, keep_duplicates=True))
+        picked.append(keep)
+        front.append(np.full(len(keep), k))
     if not picked or sum(len(k) for k in picked) == 0:
         return kernels._sort_front(pd.DataFrame(columns=["front"] + kernels._columns()).pipe(kernels._front_typed))
     at, front = np.concatenate(picked), np.concatenate(front)  # positions among ok, which front

@@ -285,3 +285,16 @@ def test_chunk_fronts_equal_the_scenario_fronts_of_the_table(tmp_path):
         want = kernels.scenario_fronts(kernels._typed(table.to_pandas()))
         pd.testing.assert_frame_equal(front, want, check_exact=True)
         assert list(front.dtypes) == list(want.dtypes)
+
+
+def test_fronts_of_the_bundled_chunk_equal_the_scenario_fronts(root, tmp_path):
+    """The cost-vs-TJT study's grid in one chunk (56 scenarios, compiled ids and sweeps): its fronts
+    are kernels.scenario_fronts of its table, row for row with dtypes."""
+    text = (root / "studies" / "specs" / "cost_vs_tjt.toml").read_text().replace("chunk_size = 4", "chunk_size = 10000")
+    path = tmp_path / "spec.toml"
+    path.write_text(text)
+    table, front = search_kernel.run_search_chunk(sweep.load_spec(path), 0)
+    assert table.num_rows > 300_000 and len(front) > 1000
+    want = kernels.scenario_fronts(kernels._typed(table.to_pandas()))
+    pd.testing.assert_frame_equal(front, want, check_exact=True)
+    assert list(front.dtypes) == list(want.dtypes)
