@@ -49,13 +49,18 @@ def grouped_nondominated_mask(objectives, starts, sense=None, *, keep_duplicates
     if len(bounds) < 2 or bounds[0] != 0 or (np.diff(bounds) < 0).any():
         raise ValueError(f"starts: got {list(bounds[:-1])[:5]}..., allowed: ascending first rows of the groups from 0")
     mask = np.zeros(n_rows, dtype=bool)
-    finite = ~np.isnan(values).any(axis=1)
+    nan = np.isnan(values[:, 0])
+    for column in range(1, n_objectives):
+        nan |= np.isnan(values[:, column])
+    some_nan = bool(nan.any())
     signed = values * signs
     for low, high in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
         if high - low >= _PREFILTER_MIN_ROWS and n_objectives >= 2:  # large: with the exact pre-filter
             mask[low:high] = nondominated_mask(values[low:high], sense, keep_duplicates=keep_duplicates)
-            continue
-        index = np.flatnonzero(finite[low:high]) + low
-        if len(index):
-            mask[index[_front_positions(signed[index], keep_duplicates)]] = True
+        elif some_nan:
+            index = np.flatnonzero(~nan[low:high]) + low
+            if len(index):
+                mask[index[_front_positions(signed[index], keep_duplicates)]] = True
+        elif high > low:
+            mask[_front_positions(signed[low:high], keep_duplicates) + low] = True
     return mask
