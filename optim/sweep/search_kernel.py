@@ -297,10 +297,11 @@ def chunk_table(first, values, q, sol, n, outcome):
 def chunk_fronts(table):
     """Per-scenario fronts (:data:`optim.sweep.kernels.FRONTS`) of a chunk's designs (pyarrow.Table).
 
-    The same rows and order as :func:`optim.sweep.kernels.scenario_fronts` of the table as a
-    DataFrame: the front rows are sorted here by the keys of :func:`optim.sweep.kernels._sort_front`
-    (a stable sort, as its mergesort) and only they are converted to pandas, to the types of
-    :func:`optim.sweep.kernels._front_typed`.
+    The same rows, order and types as :func:`optim.sweep.kernels.scenario_fronts` of the table as
+    a DataFrame (tested): every scenario's front in one call per front
+    (:func:`optim.design.pareto_groups.grouped_nondominated_mask`), the front rows sorted here by
+    the keys of :func:`optim.sweep.kernels._sort_front` (a stable sort, as its mergesort) and only
+    they converted to pandas, to the types of :func:`optim.sweep.kernels._front_typed`.
 
     Returns
     -------
@@ -341,11 +342,11 @@ def chunk_fronts(table):
     rank = np.argsort(np.argsort(np.array(names, dtype=object), kind="stable"), kind="stable")
     rows = ok[at]
     keys = [rank[front], scenario[at], at_ok["tjt_h"][at], at_ok["cost_usd"][at], -at_ok["e_a2g_J"][at]]
-    picked = table.take(rows)
-    keys += [picked.column(name).to_numpy(zero_copy_only=False) for name in kernels.DESIGN_KEY]
+    on_front = table.take(rows)
+    keys += [on_front.column(name).to_numpy(zero_copy_only=False) for name in kernels.DESIGN_KEY]
     order = np.lexsort(keys[::-1])
     # the types of kernels._typed: integers nullable (Int64) but the scenario id, text as str
-    frame = picked.take(order).to_pandas(types_mapper=lambda t: pd.Int64Dtype() if pa.types.is_integer(t) else None)
+    frame = on_front.take(order).to_pandas(types_mapper=lambda t: pd.Int64Dtype() if pa.types.is_integer(t) else None)
     frame["scenario_id"] = frame["scenario_id"].astype(np.int64)
     frame.insert(0, "front", pd.array(np.array(names, dtype=object)[front[order]], dtype="str"))
     return frame
