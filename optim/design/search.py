@@ -428,7 +428,7 @@ def design_columns(p, sol, n):
     return {
         "drone_id": p["drone_id"],
         "drone": np.asarray(p["drone"], dtype=object),
-        "model_kind": np.array(["datasheet", "rotor"], dtype=object)[(p["kind"] == 1).astype(np.intp)],
+        "model_kind": _by_kind(p["kind"], "rotor", feasibility.labels(len(n), "datasheet")),
         "cell_id": p["cell_id"],
         "panel_area_cm2": p["panel_area"] * 1e4,
         "panel_mass_kg": p["panel_mass"],
