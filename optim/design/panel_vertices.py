@@ -104,8 +104,8 @@ def _empty_rows(a, b, c, tolerance):  # pragma: no cover
 
 
 @numba.njit(cache=True, nogil=True)
-def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, tolerance, out_pick, out_x,
-                   out_y):  # pragma: no cover
+def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, mirror_k, mirror_l, skip_bits, objective, tolerance,
+                   out_pick, out_x, out_y):  # pragma: no cover
     limits, rows = a.shape
     n_pairs = pair_i.shape[0]
     # the feasible vertices of the row, in pair order: pair, coordinates, keys
@@ -131,9 +131,16 @@ def _best_vertices(a, b, c, terms, pair_i, pair_j, check_order, objective, toler
                 pa[n_present], pb[n_present], pc[n_present] = a[k, r], b[k, r], c[k, r]
                 pc_abs[n_present] = abs(c[k, r]) if np.isfinite(c[k, r]) else 0.0
                 n_present += 1
+        mirrored = 0  # bit m: limit line mirror_l[m] is line mirror_k[m] negated in this row
+        for m in range(mirror_k.shape[0]):
+            k, l = mirror_k[m], mirror_l[m]
+            if a[l, r] == -a[k, r] and b[l, r] == -b[k, r] and c[l, r] == -c[k, r]:
+                mirrored |= 1 << m
         best = inf  # the best first key among the feasible vertices so far
         n_found = 0
         for v in range(n_pairs):
+            if skip_bits[v] & mirrored:
+                continue  # the same vertex as an earlier pair's, to the bit: never the first among equals
             i, j = pair_i[v], pair_j[v]
             ci, cj = c[i, r], c[j, r]
             if not (np.isfinite(ci) and np.isfinite(cj)):
@@ -213,9 +220,33 @@ def best_vertices(a, b, c, terms, pair_index, objective, tolerance, check_order=
     x = np.full(rows, np.nan)
     y = np.full(rows, np.nan)
     if rows:
+        mirror_k, mirror_l, skip_bits = _mirrors(a.shape[0], pair_index)
         _best_vertices(np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float),
                        np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(terms, dtype=float),
                        np.ascontiguousarray(pair_index[:, 0]), np.ascontiguousarray(pair_index[:, 1]),
                        np.arange(a.shape[0]) if check_order is None else np.asarray(check_order, dtype=np.int64),
-                       OBJECTIVES.index(objective), float(tolerance), pick, x, y)
+                       mirror_k, mirror_l, skip_bits, OBJECTIVES.index(objective), float(tolerance), pick, x, y)
     return pick, x, y
+
+
+def _mirrors(limits, pair_index):
+    """The limit pairs (k, l) that are not vertex pairs (parallel lines) and, for each vertex pair,
+    the bits of those under which it is skipped [-].
+
+    Where line l is line k negated (a, b and c each of opposite sign, as the battery bounds of a
+    stock battery), the vertex of l with a line j is that of k with j to the bit (the negations are
+    exact, so the determinant and both numerators change sign together): the pair with l is
+    skipped when the pair with k comes earlier, which the search would pick first among equals.
+    """
+    index = {(int(i), int(j)): v for v, (i, j) in enumerate(pair_index)}
+    mirrors = [(k, l) for k in range(limits) for l in range(k + 1, limits) if (k, l) not in index][:63]
+    skip_bits = np.zeros(len(pair_index), dtype=np.int64)
+    for m, (k, l) in enumerate(mirrors):
+        for v, (i, j) in enumerate(pair_index):
+            if l in (i, j):
+                other = int(j if i == l else i)
+                twin = index.get((min(k, other), max(k, other)))
+                if twin is not None and twin < v:
+                    skip_bits[v] |= 1 << m
+    return (np.array([k for k, _ in mirrors], dtype=np.int64), np.array([l for _, l in mirrors], dtype=np.int64),
+            skip_bits)

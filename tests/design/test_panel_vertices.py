@@ -196,3 +196,20 @@ def test_rows_found_empty_have_no_feasible_vertex(drones, cells, monkeypatch, ti
         decided += int(empty.sum())
         none += int((ref_pick == -1).sum())
     assert none > 0 and decided > 0.9 * none
+
+
+@pytest.mark.parametrize("objective", ["energy", "tjt", "cost"])
+@pytest.mark.parametrize("ties", [False, True])
+def test_identical_picks_where_bounds_are_one_line(objective, ties):
+    """Rows whose battery range (or area range) is one point, its two bounds one line negated: the
+    compiled loop skips the vertices that repeat an earlier pair's and still picks as the reference."""
+    rng = np.random.default_rng(41 + 7 * ties + len(objective))
+    a, b, c, t = _random_planes(rng, 30_000, ties)
+    point = rng.random(a.shape[1]) < 0.5
+    c[1, point] = -c[0, point]  # battery-max at the battery-min: a stock battery
+    area_point = rng.random(a.shape[1]) < 0.3
+    c[3, area_point] = -c[2, area_point]  # one panel area
+    pick = _compare(a, b, c, t, objective)
+    assert (pick[point] >= 0).any() and (pick[point] < 0).any()
+    mirrored_pairs = {v for v, (i, j) in enumerate(PAIRS) if LIMITS[i] == "battery-max" or LIMITS[j] == "battery-max"}
+    assert not np.isin(pick[point & ~area_point], list(mirrored_pairs)).any()  # the earlier twin is picked
