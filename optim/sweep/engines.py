@@ -4,7 +4,7 @@
 engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
 is computed (the chunk files are written for a later resume, never read back), writing one chunk
 in two background threads (designs.parquet, checkpoints) while it computes the next; the dask engine
-runs chunk tasks on the workers, reduces their fronts pairwise on the cluster (a concatenation when
+runs chunk tasks on the workers, takes the union of the fronts they return (a concatenation when
 the chunks' scenarios are disjoint, :func:`union_of_fronts`) and appends the
 chunk files to designs.parquet in order as they complete. Both write the same bytes.
 """
@@ -172,23 +172,18 @@ class _StopNoise:
             logging.getLogger(name).removeFilter(self)
 
 
-def _merge_pair(spec, *fronts):
-    return union_of_fronts(kernel_of(spec), list(fronts))
-
-
-def _front_of(result):
-    return result[2]
-
-
 def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
-    """Chunks as tasks on a Dask cluster; their fronts reduced pairwise on the cluster.
+    """Chunks as tasks on a Dask cluster; returns the union of their fronts (None when ``todo`` is empty).
 
-    Returns the merged front of the computed chunks (None when ``todo`` is empty).
+    Each task returns its chunk's merged front with its row count, so the client holds every
+    front once it has them all; their union (:func:`union_of_fronts`, a concatenation in chunk
+    order) is taken here, with no further tasks or transfers.
     """
     import contextlib
 
     if not todo:
         return None
+    fronts = {}
     with contextlib.ExitStack() as stack:
         from dask.distributed import as_completed
 
@@ -198,17 +193,13 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
                                  pure=False) for index in todo]
         try:
             for future in as_completed(futures):
-                index, rows, _ = future.result()
+                index, rows, fronts[index] = future.result()
                 on_done(index, rows)
         except BaseException:  # a stop or a failed task: no task keeps writing into the folder
             noise.stopping = True
             client.cancel(futures)
             raise
-        level = [client.submit(_front_of, future, pure=False) for future in futures]
-        while len(level) > 1:  # a deterministic pairwise tree in chunk order
-            level = [client.submit(_merge_pair, spec, *level[k:k + 2], pure=False) if k + 1 < len(level)
-                     else level[k] for k in range(0, len(level), 2)]
-        return level[0].result() if level else None
+    return union_of_fronts(kernel_of(spec), [fronts[index] for index in sorted(fronts)])
 
 
 def _kept_chunks(spec, out, resume):
