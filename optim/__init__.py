@@ -75,10 +75,11 @@ __all__ = (
 #: Public name -> module that defines it, imported on first access.
 _LAZY = {
     **dict.fromkeys(("load_drones", "load_cells", "load_catalogs", "rank_drones", "select_drone", "optimise_battery",
-                     "run_design", "DesignResult", "hover_endurance"), "optim.api"),
+                     "run_design", "hover_endurance"), "optim.api"),
     "DEFAULTS": "optim.api_defaults",
-    **dict.fromkeys(("simulate_chain", "SimulationResult", "run_sweep", "SweepResult", "pareto_front",
-                     "best_per_scenario", "run_study", "study_names"), "optim.api_run"),
+    **dict.fromkeys(("DesignResult", "SimulationResult", "SweepResult"), "optim.api_results"),
+    **dict.fromkeys(("simulate_chain", "run_sweep", "pareto_front", "best_per_scenario", "run_study", "study_names"),
+                    "optim.api_run"),
 }
 
 

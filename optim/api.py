@@ -27,11 +27,11 @@ References
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 
 from optim.errors import InputError
 
 from optim.api_defaults import DEFAULTS, DESIGN_COLUMNS, GRAVITY  # noqa: F401  (re-exported)
+from optim.api_results import DesignResult  # noqa: F401  (re-exported)
 
 
 # ---- catalogs ------------------------------------------------------------------------------
@@ -270,46 +270,6 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
 
 
 # ---- the design search -----------------------------------------------------------------------
-
-@dataclass
-class DesignResult:
-    """What :func:`run_design` returns.
-
-    Attributes
-    ----------
-    best : pandas.DataFrame
-        The top designs in objective order, the columns of ``optim design --format json`` [-].
-    feasible : pandas.DataFrame
-        Every feasible design in objective order [-].
-    designs : pandas.DataFrame
-        Every design evaluated, feasible or not [-].
-    skipped : pandas.DataFrame
-        Drones skipped for missing data, with the reason [-].
-    notes : list of str
-        Remarks of the search [-].
-    infeasible : list of str
-        When nothing is feasible: why, one line per binding reason [-].
-    simulated : int or None
-        Designs simulated for ``tjt="simulated"`` [-].
-    scenario : optim.design.search.Scenario
-        The scenario in SI units [-].
-    meta : dict
-        What the designs assumed (:func:`optim.api_meta.meta`) [-].
-    warnings : list of str
-        Legal inputs that look like unit slips (:func:`optim.api_meta.implausible`) [-].
-    """
-
-    best: object
-    feasible: object
-    designs: object
-    skipped: object
-    notes: list = field(default_factory=list)
-    infeasible: list = field(default_factory=list)
-    simulated: int | None = None
-    scenario: object = None
-    meta: dict = field(default_factory=dict)
-    warnings: list = field(default_factory=list)
-
 
 def _site(sun, site, start, weather=None, start_window=None):
     if sun == "constant":

@@ -8,44 +8,14 @@ is imported at start-up.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from pathlib import Path
 
 from optim.api_defaults import DEFAULTS as _DEF
+from optim.api_results import SimulationResult, SweepResult  # noqa: F401  (re-exported)
 from optim.errors import InputError
 
 
 # ---- the simulator (Fig. 2 of [1]) ------------------------------------------------------------
-
-@dataclass
-class SimulationResult:
-    """What :func:`simulate_chain` returns.
-
-    Attributes
-    ----------
-    summary : dict
-        The scalar results, keys as in ``optim simulate --format json`` (``makespan_h`` [h],
-        ``tjt_h`` [h], ``peak_sun_tjt_h`` [h], ``slot_spacing_km`` [km], ...) [-].
-    schedule : pandas.DataFrame
-        One row per flight and charge (``start_s``, ``end_s`` [s], ``from_m``, ``to_m`` [m], ...) [-].
-    raw : optim.model.schedule.SimulationResult
-        The simulator's own result in SI units [-].
-    drone, cell : pandas.Series
-        The catalog rows simulated [-].
-    meta : dict
-        What the simulation assumed (:func:`optim.api_meta.meta`) [-].
-    warnings : list of str
-        Legal inputs that look like unit slips (:func:`optim.api_meta.implausible`) [-].
-    """
-
-    summary: dict
-    schedule: object
-    raw: object
-    drone: object = field(repr=False, default=None)
-    cell: object = field(repr=False, default=None)
-    meta: dict = field(default_factory=dict)
-    warnings: list = field(default_factory=list)
-
 
 def _real_sun(sun, site, start, weather, start_window, start_step, quantile, clear_sky_model, tilt_deg,
               azimuth_deg):
@@ -324,34 +294,6 @@ def hover_endurance(designs, drones, exponent=1.0):
 
 
 # ---- sweeps --------------------------------------------------------------------------------------
-
-@dataclass
-class SweepResult:
-    """What :func:`run_sweep` returns: the output folder and its manifest.
-
-    Attributes
-    ----------
-    out : pathlib.Path
-        The output folder [-].
-    manifest : dict
-        The content of ``manifest.json`` (counts, hashes, catalogs) [-].
-    """
-
-    out: Path
-    manifest: dict
-
-    def designs(self):
-        """Every design of every scenario (``designs.parquet``) [-]."""
-        import pandas as pd
-
-        return pd.read_parquet(self.out / "designs.parquet")
-
-    def pareto(self):
-        """The per-scenario Pareto fronts (``pareto.csv``) [-]."""
-        import pandas as pd
-
-        return pd.read_csv(self.out / "pareto.csv")
-
 
 def _toml_value(value, where):
     if isinstance(value, bool):

@@ -1,0 +1,65 @@
+"""The result classes of the API (optim/api_results.py): a short summary as repr, every frame a field."""
+
+from __future__ import annotations
+
+import pytest
+
+import optim
+from optim.sweep import store
+
+
+@pytest.fixture(scope="module")
+def design():
+    return optim.run_design(distance_km=42)
+
+
+def test_design_repr_is_a_summary_of_the_fields(design):
+    text = repr(design)
+    best = design.best.iloc[0]
+    lines = text.splitlines()
+    assert lines[0] == "DesignResult: D = 42 km, payload 0 kg, objective tjt"
+    assert f"{len(design.designs)} designs evaluated, {len(design.feasible)} feasible" in text
+    assert f"{len(design.skipped)} drones skipped" in text
+    assert f"best: {best['drone']}, cell {best['cell_id']}, " in text
+    assert f"tjt {best['tjt_h']:.4g} h" in text and f"{best['hops']} hops" in text
+    assert f".designs ({len(design.designs)} rows)" in text
+    assert len(lines) <= 6  # not the frames in full: the best frame alone is 10 rows x 24 columns
+
+
+def test_design_repr_says_why_nothing_is_feasible():
+    result = optim.run_design(distance_km=42, max_tjt_h=1)
+    assert len(result.best) == 0 and result.infeasible
+    assert f"no feasible design: {result.infeasible[0]}" in repr(result)
+
+
+def test_simulation_repr_quotes_the_summary():
+    sim = optim.simulate_chain(drone="Yuneec Mantis Q", cell=25, distance_km=100)
+    text = repr(sim)
+    s = sim.summary
+    assert text.startswith(f"SimulationResult: {s['model']}, cell {s['cell_id']}, D = 100 km")
+    assert f"{s['hops']} hops, {s['flights']} flights" in text and f"tjt {s['tjt_h']:.4g} h" in text
+    assert f".schedule ({len(sim.schedule)} rows)" in text
+
+
+def test_sweep_repr_quotes_the_manifest(small_sweep):
+    manifest = store.read_manifest(small_sweep)
+    text = repr(optim.SweepResult(out=small_sweep, manifest=manifest))
+    counts = manifest["counts"]
+    assert text.startswith(f"SweepResult: {small_sweep} (complete, engine local)")
+    assert f"{counts['scenarios']} scenarios in {counts['chunks']} chunks" in text
+    assert f"{counts['designs_rows']} design rows" in text
+    for front, rows in counts["pareto_rows"].items():
+        assert f"{front} {rows} rows" in text
+
+
+def test_results_are_the_classes_the_api_modules_name():
+    from optim import api, api_run
+
+    assert optim.DesignResult is api.DesignResult
+    assert optim.SimulationResult is api_run.SimulationResult and optim.SweepResult is api_run.SweepResult
+
+
+def test_readme_shows_the_repr_as_printed(root, design):
+    text = (root / "README.md").read_text(encoding="utf-8")
+    block = text.split(">>> optim.run_design(distance_km=42)\n", 1)[1].split("```", 1)[0]
+    assert block.rstrip("\n") == repr(design)
