@@ -425,8 +425,9 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         sun = "weather"  # a weather file implies the weather sun (as in simulate_chain)
     site, start = _site(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
+    given = dict(locals())
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
-    return search.Scenario(
+    scenario = search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
         min_e_a2g=min_energy_kj * 1e3, objective=objective,
         resize=None if resize_battery is None else tuple(resize_battery),
@@ -442,6 +443,39 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         weather=weather, start_window=start_window, start_step=start_step, quantile=quantile, tilt=tilt_deg,
         azimuth=azimuth_deg,
     )
+    try:
+        return scenario.check()
+    except InputError as exc:
+        raise _in_keywords(exc, given) from None
+
+
+#: Scenario field -> (keyword of :func:`design_scenario`, SI units per keyword unit) [-].
+_KEYWORD_OF_FIELD = {
+    "distance": ("distance_km", 1e3), "payload": ("payload_kg", 1.0), "max_tjt": ("max_tjt_h", 3600.0),
+    "budget": ("budget_usd", 1.0), "min_e_a2g": ("min_energy_kj", 1e3), "resize": ("resize_battery", 1.0),
+    "height": ("height_m", 1.0), "charging_system_cost": ("charging_cost_usd", 1.0),
+    "battery_cost_per_Wh": ("battery_cost_usd_per_wh", 1.0), "panel_areas": ("panel_area_cm2", 1e-4),
+    "max_panel_area": ("max_panel_area_cm2", 1e-4), "panel_area_range": ("panel_area_range_cm2", 1e-4),
+    "panel_areal_density": ("areal_density_kg_m2", 1.0), "panel_price_per_area": ("panel_price_usd_per_m2", 1.0),
+    "hops_rule": ("hops", 1.0), "radio_range": ("radio_range_km", 1e3), "tilt": ("tilt_deg", 1.0),
+    "azimuth": ("azimuth_deg", 1.0),
+}
+
+
+def _in_keywords(exc, given):
+    """A :meth:`Scenario.check` error named by the keyword that set the field, its value in the keyword's unit.
+
+    ``max_tjt: got -3600.0; ...`` (the field in SI) becomes ``max_tjt_h: got -1; ...`` [-].
+    """
+    if exc.parameter not in _KEYWORD_OF_FIELD or exc.refs:
+        return exc
+    keyword, si_per_unit = _KEYWORD_OF_FIELD[exc.parameter]
+    reason, value = exc.reason, exc.value
+    if reason.startswith("got ") and "; " in reason:  # Scenario.check's "got <SI value>; allowed: ..."
+        reason = f"got {given[keyword]!r}; " + reason.split("; ", 1)[1]
+    elif value is not None and si_per_unit != 1.0:
+        value = given[keyword]
+    return InputError(reason, parameter=keyword, value=value)
 
 
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,

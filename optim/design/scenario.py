@@ -249,7 +249,7 @@ class Scenario:
         if self.panel_area_range is not None:
             lo, hi = (tuple(self.panel_area_range) + (np.nan, np.nan))[:2]
             if len(self.panel_area_range) != 2 or not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo <= hi):
-                raise InputError("allowed: (lo, hi) with 0 < lo <= hi [m2]", parameter="panel_area_range",
+                raise InputError("allowed: (lo, hi) with 0 < lo <= hi", parameter="panel_area_range",
                                  value=tuple(self.panel_area_range))
         choice("hops_rule", self.hops_rule, chain.HOP_RULES)
         choice("payload_model", self.payload_model, chain.PAYLOAD_MODELS)

@@ -124,6 +124,28 @@ def test_errors_name_the_keyword_and_the_cli_its_flag(kwargs, parameter, flag):
     assert describe(info.value).startswith(flag + ": ")
 
 
+@pytest.mark.parametrize("kwargs, message, flag", [
+    ({"max_tjt_h": -1}, "max_tjt_h: got -1; allowed: a finite number > 0", "--max-tjt"),
+    ({"min_energy_kj": -2.5}, "min_energy_kj: got -2.5; allowed: a finite number >= 0", "--min-energy"),
+    ({"distance_km": float("nan")}, "distance_km: got nan; allowed: a finite number > 0", "--distance"),
+    ({"budget_usd": 0}, "budget_usd: got 0; allowed: a finite number > 0", "--budget"),
+    ({"panel_area_cm2": [100, -1]}, "panel_area_cm2: allowed: one or more values > 0", "--panel-area"),
+    ({"panel_area_range_cm2": (50, 10)}, "panel_area_range_cm2 (50, 10): allowed: (lo, hi) with 0 < lo <= hi",
+     "--panel-area-range"),
+    ({"hops": "round"}, "hops 'round': allowed: ceil|paper", "--hops"),
+])
+def test_design_errors_name_the_keyword_in_its_unit(kwargs, message, flag):
+    """The scenario's own check speaks in SI fields (max_tjt in s); run_design reports the keyword the
+    user gave, with the value as given (-1 h, not -3600 s), and the CLI maps it to its flag."""
+    from optim.cli._errors import describe
+
+    with pytest.raises(InputError) as info:
+        optim.run_design(**kwargs)
+    assert str(info.value) == message
+    assert info.value.parameter == message.split(":")[0].split(" ")[0]
+    assert describe(info.value).startswith(flag)
+
+
 def test_flag_mapping_and_the_one_argument_form():
     from optim.cli._errors import describe, flag_for
 
