@@ -478,6 +478,14 @@ def _in_keywords(exc, given):
     return InputError(reason, parameter=keyword, value=value)
 
 
+def _keywords_in(line):
+    """A line of the search's explanation with the limits it names spelt as keywords (``max_tjt`` ->
+    ``max_tjt_h``) [-]."""
+    import re
+
+    return re.sub(r"\b(max_tjt|budget|min_e_a2g)\b", lambda m: _KEYWORD_OF_FIELD[m.group(1)][0], line)
+
+
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
                drones=None, cells=None, per="none", **scenario):
     """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.
@@ -546,7 +554,7 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     out.warnings = implausible(distance_km=sc.distance / 1e3, payload_kg=sc.payload, masses_kg=drones["mass"],
                                ranges_km=drones["flight_range"] / 1e3)
     if len(result.best) == 0:
-        out.infeasible = list(search.explain_infeasible(drones, cells, sc, rotor))
+        out.infeasible = [_keywords_in(line) for line in search.explain_infeasible(drones, cells, sc, rotor)]
         return out
     if per not in ("none", "drone", "cell"):
         raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")

@@ -56,7 +56,8 @@ class DesignResult:
     notes : list of str
         Remarks of the search [-].
     infeasible : list of str
-        When nothing is feasible: why, one line per binding reason [-].
+        When nothing is feasible: why, one line per binding reason, naming the keywords
+        (``max_tjt_h excludes everything: ...``) [-].
     simulated : int or None
         Designs simulated for ``tjt="simulated"`` [-].
     scenario : optim.design.search.Scenario

@@ -40,7 +40,7 @@ def area_range(text):
     return lo, hi
 
 
-#: Scenario field -> the flag that sets it, for the text the design search still spells with field names: its
+#: Scenario field (or the API keyword of a limit) -> the flag that sets it, for text that spells them: the
 #: explanation of an infeasible question (lines, not errors) and the few errors without ``parameter``.
 #: Scenario.check() errors carry ``parameter`` and are reported by optim.cli._errors like every other.
 FIELD_FLAGS = {
@@ -53,9 +53,10 @@ FIELD_FLAGS = {
     "payload_model": "--payload-model", "panel_model": "--panel-model", "panel_area_range": "--panel-area-range",
     "max_panel_area": "--max-panel-area", "panel_areal_density": "--areal-density",
     "panel_price_per_area": "--panel-price",
+    "max_tjt_h": "--max-tjt", "budget_usd": "--budget", "min_energy_kj": "--min-energy",
 }
 #: Field names replaced anywhere in a message (the others only where the message starts with them).
-_ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget", "panel_model")
+_ANYWHERE = ("max_tjt", "max_hops", "min_e_a2g", "budget", "panel_model", "max_tjt_h", "budget_usd", "min_energy_kj")
 
 
 def to_flags(text):

@@ -43,13 +43,26 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
     if scenario.min_e_a2g > 0:
         relaxations.append(("min_e_a2g", replace(scenario, min_e_a2g=0.0, objective="energy")))
     for name, relaxed in relaxations:
+        fewest = False  # the energy objective without a bound on the drones: only their fewest count
         try:
             res = evaluate(drones, cells, relaxed, rotorcraft)
         except InputError:
-            continue
+            if name != "min_e_a2g":
+                continue
+            fewest = True
+            try:
+                res = evaluate(drones, cells, replace(relaxed, objective="tjt"), rotorcraft)
+            except InputError:
+                continue
+            res.best = res.best.sort_values("e_a2g_J", ascending=False, kind="mergesort")
         if len(res.best) == 0:
             continue
         top = res.best.iloc[0]
+        if fewest:
+            out.append(f"min_e_a2g excludes everything at the fewest drones each design needs: the most any leaves is "
+                       f"{top['e_a2g_J'] / 1e3:.3f} kJ ({top['drone']}, {int(top['hops'])} drones); shorter hops "
+                       "leave more: give max_hops, max_tjt or budget to search more drones")
+            continue
         if name == "max_tjt":
             out.append(f"max_tjt excludes everything: it would have to be at least {top['tjt_h']:.2f} h "
                        f"({top['drone']}, {int(top['hops'])} drones)")

@@ -30,6 +30,7 @@ def test_design_repr_says_why_nothing_is_feasible():
     result = optim.run_design(distance_km=42, max_tjt_h=1)
     assert len(result.best) == 0 and result.infeasible
     assert f"no feasible design: {result.infeasible[0]}" in repr(result)
+    assert result.infeasible[0].startswith("max_tjt_h excludes everything: it would have to be at least ")
 
 
 def test_simulation_repr_quotes_the_summary():

@@ -98,6 +98,22 @@ def test_infeasible_explained(drones, cells):
     assert lines == ["max_tjt excludes everything: it would have to be at least 13.99 h (Yuneec Mantis Q, 3 drones)"]
 
 
+def test_unreachable_energy_explained_without_a_bound_on_the_drones(drones, cells):
+    """min_e_a2g alone (no max_tjt, budget, max_hops): the energy objective is unbounded, so the line
+    quotes the most any design leaves at its fewest drones, and more drones (max_hops) leave more."""
+    import re
+
+    sc = paper_scenario(objective="tjt", min_e_a2g=1e9)
+    [line] = search.explain_infeasible(drones, cells, sc)
+    assert line.startswith("min_e_a2g excludes everything at the fewest drones each design needs")
+    fewest = search.evaluate(drones, cells, paper_scenario(objective="tjt")).designs
+    most = fewest.loc[fewest["feasible"], "e_a2g_J"].max()
+    assert f"the most any leaves is {most / 1e3:.3f} kJ" in line
+    [bounded] = search.explain_infeasible(drones, cells, paper_scenario(objective="tjt", min_e_a2g=1e9, max_hops=30))
+    more = float(re.search(r"leaves is ([0-9.]+) kJ", bounded).group(1))
+    assert bounded.startswith("min_e_a2g excludes everything: ") and more > most / 1e3
+
+
 def test_row_order_does_not_change_the_answer(drones, cells):
     sc = paper_scenario(objective="energy", max_tjt=60 * 3600.0, resize=(0.5, 1.5), payload=0.1, exponent=1.5)
     a = search.evaluate(drones, cells, sc).best.iloc[:5]
