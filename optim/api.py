@@ -31,6 +31,7 @@ from __future__ import annotations
 from optim.errors import InputError
 
 from optim.api_defaults import DEFAULTS, DESIGN_COLUMNS, GRAVITY  # noqa: F401  (re-exported)
+from optim.api_keywords import FIELD_KEYWORDS, keyword_errors
 from optim.api_results import DesignResult  # noqa: F401  (re-exported)
 
 
@@ -139,6 +140,7 @@ def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_
             "relay_factor": DEFAULTS["relay_factor"] if relay_factor is None else relay_factor}
 
 
+@keyword_errors
 def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DEFAULTS["payload_kg"], max_tjt_h=None,
                 budget_usd=None, sort="tjt", hops="ceil", payload_model="speed",
                 panel_area_cm2=DEFAULTS["panel_area_cm2"], charging_cost_usd=DEFAULTS["charging_cost_usd"],
@@ -229,6 +231,7 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
     return table
 
 
+@keyword_errors
 def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["payload_kg"],
                  max_tjt_h=DEFAULTS["select_max_tjt_h"], budget_usd=None, hops="ceil", payload_model="speed",
                  charging_cost_usd=DEFAULTS["charging_cost_usd"], drones=None, cells=None):
@@ -320,6 +323,7 @@ def _robust(sun, weather, start_window, start_step, quantile):
     return weather, window, quantile
 
 
+@keyword_errors
 def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["payload_kg"], max_tjt_h=None,
                     budget_usd=None, min_energy_kj=0.0, objective=DEFAULTS["design_objective"], resize_battery=None,
                     max_hops=None, panel_area_cm2=(DEFAULTS["panel_area_cm2"],), panel_tiles=None, exponent=1.0,
@@ -425,9 +429,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         sun = "weather"  # a weather file implies the weather sun (as in simulate_chain)
     site, start = _site(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
-    given = dict(locals())
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
-    scenario = search.Scenario(
+    return search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
         min_e_a2g=min_energy_kj * 1e3, objective=objective,
         resize=None if resize_battery is None else tuple(resize_battery),
@@ -442,40 +445,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         panel_areal_density=areal_density_kg_m2, panel_price_per_area=panel_price_usd_per_m2,
         weather=weather, start_window=start_window, start_step=start_step, quantile=quantile, tilt=tilt_deg,
         azimuth=azimuth_deg,
-    )
-    try:
-        return scenario.check()
-    except InputError as exc:
-        raise _in_keywords(exc, given) from None
-
-
-#: Scenario field -> (keyword of :func:`design_scenario`, SI units per keyword unit) [-].
-_KEYWORD_OF_FIELD = {
-    "distance": ("distance_km", 1e3), "payload": ("payload_kg", 1.0), "max_tjt": ("max_tjt_h", 3600.0),
-    "budget": ("budget_usd", 1.0), "min_e_a2g": ("min_energy_kj", 1e3), "resize": ("resize_battery", 1.0),
-    "height": ("height_m", 1.0), "charging_system_cost": ("charging_cost_usd", 1.0),
-    "battery_cost_per_Wh": ("battery_cost_usd_per_wh", 1.0), "panel_areas": ("panel_area_cm2", 1e-4),
-    "max_panel_area": ("max_panel_area_cm2", 1e-4), "panel_area_range": ("panel_area_range_cm2", 1e-4),
-    "panel_areal_density": ("areal_density_kg_m2", 1.0), "panel_price_per_area": ("panel_price_usd_per_m2", 1.0),
-    "hops_rule": ("hops", 1.0), "radio_range": ("radio_range_km", 1e3), "tilt": ("tilt_deg", 1.0),
-    "azimuth": ("azimuth_deg", 1.0),
-}
-
-
-def _in_keywords(exc, given):
-    """A :meth:`Scenario.check` error named by the keyword that set the field, its value in the keyword's unit.
-
-    ``max_tjt: got -3600.0; ...`` (the field in SI) becomes ``max_tjt_h: got -1; ...`` [-].
-    """
-    if exc.parameter not in _KEYWORD_OF_FIELD or exc.refs:
-        return exc
-    keyword, si_per_unit = _KEYWORD_OF_FIELD[exc.parameter]
-    reason, value = exc.reason, exc.value
-    if reason.startswith("got ") and "; " in reason:  # Scenario.check's "got <SI value>; allowed: ..."
-        reason = f"got {given[keyword]!r}; " + reason.split("; ", 1)[1]
-    elif value is not None and si_per_unit != 1.0:
-        value = given[keyword]
-    return InputError(reason, parameter=keyword, value=value)
+    ).check()
 
 
 def _keywords_in(line):
@@ -483,9 +453,10 @@ def _keywords_in(line):
     ``max_tjt_h``) [-]."""
     import re
 
-    return re.sub(r"\b(max_tjt|budget|min_e_a2g)\b", lambda m: _KEYWORD_OF_FIELD[m.group(1)][0], line)
+    return re.sub(r"\b(max_tjt|budget|min_e_a2g)\b", lambda m: FIELD_KEYWORDS[m.group(1)][0], line)
 
 
+@keyword_errors
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
                drones=None, cells=None, per="none", **scenario):
     """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.

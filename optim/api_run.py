@@ -11,6 +11,7 @@ import math
 from pathlib import Path
 
 from optim.api_defaults import DEFAULTS as _DEF
+from optim.api_keywords import keyword_errors
 from optim.api_results import SimulationResult, SweepResult  # noqa: F401  (re-exported)
 from optim.errors import InputError
 
@@ -102,6 +103,7 @@ def payload_flight(drone, payload_kg, payload_model="speed"):
     return float(v), float(tf)
 
 
+@keyword_errors
 def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="speed", hops="ceil",
                    airborne=_DEF["airborne"], radio_range_km=None, departure_energy="full", sun="constant",
                    irradiance_w_m2=_DEF["irradiance_w_m2"], site=None, start=None, clear_sky_model="ineichen",

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from optim.model import chain, feasibility
-from optim.errors import InputError
+from optim.errors import InputError, check_positive
 
 #: Columns of :func:`rank_drones` (units in the names; see the README).
 RANK_COLUMNS = (
@@ -94,7 +94,10 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     import pandas as pd
 
     if sort not in ("tjt", "cost"):
-        raise InputError(f"sort '{sort}': allowed: tjt|cost")
+        raise InputError("allowed: tjt|cost", parameter="sort", value=f"'{sort}'")
+    for name, limit in (("max_tjt", max_tjt), ("budget", budget)):
+        if limit is not None:
+            check_positive(name, limit)
     grid = chain.chain_grid(drones, cell.to_frame().T.astype({"cell_id": int, "power_per_area": float}),
                             distance, payload, hops=hops, payload_model=payload_model,
                             panel_area=panel_area, charging_system_cost=charging_system_cost,
@@ -222,6 +225,8 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
     Selection
         Every step's outcome.
     """
+    if budget is not None:
+        check_positive("budget", budget)
     msgs = []
     cell = best_cell(cells)
     msgs.append(f"Step 1: the most efficient cell is {int(cell['cell_id'])} "

@@ -473,14 +473,14 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     distance = np.atleast_1d(np.asarray(distance, dtype=float))
     payload = np.atleast_1d(np.asarray(payload, dtype=float))
     if np.any(~np.isfinite(distance) | (distance <= 0)):
-        raise InputError("distance: allowed: a finite length > 0 [m]")
+        raise InputError("allowed: a finite length > 0", parameter="distance")
     if np.any(~np.isfinite(payload) | (payload < 0)):
-        raise InputError("payload: allowed: a finite mass >= 0 [kg]")
+        raise InputError("allowed: a finite mass >= 0", parameter="payload")
     radio_on = max_hop_length is not None or radio is not None
     bound = np.inf
     if max_hop_length is not None:
         if not (np.isfinite(max_hop_length) and max_hop_length > 0):
-            raise InputError(f"max_hop_length: got {max_hop_length:g} m, allowed: a finite length > 0")
+            raise InputError(f"got {max_hop_length:g} m, allowed: a finite length > 0", parameter="max_hop_length")
         bound = float(max_hop_length)
     horizon_limited = np.zeros((), dtype=bool)
     if radio is not None or relay != "ground":

@@ -205,7 +205,7 @@ def _check_design(distance, speed, flight_time, battery_energy):
     for name, value in (("distance", distance), ("speed", speed), ("flight_time", flight_time),
                         ("battery_energy", battery_energy)):
         if not (math.isfinite(value) and value > 0):
-            raise InputError(f"{name} {value:g}: allowed: a finite number > 0")
+            raise InputError("allowed: a finite number > 0", parameter=name, value=f"{value:g}")
 
 
 def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, *, hops="ceil",

@@ -133,7 +133,7 @@ class ConstantIrradiance(IrradianceProfile):
 
     def __init__(self, irradiance=REFERENCE_IRRADIANCE):
         if not (math.isfinite(irradiance) and irradiance > 0):
-            raise InputError(f"irradiance: got {irradiance}, allowed: a finite number > 0 W/m2")
+            raise InputError(f"got {irradiance}, allowed: a finite number > 0 W/m2", parameter="irradiance")
         self.value = float(irradiance)
         self.peak = self.value
 
@@ -459,9 +459,9 @@ class PowerProfile:
         eff = np.asarray(charge_efficiency, dtype=float)
         for name, value in (("power_per_area", ppa), ("panel_area", area)):
             if np.any(~np.isfinite(value) | (value <= 0)):
-                raise InputError(f"{name}: allowed: a finite number > 0")
+                raise InputError("allowed: a finite number > 0", parameter=name)
         if np.any(~np.isfinite(eff) | (eff <= 0) | (eff > 1)):
-            raise InputError("charge_efficiency: allowed: a number in (0, 1]")
+            raise InputError("allowed: a number in (0, 1]", parameter="charge_efficiency")
         self.scale = ppa * area * eff / REFERENCE_IRRADIANCE
 
     @property

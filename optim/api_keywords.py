@@ -1,0 +1,84 @@
+"""Errors of the model and design layers in the words of the public API: keywords with their unit.
+
+The layers below the API check their inputs in SI and name their own fields (``max_tjt`` in s,
+``distance`` in m). A user of :mod:`optim` gave ``max_tjt_h=-1``; the error they read must say
+``max_tjt_h: got -1; ...``, not ``max_tjt: got -3600.0; ...``. :func:`in_keywords` renames the
+field to the keyword that sets it (:data:`FIELD_KEYWORDS`) and converts the value it quotes back
+to the keyword's unit; :func:`keyword_errors` applies it to everything an API function raises.
+Errors that already name a keyword, a file or a spec key pass unchanged. Standard library only.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+
+from optim.errors import InputError
+
+#: Field of the model/design layers -> (API keyword that sets it, SI units per keyword unit) [-].
+FIELD_KEYWORDS = {
+    "distance": ("distance_km", 1e3), "payload": ("payload_kg", 1.0), "max_tjt": ("max_tjt_h", 3600.0),
+    "budget": ("budget_usd", 1.0), "min_e_a2g": ("min_energy_kj", 1e3), "resize": ("resize_battery", 1.0),
+    "height": ("height_m", 1.0), "charging_system_cost": ("charging_cost_usd", 1.0),
+    "battery_cost_per_Wh": ("battery_cost_usd_per_wh", 1.0), "panel_areas": ("panel_area_cm2", 1e-4),
+    "panel_area": ("panel_area_cm2", 1e-4), "max_panel_area": ("max_panel_area_cm2", 1e-4),
+    "panel_area_range": ("panel_area_range_cm2", 1e-4), "panel_areal_density": ("areal_density_kg_m2", 1.0),
+    "panel_price_per_area": ("panel_price_usd_per_m2", 1.0), "hops_rule": ("hops", 1.0),
+    "radio_range": ("radio_range_km", 1e3), "max_hop_length": ("radio_range_km", 1e3),
+    "irradiance": ("irradiance_w_m2", 1.0), "tilt": ("tilt_deg", 1.0), "azimuth": ("azimuth_deg", 1.0),
+}
+
+#: ``got <number>[ <unit>]`` at the start of a reason, the rest kept [-].
+_GOT = re.compile(r"got (?P<number>[^\s,;]+)(?: [A-Za-z/0-9^]+)?(?P<rest>[,;] .*)", re.S)
+
+
+def _in_unit(value, si_per_unit):
+    """``value`` (a number, a numeric string or a tuple of them, in SI) as text in the keyword's unit,
+    ``%g`` style; None when it is none of these [-]."""
+    if isinstance(value, (tuple, list)):
+        parts = [_in_unit(v, si_per_unit) for v in value]
+        return None if None in parts else "(" + ", ".join(parts) + ")"
+    try:
+        return f"{float(value) / si_per_unit:.10g}"
+    except (TypeError, ValueError):
+        return None
+
+
+def in_keywords(exc):
+    """``exc`` with the field it names spelt as the API keyword and its quoted value in that keyword's unit.
+
+    Parameters
+    ----------
+    exc : optim.errors.InputError
+        An error of the model or design layer [-].
+
+    Returns
+    -------
+    optim.errors.InputError
+        The same error in the API's words, or ``exc`` itself when it names no field of
+        :data:`FIELD_KEYWORDS` (a keyword already, a file, a spec key) [-].
+    """
+    if exc.parameter not in FIELD_KEYWORDS or exc.refs:
+        return exc
+    keyword, si_per_unit = FIELD_KEYWORDS[exc.parameter]
+    reason, value = exc.reason, exc.value
+    got = _GOT.fullmatch(reason)
+    if got is not None and _in_unit(got["number"], si_per_unit) is not None:
+        reason = f"got {_in_unit(got['number'], si_per_unit)}{got['rest']}"
+    if value is not None and si_per_unit != 1.0 and _in_unit(value, si_per_unit) is not None:
+        value = _in_unit(value, si_per_unit)
+    return InputError(reason, parameter=keyword, value=value)
+
+
+def keyword_errors(function):
+    """Decorate an API function so that every :class:`InputError` it raises names API keywords (:func:`in_keywords`)."""
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        try:
+            return function(*args, **kwargs)
+        except InputError as exc:
+            translated = in_keywords(exc)
+            if translated is exc:
+                raise
+            raise translated from None
+    return wrapper

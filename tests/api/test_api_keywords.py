@@ -1,0 +1,64 @@
+"""Errors in the API's words (optim/api_keywords.py): the keyword the user gave, the value in its unit."""
+
+from __future__ import annotations
+
+import pytest
+
+import optim
+from optim.api_keywords import FIELD_KEYWORDS, in_keywords
+from optim.errors import InputError
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: optim.rank_drones(distance_km=-1), "distance_km: allowed: a finite length > 0"),
+    (lambda: optim.rank_drones(payload_kg=-0.1), "payload_kg: allowed: a finite mass >= 0"),
+    (lambda: optim.rank_drones(max_tjt_h=-1), "max_tjt_h: got -1, allowed: a finite number > 0"),
+    (lambda: optim.rank_drones(budget_usd=float("nan")), "budget_usd: got nan, allowed: a finite number > 0"),
+    (lambda: optim.rank_drones(radio_range_km=0), "radio_range_km: got 0, allowed: a finite length > 0"),
+    (lambda: optim.rank_drones(sort="fast"), "sort 'fast': allowed: tjt|cost"),
+    (lambda: optim.select_drone(payload_kg=0.2, max_tjt_h=-3), "max_tjt_h: got -3, allowed: a finite number > 0"),
+    (lambda: optim.select_drone(payload_kg=0.2, budget_usd=-3), "budget_usd: got -3, allowed: a finite number > 0"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=-5), "distance_km -5: allowed: a finite number > 0"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=5, irradiance_w_m2=-5),
+     "irradiance_w_m2: got -5, allowed: a finite number > 0 W/m2"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=5, panel_area_cm2=-5),
+     "panel_area_cm2: allowed: a finite number > 0"),
+    (lambda: optim.run_design(min_energy_kj=-2.5), "min_energy_kj: got -2.5; allowed: a finite number >= 0"),
+])
+def test_api_errors_name_the_keyword_in_its_unit(call, message):
+    """Before: ``distance -5000: ...`` (m), ``max_tjt: got -10800, ...`` (s), no ``parameter``."""
+    from optim.cli._errors import describe, flag_for
+
+    with pytest.raises(InputError) as info:
+        call()
+    assert str(info.value) == message
+    keyword = message.split(":")[0].split(" ")[0]
+    assert info.value.parameter == keyword
+    assert describe(info.value).startswith(flag_for(keyword))
+
+
+def test_rank_and_select_refuse_limits_that_are_not_positive():
+    """A time limit of -3 h used to pass: every drone 'missed' it (Step 3 'no drone within -3 h')."""
+    for limit in (0, -3, float("inf"), float("nan")):
+        with pytest.raises(InputError, match="^max_tjt_h: got "):
+            optim.rank_drones(max_tjt_h=limit)
+        with pytest.raises(InputError, match="^budget_usd: got "):
+            optim.select_drone(budget_usd=limit)
+
+
+@pytest.mark.parametrize("field, keyword, si, unit", [
+    ("max_tjt", "max_tjt_h", -7200.0, "-2"), ("distance", "distance_km", 2500.0, "2.5"),
+    ("panel_areas", "panel_area_cm2", 0.0125, "125"), ("min_e_a2g", "min_energy_kj", 1500.0, "1.5"),
+])
+def test_the_quoted_value_is_converted_back_to_the_keyword_unit(field, keyword, si, unit):
+    assert FIELD_KEYWORDS[field][0] == keyword
+    got = in_keywords(InputError(f"got {si}; allowed: x", parameter=field))
+    assert (got.parameter, str(got)) == (keyword, f"{keyword}: got {unit}; allowed: x")
+    shown = in_keywords(InputError("allowed: x", parameter=field, value=(si, 2 * si)))
+    assert str(shown) == f"{keyword} ({unit}, {float(unit) * 2:g}): allowed: x"
+
+
+def test_errors_naming_no_field_pass_unchanged():
+    for exc in (InputError("catalogs/d.csv:4: speed_kmh: empty"), InputError("x", parameter="distance_km"),
+                InputError("needs {radio}", parameter="distance", refs=("radio",))):
+        assert in_keywords(exc) is exc
