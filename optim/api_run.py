@@ -309,6 +309,19 @@ def _toml_value(value, where):
     raise InputError(f"got {type(value).__name__}; allowed: a number, string, bool or list", parameter=where)
 
 
+#: (table, key) of a spec whose value is a file path [-].
+_PATH_KEYS = {("catalogs", "drones"), ("catalogs", "cells"), ("model", "weather")}
+
+
+def _bundled(key):
+    """Names that stand for a bundled file under this key, not a path [-]."""
+    if key != "weather":
+        return ()
+    from optim import weather
+
+    return tuple(weather.BUNDLED)
+
+
 def spec_to_toml(spec):
     """The TOML text of a sweep spec given as a dict of tables (``{"grid": {...}, "model": {...}}``) [-]."""
     lines = []
@@ -317,8 +330,8 @@ def spec_to_toml(spec):
             raise InputError("must be a dict (a TOML table)", parameter=f"spec[{table!r}]")
         lines.append(f"[{table}]")
         for key, value in content.items():
-            if table == "catalogs" and key in ("drones", "cells") and isinstance(value, (str, Path)):
-                value = str(Path(value).expanduser().resolve())
+            if (table, key) in _PATH_KEYS and isinstance(value, (str, Path)) and str(value) not in _bundled(key):
+                value = str(Path(value).expanduser().resolve())  # relative to the working folder, not the TOML's
             lines.append(f"{key} = {_toml_value(value, f'spec[{table!r}][{key!r}]')}")
         lines.append("")
     return "\n".join(lines)
@@ -332,12 +345,18 @@ def load_sweep_spec(spec):
         return sweep.load_spec(spec)
     if not isinstance(spec, dict):
         return spec
+    import dataclasses
+    import re
     import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "spec.toml"
         path.write_text(spec_to_toml(spec), encoding="utf-8")
-        return sweep.load_spec(path)
+        try:
+            loaded = sweep.load_spec(path)
+        except InputError as exc:  # the file is ours, not the user's: name the dict's table and key only
+            raise InputError(re.sub("^" + re.escape(str(path)) + r"(:\d+)?: ", "", str(exc)), parameter="spec") from None
+    return dataclasses.replace(loaded, path=None)  # no file: the manifest's spec_file is null
 
 
 def run_sweep(spec, out, *, resume=False, progress=False, engine="local", workers=None, scheduler=None):

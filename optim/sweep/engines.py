@@ -404,7 +404,7 @@ def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, sta
         "format": MANIFEST_FORMAT,
         "status": "running",
         "sha256": spec.sha256,
-        "spec_file": str(spec.path),
+        "spec_file": None if spec.path is None else str(spec.path),
         "spec": spec.canonical,
         "optim_version": optim.__version__,
         "catalogs": {"drones": dict(drones.attrs.get("catalog", {})), "cells": dict(cells.attrs.get("catalog", {}))},

@@ -158,8 +158,8 @@ class Spec:
 
     Attributes
     ----------
-    path : pathlib.Path
-        The spec file [-].
+    path : pathlib.Path or None
+        The spec file (None: tables given as a dict to :func:`optim.run_sweep`) [-].
     grid : dict
         Axis name -> tuple of values in the spec's units (None: no limit) [-].
     model : dict
@@ -178,7 +178,7 @@ class Spec:
         SHA-256 of the canonical content (JSON, sorted keys) [-].
     """
 
-    path: Path
+    path: Path | None
     grid: dict
     model: dict
     drones_path: str | None

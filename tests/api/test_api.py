@@ -247,6 +247,28 @@ def test_sweep_from_a_dict_equals_the_sweep_from_its_file(tmp_path):
     assert not (tmp_path / "c").exists()
 
 
+def test_a_dict_spec_speaks_of_its_tables_and_resolves_paths_from_the_working_folder(tmp_path, monkeypatch):
+    """The dict goes through a temporary TOML file: its errors must not name that file, a relative
+    weather file is the caller's (not the temporary folder's), and no spec file is recorded."""
+    from optim import weather
+
+    with pytest.raises(InputError) as info:
+        optim.run_sweep({"grid": {"distance_km": [10], "max_tjt_h": [-1]}}, tmp_path / "x")
+    assert str(info.value) == "spec: [grid] max_tjt_h: got -1; allowed: a number > 0"
+    assert info.value.parameter == "spec"
+    (tmp_path / "w").mkdir()
+    (tmp_path / "w" / "site.csv").write_bytes(weather.resolve("sand-point").read_bytes())
+    monkeypatch.chdir(tmp_path / "w")
+    spec = {**SPEC, "model": {"objective": "tjt", "sun": "weather", "weather": "site.csv",
+                              "start": "1990-06-01T12:00:00+00:00"}}
+    result = optim.run_sweep(spec, tmp_path / "a")
+    assert result.manifest["spec"]["model"]["weather"] == str(tmp_path / "w" / "site.csv")
+    assert result.manifest["spec_file"] is None and result.manifest["counts"]["scenarios_not_evaluated"] == 0
+    bundled = optim.run_sweep({**spec, "model": {**spec["model"], "weather": "sand-point"}}, tmp_path / "b")
+    assert bundled.manifest["spec"]["model"]["weather"] == "sand-point"
+    pd.testing.assert_frame_equal(result.pareto(), bundled.pareto())  # the same file's sun
+
+
 def test_run_design_reports_why_nothing_is_feasible():
     result = optim.run_design(distance_km=100, max_tjt_h=1)
     assert len(result.best) == 0 and result.infeasible
