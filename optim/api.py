@@ -448,6 +448,19 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     ).check()
 
 
+def _known_keywords(name, given, target):
+    """Raise TypeError, as Python does, for a keyword ``target`` does not take, with the closest one [-]."""
+    import difflib
+    import inspect
+
+    known = inspect.signature(target).parameters
+    for key in given:
+        if key not in known:
+            close = difflib.get_close_matches(key, list(known), n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise TypeError(f"{name}() got an unexpected keyword argument '{key}'{hint}")
+
+
 def _keywords_in(line):
     """A line of the search's explanation with the limits it names spelt as keywords (``max_tjt`` ->
     ``max_tjt_h``) [-]."""
@@ -495,6 +508,11 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     """
     from optim.design import search
 
+    _known_keywords("run_design", scenario, design_scenario)
+    import numbers
+
+    if isinstance(top, bool) or not isinstance(top, numbers.Integral) or top < 1:
+        raise InputError("allowed: an integer >= 1", parameter="top", value=top)
     sc = design_scenario(**scenario)
     drones, cells = load_catalogs(drones, cells)
     rotor = None

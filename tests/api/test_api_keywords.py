@@ -62,3 +62,15 @@ def test_errors_naming_no_field_pass_unchanged():
     for exc in (InputError("catalogs/d.csv:4: speed_kmh: empty"), InputError("x", parameter="distance_km"),
                 InputError("needs {radio}", parameter="distance", refs=("radio",))):
         assert in_keywords(exc) is exc
+
+
+def test_run_design_refuses_a_misspelt_keyword_and_a_top_below_one():
+    import numpy as np
+
+    with pytest.raises(TypeError, match=r"^run_design\(\) got an unexpected keyword argument 'distnce_km' "
+                                        r"\(did you mean 'distance_km'\?\)$"):
+        optim.run_design(distnce_km=42)
+    for top in (0, -1, 2.5, True):
+        with pytest.raises(InputError, match=f"^top {top}: allowed: an integer >= 1$"):
+            optim.run_design(top=top)
+    assert len(optim.run_design(top=np.int64(3)).best) == 3
