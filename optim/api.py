@@ -27,7 +27,6 @@ References
 
 from __future__ import annotations
 
-
 from optim.errors import InputError
 
 from optim.api_defaults import DEFAULTS, DESIGN_COLUMNS, GRAVITY  # noqa: F401  (re-exported)
