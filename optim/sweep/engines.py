@@ -52,7 +52,7 @@ def chunk_task(spec, out_dir, index):
 def _remote_chunk(spec, out_dir, index):
     """:func:`chunk_task` on a worker: (index, rows, merged front); the designs stay in their file."""
     index, designs, front = chunk_task(spec, out_dir, index)
-    return index, designs.num_rows, kernel_of(spec).merge([front])
+    return index, designs.num_rows, kernel_of(spec).fresh_front(front)
 
 
 def union_of_fronts(kernel, fronts):
@@ -259,7 +259,7 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
                 pending = [designs_pool.submit(writer.write, designs)]
                 if reused is None:
                     pending.append(checkpoint_pool.submit(_write_checkpoint, spec, out, kernel, index, designs, front))
-                pareto.write(kernel.merge([front]))
+                pareto.write(kernel.merge([front]) if reused is not None else kernel.fresh_front(front))
                 not_evaluated.extend(kernel.not_evaluated(designs))
                 chunks[index] = (designs.num_rows, reused is not None)
                 if reused is None:

@@ -299,6 +299,10 @@ class Kernel(abc.ABC):
     def merge(self, fronts):
         """The front of the union of fronts (a reduction: order and grouping do not matter) [-]."""
 
+    def fresh_front(self, front):
+        """The merged form of the front :meth:`run_chunk` just returned (``merge([front])``) [-]."""
+        return self.merge([front])
+
     @abc.abstractmethod
     def designs_schema(self):
         """pyarrow.Schema of designs.parquet and of the chunk files [-]."""
@@ -357,6 +361,12 @@ class SearchKernel(Kernel):
 
     def merge(self, fronts):
         return merge(fronts)
+
+    def fresh_front(self, front):
+        """A chunk's fronts as :func:`optim.sweep.search_kernel.chunk_fronts` builds them, which is
+        already their merged form: one scenario's front per group, sorted and typed as
+        :func:`merge` returns it (tested), so the pandas reduction is skipped [-]."""
+        return front
 
     def designs_schema(self):
         return _schema()

@@ -278,13 +278,19 @@ def test_string_columns_from_runs_equal_the_values():
 
 
 def test_chunk_fronts_equal_the_scenario_fronts_of_the_table(tmp_path):
-    """The chunk's fronts are kernels.scenario_fronts of its table as a DataFrame: rows, order and dtypes."""
+    """The chunk's fronts are kernels.scenario_fronts of its table as a DataFrame (rows, order and dtypes),
+    and merging them alone changes nothing."""
     for name, body, chunk in SHAPES:
         spec = _spec(tmp_path, name, body, chunk)
         table, front = search_kernel.run_search_chunk(spec, 0)
         want = kernels.scenario_fronts(kernels._typed(table.to_pandas()))
         pd.testing.assert_frame_equal(front, want, check_exact=True)
         assert list(front.dtypes) == list(want.dtypes)
+        # already merged: the engines use it as it is (SearchKernel.fresh_front), skipping the reduction
+        merged = kernels.merge([front])
+        pd.testing.assert_frame_equal(merged, front, check_exact=True)
+        assert list(merged.dtypes) == list(front.dtypes)
+        assert kernels.kernel_of(spec).fresh_front(front) is front
 
 
 def test_fronts_of_the_bundled_chunk_equal_the_scenario_fronts(root, tmp_path):
@@ -298,3 +304,4 @@ def test_fronts_of_the_bundled_chunk_equal_the_scenario_fronts(root, tmp_path):
     want = kernels.scenario_fronts(kernels._typed(table.to_pandas()))
     pd.testing.assert_frame_equal(front, want, check_exact=True)
     assert list(front.dtypes) == list(want.dtypes)
+    pd.testing.assert_frame_equal(kernels.merge([front]), front, check_exact=True)  # SearchKernel.fresh_front
