@@ -74,9 +74,10 @@ Output folder of :func:`run_sweep`:
 
 - ``manifest.json``: the spec, its hash, catalogs, version, status, timings, counts, chunks
   (written first, so an interrupted sweep can be resumed);
-- ``chunks/chunk-NNNNN.arrow`` and ``chunks/front-NNNNN.parquet``: each chunk's designs and
+- ``chunks/chunk-NNNNN.parquet`` and ``chunks/front-NNNNN.parquet``: each chunk's designs and
   local fronts;
-- ``designs.parquet``: every design of every scenario (:data:`SWEEP_COLUMNS`), chunks in order;
+- ``designs.parquet``: every design of every scenario (:data:`SWEEP_COLUMNS`), the chunk files' row
+  groups in order, copied (no chunk is encoded twice);
 - ``pareto.csv``: per scenario the non-dominated feasible designs of two fronts (column
   ``front``): ``tjt-cost`` (min tjt_h, min cost_usd) and ``tjt-cost-energy`` (min tjt_h,
   min cost_usd, max e_a2g_J). Designs whose cost is unknown are left out of both. Designs of a

@@ -43,9 +43,7 @@ def chunk_task(spec, out_dir, index):
     kernel = kernel_of(spec)
     designs, front = run_chunk(spec, index)
     designs = kernel.designs_table(designs)
-    designs_path, front_path = store.chunk_paths(out_dir, index)
-    store.write_chunk_file(front_path, kernel.front_table(front), spec, index, kernel.dictionary_columns)
-    store.write_chunk_file(designs_path, designs, spec, index, kernel.dictionary_columns)
+    _write_checkpoint(spec, out_dir, kernel, index, designs, front)
     return index, designs, front
 
 
@@ -216,50 +214,57 @@ def _kept_chunks(spec, out, resume):
     return kept
 
 
-def _read_kept(spec, out, index):
-    """(designs table, front frame) of a kept chunk, or None when a file went bad since [-]."""
+def _read_kept(spec, out, kernel, index):
+    """(designs file bytes, its columns :func:`_designs_columns` needs, front frame) of a kept
+    chunk, or None when a file went bad since [-]."""
     designs_path, front_path = store.chunk_paths(out, index)
-    designs = store.read_chunk_table(designs_path, spec, index)
+    designs = store.read_chunk_bytes(designs_path, spec, index, _designs_columns(kernel))
     front = store.read_chunk_table(front_path, spec, index)
     if designs is None or front is None:
         return None
-    return designs, store.front_frame(front)
+    return (*designs, store.front_frame(front))
+
+
+def _designs_columns(kernel):
+    """The designs columns the driver reads back from a chunk file: status counts, scenarios not evaluated [-]."""
+    return ["scenario_id", "status", "reason"] if kernel.name == "search" else ["status"]
 
 
 def _write_checkpoint(spec, out, kernel, index, designs, front):
+    """Write a chunk's two files; returns the designs file's bytes (what designs.parquet copies) [-]."""
     designs_path, front_path = store.chunk_paths(out, index)
     store.write_chunk_file(front_path, kernel.front_table(front), spec, index, kernel.dictionary_columns)
-    store.write_chunk_file(designs_path, designs, spec, index, kernel.dictionary_columns)
+    return store.write_chunk_file(designs_path, designs, spec, index, kernel.dictionary_columns)
 
 
 def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
     """Every chunk in order, streamed into the writers; returns chunk index -> (rows, kept).
 
-    The writes of a chunk run in two background threads while the next chunk is computed: one
-    appends its row group to designs.parquet, the other writes its two checkpoint files (both
-    encoders release the GIL). At most two chunks are in memory, files are written in chunk
-    order, and a write error stops the sweep at the next chunk.
+    Each computed chunk is encoded (its two checkpoint files) on one of two background threads
+    while the next chunks are computed (the encoders release the GIL); designs.parquet copies the
+    encoded row groups in chunk order as they are ready. At most three chunks are in memory, and
+    a write error stops the sweep within two chunks.
     """
-    from concurrent.futures import ThreadPoolExecutor
+    import collections
+    from concurrent.futures import Future, ThreadPoolExecutor
 
     chunks = {}
-    pending = []
-    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="optim-sweep-designs") as designs_pool, \
-            ThreadPoolExecutor(max_workers=1, thread_name_prefix="optim-sweep-checkpoint") as checkpoint_pool:
+    pending = collections.deque()  # (future of the chunk file's bytes, its table), in chunk order
+    with ThreadPoolExecutor(max_workers=2, thread_name_prefix="optim-sweep-encode") as pool:
         try:
             for index in range(spec.n_chunks):
-                reused = _read_kept(spec, out, index) if index in kept else None
+                reused = _read_kept(spec, out, kernel, index) if index in kept else None
                 if reused is None:
                     designs, front = run_chunk(spec, index)
                     designs = kernel.designs_table(designs)
+                    job = pool.submit(_write_checkpoint, spec, out, kernel, index, designs, front)
+                    pareto.write(kernel.fresh_front(front))
                 else:
-                    designs, front = reused
-                for job in pending:
-                    job.result()  # the previous chunk is on disk (or its error is raised here)
-                pending = [designs_pool.submit(writer.write, designs)]
-                if reused is None:
-                    pending.append(checkpoint_pool.submit(_write_checkpoint, spec, out, kernel, index, designs, front))
-                pareto.write(kernel.merge([front]) if reused is not None else kernel.fresh_front(front))
+                    data, designs, front = reused
+                    job = Future()
+                    job.set_result(data)
+                    pareto.write(kernel.merge([front]))
+                pending.append((job, designs))
                 not_evaluated.extend(kernel.not_evaluated(designs))
                 chunks[index] = (designs.num_rows, reused is not None)
                 if reused is None:
@@ -267,10 +272,15 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
                 else:
                     meter.keep(designs.num_rows)
                 del designs, front
-            for job in pending:
-                job.result()
+                while pending and (len(pending) > 2 or pending[0][0].done()):
+                    job, designs = pending.popleft()
+                    writer.append(job.result(), designs)  # raises the chunk's write error, if any
+                    del job, designs
+            while pending:
+                job, designs = pending.popleft()
+                writer.append(job.result(), designs)
         except BaseException:
-            for job in pending:  # let the chunk being written finish whole before unwinding
+            for job, _ in pending:  # let the chunks being written finish whole before unwinding
                 job.exception()
             raise
     return chunks
@@ -297,14 +307,14 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
     def append_ready():
         while written[0] < spec.n_chunks and written[0] in chunks:
             index = written[0]
-            designs = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
-            if designs is None:
+            read = store.read_chunk_bytes(store.chunk_paths(out, index)[0], spec, index, _designs_columns(kernel))
+            if read is None:
                 from optim.errors import InputError
 
                 raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the "
                                  "output folder must be on a file system every worker shares")
-            writer.write(designs)
-            not_evaluated.extend(kernel.not_evaluated(designs))
+            writer.append(*read)
+            not_evaluated.extend(kernel.not_evaluated(read[1]))
             written[0] += 1
 
     def done(index, rows):

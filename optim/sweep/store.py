@@ -2,12 +2,12 @@
 
 Every file is written atomically (:func:`optim.io.atomic_path`): it is whole or absent.
 
-- ``chunks/chunk-NNNNN.arrow`` and ``chunks/front-NNNNN.parquet``: a chunk's designs (an Arrow IPC
-  file, LZ4: written and read back at memory speed, it is the checkpoint a resumed run keeps, not
-  an output) and its local fronts, tagged in the footer with the sweep's hash, the chunk index and
-  the row count, so a resumed run keeps exactly the complete chunks of the same sweep
-  (:func:`chunk_rows`);
-- ``designs.parquet``: the chunks in order, written through one :class:`DesignsWriter`;
+- ``chunks/chunk-NNNNN.parquet`` and ``chunks/front-NNNNN.parquet``: a chunk's designs (the
+  checkpoint a resumed run keeps, not an output) and its local fronts, one row group each, tagged in
+  the footer with the sweep's hash, the chunk index and the row count, so a resumed run keeps
+  exactly the complete chunks of the same sweep (:func:`chunk_rows`);
+- ``designs.parquet``: the chunk files' row groups in chunk order, copied, not encoded again
+  (:class:`DesignsWriter`);
 - ``pareto.csv``: one row per exact tie (:func:`collapse_ties`, :data:`TIE_COLUMNS`), written
   column by column (:func:`csv_lines`): floats as :data:`FLOAT_FORMAT`,
   missing values empty, text quoted only where it holds a comma, a quote or a line break, ``\\n``
@@ -34,7 +34,7 @@ FLOAT_FORMAT = "%.10g"
 def chunk_paths(out_dir, index):
     """(designs file, front file) of chunk ``index`` [-]."""
     folder = Path(out_dir) / "chunks"
-    return folder / f"chunk-{index:05d}.arrow", folder / f"front-{index:05d}.parquet"
+    return folder / f"chunk-{index:05d}.parquet", folder / f"front-{index:05d}.parquet"
 
 
 def _parquet_options(schema, dictionary):
@@ -42,29 +42,48 @@ def _parquet_options(schema, dictionary):
             "write_statistics": ["scenario_id"] if "scenario_id" in schema.names else False}
 
 
-def write_chunk_file(path, table, spec, index, dictionary=()):
-    """Write one chunk file (a pyarrow.Table), tagged with the sweep hash, chunk index and rows.
+def _tags(spec, index, rows):
+    return {b"optim_sweep_sha256": spec.sha256.encode(), b"optim_chunk": str(index).encode(),
+            b"optim_rows": str(rows).encode()}
 
-    A ``.arrow`` path is written as an Arrow IPC file with LZ4 buffers (no re-encoding: about 4x
-    faster to write than Parquet and memory-mapped to read); any other as Parquet with
-    ``dictionary`` the columns to dictionary-encode [-].
+
+def encode_chunk(table, spec, index, dictionary=()):
+    """A chunk's table as the bytes of a whole Parquet file: one row group, tagged in the footer
+    with the sweep hash, chunk index and rows, encoded as designs.parquet encodes it.
+
+    Parameters
+    ----------
+    table : pyarrow.Table
+        The chunk's designs or front [-].
+    spec : Spec
+        The sweep [-].
+    index : int
+        Chunk number [-].
+    dictionary : tuple of str
+        Columns to dictionary-encode [-].
+
+    Returns
+    -------
+    pyarrow.Buffer
+        The file's bytes [-].
     """
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    sink = pa.BufferOutputStream()
+    pq.write_table(table.replace_schema_metadata(_tags(spec, index, table.num_rows)), sink,
+                   row_group_size=max(table.num_rows, 1), **_parquet_options(table.schema, dictionary))
+    return sink.getvalue()
+
+
+def write_chunk_file(path, table, spec, index, dictionary=()):
+    """Write one chunk file (:func:`encode_chunk` of a pyarrow.Table) atomically; returns its bytes [-]."""
     from optim.io import atomic_path
 
-    meta = {b"optim_sweep_sha256": spec.sha256.encode(), b"optim_chunk": str(index).encode(),
-            b"optim_rows": str(table.num_rows).encode()}
-    table = table.replace_schema_metadata(meta)
-    with atomic_path(path) as tmp:
-        if Path(path).suffix == ".arrow":
-            import pyarrow as pa
-
-            options = pa.ipc.IpcWriteOptions(compression="lz4")
-            with pa.OSFile(str(tmp), "wb") as sink, pa.ipc.new_file(sink, table.schema, options=options) as ipc:
-                ipc.write_table(table)
-        else:
-            import pyarrow.parquet as pq
-
-            pq.write_table(table, tmp, **_parquet_options(table.schema, dictionary))
+    data = encode_chunk(table, spec, index, dictionary)
+    with atomic_path(path) as tmp, open(tmp, "wb") as sink:
+        sink.write(data)
+    return data
 
 
 def _tagged(meta, spec, index, rows):
@@ -73,42 +92,53 @@ def _tagged(meta, spec, index, rows):
             and kv.get(b"optim_rows") == str(rows).encode())
 
 
-def _open_arrow(path):
-    import pyarrow as pa
-
-    return pa.ipc.open_file(pa.memory_map(str(path), "r"))
-
-
 def chunk_rows(path, spec, index):
     """Rows of a chunk file when it is complete and of this sweep (footer only), else None [-]."""
-    try:
-        if Path(path).suffix == ".arrow":
-            reader = _open_arrow(path)
-            meta, rows = reader.schema.metadata, reader.count_rows()
-        else:
-            import pyarrow.parquet as pq
+    import pyarrow.parquet as pq
 
-            parquet = pq.ParquetFile(path).metadata
-            meta, rows = parquet.metadata, parquet.num_rows
+    try:
+        parquet = pq.ParquetFile(path).metadata
     except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
         return None
-    return rows if _tagged(meta, spec, index, rows) else None
+    return parquet.num_rows if _tagged(parquet.metadata, spec, index, parquet.num_rows) else None
 
 
-def read_chunk_table(path, spec, index):
-    """A chunk file's pyarrow.Table when it is complete and of this sweep, else None [-]."""
+def read_chunk_table(source, spec, index, columns=None):
+    """A chunk file's pyarrow.Table when it is complete and of this sweep, else None.
+
+    Parameters
+    ----------
+    source : str, Path or bytes-like
+        The chunk file, or its bytes [-].
+    spec : Spec
+        The sweep [-].
+    index : int
+        Chunk number [-].
+    columns : list of str, optional
+        Read only these [-].
+    """
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
     try:
-        if Path(path).suffix == ".arrow":
-            table = _open_arrow(path).read_all()
-        else:
-            import pyarrow.parquet as pq
-
-            table = pq.read_table(path)
+        file = pq.ParquetFile(source if isinstance(source, (str, Path)) else pa.BufferReader(source))
+        if not _tagged(file.schema_arrow.metadata, spec, index, file.metadata.num_rows):
+            return None
+        table = file.read(columns=columns)
     except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
-        return None
-    if not _tagged(table.schema.metadata, spec, index, table.num_rows):
         return None
     return table.replace_schema_metadata(None)
+
+
+def read_chunk_bytes(path, spec, index, columns):
+    """(the bytes of a complete chunk file of this sweep, those of its columns as a pyarrow.Table),
+    or None [-]."""
+    try:
+        data = Path(path).read_bytes()
+    except OSError:
+        return None
+    table = read_chunk_table(data, spec, index, columns)
+    return None if table is None else (data, table)
 
 
 def front_frame(table):
@@ -123,7 +153,12 @@ def front_frame(table):
 
 
 class DesignsWriter:
-    """designs.parquet, written chunk by chunk through one ParquetWriter (atomic on close).
+    """designs.parquet, the chunk files' row groups copied in order (atomic on close).
+
+    Each chunk is encoded once, as its chunk file (:func:`encode_chunk`), and
+    :class:`optim.sweep.parquet_splice.Splicer` copies its encoded row group into designs.parquet:
+    the same bytes ``pyarrow.parquet.ParquetWriter`` writes from the chunk tables (tested), with
+    no chunk decoded or encoded again.
 
     Parameters
     ----------
@@ -140,30 +175,56 @@ class DesignsWriter:
     def __init__(self, path, schema, spec, dictionary=()):
         import contextlib
 
+        import pyarrow as pa
         import pyarrow.parquet as pq
 
         from optim.io import atomic_path
+        from optim.sweep.parquet_splice import Splicer
 
         self.schema = schema.with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
         self.status_counts = {}
+        self._spec, self._dictionary = spec, dictionary
+        template = pa.BufferOutputStream()
+        with pq.ParquetWriter(template, self.schema, **_parquet_options(schema, dictionary)):
+            pass
         self._stack = contextlib.ExitStack()
         tmp = self._stack.enter_context(atomic_path(path))
-        self._writer = self._stack.enter_context(pq.ParquetWriter(tmp, self.schema, **_parquet_options(schema, dictionary)))
+        sink = self._stack.enter_context(open(tmp, "wb"))
+        self._splicer = Splicer(sink, template.getvalue().to_pybytes())
+        self._stack.callback(self._close)
 
-    def write(self, table):
-        """Append a chunk's designs (pyarrow.Table of the schema) [-]."""
+    def _close(self):
+        if not self._failed:
+            self._splicer.close()
+
+    def append(self, data, table):
+        """Append a chunk file's row group.
+
+        Parameters
+        ----------
+        data : bytes-like
+            The chunk file (:func:`encode_chunk` of the kernel's designs table) [-].
+        table : pyarrow.Table
+            At least its ``status`` column (counted into :attr:`status_counts`) [-].
+        """
         import pyarrow.compute as pc
 
-        table = table.replace_schema_metadata(self.schema.metadata)
-        self._writer.write_table(table, row_group_size=max(table.num_rows, 1))
+        self._splicer.append(data)
         counts = pc.value_counts(table.column("status"))
         for value, count in zip(counts.field("values").to_pylist(), counts.field("counts").to_pylist()):
             self.status_counts[value] = self.status_counts.get(value, 0) + count
+
+    def write(self, table, index=0):
+        """Append a chunk's designs (pyarrow.Table of the schema), encoded here [-]."""
+        self.append(encode_chunk(table, self._spec, index, self._dictionary), table)
+
+    _failed = False
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
+        self._failed = exc[0] is not None
         return self._stack.__exit__(*exc)
 
 

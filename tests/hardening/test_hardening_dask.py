@@ -47,9 +47,9 @@ def test_worker_killed_mid_sweep_gives_identical_result(tmp_path):
         worker.start()
         chunks = tmp_path / "dask" / "chunks"
         deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and not (chunks.is_dir() and len(list(chunks.glob("chunk-*.arrow"))) >= 3):
+        while time.monotonic() < deadline and not (chunks.is_dir() and len(list(chunks.glob("chunk-*.parquet"))) >= 3):
             time.sleep(0.02)
-        done_before_kill = len(list(chunks.glob("chunk-*.arrow")))
+        done_before_kill = len(list(chunks.glob("chunk-*.parquet")))
         victim = sorted(pids.values())[0]
         os.kill(victim, signal.SIGKILL)  # the nanny restarts it; its tasks are rescheduled
         worker.join(timeout=300)

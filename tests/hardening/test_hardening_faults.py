@@ -64,7 +64,7 @@ def _run(spec, out, *extra):
 
 
 def _valid_chunks(out):
-    return sum(1 for i in range(N_CHUNKS) if (out / "chunks" / f"chunk-{i:05d}.arrow").exists()
+    return sum(1 for i in range(N_CHUNKS) if (out / "chunks" / f"chunk-{i:05d}.parquet").exists()
                and (out / "chunks" / f"front-{i:05d}.parquet").exists())
 
 
@@ -143,7 +143,7 @@ def test_resume_leaves_no_temporary_file(spec_path, clean, tmp_path):
     """A kill can leave a half-written ``.*.tmp`` beside a chunk; the resumed run must not keep it."""
     out = tmp_path / "run"
     _kill_at(spec_path, out, lambda o: o.is_dir() and _valid_chunks(o) >= 2, 0.0)
-    (out / "chunks" / ".chunk-00005.arrow.abc123.tmp").write_bytes(b"half a chunk")  # as a kill leaves it
+    (out / "chunks" / ".chunk-00005.parquet.abc123.tmp").write_bytes(b"half a chunk")  # as a kill leaves it
     done = _run(spec_path, out, "--resume")
     assert done.returncode == 0, done.stderr
     assert _temporaries(out) == []
@@ -311,37 +311,39 @@ def _check_failed_run(out, err, status, small_clean, reason):
 
 
 def _read_chunk(path):
-    """A chunk file (Arrow IPC designs or Parquet front) as a DataFrame; it must be whole to be read."""
-    if path.suffix == ".arrow":
-        import pyarrow as pa
-
-        return pa.ipc.open_file(pa.memory_map(str(path), "r")).read_all().to_pandas()
+    """A chunk file (designs or front, Parquet) as a DataFrame; it must be whole to be read."""
     return pd.read_parquet(path)
 
 
 @pytest.mark.parametrize("n_ok", [2, 5])
 def test_disk_full_mid_sweep(n_ok, tmp_path, cli, monkeypatch, small_clean):
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    from optim.sweep import store
 
-    original, original_ipc = pq.write_table, pa.ipc.new_file
-    fail = _fail_after(n_ok, errno.ENOSPC)  # counts the chunk files' writes: a front (Parquet), designs (Arrow)
+    fail = _fail_after(n_ok, errno.ENOSPC)  # counts the chunk files' writes to disk: fronts and designs
 
-    def write_table(table, where, *args, **kwargs):
-        fail()
-        return original(table, where, *args, **kwargs)
+    class FullDisk:  # a chunk file opened for writing, on a disk that fills up
+        def __init__(self, file):
+            self._file = file
 
-    def new_file(sink, *args, **kwargs):  # the temporary file is open already, as a full disk finds it
-        fail()
-        return original_ipc(sink, *args, **kwargs)
+        def write(self, data):
+            fail()
+            return self._file.write(data)
 
-    monkeypatch.setattr(pq, "write_table", write_table)
-    monkeypatch.setattr(pa.ipc, "new_file", new_file)
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            self._file.close()
+
+    def full_disk_open(path, mode="r", *args, **kwargs):
+        file = open(path, mode, *args, **kwargs)
+        return FullDisk(file) if Path(path).parent.name == "chunks" and "w" in mode else file
+
+    monkeypatch.setattr(store, "open", full_disk_open, raising=False)
     out = tmp_path / "o"
     status, _, err = cli("sweep", SMALL, "--out", out, "--quiet")
     _check_failed_run(out, err, status, small_clean, "No space left on device")
-    monkeypatch.setattr(pq, "write_table", original)
-    monkeypatch.setattr(pa.ipc, "new_file", original_ipc)
+    monkeypatch.delattr(store, "open")
     status, _, err = cli("sweep", SMALL, "--out", out, "--quiet", "--resume")
     assert status == 0, err
     assert (out / "pareto.csv").read_bytes() == (small_clean / "pareto.csv").read_bytes()

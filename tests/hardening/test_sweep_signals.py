@@ -46,7 +46,7 @@ def test_outputs_honour_the_umask(tmp_path, mask, mode):
     assert done.returncode == 0, done.stderr
     files = [p for p in out.rglob("*") if p.is_file()]
     names = {p.name for p in files}
-    assert {"manifest.json", "designs.parquet", "pareto.csv", "report.html", "chunk-00000.arrow",
+    assert {"manifest.json", "designs.parquet", "pareto.csv", "report.html", "chunk-00000.parquet",
             "front-00000.parquet", "fronts_cost_tjt.png"} <= names
     modes = {str(p.relative_to(out)): stat.filemode(p.stat().st_mode) for p in files}
     assert set(modes.values()) == {stat.filemode(stat.S_IFREG | mode)}, modes

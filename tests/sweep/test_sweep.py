@@ -33,7 +33,7 @@ def test_files_and_manifest(clean, spec):
     for name in ("designs.parquet", "pareto.csv", "manifest.json", "fronts_cost_tjt.png", "fronts_energy_tjt.png"):
         assert (out / name).stat().st_size > 0, name
     for i in range(spec.n_chunks):
-        assert (out / "chunks" / f"chunk-{i:05d}.arrow").is_file()
+        assert (out / "chunks" / f"chunk-{i:05d}.parquet").is_file()
         assert (out / "chunks" / f"front-{i:05d}.parquet").is_file()
     on_disk = json.loads((out / "manifest.json").read_text())
     assert on_disk["status"] == "complete"
@@ -183,7 +183,7 @@ def test_resume_after_deleting_chunks_and_outputs_is_byte_identical(clean, spec,
     shutil.copytree(out, copy)
     for name in ("pareto.csv", "designs.parquet", "fronts_cost_tjt.png"):
         (copy / name).unlink()
-    (copy / "chunks" / "chunk-00001.arrow").unlink()
+    (copy / "chunks" / "chunk-00001.parquet").unlink()
     (copy / "chunks" / "front-00003.parquet").write_bytes(b"truncated")
     manifest = sweep.run_sweep(spec, copy, resume=True, progress=False, figures=False)
     assert manifest["counts"]["chunks_kept"] == spec.n_chunks - 2
@@ -210,7 +210,7 @@ def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
     assert json.loads((target / "manifest.json").read_text())["status"] == "interrupted"
     assert not list(target.rglob("*.tmp")) and not (target / ".optim-sweep.lock").exists()
     assert not (target / "pareto.csv").exists()
-    assert not (target / "chunks" / "chunk-00002.arrow").exists()
+    assert not (target / "chunks" / "chunk-00002.parquet").exists()
     with pytest.raises(InputError, match="resume it"):
         sweep.run_sweep(spec, target, progress=False)
     monkeypatch.setattr(sweep.engines, "run_chunk", original)

@@ -70,7 +70,7 @@ def test_dask_resume_after_losing_chunks(chain_spec, cluster, tmp_path):
     reference = (out / "pareto.csv").read_bytes()
     (out / "pareto.csv").unlink()
     (out / "chunks" / "front-00002.parquet").write_bytes(b"cut")
-    (out / "chunks" / "chunk-00004.arrow").unlink()
+    (out / "chunks" / "chunk-00004.parquet").unlink()
     manifest = sweep.run_sweep(chain_spec, out, resume=True, progress=False, engine="dask",
                                scheduler=cluster[0].scheduler_address)
     assert manifest["counts"]["chunks_kept"] == chain_spec.n_chunks - 2

@@ -1,0 +1,109 @@
+"""optim.sweep.parquet_splice: footers read and written back byte for byte, and spliced files
+byte-identical to pyarrow's own ParquetWriter (the independent reference)."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import pyarrow.parquet as pq
+import pytest
+
+from optim import sweep
+from optim.sweep import parquet_splice, store
+
+OPTIONS = {"use_dictionary": ["id", "name"], "compression": "snappy", "write_statistics": ["id"]}
+
+
+def _table(rows, seed):
+    """Every column type a sweep writes: int32/int64, float64 with NaN, bool, strings, dictionary [-]."""
+    rng = np.random.default_rng(seed)
+    x = rng.normal(size=rows)
+    x[rng.random(rows) < 0.1] = np.nan
+    return pa.table({
+        "id": pa.array(np.sort(rng.integers(0, 50, rows)), type=pa.int64()),
+        "hops": pa.array(rng.integers(1, 9, rows), type=pa.int32()),
+        "x": pa.array(x),
+        "ok": pa.array(rng.random(rows) < 0.5),
+        "name": pa.array(rng.choice(["Mantis Q", "Tello", "", "a,b"], rows)),
+        "status": pa.array(rng.choice(["ok", "infeasible"], rows)).dictionary_encode(),
+    })
+
+
+def _file(table, **options):
+    sink = io.BytesIO()
+    pq.write_table(table, sink, row_group_size=max(table.num_rows, 1), **options)
+    return sink.getvalue()
+
+
+def _footer(data):
+    size = int.from_bytes(data[-8:-4], "little")
+    return data[-8 - size:-8]
+
+
+@pytest.mark.parametrize("rows", [0, 1, 17, 5000])
+def test_footers_decode_and_encode_back_byte_for_byte(rows):
+    for options in (OPTIONS, {}, {"compression": "none", "use_dictionary": False, "write_statistics": False}):
+        data = _file(_table(rows, rows).replace_schema_metadata({b"optim_chunk": b"3"}), **options)
+        footer = _footer(data)
+        assert parquet_splice.encode(parquet_splice.decode(footer)) == footer
+        body, meta = parquet_splice.split(data)
+        assert len(body) == len(data) - 12 - len(footer)
+
+
+@pytest.mark.parametrize("sizes", [[5000, 1, 2500], [0, 300], [7], [120] * 20])
+def test_spliced_file_equals_parquet_writer_output(sizes):
+    """Chunk files spliced give the bytes ParquetWriter writes from the same tables, one write_table each."""
+    tables = [_table(n, k) for k, n in enumerate(sizes)]
+    schema = tables[0].schema.with_metadata({b"optim_sweep_sha256": b"abc"})
+    want = io.BytesIO()
+    with pq.ParquetWriter(want, schema, **OPTIONS) as writer:
+        for t in tables:
+            writer.write_table(t.replace_schema_metadata(schema.metadata), row_group_size=max(t.num_rows, 1))
+    template = io.BytesIO()
+    with pq.ParquetWriter(template, schema, **OPTIONS):
+        pass
+    got = io.BytesIO()
+    splicer = parquet_splice.Splicer(got, template.getvalue())
+    for k, t in enumerate(tables):  # each chunk file with its own footer tags, as the sweep writes them
+        splicer.append(_file(t.replace_schema_metadata({b"optim_chunk": str(k).encode()}), **OPTIONS))
+    splicer.close()
+    assert got.getvalue() == want.getvalue()
+    back = pq.read_table(io.BytesIO(got.getvalue())).to_pandas()
+    want_frame = pa.concat_tables(tables).to_pandas()
+    pd.testing.assert_frame_equal(back.astype({"status": str}), want_frame.astype({"status": str}), check_exact=True)
+
+
+def test_what_cannot_be_spliced_is_refused():
+    table = _table(100, 1)
+    template = _file(table.slice(0, 0), **OPTIONS)
+    splicer = parquet_splice.Splicer(io.BytesIO(), template)
+    with pytest.raises(parquet_splice.SpliceError, match="offset index|column index"):
+        splicer.append(_file(table, write_page_index=True, **OPTIONS))
+    with pytest.raises(parquet_splice.SpliceError, match="schema differs"):
+        splicer.append(_file(table.drop_columns(["x"]), **OPTIONS))
+    with pytest.raises(parquet_splice.SpliceError, match="not a whole Parquet file"):
+        splicer.append(b"PAR1 half a file")
+    truncated = _file(table, **OPTIONS)
+    with pytest.raises(parquet_splice.SpliceError):
+        splicer.append(truncated[:40] + truncated[-8:])
+
+
+def test_designs_parquet_is_parquet_writer_output_of_the_chunks(tmp_path, root):
+    """The sweep's designs.parquet against ParquetWriter writing its chunk files' tables again."""
+    spec = sweep.load_spec(root / "studies" / "specs" / "small.toml")
+    out = tmp_path / "run"
+    sweep.run_sweep(spec, out, progress=False, figures=False)
+    from optim.sweep import kernels
+
+    kernel = kernels.kernel_of(spec)
+    schema = kernel.designs_schema().with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
+    want = io.BytesIO()
+    with pq.ParquetWriter(want, schema, **store._parquet_options(schema, kernel.dictionary_columns)) as writer:
+        for index in range(spec.n_chunks):
+            table = store.read_chunk_table(store.chunk_paths(out, index)[0], spec, index)
+            writer.write_table(table.replace_schema_metadata(schema.metadata), row_group_size=max(table.num_rows, 1))
+    assert spec.n_chunks > 1
+    assert (out / "designs.parquet").read_bytes() == want.getvalue()
