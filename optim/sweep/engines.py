@@ -424,6 +424,8 @@ def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, sta
     store.write_manifest(out, manifest)
     for stale in out.rglob(".*.tmp"):  # left by a run killed while writing (atomic writes never rename them)
         stale.unlink(missing_ok=True)
+    for stale in out.glob("chunks/chunk-*.arrow"):  # Arrow IPC checkpoints of earlier versions: never kept
+        stale.unlink(missing_ok=True)
 
     kept = _kept_chunks(spec, out, resume)
     not_evaluated = []

@@ -290,7 +290,7 @@ class Splicer:
 
     def __init__(self, sink, template):
         _, self._meta = split(template)
-        self._schema = encode([_field(self._meta, _FMD_SCHEMA)])
+        self._schema = _field(self._meta, _FMD_SCHEMA)
         self._groups = []
         self._rows = 0
         self._sink = sink
@@ -300,7 +300,7 @@ class Splicer:
     def append(self, data):
         """Append the row groups of one whole Parquet file (bytes-like) [-]."""
         body, meta = split(data)
-        if encode([_field(meta, _FMD_SCHEMA)]) != self._schema:
+        if _field(meta, _FMD_SCHEMA) != self._schema:
             raise SpliceError("its Parquet schema differs from the file's")
         self._groups += _moved_row_groups(meta, self._position - len(MAGIC), len(self._groups))
         self._rows += _field(meta, _FMD_NUM_ROWS)[2]

@@ -185,10 +185,12 @@ def test_resume_after_deleting_chunks_and_outputs_is_byte_identical(clean, spec,
         (copy / name).unlink()
     (copy / "chunks" / "chunk-00001.parquet").unlink()
     (copy / "chunks" / "front-00003.parquet").write_bytes(b"truncated")
+    (copy / "chunks" / "chunk-00002.arrow").write_bytes(b"an earlier version's checkpoint")
     manifest = sweep.run_sweep(spec, copy, resume=True, progress=False, figures=False)
     assert manifest["counts"]["chunks_kept"] == spec.n_chunks - 2
     assert (copy / "pareto.csv").read_bytes() == (out / "pareto.csv").read_bytes()
-    pd.testing.assert_frame_equal(pd.read_parquet(copy / "designs.parquet"), pd.read_parquet(out / "designs.parquet"))
+    assert (copy / "designs.parquet").read_bytes() == (out / "designs.parquet").read_bytes()  # kept row groups copied
+    assert not list((copy / "chunks").glob("*.arrow"))
 
 
 def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
