@@ -48,9 +48,17 @@ def chunk_task(spec, out_dir, index):
 
 
 def _remote_chunk(spec, out_dir, index):
-    """:func:`chunk_task` on a worker: (index, rows, merged front); the designs stay in their file."""
+    """:func:`chunk_task` on a worker: (index, :func:`_summary` of its designs, merged front); the
+    designs stay in their file."""
     index, designs, front = chunk_task(spec, out_dir, index)
-    return index, designs.num_rows, kernel_of(spec).fresh_front(front)
+    kernel = kernel_of(spec)
+    return index, _summary(kernel, designs), kernel.fresh_front(front)
+
+
+def _summary(kernel, designs):
+    """What the driver keeps of a chunk's designs (pyarrow.Table): (rows, status counts, rows of
+    scenarios not evaluated) [-]."""
+    return designs.num_rows, store.status_counts(designs), kernel.not_evaluated(designs)
 
 
 def union_of_fronts(kernel, fronts):
@@ -191,8 +199,8 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
                                  pure=False) for index in todo]
         try:
             for future in as_completed(futures):
-                index, rows, fronts[index] = future.result()
-                on_done(index, rows)
+                index, summary, fronts[index] = future.result()
+                on_done(index, summary)
         except BaseException:  # a stop or a failed task: no task keeps writing into the folder
             noise.stopping = True
             client.cancel(futures)
@@ -215,19 +223,30 @@ def _kept_chunks(spec, out, resume):
 
 
 def _read_kept(spec, out, kernel, index):
-    """(designs file bytes, its columns :func:`_designs_columns` needs, front frame) of a kept
-    chunk, or None when a file went bad since [-]."""
+    """(designs file bytes, :func:`_summary` of its designs, front frame) of a kept chunk, or None
+    when a file went bad since [-]."""
     designs_path, front_path = store.chunk_paths(out, index)
-    designs = store.read_chunk_bytes(designs_path, spec, index, _designs_columns(kernel))
+    designs = _read_designs(spec, out, kernel, index)
     front = store.read_chunk_table(front_path, spec, index)
     if designs is None or front is None:
         return None
     return (*designs, store.front_frame(front))
 
 
-def _designs_columns(kernel):
-    """The designs columns the driver reads back from a chunk file: status counts, scenarios not evaluated [-]."""
-    return ["scenario_id", "status", "reason"] if kernel.name == "search" else ["status"]
+def _read_designs(spec, out, kernel, index):
+    """(bytes, :func:`_summary`) of a chunk's designs file, reading only the columns the summary
+    needs, or None when it is missing, incomplete or of another sweep [-]."""
+    columns = ["scenario_id", "status", "reason"] if kernel.name == "search" else ["status"]
+    read = store.read_chunk_bytes(store.chunk_paths(out, index)[0], spec, index, columns)
+    return None if read is None else (read[0], _summary(kernel, read[1]))
+
+
+def _chunk_bytes(path):
+    """A file's bytes, or None when it cannot be read [-]."""
+    try:
+        return path.read_bytes()
+    except OSError:
+        return None
 
 
 def _write_checkpoint(spec, out, kernel, index, designs, front):
@@ -235,6 +254,11 @@ def _write_checkpoint(spec, out, kernel, index, designs, front):
     designs_path, front_path = store.chunk_paths(out, index)
     store.write_chunk_file(front_path, kernel.front_table(front), spec, index, kernel.dictionary_columns)
     return store.write_chunk_file(designs_path, designs, spec, index, kernel.dictionary_columns)
+
+
+def _encoded(spec, out, kernel, index, designs, front):
+    """(:func:`_write_checkpoint`, :func:`_summary`): a computed chunk's work off the main thread [-]."""
+    return _write_checkpoint(spec, out, kernel, index, designs, front), _summary(kernel, designs)
 
 
 def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
@@ -249,7 +273,15 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
     from concurrent.futures import Future, ThreadPoolExecutor
 
     chunks = {}
-    pending = collections.deque()  # (future of the chunk file's bytes, its table), in chunk order
+    pending = collections.deque()  # (index, future of (chunk file bytes, summary), kept), in chunk order
+
+    def append_first():
+        index, job, reused = pending.popleft()
+        data, (rows, counts, missing) = job.result()  # raises the chunk's write error, if any
+        writer.append(data, counts)
+        not_evaluated.extend(missing)
+        chunks[index] = (rows, reused)
+
     with ThreadPoolExecutor(max_workers=2, thread_name_prefix="optim-sweep-encode") as pool:
         try:
             for index in range(spec.n_chunks):
@@ -257,30 +289,24 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
                 if reused is None:
                     designs, front = run_chunk(spec, index)
                     designs = kernel.designs_table(designs)
-                    job = pool.submit(_write_checkpoint, spec, out, kernel, index, designs, front)
+                    job = pool.submit(_encoded, spec, out, kernel, index, designs, front)
                     pareto.write(kernel.fresh_front(front))
-                else:
-                    data, designs, front = reused
-                    job = Future()
-                    job.set_result(data)
-                    pareto.write(kernel.merge([front]))
-                pending.append((job, designs))
-                not_evaluated.extend(kernel.not_evaluated(designs))
-                chunks[index] = (designs.num_rows, reused is not None)
-                if reused is None:
                     meter.step(designs.num_rows)
+                    del designs
                 else:
-                    meter.keep(designs.num_rows)
-                del designs, front
-                while pending and (len(pending) > 2 or pending[0][0].done()):
-                    job, designs = pending.popleft()
-                    writer.append(job.result(), designs)  # raises the chunk's write error, if any
-                    del job, designs
+                    data, summary, front = reused
+                    job = Future()
+                    job.set_result((data, summary))
+                    pareto.write(kernel.merge([front]))
+                    meter.keep(summary[0])
+                pending.append((index, job, reused is not None))
+                del front
+                while pending and (len(pending) > 2 or pending[0][1].done()):
+                    append_first()
             while pending:
-                job, designs = pending.popleft()
-                writer.append(job.result(), designs)
+                append_first()
         except BaseException:
-            for job, _ in pending:  # let the chunks being written finish whole before unwinding
+            for _, job, _ in pending:  # let the chunks being written finish whole before unwinding
                 job.exception()
             raise
     return chunks
@@ -303,23 +329,29 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
         fronts.append(kernel.merge([store.front_frame(front)]))
     todo = [i for i in range(spec.n_chunks) if i not in chunks]
     written = [0]  # chunks appended to designs.parquet, in order
+    summaries = {}  # chunk index -> _summary, as its task returned it
 
     def append_ready():
         while written[0] < spec.n_chunks and written[0] in chunks:
             index = written[0]
-            read = store.read_chunk_bytes(store.chunk_paths(out, index)[0], spec, index, _designs_columns(kernel))
-            if read is None:
+            path = store.chunk_paths(out, index)[0]
+            if index in summaries:
+                data, summary = _chunk_bytes(path), summaries.pop(index)
+            else:
+                data, summary = _read_designs(spec, out, kernel, index) or (None, None)
+            if data is None or store.chunk_rows(data, spec, index) != summary[0]:
                 from optim.errors import InputError
 
-                raise InputError(f"{store.chunk_paths(out, index)[0]}: missing or incomplete after the run; the "
+                raise InputError(f"{path}: missing or incomplete after the run; the "
                                  "output folder must be on a file system every worker shares")
-            writer.append(*read)
-            not_evaluated.extend(kernel.not_evaluated(read[1]))
+            writer.append(data, summary[1])
+            not_evaluated.extend(summary[2])
             written[0] += 1
 
-    def done(index, rows):
-        chunks[index] = (rows, False)
-        meter.step(rows)
+    def done(index, summary):
+        chunks[index] = (summary[0], False)
+        summaries[index] = summary
+        meter.step(summary[0])
         append_ready()
 
     append_ready()  # the kept chunks before the first missing one

@@ -92,12 +92,13 @@ def _tagged(meta, spec, index, rows):
             and kv.get(b"optim_rows") == str(rows).encode())
 
 
-def chunk_rows(path, spec, index):
-    """Rows of a chunk file when it is complete and of this sweep (footer only), else None [-]."""
+def chunk_rows(source, spec, index):
+    """Rows of a chunk file (path or bytes) when it is complete and of this sweep (footer only), else None [-]."""
+    import pyarrow as pa
     import pyarrow.parquet as pq
 
     try:
-        parquet = pq.ParquetFile(path).metadata
+        parquet = pq.ParquetFile(source if isinstance(source, (str, Path)) else pa.BufferReader(source)).metadata
     except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
         return None
     return parquet.num_rows if _tagged(parquet.metadata, spec, index, parquet.num_rows) else None
@@ -152,6 +153,14 @@ def front_frame(table):
     return table.to_pandas(types_mapper=mapper)
 
 
+def status_counts(table):
+    """Rows of a designs table (pyarrow.Table with a ``status`` column) by status [-]."""
+    import pyarrow.compute as pc
+
+    counts = pc.value_counts(table.column("status"))
+    return dict(zip(counts.field("values").to_pylist(), counts.field("counts").to_pylist()))
+
+
 class DesignsWriter:
     """designs.parquet, the chunk files' row groups copied in order (atomic on close).
 
@@ -197,26 +206,23 @@ class DesignsWriter:
         if not self._failed:
             self._splicer.close()
 
-    def append(self, data, table):
+    def append(self, data, counts):
         """Append a chunk file's row group.
 
         Parameters
         ----------
         data : bytes-like
             The chunk file (:func:`encode_chunk` of the kernel's designs table) [-].
-        table : pyarrow.Table
-            At least its ``status`` column (counted into :attr:`status_counts`) [-].
+        counts : dict
+            Its rows by status (:func:`status_counts`), added to :attr:`status_counts` [-].
         """
-        import pyarrow.compute as pc
-
         self._splicer.append(data)
-        counts = pc.value_counts(table.column("status"))
-        for value, count in zip(counts.field("values").to_pylist(), counts.field("counts").to_pylist()):
+        for value, count in counts.items():
             self.status_counts[value] = self.status_counts.get(value, 0) + count
 
     def write(self, table, index=0):
         """Append a chunk's designs (pyarrow.Table of the schema), encoded here [-]."""
-        self.append(encode_chunk(table, self._spec, index, self._dictionary), table)
+        self.append(encode_chunk(table, self._spec, index, self._dictionary), status_counts(table))
 
     _failed = False
 
