@@ -278,7 +278,7 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
     def append_first():
         index, job, reused = pending.popleft()
         data, (rows, counts, missing) = job.result()  # raises the chunk's write error, if any
-        writer.append(data, counts)
+        writer.append(data, counts, store.chunk_paths(out, index)[0])
         not_evaluated.extend(missing)
         chunks[index] = (rows, reused)
 
@@ -344,7 +344,7 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
 
                 raise InputError(f"{path}: missing or incomplete after the run; the "
                                  "output folder must be on a file system every worker shares")
-            writer.append(data, summary[1])
+            writer.append(data, summary[1], path)
             not_evaluated.extend(summary[2])
             written[0] += 1
 

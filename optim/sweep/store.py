@@ -192,7 +192,6 @@ class DesignsWriter:
 
         self.schema = schema.with_metadata({b"optim_sweep_sha256": spec.sha256.encode()})
         self.status_counts = {}
-        self._spec, self._dictionary = spec, dictionary
         template = pa.BufferOutputStream()
         with pq.ParquetWriter(template, self.schema, **_parquet_options(schema, dictionary)):
             pass
@@ -206,7 +205,7 @@ class DesignsWriter:
         if not self._failed:
             self._splicer.close()
 
-    def append(self, data, counts):
+    def append(self, data, counts, source):
         """Append a chunk file's row group.
 
         Parameters
@@ -215,14 +214,18 @@ class DesignsWriter:
             The chunk file (:func:`encode_chunk` of the kernel's designs table) [-].
         counts : dict
             Its rows by status (:func:`status_counts`), added to :attr:`status_counts` [-].
+        source : Path
+            The chunk file, named in the error when its row group cannot be copied [-].
         """
-        self._splicer.append(data)
+        from optim.sweep.parquet_splice import SpliceError
+
+        try:
+            self._splicer.append(data)
+        except SpliceError as exc:  # e.g. written by a worker with another Parquet writer
+            raise InputError(f"{source}: cannot be copied into designs.parquet ({exc}); delete it and run the sweep "
+                             "again with --resume") from None
         for value, count in counts.items():
             self.status_counts[value] = self.status_counts.get(value, 0) + count
-
-    def write(self, table, index=0):
-        """Append a chunk's designs (pyarrow.Table of the schema), encoded here [-]."""
-        self.append(encode_chunk(table, self._spec, index, self._dictionary), status_counts(table))
 
     _failed = False
 

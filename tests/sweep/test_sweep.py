@@ -193,6 +193,26 @@ def test_resume_after_deleting_chunks_and_outputs_is_byte_identical(clean, spec,
     assert not list((copy / "chunks").glob("*.arrow"))
 
 
+def test_resume_with_a_chunk_that_cannot_be_copied_names_it(clean, spec, tmp_path):
+    """A kept chunk file of this sweep whose footer holds what designs.parquet cannot copy (here a
+    page index, as another Parquet writer may add) stops the run with one line naming the file."""
+    import pyarrow.parquet as pq
+
+    out, _ = clean
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy)
+    (copy / "designs.parquet").unlink()
+    chunk = copy / "chunks" / "chunk-00001.parquet"
+    table = pq.read_table(chunk)
+    pq.write_table(table, chunk, write_page_index=True)  # same rows and tags, another layout
+    with pytest.raises(InputError) as err:
+        sweep.run_sweep(spec, copy, resume=True, progress=False, figures=False)
+    message = str(err.value)
+    assert message.startswith(f"{chunk}: cannot be copied into designs.parquet (a footer with an offset index)")
+    assert "--resume" in message and "\n" not in message
+    assert not (copy / "designs.parquet").exists() and not list(copy.rglob("*.tmp"))
+
+
 def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
     out, _ = clean
     target = tmp_path / "killed"
