@@ -145,7 +145,7 @@ def _in_process(spec, tmp, t_front, designs, repeats):
     del table
     note = (f"end to end in this process {t_sweep:.2f} s: the fronts-only kernel {t_front:.3f} s, the chunk kernel "
             f"(designs tables + fronts, no file) {t_chunks:.2f} s, the Parquet write of designs.parquet alone "
-            f"{t_write:.2f} s (both run at once, on two threads)")
+            f"{t_write:.2f} s (in the sweep the chunks are encoded on two threads while the next ones compute)")
     return [{"name": f"{spec.path.name} end to end in process / fronts-only kernel", "toolkit_s": t_sweep,
              "baseline": "fastchain.sweep_front in memory", "baseline_s": t_front, "ratio": t_sweep / t_front,
              "n": designs, "note": "target <= 3; " + note},
