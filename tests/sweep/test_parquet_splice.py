@@ -107,3 +107,58 @@ def test_designs_parquet_is_parquet_writer_output_of_the_chunks(tmp_path, root):
             writer.write_table(table.replace_schema_metadata(schema.metadata), row_group_size=max(table.num_rows, 1))
     assert spec.n_chunks > 1
     assert (out / "designs.parquet").read_bytes() == want.getvalue()
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@st.composite
+def _chunks(draw):
+    """1-6 tables of one random schema (0-400 rows each, nulls included) and writer options."""
+    kinds = draw(st.lists(st.sampled_from(["i64", "i32", "f64", "bool", "str", "dict"]), min_size=1, max_size=6))
+    sizes = draw(st.lists(st.integers(0, 400), min_size=1, max_size=6))
+    seed = draw(st.integers(0, 2 ** 32 - 1))
+    rng = np.random.default_rng(seed)
+    names = [f"c{k}_{kind}" for k, kind in enumerate(kinds)]
+
+    def column(kind, n):
+        mask = rng.random(n) < 0.1
+        if kind == "i64":
+            return pa.array(rng.integers(-2 ** 40, 2 ** 40, n), mask=mask, type=pa.int64())
+        if kind == "i32":
+            return pa.array(rng.integers(0, 5, n), type=pa.int32())
+        if kind == "f64":
+            return pa.array(rng.normal(size=n) * 10.0 ** rng.integers(-5, 5), mask=mask)
+        if kind == "bool":
+            return pa.array(rng.random(n) < 0.3)
+        if kind == "str":
+            return pa.array([("x" * int(k)) if k % 7 else None for k in rng.integers(0, 40, n)], type=pa.string())
+        return pa.array(rng.choice(["ok", "infeasible", "lift unverified"], n)).dictionary_encode()
+
+    tables = [pa.table({name: column(kind, n) for name, kind in zip(names, kinds)}) for n in sizes]
+    options = {"use_dictionary": draw(st.sampled_from([True, False, names[:1]])),
+               "compression": draw(st.sampled_from(["snappy", "none", "zstd", "gzip"])),
+               "write_statistics": draw(st.sampled_from([True, False, names[-1:]])),
+               "data_page_size": draw(st.sampled_from([None, 512]))}
+    return tables, {k: v for k, v in options.items() if v is not None}
+
+
+@settings(max_examples=60, deadline=None)
+@given(_chunks())
+def test_property_splice_equals_parquet_writer(chunks):
+    """Any schema, sizes and writer options (several pages per chunk included): splicing the
+    chunk files gives ParquetWriter's bytes."""
+    tables, options = chunks
+    schema = tables[0].schema
+    want, template, got = io.BytesIO(), io.BytesIO(), io.BytesIO()
+    with pq.ParquetWriter(want, schema, **options) as writer:
+        for t in tables:
+            writer.write_table(t, row_group_size=max(t.num_rows, 1))
+    with pq.ParquetWriter(template, schema, **options):
+        pass
+    splicer = parquet_splice.Splicer(got, template.getvalue())
+    for t in tables:
+        splicer.append(_file(t, **options))
+    splicer.close()
+    assert got.getvalue() == want.getvalue()
