@@ -303,6 +303,8 @@ def csv_lines(frame, header):
     if len(frame) == 0:
         return head
     lines = pc.binary_join_element_wise(*(_cells(frame[name]) for name in frame.columns), ",")
+    if isinstance(lines, pa.ChunkedArray):  # a column of concatenated frames
+        lines = lines.combine_chunks()
     text = pc.binary_join(pa.ListArray.from_arrays(pa.array([0, len(lines)], type=pa.int32()), lines), "\n")
     return head + text[0].as_py() + "\n"
 
@@ -390,6 +392,7 @@ class ParetoWriter:
         self.path, self.front_names = Path(path), tuple(self.fronts)
         self.columns = list(columns) + list(TIE_COLUMNS)
         self.rows = {name: 0 for name in self.front_names}
+        self._held, self._held_rows = [], 0
         self._stack = contextlib.ExitStack()
         self._final = self._stack.enter_context(atomic_path(self.path))
         self._parts = {}
@@ -400,8 +403,25 @@ class ParetoWriter:
         self._handle = self._stack.enter_context(open(self._final, "w", encoding="utf-8", newline=""))
         self._handle.write(csv_header(self.columns))
 
+    #: Front rows held before they are formatted and written, in one pass for many chunks [-].
+    BATCH_ROWS = 50_000
+
     def write(self, front):
-        """Append sorted, merged front rows (pandas.DataFrame with a ``front`` column) [-]."""
+        """Append sorted, merged front rows (pandas.DataFrame with a ``front`` column), written in
+        batches of about :attr:`BATCH_ROWS` rows and the rest on close [-]."""
+        if len(front):
+            self._held.append(front)
+            self._held_rows += len(front)
+        if self._held_rows >= self.BATCH_ROWS:
+            self._flush()
+
+    def _flush(self):
+        import pandas as pd
+
+        if not self._held:
+            return
+        front = self._held[0] if len(self._held) == 1 else pd.concat(self._held, ignore_index=True)
+        self._held, self._held_rows = [], 0
         for name in self.front_names:
             part = front[front["front"] == name] if len(self.front_names) > 1 else front
             if len(part):
@@ -414,6 +434,11 @@ class ParetoWriter:
 
     def __exit__(self, kind, value, tb):
         if kind is None:
+            try:
+                self._flush()
+            except BaseException as exc:  # a write error of the last batch: the file is not kept
+                self._stack.__exit__(type(exc), exc, exc.__traceback__)
+                raise
             for name in self.front_names[1:]:
                 handle = self._parts[name]
                 handle.flush()

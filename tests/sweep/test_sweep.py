@@ -362,6 +362,20 @@ def test_csv_lines_match_pandas_to_csv():
     expected = frame.to_csv(index=False, float_format=store.FLOAT_FORMAT, lineterminator="\n")
     assert store.csv_lines(frame, header=True) == expected
     assert store.csv_lines(frame.iloc[:0], header=True) == frame.iloc[:0].to_csv(index=False, lineterminator="\n")
+    joined = pd.concat([frame, frame.iloc[::-1]], ignore_index=True)  # columns of several chunks, as batches hold
+    assert store.csv_lines(joined, header=False) == joined.to_csv(index=False, header=False,
+                                                                  float_format=store.FLOAT_FORMAT, lineterminator="\n")
+
+
+def test_pareto_csv_is_the_same_written_chunk_by_chunk_or_in_batches(clean, spec, tmp_path, monkeypatch):
+    """ParetoWriter holds fronts and writes them in batches: the bytes equal those of a write per chunk."""
+    from optim.sweep import store
+
+    out, _ = clean
+    monkeypatch.setattr(store.ParetoWriter, "BATCH_ROWS", 1)  # every chunk's front written at once
+    manifest = sweep.run_sweep(spec, tmp_path / "each", progress=False, figures=False)
+    assert manifest["counts"]["pareto_rows"] == json.loads((out / "manifest.json").read_text())["counts"]["pareto_rows"]
+    assert (tmp_path / "each" / "pareto.csv").read_bytes() == (out / "pareto.csv").read_bytes()
 
 
 def test_progress_is_silent_by_default_and_reports_to_a_callable(spec, tmp_path, capsys):
