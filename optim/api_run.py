@@ -359,7 +359,8 @@ def load_sweep_spec(spec):
     return dataclasses.replace(loaded, path=None)  # no file: the manifest's spec_file is null
 
 
-def run_sweep(spec, out, *, resume=False, progress=False, engine="local", workers=None, scheduler=None):
+def run_sweep(spec, out, *, resume=False, progress=False, engine="local", workers=None, scheduler=None,
+              figures=True):
     """Sweep a grid of scenarios into per-scenario Pareto fronts (``optim sweep``).
 
     Parameters
@@ -380,6 +381,9 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
         ``engine="dask"``: worker processes of a LocalCluster [-].
     scheduler : str, optional
         ``engine="dask"``: address of a running scheduler [-].
+    figures : bool
+        Draw the PNG front figures of a search sweep at the end (``optim sweep --no-figures``
+        skips them); every other file is the same either way [-].
 
     Returns
     -------
@@ -395,7 +399,7 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
     spec = load_sweep_spec(spec)
     sweep.check_out_dir(spec, out, resume)
     manifest = sweep.run_sweep(spec, out, resume=resume, progress=progress, engine=engine, workers=workers,
-                               scheduler=scheduler)
+                               scheduler=scheduler, figures=figures)
     return SweepResult(out=Path(out), manifest=manifest)
 
 

@@ -21,6 +21,9 @@ def register(sub):
                    help="the closing counts as a line (table, default) or one csv/json row on stdout")
     p.add_argument("--no-report", dest="report", action="store_false",
                    help="do not write DIR/report.html at the end (see optim report)")
+    p.add_argument("--no-figures", dest="figures", action="store_false",
+                   help="skip the PNG front figures drawn at the end (about half of a small search sweep's time); "
+                        "the other files are the same")
     p.add_argument("--engine", choices=("local", "dask"), default="local",
                    help="local: in this process (default); dask: chunks as tasks on a Dask cluster")
     where = p.add_mutually_exclusive_group()
@@ -82,7 +85,7 @@ def run(args):
     try:
         result = optim.run_sweep(args.spec, args.out, resume=args.resume,
                                  progress=progress_for(sys.stderr, args.quiet), engine=args.engine,
-                                 workers=args.workers, scheduler=args.scheduler)
+                                 workers=args.workers, scheduler=args.scheduler, figures=args.figures)
     except OutDirError as exc:
         remedy = "" if exc.remedy is None else f"; {_REMEDIES[exc.remedy]}"
         raise InputError(f"{exc.problem}{remedy}") from None

@@ -343,6 +343,27 @@ def test_sweep_closing_counts_as_json(cli, tmp_path, root):
     assert row["pareto_rows_tjt-cost"] == counts["pareto_rows"]["tjt-cost"] and row["report"] is None
 
 
+def test_sweep_no_figures_skips_only_the_pngs(cli, tmp_path, root):
+    """`optim sweep --no-figures` (and run_sweep(figures=False)): no PNG, the same other files."""
+    import json
+
+    import optim
+
+    spec = root / "studies" / "specs" / "small.toml"
+    status, _, err = cli("sweep", spec, "--out", tmp_path / "with", "--no-report", "--quiet")
+    assert status == 0, err
+    status, _, err = cli("sweep", spec, "--out", tmp_path / "without", "--no-report", "--quiet", "--no-figures")
+    assert status == 0, err
+    result = optim.run_sweep(spec, tmp_path / "api", figures=False)
+    drawn = sorted(p.name for p in (tmp_path / "with").glob("*.png"))
+    assert drawn and sorted(json.loads((tmp_path / "with" / "manifest.json").read_text())["files"][2:]) == drawn
+    for folder in (tmp_path / "without", result.out):
+        assert not list(folder.glob("*.png"))
+        assert json.loads((folder / "manifest.json").read_text())["files"] == ["designs.parquet", "pareto.csv"]
+        for name in ("pareto.csv", "designs.parquet"):
+            assert (folder / name).read_bytes() == (tmp_path / "with" / name).read_bytes()
+
+
 def test_catalog_path_and_validate_offer_every_format(cli, root):
     import json
 
