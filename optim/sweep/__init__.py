@@ -102,7 +102,8 @@ from optim.sweep.progress import Lines, Progress
 from optim.sweep.spec import (AXES, CHAIN_MODEL_KEYS, FIELD_KEYS, KERNELS, MANIFEST_FORMAT, MAX_CHAIN_SCENARIOS,
                               MAX_CHUNK_SIZE, MAX_SCENARIOS, MODEL_KEYS, SUNS, TABLES, Spec, load_spec,
                               spec_message)
-from optim.sweep.store import FLOAT_FORMAT, REMEDIES, TIE_COLUMNS, OutDirError, SweepLock, check_out_dir, collapse_ties
+from optim.sweep.pareto_csv import FLOAT_FORMAT, TIE_COLUMNS, collapse_ties
+from optim.sweep.store import REMEDIES, OutDirError, SweepLock, check_out_dir
 from optim.sweep.stop import Interrupted
 
 __all__ = [

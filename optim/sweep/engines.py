@@ -14,7 +14,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from optim.sweep import store
+from optim.sweep import pareto_csv, store
 from optim.sweep.kernels import SCENARIO_STATUSES, kernel_of, run_chunk
 from optim.sweep.progress import Meter
 from optim.sweep.spec import MANIFEST_FORMAT, catalogs
@@ -66,7 +66,7 @@ def union_of_fronts(kernel, fronts):
 
     Chunks split the scenarios cleanly and a front is per scenario, so when the fronts' scenario
     ranges are disjoint and in order the union's front is their concatenation (the same rows,
-    each front's rows in scenario order, as :class:`optim.sweep.store.ParetoWriter` writes them);
+    each front's rows in scenario order, as :class:`optim.sweep.pareto_csv.ParetoWriter` writes them);
     otherwise ``kernel.merge`` reduces them.
 
     Parameters
@@ -465,7 +465,7 @@ def _sweep(spec, out, resume, progress, figures, engine, workers, scheduler, sta
     front_columns = list(kernel.front_columns)
     with store.DesignsWriter(out / "designs.parquet", kernel.designs_schema(), spec,
                              kernel.dictionary_columns) as writer, \
-            store.ParetoWriter(out / "pareto.csv", kernel.fronts, front_columns) as pareto:
+            pareto_csv.ParetoWriter(out / "pareto.csv", kernel.fronts, front_columns) as pareto:
         if engine == "dask":
             chunks = _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler)
         else:

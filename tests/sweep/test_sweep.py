@@ -166,7 +166,7 @@ def test_ties_collapse_whatever_the_chunking(near):
 
 
 def test_collapse_ties_keeps_nan_and_scenarios_apart():
-    from optim.sweep.store import collapse_ties
+    from optim.sweep.pareto_csv import collapse_ties
 
     front = pd.DataFrame({"scenario_id": [0, 0, 0, 1, 1, 1], "design_id": ["a", "b", "c", "d", "e", "f"],
                           "tjt_h": [1.0, 1.0, 2.0, 1.0, np.nan, np.nan], "cost_usd": [5.0, 5.0, 4.0, 5.0, 3.0, 3.0]})
@@ -348,7 +348,7 @@ def test_progress_true_is_a_line_every_few_seconds_and_a_summary(spec, tmp_path,
 def test_csv_lines_match_pandas_to_csv():
     """pareto.csv is built column-wise; its bytes equal pandas' to_csv with the same float format
     for every column type a front has (NaN, <NA>, inf, quotes, commas, line breaks, bools)."""
-    from optim.sweep import store
+    from optim.sweep import pareto_csv
 
     frame = pd.DataFrame({
         "front": pd.array(["tjt-cost", "tjt-cost", "tjt-cost-energy", "x"], dtype="str"),
@@ -359,20 +359,20 @@ def test_csv_lines_match_pandas_to_csv():
         "feasible": [True, False, True, False],
         "reason": pd.array(["", 'a "quoted", text', "line\nbreak", None], dtype="str"),
     })
-    expected = frame.to_csv(index=False, float_format=store.FLOAT_FORMAT, lineterminator="\n")
-    assert store.csv_lines(frame, header=True) == expected
-    assert store.csv_lines(frame.iloc[:0], header=True) == frame.iloc[:0].to_csv(index=False, lineterminator="\n")
+    expected = frame.to_csv(index=False, float_format=pareto_csv.FLOAT_FORMAT, lineterminator="\n")
+    assert pareto_csv.csv_lines(frame, header=True) == expected
+    assert pareto_csv.csv_lines(frame.iloc[:0], header=True) == frame.iloc[:0].to_csv(index=False, lineterminator="\n")
     joined = pd.concat([frame, frame.iloc[::-1]], ignore_index=True)  # columns of several chunks, as batches hold
-    assert store.csv_lines(joined, header=False) == joined.to_csv(index=False, header=False,
-                                                                  float_format=store.FLOAT_FORMAT, lineterminator="\n")
+    assert pareto_csv.csv_lines(joined, header=False) == joined.to_csv(index=False, header=False,
+                                                                  float_format=pareto_csv.FLOAT_FORMAT, lineterminator="\n")
 
 
 def test_pareto_csv_is_the_same_written_chunk_by_chunk_or_in_batches(clean, spec, tmp_path, monkeypatch):
     """ParetoWriter holds fronts and writes them in batches: the bytes equal those of a write per chunk."""
-    from optim.sweep import store
+    from optim.sweep import pareto_csv
 
     out, _ = clean
-    monkeypatch.setattr(store.ParetoWriter, "BATCH_ROWS", 1)  # every chunk's front written at once
+    monkeypatch.setattr(pareto_csv.ParetoWriter, "BATCH_ROWS", 1)  # every chunk's front written at once
     manifest = sweep.run_sweep(spec, tmp_path / "each", progress=False, figures=False)
     assert manifest["counts"]["pareto_rows"] == json.loads((out / "manifest.json").read_text())["counts"]["pareto_rows"]
     assert (tmp_path / "each" / "pareto.csv").read_bytes() == (out / "pareto.csv").read_bytes()
