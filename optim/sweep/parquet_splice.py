@@ -166,8 +166,11 @@ def _put_value(out, kind, value):
         else:
             out.append(0xF0 | element)
             _put_varint(out, len(items))
-        for item in items:
-            _put_value(out, element, item)
+        if isinstance(items, Encoded):
+            out += b"".join(items)
+        else:
+            for item in items:
+                _put_value(out, element, item)
     elif kind in (_TRUE, _FALSE, _BYTE):
         out.append(value)
     elif kind == _DOUBLE:
@@ -182,6 +185,11 @@ def _put_value(out, kind, value):
             _put_value(out, types & 0x0F, item)
     else:
         raise SpliceError(f"unknown Thrift compact type {kind}")
+
+
+class Encoded(list):
+    """Items of a list already encoded (``bytes`` each, e.g. :func:`encode` of structs), which
+    :func:`encode` writes as they are [-]."""
 
 
 def _put_struct(out, fields):
@@ -291,7 +299,7 @@ class Splicer:
     def __init__(self, sink, template):
         _, self._meta = split(template)
         self._schema = _field(self._meta, _FMD_SCHEMA)
-        self._groups = []
+        self._groups = Encoded()  # encoded at once: a decoded row group holds ~40x its bytes in objects
         self._rows = 0
         self._sink = sink
         self._position = len(MAGIC)
@@ -302,7 +310,7 @@ class Splicer:
         body, meta = split(data)
         if _field(meta, _FMD_SCHEMA) != self._schema:
             raise SpliceError("its Parquet schema differs from the file's")
-        self._groups += _moved_row_groups(meta, self._position - len(MAGIC), len(self._groups))
+        self._groups += map(encode, _moved_row_groups(meta, self._position - len(MAGIC), len(self._groups)))
         self._rows += _field(meta, _FMD_NUM_ROWS)[2]
         self._sink.write(body)
         self._position += len(body)

@@ -53,6 +53,20 @@ def test_footers_decode_and_encode_back_byte_for_byte(rows):
         assert len(body) == len(data) - 12 - len(footer)
 
 
+def test_pre_encoded_list_items_encode_as_the_structs_they_hold():
+    """The splicer keeps each row group encoded (a decoded one holds ~40x its bytes in Python
+    objects): a list of such bytes encodes as the list of the structs."""
+    data = _file(_table(300, 3), **OPTIONS)
+    meta = parquet_splice.split(data)[1]
+    groups = next(field for field in meta if field[0] == 4)
+    element, items = groups[2]
+    for many in (1, 14, 15, 40):  # list headers: short form below 15 items, long form from 15
+        plain = [[4, groups[1], [element, items * many]]]
+        packed = [[4, groups[1], [element, parquet_splice.Encoded(parquet_splice.encode(g) for g in items * many)]]]
+        assert parquet_splice.encode(packed) == parquet_splice.encode(plain)
+    assert parquet_splice.encode(meta) == _footer(data)
+
+
 @pytest.mark.parametrize("sizes", [[5000, 1, 2500], [0, 300], [7], [120] * 20])
 def test_spliced_file_equals_parquet_writer_output(sizes):
     """Chunk files spliced give the bytes ParquetWriter writes from the same tables, one write_table each."""
