@@ -1,12 +1,12 @@
 """Sweep engines: run the chunks in this process or on a Dask cluster, and write the outputs.
 
 :func:`chunk_task` (compute one chunk and write its two files) is the unit of work of every
-engine. The local engine streams each chunk straight into designs.parquet and pareto.csv as it
-is computed (the chunk files are written for a later resume, never read back), writing one chunk
-in two background threads (designs.parquet, checkpoints) while it computes the next; the dask engine
-runs chunk tasks on the workers, takes the union of the fronts they return (a concatenation when
-the chunks' scenarios are disjoint, :func:`union_of_fronts`) and appends the
-chunk files to designs.parquet in order as they complete. Both write the same bytes.
+engine. The local engine streams each chunk into designs.parquet and pareto.csv as it is
+computed, encoding its chunk files on two background threads while it computes the next ones;
+the dask engine runs chunk tasks on the workers and, as they complete, appends each chunk in
+chunk order: its file's row group to designs.parquet, the front its task returned to pareto.csv.
+Chunks split the scenarios cleanly and a front is per scenario, so the union of the chunks'
+fronts is their concatenation in chunk order, and both engines write the same bytes.
 """
 
 from __future__ import annotations
@@ -59,35 +59,6 @@ def _summary(kernel, designs):
     """What the driver keeps of a chunk's designs (pyarrow.Table): (rows, status counts, rows of
     scenarios not evaluated) [-]."""
     return designs.num_rows, store.status_counts(designs), kernel.not_evaluated(designs)
-
-
-def union_of_fronts(kernel, fronts):
-    """The front of the union of merged fronts (``kernel.merge`` outputs or chunk fronts merged alone).
-
-    Chunks split the scenarios cleanly and a front is per scenario, so when the fronts' scenario
-    ranges are disjoint and in order the union's front is their concatenation (the same rows,
-    each front's rows in scenario order, as :class:`optim.sweep.pareto_csv.ParetoWriter` writes them);
-    otherwise ``kernel.merge`` reduces them.
-
-    Parameters
-    ----------
-    kernel : Kernel
-        The sweep's kernel [-].
-    fronts : list of pandas.DataFrame
-        Merged fronts [-].
-
-    Returns
-    -------
-    pandas.DataFrame
-        The front of their union [-].
-    """
-    import pandas as pd
-
-    full = [f for f in fronts if len(f)]
-    spans = [(int(f["scenario_id"].min()), int(f["scenario_id"].max())) for f in full]
-    if full and all(a[1] < b[0] for a, b in zip(spans, spans[1:])):
-        return full[0] if len(full) == 1 else pd.concat(full, ignore_index=True)
-    return kernel.merge(list(fronts))
 
 
 def _dask_client(workers, scheduler, stack):
@@ -179,17 +150,15 @@ class _StopNoise:
 
 
 def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
-    """Chunks as tasks on a Dask cluster; returns the union of their fronts (None when ``todo`` is empty).
+    """Chunks ``todo`` as tasks on a Dask cluster; ``on_done(index, summary, front)`` as each completes.
 
-    Each task returns its chunk's merged front with its row count, so the client holds every
-    front once it has them all; their union (:func:`union_of_fronts`, a concatenation in chunk
-    order) is taken here, with no further tasks or transfers.
+    Each task returns its chunk's :func:`_summary` and merged front, so nothing is transferred
+    or computed after the tasks.
     """
     import contextlib
 
     if not todo:
-        return None
-    fronts = {}
+        return
     with contextlib.ExitStack() as stack:
         from dask.distributed import as_completed
 
@@ -199,13 +168,11 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
                                  pure=False) for index in todo]
         try:
             for future in as_completed(futures):
-                index, summary, fronts[index] = future.result()
-                on_done(index, summary)
+                on_done(*future.result())
         except BaseException:  # a stop or a failed task: no task keeps writing into the folder
             noise.stopping = True
             client.cancel(futures)
             raise
-    return union_of_fronts(kernel_of(spec), [fronts[index] for index in sorted(fronts)])
 
 
 def _kept_chunks(spec, out, resume):
@@ -313,53 +280,52 @@ def _run_local(spec, out, kernel, kept, meter, writer, pareto, not_evaluated):
 
 
 def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, workers, scheduler):
-    """The missing chunks on a Dask cluster; designs.parquet grows from the chunk files meanwhile.
+    """The missing chunks on a Dask cluster; designs.parquet and pareto.csv grow meanwhile.
 
-    Each chunk file is appended to designs.parquet as soon as it and every chunk before it are
-    complete, so the serial assembly overlaps the workers' computing instead of following it.
+    As soon as a chunk and every chunk before it are complete, its file's row group is appended
+    to designs.parquet and its front to pareto.csv, so the serial part overlaps the workers'
+    computing and the client holds only the fronts of chunks that finished out of order.
     """
-    chunks = {index: (rows, True) for index, rows in kept.items()}
-    fronts = []
-    for index in sorted(kept):
-        front = store.read_chunk_table(store.chunk_paths(out, index)[1], spec, index)
-        if front is None or store.chunk_rows(store.chunk_paths(out, index)[0], spec, index) is None:
-            del chunks[index]  # went bad since it was listed: computed again
-            continue
-        meter.keep(chunks[index][0])
-        fronts.append(kernel.merge([store.front_frame(front)]))
-    todo = [i for i in range(spec.n_chunks) if i not in chunks]
-    written = [0]  # chunks appended to designs.parquet, in order
-    summaries = {}  # chunk index -> _summary, as its task returned it
+    chunks = {}
+    for index, rows in kept.items():
+        designs_path, front_path = store.chunk_paths(out, index)
+        if store.chunk_rows(front_path, spec, index) is not None and store.chunk_rows(designs_path, spec, index) == rows:
+            chunks[index] = (rows, True)
+            meter.keep(rows)
+    todo = [i for i in range(spec.n_chunks) if i not in chunks]  # kept files that went bad are computed again
+    written = [0]  # chunks appended to both files, in order
+    computed = {}  # chunk index -> (_summary, front), as its task returned them
 
     def append_ready():
         while written[0] < spec.n_chunks and written[0] in chunks:
             index = written[0]
-            path = store.chunk_paths(out, index)[0]
-            if index in summaries:
-                data, summary = _chunk_bytes(path), summaries.pop(index)
+            designs_path, front_path = store.chunk_paths(out, index)
+            if index in computed:
+                summary, front = computed.pop(index)
+                data = _chunk_bytes(designs_path)
             else:
                 data, summary = _read_designs(spec, out, kernel, index) or (None, None)
-            if data is None or store.chunk_rows(data, spec, index) != summary[0]:
+                front = store.read_chunk_table(front_path, spec, index)
+                front = None if front is None else kernel.merge([store.front_frame(front)])
+            if data is None or front is None or store.chunk_rows(data, spec, index) != summary[0]:
                 from optim.errors import InputError
 
-                raise InputError(f"{path}: missing or incomplete after the run; the "
+                raise InputError(f"{designs_path}: missing or incomplete after the run; the "
                                  "output folder must be on a file system every worker shares")
-            writer.append(data, summary[1], path)
+            writer.append(data, summary[1], designs_path)
+            pareto.write(front)
             not_evaluated.extend(summary[2])
             written[0] += 1
 
-    def done(index, summary):
+    def done(index, summary, front):
         chunks[index] = (summary[0], False)
-        summaries[index] = summary
+        computed[index] = (summary, front)
         meter.step(summary[0])
         append_ready()
 
     append_ready()  # the kept chunks before the first missing one
-    computed = _run_chunks_dask(spec, out, todo, workers, scheduler, done)
+    _run_chunks_dask(spec, out, todo, workers, scheduler, done)
     append_ready()
-    if computed is not None:
-        fronts.append(computed)
-    pareto.write(union_of_fronts(kernel, sorted(fronts, key=lambda f: f["scenario_id"].min() if len(f) else -1)))
     return chunks
 
 
