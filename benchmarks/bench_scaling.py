@@ -10,8 +10,9 @@ manifest's ``timings_s.total``: every task computed and its files written, desig
 assembled (it grows in chunk order while the workers compute) and pareto.csv written; no figures.
 Median of the runs. The pareto.csv of every run is checked byte-identical to the local engine's.
 ratio = 1-worker time / 2-worker time, target >= 1.8 on 2 cores; the note says what limits it
-(the driver's own work, which shares the two cores with the workers: reading the chunk files and
-writing designs.parquet; the tail when the tasks meet 2 workers; other load on the machine).
+(the driver's own work, which shares the two cores with the workers: dask's scheduling and
+transfers, copying the chunk files' row groups into designs.parquet, pareto.csv; the tail when the
+tasks meet 2 workers; other load on the machine).
 """
 
 from __future__ import annotations
@@ -83,7 +84,7 @@ def run(small=False):
     speedup = one / two
     load = os.getloadavg()[0]
     limit = ("" if speedup >= 1.8 else
-             f"; below target: the driver's own work (chunk files read, designs.parquet written, scheduler) "
+             f"; below target: the driver's own work (dask's scheduling, row groups copied, pareto.csv) "
              f"took {two_driver:.2f} s of CPU beside the 2 workers on {os.cpu_count()} cores in {two:.2f} s, "
              f"{spec.n_chunks} tasks on 2 workers leave a tail, load average {load:.1f}")
     designs = local["counts"]["designs_rows"]
