@@ -138,7 +138,12 @@ def decode(buf):
         items]``, a map's ``[key << 4 | value type, [[key, value], ...]]``, integers as ``int``,
         binary and double as ``bytes`` [-].
     """
-    fields, pos = _struct(memoryview(buf).cast("B"), 0)
+    try:
+        fields, pos = _struct(memoryview(buf).cast("B"), 0)
+    except (IndexError, RecursionError):
+        pos = len(buf) + 1
+    if pos > len(buf):
+        raise SpliceError("a footer that ends inside a value")
     if pos != len(buf):
         raise SpliceError(f"{len(buf) - pos} bytes after the footer's struct")
     return fields
@@ -310,8 +315,13 @@ class Splicer:
         body, meta = split(data)
         if _field(meta, _FMD_SCHEMA) != self._schema:
             raise SpliceError("its Parquet schema differs from the file's")
-        self._groups += map(encode, _moved_row_groups(meta, self._position - len(MAGIC), len(self._groups)))
-        self._rows += _field(meta, _FMD_NUM_ROWS)[2]
+        try:
+            groups = list(map(encode, _moved_row_groups(meta, self._position - len(MAGIC), len(self._groups))))
+            rows = _field(meta, _FMD_NUM_ROWS)[2]
+        except (TypeError, IndexError):  # a required field missing or of another type
+            raise SpliceError("a footer without the fields of a Parquet FileMetaData") from None
+        self._groups += groups
+        self._rows += rows
         self._sink.write(body)
         self._position += len(body)
 

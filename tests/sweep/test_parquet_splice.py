@@ -100,9 +100,18 @@ def test_what_cannot_be_spliced_is_refused():
         splicer.append(_file(table.drop_columns(["x"]), **OPTIONS))
     with pytest.raises(parquet_splice.SpliceError, match="not a whole Parquet file"):
         splicer.append(b"PAR1 half a file")
-    truncated = _file(table, **OPTIONS)
-    with pytest.raises(parquet_splice.SpliceError):
-        splicer.append(truncated[:40] + truncated[-8:])
+    whole = _file(table, **OPTIONS)
+    with pytest.raises(parquet_splice.SpliceError, match="does not fit"):
+        splicer.append(whole[:40] + whole[-8:])
+    size = int.from_bytes(whole[-8:-4], "little")
+    cut = whole[:len(whole) - 8 - size] + _footer(whole)[:size // 2] + (size // 2).to_bytes(4, "little") + b"PAR1"
+    with pytest.raises(parquet_splice.SpliceError, match="ends inside a value|after the footer|schema differs"):
+        splicer.append(cut)  # a footer cut in half, its length field matching the cut
+    rng = np.random.default_rng(0)
+    for _ in range(200):  # random bytes as a footer: refused with a SpliceError, never another exception
+        noise = rng.integers(0, 256, rng.integers(1, 300), dtype=np.uint8).tobytes()
+        with pytest.raises(parquet_splice.SpliceError):
+            splicer.append(b"PAR1" + noise + len(noise).to_bytes(4, "little") + b"PAR1")
 
 
 def test_designs_parquet_is_parquet_writer_output_of_the_chunks(tmp_path, root):
