@@ -203,17 +203,9 @@ def _read_kept(spec, out, kernel, index):
 def _read_designs(spec, out, kernel, index):
     """(bytes, :func:`_summary`) of a chunk's designs file, reading only the columns the summary
     needs, or None when it is missing, incomplete or of another sweep [-]."""
-    columns = ["scenario_id", "status", "reason"] if kernel.name == "search" else ["status"]
+    columns = list(dict.fromkeys(["status", *kernel.not_evaluated_columns]))
     read = store.read_chunk_bytes(store.chunk_paths(out, index)[0], spec, index, columns)
     return None if read is None else (read[0], _summary(kernel, read[1]))
-
-
-def _chunk_bytes(path):
-    """A file's bytes, or None when it cannot be read [-]."""
-    try:
-        return path.read_bytes()
-    except OSError:
-        return None
 
 
 def _write_checkpoint(spec, out, kernel, index, designs, front):
@@ -302,12 +294,15 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
             designs_path, front_path = store.chunk_paths(out, index)
             if index in computed:
                 summary, front = computed.pop(index)
-                data = _chunk_bytes(designs_path)
+                try:  # its footer's tags checked, no column read
+                    data = designs_path.read_bytes() if store.chunk_rows(designs_path, spec, index) == summary[0] else None
+                except OSError:
+                    data = None
             else:
                 data, summary = _read_designs(spec, out, kernel, index) or (None, None)
                 front = store.read_chunk_table(front_path, spec, index)
                 front = None if front is None else kernel.merge([store.front_frame(front)])
-            if data is None or front is None or store.chunk_rows(data, spec, index) != summary[0]:
+            if data is None or front is None:
                 from optim.errors import InputError
 
                 raise InputError(f"{designs_path}: missing or incomplete after the run; the "

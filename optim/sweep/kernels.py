@@ -282,6 +282,8 @@ class Kernel(abc.ABC):
         The sweep draws the per-scenario front figures [-].
     dictionary_columns : tuple of str
         Columns of its files worth dictionary-encoding in Parquet (few distinct values) [-].
+    not_evaluated_columns : tuple of str
+        Designs columns :meth:`not_evaluated` reads [-].
     """
 
     name = ""
@@ -325,6 +327,8 @@ class Kernel(abc.ABC):
 
         return pa.Table.from_pandas(front, schema=self.front_schema(), preserve_index=False)
 
+    not_evaluated_columns: tuple = ()
+
     def not_evaluated(self, designs):
         """Rows of a chunk's designs (pyarrow.Table) standing for a scenario without designs.
 
@@ -344,6 +348,7 @@ class SearchKernel(Kernel):
     figures = True
     dictionary_columns = ("front", "scenario_id", "drone_id", "cell_id", "drone", "model_kind", "binding", "status",
                           "reason", "hops")
+    not_evaluated_columns = ("scenario_id", "status", "reason")
 
     @property
     def columns(self):

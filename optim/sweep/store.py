@@ -86,13 +86,12 @@ def _tagged(meta, spec, index, rows):
             and kv.get(b"optim_rows") == str(rows).encode())
 
 
-def chunk_rows(source, spec, index):
-    """Rows of a chunk file (path or bytes) when it is complete and of this sweep (footer only), else None [-]."""
-    import pyarrow as pa
+def chunk_rows(path, spec, index):
+    """Rows of a chunk file when it is complete and of this sweep (footer only), else None [-]."""
     import pyarrow.parquet as pq
 
     try:
-        parquet = pq.ParquetFile(source if isinstance(source, (str, Path)) else pa.BufferReader(source)).metadata
+        parquet = pq.ParquetFile(path).metadata
     except Exception:  # noqa: BLE001 - a missing, truncated or foreign file is recomputed
         return None
     return parquet.num_rows if _tagged(parquet.metadata, spec, index, parquet.num_rows) else None
