@@ -4,7 +4,8 @@ Yan, Yang, Chen, Fahmy (IEEE Wireless Commun. Lett.) maximise the energy left fo
 communication E_A2G over the battery mass m_b for the rotor of Zeng et al. 2019. Here the
 optimum (exact model, bisection) is computed for battery specific energies of 150-350 Wh/kg
 at the paper's three heights (battery mass bounded at 100 kg, not the CLI's 20 kg, so every
-optimum is interior), and the resulting E_A2G and hover time are plotted.
+optimum is interior); the optimum battery mass and its E_A2G are plotted, the hover time is in
+the CSV.
 
 Run ``python examples/battery_study.py [OUT_DIR]`` (a temporary folder by default). Writes
 ``battery_study.csv`` and ``battery_study.png``.
