@@ -15,6 +15,8 @@ solved exactly in panel area and battery per drone, cell and n by
 - ``best_per_drone.csv``: per scenario (D, payload, TJT limit) and priced drone its cheapest
   feasible design (the points of the figure), with ``on_front`` (non-dominated in its (D,
   payload) over every TJT limit);
+- ``front.csv``: the distinct designs of ``best_per_drone.csv`` on their (D, payload) front, fastest first;
+- ``study.json``: the spec's path and SHA-256, and whether ``--small`` was given;
 - ``findings.md``: what the fronts say, next to the figure.
 
 Run ``python studies/cost_vs_tjt.py [--out DIR] [--small]`` or ``optim study cost-vs-tjt``.

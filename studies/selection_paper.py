@@ -3,6 +3,7 @@
 Writes, under its output folder only (default ``studies/output/selection_paper/``):
 
 - ``table3.csv`` ... ``table9.csv``: the toolkit's values beside the printed ones;
+- ``section4_payload.csv``: the payload-reduced distances of Section 4 beside the printed ones;
 - ``fig5_tjt_matrix.png``: TJT over cells x drones at D = 100 km (Figure 5 of [1]);
 - ``fig10_range_reduction.png``: the curve of Eq. (9) (Figure 10 of [1]);
 - ``summary.md``: which rule reproduces which table, and the paper's inconsistencies.
