@@ -32,7 +32,7 @@ def register(sub):
     p.add_argument("--departure-energy", choices=("full", "hop"), default="full",
                    help="a drone leaves with a full battery (default) or the hop's energy")
     p.add_argument("--sun", choices=("constant", "clear-sky", "series", "weather"), default="constant",
-                   help="constant sun (default), pvlib clear sky at --site, --irradiance CSV, or the --weather file")
+                   help="constant sun (default), pvlib clear sky at --site, the --irradiance-csv series, or the --weather file")
     p.add_argument("--irradiance-W-m2", dest="irradiance", type=positive, default=DEFAULTS["irradiance_w_m2"], metavar="G",
                    help="constant-sun irradiance (default 1000 W/m2)")
     p.add_argument("--site", metavar="LAT,LON[,ALT]", help="site for clear sky (degrees, metres)")

@@ -375,3 +375,20 @@ def test_catalog_path_and_validate_offer_every_format(cli, root):
     assert status == 0, err
     head, line = out.splitlines()
     assert head == "file,kind,valid,rows,version" and ",cells,True,25," in line
+
+
+@pytest.mark.parametrize("command", ["rank", "select", "battery", "design", "simulate", "sweep", "study", "report",
+                                     "query"])
+def test_help_names_only_options_of_its_command(command):
+    """Every --option a command's help text mentions is one of that command's options."""
+    import re
+
+    from optim.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command").choices[command]
+    own = {s for a in sub._actions for s in a.option_strings}
+    texts = [sub.description or "", sub.epilog or ""] + [a.help or "" for a in sub._actions]
+    texts += [g.description or "" for g in sub._action_groups]
+    mentioned = set(re.findall(r"(?<![\w-])--[a-z][a-z0-9]*(?:-[a-z0-9]+)*", " ".join(texts)))
+    assert mentioned <= own, sorted(mentioned - own)
