@@ -110,8 +110,9 @@ def register(sub):
     p.add_argument("--charge-efficiency", type=positive, default=1.0, metavar="FRACTION",
                    help="fraction of the panel power stored (default 1)")
     p.add_argument("--tjt", choices=("closed-form", "simulated"), default="closed-form",
-                   help="closed-form: Eq. 3, or the lead's schedule under a real sun (default); simulated: also "
-                        "simulate the printed designs by the Fig. 2 protocol with --airborne drones in the air")
+                   help="closed-form: Eq. 3, or the lead's schedule under a real sun (default); simulated: the "
+                        "makespan of the Fig. 2 protocol with --airborne drones in the air (column makespan_h): "
+                        "--objective tjt ranks by it, other objectives drop designs whose makespan exceeds --max-tjt")
     p.add_argument("--airborne", type=positive_int, default=DEFAULTS["airborne"], metavar="K",
                    help="drones airborne at once in --tjt simulated (default 1, as the paper)")
     p.add_argument("--radio-range-km", type=positive, metavar="R",
