@@ -249,10 +249,16 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
                  tilt_deg=tilt_deg, azimuth_deg=azimuth_deg)
     if sun == "clear-sky":
         facts["clear_sky_model"] = clear_sky_model
+    warnings = implausible(distance_km=distance_km, payload_kg=payload_kg, masses_kg=[row["mass"]],
+                           ranges_km=[row["flight_range"] / 1e3], one=str(row["model"]))
+    if result.tjt_h == float("inf"):
+        from optim.model.charging import HORIZON
+
+        warnings.append(f"tjt_h inf: one drone flying all {result.hops} hops with {result.hops - 1} recharges would "
+                        f"not arrive within {HORIZON / 86400:.0f} days, the longest searched, under this sun "
+                        f"(makespan_h is the chain's)")
     return SimulationResult(summary=summary, schedule=result.schedule, raw=result, drone=row.drop("_key"),
-                            cell=cell_row, meta=facts, warnings=implausible(
-                                distance_km=distance_km, payload_kg=payload_kg, masses_kg=[row["mass"]],
-                                ranges_km=[row["flight_range"] / 1e3], one=str(row["model"])))
+                            cell=cell_row, meta=facts, warnings=warnings)
 
 
 # ---- hovering relays -------------------------------------------------------------------------

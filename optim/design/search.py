@@ -383,6 +383,7 @@ def _solve(p, scenario, n):
         "price_unknown": unknown_price,
         "over_budget": violated("budget") & ~unknown_price,
         "over_max_tjt": violated("max-tjt") | real_sun_late,
+        "no_arrival": np.isposinf(tjt),  # a real sun's schedule that does not end within the horizon
         **feasibility.limit_masks(hops=n, max_hops=scenario.max_hops),
         "below_min_energy": ~energy_ok & (target > 0),
         "hop_unflyable": ~energy_ok & (target <= 0),

@@ -31,9 +31,10 @@ from __future__ import annotations
 import numpy as np
 
 from optim.errors import InputError
+from optim.model.solar import MAX_HORIZON
 
-#: Longest journey searched by default [s] (400 days).
-HORIZON = 400 * 86400.0
+#: Longest journey searched by default [s]: as far as the profiles are extended (400 days).
+HORIZON = MAX_HORIZON
 
 
 def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, start=0.0, horizon=HORIZON,

@@ -61,6 +61,8 @@ RULES = (
     Rule("over_panel_area", "infeasible", "panel above max_panel_area_cm2 of the drone catalog or the max_panel_area "
                                           "option"),
     Rule("over_max_tjt", "infeasible", "TJT above max_tjt"),
+    Rule("no_arrival", "infeasible", "the journey does not end within 400 days, the longest searched: its recharges "
+                                     "under this sun take longer"),
     Rule("price_unknown", "infeasible", "price_usd unknown: budget cannot be checked"),
     Rule("over_budget", "infeasible", "cost above budget"),
     Rule("over_max_hops", "infeasible", "hops above max_hops"),

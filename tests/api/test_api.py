@@ -1,6 +1,7 @@
 """The public Python API: its names, its units and defaults, its errors, and the README example."""
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -178,6 +179,20 @@ def test_simulator_matches_eq3_of_the_ranking():
     assert sim.summary["makespan_h"] == pytest.approx(sim.summary["tjt_h"], rel=1e-9)
     assert sim.summary["tjt_h"] == pytest.approx(ranked.loc[3, "tjt_h"], rel=1e-9)
     assert len(sim.schedule) > 0
+
+
+def test_simulator_says_why_the_lead_tjt_is_infinite():
+    """Under a real sun a lead whose journey would not end within the horizon gets TJT inf and a
+    warning that says so; a journey that ends gets neither."""
+    kw = dict(drone=24, cell=25, distance_km=20, sun="clear-sky", site="69.65,18.96", start="2025-10-01T08:00Z",
+              radio_range_km=2)
+    tiny = optim.simulate_chain(panel_area_cm2=2, **kw)  # Tromso from 1 October: 9 recharges on 2 cm^2
+    assert tiny.summary["tjt_h"] == float("inf") and math.isfinite(tiny.summary["makespan_h"])
+    assert [w for w in tiny.warnings if w.startswith("tjt_h inf:")] == [
+        "tjt_h inf: one drone flying all 10 hops with 9 recharges would not arrive within 400 days, the longest "
+        "searched, under this sun (makespan_h is the chain's)"]
+    normal = optim.simulate_chain(**kw)
+    assert math.isfinite(normal.summary["tjt_h"]) and not any(w.startswith("tjt_h") for w in normal.warnings)
 
 
 def test_simulator_payload_checks(tmp_path):

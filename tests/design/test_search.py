@@ -341,3 +341,30 @@ def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones,
     assert np.allclose(top["makespan_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
     assert examined < len(rows)  # the bound pruned
     assert (top["makespan_h"].diff().dropna() >= 0).all()
+
+
+def test_a_journey_past_the_horizon_is_infeasible_not_an_infinite_ok(drones, cells, monkeypatch):
+    """Under a real sun and no max_tjt, a lead whose recharges would not end within the 400 days
+    searched is marked infeasible with its reason, never listed as feasible with TJT inf; with a
+    longer horizon such designs get finite TJTs beyond 400 days, and the others do not move."""
+    from optim.model import charging, feasibility, solar
+
+    days = f"{solar.MAX_HORIZON / 86400:.0f} days"
+    assert feasibility.REASONS["no_arrival"].startswith(f"the journey does not end within {days}")
+
+    one = (drones[drones["model"] == "Yuneec Mantis Q"], cells[cells["cell_id"] == 25])
+    # Tromso from 1 October: the polar night stretches the recharges of the many 2 km hops
+    question = paper_scenario(objective="tjt", sun="clear-sky", site=(69.65, 18.96, 0.0),
+                              start="2025-10-01T08:00:00+00:00", radio_range=2e3)
+    res = search.evaluate(*one, question).designs.sort_values("hops")
+    late = np.isinf(res["tjt_h"].to_numpy())
+    assert late.any() and (~late).any()
+    assert (res.loc[late, "status"] == "infeasible").all() and not res.loc[late, "feasible"].any()
+    assert (res.loc[late, "reason"] == feasibility.REASONS["no_arrival"]).all()
+    assert (res.loc[~late, "status"] == "ok").all() and (res.loc[~late, "tjt_h"] <= 400 * 24).all()
+    for module, name in ((charging, "HORIZON"), (solar, "MAX_HORIZON")):  # the sun searched further
+        monkeypatch.setattr(module, name, 1000 * 86400.0)
+    longer = search.evaluate(*one, question).designs.sort_values("hops")
+    now = late & np.isfinite(longer["tjt_h"].to_numpy())  # the longest stay beyond even 1000 days
+    assert now.any() and (longer.loc[now, "tjt_h"] > 400 * 24).all() and (longer.loc[now, "status"] == "ok").all()
+    pd.testing.assert_series_equal(longer.loc[~late, "tjt_h"], res.loc[~late, "tjt_h"])
