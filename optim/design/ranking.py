@@ -98,6 +98,8 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     for name, limit in (("max_tjt", max_tjt), ("budget", budget)):
         if limit is not None:
             check_positive(name, limit)
+    check_positive("panel_area", panel_area)
+    check_positive("charging_system_cost", charging_system_cost, allow_zero=True)
     grid = chain.chain_grid(drones, cell.to_frame().T.astype({"cell_id": int, "power_per_area": float}),
                             distance, payload, hops=hops, payload_model=payload_model,
                             panel_area=panel_area, charging_system_cost=charging_system_cost,
