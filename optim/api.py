@@ -512,6 +512,10 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
 
     if isinstance(top, bool) or not isinstance(top, numbers.Integral) or top < 1:
         raise InputError("allowed: an integer >= 1", parameter="top", value=top)
+    if tjt not in ("closed-form", "simulated"):
+        raise InputError(f"'{tjt}': allowed: closed-form, simulated", parameter="tjt")
+    if per not in ("none", "drone", "cell"):
+        raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
     sc = design_scenario(**scenario)
     drones, cells = load_catalogs(drones, cells)
     rotor = None
@@ -544,8 +548,6 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     if len(result.best) == 0:
         out.infeasible = [_keywords_in(line) for line in search.explain_infeasible(drones, cells, sc, rotor)]
         return out
-    if per not in ("none", "drone", "cell"):
-        raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
     candidates = result.best if per == "none" else result.best.drop_duplicates(
         "drone" if per == "drone" else "cell_id")
     if tjt == "simulated":

@@ -300,3 +300,15 @@ def test_ranking_refuses_a_panel_or_charging_cost_the_cli_refuses(function, kwar
     with pytest.raises(InputError) as info:
         getattr(optim, function)(**kwargs)
     assert str(info.value) == message
+
+
+@pytest.mark.parametrize("kwargs, parameter", [
+    ({"tjt": "simulate"}, "tjt"),
+    ({"tjt": "simulate", "max_tjt_h": 1}, "tjt"),
+    ({"per": "drones", "max_tjt_h": 1}, "per"),
+])
+def test_run_design_refuses_an_unknown_tjt_or_per_even_when_nothing_is_feasible(kwargs, parameter):
+    """A misspelt ``tjt`` was silently the closed form, and ``per`` was only checked when a design was feasible."""
+    with pytest.raises(InputError) as info:
+        optim.run_design(**kwargs)
+    assert info.value.parameter == parameter and "allowed: " in str(info.value)
