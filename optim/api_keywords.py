@@ -58,7 +58,9 @@ def in_keywords(exc):
         The same error in the API's words, or ``exc`` itself when it names no field of
         :data:`FIELD_KEYWORDS` (a keyword already, a file, a spec key) [-].
     """
-    if exc.parameter not in FIELD_KEYWORDS or exc.refs:
+    if exc.refs:
+        return _refs_in_keywords(exc)
+    if exc.parameter not in FIELD_KEYWORDS:
         return exc
     keyword, si_per_unit = FIELD_KEYWORDS[exc.parameter]
     reason, value = exc.reason, exc.value
@@ -68,6 +70,24 @@ def in_keywords(exc):
     if value is not None and si_per_unit != 1.0 and _in_unit(value, si_per_unit) is not None:
         value = _in_unit(value, si_per_unit)
     return InputError(reason, parameter=keyword, value=value)
+
+
+def _refs_in_keywords(exc):
+    """An error whose reason names other parameters (``give {max_tjt} or {max_hops}``) with every field it
+    names spelt as its keyword; unchanged when none of the parameters it refers to is a field [-]."""
+    if not any(ref in FIELD_KEYWORDS for ref in exc.refs):
+        return exc
+    template, refs = exc.template, []
+    for ref in exc.refs:
+        keyword = FIELD_KEYWORDS[ref][0] if ref in FIELD_KEYWORDS else ref
+        template = template.replace("{" + ref + "}", "{" + keyword + "}")
+        refs.append(keyword)
+    parameter, value = exc.parameter, exc.value
+    if parameter in FIELD_KEYWORDS:
+        parameter, si_per_unit = FIELD_KEYWORDS[parameter]
+        if value is not None and si_per_unit != 1.0 and _in_unit(value, si_per_unit) is not None:
+            value = _in_unit(value, si_per_unit)
+    return InputError(template, parameter=parameter, value=value, refs=tuple(dict.fromkeys(refs)))
 
 
 def keyword_errors(function):

@@ -74,3 +74,20 @@ def test_run_design_refuses_a_misspelt_keyword_and_a_top_below_one():
         with pytest.raises(InputError, match=f"^top {top}: allowed: an integer >= 1$"):
             optim.run_design(top=top)
     assert len(optim.run_design(top=np.int64(3)).best) == 3
+
+
+@pytest.mark.parametrize("kwargs, message, flags", [
+    ({"objective": "energy"}, "objective energy: unbounded in the number of drones (shorter hops always leave more "
+     "energy); give max_tjt_h, budget_usd or max_hops", "give --max-tjt, --budget or --max-hops"),
+    ({"panel_area_range_cm2": (5, 100), "panel_tiles": [1, 2]}, "panel_area_range_cm2: the exact panel solve needs "
+     "no panel_tiles; allowed: those, or discrete panel_area_cm2", "or discrete --panel-area"),
+])
+def test_errors_that_refer_to_other_fields_name_their_keywords(kwargs, message, flags):
+    """Before: ``give max_tjt, budget or max_hops`` and ``panel_area_range: ... discrete panel_areas``,
+    the design layer's SI fields, because an error with refs passed the translation unchanged."""
+    from optim.cli._errors import describe
+
+    with pytest.raises(InputError) as info:
+        optim.run_design(**kwargs)
+    assert str(info.value) == message
+    assert describe(info.value).endswith(flags)
