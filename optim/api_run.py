@@ -183,6 +183,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         if not folder.is_dir():
             raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
                              parameter="gantt_png", value=str(gantt_png))
+    if not (math.isfinite(payload_kg) and payload_kg >= 0):
+        raise InputError(f"got {payload_kg:g}, allowed: a finite number >= 0", parameter="payload_kg")
     drones, cells = load_catalogs(drones, cells)
     row = catalog.find_drone(drones, drone)
     from optim.api import _cell_row

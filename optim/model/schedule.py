@@ -255,7 +255,7 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     flight_range = speed * flight_time
     radio = flight_range if radio_range is None else float(radio_range)
     if not (math.isfinite(radio) and radio > 0):
-        raise InputError(f"radio_range {radio:g}: allowed: a finite number > 0 m")
+        raise InputError(f"got {radio:g}, allowed: a finite length > 0", parameter="radio_range")
     spacing = min(flight_range, radio)
     n = int(chain.hop_count(distance, spacing, hops))
     if n > MAX_SIMULATED_DRONES:

@@ -312,3 +312,17 @@ def test_run_design_refuses_an_unknown_tjt_or_per_even_when_nothing_is_feasible(
     with pytest.raises(InputError) as info:
         optim.run_design(**kwargs)
     assert info.value.parameter == parameter and "allowed: " in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"payload_kg": -1}, "payload_kg: got -1, allowed: a finite number >= 0"),
+    ({"payload_kg": float("nan")}, "payload_kg: got nan, allowed: a finite number >= 0"),
+    ({"radio_range_km": -1}, "radio_range_km: got -1, allowed: a finite length > 0"),
+    ({"radio_range_km": float("nan")}, "radio_range_km: got nan, allowed: a finite length > 0"),
+])
+def test_simulator_refuses_a_negative_payload_and_names_the_radio_range_keyword(kwargs, message):
+    """Before: payload_kg=-1 simulated a '-1 kg' chain, NaN was blamed on ``speed``, and a bad radio
+    range read ``radio_range -1000: ... m`` (the model's field, in metres)."""
+    with pytest.raises(InputError) as info:
+        optim.simulate_chain(drone=24, cell=25, distance_km=100, **kwargs)
+    assert str(info.value) == message
