@@ -273,7 +273,9 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
 
 # ---- the design search -----------------------------------------------------------------------
 
-def _site(sun, site, start, weather=None, start_window=None):
+def _site(sun, site, start, weather=None, start_window=None, suns=("constant", "clear-sky", "weather")):
+    if sun not in suns:
+        raise InputError(f"allowed: {'|'.join(suns)}", parameter="sun", value=f"'{sun}'")
     if sun == "constant":
         if site is not None or start is not None:
             raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))

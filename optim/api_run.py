@@ -18,6 +18,10 @@ from optim.errors import InputError
 
 # ---- the simulator (Fig. 2 of [1]) ------------------------------------------------------------
 
+#: The suns of :func:`simulate_chain` [-].
+SUNS = ("constant", "clear-sky", "series", "weather")
+
+
 def _real_sun(sun, site, start, weather, start_window, start_step, quantile, clear_sky_model, tilt_deg,
               azimuth_deg):
     """The sun and starts of a simulation under weather or over a start window (optim.design.robust)."""
@@ -193,6 +197,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     row = row.copy()
     row["_key"] = drone
     speed, flight_time = payload_flight(row, payload_kg, payload_model)
+    if sun not in SUNS:
+        raise InputError(f"allowed: {'|'.join(SUNS)}", parameter="sun", value=f"'{sun}'")
     if irradiance_csv:
         sun = "series"
     if weather is not None and sun == "constant":

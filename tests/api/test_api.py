@@ -326,3 +326,16 @@ def test_simulator_refuses_a_negative_payload_and_names_the_radio_range_keyword(
     with pytest.raises(InputError) as info:
         optim.simulate_chain(drone=24, cell=25, distance_km=100, **kwargs)
     assert str(info.value) == message
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: optim.run_design(sun="sunny"), "sun 'sunny': allowed: constant|clear-sky|weather"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, sun="sunny"),
+     "sun 'sunny': allowed: constant|clear-sky|series|weather"),
+])
+def test_an_unknown_sun_is_named_as_such(call, message):
+    """Before: run_design said ``start: sun sunny needs start ...`` and simulate_chain took any unknown
+    sun for ``series`` (``sun series: needs irradiance_csv PATH``)."""
+    with pytest.raises(InputError) as info:
+        call()
+    assert str(info.value) == message
