@@ -88,7 +88,10 @@ def load_catalogs(drones=None, cells=None):
     def one(value, loader):
         return value.copy() if hasattr(value, "columns") else loader(value)
 
-    return one(drones, load_drones), one(cells, load_cells)
+    cells = one(cells, load_cells)
+    if len(cells) == 0:  # a file without rows is refused at load; a frame filtered to nothing here
+        raise InputError("the cell catalog frame has no rows; expected at least one cell", parameter="cells")
+    return one(drones, load_drones), cells
 
 
 def _cell_row(cells, cell):

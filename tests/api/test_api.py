@@ -339,3 +339,15 @@ def test_an_unknown_sun_is_named_as_such(call, message):
     with pytest.raises(InputError) as info:
         call()
     assert str(info.value) == message
+
+
+@pytest.mark.parametrize("call", [
+    lambda cells: optim.rank_drones(cells=cells), lambda cells: optim.rank_drones(cell=25, cells=cells),
+    lambda cells: optim.select_drone(cells=cells), lambda cells: optim.run_design(cells=cells),
+    lambda cells: optim.simulate_chain(drone=24, cell=25, distance_km=10, cells=cells),
+])
+def test_an_empty_cell_frame_is_refused_as_a_file_without_rows_is(call, cells):
+    """A filtered-away cell frame raised IndexError (rank, select) or ValueError from min() (cell=25)."""
+    with pytest.raises(InputError) as info:
+        call(cells[cells["power_per_area"] > 1e9])
+    assert info.value.parameter == "cells" and "no rows" in str(info.value)
