@@ -221,11 +221,14 @@ class Scenario:
         pos("min_e_a2g", self.min_e_a2g, zero=True)
         choice("objective", self.objective, OBJECTIVES)
         if self.resize is not None:
+            if len(self.resize) != 2:
+                raise InputError("allowed (lo, hi) with 0 <= lo <= hi, hi > 0", parameter="resize",
+                                 value=str(tuple(self.resize)))
             lo, hi = self.resize
             if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and hi > 0):
                 raise InputError("allowed (lo, hi) with 0 <= lo <= hi, hi > 0", parameter="resize",
                                  value=f"({lo}, {hi})")
-        if self.max_hops is not None and int(self.max_hops) < 1:
+        if self.max_hops is not None and (int(self.max_hops) != self.max_hops or int(self.max_hops) < 1):
             raise InputError("allowed: an integer >= 1", parameter="max_hops", value=self.max_hops)
         if self.exponent not in node.EXPONENTS:
             raise InputError("allowed: 1 or 1.5", parameter="exponent", value=self.exponent)

@@ -351,3 +351,16 @@ def test_an_empty_cell_frame_is_refused_as_a_file_without_rows_is(call, cells):
     with pytest.raises(InputError) as info:
         call(cells[cells["power_per_area"] > 1e9])
     assert info.value.parameter == "cells" and "no rows" in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"resize_battery": (0.5,)}, "resize_battery (0.5,): allowed (lo, hi) with 0 <= lo <= hi, hi > 0"),
+    ({"resize_battery": (0.5, 1, 2)}, "resize_battery (0.5, 1, 2): allowed (lo, hi) with 0 <= lo <= hi, hi > 0"),
+    ({"max_hops": 2.5}, "max_hops 2.5: allowed: an integer >= 1"),
+])
+def test_run_design_refuses_a_malformed_resize_range_and_a_fractional_max_hops(kwargs, message):
+    """Before: ``ValueError: not enough values to unpack`` from the scenario's check, and max_hops=2.5
+    passed the check (int(2.5) = 2) and then made every design infeasible."""
+    with pytest.raises(InputError) as info:
+        optim.run_design(**kwargs)
+    assert str(info.value) == message
