@@ -417,6 +417,15 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
 OBJECTIVES = {"tjt": ("tjt_h", "min"), "cost": ("cost_usd", "min"), "energy": ("e_a2g_J", "max")}
 
 
+def _check_by(frame, by):
+    """Raise :class:`InputError` unless every column of ``by`` (a name or a list) is in ``frame`` [-]."""
+    names = [] if by is None else [by] if isinstance(by, str) else list(by)
+    missing = [c for c in names if c not in frame.columns]
+    if missing:
+        raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
+                         parameter="by")
+
+
 def pareto_front(frame, objectives=None, *, by=None, keep_duplicates=True):
     """Rows of any DataFrame on the Pareto front of the given objectives.
 
@@ -445,6 +454,10 @@ def pareto_front(frame, objectives=None, *, by=None, keep_duplicates=True):
     if missing:
         raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
                          parameter="objectives")
+    bad = [f"{c}: {s!r}" for c, s in objectives.items() if s not in ("min", "max")]
+    if bad:
+        raise InputError(f"{bad[0]}; allowed: 'min' or 'max'", parameter="objectives")
+    _check_by(frame, by)
     if by is None:
         return pareto.pareto_front(frame, objectives, keep_duplicates=keep_duplicates)
     parts = [pareto.pareto_front(group, objectives, keep_duplicates=keep_duplicates)
@@ -471,6 +484,7 @@ def best_per_scenario(frame, by, objective="tjt"):
         One row per scenario, in scenario order; rows with ``feasible == False`` or a missing
         objective value are never chosen [-].
     """
+    _check_by(frame, by)
     column, sense = OBJECTIVES.get(objective, (objective, "min"))
     if column not in frame.columns:
         raise InputError(f"column {column!r} not in the frame", parameter="objective", value=objective)

@@ -364,3 +364,17 @@ def test_run_design_refuses_a_malformed_resize_range_and_a_fractional_max_hops(k
     with pytest.raises(InputError) as info:
         optim.run_design(**kwargs)
     assert str(info.value) == message
+
+
+@pytest.mark.parametrize("call, parameter", [
+    (lambda f: optim.pareto_front(f, {"tjt_h": "minimum"}), "objectives"),
+    (lambda f: optim.pareto_front(f, by="distance"), "by"),
+    (lambda f: optim.pareto_front(f, by=["drone", "distance"]), "by"),
+    (lambda f: optim.best_per_scenario(f, by="distance"), "by"),
+])
+def test_fronts_name_a_bad_sense_or_a_missing_scenario_column(call, parameter):
+    """Before: a raw ``ValueError: sense[0]`` from optim.design.pareto and a pandas ``KeyError: 'distance'``."""
+    frame = pd.DataFrame({"drone": ["a", "b"], "tjt_h": [1.0, 2.0], "cost_usd": [2.0, 1.0]})
+    with pytest.raises(InputError) as info:
+        call(frame)
+    assert info.value.parameter == parameter and "allowed: " in str(info.value)
