@@ -114,6 +114,24 @@ _RADIO_OVERRIDES = (("fade_margin_db", "fade_margin_dB", 1.0), ("required_snr_db
                     ("bandwidth_khz", "bandwidth", 1e3))
 
 
+def _check_radio(antenna_height_m, hover_height_m, link_model=None, overrides=None):
+    """Raise :class:`InputError` naming the keyword for a bad height or link-budget keyword [-]."""
+    import math
+
+    for name, value in (("antenna_height_m", antenna_height_m), ("hover_height_m", hover_height_m)):
+        if value is not None and not (math.isfinite(value) and value >= 0):
+            raise InputError(f"got {value:g}, allowed: a finite height >= 0", parameter=name)
+    if link_model is not None:
+        from optim.model.propagation import LINK_MODELS
+
+        if link_model not in LINK_MODELS:
+            raise InputError(f"allowed: {'|'.join(LINK_MODELS)}", parameter="link_model", value=f"'{link_model}'")
+    for name in ("frequency_mhz", "bandwidth_khz"):
+        value = (overrides or {}).get(name)
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise InputError(f"got {value:g}, allowed: a finite number > 0", parameter=name)
+
+
 def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor, overrides):
     """Keyword arguments of :func:`optim.design.ranking.rank_drones` for the radio [-]."""
     import dataclasses
@@ -130,6 +148,7 @@ def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_
             raise InputError("applies to the link budget: add {radio} MODULE|default", parameter=given[0],
                              refs=("radio",))
         return {"max_hop_length": hop, "relay": relay, "hover_height": hover}
+    _check_radio(antenna_height_m, hover_height_m, link_model, overrides)
     from optim.model import radio as radio_model
 
     module = radio_model.radio_module(radio)
@@ -426,6 +445,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
     radio_range = None if radio_range_km is None else radio_range_km * 1e3
     if radio:
+        _check_radio(antenna_height_m, hover_height_m)
         from optim.model import radio as radio_model
 
         radio_range = float(radio_model.radio_range_for(radio, relay, antenna_height_m, hover_height_m))

@@ -378,3 +378,26 @@ def test_fronts_name_a_bad_sense_or_a_missing_scenario_column(call, parameter):
     with pytest.raises(InputError) as info:
         call(frame)
     assert info.value.parameter == parameter and "allowed: " in str(info.value)
+
+
+@pytest.mark.parametrize("function", ["rank_drones", "run_design"])
+@pytest.mark.parametrize("kwargs, message", [
+    ({"antenna_height_m": -1}, "antenna_height_m: got -1, allowed: a finite height >= 0"),
+    ({"relay": "hover", "hover_height_m": float("nan")}, "hover_height_m: got nan, allowed: a finite height >= 0"),
+])
+def test_radio_heights_name_their_keyword(function, kwargs, message):
+    """Before: ``antenna_height: got -1 m, ...`` (rank) or ``tx_height: ...`` (design), no parameter."""
+    with pytest.raises(InputError) as info:
+        getattr(optim, function)(radio="default", **kwargs)
+    assert str(info.value) == message and info.value.parameter == message.split(":")[0]
+
+
+@pytest.mark.parametrize("kwargs, parameter", [
+    ({"link_model": "flat-earth"}, "link_model"), ({"frequency_mhz": -1}, "frequency_mhz"),
+    ({"bandwidth_khz": 0}, "bandwidth_khz"),
+])
+def test_link_budget_keywords_name_themselves(kwargs, parameter):
+    """Before: ``link model 'flat-earth': ...`` and ``radio frequency [Hz]: got -1e+06`` (Hz, not MHz)."""
+    with pytest.raises(InputError) as info:
+        optim.rank_drones(radio="default", **kwargs)
+    assert info.value.parameter == parameter and str(info.value).startswith(parameter)
