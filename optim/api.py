@@ -88,7 +88,10 @@ def load_catalogs(drones=None, cells=None):
     def one(value, loader):
         return value.copy() if hasattr(value, "columns") else loader(value)
 
-    return one(drones, load_drones), one(cells, load_cells)
+    cells = one(cells, load_cells)
+    if len(cells) == 0:  # a file without rows is refused at load; a frame filtered to nothing here
+        raise InputError("the cell catalog frame has no rows; expected at least one cell", parameter="cells")
+    return one(drones, load_drones), cells
 
 
 def _cell_row(cells, cell):
@@ -111,6 +114,24 @@ _RADIO_OVERRIDES = (("fade_margin_db", "fade_margin_dB", 1.0), ("required_snr_db
                     ("bandwidth_khz", "bandwidth", 1e3))
 
 
+def _check_radio(antenna_height_m, hover_height_m, link_model=None, overrides=None):
+    """Raise :class:`InputError` naming the keyword for a bad height or link-budget keyword [-]."""
+    import math
+
+    for name, value in (("antenna_height_m", antenna_height_m), ("hover_height_m", hover_height_m)):
+        if value is not None and not (math.isfinite(value) and value >= 0):
+            raise InputError(f"got {value:g}, allowed: a finite height >= 0", parameter=name)
+    if link_model is not None:
+        from optim.model.propagation import LINK_MODELS
+
+        if link_model not in LINK_MODELS:
+            raise InputError(f"allowed: {'|'.join(LINK_MODELS)}", parameter="link_model", value=f"'{link_model}'")
+    for name in ("frequency_mhz", "bandwidth_khz"):
+        value = (overrides or {}).get(name)
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise InputError(f"got {value:g}, allowed: a finite number > 0", parameter=name)
+
+
 def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor, overrides):
     """Keyword arguments of :func:`optim.design.ranking.rank_drones` for the radio [-]."""
     import dataclasses
@@ -127,6 +148,7 @@ def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_
             raise InputError("applies to the link budget: add {radio} MODULE|default", parameter=given[0],
                              refs=("radio",))
         return {"max_hop_length": hop, "relay": relay, "hover_height": hover}
+    _check_radio(antenna_height_m, hover_height_m, link_model, overrides)
     from optim.model import radio as radio_model
 
     module = radio_model.radio_module(radio)
@@ -273,7 +295,9 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
 
 # ---- the design search -----------------------------------------------------------------------
 
-def _site(sun, site, start, weather=None, start_window=None):
+def _site(sun, site, start, weather=None, start_window=None, suns=("constant", "clear-sky", "weather")):
+    if sun not in suns:
+        raise InputError(f"allowed: {'|'.join(suns)}", parameter="sun", value=f"'{sun}'")
     if sun == "constant":
         if site is not None or start is not None:
             raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
@@ -421,6 +445,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
     radio_range = None if radio_range_km is None else radio_range_km * 1e3
     if radio:
+        _check_radio(antenna_height_m, hover_height_m)
         from optim.model import radio as radio_model
 
         radio_range = float(radio_model.radio_range_for(radio, relay, antenna_height_m, hover_height_m))
@@ -512,6 +537,10 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
 
     if isinstance(top, bool) or not isinstance(top, numbers.Integral) or top < 1:
         raise InputError("allowed: an integer >= 1", parameter="top", value=top)
+    if tjt not in ("closed-form", "simulated"):
+        raise InputError(f"'{tjt}': allowed: closed-form, simulated", parameter="tjt")
+    if per not in ("none", "drone", "cell"):
+        raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
     sc = design_scenario(**scenario)
     drones, cells = load_catalogs(drones, cells)
     rotor = None
@@ -544,8 +573,6 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     if len(result.best) == 0:
         out.infeasible = [_keywords_in(line) for line in search.explain_infeasible(drones, cells, sc, rotor)]
         return out
-    if per not in ("none", "drone", "cell"):
-        raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
     candidates = result.best if per == "none" else result.best.drop_duplicates(
         "drone" if per == "drone" else "cell_id")
     if tjt == "simulated":

@@ -18,6 +18,10 @@ from optim.errors import InputError
 
 # ---- the simulator (Fig. 2 of [1]) ------------------------------------------------------------
 
+#: The suns of :func:`simulate_chain` [-].
+SUNS = ("constant", "clear-sky", "series", "weather")
+
+
 def _real_sun(sun, site, start, weather, start_window, start_step, quantile, clear_sky_model, tilt_deg,
               azimuth_deg):
     """The sun and starts of a simulation under weather or over a start window (optim.design.robust)."""
@@ -183,6 +187,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         if not folder.is_dir():
             raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
                              parameter="gantt_png", value=str(gantt_png))
+    if not (math.isfinite(payload_kg) and payload_kg >= 0):
+        raise InputError(f"got {payload_kg:g}, allowed: a finite number >= 0", parameter="payload_kg")
     drones, cells = load_catalogs(drones, cells)
     row = catalog.find_drone(drones, drone)
     from optim.api import _cell_row
@@ -191,6 +197,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     row = row.copy()
     row["_key"] = drone
     speed, flight_time = payload_flight(row, payload_kg, payload_model)
+    if sun not in SUNS:
+        raise InputError(f"allowed: {'|'.join(SUNS)}", parameter="sun", value=f"'{sun}'")
     if irradiance_csv:
         sun = "series"
     if weather is not None and sun == "constant":
@@ -415,6 +423,15 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
 OBJECTIVES = {"tjt": ("tjt_h", "min"), "cost": ("cost_usd", "min"), "energy": ("e_a2g_J", "max")}
 
 
+def _check_by(frame, by):
+    """Raise :class:`InputError` unless every column of ``by`` (a name or a list) is in ``frame`` [-]."""
+    names = [] if by is None else [by] if isinstance(by, str) else list(by)
+    missing = [c for c in names if c not in frame.columns]
+    if missing:
+        raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
+                         parameter="by")
+
+
 def pareto_front(frame, objectives=None, *, by=None, keep_duplicates=True):
     """Rows of any DataFrame on the Pareto front of the given objectives.
 
@@ -443,6 +460,10 @@ def pareto_front(frame, objectives=None, *, by=None, keep_duplicates=True):
     if missing:
         raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
                          parameter="objectives")
+    bad = [f"{c}: {s!r}" for c, s in objectives.items() if s not in ("min", "max")]
+    if bad:
+        raise InputError(f"{bad[0]}; allowed: 'min' or 'max'", parameter="objectives")
+    _check_by(frame, by)
     if by is None:
         return pareto.pareto_front(frame, objectives, keep_duplicates=keep_duplicates)
     parts = [pareto.pareto_front(group, objectives, keep_duplicates=keep_duplicates)
@@ -469,6 +490,7 @@ def best_per_scenario(frame, by, objective="tjt"):
         One row per scenario, in scenario order; rows with ``feasible == False`` or a missing
         objective value are never chosen [-].
     """
+    _check_by(frame, by)
     column, sense = OBJECTIVES.get(objective, (objective, "min"))
     if column not in frame.columns:
         raise InputError(f"column {column!r} not in the frame", parameter="objective", value=objective)

@@ -301,3 +301,118 @@ def test_readme_python_api_example_runs_as_written(root, tmp_path):
     run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip()
+
+
+@pytest.mark.parametrize("function, kwargs, message", [
+    ("rank_drones", {"panel_area_cm2": 0}, "panel_area_cm2: got 0, allowed: a finite number > 0"),
+    ("rank_drones", {"panel_area_cm2": float("nan")}, "panel_area_cm2: got nan, allowed: a finite number > 0"),
+    ("rank_drones", {"charging_cost_usd": -500}, "charging_cost_usd: got -500, allowed: a finite number >= 0"),
+    ("select_drone", {"charging_cost_usd": -500}, "charging_cost_usd: got -500, allowed: a finite number >= 0"),
+])
+def test_ranking_refuses_a_panel_or_charging_cost_the_cli_refuses(function, kwargs, message):
+    """``optim rank --panel-area 0`` and ``--charging-cost -500`` are refused by the command line; the
+    API ranked infinite or NaN TJTs as feasible and negative chain costs first."""
+    with pytest.raises(InputError) as info:
+        getattr(optim, function)(**kwargs)
+    assert str(info.value) == message
+
+
+@pytest.mark.parametrize("kwargs, parameter", [
+    ({"tjt": "simulate"}, "tjt"),
+    ({"tjt": "simulate", "max_tjt_h": 1}, "tjt"),
+    ({"per": "drones", "max_tjt_h": 1}, "per"),
+])
+def test_run_design_refuses_an_unknown_tjt_or_per_even_when_nothing_is_feasible(kwargs, parameter):
+    """A misspelt ``tjt`` was silently the closed form, and ``per`` was only checked when a design was feasible."""
+    with pytest.raises(InputError) as info:
+        optim.run_design(**kwargs)
+    assert info.value.parameter == parameter and "allowed: " in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"payload_kg": -1}, "payload_kg: got -1, allowed: a finite number >= 0"),
+    ({"payload_kg": float("nan")}, "payload_kg: got nan, allowed: a finite number >= 0"),
+    ({"radio_range_km": -1}, "radio_range_km: got -1, allowed: a finite length > 0"),
+    ({"radio_range_km": float("nan")}, "radio_range_km: got nan, allowed: a finite length > 0"),
+])
+def test_simulator_refuses_a_negative_payload_and_names_the_radio_range_keyword(kwargs, message):
+    """Before: payload_kg=-1 simulated a '-1 kg' chain, NaN was blamed on ``speed``, and a bad radio
+    range read ``radio_range -1000: ... m`` (the model's field, in metres)."""
+    with pytest.raises(InputError) as info:
+        optim.simulate_chain(drone=24, cell=25, distance_km=100, **kwargs)
+    assert str(info.value) == message
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: optim.run_design(sun="sunny"), "sun 'sunny': allowed: constant|clear-sky|weather"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, sun="sunny"),
+     "sun 'sunny': allowed: constant|clear-sky|series|weather"),
+])
+def test_an_unknown_sun_is_named_as_such(call, message):
+    """Before: run_design said ``start: sun sunny needs start ...`` and simulate_chain took any unknown
+    sun for ``series`` (``sun series: needs irradiance_csv PATH``)."""
+    with pytest.raises(InputError) as info:
+        call()
+    assert str(info.value) == message
+
+
+@pytest.mark.parametrize("call", [
+    lambda cells: optim.rank_drones(cells=cells), lambda cells: optim.rank_drones(cell=25, cells=cells),
+    lambda cells: optim.select_drone(cells=cells), lambda cells: optim.run_design(cells=cells),
+    lambda cells: optim.simulate_chain(drone=24, cell=25, distance_km=10, cells=cells),
+])
+def test_an_empty_cell_frame_is_refused_as_a_file_without_rows_is(call, cells):
+    """A filtered-away cell frame raised IndexError (rank, select) or ValueError from min() (cell=25)."""
+    with pytest.raises(InputError) as info:
+        call(cells[cells["power_per_area"] > 1e9])
+    assert info.value.parameter == "cells" and "no rows" in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"resize_battery": (0.5,)}, "resize_battery (0.5,): allowed (lo, hi) with 0 <= lo <= hi, hi > 0"),
+    ({"resize_battery": (0.5, 1, 2)}, "resize_battery (0.5, 1, 2): allowed (lo, hi) with 0 <= lo <= hi, hi > 0"),
+    ({"max_hops": 2.5}, "max_hops 2.5: allowed: an integer >= 1"),
+])
+def test_run_design_refuses_a_malformed_resize_range_and_a_fractional_max_hops(kwargs, message):
+    """Before: ``ValueError: not enough values to unpack`` from the scenario's check, and max_hops=2.5
+    passed the check (int(2.5) = 2) and then made every design infeasible."""
+    with pytest.raises(InputError) as info:
+        optim.run_design(**kwargs)
+    assert str(info.value) == message
+
+
+@pytest.mark.parametrize("call, parameter", [
+    (lambda f: optim.pareto_front(f, {"tjt_h": "minimum"}), "objectives"),
+    (lambda f: optim.pareto_front(f, by="distance"), "by"),
+    (lambda f: optim.pareto_front(f, by=["drone", "distance"]), "by"),
+    (lambda f: optim.best_per_scenario(f, by="distance"), "by"),
+])
+def test_fronts_name_a_bad_sense_or_a_missing_scenario_column(call, parameter):
+    """Before: a raw ``ValueError: sense[0]`` from optim.design.pareto and a pandas ``KeyError: 'distance'``."""
+    frame = pd.DataFrame({"drone": ["a", "b"], "tjt_h": [1.0, 2.0], "cost_usd": [2.0, 1.0]})
+    with pytest.raises(InputError) as info:
+        call(frame)
+    assert info.value.parameter == parameter and "allowed: " in str(info.value)
+
+
+@pytest.mark.parametrize("function", ["rank_drones", "run_design"])
+@pytest.mark.parametrize("kwargs, message", [
+    ({"antenna_height_m": -1}, "antenna_height_m: got -1, allowed: a finite height >= 0"),
+    ({"relay": "hover", "hover_height_m": float("nan")}, "hover_height_m: got nan, allowed: a finite height >= 0"),
+])
+def test_radio_heights_name_their_keyword(function, kwargs, message):
+    """Before: ``antenna_height: got -1 m, ...`` (rank) or ``tx_height: ...`` (design), no parameter."""
+    with pytest.raises(InputError) as info:
+        getattr(optim, function)(radio="default", **kwargs)
+    assert str(info.value) == message and info.value.parameter == message.split(":")[0]
+
+
+@pytest.mark.parametrize("kwargs, parameter", [
+    ({"link_model": "flat-earth"}, "link_model"), ({"frequency_mhz": -1}, "frequency_mhz"),
+    ({"bandwidth_khz": 0}, "bandwidth_khz"),
+])
+def test_link_budget_keywords_name_themselves(kwargs, parameter):
+    """Before: ``link model 'flat-earth': ...`` and ``radio frequency [Hz]: got -1e+06`` (Hz, not MHz)."""
+    with pytest.raises(InputError) as info:
+        optim.rank_drones(radio="default", **kwargs)
+    assert info.value.parameter == parameter and str(info.value).startswith(parameter)
