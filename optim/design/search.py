@@ -306,7 +306,10 @@ def _solve(p, scenario, n):
     tol = ENERGY_TOLERANCE * np.maximum(1.0, np.abs(em.battery_energy(np.maximum(hi, 1e-12))))
     energy_ok = e_star >= target - tol
     e_lo = em(lo)[0]
-    a = np.where(e_lo >= target - tol, lo, np.nan)
+    # the smallest battery closes the hop within its own energy's tolerance, not hi's: a huge battery range
+    # (hi 1e12 x stock) must not pass a hop that falls short by kJ
+    tol_lo = ENERGY_TOLERANCE * np.maximum(1.0, np.abs(em.battery_energy(np.maximum(lo, 1e-12))))
+    a = np.where(e_lo >= target - np.minimum(tol, tol_lo), lo, np.nan)
     need_root = energy_ok & np.isnan(a)
     if need_root.any():  # the other rows halve [0, 1] in the same steps whatever their values: -1, not computed
         rows = np.flatnonzero(need_root)

@@ -341,3 +341,13 @@ def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones,
     assert np.allclose(top["makespan_h"], np.asarray(every)[order] / 3600.0, rtol=1e-12)
     assert examined < len(rows)  # the bound pruned
     assert (top["makespan_h"].diff().dropna() >= 0).all()
+
+
+@pytest.mark.parametrize("hi", [1e3, 1e9, 1e12])
+def test_a_wide_battery_range_never_passes_a_hop_that_does_not_close(drones, cells, hi):
+    """The energy tolerance of the smallest battery is its own energy's, not the range top's: with
+    resize (1, 1e12) the stock battery of a 100 km hop fell short by kJ and was reported feasible."""
+    res = search.evaluate(drones, cells, paper_scenario(objective="tjt", resize=(1.0, hi)))
+    ok = res.designs[res.designs["feasible"]]
+    assert len(ok) > 0
+    assert (ok["e_a2g_J"] >= -1e-6).all(), ok.loc[ok["e_a2g_J"].idxmin(), ["drone", "hops", "e_a2g_J"]]
