@@ -22,6 +22,9 @@ OBJECTIVES = ("energy", "tjt", "cost")
 MAX_DESIGNS = 50_000_000
 #: Absolute tolerance on energies when checking that a hop closes [J].
 ENERGY_TOLERANCE = 1e-9
+#: Largest top of :attr:`Scenario.resize`, a fraction of the stock battery [-]: the battery solve
+#: halves [lo, hi] a fixed number of times, so a wider range (1e200) would stop far from the root.
+MAX_RESIZE = 1e6
 #: Sun models of :attr:`Scenario.sun`.
 SUNS = ("constant", "clear-sky", "weather")
 #: Panel models of :attr:`Scenario.panel_model`: ``catalog`` (the panel has the catalog's mass and
@@ -222,8 +225,8 @@ class Scenario:
         choice("objective", self.objective, OBJECTIVES)
         if self.resize is not None:
             lo, hi = self.resize
-            if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and hi > 0):
-                raise InputError("allowed (lo, hi) with 0 <= lo <= hi, hi > 0", parameter="resize",
+            if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and 0 < hi <= MAX_RESIZE):
+                raise InputError(f"allowed (lo, hi) with 0 <= lo <= hi, 0 < hi <= {MAX_RESIZE:g}", parameter="resize",
                                  value=f"({lo}, {hi})")
         if self.max_hops is not None and int(self.max_hops) < 1:
             raise InputError("allowed: an integer >= 1", parameter="max_hops", value=self.max_hops)

@@ -16,6 +16,8 @@ import pytest
      "optim design: error: --radio-range-km: and --radio: give one of them"),
     (["simulate", "--drone", "3", "--cell", "25", "--distance", "5", "--airborne", "0"],
      "optim simulate: error: --airborne 0: allowed: an integer >= 1"),
+    # the battery solve halves the range a fixed number of times: 1e200 x stock gave a 2.9e174 kg battery
+    (["design", "--resize-battery", "1:1e200"], "optim design: error: --resize-battery (1.0, 1e+200): allowed"),
 ])
 def test_parameter_errors_are_reported_under_the_flag(cli, argv, line):
     status, out, err = cli(*argv)
