@@ -321,14 +321,17 @@ def solve(p, bounds_p, scenario, n_groups=1):
     # with its reason (limits are constraints, optim.model.feasibility), never silently absent
     n_max = np.where(np.isfinite(n_min), np.maximum(n_max, n_min), 0)
     n_min = np.where(np.isfinite(n_min), n_min, 1)
-    counts = np.maximum(n_max - n_min + 1, 0).astype(np.int64)
+    counts = np.maximum(n_max - n_min + 1, 0)  # float: a hop count near 1e300 must not wrap in int64
     totals = np.bincount(g, weights=counts, minlength=n_groups)
     for group in np.flatnonzero(totals > MAX_DESIGNS):
+        total = totals[group]
+        shown = f"{int(total)}" if total < 2.0 ** 63 else f"{total:.3g}"
         errors.setdefault(int(group), InputError(
-            f"max_hops: {int(totals[group])} designs to evaluate, more than {MAX_DESIGNS}; tighten max_tjt, budget "
+            f"max_hops: {shown} designs to evaluate, more than {MAX_DESIGNS}; tighten max_tjt, budget "
             "or max_hops"))
     if errors:
-        counts[np.isin(g, list(errors))] = 0
+        counts = np.where(np.isin(g, list(errors)), 0, counts)
+    counts = counts.astype(np.int64)
     total = int(counts.sum())
     row = np.repeat(np.arange(len(counts)), counts)
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])

@@ -18,6 +18,8 @@ import pytest
      "optim simulate: error: --airborne 0: allowed: an integer >= 1"),
     # the battery solve halves the range a fixed number of times: 1e200 x stock gave a 2.9e174 kg battery
     (["design", "--resize-battery", "1:1e200"], "optim design: error: --resize-battery (1.0, 1e+200): allowed"),
+    # the hop counts of a 1e300 cm2 panel wrapped in int64: a numpy ValueError traceback
+    (["design", "--panel-area-range", "1:1e300"], "optim design: error: --max-hops: 1.07e+300 designs to evaluate"),
 ])
 def test_parameter_errors_are_reported_under_the_flag(cli, argv, line):
     status, out, err = cli(*argv)
