@@ -49,7 +49,8 @@ def emit(frame, fmt, *, stream=None, floatfmt="{:.2f}", title=None):
         text = frame.to_string(
             index=False,
             na_rep="-",
-            float_format=lambda v: floatfmt.format(v),
+            # fixed-point of 1e300 is a 300-digit column: huge values in exponent form
+            float_format=lambda v: floatfmt.format(v) if not abs(v) >= 1e15 else f"{v:.4g}",
         )
         stream.write(text + "\n")
 

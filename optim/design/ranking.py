@@ -157,8 +157,11 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     ranks = np.where(out["status"] != "skipped", np.arange(1, len(out) + 1), -1)
     out.insert(0, "rank", pd.array(np.where(ranks > 0, ranks, 0), dtype="Int64"))
     out.loc[ranks < 0, "rank"] = pd.NA
-    out["hops"] = pd.array(np.where(np.isfinite(out["hops"]), out["hops"], 0).astype(int), dtype="Int64")
-    out.loc[out["status"] == "skipped", "hops"] = pd.NA
+    # a count beyond 2**53 is no exact integer (and wraps in int64: D = 1e300 km printed -9.2e18 drones): missing
+    hops = out["hops"].to_numpy(dtype=float)
+    countable = np.isfinite(hops) & (hops <= 2.0 ** 53)
+    out["hops"] = pd.array(np.where(countable, hops, 0).astype(np.int64), dtype="Int64")
+    out.loc[(out["status"] == "skipped").to_numpy() | ~countable, "hops"] = pd.NA
     return out[list(RANK_COLUMNS) + extra]
 
 

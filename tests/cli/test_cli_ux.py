@@ -375,3 +375,16 @@ def test_catalog_path_and_validate_offer_every_format(cli, root):
     assert status == 0, err
     head, line = out.splitlines()
     assert head == "file,kind,valid,rows,version" and ",cells,True,25," in line
+
+
+@pytest.mark.parametrize("argv", [["--distance", "1e300"], ["--radio", "default", "--frequency-mhz", "1e300"]])
+def test_a_hop_count_beyond_an_exact_integer_is_missing_not_wrapped(cli, argv):
+    """1e300 km (or a 1e300 MHz radio) needs more drones than int64 holds: rank printed -9223372036854775808
+    hops, a RuntimeWarning and 300-digit columns."""
+    status, out, err = cli("rank", *argv, "--format", "csv")
+    assert status == 0 and err == ""
+    frame = pd.read_csv(io.StringIO(out))
+    assert frame["hops"].isna().all()
+    status, out, err = cli("rank", *argv)
+    assert status == 0 and err == ""
+    assert max(map(len, out.splitlines())) <= 240, max(out.splitlines(), key=len)
