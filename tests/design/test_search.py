@@ -343,11 +343,18 @@ def test_simulated_ranking_branch_and_bound_equals_simulating_everything(drones,
     assert (top["makespan_h"].diff().dropna() >= 0).all()
 
 
-@pytest.mark.parametrize("hi", [1e3, 1e9, 1e12])
-def test_a_wide_battery_range_never_passes_a_hop_that_does_not_close(drones, cells, hi):
-    """The energy tolerance of the smallest battery is its own energy's, not the range top's: with
-    resize (1, 1e12) the stock battery of a 100 km hop fell short by kJ and was reported feasible."""
-    res = search.evaluate(drones, cells, paper_scenario(objective="tjt", resize=(1.0, hi)))
-    ok = res.designs[res.designs["feasible"]]
-    assert len(ok) > 0
-    assert (ok["e_a2g_J"] >= -1e-6).all(), ok.loc[ok["e_a2g_J"].idxmin(), ["drone", "hops", "e_a2g_J"]]
+
+def test_a_wide_battery_range_never_passes_a_battery_short_of_min_energy(drones, cells):
+    """The stock battery's tolerance is its own energy's, not the range top's: with resize (1, 1e6) the
+    tolerance was 1e-9 x 1e6 x the stock energy (216 J for the Typhoon Q500), so a stock battery 100 J short
+    of min_e_a2g was reported feasible ('battery-min') instead of being enlarged to meet it."""
+    cell = cells[cells["cell_id"] == 25]
+    stock = search.evaluate(drones, cell, paper_scenario(objective="tjt", max_hops=12)).designs
+    row = stock[(stock["drone"] == "Yuneec Typhoon Q500") & (stock["hops"] == 12)].iloc[0]
+    target = row["e_a2g_J"] + 100.0
+    wide = search.evaluate(drones, cell, paper_scenario(objective="tjt", max_hops=12, resize=(1.0, 1e6),
+                                                        min_e_a2g=target)).designs
+    ok = wide[wide["feasible"]]
+    assert len(ok) > 0 and (ok["e_a2g_J"] >= target - 1e-6).all()
+    got = wide[(wide["drone"] == "Yuneec Typhoon Q500") & (wide["hops"] == 12)].iloc[0]
+    assert got["battery_ratio"] > 1.0 and got["binding"] == "min-energy"
