@@ -262,6 +262,17 @@ def _check_unique(path, columns, lines, key):
         seen[value] = lineno
 
 
+def _check_unique_names(path, columns, lines):
+    """Model names are keys too (``--drone NAME``, the replacement rule of :func:`add_rows`): each once, any case."""
+    seen = {}
+    for value, lineno in zip(columns["model"], lines):
+        name = str(value).strip().lower()
+        if name in seen:
+            raise InputError(f"{path}:{lineno}: column model: duplicate model '{_shown(value)}' (first on line "
+                             f"{seen[name]}); allowed: each model name once (any case)")
+        seen[name] = lineno
+
+
 def _check_sources(path, columns, lines, pairs):
     """A provenance column must not describe a value that is absent."""
     for value_col, source_col in pairs:
@@ -302,6 +313,7 @@ def load_drones(path=None, require_meta=True):
     path = Path(path) if path is not None else catalog_dir() / "drones.csv"
     cols, meta, lines = _read_catalog(path, DRONE_SCHEMA, "drones", require_meta)
     _check_unique(path, cols, lines, "drone_id")
+    _check_unique_names(path, cols, lines)
     f = lambda name: np.asarray(cols[name], dtype=float)  # noqa: E731
     capacity = f("battery_capacity_mAh")
     voltage = f("battery_voltage_V")

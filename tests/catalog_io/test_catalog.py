@@ -86,6 +86,8 @@ COLS = "drone_id,model,battery_capacity_mAh,battery_voltage_V,flight_time_min,sp
     (COLS + "1,a,-5,3.7,10,30,x\n", "d.csv:4: column battery_capacity_mAh: -5 is out of range"),
     (COLS + "1,a,nan,3.7,10,30,x\n", "column battery_capacity_mAh: 'nan' is not finite"),
     (COLS + "1,a,100,3.7,10,30,x\n1,b,100,3.7,10,30,x\n", "d.csv:5: column drone_id: duplicate id 1 (first on line 4)"),
+    # a model name is a key (--drone NAME, --add-drones replaces by name): a second 'A' was silently shadowed
+    (COLS + "1,a,100,3.7,10,30,x\n2,A ,100,3.7,10,30,x\n", "d.csv:5: column model: duplicate model 'A' (first on line 4)"),
     (COLS, "has a header but no rows"),
     ("", "empty drones catalog (no header row)"),
     ("drone_id,model\n", "metadata line '# catalog: ...' missing"),
