@@ -179,7 +179,17 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     if airborne is not None and airborne < 1:
         raise InputError("allowed: an integer >= 1", parameter="airborne", value=airborne)
     if gantt_png:
+        from optim.io import FIGURE_FORMATS
+
+        suffix = Path(gantt_png).suffix.lstrip(".").lower()
+        if suffix not in FIGURE_FORMATS:  # checked before the simulation, not by matplotlib after it
+            what = f"'.{suffix}' is no figure format" if suffix else "no file suffix"
+            raise InputError(f"{what}; allowed: a file name ending in "
+                             f"{', '.join('.' + f for f in FIGURE_FORMATS)}", parameter="gantt_png",
+                             value=str(gantt_png))
         folder = Path(gantt_png).parent
+        if folder.exists() and not folder.is_dir():
+            raise InputError(f"{folder} is a file, not a folder", parameter="gantt_png", value=str(gantt_png))
         if not folder.is_dir():
             raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
                              parameter="gantt_png", value=str(gantt_png))

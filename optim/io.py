@@ -88,6 +88,10 @@ def write_csv(path, frame, **kwargs):
         frame.to_csv(tmp, index=False, **kwargs)
 
 
+#: File formats :func:`save_figure` writes (matplotlib's Agg, PDF, PS and SVG back ends), by suffix [-].
+FIGURE_FORMATS = ("png", "pdf", "svg", "svgz", "eps", "ps", "jpg", "jpeg", "tif", "tiff", "webp", "gif")
+
+
 def save_figure(path, figure, **kwargs):
     """Save a matplotlib figure atomically (format from the final suffix), then close it.
 

@@ -125,3 +125,17 @@ def test_payload_with_unknown_mass_is_explained(cli, drones):
 def test_subprocess_exit_status_and_no_traceback():
     proc = subprocess.run([sys.executable, "-m", "optim", *BASE, "--airborne", "0"], capture_output=True, text=True)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1
+
+
+@pytest.mark.parametrize("name, message", [
+    ("g.txt", "--gantt {p}: '.txt' is no figure format; allowed"),  # matplotlib's ValueError traceback, exit 1
+    ("g", "--gantt {p}: no file suffix; allowed"),
+    ("afile/g.png", "--gantt {p}: {d} is a file, not a folder"),  # said: the folder does not exist
+])
+def test_gantt_path_is_checked_before_the_simulation(cli, tmp_path, name, message):
+    (tmp_path / "afile").write_text("x")
+    path = tmp_path / name
+    status, out, err = cli(*BASE, "--gantt", path)
+    assert status == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("optim simulate: error: " + message.format(p=path, d=path.parent))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
