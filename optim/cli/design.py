@@ -92,12 +92,17 @@ def register(sub):
     p.add_argument("--panel-tiles", type=positive_int, nargs="+", metavar="N",
                    help="alternatively: numbers of cells per panel to try")
     p.add_argument("--exponent", type=float, choices=(1.0, 1.5), default=1.0,
-                   help="mass exponent of the datasheet power model (1 = Eq. 8 of the selection paper; 1.5 = momentum theory)")
-    p.add_argument("--profile", choices=("chain-hop", "round-trip"), default="chain-hop", help="mission profile")
+                   help="mass exponent of the datasheet power model (1 = Eq. 8 of the selection paper, default; 1.5 = momentum "
+                        "theory)")
+    p.add_argument("--profile", choices=("chain-hop", "round-trip"), default="chain-hop",
+                   help="mission profile (default chain-hop)")
     p.add_argument("--height", type=non_negative, default=0.0, metavar="M", help="climb height (default 0)")
-    p.add_argument("--reserve", type=non_negative, default=0.0, metavar="FRACTION", help="battery reserve fraction")
-    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD", help="charging system per node")
-    p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH", help="battery cost per Wh")
+    p.add_argument("--reserve", type=non_negative, default=0.0, metavar="FRACTION",
+                   help="battery reserve fraction, in [0, 1) (default 0)")
+    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
+                   help=f"charging system per node (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper)")
+    p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH",
+                   help="battery cost per Wh (default 0)")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
     p.add_argument("--sun", choices=("constant", "clear-sky", "weather"), default="constant",
@@ -120,8 +125,10 @@ def register(sub):
                    help="bound the hop by the link budget of a radio module ('default': Digi XBee-PRO 900HP)")
     p.add_argument("--relay", choices=("ground", "hover"), default="ground",
                    help="with --radio: relays landed (antenna near the ground, default) or hovering at --hover-height")
-    p.add_argument("--antenna-height", type=non_negative, default=DEFAULTS["antenna_height_m"], metavar="M", help="antenna height of a landed node")
-    p.add_argument("--hover-height", type=positive, default=DEFAULTS["hover_height_m"], metavar="M", help="height of a hovering relay")
+    p.add_argument("--antenna-height", type=non_negative, default=DEFAULTS["antenna_height_m"], metavar="M",
+                   help=f"antenna height of a landed node (default {DEFAULTS['antenna_height_m']:g} m)")
+    p.add_argument("--hover-height", type=positive, default=DEFAULTS["hover_height_m"], metavar="M",
+                   help=f"height of a hovering relay (default {DEFAULTS['hover_height_m']:g} m)")
     p.add_argument("--hops", choices=("ceil", "paper"), default="ceil",
                    help="smallest hop count: ceil = Eq. 2 (default); paper = Table 3's floor(D/s)+1")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",

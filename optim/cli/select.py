@@ -19,7 +19,8 @@ def register(sub):
     p.add_argument("--budget", type=positive, metavar="USD", help="budget for the chain")
     p.add_argument("--hops", choices=("ceil", "paper"), default="ceil", help="hop-count rule (default ceil)")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed", help="payload reading (default speed)")
-    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD", help="charging system per drone")
+    p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
+                   help=f"charging system per drone (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper)")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)

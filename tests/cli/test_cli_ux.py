@@ -388,3 +388,28 @@ def test_a_hop_count_beyond_an_exact_integer_is_missing_not_wrapped(cli, argv):
     status, out, err = cli("rank", *argv)
     assert status == 0 and err == ""
     assert max(map(len, out.splitlines())) <= 240, max(out.splitlines(), key=len)
+
+
+def _options_with_defaults():
+    import argparse
+
+    from optim.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    stack, found = list(sub.choices.items()), []
+    while stack:
+        name, parser = stack.pop()
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                stack += [(f"{name} {n}", p) for n, p in action.choices.items()]
+            elif (action.option_strings and action.help not in (None, argparse.SUPPRESS) and action.nargs != 0
+                  and action.default is not None and not isinstance(action.default, bool)):
+                found.append((name, action.option_strings[-1], action.help))
+    return found
+
+
+def test_every_option_with_a_default_says_it_in_its_help():
+    """--charging-cost, --reserve, --battery-cost, --profile, --exponent, --antenna-height and --hover-height
+    of design (and select's --charging-cost) did not say their default."""
+    silent = [f"{cmd} {flag}" for cmd, flag, text in _options_with_defaults() if "default" not in text.lower()]
+    assert silent == []
