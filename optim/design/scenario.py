@@ -22,6 +22,9 @@ OBJECTIVES = ("energy", "tjt", "cost")
 MAX_DESIGNS = 50_000_000
 #: Absolute tolerance on energies when checking that a hop closes [J].
 ENERGY_TOLERANCE = 1e-9
+#: Largest top of :attr:`Scenario.resize`, a fraction of the stock battery [-]: the battery solve
+#: halves [lo, hi] a fixed number of times, so a wider range (1e200) would stop far from the root.
+MAX_RESIZE = 1e6
 #: Sun models of :attr:`Scenario.sun`.
 SUNS = ("constant", "clear-sky", "weather")
 #: Panel models of :attr:`Scenario.panel_model`: ``catalog`` (the panel has the catalog's mass and
@@ -221,13 +224,12 @@ class Scenario:
         pos("min_e_a2g", self.min_e_a2g, zero=True)
         choice("objective", self.objective, OBJECTIVES)
         if self.resize is not None:
+            allowed = f"allowed (lo, hi) with 0 <= lo <= hi, 0 < hi <= {MAX_RESIZE:g}"
             if len(self.resize) != 2:
-                raise InputError("allowed (lo, hi) with 0 <= lo <= hi, hi > 0", parameter="resize",
-                                 value=str(tuple(self.resize)))
+                raise InputError(allowed, parameter="resize", value=str(tuple(self.resize)))
             lo, hi = self.resize
-            if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and hi > 0):
-                raise InputError("allowed (lo, hi) with 0 <= lo <= hi, hi > 0", parameter="resize",
-                                 value=f"({lo}, {hi})")
+            if not (np.isfinite(lo) and np.isfinite(hi) and 0 <= lo <= hi and 0 < hi <= MAX_RESIZE):
+                raise InputError(allowed, parameter="resize", value=f"({lo}, {hi})")
         if self.max_hops is not None and (int(self.max_hops) != self.max_hops or int(self.max_hops) < 1):
             raise InputError("allowed: an integer >= 1", parameter="max_hops", value=self.max_hops)
         if self.exponent not in node.EXPONENTS:

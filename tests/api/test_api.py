@@ -369,8 +369,9 @@ def test_an_empty_cell_frame_is_refused_as_a_file_without_rows_is(call, cells):
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"resize_battery": (0.5,)}, "resize_battery (0.5,): allowed (lo, hi) with 0 <= lo <= hi, hi > 0"),
-    ({"resize_battery": (0.5, 1, 2)}, "resize_battery (0.5, 1, 2): allowed (lo, hi) with 0 <= lo <= hi, hi > 0"),
+    ({"resize_battery": (0.5,)}, "resize_battery (0.5,): allowed (lo, hi) with 0 <= lo <= hi, 0 < hi <= 1e+06"),
+    ({"resize_battery": (0.5, 1, 2)},
+     "resize_battery (0.5, 1, 2): allowed (lo, hi) with 0 <= lo <= hi, 0 < hi <= 1e+06"),
     ({"max_hops": 2.5}, "max_hops 2.5: allowed: an integer >= 1"),
 ])
 def test_run_design_refuses_a_malformed_resize_range_and_a_fractional_max_hops(kwargs, message):

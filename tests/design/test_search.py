@@ -368,3 +368,19 @@ def test_a_journey_past_the_horizon_is_infeasible_not_an_infinite_ok(drones, cel
     now = late & np.isfinite(longer["tjt_h"].to_numpy())  # the longest stay beyond even 1000 days
     assert now.any() and (longer.loc[now, "tjt_h"] > 400 * 24).all() and (longer.loc[now, "status"] == "ok").all()
     pd.testing.assert_series_equal(longer.loc[~late, "tjt_h"], res.loc[~late, "tjt_h"])
+
+
+def test_a_wide_battery_range_never_passes_a_battery_short_of_min_energy(drones, cells):
+    """The stock battery's tolerance is its own energy's, not the range top's: with resize (1, 1e6) the
+    tolerance was 1e-9 x 1e6 x the stock energy (216 J for the Typhoon Q500), so a stock battery 100 J short
+    of min_e_a2g was reported feasible ('battery-min') instead of being enlarged to meet it."""
+    cell = cells[cells["cell_id"] == 25]
+    stock = search.evaluate(drones, cell, paper_scenario(objective="tjt", max_hops=12)).designs
+    row = stock[(stock["drone"] == "Yuneec Typhoon Q500") & (stock["hops"] == 12)].iloc[0]
+    target = row["e_a2g_J"] + 100.0
+    wide = search.evaluate(drones, cell, paper_scenario(objective="tjt", max_hops=12, resize=(1.0, 1e6),
+                                                        min_e_a2g=target)).designs
+    ok = wide[wide["feasible"]]
+    assert len(ok) > 0 and (ok["e_a2g_J"] >= target - 1e-6).all()
+    got = wide[(wide["drone"] == "Yuneec Typhoon Q500") & (wide["hops"] == 12)].iloc[0]
+    assert got["battery_ratio"] > 1.0 and got["binding"] == "min-energy"
