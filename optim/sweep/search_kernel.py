@@ -216,6 +216,8 @@ def chunk_table(first, values, q, sol, n, outcome):
 
     schema = kernels._schema()
     n_groups = len(values)
+    if q is not None and len(q["group"]) == 0:  # every scenario of the chunk rejected inside the solve
+        q = None
     columns = design_columns(q, sol, n) if q is not None else None
     group = q["group"] if q is not None else np.zeros(0, dtype=np.int64)
     counts = np.bincount(group, minlength=n_groups)

@@ -501,6 +501,14 @@ def load_spec(path):
         if chunk_size > MAX_CHUNK_SIZE:
             ck.fail("run", "chunk_size", f"got {chunk_size}; allowed: at most {MAX_CHUNK_SIZE}")
 
+    objective = model.get("objective", search.Scenario.objective)
+    if (kernel == "search" and objective == "energy" and grid["max_tjt_h"] == (None,) and grid["budget_usd"] == (None,)
+            and "max_hops" not in model):  # every scenario would be refused: say it once, before anything runs
+        ck.fail("model", "objective" if "objective" in m else None,
+                f"energy{'' if 'objective' in m else ' (the default objective)'} maximises E_A2G under a limit, and "
+                "this spec gives none; allowed: add [grid] max_tjt_h or budget_usd, or [model] max_hops, or set "
+                "[model] objective = \"tjt\" or \"cost\"")
+
     canonical = {
         "format": MANIFEST_FORMAT,
         "grid": {a: list(v) for a, v in grid.items()},

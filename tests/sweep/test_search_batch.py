@@ -166,17 +166,22 @@ def test_a_rejected_scenario_is_one_error_row_among_the_others(tmp_path):
 
 
 def test_a_chunk_of_rejected_scenarios_only(tmp_path):
-    """Every scenario of the chunk rejected (an energy objective without any bound on n): one error
-    row each, with the message, as scenario by scenario."""
+    """Every scenario of the chunk rejected inside the solve (an energy objective whose 2 or 3 h
+    limit leaves n unbounded with a battery range from 0): one error row each, with the message, as
+    scenario by scenario (it raised an IndexError before)."""
     spec = _spec(tmp_path, "all-rejected", """
         [grid]
-        distance_km = [50, 100]
-        payload_kg = [0, 0.2]
+        distance_km = [50]
+        max_tjt_h = [2, 3]
         [model]
         objective = "energy"
-        """, 4)
+        resize = [0, 2]
+        [catalogs]
+        drone_ids = [3]
+        cell_ids = [25]
+        """, 2)
     table, front = search_kernel.run_search_chunk(spec, 0)
-    assert table.column("status").to_pylist() == ["error"] * 4 and len(front) == 0
+    assert table.column("status").to_pylist() == ["error"] * 2 and len(front) == 0
     assert all("unbounded in the number of drones" in r for r in table.column("reason").to_pylist())
     _assert_same(table, _per_scenario(spec, 0)[0], 0.0)
 

@@ -242,16 +242,39 @@ def test_interrupted_run_then_resume(clean, spec, tmp_path, monkeypatch):
 
 
 def test_failed_scenario_recorded_and_sweep_goes_on(tmp_path, cli):
-    text = SMALL.read_text().replace("max_tjt_h = [300]\n", "").replace('objective = "tjt"', 'objective = "energy"')
+    """A scenario the search rejects (an energy objective whose 2 h limit leaves the hop count
+    unbounded with a battery range from 0) is one error row with its reason; the others are computed."""
+    text = SMALL.read_text().replace("max_tjt_h = [300]", "max_tjt_h = [2, 300]").replace(
+        'objective = "tjt"', 'objective = "energy"\nresize = [0, 2]')
     path = tmp_path / "unbounded.toml"
     path.write_text(text)
     status, out, err = cli("sweep", path, "--out", tmp_path / "o", "--quiet")
     assert status == 0, err
     designs = pd.read_parquet(tmp_path / "o" / "designs.parquet")
-    assert (designs["status"] == "error").sum() == 4
-    assert designs["reason"].str.contains("unbounded").all()
+    spec = sweep.load_spec(path)
+    alone = {i: sweep.evaluate_scenario(spec, i)["status"].tolist() for i in range(spec.n_scenarios)}
+    rejected = sorted(i for i, s in alone.items() if s == ["error"])
+    assert 0 < len(rejected) < spec.n_scenarios  # the scenario-by-scenario path rejects some, not all
+    errors = designs[designs["status"] == "error"]
+    assert errors["scenario_id"].tolist() == rejected
+    assert errors["reason"].str.contains("unbounded in the number of drones").all()
+    assert set(designs["scenario_id"]) == set(range(spec.n_scenarios))
     manifest = json.loads((tmp_path / "o" / "manifest.json").read_text())
-    assert manifest["counts"]["scenarios_not_evaluated"] == 4
+    assert manifest["counts"]["scenarios_not_evaluated"] == len(rejected)
+
+
+def test_a_spec_that_bounds_no_scenario_is_refused_before_anything_runs(tmp_path, cli):
+    """An energy objective (the default) with no max_tjt_h, budget_usd or max_hops would reject every
+    scenario: one line naming the spec and what to add, and no output folder."""
+    for old, new, where in (('objective = "tjt"', 'objective = "energy"', "[model] objective: energy maximises"),
+                            ('objective = "tjt"\n', "", "[model]: energy (the default objective) maximises")):
+        path = tmp_path / "unbounded.toml"
+        path.write_text(SMALL.read_text().replace("max_tjt_h = [300]\n", "").replace(old, new))
+        status, out, err = cli("sweep", path, "--out", tmp_path / "o")
+        assert status == 2 and out == "" and err.count("\n") == 1, err
+        assert f"{path}:" in err and where in err, err
+        assert "add [grid] max_tjt_h or budget_usd, or [model] max_hops" in err
+        assert not (tmp_path / "o").exists()
 
 
 BAD = [
@@ -424,10 +447,16 @@ def test_scenario_errors_name_spec_keys_not_flags():
 
 def test_rejected_scenario_reason_names_spec_keys(tmp_path):
     path = tmp_path / "energy.toml"
-    path.write_text('[grid]\ndistance_km = [50]\n[model]\nobjective = "energy"\nresize = [0, 2.0]\n'
+    path.write_text('[grid]\ndistance_km = [50]\nmax_tjt_h = [2]\n[model]\nobjective = "energy"\nresize = [0, 2.0]\n'
                     '[catalogs]\ndrone_ids = [3]\ncell_ids = [25]\n')
     row = sweep.evaluate_scenario(sweep.load_spec(path), 0)
     assert row["status"].tolist() == ["error"]
     reason = row["reason"].iloc[0]
     assert reason.startswith("[model] objective energy: unbounded")
-    assert "[grid] max_tjt_h, [grid] budget_usd or [model] max_hops" in reason and "--" not in reason
+    assert reason.endswith("give [model] max_hops") and "--" not in reason
+    # the search's refusal of an energy objective without any bound, as a sweep would word it
+    several = InputError("unbounded; give {max_tjt}, {budget} or {max_hops}", parameter="objective", value="energy",
+                         refs=("max_tjt", "budget", "max_hops"))
+    assert sweep.spec_message(several) == ("[model] objective energy: unbounded; give [grid] max_tjt_h, "
+                                           "[grid] budget_usd or [model] max_hops")
+
