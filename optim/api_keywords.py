@@ -74,8 +74,8 @@ def in_keywords(exc):
 
 def _refs_in_keywords(exc):
     """An error whose reason names other parameters (``give {max_tjt} or {max_hops}``) with every field it
-    names spelt as its keyword; unchanged when none of the parameters it refers to is a field [-]."""
-    if not any(ref in FIELD_KEYWORDS for ref in exc.refs):
+    names, its parameter and its refs, spelt as its keyword; unchanged when it names no field [-]."""
+    if exc.parameter not in FIELD_KEYWORDS and not any(ref in FIELD_KEYWORDS for ref in exc.refs):
         return exc
     template, refs = exc.template, []
     for ref in exc.refs:

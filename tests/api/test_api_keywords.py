@@ -60,8 +60,24 @@ def test_the_quoted_value_is_converted_back_to_the_keyword_unit(field, keyword, 
 
 def test_errors_naming_no_field_pass_unchanged():
     for exc in (InputError("catalogs/d.csv:4: speed_kmh: empty"), InputError("x", parameter="distance_km"),
-                InputError("needs {radio}", parameter="distance", refs=("radio",))):
+                InputError("needs {radio}", parameter="distance_km", refs=("radio",))):
         assert in_keywords(exc) is exc
+
+
+def test_an_error_with_refs_naming_a_field_names_its_keyword():
+    """Before: an error whose refs name no field passed unchanged even when its parameter is one, so
+    ``run_design(charging_cost_usd=0.01)`` read ``charging_system_cost 0.01: ...``."""
+    from optim.cli._errors import describe
+
+    got = in_keywords(InputError("needs {radio}", parameter="distance", value=2500.0, refs=("radio",)))
+    assert (got.parameter, got.refs, str(got)) == ("distance_km", ("radio",), "distance_km 2.5: needs radio")
+    with pytest.raises(InputError) as info:
+        optim.run_design(charging_cost_usd=0.01)
+    assert info.value.parameter == "charging_cost_usd"
+    assert str(info.value).startswith("charging_cost_usd 0.01: below the cells of the paper's 100 cm2 panel")
+    assert str(info.value).endswith("allowed: at least that, or panel_model paper")
+    assert describe(info.value).startswith("--charging-cost 0.01: ") and describe(info.value).endswith(
+        "--panel-model paper")
 
 
 def test_run_design_refuses_a_misspelt_keyword_and_a_top_below_one():
