@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 from optim.api_defaults import DEFAULTS, GRAVITY
+from optim.api_keywords import keyword_errors
 from optim.errors import InputError
 
 
@@ -44,6 +45,7 @@ def _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_effici
                          "or ipopt", parameter="method", value="qp")
 
 
+@keyword_errors
 def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=DEFAULTS["airframe_mass_kg"],
                      distance_km=DEFAULTS["battery_distance_km"], speed_m_s=DEFAULTS["speed_m_s"],
                      climb_speed_m_s=DEFAULTS["climb_speed_m_s"], accel_m_s2=DEFAULTS["accel_m_s2"],

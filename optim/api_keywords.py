@@ -5,12 +5,16 @@ The layers below the API check their inputs in SI and name their own fields (``m
 ``max_tjt_h: got -1; ...``, not ``max_tjt: got -3600.0; ...``. :func:`in_keywords` renames the
 field to the keyword that sets it (:data:`FIELD_KEYWORDS`) and converts the value it quotes back
 to the keyword's unit; :func:`keyword_errors` applies it to everything an API function raises.
-Errors that already name a keyword, a file or a spec key pass unchanged. Standard library only.
+Errors that already name a keyword, a file or a spec key pass unchanged. Before the call,
+:func:`check_numbers` refuses a numeric keyword given as text, a bool or None where none is allowed,
+which the layers below would turn into a raw TypeError or a silently wrong number. Standard library only.
 """
 
 from __future__ import annotations
 
 import functools
+import inspect
+import numbers
 import re
 
 from optim.errors import InputError
@@ -27,6 +31,24 @@ FIELD_KEYWORDS = {
     "radio_range": ("radio_range_km", 1e3), "max_hop_length": ("radio_range_km", 1e3),
     "irradiance": ("irradiance_w_m2", 1.0), "tilt": ("tilt_deg", 1.0), "azimuth": ("azimuth_deg", 1.0),
 }
+
+#: Keywords that take a number; one whose default is a tuple (``height_m`` of ``optimise_battery``,
+#: ``panel_area_cm2`` of ``design_scenario``) also takes a sequence of numbers [-].
+NUMBER_KEYWORDS = frozenset((
+    "distance_km", "payload_kg", "max_tjt_h", "budget_usd", "panel_area_cm2", "charging_cost_usd", "radio_range_km",
+    "antenna_height_m", "hover_height_m", "relay_factor", "fade_margin_db", "required_snr_db", "noise_figure_db",
+    "frequency_mhz", "bandwidth_khz", "min_energy_kj", "exponent", "height_m", "reserve", "battery_cost_usd_per_wh",
+    "charge_efficiency", "max_panel_area_cm2", "areal_density_kg_m2", "panel_price_usd_per_m2", "tilt_deg",
+    "azimuth_deg", "irradiance_w_m2", "airframe_mass_kg", "speed_m_s", "climb_speed_m_s", "accel_m_s2",
+    "energy_density_wh_kg", "dc_efficiency", "max_battery_mass_kg", "top", "airborne", "max_hops",
+))
+#: Keywords that take a whole number (their own check refuses a fraction) [-].
+INTEGER_KEYWORDS = frozenset(("top", "airborne", "max_hops"))
+#: Keywords that take a sequence of numbers only -> what they allow [-].
+SEQUENCE_KEYWORDS = {"resize_battery": "(lo, hi), two numbers", "panel_area_range_cm2": "(lo, hi), two numbers",
+                     "panel_tiles": "a list of integers >= 1"}
+#: Keywords whose None means "no limit" although their default is a number [-].
+NONE_KEYWORDS = frozenset(("airborne",))
 
 #: ``got <number>[ <unit>]`` at the start of a reason, the rest kept [-].
 _GOT = re.compile(r"got (?P<number>[^\s,;]+)(?: [A-Za-z/0-9^]+)?(?P<rest>[,;] .*)", re.S)
@@ -90,10 +112,54 @@ def _refs_in_keywords(exc):
     return InputError(template, parameter=parameter, value=value, refs=tuple(dict.fromkeys(refs)))
 
 
+def _is_number(value):
+    """A real number, not a bool (``True`` is no distance) nor text [-]."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def check_numbers(defaults, given):
+    """Raise :class:`InputError` for a numeric keyword of ``given`` that is no number.
+
+    Parameters
+    ----------
+    defaults : dict
+        Keyword -> default of the function called (:data:`inspect.Parameter.empty` for none) [-].
+    given : dict
+        The keywords the caller gave [-].
+
+    Notes
+    -----
+    Text (``distance_km="42"``), a bool or a sequence where one number is meant, and None where
+    the function has no "none" default are refused naming the keyword; the ranges are the
+    function's own checks.
+    """
+    for name, value in given.items():
+        if name not in defaults or (name not in NUMBER_KEYWORDS and name not in SEQUENCE_KEYWORDS):
+            continue
+        none = defaults[name] is None or name in NONE_KEYWORDS
+        if value is None and none:
+            continue
+        many = name in SEQUENCE_KEYWORDS or isinstance(defaults[name], (tuple, list))
+        one = name not in SEQUENCE_KEYWORDS
+        if one and _is_number(value):
+            continue
+        if many and not isinstance(value, (str, bytes, dict)) and hasattr(value, "__len__") and all(
+                _is_number(v) for v in value):
+            continue
+        allowed = SEQUENCE_KEYWORDS.get(name) or ("an integer >= 1" if name in INTEGER_KEYWORDS else "a number")
+        allowed += " or a list of numbers" if many and one else ""
+        raise InputError(f"allowed: {allowed}{' or None' if none else ''}", parameter=name, value=repr(value))
+
+
 def keyword_errors(function):
-    """Decorate an API function so that every :class:`InputError` it raises names API keywords (:func:`in_keywords`)."""
+    """Decorate an API function so that every :class:`InputError` it raises names API keywords (:func:`in_keywords`)
+    and a numeric keyword given as no number is refused before the call (:func:`check_numbers`)."""
+    defaults = {name: p.default for name, p in inspect.signature(function).parameters.items()
+                if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)}
+
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
+        check_numbers(defaults, kwargs)
         try:
             return function(*args, **kwargs)
         except InputError as exc:

@@ -107,3 +107,46 @@ def test_errors_that_refer_to_other_fields_name_their_keywords(kwargs, message, 
         optim.run_design(**kwargs)
     assert str(info.value) == message
     assert describe(info.value).endswith(flags)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: optim.optimise_battery(height_m="100"), "height_m '100': allowed: a number or a list of numbers"),
+    (lambda: optim.optimise_battery(height_m=[100, "300"]),
+     "height_m [100, '300']: allowed: a number or a list of numbers"),
+    (lambda: optim.optimise_battery(dc_efficiency="0.9"), "dc_efficiency '0.9': allowed: a number"),
+    (lambda: optim.select_drone(max_tjt_h=None), "max_tjt_h None: allowed: a number"),
+    (lambda: optim.rank_drones(distance_km="42"), "distance_km '42': allowed: a number"),
+    (lambda: optim.rank_drones(payload_kg=True), "payload_kg True: allowed: a number"),
+    (lambda: optim.rank_drones(max_tjt_h="48"), "max_tjt_h '48': allowed: a number or None"),
+    (lambda: optim.rank_drones(panel_area_cm2=[100, 400]), "panel_area_cm2 [100, 400]: allowed: a number"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne="2"),
+     "airborne '2': allowed: an integer >= 1 or None"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km="100"), "distance_km '100': allowed: a number"),
+    (lambda: optim.run_design(panel_area_cm2=[100, "400"]),
+     "panel_area_cm2 [100, '400']: allowed: a number or a list of numbers"),
+    (lambda: optim.run_design(resize_battery="0.5:2"),
+     "resize_battery '0.5:2': allowed: (lo, hi), two numbers or None"),
+    (lambda: optim.run_design(max_hops="3"), "max_hops '3': allowed: an integer >= 1 or None"),
+    (lambda: optim.run_design(reserve="0.1"), "reserve '0.1': allowed: a number"),
+])
+def test_a_number_given_as_text_bool_or_none_is_refused_naming_the_keyword(call, message):
+    """Before: ``height_m="100"`` was iterated into heights 1, 0, 0 (``height_m: got 0``), ``max_tjt_h=None``
+    of select_drone, ``distance_km='42'`` and ``airborne='2'`` gave raw TypeErrors from deep inside, and
+    ``payload_kg=True`` was silently 1 kg."""
+    from optim.cli._errors import describe, flag_for
+
+    with pytest.raises(InputError) as info:
+        call()
+    assert str(info.value) == message
+    assert info.value.parameter == message.split(" ")[0]
+    assert describe(info.value).startswith(flag_for(info.value.parameter))
+
+
+def test_numbers_sequences_and_none_still_pass_where_allowed():
+    import numpy as np
+
+    assert len(optim.optimise_battery(height_m=[100, 300])) == 2
+    assert len(optim.optimise_battery(height_m=np.float64(100.0))) == 1
+    assert len(optim.rank_drones(max_tjt_h=None, distance_km=np.int64(42))) > 0
+    assert len(optim.run_design(panel_area_cm2=[100, 400], top=2).best) == 2
+    assert optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=None).summary["airborne_limit"] >= 1
