@@ -180,8 +180,6 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     from optim.api import load_catalogs
     from optim.model import schedule
 
-    if airborne is not None and airborne < 1:
-        raise InputError("allowed: an integer >= 1", parameter="airborne", value=airborne)
     if gantt_png:
         from optim.io import FIGURE_FORMATS
 

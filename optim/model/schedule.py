@@ -264,8 +264,8 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     if airborne_limit is None:
         limit = n
     else:
-        if int(airborne_limit) != airborne_limit or airborne_limit < 1:
-            raise InputError(f"airborne_limit {airborne_limit}: allowed: an integer >= 1")
+        if not (math.isfinite(airborne_limit) and airborne_limit >= 1 and int(airborne_limit) == airborne_limit):
+            raise InputError("allowed: an integer >= 1", parameter="airborne_limit", value=airborne_limit)
         limit = int(airborne_limit)
     slots = _slots(distance, spacing, n)
     hop_energy = battery_energy * np.diff(slots) / flight_range  # energy of hop k -> k+1

@@ -150,3 +150,14 @@ def test_numbers_sequences_and_none_still_pass_where_allowed():
     assert len(optim.rank_drones(max_tjt_h=None, distance_km=np.int64(42))) > 0
     assert len(optim.run_design(panel_area_cm2=[100, 400], top=2).best) == 2
     assert optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=None).summary["airborne_limit"] >= 1
+
+
+def test_a_fractional_airborne_names_the_keyword():
+    """Before: ``airborne_limit 2.5: ...``, the simulator's field, with no parameter."""
+    for call in (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=2.5),
+                 lambda: optim.run_design(tjt="simulated", airborne=2.5, top=2)):
+        with pytest.raises(InputError) as info:
+            call()
+        assert (str(info.value), info.value.parameter) == ("airborne 2.5: allowed: an integer >= 1", "airborne")
+    with pytest.raises(InputError, match=r"^airborne inf: allowed: an integer >= 1$"):  # was a raw OverflowError
+        optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=float("inf"))
