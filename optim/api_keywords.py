@@ -118,6 +118,12 @@ def _is_number(value):
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
+def check_choice(name, value, allowed):
+    """Raise :class:`InputError` naming keyword ``name`` unless ``value`` is one of ``allowed`` [-]."""
+    if value not in allowed:
+        raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{value}'")
+
+
 def check_numbers(defaults, given):
     """Raise :class:`InputError` for a numeric keyword of ``given`` that is no number.
 

@@ -11,7 +11,7 @@ import math
 from pathlib import Path
 
 from optim.api_defaults import DEFAULTS as _DEF
-from optim.api_keywords import keyword_errors
+from optim.api_keywords import check_choice, keyword_errors
 from optim.api_results import SimulationResult, SweepResult  # noqa: F401  (re-exported)
 from optim.errors import InputError
 
@@ -179,7 +179,9 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     from optim import catalog
     from optim.api import load_catalogs
     from optim.model import schedule
+    from optim.model.clear_sky import CLEAR_SKY_MODELS
 
+    check_choice("clear_sky_model", clear_sky_model, CLEAR_SKY_MODELS)  # else parse_site blames the site
     if gantt_png:
         from optim.io import FIGURE_FORMATS
 
@@ -205,8 +207,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     row = row.copy()
     row["_key"] = drone
     speed, flight_time = payload_flight(row, payload_kg, payload_model)
-    if sun not in SUNS:
-        raise InputError(f"allowed: {'|'.join(SUNS)}", parameter="sun", value=f"'{sun}'")
+    check_choice("sun", sun, SUNS)
     if irradiance_csv:
         sun = "series"
     if weather is not None and sun == "constant":

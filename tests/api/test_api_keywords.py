@@ -152,6 +152,14 @@ def test_numbers_sequences_and_none_still_pass_where_allowed():
     assert optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=None).summary["airborne_limit"] >= 1
 
 
+def test_a_bad_clear_sky_model_is_named_as_such():
+    """Before: ``site: '60,25': site model 'x': ...`` blamed the site."""
+    with pytest.raises(InputError) as info:
+        optim.simulate_chain(drone=24, cell=25, distance_km=100, sun="clear-sky", site="60,25",
+                             start="2025-06-01T06:00Z", clear_sky_model="x")
+    assert str(info.value) == "clear_sky_model 'x': allowed: ineichen|haurwitz|simplified_solis"
+
+
 def test_a_fractional_airborne_names_the_keyword():
     """Before: ``airborne_limit 2.5: ...``, the simulator's field, with no parameter."""
     for call in (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=2.5),
