@@ -300,7 +300,8 @@ def _site(sun, site, start, weather=None, start_window=None, suns=("constant", "
         raise InputError(f"allowed: {'|'.join(suns)}", parameter="sun", value=f"'{sun}'")
     if sun == "constant":
         if site is not None or start is not None:
-            raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
+            raise InputError("only with {sun} clear-sky" + ("" if site is not None else " or weather"),
+                             parameter="site" if site is not None else "start", refs=("sun",))
         for name, value in (("weather", weather), ("start_window", start_window)):
             if value is not None:
                 raise InputError("only with {sun} clear-sky or weather", parameter=name, refs=("sun",))

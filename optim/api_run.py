@@ -49,7 +49,8 @@ def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, 
         return solar.PowerProfile(real.from_start(0), float(cell["power_per_area"]), area, charge_efficiency)
     if sun == "constant":
         if site is not None or start is not None:
-            raise InputError("only with {sun} clear-sky", parameter="site", refs=("sun",))
+            raise InputError("only with {sun} clear-sky" + ("" if site is not None else ", series or weather"),
+                             parameter="site" if site is not None else "start", refs=("sun",))
         irradiance = solar.ConstantIrradiance(irradiance_w_m2)
     elif sun == "clear-sky":
         if site is None or start is None:

@@ -160,6 +160,20 @@ def test_a_bad_clear_sky_model_is_named_as_such():
     assert str(info.value) == "clear_sky_model 'x': allowed: ineichen|haurwitz|simplified_solis"
 
 
+@pytest.mark.parametrize("call, message", [
+    (lambda: optim.run_design(start="2025-06-01T00:00Z"), "start: only with sun clear-sky or weather"),
+    (lambda: optim.run_design(site="60,25"), "site: only with sun clear-sky"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, start="2025-06-01T00:00Z"),
+     "start: only with sun clear-sky, series or weather"),
+    (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, site="60,25"), "site: only with sun clear-sky"),
+])
+def test_a_start_under_the_constant_sun_is_named_as_the_start(call, message):
+    """Before: a start under the constant sun blamed ``site`` (which the user never gave)."""
+    with pytest.raises(InputError) as info:
+        call()
+    assert str(info.value) == message and info.value.parameter == message.split(":")[0]
+
+
 def test_a_fractional_airborne_names_the_keyword():
     """Before: ``airborne_limit 2.5: ...``, the simulator's field, with no parameter."""
     for call in (lambda: optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=2.5),
