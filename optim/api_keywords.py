@@ -124,6 +124,44 @@ def check_choice(name, value, allowed):
         raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{value}'")
 
 
+def check_objectives(frame, objectives):
+    """``objectives`` of a Pareto front, checked against ``frame``.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The table the front is taken of [-].
+    objectives : dict of str to {"min", "max"}
+        Column -> sense [-].
+
+    Returns
+    -------
+    dict
+        ``objectives`` [-].
+
+    Raises
+    ------
+    InputError
+        Naming ``objectives``: a column not in ``frame``, a sense other than min or max, or a column
+        that holds no numbers (a drone's name) [-].
+    """
+    missing = [c for c in objectives if c not in frame.columns]
+    if missing:
+        raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
+                         parameter="objectives")
+    bad = [f"{c}: {s!r}" for c, s in objectives.items() if s not in ("min", "max")]
+    if bad:
+        raise InputError(f"{bad[0]}; allowed: 'min' or 'max'", parameter="objectives")
+    for column in objectives:
+        try:
+            frame[column].to_numpy(dtype=float)
+        except (TypeError, ValueError):
+            text = next((v for v in frame[column] if isinstance(v, str)), frame[column].iloc[0])
+            raise InputError(f"column {column!r} is not numeric (holds {text!r}); allowed: columns of numbers",
+                             parameter="objectives") from None
+    return objectives
+
+
 def check_numbers(defaults, given):
     """Raise :class:`InputError` for a numeric keyword of ``given`` that is no number.
 

@@ -11,7 +11,7 @@ import math
 from pathlib import Path
 
 from optim.api_defaults import DEFAULTS as _DEF
-from optim.api_keywords import check_choice, keyword_errors
+from optim.api_keywords import check_choice, check_objectives, keyword_errors
 from optim.api_results import SimulationResult, SweepResult  # noqa: F401  (re-exported)
 from optim.errors import InputError
 
@@ -465,14 +465,7 @@ def pareto_front(frame, objectives=None, *, by=None, keep_duplicates=True):
 
     from optim.design import pareto
 
-    objectives = objectives or {"tjt_h": "min", "cost_usd": "min"}
-    missing = [c for c in objectives if c not in frame.columns]
-    if missing:
-        raise InputError(f"column {missing[0]!r} not in the frame; allowed: {', '.join(map(str, frame.columns))}",
-                         parameter="objectives")
-    bad = [f"{c}: {s!r}" for c, s in objectives.items() if s not in ("min", "max")]
-    if bad:
-        raise InputError(f"{bad[0]}; allowed: 'min' or 'max'", parameter="objectives")
+    objectives = check_objectives(frame, objectives or {"tjt_h": "min", "cost_usd": "min"})
     _check_by(frame, by)
     if by is None:
         return pareto.pareto_front(frame, objectives, keep_duplicates=keep_duplicates)

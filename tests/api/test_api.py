@@ -417,3 +417,12 @@ def test_link_budget_keywords_name_themselves(kwargs, parameter):
     with pytest.raises(InputError) as info:
         optim.rank_drones(radio="default", **kwargs)
     assert info.value.parameter == parameter and str(info.value).startswith(parameter)
+
+
+def test_a_front_refuses_an_objective_column_of_text():
+    """Before: a raw pandas ``ValueError: could not convert string to float: 'a'``."""
+    frame = pd.DataFrame({"drone": ["a", "b"], "tjt_h": [1.0, 2.0], "cost_usd": [2.0, 1.0]})
+    with pytest.raises(InputError) as info:
+        optim.pareto_front(frame, {"tjt_h": "min", "drone": "min"})
+    assert info.value.parameter == "objectives"
+    assert str(info.value) == "objectives: column 'drone' is not numeric (holds 'a'); allowed: columns of numbers"
