@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 
 from optim import __version__
@@ -46,15 +47,22 @@ def _shown(values):
     return " ".join(map(str, values)) if isinstance(values, list) else str(values)
 
 
+#: A negative number as a command-line value: ``-3``, ``-0.5``, ``-.5``, ``-1e3``, ``-2.5E-4``.
+_NEGATIVE_NUMBER = re.compile(r"^-(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$")
+
+
 class Parser(argparse.ArgumentParser):
     """An ArgumentParser whose usage errors are one line naming the command, exit status 2.
 
     A single-valued option given twice is refused, and an unknown option of a sub-command is
     reported by that sub-command with the closest option it has (``did you mean --distance?``).
+    A negative number in exponent form (``-1e3``, ``-2.5E-4``) is a value, as ``-1000`` is
+    (argparse's own pattern knows only ``-1000`` and ``-0.5`` and took ``-1e3`` for an option).
     """
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_NUMBER
         self.register("action", None, _StoreOnce)
         self.register("action", "store", _StoreOnce)
 

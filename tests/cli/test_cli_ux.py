@@ -430,3 +430,32 @@ def test_every_option_with_a_default_says_it_in_its_help():
     of design (and select's --charging-cost) did not say their default."""
     silent = [f"{cmd} {flag}" for cmd, flag, text in _options_with_defaults() if "default" not in text.lower()]
     assert silent == []
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    # argparse took -1e300 for an option: "--fade-margin-db: expected one argument" (=-1e300 worked)
+    (["rank", "--radio", "default", "--fade-margin-db", "-1e300"], "--fade-margin-db: -1e300 is out of range"),
+    (["design", "--height", "-2.5E-4"], "--height: -2.5E-4 is out of range"),
+    (["battery", "--height", "100", "-1e3"], "--height"),
+])
+def test_a_negative_number_in_exponent_form_is_a_value(cli, argv, fragment):
+    status, out, err = cli(*argv)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert fragment in err and "expected one argument" not in err, err
+
+
+def test_a_negative_exponent_value_parses_in_every_command():
+    import argparse
+
+    from optim.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    stack = list(sub.choices.values())
+    while stack:
+        parser = stack.pop()
+        for text in ("-1e3", "-2.5E-4", "-1.e+3", "-.5e2"):
+            assert parser._negative_number_matcher.match(text), (parser.prog, text)
+        assert not parser._negative_number_matcher.match("-e3")
+        stack += [p for a in parser._actions if isinstance(a, argparse._SubParsersAction) for p in a.choices.values()]
+    ns = build_parser().parse_args(["rank", "--radio", "default", "--required-snr-db", "-1e1"])
+    assert ns.required_snr_db == -10.0
