@@ -12,6 +12,12 @@ from optim.cli._common import (START_HELP, add_catalogs, add_format, add_weather
                                positive_int, resolve_start)
 
 
+class Range(tuple):
+    """(LO, HI) as parsed from ``LO:HI``; :attr:`text` is what was typed, echoed in an error about it."""
+
+    text = ""
+
+
 def _lo_hi(text, example, unit=""):
     """Two numbers LO:HI, or an argparse error naming the example."""
     lo, sep, hi = text.partition(":")
@@ -21,23 +27,25 @@ def _lo_hi(text, example, unit=""):
         raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})") from None
     if not sep:
         raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})")
-    return lo, hi
+    pair = Range((lo, hi))
+    pair.text = text
+    return pair
 
 
 def resize_range(text):
     """LO:HI battery mass range as fractions of the stock battery."""
-    lo, hi = _lo_hi(text, "0.5:2")
+    pair = lo, hi = _lo_hi(text, "0.5:2")
     if not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 <= LO <= HI, HI > 0 and finite")
-    return lo, hi
+    return pair
 
 
 def area_range(text):
     """LO:HI panel areas [cm2]: 0 < LO <= HI, finite."""
-    lo, hi = _lo_hi(text, "5:2500", " in cm2")
+    pair = lo, hi = _lo_hi(text, "5:2500", " in cm2")
     if not (0 < lo <= hi < float("inf")):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 < LO <= HI, finite [cm2]")
-    return lo, hi
+    return pair
 
 
 #: Scenario field (or the API keyword of a limit) -> the flag that sets it, for text that spells them: the
@@ -153,12 +161,20 @@ def register(sub):
     p.set_defaults(run=run)
 
 
+#: API keyword (or Scenario field) -> the destination of the LO:HI option that sets it (a :class:`Range`).
+_RANGES = {"resize_battery": "resize_battery", "resize": "resize_battery",
+           "panel_area_range_cm2": "panel_area_range", "panel_area_range": "panel_area_range"}
+
+
 def run(args):
     from optim.errors import InputError
 
     try:
         return _run(args)
     except InputError as exc:
+        typed = getattr(getattr(args, _RANGES.get(exc.parameter, ""), None), "text", None)
+        if typed:  # the range as typed (LO:HI), not as the Python pair the library was given
+            raise InputError(exc.reason, parameter=exc.parameter, value=typed) from None
         if exc.parameter is not None:
             raise  # the command line reports it under its flag
         raise InputError(to_flags(str(exc))) from None

@@ -17,7 +17,9 @@ import pytest
     (["simulate", "--drone", "3", "--cell", "25", "--distance", "5", "--airborne", "0"],
      "optim simulate: error: --airborne 0: allowed: an integer >= 1"),
     # the battery solve halves the range a fixed number of times: 1e200 x stock gave a 2.9e174 kg battery
-    (["design", "--resize-battery", "1:1e200"], "optim design: error: --resize-battery (1.0, 1e+200): allowed"),
+    # ... and the value is echoed as typed (it was the Python tuple "(1.0, 1e+200)")
+    (["design", "--resize-battery", "1:1e200"], "optim design: error: --resize-battery 1:1e200: allowed"),
+    (["design", "--resize-battery", "0.25:2e6"], "optim design: error: --resize-battery 0.25:2e6: allowed"),
     # the hop counts of a 1e300 cm2 panel wrapped in int64: a numpy ValueError traceback
     (["design", "--panel-area-range", "1:1e300"], "optim design: error: --max-hops: 1.07e+300 designs to evaluate"),
 ])
