@@ -174,7 +174,7 @@ def run(args):
     except InputError as exc:
         typed = getattr(getattr(args, _RANGES.get(exc.parameter, ""), None), "text", None)
         if typed:  # the range as typed (LO:HI), not as the Python pair the library was given
-            raise InputError(exc.reason, parameter=exc.parameter, value=typed) from None
+            raise InputError(exc.template, parameter=exc.parameter, value=typed, refs=exc.refs) from None
         if exc.parameter is not None:
             raise  # the command line reports it under its flag
         raise InputError(to_flags(str(exc))) from None

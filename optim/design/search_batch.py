@@ -289,6 +289,26 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors):
     return n_max
 
 
+def _too_many(total, scenario):
+    """The error of a scenario with more than :data:`MAX_DESIGNS` designs, naming what bounds their count.
+
+    The hop counts are bounded by max_tjt, budget and max_hops and, without them, by the best design
+    at the smallest n; with a panel range either bound takes the panel power at the top of the range,
+    so a wide range (1:1e8 cm2) is what makes the count explode, not max_hops.
+    """
+    shown = f"{int(total)}" if total < 2.0 ** 63 else f"{total:.3g}"
+    head = f"{shown} designs to evaluate, more than {MAX_DESIGNS}"
+    limits = ("max_tjt", "budget", "max_hops")
+    if scenario.panel_area_range is not None:
+        return InputError(head + ": the number of drones is bounded through the panel power at the top of the "
+                          "range; lower its top or {max_panel_area}, or tighten {max_tjt}, {budget} or {max_hops}",
+                          parameter="panel_area_range", value=tuple(scenario.panel_area_range),
+                          refs=("max_panel_area",) + limits)
+    given = [name for name in limits if getattr(scenario, name) is not None]
+    return InputError(head + "; tighten {max_tjt}, {budget} or {max_hops}",
+                      parameter=given[0] if len(given) == 1 else None, refs=limits)
+
+
 def solve(p, bounds_p, scenario, n_groups=1):
     """Every hop count worth evaluating of every row, each with its optimal battery (and panel).
 
@@ -324,11 +344,7 @@ def solve(p, bounds_p, scenario, n_groups=1):
     counts = np.maximum(n_max - n_min + 1, 0)  # float: a hop count near 1e300 must not wrap in int64
     totals = np.bincount(g, weights=counts, minlength=n_groups)
     for group in np.flatnonzero(totals > MAX_DESIGNS):
-        total = totals[group]
-        shown = f"{int(total)}" if total < 2.0 ** 63 else f"{total:.3g}"
-        errors.setdefault(int(group), InputError(
-            f"max_hops: {shown} designs to evaluate, more than {MAX_DESIGNS}; tighten max_tjt, budget "
-            "or max_hops"))
+        errors.setdefault(int(group), _too_many(totals[group], scenario))
     if errors:
         counts = np.where(np.isin(g, list(errors)), 0, counts)
     counts = counts.astype(np.int64)

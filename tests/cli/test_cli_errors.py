@@ -21,9 +21,21 @@ import pytest
     (["design", "--resize-battery", "1:1e200"], "optim design: error: --resize-battery 1:1e200: allowed"),
     (["design", "--resize-battery", "0.25:2e6"], "optim design: error: --resize-battery 0.25:2e6: allowed"),
     # the hop counts of a 1e300 cm2 panel wrapped in int64: a numpy ValueError traceback
-    (["design", "--panel-area-range", "1:1e300"], "optim design: error: --max-hops: 1.07e+300 designs to evaluate"),
+    # ... and the guard named --max-hops, which was not given: the top of the panel range bounds the hop count
+    (["design", "--panel-area-range", "1:1e300"],
+     "optim design: error: --panel-area-range 1:1e300: 1.07e+300 designs to evaluate"),
+    (["design", "--panel-area-range", "1:1e8"], "optim design: error: --panel-area-range 1:1e8: 106770801 designs"),
+    (["design", "--max-hops", "100000000"], "optim design: error: --max-hops: 2"),
 ])
 def test_parameter_errors_are_reported_under_the_flag(cli, argv, line):
     status, out, err = cli(*argv)
     assert status == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith(line), err
+
+
+def test_the_design_count_guard_names_every_option_that_bounds_it(cli):
+    status, out, err = cli("design", "--panel-area-range", "1:1e8")
+    assert status == 2 and out == "" and err.count("\n") == 1
+    for flag in ("--panel-area-range", "--max-panel-area", "--max-tjt", "--budget", "--max-hops"):
+        assert flag in err, err
+    assert "max_" not in err and "_cm2" not in err, err
