@@ -13,6 +13,11 @@ from dataclasses import replace
 from optim.errors import InputError
 
 
+def compact(value, decimals):
+    """``value`` in prose: ``decimals`` decimals, or ``%.4g`` from 1e9 on (1e300 km: no 300-digit TJT) [-]."""
+    return f"{value:.{decimals}f}" if abs(value) < 1e9 else f"{value:.4g}"
+
+
 def explain_infeasible(drones, cells, scenario, rotorcraft=None):
     """When nothing is feasible: which limit excludes everything and how far it must move.
 
@@ -64,10 +69,10 @@ def explain_infeasible(drones, cells, scenario, rotorcraft=None):
                        "leave more: give max_hops, max_tjt or budget to search more drones")
             continue
         if name == "max_tjt":
-            out.append(f"max_tjt excludes everything: it would have to be at least {top['tjt_h']:.2f} h "
+            out.append(f"max_tjt excludes everything: it would have to be at least {compact(top['tjt_h'], 2)} h "
                        f"({top['drone']}, {int(top['hops'])} drones)")
         elif name == "budget":
-            out.append(f"budget excludes everything: it would have to be at least {top['cost_usd']:.0f} USD "
+            out.append(f"budget excludes everything: it would have to be at least {compact(top['cost_usd'], 0)} USD "
                        f"({top['drone']}, {int(top['hops'])} drones)")
         else:
             out.append(f"min_e_a2g excludes everything: the most any design leaves is {top['e_a2g_J'] / 1e3:.3f} kJ "

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from optim.model import chain, feasibility
+from optim.design.explain import compact
 from optim.errors import InputError, check_positive
 
 #: Columns of :func:`rank_drones` (units in the names; see the README).
@@ -241,7 +242,7 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
     ok0 = r0[r0["status"] != "skipped"]
     msgs.append(f"Step 2: TJT over {distance / 1e3:g} km computed for {len(ok0)} drones "
                 f"({len(r0) - len(ok0)} skipped: no speed); best {ok0.iloc[0]['drone']} "
-                f"{ok0.iloc[0]['tjt_h']:.2f} h." if len(ok0) else "Step 2: no drone has the data needed.")
+                f"{compact(ok0.iloc[0]['tjt_h'], 2)} h." if len(ok0) else "Step 2: no drone has the data needed.")
     within0 = r0.loc[r0["feasible"], "drone"].tolist()
     if within0:
         msgs.append(f"Step 3: {len(within0)} drone(s) within {max_tjt / 3600:g} h: " + ", ".join(within0) + ".")
@@ -274,7 +275,7 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
         rec = {"drone_id": int(top["drone_id"]), "drone": top["drone"], "hops": int(top["hops"]),
                "tjt_h": float(top["tjt_h"]), "cost_usd": float(top["cost_usd"])}
         msgs.append(f"Step 7: recommended {top['drone']}: {int(top['hops'])} drones, "
-                    f"TJT {top['tjt_h']:.2f} h, cost {top['cost_usd']:.0f} USD.")
+                    f"TJT {compact(top['tjt_h'], 2)} h, cost {compact(top['cost_usd'], 0)} USD.")
     else:
         msgs.append("Step 7: no drone satisfies both the time limit and the budget.")
     inputs = {"distance_km": distance / 1e3, "payload_kg": payload, "max_tjt_h": max_tjt / 3600,

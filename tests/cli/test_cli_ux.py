@@ -459,3 +459,18 @@ def test_a_negative_exponent_value_parses_in_every_command():
         stack += [p for a in parser._actions if isinstance(a, argparse._SubParsersAction) for p in a.choices.values()]
     ns = build_parser().parse_args(["rank", "--radio", "default", "--required-snr-db", "-1e1"])
     assert ns.required_snr_db == -10.0
+
+
+def test_numbers_in_the_select_steps_are_compact(cli):
+    """--distance 1e300 printed a 300-digit TJT in step 2 ('best Yuneec Mantis Q 17305616161616...')."""
+    status, out, err = cli("select", "--distance", "1e300")
+    assert status == 0 and err == ""
+    step2 = next(line for line in out.splitlines() if line.startswith("Step 2:"))
+    assert len(step2) < 200 and "e+" in step2, step2
+    status, out, _ = cli("select")
+    assert "Step 7: recommended Yuneec Mantis Q: 3 drones, TJT 13.99 h, cost 1800 USD." in out
+
+
+def test_the_limit_a_design_would_need_is_compact(cli):
+    status, out, _ = cli("design", "--distance", "1e12", "--budget", "1")
+    assert status == 1 and "at least 1.533e+13 USD" in out, out
