@@ -80,14 +80,14 @@ def _one_line(exc):
 
 
 def run_query(out_dir, sql):
-    """Run one read-only SQL query over a sweep's outputs.
+    """Run one read-only SQL statement over a sweep's outputs.
 
     Parameters
     ----------
     out_dir : str or Path
         Output folder of ``optim sweep`` [-].
     sql : str
-        One or more SELECT statements (the last one's result is returned) [-].
+        One SELECT (or EXPLAIN) statement; several are refused [-].
 
     Returns
     -------
@@ -109,10 +109,11 @@ def run_query(out_dir, sql):
             if kind not in ALLOWED_STATEMENTS:
                 raise InputError(f"SQL: {kind} statements are refused (read-only); allowed: "
                                  + ", ".join(ALLOWED_STATEMENTS))
+        if len(statements) > 1:  # the last one's result alone would be shown, silently
+            raise InputError(f"SQL: {len(statements)} statements; allowed: one SELECT or EXPLAIN (run the others "
+                             "one at a time)")
         try:
-            for st in statements[:-1]:
-                con.execute(st)
-            return con.execute(statements[-1]).df()
+            return con.execute(statements[0]).df()
         except duckdb.Error as exc:
             raise InputError(f"SQL: {_one_line(exc)}") from None
     finally:

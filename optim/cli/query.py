@@ -11,12 +11,12 @@ def register(sub):
         description="Run SQL (DuckDB dialect) over the output folder of 'optim sweep'. Tables: "
                     "designs (designs.parquet), pareto (pareto.csv) and scenarios (one row per "
                     "scenario: grid values, n_designs, n_feasible, statuses, reason, not_evaluated). "
-                    "Only SELECT and EXPLAIN run; nothing can be written.",
+                    "One SELECT or EXPLAIN statement runs (several are refused); nothing can be written.",
         epilog="example: optim query out \"SELECT drone, count(*) AS n FROM pareto "
                "WHERE front = 'tjt-cost' GROUP BY drone ORDER BY n DESC\"",
     )
     p.add_argument("dir", metavar="DIR", help="output folder of 'optim sweep'")
-    p.add_argument("sql", metavar="SQL", help="the query")
+    p.add_argument("sql", metavar="SQL", help="the query: one statement (several, separated by ';', are refused)")
     add_format(p)
     p.set_defaults(run=run)
 

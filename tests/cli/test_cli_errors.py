@@ -39,3 +39,12 @@ def test_the_design_count_guard_names_every_option_that_bounds_it(cli):
     for flag in ("--panel-area-range", "--max-panel-area", "--max-tjt", "--budget", "--max-hops"):
         assert flag in err, err
     assert "max_" not in err and "_cm2" not in err, err
+
+
+def test_query_refuses_several_statements(cli, small_sweep):
+    """'select 1 as a; select count(*) from designs' showed the last result only, silently."""
+    status, out, err = cli("query", small_sweep, "select 1 as a; select count(*) from designs")
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith("optim query: error: SQL: 2 statements; allowed: one"), err
+    status, out, err = cli("query", small_sweep, "select 1 as a;")
+    assert status == 0 and err == "", err
