@@ -61,8 +61,8 @@ class InputError(OptimError, ValueError):
         return f"{head}: {reason}"
 
 
-def check_positive(name, value, *, allow_zero=False):
-    """Raise :class:`InputError` unless every element of ``value`` is finite and > 0 (or >= 0).
+def check_positive(name, value, *, allow_zero=False, high=None):
+    """Raise :class:`InputError` unless every element of ``value`` is finite and > 0 (or >= 0) (and <= ``high``).
 
     Parameters
     ----------
@@ -72,13 +72,19 @@ def check_positive(name, value, *, allow_zero=False):
         The value(s) to check [-].
     allow_zero : bool
         Accept zero [-].
+    high : float, optional
+        Largest value allowed [same unit as ``value``].
     """
     import numpy as np
 
     arr = np.asarray(value, dtype=float)
     bad = ~np.isfinite(arr) | ((arr < 0) if allow_zero else (arr <= 0))
+    if high is not None:
+        bad |= arr > high
     if np.any(bad):
         first = arr[bad].flat[0] if arr.ndim else float(arr)
         allowed = "a finite number >= 0" if allow_zero else "a finite number > 0"
+        if high is not None:
+            allowed += f" and <= {high:g}"
         raise InputError(f"got {first:g}, allowed: {allowed}", parameter=name)
     return value

@@ -41,6 +41,10 @@ def fraction(text):
     return _number(text, low=0.0, high=1.0)
 
 
+#: The cap on every price option, as optim.model.chain.MAX_PRICE_USD (not imported: it loads numpy).
+PRICE_CAP = "at most 1e+12: more than any chain could cost"
+
+
 def add_format(parser, default="table"):
     parser.add_argument(
         "--format", choices=("table", "csv", "json"), default=default,

@@ -29,6 +29,7 @@ FLAG_FOR = {
     "irradiance_w_m2": "--irradiance-W-m2", "tilt_deg": "--tilt", "azimuth_deg": "--azimuth",
     "gantt_png": "--gantt", "hops_rule": "--hops", "sort": "--sort", "radio_range": "--radio-range-km",
     "panel_tiles": "--panel-tiles", "panel_area_range_cm2": "--panel-area-range", "max_panel_area_cm2": "--max-panel-area",
+    "panel_price_usd_per_m2": "--panel-price", "areal_density_kg_m2": "--areal-density",
 }
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")

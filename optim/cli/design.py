@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import (START_HELP, add_catalogs, add_format, add_weather, catalogs, non_negative, positive,
+from optim.cli._common import (PRICE_CAP, START_HELP, add_catalogs, add_format, add_weather, catalogs, non_negative, positive,
                                positive_int, resolve_start)
 
 
@@ -108,9 +108,9 @@ def register(sub):
     p.add_argument("--reserve", type=non_negative, default=0.0, metavar="FRACTION",
                    help="battery reserve fraction, in [0, 1) (default 0)")
     p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
-                   help=f"charging system per node (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper)")
+                   help=f"charging system per node (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper; {PRICE_CAP})")
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH",
-                   help="battery cost per Wh (default 0)")
+                   help=f"battery cost per Wh (default 0; {PRICE_CAP})")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
     p.add_argument("--sun", choices=("constant", "clear-sky", "weather"), default="constant",
@@ -151,7 +151,7 @@ def register(sub):
     p.add_argument("--areal-density", type=non_negative, metavar="KG_M2",
                    help="panel mass per area for every cell (default: the cell catalog's)")
     p.add_argument("--panel-price", type=non_negative, metavar="USD_M2",
-                   help="cell price per area for every cell (default: the cell catalog's)")
+                   help=f"cell price per area for every cell (default: the cell catalog's; {PRICE_CAP})")
     p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
     p.add_argument("--per", choices=("drone", "cell", "none"), default="none",
                    help="list only the best design of each drone (or cell), so the top K are not one drone with K "

@@ -6,7 +6,7 @@ Parses the flags, calls :func:`optim.rank_drones` and prints.
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, catalogs, fraction, non_negative, positive
+from optim.cli._common import PRICE_CAP, add_catalogs, add_format, catalogs, fraction, non_negative, positive
 from optim.cli.tables import WIDTH
 
 #: Columns of the default table (--wide shows all); radio columns are added when a radio bounds the hop.
@@ -33,7 +33,7 @@ def register(sub):
                    help="payload shortens the speed (default; reproduces Table 6) or the flight time (the paper's text)")
     p.add_argument("--panel-area", type=positive, default=DEFAULTS["panel_area_cm2"], metavar="CM2", help="panel area per drone (default 100 cm2)")
     p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
-                   help="charging system per drone (default 100 USD, as the paper)")
+                   help=f"charging system per drone (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper; {PRICE_CAP})")
     radio = p.add_argument_group(
         "radio links", "Bound the hop length by the radio (off by default): hop = min(flight range, radio range).")
     radio.add_argument("--radio-range-km", type=positive, metavar="R", help="a fixed radio range R > 0")

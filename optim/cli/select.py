@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import add_catalogs, add_format, catalogs, non_negative, positive
+from optim.cli._common import PRICE_CAP, add_catalogs, add_format, catalogs, non_negative, positive
 
 
 def register(sub):
@@ -20,7 +20,7 @@ def register(sub):
     p.add_argument("--hops", choices=("ceil", "paper"), default="ceil", help="hop-count rule (default ceil)")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed", help="payload reading (default speed)")
     p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
-                   help=f"charging system per drone (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper)")
+                   help=f"charging system per drone (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper; {PRICE_CAP})")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)

@@ -100,7 +100,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
         if limit is not None:
             check_positive(name, limit)
     check_positive("panel_area", panel_area)
-    check_positive("charging_system_cost", charging_system_cost, allow_zero=True)
+    check_positive("charging_system_cost", charging_system_cost, allow_zero=True, high=chain.MAX_PRICE_USD)
     grid = chain.chain_grid(drones, cell.to_frame().T.astype({"cell_id": int, "power_per_area": float}),
                             distance, payload, hops=hops, payload_model=payload_model,
                             panel_area=panel_area, charging_system_cost=charging_system_cost,
@@ -165,6 +165,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     countable = np.isfinite(hops) & (hops <= 2.0 ** 53)
     out["hops"] = pd.array(np.where(countable, hops, 0).astype(np.int64), dtype="Int64")
     out.loc[(out["status"] == "skipped").to_numpy() | ~countable, "hops"] = pd.NA
+    out.loc[~countable, "cost_usd"] = np.nan  # n x price of an uncountable n is no cost (it overflowed to inf)
     return out[list(RANK_COLUMNS) + extra]
 
 

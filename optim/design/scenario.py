@@ -208,9 +208,10 @@ class Scenario:
         ``max_tjt``, ...), its message starting with it; a front end shows its own spelling (the
         command line's flag, :mod:`optim.cli._errors`; a sweep's spec key, :mod:`optim.sweep.spec`).
         """
-        def pos(name, v, zero=False):
-            if v is None or not np.isfinite(v) or (v < 0 if zero else v <= 0):
-                raise InputError(f"got {v}; allowed: a finite number {'>=' if zero else '>'} 0", parameter=name)
+        def pos(name, v, zero=False, high=None):
+            if v is None or not np.isfinite(v) or (v < 0 if zero else v <= 0) or (high is not None and v > high):
+                top = "" if high is None else f" and <= {high:g}"
+                raise InputError(f"got {v}; allowed: a finite number {'>=' if zero else '>'} 0{top}", parameter=name)
 
         def choice(name, v, allowed):
             if v not in allowed:
@@ -240,10 +241,11 @@ class Scenario:
         if not 0 <= self.reserve < 1:
             raise InputError("allowed: 0 <= reserve < 1", parameter="reserve", value=self.reserve)
         for name in ("charging_system_cost", "battery_cost_per_Wh"):
-            pos(name, getattr(self, name), zero=True)
-        for name in ("panel_areal_density", "panel_price_per_area"):
-            if getattr(self, name) is not None:
-                pos(name, getattr(self, name), zero=True)
+            pos(name, getattr(self, name), zero=True, high=chain.MAX_PRICE_USD)
+        if self.panel_areal_density is not None:
+            pos("panel_areal_density", self.panel_areal_density, zero=True)
+        if self.panel_price_per_area is not None:
+            pos("panel_price_per_area", self.panel_price_per_area, zero=True, high=chain.MAX_PRICE_USD)
         choice("panel_model", self.panel_model, PANEL_MODELS)
         name = "panel_tiles" if self.panel_tiles is not None else "panel_areas"
         areas = getattr(self, name)

@@ -61,6 +61,10 @@ PAYLOAD_MODELS = ("speed", "time")
 PAPER_PANEL_AREA = 0.01
 #: Charging-system cost the paper assumes (Section 4 of [1], Tables 8-9) [USD].
 PAPER_CHARGING_SYSTEM_COST = 100.0
+#: Largest price a chain is costed with: a charging system, a Wh of battery, a m2 of panel [USD, USD/Wh,
+#: USD/m2]; a trillion dollars is more than any chain of small drones could cost, and a 1e308 price
+#: overflowed the chain cost to inf.
+MAX_PRICE_USD = 1e12
 #: Relative distance to an integer below which D / s counts as that integer [-].
 INTEGER_TOLERANCE = 1e-9
 
@@ -310,7 +314,8 @@ def chain_cost(hops, drone_price, charging_system_cost=PAPER_CHARGING_SYSTEM_COS
     -----
     .. math:: c = n c_0, \\quad c_0 = \\text{drone price} + \\text{charging system} \\qquad (11)
     """
-    return np.asarray(hops, dtype=float) * (np.asarray(drone_price, dtype=float) + charging_system_cost)
+    with np.errstate(over="ignore"):  # inf only for a hop count beyond any chain (D = 1e300 km)
+        return np.asarray(hops, dtype=float) * (np.asarray(drone_price, dtype=float) + charging_system_cost)
 
 
 def chain_terms(distance, speed, flight_time, drone_mass, payload, *, payload_model="speed", hops="ceil",

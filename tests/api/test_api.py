@@ -306,8 +306,8 @@ def test_readme_python_api_example_runs_as_written(root, tmp_path):
 @pytest.mark.parametrize("function, kwargs, message", [
     ("rank_drones", {"panel_area_cm2": 0}, "panel_area_cm2: got 0, allowed: a finite number > 0"),
     ("rank_drones", {"panel_area_cm2": float("nan")}, "panel_area_cm2: got nan, allowed: a finite number > 0"),
-    ("rank_drones", {"charging_cost_usd": -500}, "charging_cost_usd: got -500, allowed: a finite number >= 0"),
-    ("select_drone", {"charging_cost_usd": -500}, "charging_cost_usd: got -500, allowed: a finite number >= 0"),
+    ("rank_drones", {"charging_cost_usd": -500}, "charging_cost_usd: got -500, allowed: a finite number >= 0 and <= 1e+12"),
+    ("select_drone", {"charging_cost_usd": -500}, "charging_cost_usd: got -500, allowed: a finite number >= 0 and <= 1e+12"),
 ])
 def test_ranking_refuses_a_panel_or_charging_cost_the_cli_refuses(function, kwargs, message):
     """``optim rank --panel-area 0`` and ``--charging-cost -500`` are refused by the command line; the

@@ -48,3 +48,43 @@ def test_query_refuses_several_statements(cli, small_sweep):
     assert err.startswith("optim query: error: SQL: 2 statements; allowed: one"), err
     status, out, err = cli("query", small_sweep, "select 1 as a;")
     assert status == 0 and err == "", err
+
+
+@pytest.mark.parametrize("argv, flag", [
+    # 1e308 overflowed: cost_usd = inf printed with exit status 0
+    (["design", "--battery-cost", "1e308"], "--battery-cost"),
+    (["design", "--charging-cost", "1e308"], "--charging-cost"),
+    (["design", "--panel-price", "1e308"], "--panel-price"),
+    (["select", "--charging-cost", "1e308"], "--charging-cost"),
+    (["rank", "--charging-cost", "2e12"], "--charging-cost"),
+])
+def test_a_price_beyond_any_chain_is_refused_with_its_range(cli, argv, flag):
+    status, out, err = cli(*argv)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith(f"optim {argv[0]}: error: {flag}: got ") and "<= 1e+12" in err, err
+
+
+def test_prices_up_to_the_cap_are_finite_and_the_help_states_the_cap(cli):
+    from optim.cli import build_parser
+    from optim.model.chain import MAX_PRICE_USD
+
+    status, out, err = cli("select", "--charging-cost", "1e12", "--budget", "1e308", "--format", "json")
+    assert status == 0 and err == "" and "Infinity" not in out
+    sub = next(a for a in build_parser()._actions if a.dest == "command").choices
+    for command, flags in (("design", ("--charging-cost", "--battery-cost", "--panel-price")),
+                           ("rank", ("--charging-cost",)), ("select", ("--charging-cost",))):
+        for action in sub[command]._actions:
+            if action.option_strings[-1:] and action.option_strings[-1] in flags:
+                assert f"at most {MAX_PRICE_USD:g}:" in action.help, (command, action.help)
+
+
+def test_an_uncountable_chain_has_no_cost(cli):
+    """1e300 km at a 1e12 USD charging system: cost_usd = inf and an overflow RuntimeWarning."""
+    import io
+
+    import pandas as pd
+
+    status, out, err = cli("rank", "--distance", "1e300", "--charging-cost", "1e12", "--format", "csv")
+    assert status == 0 and err == "", err
+    frame = pd.read_csv(io.StringIO(out))
+    assert frame["hops"].isna().all() and frame["cost_usd"].isna().all()
