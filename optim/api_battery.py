@@ -16,6 +16,12 @@ import math
 from optim.api_defaults import DEFAULTS, GRAVITY
 from optim.errors import InputError
 
+#: Largest airframe and battery mass [kg]: 10 t, heavier than any multirotor; beyond it the solve lost the
+#: optimum (1e50 kg gave a 20 kg battery at its bound, 1e300 kg E_A2G = -inf, a 2.5e268 kg battery).
+MAX_MASS_KG = 1e4
+#: Largest flight height [m]: 10 km; the rotor model's sea-level air density does not hold above it.
+MAX_HEIGHT_M = 1e4
+
 
 # ---- battery optimum ([2]) -----------------------------------------------------------------
 
@@ -26,6 +32,10 @@ def _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_effici
             raise InputError(f"got {value}, allowed: a finite number", parameter=name)
         if value <= 0:
             raise InputError(f"got {value:g}, allowed: > 0", parameter=name)
+    for name, value, cap, unit in ([(n, numbers[n], MAX_MASS_KG, "kg") for n in ("airframe_mass_kg", "max_battery_mass_kg")]
+                                   + [("height_m", h, MAX_HEIGHT_M, "m") for h in heights]):
+        if value > cap:
+            raise InputError(f"got {value:g} {unit}, allowed: (0, {cap:g}] {unit}", parameter=name)
     if accel_m_s2 >= GRAVITY:
         raise InputError(f"got {accel_m_s2:g} m/s^2, allowed: < g = {GRAVITY:g} m/s^2 "
                          "(the deceleration thrust m(g - a) would vanish)", parameter="accel_m_s2")

@@ -8,6 +8,7 @@ Lett.) for the rotor of Zeng et al. 2019, Table I, through :func:`optim.optimise
 
 from __future__ import annotations
 
+from optim.api_battery import MAX_HEIGHT_M, MAX_MASS_KG
 from optim.api_defaults import DEFAULTS
 
 HELP = "optimum battery mass for E_A2G, hover time or throughput (battery-weight paper)"
@@ -20,9 +21,9 @@ def register(subparsers):
         "battery", help=HELP, description=HELP + ". Masses in kg, heights in m, distance in km.",
     )
     p.add_argument("--airframe-mass", metavar="KG", type=float, default=DEFAULTS["airframe_mass_kg"],
-                   help="mass without battery m0 (default 5.5)")
+                   help=f"mass without battery m0 (default 5.5; at most {MAX_MASS_KG:g})")
     p.add_argument("--height", metavar="M", type=float, nargs="+", default=list(DEFAULTS["battery_height_m"]),
-                   help="flight height(s) H (default 100 300 500)")
+                   help=f"flight height(s) H (default 100 300 500; at most {MAX_HEIGHT_M:g})")
     p.add_argument("--distance", metavar="KM", type=float, default=DEFAULTS["battery_distance_km"],
                    help="horizontal distance D of one leg (default 40)")
     p.add_argument("--speed", metavar="M/S", type=float, default=DEFAULTS["speed_m_s"], help="horizontal speed V (default 25)")
@@ -35,7 +36,7 @@ def register(subparsers):
     p.add_argument("--dc-efficiency", metavar="FRACTION", type=float, default=DEFAULTS["dc_efficiency"],
                    help="DC-DC efficiency in (0, 1] (default 0.9)")
     p.add_argument("--max-battery-mass", metavar="KG", type=float, default=DEFAULTS["max_battery_mass_kg"],
-                   help="upper bound of the battery mass (default 20)")
+                   help=f"upper bound of the battery mass (default 20; at most {MAX_MASS_KG:g})")
     p.add_argument("--objective", choices=("energy", "hover-time", "throughput"), default="energy",
                    help="what to maximise (default energy)")
     p.add_argument("--method", choices=("bisection", "approx", "ipopt", "qp"), default="bisection",

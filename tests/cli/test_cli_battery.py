@@ -88,3 +88,28 @@ def test_bad_input_subprocess():
     assert proc.returncode == 2 and proc.stdout == ""
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
     assert "m(g - a) would vanish" in proc.stderr
+
+
+@pytest.mark.parametrize("argv, line", [
+    # a 2.5e268 kg battery, status not-converged, exit 0
+    (["--max-battery-mass", "1e300"], "optim battery: error: --max-battery-mass: got 1e+300 kg, allowed: (0, 10000] kg"),
+    # E_A2G = -inf marked infeasible, exit 0
+    (["--airframe-mass", "1e300"], "optim battery: error: --airframe-mass: got 1e+300 kg, allowed: (0, 10000] kg"),
+    (["--airframe-mass", "1e50"], "optim battery: error: --airframe-mass: got 1e+50 kg, allowed: (0, 10000] kg"),
+    (["--height", "100", "1e300"], "optim battery: error: --height: got 1e+300 m, allowed: (0, 10000] m"),
+])
+def test_absurd_masses_and_heights_are_refused_with_their_range(cli, argv, line):
+    status, out, err = cli("battery", *argv)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith(line), err
+
+
+def test_the_battery_help_states_the_mass_and_height_caps():
+    from optim.api_battery import MAX_HEIGHT_M, MAX_MASS_KG
+    from optim.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command").choices["battery"]
+    helps = {a.option_strings[-1]: a.help for a in sub._actions if a.option_strings}
+    for flag in ("--airframe-mass", "--max-battery-mass"):
+        assert f"at most {MAX_MASS_KG:g}" in helps[flag], helps[flag]
+    assert f"at most {MAX_HEIGHT_M:g}" in helps["--height"]
