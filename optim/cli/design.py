@@ -8,8 +8,14 @@ from __future__ import annotations
 import argparse
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import (START_HELP, add_catalogs, add_format, add_weather, catalogs, non_negative, positive,
+from optim.cli._common import (PRICE_CAP, START_HELP, add_catalogs, add_format, add_weather, catalogs, non_negative, positive,
                                positive_int, resolve_start)
+
+
+class Range(tuple):
+    """(LO, HI) as parsed from ``LO:HI``; :attr:`text` is what was typed, echoed in an error about it."""
+
+    text = ""
 
 
 def _lo_hi(text, example, unit=""):
@@ -21,23 +27,25 @@ def _lo_hi(text, example, unit=""):
         raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})") from None
     if not sep:
         raise argparse.ArgumentTypeError(f"'{text}' is not LO:HI (two numbers{unit}, e.g. {example})")
-    return lo, hi
+    pair = Range((lo, hi))
+    pair.text = text
+    return pair
 
 
 def resize_range(text):
     """LO:HI battery mass range as fractions of the stock battery."""
-    lo, hi = _lo_hi(text, "0.5:2")
+    pair = lo, hi = _lo_hi(text, "0.5:2")
     if not (0 <= lo <= hi) or hi <= 0 or hi != hi or hi == float("inf"):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 <= LO <= HI, HI > 0 and finite")
-    return lo, hi
+    return pair
 
 
 def area_range(text):
     """LO:HI panel areas [cm2]: 0 < LO <= HI, finite."""
-    lo, hi = _lo_hi(text, "5:2500", " in cm2")
+    pair = lo, hi = _lo_hi(text, "5:2500", " in cm2")
     if not (0 < lo <= hi < float("inf")):
         raise argparse.ArgumentTypeError(f"'{text}': allowed LO:HI with 0 < LO <= HI, finite [cm2]")
-    return lo, hi
+    return pair
 
 
 #: Scenario field (or the API keyword of a limit) -> the flag that sets it, for text that spells them: the
@@ -100,9 +108,9 @@ def register(sub):
     p.add_argument("--reserve", type=non_negative, default=0.0, metavar="FRACTION",
                    help="battery reserve fraction, in [0, 1) (default 0)")
     p.add_argument("--charging-cost", type=non_negative, default=DEFAULTS["charging_cost_usd"], metavar="USD",
-                   help=f"charging system per node (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper)")
+                   help=f"charging system per node (default {DEFAULTS['charging_cost_usd']:g} USD, as the paper; {PRICE_CAP})")
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH",
-                   help="battery cost per Wh (default 0)")
+                   help=f"battery cost per Wh (default 0; {PRICE_CAP})")
     p.add_argument("--rotorcraft", action="store_true",
                    help="also consider the rotorcraft entries (the battery paper's reference UAV)")
     p.add_argument("--sun", choices=("constant", "clear-sky", "weather"), default="constant",
@@ -143,7 +151,7 @@ def register(sub):
     p.add_argument("--areal-density", type=non_negative, metavar="KG_M2",
                    help="panel mass per area for every cell (default: the cell catalog's)")
     p.add_argument("--panel-price", type=non_negative, metavar="USD_M2",
-                   help="cell price per area for every cell (default: the cell catalog's)")
+                   help=f"cell price per area for every cell (default: the cell catalog's; {PRICE_CAP})")
     p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
     p.add_argument("--per", choices=("drone", "cell", "none"), default="none",
                    help="list only the best design of each drone (or cell), so the top K are not one drone with K "
@@ -153,12 +161,20 @@ def register(sub):
     p.set_defaults(run=run)
 
 
+#: API keyword (or Scenario field) -> the destination of the LO:HI option that sets it (a :class:`Range`).
+_RANGES = {"resize_battery": "resize_battery", "resize": "resize_battery",
+           "panel_area_range_cm2": "panel_area_range", "panel_area_range": "panel_area_range"}
+
+
 def run(args):
     from optim.errors import InputError
 
     try:
         return _run(args)
     except InputError as exc:
+        typed = getattr(getattr(args, _RANGES.get(exc.parameter, ""), None), "text", None)
+        if typed:  # the range as typed (LO:HI), not as the Python pair the library was given
+            raise InputError(exc.template, parameter=exc.parameter, value=typed, refs=exc.refs) from None
         if exc.parameter is not None:
             raise  # the command line reports it under its flag
         raise InputError(to_flags(str(exc))) from None

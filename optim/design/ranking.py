@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from optim.model import chain, feasibility
+from optim.design.explain import compact
 from optim.errors import InputError, check_positive
 
 #: Columns of :func:`rank_drones` (units in the names; see the README).
@@ -99,7 +100,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
         if limit is not None:
             check_positive(name, limit)
     check_positive("panel_area", panel_area)
-    check_positive("charging_system_cost", charging_system_cost, allow_zero=True)
+    check_positive("charging_system_cost", charging_system_cost, allow_zero=True, high=chain.MAX_PRICE_USD)
     grid = chain.chain_grid(drones, cell.to_frame().T.astype({"cell_id": int, "power_per_area": float}),
                             distance, payload, hops=hops, payload_model=payload_model,
                             panel_area=panel_area, charging_system_cost=charging_system_cost,
@@ -164,6 +165,7 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     countable = np.isfinite(hops) & (hops <= 2.0 ** 53)
     out["hops"] = pd.array(np.where(countable, hops, 0).astype(np.int64), dtype="Int64")
     out.loc[(out["status"] == "skipped").to_numpy() | ~countable, "hops"] = pd.NA
+    out.loc[~countable, "cost_usd"] = np.nan  # n x price of an uncountable n is no cost (it overflowed to inf)
     return out[list(RANK_COLUMNS) + extra]
 
 
@@ -241,7 +243,7 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
     ok0 = r0[r0["status"] != "skipped"]
     msgs.append(f"Step 2: TJT over {distance / 1e3:g} km computed for {len(ok0)} drones "
                 f"({len(r0) - len(ok0)} skipped: no speed); best {ok0.iloc[0]['drone']} "
-                f"{ok0.iloc[0]['tjt_h']:.2f} h." if len(ok0) else "Step 2: no drone has the data needed.")
+                f"{compact(ok0.iloc[0]['tjt_h'], 2)} h." if len(ok0) else "Step 2: no drone has the data needed.")
     within0 = r0.loc[r0["feasible"], "drone"].tolist()
     if within0:
         msgs.append(f"Step 3: {len(within0)} drone(s) within {max_tjt / 3600:g} h: " + ", ".join(within0) + ".")
@@ -274,7 +276,7 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
         rec = {"drone_id": int(top["drone_id"]), "drone": top["drone"], "hops": int(top["hops"]),
                "tjt_h": float(top["tjt_h"]), "cost_usd": float(top["cost_usd"])}
         msgs.append(f"Step 7: recommended {top['drone']}: {int(top['hops'])} drones, "
-                    f"TJT {top['tjt_h']:.2f} h, cost {top['cost_usd']:.0f} USD.")
+                    f"TJT {compact(top['tjt_h'], 2)} h, cost {compact(top['cost_usd'], 0)} USD.")
     else:
         msgs.append("Step 7: no drone satisfies both the time limit and the budget.")
     inputs = {"distance_km": distance / 1e3, "payload_kg": payload, "max_tjt_h": max_tjt / 3600,
