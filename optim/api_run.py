@@ -485,13 +485,13 @@ def best_per_scenario(frame, by, objective="tjt"):
     by : str or list of str
         Columns naming a scenario (e.g. ``"distance_km"``) [-].
     objective : {"tjt", "cost", "energy"} or str
-        Objective name, or a column to minimise [-].
+        Objective name (ties broken as :func:`run_design` breaks them), or a column to minimise [-].
 
     Returns
     -------
     pandas.DataFrame
         One row per scenario, in scenario order; rows with ``feasible == False`` or a missing
-        objective value are never chosen [-].
+        objective value are never chosen; it is run_design's top design for that scenario [-].
     """
     _check_by(frame, by)
     column, sense = OBJECTIVES.get(objective, (objective, "min"))
@@ -500,7 +500,13 @@ def best_per_scenario(frame, by, objective="tjt"):
     keep = frame[column].notna()
     if "feasible" in frame.columns:
         keep &= frame["feasible"].astype(bool)
-    rows = frame[keep].sort_values(column, ascending=(sense == "min"), kind="stable")
+    rows = frame[keep]
+    if objective in OBJECTIVES:  # the search's order, ties included (optim.design.search.rank_order)
+        from optim.design.search import rank_order
+
+        rows = rows.iloc[rank_order(rows, objective)]
+    else:
+        rows = rows.sort_values(column, ascending=(sense == "min"), kind="stable")
     return rows.groupby(by, sort=True).head(1).sort_values(by, kind="stable").reset_index(drop=True)
 
 

@@ -478,6 +478,45 @@ def _frame(p, sol, n, scenario):
     return frame
 
 
+#: Tie-breaking columns of :func:`rank_order`, after the objective's keys [-].
+TIE_COLUMNS = ("drone_id", "cell_id", "panel_area_cm2", "hops")
+
+
+def rank_order(frame, objective):
+    """Positions of the rows of ``frame`` in objective order (ties: TJT, cost, -E_A2G, drone id, cell, area, n).
+
+    The one ordering of designs: :func:`rank` and :func:`optim.best_per_scenario` use it, so a
+    sweep's best design per scenario is the search's top design. Columns the frame lacks are left
+    out of the keys; a missing cost sorts last.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        Designs with any of ``tjt_h``, ``cost_usd``, ``e_a2g_J`` and :data:`TIE_COLUMNS` [-].
+    objective : {"energy", "tjt", "cost"}
+        Ranking objective [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Row positions, best first [-].
+    """
+    keys = {"energy": ["-e_a2g_J", "tjt_h", "cost_usd"], "tjt": ["tjt_h", "cost_usd", "-e_a2g_J"],
+            "cost": ["cost_usd", "tjt_h", "-e_a2g_J"]}[objective] + list(TIE_COLUMNS)
+    arrays = []
+    for key in keys:
+        column = key.lstrip("-")
+        if column not in frame.columns:
+            continue
+        values = np.asarray(frame[column], dtype=float)
+        if column == "cost_usd":
+            values = np.where(np.isnan(values), np.inf, values)
+        arrays.append(-values if key.startswith("-") else values)
+    if not arrays:
+        return np.arange(len(frame))
+    return np.lexsort(arrays[::-1])
+
+
 def rank(designs, objective):
     """Feasible designs ordered by the objective (ties: TJT, cost, -E_A2G, drone id, cell, area, n).
 
@@ -494,17 +533,9 @@ def rank(designs, objective):
         The feasible rows, best first, with a ``rank`` column.
     """
     ok = designs[designs["feasible"]]
-    keys = {
-        "energy": [-ok["e_a2g_J"], ok["tjt_h"], ok["cost_usd"].fillna(np.inf)],
-        "tjt": [ok["tjt_h"], ok["cost_usd"].fillna(np.inf), -ok["e_a2g_J"]],
-        "cost": [ok["cost_usd"].fillna(np.inf), ok["tjt_h"], -ok["e_a2g_J"]],
-    }[objective]
     if objective == "cost":
         ok = ok[ok["cost_usd"].notna()]
-        keys = [k.loc[ok.index] for k in keys]
-    tie = [ok["drone_id"], ok["cell_id"], ok["panel_area_cm2"], ok["hops"]]
-    order = np.lexsort([np.asarray(k, dtype=float) for k in (tie[::-1] + keys[::-1])])
-    out = ok.iloc[order].reset_index(drop=True)
+    out = ok.iloc[rank_order(ok, objective)].reset_index(drop=True)
     out.insert(0, "rank", np.arange(1, len(out) + 1))
     return out
 

@@ -426,3 +426,17 @@ def test_a_front_refuses_an_objective_column_of_text():
         optim.pareto_front(frame, {"tjt_h": "min", "drone": "min"})
     assert info.value.parameter == "objectives"
     assert str(info.value) == "objectives: column 'drone' is not numeric (holds 'a'); allowed: columns of numbers"
+
+
+@pytest.mark.parametrize("objective", ["energy", "tjt", "cost"])
+def test_best_per_scenario_breaks_ties_as_run_design(objective):
+    """A sweep's best per scenario is run_design's top design for the same scenario: equal objective
+    values (E_A2G does not depend on the cell) are ordered as the search orders them (TJT, cost,
+    -E_A2G, drone, cell, area, n), not by the row order of the frame."""
+    result = optim.run_design(distance_km=42, payload_kg=0.15, max_tjt_h=48, objective=objective, per="none", top=1)
+    frame = result.designs.sample(frac=1.0, random_state=0).assign(distance_km=42.0)
+    best = optim.best_per_scenario(frame, "distance_km", objective=objective).iloc[0]
+    top = result.best.iloc[0]
+    assert (best["drone"], best["cell_id"], best["panel_area_cm2"], best["hops"]) == \
+        (top["drone"], top["cell_id"], top["panel_area_cm2"], top["hops"])
+    assert best["tjt_h"] == top["tjt_h"]
