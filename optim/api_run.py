@@ -39,73 +39,7 @@ def _real_sun(sun, site, start, weather, start_window, start_step, quantile, cle
                                            tilt=tilt_deg, azimuth=azimuth_deg, clear_sky_model=clear_sky_model))
 
 
-def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, tilt_deg, azimuth_deg,
-                   irradiance_csv, panel_area_cm2, charge_efficiency, real=None):
-    from optim import solar_io
-    from optim.model import solar
-
-    area = panel_area_cm2 * 1e-4
-    if real is not None:  # weather or a start window: the simulation starts at the first start
-        return solar.PowerProfile(real.from_start(0), float(cell["power_per_area"]), area, charge_efficiency)
-    if sun == "constant":
-        if site is not None or start is not None:
-            raise InputError("only with {sun} clear-sky" + ("" if site is not None else ", series or weather"),
-                             parameter="site" if site is not None else "start", refs=("sun",))
-        irradiance = solar.ConstantIrradiance(irradiance_w_m2)
-    elif sun == "clear-sky":
-        if site is None or start is None:
-            raise InputError("{sun} clear-sky needs {site} LAT,LON[,ALT] and {start} ISO-DATETIME",
-                             parameter="site" if site is None else "start", refs=("sun", "site", "start"))
-        where = solar_io.parse_site(site, model=clear_sky_model, tilt=tilt_deg, azimuth=azimuth_deg)
-        irradiance = solar.ClearSkyIrradiance(where, solar_io.parse_time(start))
-    else:
-        if not irradiance_csv:
-            raise InputError("needs {irradiance_csv} PATH", parameter="sun", value="series",
-                             refs=("irradiance_csv",))
-        irradiance = solar_io.read_irradiance_csv(irradiance_csv, start=solar_io.parse_time(start) if start else None)
-    return solar.PowerProfile(irradiance, float(cell["power_per_area"]), area, charge_efficiency)
-
-
-def payload_flight(drone, payload_kg, payload_model="speed"):
-    """Speed [m/s] and flight time [s] of a catalog drone carrying a payload (Eqs. 8-9 of [1]).
-
-    Checks that the drone can carry it: a known mass, within the lift limit and the take-off
-    mass limit of the catalog.
-
-    Parameters
-    ----------
-    drone : pandas.Series
-        One row of the drone catalog (SI) [-].
-    payload_kg : float
-        Payload [kg].
-    payload_model : {"speed", "time"}
-        Which of speed or flight time the payload shortens [-].
-
-    Returns
-    -------
-    tuple of float
-        ``(speed, flight_time)`` [m/s], [s].
-    """
-    from optim.model import chain, feasibility
-
-    name = f"drone {int(drone['drone_id'])} ({drone['model']})"
-    speed, flight_time, mass = float(drone["speed"]), float(drone["flight_time"]), float(drone["mass"])
-    limit, mtow = float(drone["max_payload"]), float(drone["max_takeoff_mass"])
-    masks = feasibility.catalog_masks(speed, mass, limit, mtow, payload_kg)
-    figures = {"over_lift": f"{limit:g} kg", "over_mtow": f"{mtow:g} kg, drone {mass:g} kg",
-               "lift_unverified": f"no lift limit in the catalog; allowed: <= {feasibility.ASSUMED_LIFT:g} kg, or a "
-                                  "catalog that gives max_payload_kg or max_takeoff_mass_kg"}
-    for rule in ("no_speed", "no_mass", "over_lift", "over_mtow", "lift_unverified"):  # the table's order, words
-        if masks[rule]:
-            reason = feasibility.REASONS[rule] + (f" ({figures[rule]})" if rule in figures else "")
-            if rule == "no_speed":
-                raise InputError(f"{name} has no speed in the catalog: {reason}", parameter="drone",
-                                 value=drone.get("_key", drone["drone_id"]))
-            raise InputError(f"{name}: {reason}", parameter="payload_kg", value=f"{payload_kg:g}")
-    if payload_kg <= 0:
-        return speed, flight_time
-    v, tf = chain.payload_flight(speed, flight_time, chain.payload_range_ratio(mass, payload_kg), payload_model)
-    return float(v), float(tf)
+from optim.api_simulate import _power_profile, drone_flight, payload_flight  # noqa: E402, F401  (re-exported)
 
 
 @keyword_errors
@@ -114,7 +48,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
                    irradiance_w_m2=_DEF["irradiance_w_m2"], site=None, start=None, clear_sky_model="ineichen",
                    tilt_deg=0.0, azimuth_deg=_DEF["azimuth_deg"], irradiance_csv=None,
                    panel_area_cm2=_DEF["panel_area_cm2"], charge_efficiency=1.0, gantt_png=None, drones=None,
-                   cells=None, weather=None, start_window=None, start_step="hourly", quantile=None):
+                   cells=None, weather=None, start_window=None, start_step="hourly", quantile=None,
+                   panel_model="paper"):
     """Simulate building one chain by the protocol of Fig. 2 of [1]; real sun optional.
 
     Parameters
@@ -156,6 +91,10 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         Panel area [cm^2].
     charge_efficiency : float
         Fraction of the panel power stored [-].
+    panel_model : {"paper", "catalog"}
+        ``paper`` (default, as :func:`rank_drones` and Tables 3-9 of [1]): the panel has no
+        mass; ``catalog``: it weighs what :func:`run_design` (whose default this is) weighs, so
+        the simulation is that design's (:mod:`optim.api_simulate`) [-].
     weather : str or Path, optional
         Weather file or ``"sand-point"`` (implies ``sun="weather"``); the panel's power is
         pvlib's plane-of-array irradiance and cell temperature for each hour [-].
@@ -207,7 +146,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     cell_row = _cell_row(cells, cell)
     row = row.copy()
     row["_key"] = drone
-    speed, flight_time = payload_flight(row, payload_kg, payload_model)
+    speed, flight_time, panel_kg = drone_flight(row, cell_row, payload_kg, payload_model, panel_model,
+                                                panel_area_cm2, cells)
     check_choice("sun", sun, SUNS)
     if irradiance_csv:
         sun = "series"
@@ -233,7 +173,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
             f"makespan {result.makespan_h:.2f} h (TJT: {result.tjt_h:.2f} h)"))
     summary = {
         "drone_id": int(row["drone_id"]), "model": str(row["model"]), "cell_id": int(cell_row["cell_id"]),
-        "distance_km": distance_km, "payload_kg": payload_kg, "hops": result.hops,
+        "distance_km": distance_km, "payload_kg": payload_kg, "panel_mass_kg": panel_kg, "hops": result.hops,
         "flights": result.flights, "airborne_limit": result.airborne_limit,
         "slot_spacing_km": result.slot_spacing / 1e3, "radio_range_km": result.radio_range / 1e3,
         "sun": sun, "start": None if result.start is None else result.start.isoformat(),
@@ -260,7 +200,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     facts = meta(payload_model=payload_model, hops_rule=hops, sun=sun, irradiance_w_m2=irradiance_w_m2, site=site,
                  start=summary["start"], irradiance_csv=irradiance_csv, radio_range_km=radio_range_km,
                  panel_area_cm2=panel_area_cm2, charge_efficiency=charge_efficiency,
-                 drones=catalog_name(drones), cells=catalog_name(cells), panel_model="paper",
+                 drones=catalog_name(drones), cells=catalog_name(cells), panel_model=panel_model,
                  weather=None if weather is None else str(weather),
                  start_window=None if start_window is None else str(start_window).split(":", 1),
                  start_step=start_step if start_window is not None else None, quantile=quantile,

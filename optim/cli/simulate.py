@@ -44,6 +44,9 @@ def register(sub):
     p.add_argument("--irradiance-csv", metavar="PATH",
                    help="irradiance series CSV (time, poa_W_m2 or ghi_W_m2); implies --sun series")
     p.add_argument("--panel-area", type=positive, default=DEFAULTS["panel_area_cm2"], metavar="CM2", help="panel area (default 100 cm2)")
+    p.add_argument("--panel-model", choices=("paper", "catalog"), default="paper",
+                   help="the panel has no mass, as the selection paper and 'optim rank' (default), or the cell "
+                        "catalog's mass, as 'optim design' weighs it by default: simulates that design")
     p.add_argument("--charge-efficiency", type=fraction, default=1.0, metavar="F", help="charge efficiency (default 1)")
     p.add_argument("--gantt", metavar="PNG", help="write a Gantt chart of the schedule (its folder must exist)")
     add_weather(p, orientation=False)
@@ -63,6 +66,7 @@ def run(args):
         departure_energy=args.departure_energy, sun=args.sun, irradiance_w_m2=args.irradiance, site=args.site,
         start=start, clear_sky_model=args.clear_sky_model, tilt_deg=args.tilt, azimuth_deg=args.azimuth,
         irradiance_csv=args.irradiance_csv, panel_area_cm2=args.panel_area, charge_efficiency=args.charge_efficiency,
+        panel_model=args.panel_model,
         gantt_png=args.gantt, **catalogs(args), weather=args.weather,
         start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
     )

@@ -135,7 +135,8 @@ def assumptions(meta):
                     f"{' cm2' if meta['panel'].startswith('area') else ' cells'}")
         weight = {"catalog": "mass and price per area from the cell catalog (derived values marked there), "
                              "charging system fixed part + per-area part",
-                  "paper": "no panel mass, charging system 100 USD (as [1])"}.get(meta.get("panel_model"))
+                  "paper": "no panel mass, charging system 100 USD (as [1]; --panel-model catalog weighs the panel, "
+                           "the default of optim design)"}.get(meta.get("panel_model"))
         parts.append(f"panel: {_orientation(meta)}, {size}, cell power at 1000 W/m2 (Table 2 of [1]), charge efficiency {eta:g}"
                      + (f", {weight}" if weight else ""))
     catalogs = f"catalogs: drones {meta.get('drones_catalog', 'bundled')}, cells {meta.get('cells_catalog', 'bundled')}"

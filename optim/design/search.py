@@ -53,7 +53,7 @@ from optim.errors import InputError
 from optim.model import chain, feasibility
 
 __all__ = ["DESIGN_COLUMNS", "ENERGY_TOLERANCE", "MAX_DESIGNS", "OBJECTIVES", "Scenario", "SearchResult", "evaluate",
-           "explain_infeasible", "node_table", "rank", "rank_simulated", "search", "simulate_design",
+           "explain_infeasible", "node_table", "panel_mass", "rank", "rank_order", "rank_simulated", "search", "simulate_design",
            "simulated_lower_bound", "simulated_makespan"]
 
 # ------------------------------------------------------------------------------------------
@@ -114,6 +114,33 @@ def set_area(p, area, scenario):
     p["unit_price"] = p["price"] + p["panel_price"] * area  # drone and cells, without the fixed charging part
     p["node_cost"] = p["unit_price"] + p["charging_fixed"]
     return p
+
+
+def panel_mass(cells, cell_id, area, scenario):
+    """Mass of a panel of one catalog cell under the scenario's panel model, as the search weighs it.
+
+    The areal density of :func:`_panel_rates` (zero under ``panel_model="paper"``) times the area;
+    :func:`optim.simulate_chain` uses it to simulate the design the search evaluated.
+
+    Parameters
+    ----------
+    cells : pandas.DataFrame
+        Cell catalog (SI) [-].
+    cell_id : int
+        The cell [-].
+    area : float
+        Panel area [m^2].
+    scenario : Scenario
+        The question (its panel model and overrides) [-].
+
+    Returns
+    -------
+    float
+        Panel mass [kg].
+    """
+    one = cells[cells["cell_id"] == cell_id]
+    density, _, _ = _panel_rates(one, scenario)
+    return float(density[0] * area)
 
 
 #: Scenario fields :func:`_panel_rates` reads (with the cells) [-].

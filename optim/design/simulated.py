@@ -71,12 +71,44 @@ def simulate_design(row, drones, cells, scenario, airborne):
         return None
     d = drones.set_index("model").loc[row.drone]
     e_b = row.battery_energy_Wh * 3600.0
-    ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
-    power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], scenario.exponent)
-    v = float(travel_speed(d["speed"], d["mass"], scenario.payload, scenario.payload_model))
+    v, endurance = node_flight(d, row.total_mass_kg, e_b, scenario.payload, scenario.payload_model, scenario.exponent)
     profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario)
-    return simulate.simulate_chain(scenario.distance, v, e_b / (power * v / d["speed"]), e_b, profile,
+    return simulate.simulate_chain(scenario.distance, v, endurance, e_b, profile,
                                    airborne_limit=airborne, radio_range=scenario.distance / row.hops)
+
+
+def node_flight(drone, total_mass, battery_energy, payload, payload_model="speed", exponent=1.0):
+    """Travel speed and endurance of a datasheet node of the design search, for the simulator.
+
+    The speed is :func:`optim.design.node_energy.travel_speed` (the payload alone, the scenario's
+    reading); the power is P(m) v / v_0 with P(m) the calibrated power at the node's whole mass
+    (airframe, battery, payload and the panel where it has mass), so a hop of length L uses the
+    node model's P(m) L / v_0 under either reading.
+
+    Parameters
+    ----------
+    drone : pandas.Series
+        Catalog row (SI) [-].
+    total_mass : float
+        Take-off mass of the node, NaN where unknown (then the datasheet mass) [kg].
+    battery_energy : float
+        Battery energy E_b [J].
+    payload : float
+        Payload per node [kg].
+    payload_model : {"speed", "time"}
+        The payload reading [-].
+    exponent : float
+        Mass exponent of the datasheet power model [-].
+
+    Returns
+    -------
+    tuple of float
+        ``(speed, endurance)`` [m/s], [s].
+    """
+    ratio = 1.0 if not np.isfinite(total_mass) else total_mass / drone["mass"]
+    power = node.calibrated_power(ratio, drone["battery_energy"] / drone["flight_time"], exponent)
+    v = float(travel_speed(drone["speed"], drone["mass"], payload, payload_model))
+    return v, float(battery_energy / (power * v / drone["speed"]))
 
 
 def simulated_lower_bound(designs, cells, scenario):

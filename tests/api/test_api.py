@@ -440,3 +440,20 @@ def test_best_per_scenario_breaks_ties_as_run_design(objective):
     assert (best["drone"], best["cell_id"], best["panel_area_cm2"], best["hops"]) == \
         (top["drone"], top["cell_id"], top["panel_area_cm2"], top["hops"])
     assert best["tjt_h"] == top["tjt_h"]
+
+
+def test_simulate_chain_panel_model_catalog_is_run_designs_design():
+    """simulate_chain(panel_model="catalog") weighs the panel as run_design's default does: the
+    makespan with no airborne limit is the design's closed-form TJT; "paper" (default) is rank's."""
+    design = optim.run_design(distance_km=100, payload_kg=0.15, per="drone", top=100).best
+    row = design[design["drone"] == "Hubsan X4 H107D"].iloc[0]
+    kw = dict(drone="Hubsan X4 H107D", cell=int(row["cell_id"]), distance_km=100, payload_kg=0.15, airborne=10_000)
+    sim = optim.simulate_chain(panel_model="catalog", **kw)
+    assert sim.summary["hops"] == row["hops"] and sim.summary["makespan_h"] == pytest.approx(row["tjt_h"], rel=1e-9)
+    ranked = optim.rank_drones(distance_km=100, payload_kg=0.15, cell=int(row["cell_id"]))
+    ranked = ranked[ranked["drone"] == "Hubsan X4 H107D"].iloc[0]
+    paper = optim.simulate_chain(**kw)
+    assert paper.summary["hops"] == ranked["hops"] and paper.meta["panel_model"] == "paper"
+    with pytest.raises(InputError) as err:
+        optim.simulate_chain(panel_model="none", **kw)
+    assert err.value.parameter == "panel_model"

@@ -139,3 +139,29 @@ def test_gantt_path_is_checked_before_the_simulation(cli, tmp_path, name, messag
     assert status == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("optim simulate: error: " + message.format(p=path, d=path.parent))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
+
+
+@pytest.mark.parametrize("distance, payload", [(42, 0.15), (100, 0.15), (100, 0.0)])
+def test_panel_model_catalog_simulates_the_design_of_optim_design(cli, distance, payload):
+    """`optim design` weighs the panel by default; `optim simulate --panel-model catalog` simulates
+    that same design (same hops, makespan = the design's closed-form TJT with no airborne limit),
+    and the default (`paper`, no panel mass, as rank) says so in its Assumed line."""
+    drone = "Overmax OV-X-Bee Drone 2.4"
+    status, out, err = cli("design", "--distance", str(distance), "--payload", str(payload), "--per", "drone",
+                           "--top", "100", "--format", "json")
+    assert status == 0, err
+    top = next(r for r in json.loads(out) if r["drone"] == drone)
+    sim = ["simulate", "--drone", drone, "--cell", str(int(top["cell_id"])), "--distance", str(distance),
+           "--payload", str(payload), "--airborne", "1000", "--format", "json"]
+    status, out, err = cli(*sim, "--panel-model", "catalog")
+    assert status == 0, err
+    data = json.loads(out)
+    assert data["hops"] == top["hops"]
+    assert data["makespan_h"] == pytest.approx(top["tjt_h"], rel=1e-9)
+    assert data["panel_mass_kg"] == pytest.approx(top["panel_mass_kg"], rel=1e-12)
+    assert data["meta"]["panel_model"] == "catalog"
+    status, out, err = cli(*sim)
+    paper = json.loads(out)
+    assert paper["meta"]["panel_model"] == "paper" and paper["panel_mass_kg"] == 0.0
+    status, out, err = cli(*sim[:-2])
+    assert "no panel mass" in out and "--panel-model catalog" in out
