@@ -53,8 +53,8 @@ from optim.errors import InputError
 from optim.model import chain, feasibility
 
 __all__ = ["DESIGN_COLUMNS", "ENERGY_TOLERANCE", "MAX_DESIGNS", "OBJECTIVES", "Scenario", "SearchResult", "evaluate",
-           "explain_infeasible", "node_table", "panel_mass", "rank", "rank_order", "rank_simulated", "search", "simulate_design",
-           "simulated_lower_bound", "simulated_makespan"]
+           "explain_infeasible", "node_table", "panel_mass", "rank", "rank_order", "rank_simulated", "search",
+           "simulate_design", "simulated_lower_bound", "simulated_makespan"]
 
 # ------------------------------------------------------------------------------------------
 # the search
