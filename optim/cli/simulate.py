@@ -96,4 +96,26 @@ def run(args):
     report.emit(sched[cols], "table", floatfmt="{:.3f}", title="Schedule")
     if args.radio_range_km is None:
         print(report.radio_note(meta, sim.summary["slot_spacing_km"]))
+    uneven = _uneven_note(sim.summary)
+    if uneven:
+        print(uneven)
     return 0
+
+
+def _uneven_note(summary):
+    """A note when the slots leave a shorter last hop: ``design --tjt simulated`` spaces its hops evenly [-]."""
+    import textwrap
+
+    from optim.cli import tables as report
+
+    n, spacing, distance = summary["hops"], summary["slot_spacing_km"], summary["distance_km"]
+    last = distance - (n - 1) * spacing
+    if n < 2 or abs(last - spacing) <= 1e-6 * spacing:  # even to display precision: no note
+        return ""
+    even = f"{distance / n:.9g}"
+    if float(even) < distance / n:  # never below D / n, or ceil(D / range) would be n + 1
+        even = f"{distance / n * (1 + 1e-9):.9g}"
+    return textwrap.fill(
+        f"Note: slots every {spacing:.4g} km, the last hop {last:.4g} km; optim design --tjt simulated spaces its {n} "
+        f"hops evenly ({distance / n:.4g} km each): --radio-range-km {even} simulates that chain.",
+        width=report.WIDTH, subsequent_indent="  ", break_on_hyphens=False)

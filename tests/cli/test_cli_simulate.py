@@ -165,3 +165,27 @@ def test_panel_model_catalog_simulates_the_design_of_optim_design(cli, distance,
     assert paper["meta"]["panel_model"] == "paper" and paper["panel_mass_kg"] == 0.0
     status, out, err = cli(*sim[:-2])
     assert "no panel mass" in out and "--panel-model catalog" in out
+
+
+def test_uneven_slots_say_how_to_simulate_designs_even_hops(cli):
+    """The simulator's slots are a flight range apart, leaving a short last hop; `design --tjt
+    simulated` spaces its n hops evenly. The note under the table gives the range that simulates
+    the design's chain, and with it the makespan is the design's own."""
+    drone, common = "Overmax OV-X-Bee Drone 2.4", ["--distance", "42", "--payload", "0.15", "--airborne", "1000"]
+    status, out, err = cli("design", *common, "--tjt", "simulated", "--per", "drone", "--top", "10", "--format", "json")
+    assert status == 0, err
+    top = next(r for r in json.loads(out) if r["drone"] == drone)
+    sim = ["simulate", "--drone", drone, "--cell", str(int(top["cell_id"])), *common, "--panel-model", "catalog"]
+    status, out, err = cli(*sim)
+    assert status == 0, err
+    note = " ".join(out[out.index("Note: slots every"):].split())
+    n = int(top["hops"])
+    assert f"spaces its {n} hops evenly" in note
+    even = float(note.split("--radio-range-km ")[1].split()[0])
+    assert 42 / n <= even <= 42 / n * (1 + 1e-8)
+    status, out, err = cli(*sim, "--radio-range-km", str(even), "--format", "json")
+    assert status == 0, err
+    data = json.loads(out)
+    assert data["hops"] == n and data["makespan_h"] == pytest.approx(top["makespan_h"], rel=1e-9)
+    status, out, err = cli(*sim, "--radio-range-km", str(even))
+    assert "Note: slots every" not in out  # even slots: no note
