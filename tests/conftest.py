@@ -74,7 +74,8 @@ SLOW_TESTS = {
     "test_quantile_never_below_constant_sun_at_the_same_peak", "test_exact_panel_equals_brute_force_grid_on_random_instances",
     "test_exact_panel_equals_ipopt_over_the_continuous_pair", "test_inner_battery_solve_equals_ipopt",
     "test_bisection_agrees_with_ipopt_on_random_sets", "test_a_whole_sweep_runs_no_code",
-    "test_every_sweep_output_is_inside_out",
+    "test_every_sweep_output_is_inside_out", "test_any_chunk_equals_the_search_scenario_by_scenario",
+    "test_any_chain_chunk_equals_the_chain_model_scenario_by_scenario",
 }
 
 
