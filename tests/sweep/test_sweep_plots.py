@@ -13,6 +13,9 @@ SPEC = """[grid]
 distance_km = [{distances}]
 payload_kg = [0, 0.2]
 
+[model]
+objective = "tjt"
+
 [catalogs]
 drone_ids = [1, 2, 3]
 cell_ids = [25]
