@@ -581,7 +581,10 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     else:
         out.best = candidates.head(top).copy()
     if scenario.get("radio") and scenario.get("relay", "ground") == "hover" and len(out.best):
-        out.best["hover_endurance_h"] = hover_endurance(out.best, drones, sc.exponent)
+        from optim.model.radio import radio_module
+
+        out.best["hover_endurance_h"] = hover_endurance(out.best, drones, sc.exponent, rotor,
+                                                        radio_module(scenario["radio"]).transmit_power_dBm)
     return out
 
 

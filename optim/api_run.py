@@ -3,6 +3,14 @@
 Same conventions as :mod:`optim.api` (unit-suffixed keywords, the command line's defaults and
 JSON columns, :class:`optim.errors.InputError` naming the keyword); only the standard library
 is imported at start-up.
+
+References
+----------
+.. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long Range
+   Data Acquisition Chain", Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
+.. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing Available
+   Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett. (its DOI is not
+   recorded in the seed text; full entry in :mod:`optim.model.link`).
 """
 
 from __future__ import annotations
@@ -221,12 +229,14 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
 
 # ---- hovering relays -------------------------------------------------------------------------
 
-def hover_endurance(designs, drones, exponent=1.0):
-    """How long a hovering relay stays up on the energy left on arrival, E_A2G / P_hover [h].
+def hover_endurance(designs, drones, exponent=1.0, rotorcraft=None, transmit_power_dBm=None):
+    """How long a hovering relay stays up on the energy left on arrival, E_A2G / (P(0) + P_t) [h].
 
-    The hover power of a datasheet drone is its calibrated power at the design's mass (the
-    datasheet's E_0 / t_f at the datasheet mass, Eq. 8 of [1] with the mass exponent); a
-    hovering relay cannot recharge while airborne.
+    The relay's tau of Eq. 5 of [2] (:func:`optim.model.relay.hover_endurance`, as ``rank --relay
+    hover`` computes it). P(0) of a rotorcraft entry is its rotor's hover power at the design's
+    mass (:func:`optim.model.relay.rotor_hover_power`); that of a datasheet drone is its
+    calibrated power at the design's mass (the datasheet's E_0 / t_f at the datasheet mass, Eq. 8
+    of [1] with the mass exponent). A hovering relay cannot recharge while airborne.
 
     Parameters
     ----------
@@ -236,26 +246,35 @@ def hover_endurance(designs, drones, exponent=1.0):
         The drone catalog (SI) [-].
     exponent : float
         Mass exponent of the datasheet power model [-].
+    rotorcraft : dict, optional
+        The rotorcraft entries the designs were searched with
+        (:func:`optim.rotorcraft_catalog.load_rotorcraft`); rotor rows without one are NaN [-].
+    transmit_power_dBm : float, optional
+        The radio's transmit power P_t, added to P(0) in watts; None for none [dBm].
 
     Returns
     -------
     list of float
-        Endurance per design, NaN for non-datasheet models [h].
+        Endurance per design [h].
     """
     import numpy as np
 
-    from optim.model import node
+    from optim.model import node, relay
 
     by_model = drones.set_index("model")
+    rotors = {r.model: r for r in (rotorcraft or {}).values()}
     out = []
     for row in designs.itertuples(index=False):
-        if row.model_kind != "datasheet":
+        if row.model_kind == "rotor" and row.drone in rotors:
+            power = relay.rotor_hover_power(row.total_mass_kg, rotors[row.drone].rotor)
+        elif row.model_kind == "datasheet":
+            d = by_model.loc[row.drone]
+            ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
+            power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], exponent)
+        else:
             out.append(np.nan)
             continue
-        d = by_model.loc[row.drone]
-        ratio = 1.0 if not np.isfinite(row.total_mass_kg) else row.total_mass_kg / d["mass"]
-        power = node.calibrated_power(ratio, d["battery_energy"] / d["flight_time"], exponent)
-        out.append(float(row.e_a2g_J / power / 3600.0))
+        out.append(float(relay.hover_endurance(row.e_a2g_J, power, transmit_power_dBm) / 3600.0))
     return out
 
 

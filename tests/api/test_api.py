@@ -457,3 +457,26 @@ def test_simulate_chain_panel_model_catalog_is_run_designs_design():
     with pytest.raises(InputError) as err:
         optim.simulate_chain(panel_model="none", **kw)
     assert err.value.parameter == "panel_model"
+
+
+def test_hover_endurance_of_a_design_is_the_relays_tau_for_every_model_kind(drones):
+    """A hovering relay's endurance E_A2G / (P(0) + P_t) ([1] tau of Eq. 5, :mod:`optim.model.relay`):
+    the rotorcraft entry has Zeng's P(0) at its design mass (it was NaN), and the radio's transmit
+    power is added for every row, as ``rank --relay hover`` adds it (it was left out here)."""
+    from optim.model import node, propulsion
+    from optim.model import radio as link
+    from optim.rotorcraft_catalog import reference_uav
+
+    res = optim.run_design(rotorcraft=True, objective="energy", distance_km=40.0, max_hops=40, radio="default",
+                           relay="hover", per="drone", top=40)
+    best = res.best.set_index("drone")
+    p_t = 10 ** ((link.radio_module("default").transmit_power_dBm - 30.0) / 10)
+    uav = reference_uav()
+    rotor = best.loc[uav.model]
+    p0 = float(propulsion.hover_power(rotor["total_mass_kg"], uav.rotor))
+    assert rotor["hover_endurance_h"] == pytest.approx(rotor["e_a2g_J"] / (p0 + p_t) / 3600.0, rel=1e-12)
+    mantis = best.loc["Yuneec Mantis Q"]
+    d = drones.set_index("model").loc["Yuneec Mantis Q"]
+    p = float(node.calibrated_power(mantis["total_mass_kg"] / d["mass"], d["battery_energy"] / d["flight_time"], 1.0))
+    assert mantis["hover_endurance_h"] == pytest.approx(mantis["e_a2g_J"] / (p + p_t) / 3600.0, rel=1e-12)
+    assert best["hover_endurance_h"].notna().all()
