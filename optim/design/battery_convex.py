@@ -62,7 +62,9 @@ def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12
     mission : Mission
         Problem parameters [-].
     objective : {"energy", "hover-time", "throughput"}
-        What to maximise; the ratio objectives are maximised directly over [L_m, R_m] [-].
+        What to maximise; the ratio objectives are maximised directly over [L_m, R_m], except
+        where the energy optimum leaves E_A2G <= 0: there, as in :func:`optim.design.battery.bisection`,
+        the energy optimum is the answer (status ``"infeasible"``) [-].
     link : optim.model.link.LinkParameters, optional
         Radio settings [-].
     units : {"si", "paper"}
@@ -90,9 +92,18 @@ def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12
     cols = [mission.height, mission.airframe_mass, mission.distance, mission.speed, mission.climb_speed,
             mission.acceleration, mission.energy_density, mission.efficiency, c, s]
     params = np.stack([np.asarray(v, dtype=float).ravel() for v in cols], axis=1)
+    solve = np.ones(n, dtype=bool)
+    if objective != "energy":  # no positive E_A2G anywhere: the energy optimum, "infeasible" (as bisection)
+        best = ipopt(mission, objective="energy", tolerance=tolerance)
+        none = ~(best.e_a2g.ravel() > 0) & np.isfinite(best.battery_mass.ravel())
+        mass[none], iterations[:] = best.battery_mass.ravel()[none], best.iterations.ravel()
+        solve = ~none
     for i in range(n):
+        if not solve[i]:
+            value[i] = float(problem.value(mass[i], params[i]))
+            continue
         res = solve_nlp(problem.solver, x0=0.5 * (lo[i] + hi[i]), lbx=lo[i], ubx=hi[i], p=params[i])
-        iterations[i] = res.iterations
+        iterations[i] += res.iterations
         if res.success:
             mass[i] = res.x[0]
             value[i] = float(problem.value(mass[i], params[i]))

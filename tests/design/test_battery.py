@@ -236,3 +236,18 @@ def test_solver_helpers_record_failures():
     y = cp.Variable()
     bad = solve_cvxpy(cp.Problem(cp.Minimize(y), [y >= 1, y <= 0]))
     assert bad.status == "infeasible" and np.isnan(bad.value) and not bad.usable
+
+
+@pytest.mark.parametrize("objective", ["hover-time", "throughput"])
+def test_ipopt_ratio_objectives_follow_the_infeasible_rule_of_bisection(objective):
+    """Where no battery mass leaves E_A2G > 0 the ratio objectives report the energy optimum with
+    status "infeasible" (module docstring); IPOPT maximised the negative ratio instead, a different
+    mass per method (8 kg against bisection's 0 kg at 1e-300 Wh/kg), or failed with NaN (V = 1e-9 m/s)."""
+    ms = b.Mission(height=np.array([100.0, 300.0, 100.0, 300.0]),
+                   energy_density=np.array([1e-300, 1e-300, 150.0, 150.0]) * en.WH_PER_KG,
+                   speed=np.array([25.0, 25.0, 1e-9, 25.0]), airframe_mass=np.array([5.5, 5.5, 5.5, 1e4]))
+    ours = b.bisection(ms, objective=objective)
+    ref = b.ipopt(ms, objective=objective)
+    assert np.all(ours.status == "infeasible") and np.all(ref.status == "infeasible")
+    np.testing.assert_allclose(ref.battery_mass, ours.battery_mass, atol=1e-6)
+    np.testing.assert_allclose(ref.objective_value, ours.objective_value, rtol=1e-6)
