@@ -251,3 +251,18 @@ def test_ipopt_ratio_objectives_follow_the_infeasible_rule_of_bisection(objectiv
     assert np.all(ours.status == "infeasible") and np.all(ref.status == "infeasible")
     np.testing.assert_allclose(ref.battery_mass, ours.battery_mass, atol=1e-6)
     np.testing.assert_allclose(ref.objective_value, ours.objective_value, rtol=1e-6)
+
+
+def test_fig2a_statements_approximation_below_algorithm1_and_throughput_falls_with_height():
+    """[1] on Fig. 2(a) (throughput, Eq. 5 read literally as the figure needs, seed note 6): "the
+    values from approximation are smaller than those from Algorithm 1", and "the higher the altitude
+    H, the smaller the optimum m_b and the achievable throughput". Statements, no printed numbers:
+    asserted as inequalities at H = 100, 300, 500 m, in both readings of the units."""
+    ms = b.Mission(height=np.array([100.0, 300.0, 500.0]))
+    for units in ("paper", "si"):
+        exact = b.bisection(ms, objective="throughput", units=units)
+        eq13 = b.approx(ms, objective="throughput", units=units)
+        assert np.all(eq13.battery_mass < exact.battery_mass), units
+        assert np.all(np.diff(exact.objective_value) < 0), units
+    paper = b.bisection(ms, objective="throughput", units="paper")
+    assert np.all(np.diff(paper.battery_mass) < 0)

@@ -384,3 +384,27 @@ def test_a_wide_battery_range_never_passes_a_battery_short_of_min_energy(drones,
     assert len(ok) > 0 and (ok["e_a2g_J"] >= target - 1e-6).all()
     got = wide[(wide["drone"] == "Yuneec Typhoon Q500") & (wide["hops"] == 12)].iloc[0]
     assert got["battery_ratio"] > 1.0 and got["binding"] == "min-energy"
+
+
+@pytest.mark.parametrize("profile, battery_profile", [("round-trip", "round-trip"), ("chain-hop", "one-way")])
+def test_rotorcraft_design_optimum_is_the_battery_commands(drones, cells, profile, battery_profile):
+    """The same airframe (the reference UAV), H, D = 40 km and V = 25 m/s: the design search's exact
+    battery solve for the rotor entry and ``optim battery`` (every exact method) give one optimum
+    (interior for the round trip, the 20 kg bound one way).
+    Tolerances: both solve to |dm| < 1e-9 kg on a flat maximum; E_A2G agrees to the solvers'
+    resolution of that maximum (1e-12 relative)."""
+    import optim
+    from optim.rotorcraft_catalog import reference_uav
+
+    uav = reference_uav()
+    heights = [100.0, 300.0, 500.0]
+    for method in ("bisection", "ipopt"):
+        ref = optim.optimise_battery(height_m=heights, method=method, profile=battery_profile)
+        for h, mb, e in zip(heights, ref["battery_mass_kg"], ref["e_a2g_J"]):
+            sc = paper_scenario(distance=40e3, objective="energy", max_hops=1, height=h, profile=profile)
+            res = search.evaluate(drones.iloc[:0], cells[cells["cell_id"] == 25], sc, {"reference-uav": uav})
+            row = res.best.iloc[0]
+            assert row["model_kind"] == "rotor" and row["hops"] == 1
+            assert row["binding"] == {"": "interior", "upper": "battery-max"}[ref["at_bound"].iloc[heights.index(h)]]
+            assert row["battery_mass_kg"] == pytest.approx(mb, abs=1e-6), (method, h)
+            assert row["e_a2g_J"] == pytest.approx(e, rel=1e-12), (method, h)
