@@ -7,6 +7,8 @@ References
 ----------
 .. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing Available
    Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+.. [3] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With Rotary-Wing UAV",
+   IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019, :doi:`10.1109/TWC.2019.2902559`.
 """
 
 from __future__ import annotations
@@ -22,6 +24,13 @@ from optim.errors import InputError
 MAX_MASS_KG = 1e4
 #: Largest flight height [m]: 10 km; the rotor model's sea-level air density does not hold above it.
 MAX_HEIGHT_M = 1e4
+#: Range of the horizontal and vertical speeds [m/s]: from 1 mm/s (slower, the leg times D / V and
+#: H / V_v overflowed: 5e-324 m/s gave a NaN mass marked optimal by Eq. 14 and a cvxpy ValueError) to
+#: the speed of sound at sea level, 343 m/s, far beyond the rotor model [3] (1e150 m/s gave
+#: E_A2G = -inf, IPOPT a NaN mass).
+SPEED_RANGE_M_S = (1e-3, 343.0)
+#: Longest leg D [km]: 20,000 km, half the Earth's circumference (1e300 km: IPOPT gave no mass).
+MAX_DISTANCE_KM = 2e4
 
 
 # ---- battery optimum ([2]) -----------------------------------------------------------------
@@ -37,6 +46,13 @@ def _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_effici
                                    + [("height_m", h, MAX_HEIGHT_M, "m") for h in heights]):
         if value > cap:
             raise InputError(f"got {value:g} {unit}, allowed: (0, {cap:g}] {unit}", parameter=name)
+    if numbers["distance_km"] > MAX_DISTANCE_KM:
+        raise InputError(f"got {numbers['distance_km']:g} km, allowed: (0, {MAX_DISTANCE_KM:g}] km",
+                         parameter="distance_km")
+    low, high = SPEED_RANGE_M_S
+    for name in ("speed_m_s", "climb_speed_m_s"):
+        if not low <= numbers[name] <= high:
+            raise InputError(f"got {numbers[name]:g} m/s, allowed: [{low:g}, {high:g}] m/s", parameter=name)
     if accel_m_s2 >= GRAVITY:
         raise InputError(f"got {accel_m_s2:g} m/s^2, allowed: < g = {GRAVITY:g} m/s^2 "
                          "(the deceleration thrust m(g - a) would vanish)", parameter="accel_m_s2")

@@ -8,7 +8,7 @@ Lett.) for the rotor of Zeng et al. 2019, Table I, through :func:`optim.optimise
 
 from __future__ import annotations
 
-from optim.api_battery import MAX_HEIGHT_M, MAX_MASS_KG
+from optim.api_battery import MAX_DISTANCE_KM, MAX_HEIGHT_M, MAX_MASS_KG, SPEED_RANGE_M_S
 from optim.api_defaults import DEFAULTS
 
 HELP = "optimum battery mass for E_A2G, hover time or throughput (battery-weight paper)"
@@ -25,10 +25,10 @@ def register(subparsers):
     p.add_argument("--height", metavar="M", type=float, nargs="+", default=list(DEFAULTS["battery_height_m"]),
                    help=f"flight height(s) H (default 100 300 500; at most {MAX_HEIGHT_M:g})")
     p.add_argument("--distance", metavar="KM", type=float, default=DEFAULTS["battery_distance_km"],
-                   help="horizontal distance D of one leg (default 40)")
-    p.add_argument("--speed", metavar="M/S", type=float, default=DEFAULTS["speed_m_s"], help="horizontal speed V (default 25)")
+                   help=f"horizontal distance D of one leg (default 40; at most {MAX_DISTANCE_KM:g})")
+    p.add_argument("--speed", metavar="M/S", type=float, default=DEFAULTS["speed_m_s"], help="horizontal speed V (default 25; from {:g} to {:g})".format(*SPEED_RANGE_M_S))
     p.add_argument("--climb-speed", metavar="M/S", type=float, default=DEFAULTS["climb_speed_m_s"],
-                   help="vertical speed V_v (default 4)")
+                   help="vertical speed V_v (default 4; from {:g} to {:g})".format(*SPEED_RANGE_M_S))
     p.add_argument("--accel", metavar="M/S2", type=float, default=DEFAULTS["accel_m_s2"],
                    help="vertical acceleration a, 0 < a < g (default 2)")
     p.add_argument("--energy-density", metavar="WH/KG", type=float, default=DEFAULTS["energy_density_wh_kg"],

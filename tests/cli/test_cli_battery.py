@@ -1,6 +1,7 @@
 """``optim battery`` command line."""
 
 import json
+import math
 import subprocess
 import sys
 
@@ -113,3 +114,33 @@ def test_the_battery_help_states_the_mass_and_height_caps():
     for flag in ("--airframe-mass", "--max-battery-mass"):
         assert f"at most {MAX_MASS_KG:g}" in helps[flag], helps[flag]
     assert f"at most {MAX_HEIGHT_M:g}" in helps["--height"]
+
+
+@pytest.mark.parametrize("argv, line", [
+    # approx: a blank (NaN) mass with status "optimal"; qp: "ValueError: Parameter value must be nonnegative."
+    (["--speed", "5e-324"], "optim battery: error: --speed: got 4.94066e-324 m/s, allowed: [0.001, 343] m/s"),
+    (["--climb-speed", "5e-324"], "optim battery: error: --climb-speed: got 4.94066e-324 m/s, allowed: [0.001, 343] m/s"),
+    # bisection: E_A2G = -inf; ipopt: Invalid_Number_Detected and a NaN mass
+    (["--speed", "1e150"], "optim battery: error: --speed: got 1e+150 m/s, allowed: [0.001, 343] m/s"),
+    (["--climb-speed", "1e4"], "optim battery: error: --climb-speed: got 10000 m/s, allowed: [0.001, 343] m/s"),
+    # ipopt: Maximum_Iterations_Exceeded and a NaN mass
+    (["--distance", "1e300"], "optim battery: error: --distance: got 1e+300 km, allowed: (0, 20000] km"),
+])
+def test_absurd_speeds_and_distances_are_refused_with_their_range(cli, argv, line):
+    status, out, err = cli("battery", *argv)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith(line), err
+
+
+@pytest.mark.parametrize("method", ["bisection", "approx", "ipopt", "qp"])
+@pytest.mark.parametrize("argv", [
+    ["--speed", "0.001", "--climb-speed", "0.001", "--height", "10000"],
+    ["--speed", "343", "--climb-speed", "300", "--accel", "9.7", "--height", "10000", "--distance", "20000"],
+    ["--speed", "0.001", "--distance", "20000", "--airframe-mass", "1e4", "--max-battery-mass", "1e4"],
+])
+def test_the_speed_and_distance_caps_give_finite_answers_in_every_method(cli, method, argv):
+    status, out, err = cli("battery", "--method", method, "--format", "json", *argv)
+    assert status == 0, err
+    rows = json.loads(out)
+    assert all(math.isfinite(r["battery_mass_kg"]) and math.isfinite(r["e_a2g_J"]) for r in rows), rows
+    assert all(r["status"] == ("optimal" if r["e_a2g_J"] >= 0 else "infeasible") for r in rows), rows
