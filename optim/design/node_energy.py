@@ -118,6 +118,7 @@ def node_table(drones, scenario, rotorcraft=None):
         "rotor": [None] * len(d),
     }
     if rotorcraft:
+        _check_rotor_climb(scenario)
         extra = list(rotorcraft.values())
         hi = np.array([r.max_battery_mass if np.isfinite(r.max_battery_mass) else 20.0 for r in extra])
         add = {
@@ -141,6 +142,23 @@ def node_table(drones, scenario, rotorcraft=None):
         }
         nodes = {k: (np.concatenate([v, add[k]]) if k != "rotor" else v + add[k]) for k, v in nodes.items()}
     return nodes, pd.DataFrame(skipped, columns=["drone_id", "drone", "reason"])
+
+
+def _check_rotor_climb(scenario):
+    """Refuse a climb the rotor model's E_vF ([2], Eq. 7) does not describe: 0 < a < g, and a height of
+    0 (no climb) or at least V_v^2 / a (the accelerate / cruise / decelerate profile has a cruise
+    phase), as ``optim battery`` refuses it (:class:`optim.design.battery.Mission`)."""
+    from optim.errors import InputError
+    from optim.model.propulsion import GRAVITY
+
+    a, vv, h = scenario.acceleration, scenario.climb_speed, scenario.height
+    if not 0 < a < GRAVITY:
+        raise InputError(f"got {a:g} m/s^2, allowed: 0 < a < g = {GRAVITY:g} m/s^2 for the rotor entries",
+                         parameter="acceleration")
+    if 0 < h < vv ** 2 / a:
+        raise InputError(f"got {h:g} m, allowed for the rotor entries: 0 (no climb) or >= climb_speed^2 / "
+                         f"acceleration = {vv ** 2 / a:g} m (below it the climb profile has no cruise phase)",
+                         parameter="height")
 
 
 # ------------------------------------------------------------------------------------------

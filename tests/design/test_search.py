@@ -408,3 +408,24 @@ def test_rotorcraft_design_optimum_is_the_battery_commands(drones, cells, profil
             assert row["binding"] == {"": "interior", "upper": "battery-max"}[ref["at_bound"].iloc[heights.index(h)]]
             assert row["battery_mass_kg"] == pytest.approx(mb, abs=1e-6), (method, h)
             assert row["e_a2g_J"] == pytest.approx(e, rel=1e-12), (method, h)
+
+
+@pytest.mark.parametrize("height", [0.001, 1.0, 7.99])
+def test_rotor_entries_refuse_a_climb_without_cruise_phase_as_optim_battery_does(drones, cells, height):
+    """E_vF of [2] (Eq. 7) is the accelerate / cruise / decelerate profile: below H = V_v^2 / a = 8 m
+    its cruise time H / V_v - V_v / a is negative. ``optim battery`` refuses such a height; the
+    design search computed the rotor entry's E_A2G from it (18.39 kg, 2.16 MJ at 1 mm)."""
+    from optim.errors import InputError
+    from optim.rotorcraft_catalog import reference_uav
+
+    sc = paper_scenario(distance=40e3, objective="energy", max_hops=1, height=height, profile="round-trip")
+    with pytest.raises(InputError, match=r">= climb_speed\^2 / acceleration = 8 m \(below it the climb profile has no cruise phase\)") as err:
+        search.evaluate(drones.iloc[:0], cells[cells["cell_id"] == 25], sc, {"reference-uav": reference_uav()})
+    assert err.value.parameter == "height"
+    # no rotor entry: the datasheet drones' climb model has no such phase, the height stands
+    assert len(search.evaluate(drones, cells[cells["cell_id"] == 25], sc).designs) > 0
+    # H = 0 (no climb) and H = 8 m are the paper's model
+    for ok in (0.0, 8.0):
+        sc = paper_scenario(distance=40e3, objective="energy", max_hops=1, height=ok, profile="round-trip")
+        assert len(search.evaluate(drones.iloc[:0], cells[cells["cell_id"] == 25], sc,
+                                   {"reference-uav": reference_uav()}).best) == 1
