@@ -239,7 +239,10 @@ def _comparison(optima):
     for i, h in enumerate(HEIGHTS):
         row(f"Fig. 2(c) hover-time optimum, H = {h:.0f} m", "about 10.5 kg",
             f"{om('hover-time', 'si', 'bisection', i):.2f} kg", f"{om('hover-time', 'si', 'bisection', i):.2f} kg",
-            f"{om('hover-time', 'si', 'approx', i):.2f} kg", "independent of the units reading")
+            f"{om('hover-time', 'si', 'approx', i):.2f} kg",
+            "E_A2G / P(0), no units reading; the caption's tau = E_A2G / (P_t + P(0)) peaks with the throughput: "
+            f"{om('throughput', 'si', 'bisection', i):.2f} kg in SI units, at the Fig. 2(a) mass under the literal "
+            "units, so Fig. 2(a) and 2(c) need different readings")
     row("Fig. 3(c) m_b*, V_h = 15 m/s, H = 300 m (Eq. 14)", "about 2 kg, E_A2G < 0",
         f"exact {exact_v.battery_mass[0]:.2f} kg, E_A2G = {exact_v.e_a2g[0] / 1e6:.2f} MJ ({exact_v.status[0]})",
         "same", f"{eq14_v[0]:.2f} kg, E_A2G = {e_at_eq14[0] / 1e6:.2f} MJ", "reproduced; reported infeasible")

@@ -266,3 +266,25 @@ def test_fig2a_statements_approximation_below_algorithm1_and_throughput_falls_wi
         assert np.all(np.diff(exact.objective_value) < 0), units
     paper = b.bisection(ms, objective="throughput", units="paper")
     assert np.all(np.diff(paper.battery_mass) < 0)
+
+
+def test_fig2a_and_fig2c_need_different_readings_of_eq5():
+    """Fig. 2 of [1] plots throughput (a), E_A2G (b) and tau (c, its caption) against m_b. R = tau
+    log2(1 + SNR) with an SNR free of m_b (Eq. 5), so R and tau peak at one mass in either reading of
+    the units: under the literal 10^(40/10) both peak near Fig. 2(a)'s 16.5 kg (16.01 kg at H = 100 m),
+    under SI units both near Fig. 2(c)'s 10.5 kg (10.72 kg), next to E_A2G / P(0) (10.69 kg). So the
+    printed 16.5 kg (a) and 10.5 kg (c) contradict each other under any one reading; the rule that
+    reproduces (a) is the literal reading (``units="paper"``), that which reproduces (c) is tau in SI
+    units or the hover time E_A2G / P(0) (``objective="hover-time"``). Plot readings, +-0.5 kg."""
+    from optim.model import link, propulsion
+
+    ms = b.Mission(height=np.array([100.0, 300.0, 500.0]))
+    for units, paper_value in (("paper", 16.5), ("si", 10.5)):
+        thr = b.bisection(ms, objective="throughput", units=units)
+        c = link.transmit_power_term(link.LinkParameters().transmit_power_dBm, units)
+        mb = np.linspace(0.0, 20.0, 200001)[:, None]
+        tau = en.available_energy(mb, ms.height) / (c + propulsion.hover_power(5.5 + mb))
+        np.testing.assert_allclose(mb[np.argmax(tau, axis=0), 0], thr.battery_mass, atol=1e-4)  # grid step
+        assert thr.battery_mass[0] == pytest.approx(paper_value, abs=0.5), units
+    hover = b.bisection(ms, objective="hover-time")
+    assert abs(hover.battery_mass[0] - 16.5) > 5.0  # the hover time cannot give Fig. 2(a)
