@@ -112,7 +112,9 @@ def register(sub):
     p.add_argument("--battery-cost", type=non_negative, default=0.0, metavar="USD_PER_WH",
                    help=f"battery cost per Wh (default 0; {PRICE_CAP})")
     p.add_argument("--rotorcraft", action="store_true",
-                   help="also consider the rotorcraft entries (the battery paper's reference UAV)")
+                   help="also consider the rotorcraft entries (the battery paper's reference UAV; having no stock "
+                        "battery, their battery mass is solved in [0, m_b,max] of the entry, 20 kg, whatever "
+                        "--resize-battery; --height 0 or >= V_v^2/a = 8 m)")
     p.add_argument("--sun", choices=("constant", "clear-sky", "weather"), default="constant",
                    help="constant: the paper's endless sunshine (default); clear-sky: the real sun of --site from "
                         "--start; weather: the --weather file")
