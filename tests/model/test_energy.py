@@ -271,3 +271,26 @@ def test_backend_switch_runs_every_operation_on_every_mix():
     np.testing.assert_array_equal(_xp.where(np.array([True, False]), 1.0, 2.0), [1.0, 2.0])
     assert _xp.asarray(x) is x and _xp.asarray([1, 2]).dtype == float
     assert _xp.is_symbolic(1.0, [np.ones(2), x]) and not _xp.is_symbolic(1.0, np.ones(2), [3])
+
+
+def test_fig3b_eq14_optimum_rises_with_climb_speed_towards_its_limit():
+    """[1] on Fig. 3(b) (Eq. 14): "m_b* increases with V_v first and then approaches an upper limit".
+    A statement, no printed number: asserted as strict increase over V_v = 0.5..20 m/s at H = 100,
+    300, 500 m, and the limit written out: V_v -> inf leaves h'(0) -> 2gH (zeta_3 / V_v -> 1), h''(0) -> 0, so
+    m_b* -> (rho_e eta - 2gH - 2 Phi m0) / (2 Phi), Phi = (1 + k) g^2 D / (rho A V^2)."""
+    vv = np.array([0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0])
+    phi = 1.1 * G ** 2 * 40e3 / (1.225 * 0.503 * 25.0 ** 2)
+    for h in (100.0, 300.0, 500.0):
+        m = en.approximate_optimum_battery_mass(h, climb_speed=vv)
+        assert np.all(np.diff(m) > 0) and np.all(np.diff(np.diff(m) / np.diff(vv)) < 0)  # rises, ever slower
+        limit = (150.0 * 3600 * 0.9 - 2 * G * h - 2 * phi * 5.5) / (2 * phi)
+        assert np.all(m < limit)
+        assert float(en.approximate_optimum_battery_mass(h, climb_speed=1e10)) == pytest.approx(limit, rel=1e-9)  # O(1/V_v)
+
+
+def test_fig3c_eq14_optimum_rises_with_horizontal_speed():
+    """[1] on Fig. 3(c) (Eq. 14, H = 300 m, D = 40 km): "m_b* increases with V_h" -- a statement,
+    asserted as strict increase over V_h = 10..30 m/s (its printed values at 15 and 30 m/s are
+    tested in tests/design/test_battery.py)."""
+    m = en.approximate_optimum_battery_mass(300.0, speed=np.linspace(10.0, 30.0, 41))
+    assert np.all(np.diff(m) > 0)
