@@ -48,7 +48,8 @@ def connect(out_dir):
     con = duckdb.connect(":memory:")
     try:
         con.execute(f"CREATE VIEW designs AS SELECT * FROM read_parquet({_literal(designs)})")
-        con.execute(f"CREATE VIEW pareto AS SELECT * FROM read_csv({_literal(pareto)}, header = true)")
+        con.execute(f"CREATE VIEW pareto AS SELECT * FROM read_csv({_literal(pareto)}, header = true, "
+                    f"types = {pareto_types(pareto)})")
         con.register("_scenarios_frame", scenarios)
         con.execute("CREATE TABLE scenarios AS SELECT * FROM _scenarios_frame")
         con.unregister("_scenarios_frame")
@@ -61,6 +62,33 @@ def connect(out_dir):
         con.close()
         raise
     return con
+
+
+#: DuckDB type of each pyarrow type of a sweep column [-].
+_SQL_TYPES = {"int64": "BIGINT", "int32": "BIGINT", "double": "DOUBLE", "string": "VARCHAR", "bool": "BOOLEAN"}
+#: Types of the columns pareto.csv adds to those of designs.parquet [-].
+FRONT_TYPES = {"front": "VARCHAR", "ties": "BIGINT", "tied_design_ids": "VARCHAR"}
+
+
+def pareto_types(path):
+    """DuckDB struct literal of the types of pareto.csv's columns, those of designs.parquet [-].
+
+    pareto.csv is text: without them DuckDB guesses a type from the values, and a column empty in every
+    row (``budget_usd`` of a sweep without a budget) would be VARCHAR, integral floats BIGINT. A column
+    the sweep does not name is left to the guess.
+    """
+    import csv
+
+    from optim.sweep.kernels import _schema
+
+    known = {f.name: _SQL_TYPES.get(str(f.type), "VARCHAR") for f in _schema()} | FRONT_TYPES
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            header = next(csv.reader(handle), [])
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read ({exc})") from None
+    pairs = [f"{_literal(c)}: {_literal(known[c])}" for c in header if c in known]
+    return "{" + ", ".join(pairs) + "}"
 
 
 def not_evaluated_reason(entry):

@@ -116,3 +116,30 @@ def test_cli_formats_and_bad_sql(cli, small_sweep):
         assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith("optim query: error: SQL:")
     status, _, err = cli("query", small_sweep / "nowhere", "SELECT 1")
     assert status == 2 and "nowhere" in err
+
+
+def test_pareto_columns_have_the_types_of_designs(small_sweep):
+    """pareto.csv is text: its view must not guess a type from the values (a column empty in every row,
+    budget_usd without a budget, was VARCHAR and `budget_usd < 5000` a binder error)."""
+    types = {}
+    for table in ("designs", "pareto"):
+        got = run_query(small_sweep, f"DESCRIBE {table}")
+        types[table] = dict(zip(got["column_name"], got["column_type"]))
+    shared = set(types["designs"]) & set(types["pareto"])
+    assert {"budget_usd", "mass_margin_kg", "cost_usd", "distance_km", "reason"} <= shared
+    assert {c: types["pareto"][c] for c in shared} == {c: types["designs"][c] for c in shared}
+    assert types["pareto"]["front"] == "VARCHAR" and types["pareto"]["ties"] == "BIGINT"
+    got = run_query(small_sweep, "SELECT count(*) AS n FROM pareto WHERE budget_usd IS NULL OR budget_usd < 5000")
+    assert got["n"][0] == len(pd.read_csv(small_sweep / "pareto.csv"))
+
+
+def test_chain_pareto_columns_have_the_types_of_the_chain_front(tmp_path):
+    spec = tmp_path / "chain.toml"
+    spec.write_text('[grid]\ndistance_km = [50]\npayload_kg = [0]\n[catalogs]\ndrone_ids = [3, 6, 24]\n'
+                    'cell_ids = [25]\n[run]\nkernel = "chain"\n')
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    got = run_query(out, "DESCRIBE pareto")
+    types = dict(zip(got["column_name"], got["column_type"]))
+    assert types["cost_usd"] == types["max_tjt_h"] == types["budget_usd"] == types["distance_km"] == "DOUBLE"
+    assert types["hops"] == types["drone_id"] == "BIGINT" and types["design_id"] == "VARCHAR"
