@@ -36,12 +36,16 @@ GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_ene
 
 def _read_manifest(out_dir):
     path = out_dir / "manifest.json"
+    from optim.report.manifest import check_manifest
+
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        manifest = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise InputError(f"{path}: not found; allowed: the output folder of 'optim sweep'") from None
     except (OSError, ValueError) as exc:
         raise InputError(f"{path}: cannot read the manifest ({exc})") from None
+    check_manifest(path, manifest)
+    return manifest
 
 
 def sweep_files(out_dir):
@@ -56,6 +60,12 @@ def sweep_files(out_dir):
     -------
     dict
         ``manifest`` (the parsed manifest.json), ``designs`` and ``pareto`` (paths) [-].
+
+    Raises
+    ------
+    InputError
+        A file missing, or a manifest that is not the one ``optim sweep`` wrote beside these files
+        (:mod:`optim.report.manifest`) [-].
     """
     out_dir = Path(out_dir)
     if not out_dir.is_dir():
@@ -67,6 +77,9 @@ def sweep_files(out_dir):
         if not path.is_file():
             raise InputError(f"{path}: not found (status of the sweep: {manifest.get('status', '?')})")
         files[name] = path
+    from optim.report.manifest import check_counts
+
+    check_counts(out_dir / "manifest.json", manifest, files["designs"], files["pareto"])
     return files
 
 

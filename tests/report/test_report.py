@@ -168,3 +168,38 @@ def test_schedule_budget(small_sweep):
     capped = [r for r in data["gantt_missing"].values() if "at most 2 schedules" in r]
     assert capped and len(data["gantt"]) + len(data["gantt_missing"]) == data["fronts"]["tjt-cost"]["n"]
     assert report_data(small_sweep, max_schedules=0)["gantt"] == {}
+
+
+def _tampered(small_sweep, tmp_path, edit):
+    import shutil
+
+    out = tmp_path / "tampered"
+    shutil.copytree(small_sweep, out, ignore=shutil.ignore_patterns("report.html"))
+    manifest = json.loads((out / "manifest.json").read_text())
+    edit(manifest)
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    return out
+
+
+@pytest.mark.parametrize("edit, named", [
+    (lambda m: m["spec"]["grid"].__setitem__("distance_km", "abc"), "sha256"),  # was a ValueError traceback
+    (lambda m: m["spec"].pop("grid"), "sha256"),  # was a report of 1 scenario for 4
+    (lambda m: m.__setitem__("spec", None), "spec"),
+    (lambda m: m.__setitem__("catalogs", [1, 2]), "catalogs"),  # was an AttributeError traceback
+    (lambda m: m["catalogs"]["drones"].__setitem__("version", "9.9"), "catalogs.drones.version"),
+    (lambda m: m.__setitem__("counts", "x"), "counts"),
+    (lambda m: m["counts"].__setitem__("designs_rows", 3), "counts.designs_rows"),
+    (lambda m: m["counts"]["rows_by_status"].__setitem__("ok", 1), "counts.rows_by_status"),
+    (lambda m: m["counts"]["pareto_rows"].__setitem__("tjt-cost", 1), "counts.pareto_rows"),
+    (lambda m: m["counts"].__setitem__("scenarios", 5), "counts.scenarios"),
+    (lambda m: m.__setitem__("scenarios_not_evaluated", [1]), "scenarios_not_evaluated"),
+])
+def test_tampered_manifest_is_one_line_and_no_report(cli, small_sweep, tmp_path, edit, named):
+    """The page shows the manifest's facts beside the files' numbers: a manifest that is not the sweep's
+    own (edited, or beside another sweep's files) is refused by name, never drawn from nor a traceback."""
+    out = _tampered(small_sweep, tmp_path, edit)
+    for command in (("report", out), ("query", out, "SELECT 1")):
+        status, stdout, err = cli(*command)
+        assert status == 2 and err.count("\n") == 1 and "Traceback" not in err, err
+        assert "manifest.json" in err and named in err, err
+    assert not (out / "report.html").exists()

@@ -1,0 +1,115 @@
+"""Checks that a sweep folder's manifest.json is the one ``optim sweep`` wrote beside its files.
+
+The report and ``optim query`` show the manifest's facts (spec, catalog versions, counts, failed
+scenarios) next to numbers they compute from designs.parquet and pareto.csv, and number the
+scenarios from the manifest's grid. A manifest edited by hand, or copied beside another sweep's
+files, would make those disagree without a word; :func:`check_manifest` and :func:`check_counts`
+refuse it with one line naming the key instead.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+
+from optim.errors import InputError
+
+#: What to do about a manifest that is not the sweep's own [-].
+REMEDY = "allowed: the manifest.json 'optim sweep' wrote beside these files (run the sweep again)"
+
+
+def _fail(path, what):
+    raise InputError(f"{path}: {what}; {REMEDY}")
+
+
+def spec_sha256(spec):
+    """sha256 of a spec's canonical JSON, as :func:`optim.sweep.load_spec` computes it [-]."""
+    return hashlib.sha256(json.dumps(spec, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def check_manifest(path, manifest):
+    """Refuse a manifest whose structure or spec hash is not that of ``optim sweep``.
+
+    Parameters
+    ----------
+    path : Path
+        The manifest.json, for the message [-].
+    manifest : object
+        Its parsed JSON [-].
+
+    Raises
+    ------
+    InputError
+        One line naming the key that is wrong [-].
+    """
+    if not isinstance(manifest, dict):
+        _fail(path, f"not a JSON object but {type(manifest).__name__}")
+    spec = manifest.get("spec")
+    if not isinstance(spec, dict):
+        _fail(path, "spec: missing or not an object")
+    if spec_sha256(spec) != manifest.get("sha256"):
+        _fail(path, f"spec does not match its sha256 {str(manifest.get('sha256'))[:12]} (edited?)")
+    grid = spec.get("grid")
+    if not isinstance(grid, dict) or not all(
+            isinstance(v, list) and v and all(x is None or isinstance(x, (int, float)) for x in v) for v in grid.values()):
+        _fail(path, "spec.grid: not an object of lists of numbers")
+    catalogs = manifest.get("catalogs")
+    if catalogs is not None:
+        if not isinstance(catalogs, dict) or not all(isinstance(v, dict) for v in catalogs.values()):
+            _fail(path, "catalogs: not an object of catalog entries")
+        for kind, entry in catalogs.items():
+            want = (spec.get("catalogs") or {}).get(kind)
+            if isinstance(want, dict) and entry.get("version") != want.get("version"):
+                _fail(path, f"catalogs.{kind}.version {entry.get('version')!r} is not the spec's {want.get('version')!r}")
+    counts = manifest.get("counts")
+    if not isinstance(counts, dict):
+        _fail(path, "counts: missing or not an object")
+    n = math.prod(len(v) for v in grid.values())
+    if counts.get("scenarios") != n:
+        _fail(path, f"counts.scenarios {counts.get('scenarios')!r} is not the {n} of spec.grid")
+    failed = manifest.get("scenarios_not_evaluated", {})
+    if not isinstance(failed, dict) or not all(str(k).isdigit() and int(k) < n for k in failed):
+        _fail(path, "scenarios_not_evaluated: not an object of scenario ids of spec.grid")
+
+
+def check_counts(path, manifest, designs, pareto):
+    """Refuse a manifest whose counts are not those of designs.parquet and pareto.csv.
+
+    Parameters
+    ----------
+    path : Path
+        The manifest.json, for the message [-].
+    manifest : dict
+        Its parsed JSON, checked by :func:`check_manifest` [-].
+    designs, pareto : Path
+        designs.parquet and pareto.csv of the folder [-].
+
+    Raises
+    ------
+    InputError
+        One line naming the count and both numbers [-].
+    """
+    import duckdb
+
+    counts = manifest["counts"]
+    con = duckdb.connect(":memory:")
+    try:
+        status = dict(con.execute("SELECT CAST(status AS VARCHAR), count(*) FROM read_parquet(?) GROUP BY ALL",
+                                  [str(designs)]).fetchall())
+        fronts = dict(con.execute("SELECT front, count(*) FROM read_csv(?, header = true, all_varchar = true) "
+                                  "GROUP BY ALL", [str(pareto)]).fetchall())
+    except duckdb.Error as exc:
+        raise InputError(f"{designs.parent}: cannot read designs.parquet or pareto.csv ({str(exc).splitlines()[0]})") \
+            from None
+    finally:
+        con.close()
+    if counts.get("designs_rows") != sum(status.values()):
+        _fail(path, f"counts.designs_rows {counts.get('designs_rows')!r} but designs.parquet has "
+                    f"{sum(status.values())} rows")
+    listed = counts.get("rows_by_status")
+    if isinstance(listed, dict) and {k: v for k, v in listed.items() if v} != status:
+        _fail(path, f"counts.rows_by_status {json.dumps(listed)} but designs.parquet has {json.dumps(status)}")
+    listed = counts.get("pareto_rows")
+    if not isinstance(listed, dict) or {k: v for k, v in listed.items() if v} != fronts:
+        _fail(path, f"counts.pareto_rows {json.dumps(listed)} but pareto.csv has {json.dumps(fronts)}")
