@@ -4,7 +4,7 @@ Three tables:
 
 - ``designs``: designs.parquet, one row per evaluated design (columns of ``optim.sweep.SWEEP_COLUMNS``);
 - ``pareto``: pareto.csv, one row per design on a front (column ``front`` names it);
-- ``scenarios``: one row per scenario: its grid values, ``n_designs`` and ``n_feasible`` counts,
+- ``scenarios``: one row per scenario: its grid values, ``n_designs``, ``n_feasible`` and ``n_unpriced`` counts,
   ``statuses``, the most common ``reason`` of its infeasible designs and, from manifest.json,
   ``not_evaluated`` (the reason a scenario failed to run, NULL otherwise).
 

@@ -10,7 +10,7 @@ def register(sub):
         "query", help="run read-only SQL over a sweep's designs.parquet, pareto.csv and scenarios",
         description="Run SQL (DuckDB dialect) over the output folder of 'optim sweep'. Tables: "
                     "designs (designs.parquet), pareto (pareto.csv) and scenarios (one row per "
-                    "scenario: grid values, n_designs, n_feasible, statuses, reason, not_evaluated). "
+                    "scenario: grid values, n_designs, n_feasible, n_unpriced, statuses, reason, not_evaluated). "
                     "One SELECT or EXPLAIN statement runs (several are refused); nothing can be written.",
         epilog="example: optim query out \"SELECT drone, count(*) AS n FROM pareto "
                "WHERE front = 'tjt-cost' GROUP BY drone ORDER BY n DESC\"",

@@ -156,7 +156,8 @@ def scenario_summary(designs_path, manifest):
     Returns
     -------
     pandas.DataFrame
-        ``scenario_id``, :data:`GRID_COLUMNS`, ``n_designs``, ``n_feasible``, ``statuses``, ``reason`` [-].
+        ``scenario_id``, :data:`GRID_COLUMNS`, ``n_designs``, ``n_feasible``, ``n_unpriced`` (feasible
+        designs without a price, on no front), ``statuses``, ``reason`` [-].
     """
     import itertools
 
@@ -175,21 +176,23 @@ def scenario_summary(designs_path, manifest):
         cols = _columns_of(con, designs_path)
         real = "design_id <> ''" if "design_id" in cols else "true"
         reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')" if "reason" in cols else "NULL"
+        unpriced = "feasible AND cost_usd IS NULL" if "cost_usd" in cols else "false"
         counts = con.execute(
             f"SELECT scenario_id, count(*) FILTER (WHERE {real}) AS n_designs, "
             "count(*) FILTER (WHERE feasible) AS n_feasible, "
+            f"count(*) FILTER (WHERE {unpriced}) AS n_unpriced, "
             "string_agg(DISTINCT status, ' | ' ORDER BY status) AS statuses, "
             f"{reason} AS reason FROM read_parquet(?) GROUP BY scenario_id ORDER BY scenario_id",
             [str(designs_path)]).df()
     finally:
         con.close()
     frame = values.merge(counts, on="scenario_id", how="left")
-    for c in ("n_designs", "n_feasible"):
+    for c in ("n_designs", "n_feasible", "n_unpriced"):
         frame[c] = frame[c].fillna(0).astype("int64")
     for c in GRID_COLUMNS:
         if c not in frame.columns:
             frame[c] = float("nan")
-    return frame[["scenario_id", *GRID_COLUMNS, "n_designs", "n_feasible", "statuses", "reason"]]
+    return frame[["scenario_id", *GRID_COLUMNS, "n_designs", "n_feasible", "n_unpriced", "statuses", "reason"]]
 
 
 def _paper_marks(designs_path, scenarios):

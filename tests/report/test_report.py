@@ -203,3 +203,14 @@ def test_tampered_manifest_is_one_line_and_no_report(cli, small_sweep, tmp_path,
         assert status == 2 and err.count("\n") == 1 and "Traceback" not in err, err
         assert "manifest.json" in err and named in err, err
     assert not (out / "report.html").exists()
+
+
+def test_feasible_designs_without_a_price_are_counted_and_said(report, small_sweep):
+    """The fronts keep only priced designs (manifest 'fronts' rule): the page says how many feasible designs
+    of unpriced drones each scenario leaves out, as the PNG figures do, instead of 'N feasible' alone."""
+    _, text, data = report
+    designs = pd.read_parquet(small_sweep / "designs.parquet")
+    unpriced = (designs["feasible"] & designs["cost_usd"].isna()).groupby(designs["scenario_id"]).sum()
+    scen = _decode(data["scenarios"])
+    assert scen["n_unpriced"].tolist() == unpriced.tolist() and unpriced.sum() > 0
+    assert "without a price" in text and "DATA.facts.fronts" in text
