@@ -23,6 +23,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -274,12 +275,15 @@ def _check_unique_names(path, columns, lines):
 
 
 def _check_sources(path, columns, lines, pairs):
-    """A provenance column must not describe a value that is absent."""
+    """A provenance column must not describe a value that is absent, and a derived value names its rule."""
     for value_col, source_col in pairs:
         for value, source, lineno in zip(columns[value_col], columns[source_col], lines):
             if source and not math.isfinite(value):
                 raise InputError(f"{path}:{lineno}: column {source_col}: '{_shown(source)}' describes a missing "
                                  f"{value_col}; allowed: a source only next to a value")
+            if source and source.lower().startswith("derived") and not re.match(r"derived\s*:\s*\S", source, re.I):
+                raise InputError(f"{path}:{lineno}: column {source_col}: '{_shown(source)}' names no rule; allowed: "
+                                 "'derived: <the rule that gives the value>' or the value's source")
 
 
 def load_drones(path=None, require_meta=True):

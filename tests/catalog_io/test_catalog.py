@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from optim import catalog
@@ -166,9 +167,37 @@ def test_user_cell_catalog_overrides_with_its_own_figures(tmp_path):
     ("1,50,50,1.2,,,abc,,x\n", "c.csv:4: column price_usd_per_cm2: 'abc' is not a number"),
     ("1,50,50,1.2,,datasheet,,,x\n", "c.csv:4: column areal_density_source: 'datasheet' describes a missing"),
     ("1,50,50,1.2,,,,derived: x,x\n", "c.csv:4: column price_source: 'derived: x' describes a missing"),
+    # a derived value names its rule (the bundled catalog's 'derived: <rule>'): a bare mark was accepted
+    ("1,50,50,1.2,2.5,derived,,,x\n", "c.csv:4: column areal_density_source: 'derived' names no rule"),
+    ("1,50,50,1.2,,,0.05,derived:  ,x\n", "c.csv:4: column price_source: 'derived:' names no rule"),
+    ("1,50,50,1.2,,,0.05,derived by hand,x\n", "c.csv:4: column price_source: 'derived by hand' names no rule"),
 ])
 def test_bad_panel_columns_name_line_and_column(tmp_path, row, message):
     path = _write(tmp_path, CELL_HEAD + row, "c.csv")
     with pytest.raises(InputError) as err:
         catalog.load_cells(path)
     assert "\n" not in str(err.value) and message in str(err.value), str(err.value)
+
+
+@pytest.mark.parametrize("kind", ["drones", "cells"])
+def test_every_bundled_value_has_its_source_and_every_derived_one_its_rule(cli, kind):
+    """The bundled catalogs pass their own rules: validate accepts them, every figure beyond Table 1/2 of [1]
+    is named in the row's source, and every derived figure is 'derived: <rule>'."""
+    path = catalog.catalog_dir() / f"{kind}.csv"
+    status, out, err = cli("catalog", "validate", path)
+    assert status == 0 and "valid" in out, err
+    raw = pd.read_csv(path, comment="#", dtype=str, keep_default_na=False)
+    assert (raw["source"].str.strip() != "").all() and raw["source"].str.contains(r"\[1\] Table [12]").all()
+    if kind == "drones":
+        for column, named in (("mass_kg", "mass:"), ("price_usd", "price:"), ("max_takeoff_mass_kg", "takeoff"),
+                              ("max_payload_kg", "payload"), ("battery_mass_kg", "battery mass"),
+                              ("max_panel_area_cm2", "panel")):
+            if column in raw:
+                given = raw[raw[column].str.strip() != ""]
+                assert given["source"].str.contains(named, regex=False).all(), (column, given["model"].tolist())
+    else:
+        for column, source in (("areal_density_kg_m2", "areal_density_source"), ("price_usd_per_cm2", "price_source")):
+            given = raw[raw[column].str.strip() != ""]
+            assert len(given) == len(raw)  # every cell has both figures, derived
+            assert given[source].str.match(r"derived: \S").all(), given.loc[~given[source].str.match(r"derived: \S"),
+                                                                            "cell_id"].tolist()
