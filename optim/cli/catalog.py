@@ -106,7 +106,9 @@ def _show(args):
     if args.format == "csv":
         print(Path(path).read_text(encoding="utf-8-sig"), end="")
         return 0
-    frame = pd.read_csv(path, comment=None, skiprows=_meta_lines(path), encoding="utf-8-sig")
+    # only an empty cell is missing, as the loader reads it: a model 'NA' or a source 'n/a' stays text
+    frame = pd.read_csv(path, comment=None, skiprows=_meta_lines(path), encoding="utf-8-sig",
+                        keep_default_na=False, na_values=[""])
     if args.format == "json":
         print(report.to_json(report.records(frame)))
         return 0

@@ -268,6 +268,34 @@ def test_catalog_show_path_validate(cli, tmp_path):
     assert status == 2 and "metadata line '# catalog: ...' missing" in err
 
 
+@pytest.mark.parametrize("kind, text", [
+    ("drones", None), ("cells", None),
+    # text the loader keeps as text (a model 'NA', a source 'n/a') was shown as null / '-'
+    ("drones", "# catalog: drones\n# version: 1\ndrone_id,model,battery_capacity_mAh,battery_voltage_V,flight_time_min,"
+               "speed_kmh,source\n1,NA,300,3.70,8,,n/a\n2,null,300,3.7,8,12.5,\"x, y\"\n"),
+])
+def test_catalog_show_json_and_table_round_trip(cli, tmp_path, kind, text):
+    from optim import catalog
+
+    path = catalog.catalog_dir() / f"{kind}.csv"
+    if text is not None:
+        path = tmp_path / "own.csv"
+        path.write_text(text)
+    status, out, err = cli("catalog", "show", kind, "--file", path, "--format", "json")
+    assert status == 0, err
+    rows = json.loads(out)
+    meta = "".join(line + "\n" for line in path.read_text().splitlines() if line.startswith("#"))
+    again = tmp_path / "again.csv"
+    again.write_text(meta + pd.DataFrame(rows).to_csv(index=False))
+    load = catalog.load_drones if kind == "drones" else catalog.load_cells
+    want, got = load(path), load(again)
+    pd.testing.assert_frame_equal(got.reset_index(drop=True), want.reset_index(drop=True), check_exact=True)
+    status, table, _ = cli("catalog", "show", kind, "--file", path)
+    first = "model" if kind == "drones" else "cell_id"
+    for value in want[first].astype(str):
+        assert value in table
+
+
 @pytest.mark.parametrize("argv", [["rank"], ["select"], ["design", "--top", "2"], ["battery"],
                                   ["simulate", "--drone", "24", "--cell", "25", "--distance", "42"]])
 def test_every_command_speaks_csv(cli, argv):
