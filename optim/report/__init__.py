@@ -33,6 +33,13 @@ FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", 
 GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
                 "scenario_panel_area_cm2")
 
+#: Why a row of the chain kernel's designs.parquet (no ``reason`` column) is not feasible, by its status
+#: (:data:`optim.sweep.CHAIN_COLUMNS`) [-].
+CHAIN_REASONS = {"ok": "over the time limit, the budget or max_hops",
+                 "infeasible": "payload over the drone's known lift limit",
+                 "lift unverified": "lift unverified: no published lift limit for this payload",
+                 "skipped": "skipped: the datasheet lacks a figure the chain model needs"}
+
 
 def _read_manifest(out_dir):
     path = out_dir / "manifest.json"
@@ -175,7 +182,15 @@ def scenario_summary(designs_path, manifest):
     try:
         cols = _columns_of(con, designs_path)
         real = "design_id <> ''" if "design_id" in cols else "true"
-        reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')" if "reason" in cols else "NULL"
+        if "reason" in cols:
+            reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')"
+        elif "status" in cols:  # the chain kernel: why an unfeasible row is so, from its status
+            q = {k: "'" + v.replace("'", "''") + "'" for k, v in CHAIN_REASONS.items()}
+            cases = " ".join(f"WHEN '{k}' THEN {v}" for k, v in q.items())
+            reason = (f"coalesce(mode(CASE CAST(status AS VARCHAR) {cases} ELSE CAST(status AS VARCHAR) END) FILTER "
+                      f"(WHERE NOT feasible AND status <> 'skipped'), {q['skipped']})")
+        else:
+            reason = "NULL"
         unpriced = "feasible AND cost_usd IS NULL" if "cost_usd" in cols else "false"
         counts = con.execute(
             f"SELECT scenario_id, count(*) FILTER (WHERE {real}) AS n_designs, "

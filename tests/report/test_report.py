@@ -214,3 +214,21 @@ def test_feasible_designs_without_a_price_are_counted_and_said(report, small_swe
     scen = _decode(data["scenarios"])
     assert scen["n_unpriced"].tolist() == unpriced.tolist() and unpriced.sum() > 0
     assert "without a price" in text and "DATA.facts.fronts" in text
+
+
+def test_chain_scenario_with_nothing_feasible_says_why(tmp_path):
+    """The chain kernel writes no reason column: a scenario whose designs all miss the limits said
+    'why: ok | skipped' (its statuses), as if nothing were wrong."""
+    from optim import sweep
+
+    spec = tmp_path / "chain.toml"
+    spec.write_text('[grid]\ndistance_km = [100]\npayload_kg = [0.2]\nmax_tjt_h = [24, 1000]\nbudget_usd = [2000]\n'
+                    '[model]\nhops = "ceil"\ncharging_cost_usd = 100\n[run]\nkernel = "chain"\n')
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    designs = pd.read_parquet(out / "designs.parquet")
+    assert not designs["feasible"].any() and (designs["status"] == "ok").any()
+    scen = _decode(report_data(out)["scenarios"])
+    assert (scen["n_feasible"] == 0).all()
+    for reason in scen["reason"]:
+        assert "time limit" in reason and "budget" in reason and "ok" not in reason.split()
