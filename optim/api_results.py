@@ -172,10 +172,10 @@ class SweepResult:
         return pd.read_parquet(self.out / "designs.parquet")
 
     def pareto(self):
-        """The per-scenario Pareto fronts (``pareto.csv``) [-]."""
-        import pandas as pd
+        """The per-scenario Pareto fronts (``pareto.csv``), with the dtypes of :meth:`designs` [-]."""
+        from optim.sweep.pareto_csv import read_pareto
 
-        return pd.read_csv(self.out / "pareto.csv")
+        return read_pareto(self.out / "pareto.csv")
 
     def __repr__(self):
         m = self.manifest or {}

@@ -64,10 +64,8 @@ def connect(out_dir):
     return con
 
 
-#: DuckDB type of each pyarrow type of a sweep column [-].
-_SQL_TYPES = {"int64": "BIGINT", "int32": "BIGINT", "double": "DOUBLE", "string": "VARCHAR", "bool": "BOOLEAN"}
-#: Types of the columns pareto.csv adds to those of designs.parquet [-].
-FRONT_TYPES = {"front": "VARCHAR", "ties": "BIGINT", "tied_design_ids": "VARCHAR"}
+#: DuckDB type of each type of :func:`optim.sweep.pareto_csv.column_types` [-].
+_SQL_TYPES = {"int64": "BIGINT", "float64": "DOUBLE", "string": "VARCHAR", "bool": "BOOLEAN"}
 
 
 def pareto_types(path):
@@ -79,9 +77,9 @@ def pareto_types(path):
     """
     import csv
 
-    from optim.sweep.kernels import _schema
+    from optim.sweep.pareto_csv import column_types
 
-    known = {f.name: _SQL_TYPES.get(str(f.type), "VARCHAR") for f in _schema()} | FRONT_TYPES
+    known = {name: _SQL_TYPES[kind] for name, kind in column_types().items()}
     try:
         with open(path, newline="", encoding="utf-8") as handle:
             header = next(csv.reader(handle), [])

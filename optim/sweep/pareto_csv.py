@@ -221,3 +221,41 @@ class ParetoWriter:
                 with open(handle.name, encoding="utf-8", newline="") as source:
                     shutil.copyfileobj(source, self._handle, 1 << 20)
         return self._stack.__exit__(kind, value, tb)
+
+
+def column_types():
+    """Type of each column pareto.csv may hold, as designs.parquet types it: int64 | float64 | string | bool [-].
+
+    pareto.csv is text; a reader that guesses types from the values makes a column empty in every row
+    text (or float), integral floats integers, and an empty front all text. ``front`` and
+    :data:`TIE_COLUMNS` are added to the search kernel's columns (the chain kernel's are a subset).
+    """
+    from optim.sweep.kernels import _schema
+
+    kinds = {"int64": "int64", "int32": "int64", "double": "float64", "string": "string", "bool": "bool"}
+    types = {f.name: kinds.get(str(f.type), "string") for f in _schema()}
+    return {"front": "string", **types, "ties": "int64", "tied_design_ids": "string"}
+
+
+def read_pareto(path):
+    """pareto.csv as a DataFrame with the dtypes of designs.parquet (text: '' where empty, as there) [-].
+
+    Parameters
+    ----------
+    path : str or Path
+        A sweep's pareto.csv [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Its rows; a column the sweep does not name keeps pandas' guess [-].
+    """
+    import pandas as pd
+
+    header = list(pd.read_csv(path, nrows=0).columns)
+    known = column_types()
+    pandas_types = {"int64": "int64", "float64": "float64", "string": "str", "bool": "bool"}
+    dtype = {c: pandas_types[known[c]] for c in header if c in known}
+    missing = {c: [""] for c in header if dtype.get(c) != "str"}
+    frame = pd.read_csv(path, dtype=dtype, keep_default_na=False, na_values=missing)
+    return frame

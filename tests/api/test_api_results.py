@@ -64,3 +64,24 @@ def test_readme_shows_the_repr_as_printed(root, design):
     text = (root / "README.md").read_text(encoding="utf-8")
     block = text.split(">>> optim.run_design(distance_km=42)\n", 1)[1].split("```", 1)[0]
     assert block.rstrip("\n") == repr(design)
+
+
+def _shared_dtypes(result):
+    pareto, designs = result.pareto(), result.designs()
+    return ({c: str(pareto[c].dtype) for c in pareto.columns if c in designs.columns},
+            {c: str(designs[c].dtype) for c in pareto.columns if c in designs.columns}, pareto, designs)
+
+
+def test_sweep_pareto_has_the_dtypes_of_designs(small_sweep, tmp_path):
+    """pareto.csv is text: .pareto() guessed its dtypes, so cost_usd was int64 in one sweep and float64 in the
+    next, reason NaN where designs() has '', and an empty front all object."""
+    manifest = store.read_manifest(small_sweep)
+    got, want, pareto, designs = _shared_dtypes(optim.SweepResult(out=small_sweep, manifest=manifest))
+    assert got == want and {"cost_usd", "distance_km", "reason", "hops"} <= set(got)
+    assert (pareto["reason"] == "").all() and pareto["tied_design_ids"].dtype == designs["drone"].dtype
+    spec = tmp_path / "none.toml"
+    spec.write_text('[grid]\ndistance_km = [50]\nmax_tjt_h = [0.01]\n[model]\nobjective = "tjt"\n'
+                    '[catalogs]\ndrone_ids = [3, 6]\ncell_ids = [25]\n')
+    empty = optim.run_sweep(spec, tmp_path / "o", figures=False)
+    got, want, pareto, _ = _shared_dtypes(empty)
+    assert len(pareto) == 0 and got == want
