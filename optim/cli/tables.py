@@ -2,14 +2,21 @@
 
 from __future__ import annotations
 
+import datetime
+import decimal
 import json
 import math
 import sys
 
 
 def _clean(value):
-    """Make a value JSON-safe: NaN/inf -> null, numpy scalars -> Python."""
-    if hasattr(value, "item") and not isinstance(value, (list, dict, str)):
+    """Make a value JSON-safe: NaN/inf/NaT/NA -> null, numpy scalars and arrays -> Python, dates and
+    times -> ISO 8601 text, decimals -> float, any other object (an interval, bytes) -> its text."""
+    if type(value).__name__ in ("NaTType", "NAType"):
+        return None
+    if hasattr(value, "tolist") and hasattr(value, "ndim") and value.ndim > 0:  # numpy array (a list column)
+        value = value.tolist()
+    elif hasattr(value, "item") and not isinstance(value, (list, dict, str)):
         try:
             value = value.item()
         except (ValueError, AttributeError):
@@ -20,7 +27,15 @@ def _clean(value):
         return {k: _clean(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_clean(v) for v in value]
-    return value
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    if isinstance(value, (datetime.date, datetime.time)):
+        return value.isoformat()
+    if isinstance(value, decimal.Decimal):
+        return _clean(float(value))
+    if isinstance(value, (bytes, bytearray)):
+        return value.decode("utf-8", "backslashreplace")
+    return str(value)
 
 
 def to_json(obj):

@@ -143,3 +143,17 @@ def test_chain_pareto_columns_have_the_types_of_the_chain_front(tmp_path):
     types = dict(zip(got["column_name"], got["column_type"]))
     assert types["cost_usd"] == types["max_tjt_h"] == types["budget_usd"] == types["distance_km"] == "DOUBLE"
     assert types["hops"] == types["drone_id"] == "BIGINT" and types["design_id"] == "VARCHAR"
+
+
+def test_every_duckdb_type_prints_in_every_format(cli, small_sweep):
+    """A list, struct, date, decimal or interval column made --format json a TypeError traceback."""
+    sql = ("SELECT [1, 2] AS l, {'a': 1.5} AS s, DATE '2020-01-02' AS d, TIMESTAMP '2020-01-02 03:04:05' AS t, "
+           "1.25::DECIMAL(5, 2) AS m, INTERVAL 90 MINUTE AS i, NULL::DATE AS nd, 'x'::BLOB AS b, "
+           "['a', NULL] AS sl")
+    for fmt in ("table", "csv", "json"):
+        status, out, err = cli("query", small_sweep, sql, "--format", fmt)
+        assert status == 0 and err == "" and out, (fmt, err)
+    row = json.loads(cli("query", small_sweep, sql, "--format", "json")[1])[0]
+    assert row["l"] == [1, 2] and row["s"] == {"a": 1.5} and row["m"] == 1.25 and row["nd"] is None
+    assert row["d"].startswith("2020-01-02") and row["t"].startswith("2020-01-02T03:04:05")
+    assert row["sl"] == ["a", None] and isinstance(row["i"], str) and isinstance(row["b"], str)
