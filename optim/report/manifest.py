@@ -71,6 +71,9 @@ def check_manifest(path, manifest):
     failed = manifest.get("scenarios_not_evaluated", {})
     if not isinstance(failed, dict) or not all(str(k).isdigit() and int(k) < n for k in failed):
         _fail(path, "scenarios_not_evaluated: not an object of scenario ids of spec.grid")
+    if counts.get("scenarios_not_evaluated", len(failed)) != len(failed):
+        _fail(path, f"counts.scenarios_not_evaluated {counts.get('scenarios_not_evaluated')!r} but "
+                    f"scenarios_not_evaluated lists {len(failed)}")
 
 
 def check_counts(path, manifest, designs, pareto):

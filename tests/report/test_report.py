@@ -193,6 +193,7 @@ def _tampered(small_sweep, tmp_path, edit):
     (lambda m: m["counts"]["pareto_rows"].__setitem__("tjt-cost", 1), "counts.pareto_rows"),
     (lambda m: m["counts"].__setitem__("scenarios", 5), "counts.scenarios"),
     (lambda m: m.__setitem__("scenarios_not_evaluated", [1]), "scenarios_not_evaluated"),
+    (lambda m: m["scenarios_not_evaluated"].__setitem__("2", {"status": "error"}), "counts.scenarios_not_evaluated"),
 ])
 def test_tampered_manifest_is_one_line_and_no_report(cli, small_sweep, tmp_path, edit, named):
     """The page shows the manifest's facts beside the files' numbers: a manifest that is not the sweep's
