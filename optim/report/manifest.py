@@ -100,13 +100,11 @@ def check_counts(path, manifest, designs, pareto):
     try:
         status = dict(con.execute("SELECT CAST(status AS VARCHAR), count(*) FROM read_parquet(?) GROUP BY ALL",
                                   [str(designs)]).fetchall())
-        fronts = dict(con.execute("SELECT front, count(*) FROM read_csv(?, header = true, all_varchar = true) "
-                                  "GROUP BY ALL", [str(pareto)]).fetchall())
     except duckdb.Error as exc:
-        raise InputError(f"{designs.parent}: cannot read designs.parquet or pareto.csv ({str(exc).splitlines()[0]})") \
-            from None
+        raise InputError(f"{designs}: cannot read ({str(exc).splitlines()[0]})") from None
     finally:
         con.close()
+    fronts = _front_rows(pareto)
     if counts.get("designs_rows") != sum(status.values()):
         _fail(path, f"counts.designs_rows {counts.get('designs_rows')!r} but designs.parquet has "
                     f"{sum(status.values())} rows")
@@ -116,3 +114,25 @@ def check_counts(path, manifest, designs, pareto):
     listed = counts.get("pareto_rows")
     if not isinstance(listed, dict) or {k: v for k, v in listed.items() if v} != fronts:
         _fail(path, f"counts.pareto_rows {json.dumps(listed)} but pareto.csv has {json.dumps(fronts)}")
+
+
+def _front_rows(pareto):
+    """Rows of pareto.csv per front, the file checked to be whole (every row as wide as the header) [-]."""
+    import csv
+
+    fronts = {}
+    try:
+        with open(pareto, newline="", encoding="utf-8") as handle:
+            rows = csv.reader(handle)
+            header = next(rows, None)
+            if not header or header[0] != "front":
+                raise InputError(f"{pareto}:1: header does not start with 'front'; allowed: the pareto.csv of "
+                                 "'optim sweep'")
+            for lineno, row in enumerate(rows, start=2):
+                if len(row) != len(header):
+                    raise InputError(f"{pareto}:{lineno}: {len(row)} fields, the header has {len(header)} "
+                                     "(cut short?); allowed: the pareto.csv of 'optim sweep'")
+                fronts[row[0]] = fronts.get(row[0], 0) + 1
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise InputError(f"{pareto}: cannot read ({exc})") from None
+    return fronts

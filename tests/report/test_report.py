@@ -233,3 +233,23 @@ def test_chain_scenario_with_nothing_feasible_says_why(tmp_path):
     assert (scen["n_feasible"] == 0).all()
     for reason in scen["reason"]:
         assert "time limit" in reason and "budget" in reason and "ok" not in reason.split()
+
+
+@pytest.mark.parametrize("damage, named", [
+    (lambda out: (out / "designs.parquet").write_bytes(b"garbage"), "designs.parquet: cannot read"),
+    (lambda out: (out / "designs.parquet").unlink(), "designs.parquet: not found"),
+    (lambda out: (out / "pareto.csv").unlink(), "pareto.csv: not found"),
+    (lambda out: (out / "pareto.csv").write_text(""), "pareto.csv:1: header"),
+    # cut short mid-row: was a Binder Error naming neither file
+    (lambda out: (out / "pareto.csv").write_text((out / "pareto.csv").read_text()[:5000]), "(cut short?)"),
+    # cut short at a row's end: the front is shorter than the manifest says
+    (lambda out: (out / "pareto.csv").write_text("".join((out / "pareto.csv").read_text().splitlines(True)[:4])),
+     "counts.pareto_rows"),
+])
+def test_damaged_folder_is_one_line_and_no_report(cli, small_sweep, tmp_path, damage, named):
+    out = _tampered(small_sweep, tmp_path, lambda m: None)
+    damage(out)
+    for command in (("report", out), ("query", out, "SELECT 1")):
+        status, _, err = cli(*command)
+        assert status == 2 and err.count("\n") == 1 and named in err, err
+    assert not (out / "report.html").exists()
