@@ -78,6 +78,8 @@ def _kind_of(path):
         lines = Path(path).read_text(encoding="utf-8-sig").splitlines()
     except OSError as exc:
         raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:  # worded as the loader words it
+        raise InputError(f"{path}: not UTF-8 text (byte {exc.start}); save the catalog as UTF-8 CSV") from None
     for line in lines:
         text = line.strip()
         if text.startswith("#"):

@@ -268,6 +268,15 @@ def test_catalog_show_path_validate(cli, tmp_path):
     assert status == 2 and "metadata line '# catalog: ...' missing" in err
 
 
+def test_catalog_validate_of_a_file_not_utf8_is_one_line(cli, tmp_path):
+    """Without --kind the kind was read from the file first: a UnicodeDecodeError traceback."""
+    path = tmp_path / "latin1.csv"
+    path.write_bytes("# catalog: drones\n# version: 1\ndrone_id,model\n1,Sécurité\n".encode("latin-1"))
+    for argv in (("validate", path), ("validate", path, "--kind", "drones"), ("show", "drones", "--file", path)):
+        status, _, err = cli("catalog", *argv)
+        assert status == 2 and err.count("\n") == 1 and "not UTF-8" in err and str(path) in err, err
+
+
 @pytest.mark.parametrize("kind, text", [
     ("drones", None), ("cells", None),
     # text the loader keeps as text (a model 'NA', a source 'n/a') was shown as null / '-'
