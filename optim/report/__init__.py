@@ -28,7 +28,7 @@ MAX_SCHEDULES = 500
 #: Columns of a front carried into the report (those pareto.csv has) [-].
 FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
                  "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
-                 "binding")
+                 "binding", "ties")
 #: Grid columns that identify a scenario, as pareto.csv and designs.parquet name them [-].
 GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
                 "scenario_panel_area_cm2")

@@ -253,3 +253,27 @@ def test_damaged_folder_is_one_line_and_no_report(cli, small_sweep, tmp_path, da
         status, _, err = cli(*command)
         assert status == 2 and err.count("\n") == 1 and named in err, err
     assert not (out / "report.html").exists()
+
+
+
+def test_front_rows_that_stand_for_tied_designs_are_counted_as_such(tmp_path, root):
+    """pareto.csv collapses exact ties (column ties): the cost-vs-tjt charts were titled '129 designs of the
+    tjt-cost front' for rows that stand for 463 designs, and the table did not show which rows stand for several."""
+    from optim import sweep
+
+    text = (root / "studies" / "specs" / "cost_vs_tjt.toml").read_text()
+    text = re.sub(r"distance_km = \[.*\]", "distance_km = [100]", text)
+    text = re.sub(r"payload_kg = \[.*\]", "payload_kg = [0]", text)
+    text = re.sub(r"max_tjt_h = \[.*\]", "max_tjt_h = [24, 500]", text)
+    spec = tmp_path / "ties.toml"
+    spec.write_text(text)
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    csv = pd.read_csv(out / "pareto.csv")
+    cost = csv[csv["front"] == "tjt-cost"].sort_values(["scenario_id", "tjt_h"], kind="stable")
+    assert cost["ties"].max() > 1  # the case
+    data = report_data(out)
+    got = _decode(data["fronts"]["tjt-cost"])
+    assert got["ties"].tolist() == cost["ties"].tolist()
+    page = write_report(out).read_text(encoding="utf-8")
+    assert "tied designs" in page and "r.ties" in page
