@@ -336,7 +336,7 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
                               for d in cost_front["design_id"]}
     paper = _paper_marks(files["designs"], scenarios)
     facts = {k: manifest.get(k) for k in ("format", "status", "sha256", "spec_file", "optim_version", "engine",
-                                          "counts", "scenarios_not_evaluated", "fronts", "timings_s")}
+                                          "counts", "scenarios_not_evaluated", "fronts", "timings_s", "files")}
     facts["catalogs"] = manifest.get("catalogs")
     facts["spec"] = manifest.get("spec")
     facts["out_dir"] = str(Path(out_dir))
@@ -355,6 +355,19 @@ def render_html(data):
     head, tail = html.split("/*{{PLOTLY}}*/", 1)
     tail_a, tail_b = tail.split("/*{{DATA}}*/", 1)
     return head + plotly + tail_a + payload + tail_b
+
+
+def _check_destination(out_dir, path, facts):
+    """Refuse to write the page over one of the sweep's own files (its data, manifest, figures, chunks)."""
+    if not path.exists():
+        return
+    target = path.resolve()
+    own = {(out_dir / n).resolve() for n in ("manifest.json", "designs.parquet", "pareto.csv")}
+    own |= {(out_dir / str(n)).resolve() for n in (facts.get("files") or [])}
+    chunks = (out_dir / "chunks").resolve()
+    if target in own or chunks in target.parents or target.is_dir():
+        raise InputError(f"{path}: is {'a folder' if target.is_dir() else 'a file of the sweep'}; allowed: "
+                         "a new .html file or an earlier report (default DIR/report.html)", parameter="output")
 
 
 def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
@@ -384,5 +397,6 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX
         raise InputError(f"max_schedules {max_schedules}: allowed: an integer >= 0")
     path = Path(out_dir) / "report.html" if path is None else Path(path)
     data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules))
+    _check_destination(Path(out_dir), path, data["facts"])
     io.write_text(path, render_html(data))
     return path

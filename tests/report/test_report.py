@@ -277,3 +277,13 @@ def test_front_rows_that_stand_for_tied_designs_are_counted_as_such(tmp_path, ro
     assert got["ties"].tolist() == cost["ties"].tolist()
     page = write_report(out).read_text(encoding="utf-8")
     assert "tied designs" in page and "r.ties" in page
+
+
+@pytest.mark.parametrize("name", ["designs.parquet", "pareto.csv", "manifest.json", "chunks/chunk-00000.parquet"])
+def test_output_onto_a_file_of_the_sweep_is_refused(cli, small_sweep, tmp_path, name):
+    """--output DIR/pareto.csv replaced the sweep's own front with the HTML page."""
+    out = _tampered(small_sweep, tmp_path, lambda m: None)
+    before = (out / name).read_bytes()
+    status, _, err = cli("report", out, "--output", out / name)
+    assert status == 2 and err.count("\n") == 1 and "--output" in err and name.split("/")[-1] in err, err
+    assert (out / name).read_bytes() == before
