@@ -48,8 +48,10 @@ def connect(out_dir):
     con = duckdb.connect(":memory:")
     try:
         con.execute(f"CREATE VIEW designs AS SELECT * FROM read_parquet({_literal(designs)})")
-        con.execute(f"CREATE VIEW pareto AS SELECT * FROM read_csv({_literal(pareto)}, header = true, "
-                    f"types = {pareto_types(pareto)})")
+        # text '' where empty, as designs.parquet has it (numbers stay NULL)
+        text = ", ".join(f'coalesce("{c}", \'\') AS "{c}"' for c in _text_columns(pareto))
+        con.execute(f"CREATE VIEW pareto AS SELECT *{f' REPLACE ({text})' if text else ''} FROM "
+                    f"read_csv({_literal(pareto)}, header = true, types = {pareto_types(pareto)})")
         con.register("_scenarios_frame", scenarios)
         con.execute("CREATE TABLE scenarios AS SELECT * FROM _scenarios_frame")
         con.unregister("_scenarios_frame")
@@ -87,6 +89,17 @@ def pareto_types(path):
         raise InputError(f"{path}: cannot read ({exc})") from None
     pairs = [f"{_literal(c)}: {_literal(known[c])}" for c in header if c in known]
     return "{" + ", ".join(pairs) + "}"
+
+
+def _text_columns(path):
+    """The VARCHAR columns of pareto.csv's header, as :func:`pareto_types` types them [-]."""
+    import csv
+
+    from optim.sweep.pareto_csv import column_types
+
+    with open(path, newline="", encoding="utf-8") as handle:
+        header = next(csv.reader(handle), [])
+    return [c for c in header if column_types().get(c) == "string"]
 
 
 def not_evaluated_reason(entry):

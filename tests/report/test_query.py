@@ -131,6 +131,11 @@ def test_pareto_columns_have_the_types_of_designs(small_sweep):
     assert types["pareto"]["front"] == "VARCHAR" and types["pareto"]["ties"] == "BIGINT"
     got = run_query(small_sweep, "SELECT count(*) AS n FROM pareto WHERE budget_usd IS NULL OR budget_usd < 5000")
     assert got["n"][0] == len(pd.read_csv(small_sweep / "pareto.csv"))
+    # text is '' where empty, as in designs (a number NULL): the same WHERE selects the same rows in both
+    got = run_query(small_sweep, "SELECT count(*) FILTER (WHERE reason = '') AS empty, count(*) FILTER (WHERE "
+                                 "tied_design_ids IS NULL) AS null_ids, count(*) FILTER (WHERE budget_usd IS NULL) AS "
+                                 "null_budget, count(*) AS n FROM pareto")
+    assert got["empty"][0] == got["null_budget"][0] == got["n"][0] > 0 and got["null_ids"][0] == 0
 
 
 def test_chain_pareto_columns_have_the_types_of_the_chain_front(tmp_path):
