@@ -23,6 +23,12 @@ def _fail(path, what):
     raise InputError(f"{path}: {what}; {REMEDY}")
 
 
+def _numbers(values):
+    """A grid axis as the sweep writes it: a non-empty list of numbers (null: no limit) [-]."""
+    return isinstance(values, list) and bool(values) and all(
+        x is None or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in values)
+
+
 def spec_sha256(spec):
     """sha256 of a spec's canonical JSON, as :func:`optim.sweep.load_spec` computes it [-]."""
     return hashlib.sha256(json.dumps(spec, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
@@ -51,8 +57,7 @@ def check_manifest(path, manifest):
     if spec_sha256(spec) != manifest.get("sha256"):
         _fail(path, f"spec does not match its sha256 {str(manifest.get('sha256'))[:12]} (edited?)")
     grid = spec.get("grid")
-    if not isinstance(grid, dict) or not all(
-            isinstance(v, list) and v and all(x is None or isinstance(x, (int, float)) for x in v) for v in grid.values()):
+    if not isinstance(grid, dict) or not all(_numbers(v) for v in grid.values()):
         _fail(path, "spec.grid: not an object of lists of numbers")
     catalogs = manifest.get("catalogs")
     if catalogs is not None:
@@ -61,7 +66,8 @@ def check_manifest(path, manifest):
         for kind, entry in catalogs.items():
             want = (spec.get("catalogs") or {}).get(kind)
             if isinstance(want, dict) and entry.get("version") != want.get("version"):
-                _fail(path, f"catalogs.{kind}.version {entry.get('version')!r} is not the spec's {want.get('version')!r}")
+                _fail(path, f"catalogs.{kind}.version {entry.get('version')!r} is not the spec's "
+                            f"{want.get('version')!r}")
     counts = manifest.get("counts")
     if not isinstance(counts, dict):
         _fail(path, "counts: missing or not an object")
