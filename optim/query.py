@@ -4,7 +4,7 @@ Three tables:
 
 - ``designs``: designs.parquet, one row per evaluated design (columns of ``optim.sweep.SWEEP_COLUMNS``);
 - ``pareto``: pareto.csv, one row per design on a front (column ``front`` names it);
-- ``scenarios``: one row per scenario: its grid values, ``n_designs`` and ``n_feasible`` counts,
+- ``scenarios``: one row per scenario: its grid values, ``n_designs``, ``n_feasible`` and ``n_unpriced`` counts,
   ``statuses``, the most common ``reason`` of its infeasible designs and, from manifest.json,
   ``not_evaluated`` (the reason a scenario failed to run, NULL otherwise).
 
@@ -48,7 +48,10 @@ def connect(out_dir):
     con = duckdb.connect(":memory:")
     try:
         con.execute(f"CREATE VIEW designs AS SELECT * FROM read_parquet({_literal(designs)})")
-        con.execute(f"CREATE VIEW pareto AS SELECT * FROM read_csv({_literal(pareto)}, header = true)")
+        # text '' where empty, as designs.parquet has it (numbers stay NULL)
+        text = ", ".join(f'coalesce("{c}", \'\') AS "{c}"' for c in _text_columns(pareto))
+        con.execute(f"CREATE VIEW pareto AS SELECT *{f' REPLACE ({text})' if text else ''} FROM "
+                    f"read_csv({_literal(pareto)}, header = true, types = {pareto_types(pareto)})")
         con.register("_scenarios_frame", scenarios)
         con.execute("CREATE TABLE scenarios AS SELECT * FROM _scenarios_frame")
         con.unregister("_scenarios_frame")
@@ -61,6 +64,42 @@ def connect(out_dir):
         con.close()
         raise
     return con
+
+
+#: DuckDB type of each type of :func:`optim.sweep.pareto_csv.column_types` [-].
+_SQL_TYPES = {"int64": "BIGINT", "float64": "DOUBLE", "string": "VARCHAR", "bool": "BOOLEAN"}
+
+
+def pareto_types(path):
+    """DuckDB struct literal of the types of pareto.csv's columns, those of designs.parquet [-].
+
+    pareto.csv is text: without them DuckDB guesses a type from the values, and a column empty in every
+    row (``budget_usd`` of a sweep without a budget) would be VARCHAR, integral floats BIGINT. A column
+    the sweep does not name is left to the guess.
+    """
+    import csv
+
+    from optim.sweep.pareto_csv import column_types
+
+    known = {name: _SQL_TYPES[kind] for name, kind in column_types().items()}
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            header = next(csv.reader(handle), [])
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read ({exc})") from None
+    pairs = [f"{_literal(c)}: {_literal(known[c])}" for c in header if c in known]
+    return "{" + ", ".join(pairs) + "}"
+
+
+def _text_columns(path):
+    """The VARCHAR columns of pareto.csv's header, as :func:`pareto_types` types them [-]."""
+    import csv
+
+    from optim.sweep.pareto_csv import column_types
+
+    with open(path, newline="", encoding="utf-8") as handle:
+        header = next(csv.reader(handle), [])
+    return [c for c in header if column_types().get(c) == "string"]
 
 
 def not_evaluated_reason(entry):

@@ -28,20 +28,31 @@ MAX_SCHEDULES = 500
 #: Columns of a front carried into the report (those pareto.csv has) [-].
 FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
                  "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
-                 "binding")
+                 "binding", "ties")
 #: Grid columns that identify a scenario, as pareto.csv and designs.parquet name them [-].
 GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
                 "scenario_panel_area_cm2")
 
+#: Why a row of the chain kernel's designs.parquet (no ``reason`` column) is not feasible, by its status
+#: (:data:`optim.sweep.CHAIN_COLUMNS`) [-].
+CHAIN_REASONS = {"ok": "over the time limit, the budget or max_hops",
+                 "infeasible": "payload over the drone's known lift limit",
+                 "lift unverified": "lift unverified: no published lift limit for this payload",
+                 "skipped": "skipped: the datasheet lacks a figure the chain model needs"}
+
 
 def _read_manifest(out_dir):
     path = out_dir / "manifest.json"
+    from optim.report.manifest import check_manifest
+
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        manifest = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise InputError(f"{path}: not found; allowed: the output folder of 'optim sweep'") from None
     except (OSError, ValueError) as exc:
         raise InputError(f"{path}: cannot read the manifest ({exc})") from None
+    check_manifest(path, manifest)
+    return manifest
 
 
 def sweep_files(out_dir):
@@ -56,6 +67,12 @@ def sweep_files(out_dir):
     -------
     dict
         ``manifest`` (the parsed manifest.json), ``designs`` and ``pareto`` (paths) [-].
+
+    Raises
+    ------
+    InputError
+        A file missing, or a manifest that is not the one ``optim sweep`` wrote beside these files
+        (:mod:`optim.report.manifest`) [-].
     """
     out_dir = Path(out_dir)
     if not out_dir.is_dir():
@@ -67,6 +84,9 @@ def sweep_files(out_dir):
         if not path.is_file():
             raise InputError(f"{path}: not found (status of the sweep: {manifest.get('status', '?')})")
         files[name] = path
+    from optim.report.manifest import check_counts
+
+    check_counts(out_dir / "manifest.json", manifest, files["designs"], files["pareto"])
     return files
 
 
@@ -143,7 +163,8 @@ def scenario_summary(designs_path, manifest):
     Returns
     -------
     pandas.DataFrame
-        ``scenario_id``, :data:`GRID_COLUMNS`, ``n_designs``, ``n_feasible``, ``statuses``, ``reason`` [-].
+        ``scenario_id``, :data:`GRID_COLUMNS`, ``n_designs``, ``n_feasible``, ``n_unpriced`` (feasible
+        designs without a price, on no front), ``statuses``, ``reason`` [-].
     """
     import itertools
 
@@ -161,22 +182,32 @@ def scenario_summary(designs_path, manifest):
     try:
         cols = _columns_of(con, designs_path)
         real = "design_id <> ''" if "design_id" in cols else "true"
-        reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')" if "reason" in cols else "NULL"
+        if "reason" in cols:
+            reason = "mode(reason) FILTER (WHERE NOT feasible AND reason <> '')"
+        elif "status" in cols:  # the chain kernel: why an unfeasible row is so, from its status
+            q = {k: "'" + v.replace("'", "''") + "'" for k, v in CHAIN_REASONS.items()}
+            cases = " ".join(f"WHEN '{k}' THEN {v}" for k, v in q.items())
+            reason = (f"coalesce(mode(CASE CAST(status AS VARCHAR) {cases} ELSE CAST(status AS VARCHAR) END) FILTER "
+                      f"(WHERE NOT feasible AND status <> 'skipped'), {q['skipped']})")
+        else:
+            reason = "NULL"
+        unpriced = "feasible AND cost_usd IS NULL" if "cost_usd" in cols else "false"
         counts = con.execute(
             f"SELECT scenario_id, count(*) FILTER (WHERE {real}) AS n_designs, "
             "count(*) FILTER (WHERE feasible) AS n_feasible, "
+            f"count(*) FILTER (WHERE {unpriced}) AS n_unpriced, "
             "string_agg(DISTINCT status, ' | ' ORDER BY status) AS statuses, "
             f"{reason} AS reason FROM read_parquet(?) GROUP BY scenario_id ORDER BY scenario_id",
             [str(designs_path)]).df()
     finally:
         con.close()
     frame = values.merge(counts, on="scenario_id", how="left")
-    for c in ("n_designs", "n_feasible"):
+    for c in ("n_designs", "n_feasible", "n_unpriced"):
         frame[c] = frame[c].fillna(0).astype("int64")
     for c in GRID_COLUMNS:
         if c not in frame.columns:
             frame[c] = float("nan")
-    return frame[["scenario_id", *GRID_COLUMNS, "n_designs", "n_feasible", "statuses", "reason"]]
+    return frame[["scenario_id", *GRID_COLUMNS, "n_designs", "n_feasible", "n_unpriced", "statuses", "reason"]]
 
 
 def _paper_marks(designs_path, scenarios):
@@ -305,7 +336,7 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
                               for d in cost_front["design_id"]}
     paper = _paper_marks(files["designs"], scenarios)
     facts = {k: manifest.get(k) for k in ("format", "status", "sha256", "spec_file", "optim_version", "engine",
-                                          "counts", "scenarios_not_evaluated", "fronts", "timings_s")}
+                                          "counts", "scenarios_not_evaluated", "fronts", "timings_s", "files")}
     facts["catalogs"] = manifest.get("catalogs")
     facts["spec"] = manifest.get("spec")
     facts["out_dir"] = str(Path(out_dir))
@@ -324,6 +355,19 @@ def render_html(data):
     head, tail = html.split("/*{{PLOTLY}}*/", 1)
     tail_a, tail_b = tail.split("/*{{DATA}}*/", 1)
     return head + plotly + tail_a + payload + tail_b
+
+
+def _check_destination(out_dir, path, facts):
+    """Refuse to write the page over one of the sweep's own files (its data, manifest, figures, chunks)."""
+    if not path.exists():
+        return
+    target = path.resolve()
+    own = {(out_dir / n).resolve() for n in ("manifest.json", "designs.parquet", "pareto.csv")}
+    own |= {(out_dir / str(n)).resolve() for n in (facts.get("files") or [])}
+    chunks = (out_dir / "chunks").resolve()
+    if target in own or chunks in target.parents or target.is_dir():
+        raise InputError(f"{path}: is {'a folder' if target.is_dir() else 'a file of the sweep'}; allowed: "
+                         "a new .html file or an earlier report (default DIR/report.html)", parameter="output")
 
 
 def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
@@ -353,5 +397,6 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX
         raise InputError(f"max_schedules {max_schedules}: allowed: an integer >= 0")
     path = Path(out_dir) / "report.html" if path is None else Path(path)
     data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules))
+    _check_destination(Path(out_dir), path, data["facts"])
     io.write_text(path, render_html(data))
     return path

@@ -116,3 +116,49 @@ def test_cli_formats_and_bad_sql(cli, small_sweep):
         assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith("optim query: error: SQL:")
     status, _, err = cli("query", small_sweep / "nowhere", "SELECT 1")
     assert status == 2 and "nowhere" in err
+
+
+def test_pareto_columns_have_the_types_of_designs(small_sweep):
+    """pareto.csv is text: its view must not guess a type from the values (a column empty in every row,
+    budget_usd without a budget, was VARCHAR and `budget_usd < 5000` a binder error)."""
+    types = {}
+    for table in ("designs", "pareto"):
+        got = run_query(small_sweep, f"DESCRIBE {table}")
+        types[table] = dict(zip(got["column_name"], got["column_type"]))
+    shared = set(types["designs"]) & set(types["pareto"])
+    assert {"budget_usd", "mass_margin_kg", "cost_usd", "distance_km", "reason"} <= shared
+    assert {c: types["pareto"][c] for c in shared} == {c: types["designs"][c] for c in shared}
+    assert types["pareto"]["front"] == "VARCHAR" and types["pareto"]["ties"] == "BIGINT"
+    got = run_query(small_sweep, "SELECT count(*) AS n FROM pareto WHERE budget_usd IS NULL OR budget_usd < 5000")
+    assert got["n"][0] == len(pd.read_csv(small_sweep / "pareto.csv"))
+    # text is '' where empty, as in designs (a number NULL): the same WHERE selects the same rows in both
+    got = run_query(small_sweep, "SELECT count(*) FILTER (WHERE reason = '') AS empty, count(*) FILTER (WHERE "
+                                 "tied_design_ids IS NULL) AS null_ids, count(*) FILTER (WHERE budget_usd IS NULL) AS "
+                                 "null_budget, count(*) AS n FROM pareto")
+    assert got["empty"][0] == got["null_budget"][0] == got["n"][0] > 0 and got["null_ids"][0] == 0
+
+
+def test_chain_pareto_columns_have_the_types_of_the_chain_front(tmp_path):
+    spec = tmp_path / "chain.toml"
+    spec.write_text('[grid]\ndistance_km = [50]\npayload_kg = [0]\n[catalogs]\ndrone_ids = [3, 6, 24]\n'
+                    'cell_ids = [25]\n[run]\nkernel = "chain"\n')
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    got = run_query(out, "DESCRIBE pareto")
+    types = dict(zip(got["column_name"], got["column_type"]))
+    assert types["cost_usd"] == types["max_tjt_h"] == types["budget_usd"] == types["distance_km"] == "DOUBLE"
+    assert types["hops"] == types["drone_id"] == "BIGINT" and types["design_id"] == "VARCHAR"
+
+
+def test_every_duckdb_type_prints_in_every_format(cli, small_sweep):
+    """A list, struct, date, decimal or interval column made --format json a TypeError traceback."""
+    sql = ("SELECT [1, 2] AS l, {'a': 1.5} AS s, DATE '2020-01-02' AS d, TIMESTAMP '2020-01-02 03:04:05' AS t, "
+           "1.25::DECIMAL(5, 2) AS m, INTERVAL 90 MINUTE AS i, NULL::DATE AS nd, 'x'::BLOB AS b, "
+           "['a', NULL] AS sl")
+    for fmt in ("table", "csv", "json"):
+        status, out, err = cli("query", small_sweep, sql, "--format", fmt)
+        assert status == 0 and err == "" and out, (fmt, err)
+    row = json.loads(cli("query", small_sweep, sql, "--format", "json")[1])[0]
+    assert row["l"] == [1, 2] and row["s"] == {"a": 1.5} and row["m"] == 1.25 and row["nd"] is None
+    assert row["d"].startswith("2020-01-02") and row["t"].startswith("2020-01-02T03:04:05")
+    assert row["sl"] == ["a", None] and isinstance(row["i"], str) and isinstance(row["b"], str)

@@ -168,3 +168,122 @@ def test_schedule_budget(small_sweep):
     capped = [r for r in data["gantt_missing"].values() if "at most 2 schedules" in r]
     assert capped and len(data["gantt"]) + len(data["gantt_missing"]) == data["fronts"]["tjt-cost"]["n"]
     assert report_data(small_sweep, max_schedules=0)["gantt"] == {}
+
+
+def _tampered(small_sweep, tmp_path, edit):
+    import shutil
+
+    out = tmp_path / "tampered"
+    shutil.copytree(small_sweep, out, ignore=shutil.ignore_patterns("report.html"))
+    manifest = json.loads((out / "manifest.json").read_text())
+    edit(manifest)
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    return out
+
+
+@pytest.mark.parametrize("edit, named", [
+    (lambda m: m["spec"]["grid"].__setitem__("distance_km", "abc"), "sha256"),  # was a ValueError traceback
+    (lambda m: m["spec"].pop("grid"), "sha256"),  # was a report of 1 scenario for 4
+    (lambda m: m.__setitem__("spec", None), "spec"),
+    (lambda m: m.__setitem__("catalogs", [1, 2]), "catalogs"),  # was an AttributeError traceback
+    (lambda m: m["catalogs"]["drones"].__setitem__("version", "9.9"), "catalogs.drones.version"),
+    (lambda m: m.__setitem__("counts", "x"), "counts"),
+    (lambda m: m["counts"].__setitem__("designs_rows", 3), "counts.designs_rows"),
+    (lambda m: m["counts"]["rows_by_status"].__setitem__("ok", 1), "counts.rows_by_status"),
+    (lambda m: m["counts"]["pareto_rows"].__setitem__("tjt-cost", 1), "counts.pareto_rows"),
+    (lambda m: m["counts"].__setitem__("scenarios", 5), "counts.scenarios"),
+    (lambda m: m.__setitem__("scenarios_not_evaluated", [1]), "scenarios_not_evaluated"),
+    (lambda m: m["scenarios_not_evaluated"].__setitem__("2", {"status": "error"}), "counts.scenarios_not_evaluated"),
+])
+def test_tampered_manifest_is_one_line_and_no_report(cli, small_sweep, tmp_path, edit, named):
+    """The page shows the manifest's facts beside the files' numbers: a manifest that is not the sweep's
+    own (edited, or beside another sweep's files) is refused by name, never drawn from nor a traceback."""
+    out = _tampered(small_sweep, tmp_path, edit)
+    for command in (("report", out), ("query", out, "SELECT 1")):
+        status, stdout, err = cli(*command)
+        assert status == 2 and err.count("\n") == 1 and "Traceback" not in err, err
+        assert "manifest.json" in err and named in err, err
+    assert not (out / "report.html").exists()
+
+
+def test_feasible_designs_without_a_price_are_counted_and_said(report, small_sweep):
+    """The fronts keep only priced designs (manifest 'fronts' rule): the page says how many feasible designs
+    of unpriced drones each scenario leaves out, as the PNG figures do, instead of 'N feasible' alone."""
+    _, text, data = report
+    designs = pd.read_parquet(small_sweep / "designs.parquet")
+    unpriced = (designs["feasible"] & designs["cost_usd"].isna()).groupby(designs["scenario_id"]).sum()
+    scen = _decode(data["scenarios"])
+    assert scen["n_unpriced"].tolist() == unpriced.tolist() and unpriced.sum() > 0
+    assert "without a price" in text and "DATA.facts.fronts" in text
+
+
+def test_chain_scenario_with_nothing_feasible_says_why(tmp_path):
+    """The chain kernel writes no reason column: a scenario whose designs all miss the limits said
+    'why: ok | skipped' (its statuses), as if nothing were wrong."""
+    from optim import sweep
+
+    spec = tmp_path / "chain.toml"
+    spec.write_text('[grid]\ndistance_km = [100]\npayload_kg = [0.2]\nmax_tjt_h = [24, 1000]\nbudget_usd = [2000]\n'
+                    '[model]\nhops = "ceil"\ncharging_cost_usd = 100\n[run]\nkernel = "chain"\n')
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    designs = pd.read_parquet(out / "designs.parquet")
+    assert not designs["feasible"].any() and (designs["status"] == "ok").any()
+    scen = _decode(report_data(out)["scenarios"])
+    assert (scen["n_feasible"] == 0).all()
+    for reason in scen["reason"]:
+        assert "time limit" in reason and "budget" in reason and "ok" not in reason.split()
+
+
+@pytest.mark.parametrize("damage, named", [
+    (lambda out: (out / "designs.parquet").write_bytes(b"garbage"), "designs.parquet: cannot read"),
+    (lambda out: (out / "designs.parquet").unlink(), "designs.parquet: not found"),
+    (lambda out: (out / "pareto.csv").unlink(), "pareto.csv: not found"),
+    (lambda out: (out / "pareto.csv").write_text(""), "pareto.csv:1: header"),
+    # cut short mid-row: was a Binder Error naming neither file
+    (lambda out: (out / "pareto.csv").write_text((out / "pareto.csv").read_text()[:5000]), "(cut short?)"),
+    # cut short at a row's end: the front is shorter than the manifest says
+    (lambda out: (out / "pareto.csv").write_text("".join((out / "pareto.csv").read_text().splitlines(True)[:4])),
+     "counts.pareto_rows"),
+])
+def test_damaged_folder_is_one_line_and_no_report(cli, small_sweep, tmp_path, damage, named):
+    out = _tampered(small_sweep, tmp_path, lambda m: None)
+    damage(out)
+    for command in (("report", out), ("query", out, "SELECT 1")):
+        status, _, err = cli(*command)
+        assert status == 2 and err.count("\n") == 1 and named in err, err
+    assert not (out / "report.html").exists()
+
+
+
+def test_front_rows_that_stand_for_tied_designs_are_counted_as_such(tmp_path, root):
+    """pareto.csv collapses exact ties (column ties): the cost-vs-tjt charts were titled '129 designs of the
+    tjt-cost front' for rows that stand for 463 designs, and the table did not show which rows stand for several."""
+    from optim import sweep
+
+    text = (root / "studies" / "specs" / "cost_vs_tjt.toml").read_text()
+    text = re.sub(r"distance_km = \[.*\]", "distance_km = [100]", text)
+    text = re.sub(r"payload_kg = \[.*\]", "payload_kg = [0]", text)
+    text = re.sub(r"max_tjt_h = \[.*\]", "max_tjt_h = [24, 500]", text)
+    spec = tmp_path / "ties.toml"
+    spec.write_text(text)
+    out = tmp_path / "out"
+    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    csv = pd.read_csv(out / "pareto.csv")
+    cost = csv[csv["front"] == "tjt-cost"].sort_values(["scenario_id", "tjt_h"], kind="stable")
+    assert cost["ties"].max() > 1  # the case
+    data = report_data(out)
+    got = _decode(data["fronts"]["tjt-cost"])
+    assert got["ties"].tolist() == cost["ties"].tolist()
+    page = write_report(out).read_text(encoding="utf-8")
+    assert "tied designs" in page and "r.ties" in page
+
+
+@pytest.mark.parametrize("name", ["designs.parquet", "pareto.csv", "manifest.json", "chunks/chunk-00000.parquet"])
+def test_output_onto_a_file_of_the_sweep_is_refused(cli, small_sweep, tmp_path, name):
+    """--output DIR/pareto.csv replaced the sweep's own front with the HTML page."""
+    out = _tampered(small_sweep, tmp_path, lambda m: None)
+    before = (out / name).read_bytes()
+    status, _, err = cli("report", out, "--output", out / name)
+    assert status == 2 and err.count("\n") == 1 and "--output" in err and name.split("/")[-1] in err, err
+    assert (out / name).read_bytes() == before
