@@ -52,6 +52,34 @@ def parse_time(text, name="start"):
     return stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
 
 
+def iso_stamp(text):
+    """An ISO-8601 date-time of a file's cell as a :class:`pandas.Timestamp`, or None if it is not one.
+
+    ``06/07/2025`` (June or July?) and other formats pandas would guess are None, as
+    :func:`parse_time` refuses them.
+
+    Parameters
+    ----------
+    text : str
+        The cell [-].
+
+    Returns
+    -------
+    pandas.Timestamp or None
+        The instant as written (timezone-aware if the text has an offset) [-].
+    """
+    import datetime as dt
+
+    import pandas as pd
+
+    try:
+        dt.datetime.fromisoformat(str(text).strip())
+        stamp = pd.Timestamp(str(text).strip())
+    except (ValueError, TypeError):
+        return None
+    return None if stamp is pd.NaT else stamp
+
+
 #: Sun elevation of each event [deg]: the upper limb on the horizon with standard refraction
 #: (-50', the almanac convention), and the centre 6 deg below it for civil dawn.
 SUN_EVENT_ELEVATION = {"sunrise": -50.0 / 60.0, "dawn": -6.0}
@@ -180,10 +208,12 @@ def read_irradiance_csv(path, start=None):
 
     path = Path(path)
     try:
-        with path.open(newline="", encoding="utf-8") as handle:
+        with path.open(newline="", encoding="utf-8-sig") as handle:  # a spreadsheet's byte order mark
             rows = [r for r in csv.reader(line for line in handle if not line.lstrip().startswith("#"))]
     except OSError as exc:
         raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: byte {exc.start}: not UTF-8 text; allowed: a UTF-8 CSV") from None
     rows = [r for r in rows if any(c.strip() for c in r)]
     if not rows:
         raise InputError(f"{path}: empty irradiance file; expected columns time and poa_W_m2 or ghi_W_m2")
@@ -198,12 +228,10 @@ def read_irradiance_csv(path, start=None):
     for number, row in enumerate(rows[1:], start=2):
         if len(row) <= max(it, iv):
             raise InputError(f"{path}: row {number}: missing values")
-        try:
-            stamp = pd.Timestamp(row[it].strip())
-            if stamp is pd.NaT:
-                raise ValueError
-        except (ValueError, TypeError):
-            raise InputError(f"{path}: row {number}, column time: '{row[it]}' is not an ISO-8601 date-time") from None
+        stamp = iso_stamp(row[it])
+        if stamp is None:
+            raise InputError(f"{path}: row {number}, column time: '{row[it]}' is not an ISO-8601 date-time; "
+                             "allowed e.g. 2025-06-21T05:00Z")
         stamp = stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
         try:
             value = float(row[iv])

@@ -240,6 +240,8 @@ def _read_csv(path):
 
     import pandas as pd
 
+    from optim.solar_io import iso_stamp
+
     try:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
@@ -256,13 +258,10 @@ def _read_csv(path):
         if len(row) != len(header):
             raise InputError(f"{path}:{lineno}: {len(row)} fields, the header has {len(header)}")
         cells = dict(zip(header, (c.strip() for c in row)))
-        try:
-            stamp = pd.Timestamp(cells["time"])
-            if stamp is pd.NaT:
-                raise ValueError
-        except (ValueError, TypeError):
+        stamp = iso_stamp(cells["time"])
+        if stamp is None:
             raise InputError(f"{path}:{lineno}: column time: '{cells['time'][:40]}' is not an ISO-8601 "
-                             "date-time") from None
+                             "date-time; allowed e.g. 2026-06-01T05:00Z")
         times.append(stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC"))
         for name, col in to_col.items():
             if name in cells:

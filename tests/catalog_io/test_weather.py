@@ -254,3 +254,12 @@ def test_pvgis_tmy_csv_reads_like_the_same_rows(tmp_path, sand_point):
     assert str(w.data.index.tz) == "UTC" and w.data.index[0].year == weather.TYPICAL_YEAR
     assert (w.data.index.tz_localize(None) == d.index.tz_localize(None)).all()
     assert np.array_equal(w.data.to_numpy(), d.to_numpy())
+
+
+def test_csv_time_not_iso_is_refused_not_guessed(tmp_path):
+    """``06/01/2026 01:00`` (1 June or 6 January?) is refused with its line, as ``--start`` is."""
+    path = _csv(tmp_path, CSV_OK.replace("2026-06-01T01:00Z", "06/01/2026 01:00"), "us.csv")
+    with pytest.raises(InputError) as err:
+        weather.read_weather(path)
+    text = str(err.value)
+    assert "\n" not in text and "us.csv:3: column time" in text and "ISO-8601" in text, text

@@ -246,3 +246,36 @@ def test_lead_journey_time_beyond_horizon_is_inf():
     irr = solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "2025-06-01T00:00")
     tjt = charging.lead_journey_time(irr, 1e-3, [1e4, 1e9], 600.0, 3, 0.0, horizon=5 * 86400.0)
     assert np.isfinite(tjt[0]) and np.isposinf(tjt[1])
+
+
+def test_series_with_byte_order_mark_reads_as_without(tmp_path):
+    """A CSV saved by a spreadsheet starts with a UTF-8 byte order mark: the header is still ``time``."""
+    values = [0.0, 100.0, 200.0, 100.0]
+    plain = solar_io.read_irradiance_csv(write_series(tmp_path / "plain.csv", values))
+    path = write_series(tmp_path / "bom.csv", values)
+    path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes())
+    bom = solar_io.read_irradiance_csv(path)
+    np.testing.assert_array_equal(bom.values, plain.values)
+    assert bom.start == plain.start
+
+
+def test_series_not_utf8_is_one_line_naming_the_file(tmp_path):
+    path = write_series(tmp_path / "latin.csv", [0.0, 100.0, 200.0])
+    path.write_bytes(path.read_bytes() + b"# mesur\xe9 \xe0 Qu\xe9bec\n")
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "latin.csv" in message and "UTF-8" in message
+
+
+@pytest.mark.parametrize("stamp", ["06/21/2025 00:20", "21.06.2025 00:20", "June 21 2025 00:20"])
+def test_series_time_not_iso_is_refused_not_guessed(tmp_path, stamp):
+    """``06/07/2025`` is June or July: the series refuses it, as ``--start`` does, rather than guess."""
+    path = write_series(tmp_path / "us.csv", [0.0, 10.0, 20.0, 30.0])
+    lines = path.read_text().splitlines()
+    lines[3] = f"{stamp},20.0"
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "us.csv" in message and "row 4" in message and "ISO-8601" in message
