@@ -112,6 +112,7 @@ def start_times(window, step="hourly", tz="UTC", name="start_window"):
         stamp = stamp.tz_localize(tz) if stamp.tzinfo is None else stamp
         bounds.append((stamp, date_only))
     (t0, _), (t1, whole_day) = bounds
+    t1 = t1.tz_convert(t0.tz)  # FIRST and LAST may carry two offsets (a DST change between them)
     if whole_day:
         t1 = t1 + pd.Timedelta(days=1)
     if not t1 > t0:

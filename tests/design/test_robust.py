@@ -218,3 +218,13 @@ def test_sweep_spec_bad_quantile_one_line(tmp_path, cli, quantile, message):
     status, out, err = cli("sweep", path, "--out", tmp_path / "out")
     assert status == 2 and out == "" and err.count("\n") == 1 and message in err, err
     assert not (tmp_path / "out").exists()
+
+
+def test_window_across_a_dst_change_with_two_offsets():
+    """Night of the spring change in Norway: FIRST at +01:00, LAST at +02:00, both as the clock shows."""
+    starts = robust.start_times("2025-03-30T00:00+01:00:2025-03-30T04:00+02:00")
+    assert len(starts) == 3  # 23:00, 00:00, 01:00 UTC: the clock skips 02:00
+    import pandas as pd
+
+    assert starts[0] == pd.Timestamp("2025-03-29T23:00Z") and starts[-1] == pd.Timestamp("2025-03-30T01:00Z")
+    assert (starts[1:] - starts[:-1]).total_seconds().tolist() == [3600.0, 3600.0]
