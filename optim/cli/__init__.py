@@ -47,8 +47,10 @@ def _shown(values):
     return " ".join(map(str, values)) if isinstance(values, list) else str(values)
 
 
-#: A negative number as a command-line value: ``-3``, ``-0.5``, ``-.5``, ``-1e3``, ``-2.5E-4``.
-_NEGATIVE_NUMBER = re.compile(r"^-(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$")
+#: A negative number as a command-line value: ``-3``, ``-0.5``, ``-.5``, ``-1e3``, ``-2.5E-4``, and
+#: a comma list that starts with one (a southern site ``-33.9,18.4[,ALT]``).
+_NUMBER = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(?:,[-+]?{_NUMBER})*$")
 
 
 class Parser(argparse.ArgumentParser):
@@ -57,7 +59,8 @@ class Parser(argparse.ArgumentParser):
     A single-valued option given twice is refused, and an unknown option of a sub-command is
     reported by that sub-command with the closest option it has (``did you mean --distance?``).
     A negative number in exponent form (``-1e3``, ``-2.5E-4``) is a value, as ``-1000`` is
-    (argparse's own pattern knows only ``-1000`` and ``-0.5`` and took ``-1e3`` for an option).
+    (argparse's own pattern knows only ``-1000`` and ``-0.5`` and took ``-1e3`` for an option), and
+    so is a comma list starting with one (``--site -33.9,18.4``).
     """
 
     def __init__(self, *args, **kwargs):

@@ -474,3 +474,15 @@ def test_numbers_in_the_select_steps_are_compact(cli):
 def test_the_limit_a_design_would_need_is_compact(cli):
     status, out, _ = cli("design", "--distance", "1e12", "--budget", "1")
     assert status == 1 and "at least 1.533e+13 USD" in out, out
+
+
+@pytest.mark.parametrize("site", ["-33.9,18.4", "-33.45,-70.66,570", "-90,0"])
+def test_a_southern_site_is_a_value_not_an_option(cli, site):
+    """``--site -33.9,18.4`` (Cape Town) failed with 'expected one argument': argparse took every
+    southern site for an option and only ``--site=-33.9,18.4`` worked."""
+    argv = ["simulate", "--drone", "Yuneec Mantis Q", "--cell", "25", "--distance", "50", "--sun", "clear-sky",
+            "--start", "2025-12-21T06:00Z", "--format", "json"]
+    spaced = cli(*argv, "--site", site)
+    joined = cli(*argv, f"--site={site}")
+    assert spaced[0] == 0 and "expected one argument" not in spaced[2], spaced[2]
+    assert json.loads(spaced[1]) == json.loads(joined[1])
