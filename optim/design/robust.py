@@ -203,6 +203,14 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
         lat, lon, alt = weather.latitude, weather.longitude, weather.altitude
     if not (math.isfinite(lat) and math.isfinite(lon)):
         raise InputError(f"{weather.path} gives no latitude and longitude; give the site", parameter="site")
+    if temperature_model == "faiman":
+        from optim.weather import _FILE_NAMES
+
+        absent = [_FILE_NAMES[weather.format][c] for c in ("temp_air", "wind_speed")
+                  if c not in weather.data or bool(weather.data[c].isna().all())]
+        if absent:
+            raise InputError(f"{weather.path}: no column {', '.join(absent)}: the cell temperature (Faiman) needs "
+                             "them; allowed: a weather file with the air temperature and wind speed every hour")
     power = panel.charging_power(weather.data, solar.REFERENCE_IRRADIANCE, 1.0, lat, lon, alt, tilt=tilt,
                                  azimuth=azimuth, temperature_model=temperature_model)
     return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True)

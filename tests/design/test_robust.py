@@ -124,6 +124,10 @@ def _bad(tmp_path):
                            "--start-window: 2026-06-01 00:00:00+00:00 to 2026-06-02 23:00:00+00:00: outside the dates"),
         "unknown format": (write("u.csv", "hello,world\n1,2\n"), ["--start", "2026-06-01T00:00Z"],
                            "unknown weather format"),
+        # the advice was "allowed: temperature model none", which no flag or keyword sets
+        "no temperature": (write("t.csv", "time,ghi_W_m2\n2026-06-01T00:00Z,0\n2026-06-01T01:00Z,100\n"),
+                           ["--start", "2026-06-01T00:00Z", "--site", "61,150"],
+                           "t.csv: no column temp_air_C, wind_speed_m_s: the cell temperature (Faiman) needs them"),
         "quantile 0": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "0"],
                        "--quantile 0: allowed: a number in (0, 1]"),
         "quantile 1.5": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "1.5"],
@@ -133,7 +137,8 @@ def _bad(tmp_path):
     }
 
 
-CASES = ["missing column", "gap", "negative irradiance", "window outside", "unknown format", "quantile 0",
+CASES = ["missing column", "gap", "negative irradiance", "window outside", "unknown format", "no temperature",
+         "quantile 0",
          "quantile 1.5", "quantile text"]
 
 
