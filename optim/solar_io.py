@@ -14,6 +14,10 @@ from pathlib import Path
 
 from optim.errors import InputError
 
+#: Largest irradiance a file may give [W/m^2]: the sun gives 1361 W/m^2 above the atmosphere and
+#: cloud edges lift the ground's for minutes to about 1.4 times the clear sky; more is a unit slip.
+MAX_IRRADIANCE = 2000.0
+
 
 def parse_time(text, name="start"):
     """Parse an ISO-8601 instant; a value without timezone is taken as UTC.
@@ -198,7 +202,7 @@ def read_irradiance_csv(path, start=None):
     InputError
         One line naming file, row and column for: a missing column, an unparsable time, times
         not strictly increasing (unsorted or duplicate), irregular spacing (a gap), a negative
-        or non-finite irradiance.
+        or non-finite irradiance, one above :data:`MAX_IRRADIANCE`, a series without daylight.
     """
     import csv
 
@@ -239,6 +243,9 @@ def read_irradiance_csv(path, start=None):
             raise InputError(f"{path}: row {number}, column {column}: '{row[iv]}' is not a number") from None
         if not math.isfinite(value) or value < 0:
             raise InputError(f"{path}: row {number}, column {column}: {row[iv].strip()}; allowed: a finite irradiance >= 0")
+        if value > MAX_IRRADIANCE:
+            raise InputError(f"{path}: row {number}, column {column}: {row[iv].strip()} is more than the sun gives; "
+                             f"allowed: an irradiance from 0 to {MAX_IRRADIANCE:g} W/m2")
         if times:
             if stamp <= times[-1]:
                 what = "duplicate" if stamp == times[-1] else "earlier than the row before (unsorted)"
@@ -253,4 +260,7 @@ def read_irradiance_csv(path, start=None):
         values.append(value)
     if len(times) < 2:
         raise InputError(f"{path}: need at least two rows of irradiance")
+    if not any(values):
+        raise InputError(f"{path}: column {column}: every irradiance is 0, no charge can finish; allowed: a series "
+                         "with daylight")
     return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start)

@@ -25,7 +25,7 @@ rows are moved back one hour. A typical meteorological year (TMY3, EPW, PVGIS TM
 the non-leap year :data:`TYPICAL_YEAR`; :func:`match_window` maps any requested window onto it
 by month, day and hour and says so. Checks, each one line naming the file (and line and column
 where the file has them): unknown format, a missing column, gaps (a missing hour or an empty
-value), negative irradiance, a window outside a measured series.
+value), negative irradiance or more than the sun gives, a window outside a measured series.
 """
 
 from __future__ import annotations
@@ -280,8 +280,10 @@ def _read_csv(path):
 
 
 def _check(path, fmt, data, rows):
-    """Regular hourly grid, no empty value, no negative irradiance."""
+    """Regular hourly grid, no empty value, irradiance from 0 to the sun's most [W/m^2]."""
     import numpy as np
+
+    from optim.solar_io import MAX_IRRADIANCE
 
     def line(i):
         if rows is not None:
@@ -316,6 +318,10 @@ def _check(path, fmt, data, rows):
             if neg.size:
                 raise InputError(f"{line(int(neg[0]))}: column {names[col]}: {values[neg[0]]:g} is negative; "
                                  "allowed: an irradiance >= 0 W/m2")
+            high = np.flatnonzero(values > MAX_IRRADIANCE)
+            if high.size:
+                raise InputError(f"{line(int(high[0]))}: column {names[col]}: {values[high[0]]:g} is more than the "
+                                 f"sun gives; allowed: an irradiance from 0 to {MAX_IRRADIANCE:g} W/m2")
 
 
 def match_window(weather, start, end):

@@ -263,3 +263,12 @@ def test_csv_time_not_iso_is_refused_not_guessed(tmp_path):
         weather.read_weather(path)
     text = str(err.value)
     assert "\n" not in text and "us.csv:3: column time" in text and "ISO-8601" in text, text
+
+
+def test_csv_irradiance_beyond_the_sun_is_refused(tmp_path):
+    """GHI 30000 W/m2 (a unit slip) is no sunlight on Earth: refused with its line, not charged from."""
+    path = _csv(tmp_path, CSV_OK.replace(",300,", ",30000,"), "units.csv")
+    with pytest.raises(InputError) as err:
+        weather.read_weather(path)
+    text = str(err.value)
+    assert "\n" not in text and "units.csv:4: column ghi_W_m2: 30000" in text and "2000" in text, text

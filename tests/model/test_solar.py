@@ -279,3 +279,22 @@ def test_series_time_not_iso_is_refused_not_guessed(tmp_path, stamp):
         solar_io.read_irradiance_csv(path)
     message = str(info.value)
     assert "\n" not in message and "us.csv" in message and "row 4" in message and "ISO-8601" in message
+
+
+@pytest.mark.parametrize("value", [2500.0, 8.5e5, 1e9])
+def test_series_irradiance_beyond_the_sun_is_refused(tmp_path, value):
+    """A value above 2000 W/m2 is no sunlight on Earth (1361 W/m2 above the atmosphere): a unit slip
+    (mW/m2, W/m2 summed over a period) gave a journey of a few minutes without a word."""
+    path = write_series(tmp_path / "units.csv", [0.0, 400.0, value, 400.0, 0.0])
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "units.csv: row 4, column poa_W_m2" in message and "2000" in message
+
+
+def test_series_all_dark_names_the_file(tmp_path):
+    path = write_series(tmp_path / "night.csv", [0.0] * 6)
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "night.csv" in message and "0" in message
