@@ -267,9 +267,9 @@ def plane_of_array(weather, latitude, longitude, altitude=0.0, tilt=0.0, azimuth
     import pandas as pd
 
     if not (math.isfinite(tilt) and 0 <= tilt <= 90):
-        raise InputError(f"tilt {tilt:g}: allowed: 0-90 deg from horizontal")
+        raise InputError("allowed: [0, 90] deg from horizontal", parameter="tilt", value=f"{tilt:g}")
     if not (math.isfinite(azimuth) and 0 <= azimuth < 360):
-        raise InputError(f"azimuth {azimuth:g}: allowed: 0-360 deg clockwise from north")
+        raise InputError("allowed: [0, 360) deg clockwise from north", parameter="azimuth", value=f"{azimuth:g}")
     if not (math.isfinite(albedo) and 0 <= albedo <= 1):
         raise InputError(f"albedo {albedo:g}: allowed: 0-1")
     if model not in TRANSPOSITION_MODELS:

@@ -96,3 +96,14 @@ def test_design_tjt_simulated_ranks_by_the_simulator(cli):
     e0 = 2.8 * 3.7 * 3600.0
     expected = 100e3 / 20.0 + 2 * e0 * (100e3 / 3) / (20.0 * 1980.0) / (0.25 * 100.0 / 15.21)
     assert rows[0]["makespan_h"] * 3600.0 == pytest.approx(expected, rel=1e-12)  # event times: rounding only
+
+
+@pytest.mark.parametrize("flags, line", [
+    # said "azimuth 360: allowed: 0-360 deg" (360 refused, under its own range) without the flag
+    (["--tilt", "30", "--azimuth", "360"], "optim design: error: --azimuth 360: allowed: [0, 360) deg clockwise"),
+    (["--tilt", "120"], "optim design: error: --tilt 120: allowed: [0, 90] deg from horizontal"),
+])
+def test_weather_panel_orientation_out_of_range_names_the_flag(cli, flags, line):
+    status, out, err = cli("design", "--sun", "weather", "--weather", "sand-point", "--start", "2025-06-21T06:00Z",
+                           *flags)
+    assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
