@@ -74,6 +74,8 @@ PROFILE_STEP = 60.0
 DAY = 86400.0
 #: Longest charge the lazily extended clear-sky profile searches before giving up [s].
 MAX_HORIZON = 400 * DAY
+#: End of the validity of the NREL SPA solar position, 6000-01-01 00:00 UTC [s since 1970].
+SPA_END = 127174492800.0
 #: Keys of one inverse from which the grid's index table is built (once built, it serves any
 #: 256 keys or more), and its levels per grid point [-].
 TABLE_KEYS, TABLE_BUCKETS = 20000, 2
@@ -263,6 +265,11 @@ class ClearSkyIrradiance(_GridIrradiance):
         self.site = site
         self.start = parse_time(start)
         self._unixtime = _unixtime(self.start)
+        if self._unixtime + MAX_HORIZON >= SPA_END:  # NREL SPA holds for the years -2000 to 6000
+            raise InputError(f"{self.start.isoformat()}: the solar position (NREL SPA) holds until the year 6000, "
+                             f"a charge searches {MAX_HORIZON / DAY:.0f} days on; allowed: a start before "
+                             f"{self.start - _timedelta(self._unixtime + MAX_HORIZON - SPA_END):%Y-%m-%d}",
+                             parameter="start")
         self.step = float(step)
         self._days = 0
         self._set_grid(np.zeros(1))

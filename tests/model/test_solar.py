@@ -298,3 +298,14 @@ def test_series_all_dark_names_the_file(tmp_path):
         solar_io.read_irradiance_csv(path)
     message = str(info.value)
     assert "\n" not in message and "night.csv" in message and "0" in message
+
+
+@pytest.mark.parametrize("start", ["9999-06-21T00:00Z", "5999-06-21T00:00Z"])
+def test_clear_sky_start_beyond_the_solar_position_algorithm_is_refused(start):
+    """NREL SPA (Reda and Andreas 2004) holds for the years -2000 to 6000; a start in 9999 gave a TJT
+    from an extrapolated sun without a word (the charge may run 400 days on from the start)."""
+    with pytest.raises(InputError) as info:
+        solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), start)
+    message = str(info.value)
+    assert "\n" not in message and message.startswith("start: ") and "6000" in message
+    solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "5998-06-21T00:00Z")  # still inside
