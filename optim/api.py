@@ -320,12 +320,12 @@ def _site(sun, site, start, weather=None, start_window=None, suns=("constant", "
         raise InputError("and {start_window}: give one of them", parameter="start", refs=("start_window",))
     from optim.solar_io import parse_site, parse_time
 
-    if isinstance(site, str):
+    if site is not None:  # "LAT,LON[,ALT]" or (lat, lon[, alt]), checked as --site is
         s = parse_site(site)
-        site = (s.latitude, s.longitude, s.altitude)
+        site = (s.latitude, s.longitude) + ((s.altitude,) if isinstance(site, str) or len(site) == 3 else ())
     if start is not None:
         start = start.isoformat() if hasattr(start, "isoformat") else parse_time(start).isoformat()
-    return (None if site is None else tuple(float(v) for v in site)), start
+    return site, start
 
 
 def _robust(sun, weather, start_window, start_step, quantile):

@@ -153,8 +153,9 @@ def parse_site(text, name="site", **kwargs):
 
     Parameters
     ----------
-    text : str
-        Latitude [deg], longitude [deg] and optional altitude [m], comma separated.
+    text : str or sequence of float
+        Latitude [deg], longitude [deg] and optional altitude [m], comma separated (or the two
+        or three numbers).
     name : str
         Parameter name the error message gives [-].
     **kwargs
@@ -167,7 +168,13 @@ def parse_site(text, name="site", **kwargs):
     """
     from optim.model.solar import Site
 
-    parts = [p.strip() for p in str(text).split(",")]
+    import numbers
+
+    if not isinstance(text, str) and hasattr(text, "__iter__"):  # (lat, lon[, alt])
+        parts = [p if isinstance(p, numbers.Real) and not isinstance(p, bool) else "?" for p in text]
+        text = ",".join(map(str, text))
+    else:
+        parts = [p.strip() for p in str(text).split(",")]
     if len(parts) not in (2, 3):
         raise InputError(f"'{text}': allowed: LAT,LON or LAT,LON,ALT (degrees, metres)", parameter=name)
     try:

@@ -183,3 +183,21 @@ def test_a_fractional_airborne_names_the_keyword():
         assert (str(info.value), info.value.parameter) == ("airborne 2.5: allowed: an integer >= 1", "airborne")
     with pytest.raises(InputError, match=r"^airborne inf: allowed: an integer >= 1$"):  # was a raw OverflowError
         optim.simulate_chain(drone=24, cell=25, distance_km=100, airborne=float("inf"))
+
+
+@pytest.mark.parametrize("site", [("a", 18.4), (45,), (45, 10, 0, 5), 45.0])
+@pytest.mark.parametrize("call", ["run_design", "simulate_chain"])
+def test_a_bad_site_tuple_is_one_input_error_naming_site(call, site):
+    """run_design raised a bare ValueError ('not enough values to unpack') or ignored a fourth value."""
+    kw = dict(drone=24, cell=25) if call == "simulate_chain" else dict(top=1)
+    with pytest.raises(InputError) as info:
+        getattr(optim, call)(distance_km=50, sun="clear-sky", site=site, start="2025-06-21T06:00Z", **kw)
+    assert info.value.parameter == "site" and "LAT,LON" in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("site", [(-33.9, 18.4), [-33.9, 18.4, 10.0]])
+def test_a_site_tuple_reaches_simulate_as_run_design(site):
+    """simulate_chain refused ``site=(lat, lon)`` ('(45, 10)': allowed: LAT,LON), which run_design takes."""
+    text = ",".join(map(str, site))
+    kw = dict(drone=24, cell=25, distance_km=50, sun="clear-sky", start="2025-06-21T06:00Z")
+    assert optim.simulate_chain(site=site, **kw).summary == optim.simulate_chain(site=text, **kw).summary
