@@ -37,6 +37,8 @@ from optim.errors import InputError
 START_STEPS = ("hourly", "daily")
 #: Default quantile under weather (P90) [-].
 DEFAULT_QUANTILE = 0.9
+#: Farthest a given site may lie from a weather file's own [km].
+MAX_SITE_DISTANCE_KM = 200.0
 #: The note a table over a typical year carries.
 TYPICAL_NOTE = "TMY: dates matched by month, day, hour"
 
@@ -199,6 +201,12 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
     if site is not None:
         lat, lon, *alt = site
         alt = alt[0] if alt else 0.0
+        km = _distance_km(lat, lon, weather.latitude, weather.longitude)
+        if km > MAX_SITE_DISTANCE_KM:  # the file's sky with another place's sun: a wrong file or a sign slip
+            raise InputError(f"{km:.0f} km from the site of {weather.path} ({weather.latitude:g},"
+                             f"{weather.longitude:g}); allowed: a site within {MAX_SITE_DISTANCE_KM:g} km of the "
+                             "weather's (its irradiance is that sky's)", parameter="site",
+                             value=",".join(f"{v:g}" for v in site))
     else:
         lat, lon, alt = weather.latitude, weather.longitude, weather.altitude
     if not (math.isfinite(lat) and math.isfinite(lon)):
@@ -214,6 +222,15 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
     power = panel.charging_power(weather.data, solar.REFERENCE_IRRADIANCE, 1.0, lat, lon, alt, tilt=tilt,
                                  azimuth=azimuth, temperature_model=temperature_model)
     return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True)
+
+
+def _distance_km(lat1, lon1, lat2, lon2):
+    """Great-circle distance [km] (haversine, 6371 km sphere); 0 where the file gives no site."""
+    if not all(math.isfinite(v) for v in (lat2, lon2)):
+        return 0.0
+    p1, p2, dl = math.radians(lat1), math.radians(lat2), math.radians(lon2 - lon1)
+    h = math.sin((p2 - p1) / 2) ** 2 + math.cos(p1) * math.cos(p2) * math.sin(dl / 2) ** 2
+    return 2 * 6371.0 * math.asin(min(1.0, math.sqrt(h)))
 
 
 _WEATHER = {}

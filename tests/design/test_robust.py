@@ -128,6 +128,9 @@ def _bad(tmp_path):
         "no temperature": (write("t.csv", "time,ghi_W_m2\n2026-06-01T00:00Z,0\n2026-06-01T01:00Z,100\n"),
                            ["--start", "2026-06-01T00:00Z", "--site", "61,150"],
                            "t.csv: no column temp_air_C, wind_speed_m_s: the cell temperature (Faiman) needs them"),
+        # Sand Point's Alaskan sky charged a panel at Cape Town without a word
+        "site far from the weather": ("sand-point", ["--start", "2025-06-21T06:00Z", "--site", "-33.9,18.4"],
+                                      "--site -33.9,18.4,0: 17632 km from the site of"),
         "quantile 0": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "0"],
                        "--quantile 0: allowed: a number in (0, 1]"),
         "quantile 1.5": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "1.5"],
@@ -138,7 +141,7 @@ def _bad(tmp_path):
 
 
 CASES = ["missing column", "gap", "negative irradiance", "window outside", "unknown format", "no temperature",
-         "quantile 0",
+         "site far from the weather", "quantile 0",
          "quantile 1.5", "quantile text"]
 
 
@@ -233,3 +236,14 @@ def test_window_across_a_dst_change_with_two_offsets():
 
     assert starts[0] == pd.Timestamp("2025-03-29T23:00Z") and starts[-1] == pd.Timestamp("2025-03-30T01:00Z")
     assert (starts[1:] - starts[:-1]).total_seconds().tolist() == [3600.0, 3600.0]
+
+
+def test_a_site_near_the_weather_station_is_taken():
+    """Within :data:`robust.MAX_SITE_DISTANCE_KM` of the file's station a site refines the sun's geometry."""
+    from optim import weather as weather_io
+
+    w = weather_io.read_weather("sand-point")
+    near = robust.weather_irradiance(w, (w.latitude + 0.5, w.longitude), tilt=30.0)
+    assert near.period_energy > 0
+    with pytest.raises(InputError, match=r"^site -33\.9,18\.4: 1\d{4} km from the site of .*703165TY"):
+        robust.weather_irradiance(w, (-33.9, 18.4))
