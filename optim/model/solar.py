@@ -419,8 +419,10 @@ class SeriesIrradiance(_GridIrradiance):
         if self.period_energy <= 0:
             raise InputError("values: zero energy over the whole irradiance series, no charge can finish")
         g = np.asarray(h, dtype=float) + self._h_offset
-        # remainder in (0, E_period]: an exact multiple is reached within the previous cycle
-        cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, 0.0)
+        # remainder in (0, E_period]: an exact multiple is reached within the previous cycle; not
+        # before the cycle of the start (an earlier start than the first sample: a negative cycle)
+        first = min(0.0, math.floor(self.offset / self.period))
+        cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, first)
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
         return u - self.offset

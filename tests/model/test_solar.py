@@ -309,3 +309,24 @@ def test_clear_sky_start_beyond_the_solar_position_algorithm_is_refused(start):
     message = str(info.value)
     assert "\n" not in message and message.startswith("start: ") and "6000" in message
     solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "5998-06-21T00:00Z")  # still inside
+
+
+@pytest.mark.parametrize("start", ["2020-06-21T12:00Z", "2025-06-20T12:00Z"])
+def test_series_start_before_its_first_sample_continues_periodically(tmp_path, start):
+    """A one-day series started whole days before its first sample is the same sun: the charge
+    ended five years late (inverse clamped to the series' first cycle), a TJT of inf in simulate."""
+    from optim.model import charging
+
+    values = [0.0] * 36 + [500.0] * 72 + [0.0] * 36  # one day of 10-min steps from 2025-06-21 00:00 UTC
+    path = write_series(tmp_path / "s.csv", values)
+    same = solar_io.read_irradiance_csv(path, start="2025-06-21T12:00Z")
+    early = solar_io.read_irradiance_csv(path, start=start)
+    profile = solar.PowerProfile(early, CELL25)
+    reference = solar.PowerProfile(same, CELL25)
+    day = float(reference.energy(0.0, 86400.0))
+    for energy in (0.1 * day, day, 2.5 * day):
+        np.testing.assert_allclose(solar.charge_end_time(energy, 0.0, profile),
+                                   solar.charge_end_time(energy, 0.0, reference), rtol=1e-9)
+    args = (CELL25 * 0.01 / 1000.0, 0.5 * day, 1800.0, 4)
+    np.testing.assert_allclose(charging.lead_journey_time(early, *args),
+                               charging.lead_journey_time(same, *args), rtol=1e-9)
