@@ -270,4 +270,4 @@ def read_irradiance_csv(path, start=None):
     if not any(values):
         raise InputError(f"{path}: column {column}: every irradiance is 0, no charge can finish; allowed: a series "
                          "with daylight")
-    return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start)
+    return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start, source=path)

@@ -221,7 +221,8 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
                              "them; allowed: a weather file with the air temperature and wind speed every hour")
     power = panel.charging_power(weather.data, solar.REFERENCE_IRRADIANCE, 1.0, lat, lon, alt, tilt=tilt,
                                  azimuth=azimuth, temperature_model=temperature_model)
-    return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True)
+    return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True,
+                                  source=weather.path)
 
 
 def _distance_km(lat1, lon1, lat2, lon2):

@@ -266,10 +266,8 @@ class ClearSkyIrradiance(_GridIrradiance):
         self.start = parse_time(start)
         self._unixtime = _unixtime(self.start)
         if self._unixtime + MAX_HORIZON >= SPA_END:  # NREL SPA holds for the years -2000 to 6000
-            raise InputError(f"{self.start.isoformat()}: the solar position (NREL SPA) holds until the year 6000, "
-                             f"a charge searches {MAX_HORIZON / DAY:.0f} days on; allowed: a start before "
-                             f"{self.start - _timedelta(self._unixtime + MAX_HORIZON - SPA_END):%Y-%m-%d}",
-                             parameter="start")
+            raise InputError(f"{self.start.isoformat()}: the sun's position (NREL SPA) holds until 6000, a charge "
+                             "is searched 400 days on; allowed: a start before 5998-11-27", parameter="start")
         self.step = float(step)
         self._days = 0
         self._set_grid(np.zeros(1))
@@ -358,17 +356,21 @@ class SeriesIrradiance(_GridIrradiance):
         True: each value is held over its step (the hourly rows of a weather file, labelled by
         the start of their hour); False (default): linear between samples (trapezoidal
         energy) [-].
+    source : str
+        What the series is (its file), for messages [-].
 
     Notes
     -----
     The series repeats with period ``len(times) x step`` (the step from the last sample back
-    to the first is part of the period), so a series of whole days describes any later day.
+    to the first is part of the period), so a series of whole days describes any later day; a
+    charge that would end outside a series of part of a day is refused.
     """
 
-    def __init__(self, times, values, start=None, hold=False):
+    def __init__(self, times, values, start=None, hold=False, source="irradiance series"):
         import pandas as pd
 
         self.hold = bool(hold)
+        self.source = str(source)
         times = pd.DatetimeIndex(times)
         values = np.asarray(values, dtype=float)
         if values.size < 2 or values.size != len(times):
@@ -425,6 +427,10 @@ class SeriesIrradiance(_GridIrradiance):
         cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, first)
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
+        part_days = abs(self.period / DAY - round(self.period / DAY)) > 1e-9
+        if part_days and np.any((u > self.period * (1 + 1e-12)) | (u < 0)):
+            raise InputError(f"{self.source}: the journey runs past the series' {self.period / 3600:g} h, not whole "
+                             "days (repeated, day and night would shift); allowed: whole days or a series covering it")
         return u - self.offset
 
 

@@ -330,3 +330,23 @@ def test_series_start_before_its_first_sample_continues_periodically(tmp_path, s
     args = (CELL25 * 0.01 / 1000.0, 0.5 * day, 1800.0, 4)
     np.testing.assert_allclose(charging.lead_journey_time(early, *args),
                                charging.lead_journey_time(same, *args), rtol=1e-9)
+
+
+def test_series_of_part_of_a_day_is_not_repeated_as_if_it_were_days(tmp_path):
+    """A daylight-only file (06:00 to 18:00) repeated every 13 h gave a journey with no nights: 28.9 h
+    where the same sun with its nights takes 56.7 h. Past the end of a series that is not whole days
+    the journey is refused, naming the file; within it, it is computed."""
+    from optim.model import charging
+
+    values = [0.0, 200.0, 400.0, 600.0, 800.0, 600.0, 400.0, 200.0, 0.0]  # 06:00 to 14:00, hourly
+    path = write_series(tmp_path / "daylight.csv", values, step_min=60, start="2025-06-21T06:00:00+00:00")
+    sun = solar_io.read_irradiance_csv(path)
+    scale = CELL25 * 0.01 / 1000.0
+    inside = charging.lead_journey_time(sun, scale, 0.1 * sun.period_energy * scale, 600.0, 2)
+    assert np.isfinite(inside) and inside < 9 * 3600.0
+    with pytest.raises(InputError) as info:
+        charging.lead_journey_time(sun, scale, 0.6 * sun.period_energy * scale, 600.0, 3)
+    message = str(info.value)
+    assert "\n" not in message and message.startswith(f"{path}: ") and "not whole days" in message
+    with pytest.raises(InputError, match="not whole days"):
+        solar.charge_end_time(1.5 * sun.period_energy * scale, 0.0, solar.PowerProfile(sun, CELL25))
