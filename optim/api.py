@@ -440,7 +440,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     optim.design.search.Scenario
         The scenario in SI units [-].
     """
-    from optim.design import search
+    from optim.design import robust, search
 
     if radio_range_km is not None and radio:
         raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
@@ -454,6 +454,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         sun = "weather"  # a weather file implies the weather sun (as in simulate_chain)
     site, start = _site(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
+    robust.check_meant(sun, start_window, start_step, quantile, tilt_deg)
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)
     return search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,

@@ -78,6 +78,35 @@ def parse_window(window, name="start_window"):
     return tuple(str(w).strip() for w in window)
 
 
+def check_meant(sun, start_window, start_step, quantile, tilt):
+    """Refuse a real-sun option that would do nothing (the answer would ignore it).
+
+    Parameters
+    ----------
+    sun : str
+        ``constant``, ``clear-sky``, ``series`` or ``weather`` [-].
+    start_window : object or None
+        The start window, if any [-].
+    start_step : str
+        Spacing of the window's starts [-].
+    quantile : float or None
+        Quantile over the window's starts [-].
+    tilt : float
+        Panel tilt [deg]: a constant sun or a series is already the panel's irradiance.
+    """
+    if start_window is None and quantile is not None:
+        raise InputError("only with {start_window} FIRST:LAST (a quantile of its starts' TJT)",
+                         parameter="quantile", value=quantile, refs=("start_window",))
+    if start_window is None and start_step != "hourly":
+        raise InputError("only with {start_window} FIRST:LAST", parameter="start_step", value=start_step,
+                         refs=("start_window",))
+    if sun in ("constant", "series") and tilt:
+        raise InputError("only with {sun} clear-sky or weather: " + (
+            "the constant sun is the panel's irradiance" if sun == "constant" else
+            "the series is the panel's irradiance (poa_W_m2) or a flat one's (ghi_W_m2)"),
+            parameter="tilt", value=f"{tilt:g}", refs=("sun",))
+
+
 def start_times(window, step="hourly", tz="UTC", name="start_window"):
     """The start instants of a window.
 

@@ -107,3 +107,25 @@ def test_weather_panel_orientation_out_of_range_names_the_flag(cli, flags, line)
     status, out, err = cli("design", "--sun", "weather", "--weather", "sand-point", "--start", "2025-06-21T06:00Z",
                            *flags)
     assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
+
+
+SIM = ["simulate", "--drone", "24", "--cell", "25", "--distance", "50"]
+CLEAR_START = ["--sun", "clear-sky", "--site", "45,10", "--start", "2025-06-21T06:00Z"]
+
+
+@pytest.mark.parametrize("argv, line", [
+    # each was accepted and did nothing: the table answered a question the user did not ask
+    (["design", "--tilt", "30"], "optim design: error: --tilt 30: only with --sun clear-sky or weather"),
+    (SIM + ["--tilt", "30"], "optim simulate: error: --tilt 30: only with --sun clear-sky or weather"),
+    (SIM + ["--sun", "series", "--irradiance-csv", "s.csv", "--tilt", "30"],
+     "optim simulate: error: --tilt 30: only with --sun clear-sky or weather"),
+    (["design", *CLEAR_START, "--quantile", "0.5"], "optim design: error: --quantile 0.5: only with --start-window"),
+    (SIM + [*CLEAR_START, "--quantile", "0.5"], "optim simulate: error: --quantile 0.5: only with --start-window"),
+    (["design", *CLEAR_START, "--start-step", "daily"],
+     "optim design: error: --start-step daily: only with --start-window"),
+])
+def test_a_real_sun_option_that_would_do_nothing_is_refused(cli, tmp_path, argv, line):
+    (tmp_path / "s.csv").write_text("time,ghi_W_m2\n2025-06-21T00:00Z,0\n2025-06-21T12:00Z,800\n")
+    argv = [str(tmp_path / a) if a == "s.csv" else a for a in argv]
+    status, out, err = cli(*argv)
+    assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
