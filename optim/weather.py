@@ -14,7 +14,9 @@ Formats (detected from the content, not the file name):
     The toolkit's own series: a ``time`` column (ISO-8601, UTC without an offset; the start of
     each hour) and ``ghi_W_m2``, optionally ``dni_W_m2``, ``dhi_W_m2``, ``temp_air_C``,
     ``wind_speed_m_s``, ``wind_direction_deg`` (the columns of
-    :func:`optim.model.solar.read_irradiance_csv` plus the weather).
+    :func:`optim.solar_io.read_irradiance_csv` plus the weather; the charging power's cell
+    temperature, :func:`optim.design.robust.weather_irradiance`, needs the air temperature and
+    the wind speed).
 
 ``sand-point`` names the TMY3 file pvlib ships for Sand Point, Alaska (55.3 N; ``703165TY.csv``).
 
