@@ -41,6 +41,8 @@ from optim.errors import InputError
 
 #: Year onto which typical-year files are put (not a leap year) [-].
 TYPICAL_YEAR = 2001
+#: Rows of a typical year (365 days) [-].
+HOURS_PER_YEAR = 8760
 #: Bundled example files (name -> file of ``pvlib/data``).
 BUNDLED = {"sand-point": "703165TY.csv"}
 #: Formats :func:`read_weather` reads.
@@ -204,6 +206,11 @@ def read_weather(source, year=TYPICAL_YEAR):
         data = data[keep]
         data.index = pd.DatetimeIndex([t.replace(year=year) for t in data.index])
         data = data.sort_index()
+    ends = len(data) > 0 and (data.index[-1].month, data.index[-1].day, data.index[-1].hour) == (12, 31, 23)
+    if fmt != "csv" and len(data) < HOURS_PER_YEAR and not ends:
+        # cut short (not gapped): pvlib moves the last row of a TMY3 to the next year, a "gap" back in time
+        raise InputError(f"{path}: {len(data)} hourly rows; allowed: a typical year of {HOURS_PER_YEAR} "
+                         "(every hour of 365 days)")
     _check(path, fmt, data, rows)
     where = lambda key, default: float(meta.get(key, default))  # noqa: E731
     return Weather(data=data, path=str(path), format=fmt, typical=fmt != "csv",

@@ -272,3 +272,14 @@ def test_csv_irradiance_beyond_the_sun_is_refused(tmp_path):
         weather.read_weather(path)
     text = str(err.value)
     assert "\n" not in text and "units.csv:4: column ghi_W_m2: 30000" in text and "2000" in text, text
+
+
+def test_a_truncated_typical_year_says_so(tmp_path, sand_point_text):
+    """A TMY3 cut after 100 hours was refused as 'line 102: a gap: 2002-01-05 03:00 follows 2001-01-05
+    02:00' (pvlib moves the last row to the next year): the file is short, not gapped."""
+    path = tmp_path / "short.csv"
+    path.write_text("\n".join(sand_point_text.splitlines()[:102]) + "\n", encoding="utf-8")
+    with pytest.raises(InputError) as err:
+        weather.read_weather(path)
+    text = str(err.value)
+    assert "\n" not in text and text.startswith(f"{path}: 100 hourly rows") and "8760" in text, text
