@@ -14,6 +14,10 @@ from pathlib import Path
 
 from optim.errors import InputError
 
+#: Largest irradiance a file may give [W/m^2]: the sun gives 1361 W/m^2 above the atmosphere and
+#: cloud edges lift the ground's for minutes to about 1.4 times the clear sky; more is a unit slip.
+MAX_IRRADIANCE = 2000.0
+
 
 def parse_time(text, name="start"):
     """Parse an ISO-8601 instant; a value without timezone is taken as UTC.
@@ -50,6 +54,34 @@ def parse_time(text, name="start"):
     if stamp is pd.NaT or (isinstance(stamp, float) and math.isnan(stamp)):
         raise InputError(f"'{text}': not an ISO-8601 date-time", parameter=name)
     return stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
+
+
+def iso_stamp(text):
+    """An ISO-8601 date-time of a file's cell as a :class:`pandas.Timestamp`, or None if it is not one.
+
+    ``06/07/2025`` (June or July?) and other formats pandas would guess are None, as
+    :func:`parse_time` refuses them.
+
+    Parameters
+    ----------
+    text : str
+        The cell [-].
+
+    Returns
+    -------
+    pandas.Timestamp or None
+        The instant as written (timezone-aware if the text has an offset) [-].
+    """
+    import datetime as dt
+
+    import pandas as pd
+
+    try:
+        dt.datetime.fromisoformat(str(text).strip())
+        stamp = pd.Timestamp(str(text).strip())
+    except (ValueError, TypeError):
+        return None
+    return None if stamp is pd.NaT else stamp
 
 
 #: Sun elevation of each event [deg]: the upper limb on the horizon with standard refraction
@@ -121,8 +153,9 @@ def parse_site(text, name="site", **kwargs):
 
     Parameters
     ----------
-    text : str
-        Latitude [deg], longitude [deg] and optional altitude [m], comma separated.
+    text : str or sequence of float
+        Latitude [deg], longitude [deg] and optional altitude [m], comma separated (or the two
+        or three numbers).
     name : str
         Parameter name the error message gives [-].
     **kwargs
@@ -135,7 +168,13 @@ def parse_site(text, name="site", **kwargs):
     """
     from optim.model.solar import Site
 
-    parts = [p.strip() for p in str(text).split(",")]
+    import numbers
+
+    if not isinstance(text, str) and hasattr(text, "__iter__"):  # (lat, lon[, alt])
+        parts = [p if isinstance(p, numbers.Real) and not isinstance(p, bool) else "?" for p in text]
+        text = ",".join(map(str, text))
+    else:
+        parts = [p.strip() for p in str(text).split(",")]
     if len(parts) not in (2, 3):
         raise InputError(f"'{text}': allowed: LAT,LON or LAT,LON,ALT (degrees, metres)", parameter=name)
     try:
@@ -170,7 +209,7 @@ def read_irradiance_csv(path, start=None):
     InputError
         One line naming file, row and column for: a missing column, an unparsable time, times
         not strictly increasing (unsorted or duplicate), irregular spacing (a gap), a negative
-        or non-finite irradiance.
+        or non-finite irradiance, one above :data:`MAX_IRRADIANCE`, a series without daylight.
     """
     import csv
 
@@ -180,10 +219,12 @@ def read_irradiance_csv(path, start=None):
 
     path = Path(path)
     try:
-        with path.open(newline="", encoding="utf-8") as handle:
+        with path.open(newline="", encoding="utf-8-sig") as handle:  # a spreadsheet's byte order mark
             rows = [r for r in csv.reader(line for line in handle if not line.lstrip().startswith("#"))]
     except OSError as exc:
         raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: byte {exc.start}: not UTF-8 text; allowed: a UTF-8 CSV") from None
     rows = [r for r in rows if any(c.strip() for c in r)]
     if not rows:
         raise InputError(f"{path}: empty irradiance file; expected columns time and poa_W_m2 or ghi_W_m2")
@@ -198,12 +239,10 @@ def read_irradiance_csv(path, start=None):
     for number, row in enumerate(rows[1:], start=2):
         if len(row) <= max(it, iv):
             raise InputError(f"{path}: row {number}: missing values")
-        try:
-            stamp = pd.Timestamp(row[it].strip())
-            if stamp is pd.NaT:
-                raise ValueError
-        except (ValueError, TypeError):
-            raise InputError(f"{path}: row {number}, column time: '{row[it]}' is not an ISO-8601 date-time") from None
+        stamp = iso_stamp(row[it])
+        if stamp is None:
+            raise InputError(f"{path}: row {number}, column time: '{row[it]}' is not an ISO-8601 date-time; "
+                             "allowed e.g. 2025-06-21T05:00Z")
         stamp = stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC")
         try:
             value = float(row[iv])
@@ -211,6 +250,9 @@ def read_irradiance_csv(path, start=None):
             raise InputError(f"{path}: row {number}, column {column}: '{row[iv]}' is not a number") from None
         if not math.isfinite(value) or value < 0:
             raise InputError(f"{path}: row {number}, column {column}: {row[iv].strip()}; allowed: a finite irradiance >= 0")
+        if value > MAX_IRRADIANCE:
+            raise InputError(f"{path}: row {number}, column {column}: {row[iv].strip()} is more than the sun gives; "
+                             f"allowed: an irradiance from 0 to {MAX_IRRADIANCE:g} W/m2")
         if times:
             if stamp <= times[-1]:
                 what = "duplicate" if stamp == times[-1] else "earlier than the row before (unsorted)"
@@ -225,4 +267,7 @@ def read_irradiance_csv(path, start=None):
         values.append(value)
     if len(times) < 2:
         raise InputError(f"{path}: need at least two rows of irradiance")
-    return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start)
+    if not any(values):
+        raise InputError(f"{path}: column {column}: every irradiance is 0, no charge can finish; allowed: a series "
+                         "with daylight")
+    return SeriesIrradiance(pd.DatetimeIndex(times), values, start=start, source=path)

@@ -14,7 +14,9 @@ Formats (detected from the content, not the file name):
     The toolkit's own series: a ``time`` column (ISO-8601, UTC without an offset; the start of
     each hour) and ``ghi_W_m2``, optionally ``dni_W_m2``, ``dhi_W_m2``, ``temp_air_C``,
     ``wind_speed_m_s``, ``wind_direction_deg`` (the columns of
-    :func:`optim.model.solar.read_irradiance_csv` plus the weather).
+    :func:`optim.solar_io.read_irradiance_csv` plus the weather; the charging power's cell
+    temperature, :func:`optim.design.robust.weather_irradiance`, needs the air temperature and
+    the wind speed).
 
 ``sand-point`` names the TMY3 file pvlib ships for Sand Point, Alaska (55.3 N; ``703165TY.csv``).
 
@@ -25,7 +27,7 @@ rows are moved back one hour. A typical meteorological year (TMY3, EPW, PVGIS TM
 the non-leap year :data:`TYPICAL_YEAR`; :func:`match_window` maps any requested window onto it
 by month, day and hour and says so. Checks, each one line naming the file (and line and column
 where the file has them): unknown format, a missing column, gaps (a missing hour or an empty
-value), negative irradiance, a window outside a measured series.
+value), negative irradiance or more than the sun gives, a window outside a measured series.
 """
 
 from __future__ import annotations
@@ -39,6 +41,8 @@ from optim.errors import InputError
 
 #: Year onto which typical-year files are put (not a leap year) [-].
 TYPICAL_YEAR = 2001
+#: Rows of a typical year (365 days) [-].
+HOURS_PER_YEAR = 8760
 #: Bundled example files (name -> file of ``pvlib/data``).
 BUNDLED = {"sand-point": "703165TY.csv"}
 #: Formats :func:`read_weather` reads.
@@ -202,6 +206,11 @@ def read_weather(source, year=TYPICAL_YEAR):
         data = data[keep]
         data.index = pd.DatetimeIndex([t.replace(year=year) for t in data.index])
         data = data.sort_index()
+    ends = len(data) > 0 and (data.index[-1].month, data.index[-1].day, data.index[-1].hour) == (12, 31, 23)
+    if fmt != "csv" and len(data) < HOURS_PER_YEAR and not ends:
+        # cut short (not gapped): pvlib moves the last row of a TMY3 to the next year, a "gap" back in time
+        raise InputError(f"{path}: {len(data)} hourly rows; allowed: a typical year of {HOURS_PER_YEAR} "
+                         "(every hour of 365 days)")
     _check(path, fmt, data, rows)
     where = lambda key, default: float(meta.get(key, default))  # noqa: E731
     return Weather(data=data, path=str(path), format=fmt, typical=fmt != "csv",
@@ -240,6 +249,8 @@ def _read_csv(path):
 
     import pandas as pd
 
+    from optim.solar_io import iso_stamp
+
     try:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
@@ -256,13 +267,10 @@ def _read_csv(path):
         if len(row) != len(header):
             raise InputError(f"{path}:{lineno}: {len(row)} fields, the header has {len(header)}")
         cells = dict(zip(header, (c.strip() for c in row)))
-        try:
-            stamp = pd.Timestamp(cells["time"])
-            if stamp is pd.NaT:
-                raise ValueError
-        except (ValueError, TypeError):
+        stamp = iso_stamp(cells["time"])
+        if stamp is None:
             raise InputError(f"{path}:{lineno}: column time: '{cells['time'][:40]}' is not an ISO-8601 "
-                             "date-time") from None
+                             "date-time; allowed e.g. 2026-06-01T05:00Z")
         times.append(stamp.tz_localize("UTC") if stamp.tzinfo is None else stamp.tz_convert("UTC"))
         for name, col in to_col.items():
             if name in cells:
@@ -281,8 +289,10 @@ def _read_csv(path):
 
 
 def _check(path, fmt, data, rows):
-    """Regular hourly grid, no empty value, no negative irradiance."""
+    """Regular hourly grid, no empty value, irradiance from 0 to the sun's most [W/m^2]."""
     import numpy as np
+
+    from optim.solar_io import MAX_IRRADIANCE
 
     def line(i):
         if rows is not None:
@@ -317,6 +327,10 @@ def _check(path, fmt, data, rows):
             if neg.size:
                 raise InputError(f"{line(int(neg[0]))}: column {names[col]}: {values[neg[0]]:g} is negative; "
                                  "allowed: an irradiance >= 0 W/m2")
+            high = np.flatnonzero(values > MAX_IRRADIANCE)
+            if high.size:
+                raise InputError(f"{line(int(high[0]))}: column {names[col]}: {values[high[0]]:g} is more than the "
+                                 f"sun gives; allowed: an irradiance from 0 to {MAX_IRRADIANCE:g} W/m2")
 
 
 def match_window(weather, start, end):

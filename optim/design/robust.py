@@ -37,6 +37,8 @@ from optim.errors import InputError
 START_STEPS = ("hourly", "daily")
 #: Default quantile under weather (P90) [-].
 DEFAULT_QUANTILE = 0.9
+#: Farthest a given site may lie from a weather file's own [km].
+MAX_SITE_DISTANCE_KM = 200.0
 #: The note a table over a typical year carries.
 TYPICAL_NOTE = "TMY: dates matched by month, day, hour"
 
@@ -76,6 +78,35 @@ def parse_window(window, name="start_window"):
     return tuple(str(w).strip() for w in window)
 
 
+def check_meant(sun, start_window, start_step, quantile, tilt):
+    """Refuse a real-sun option that would do nothing (the answer would ignore it).
+
+    Parameters
+    ----------
+    sun : str
+        ``constant``, ``clear-sky``, ``series`` or ``weather`` [-].
+    start_window : object or None
+        The start window, if any [-].
+    start_step : str
+        Spacing of the window's starts [-].
+    quantile : float or None
+        Quantile over the window's starts [-].
+    tilt : float
+        Panel tilt [deg]: a constant sun or a series is already the panel's irradiance.
+    """
+    if start_window is None and quantile is not None:
+        raise InputError("only with {start_window} FIRST:LAST (a quantile of its starts' TJT)",
+                         parameter="quantile", value=quantile, refs=("start_window",))
+    if start_window is None and start_step != "hourly":
+        raise InputError("only with {start_window} FIRST:LAST", parameter="start_step", value=start_step,
+                         refs=("start_window",))
+    if sun in ("constant", "series") and tilt:
+        raise InputError("only with {sun} clear-sky or weather: " + (
+            "the constant sun is the panel's irradiance" if sun == "constant" else
+            "the series is the panel's irradiance (poa_W_m2) or a flat one's (ghi_W_m2)"),
+            parameter="tilt", value=f"{tilt:g}", refs=("sun",))
+
+
 def start_times(window, step="hourly", tz="UTC", name="start_window"):
     """The start instants of a window.
 
@@ -112,6 +143,7 @@ def start_times(window, step="hourly", tz="UTC", name="start_window"):
         stamp = stamp.tz_localize(tz) if stamp.tzinfo is None else stamp
         bounds.append((stamp, date_only))
     (t0, _), (t1, whole_day) = bounds
+    t1 = t1.tz_convert(t0.tz)  # FIRST and LAST may carry two offsets (a DST change between them)
     if whole_day:
         t1 = t1 + pd.Timedelta(days=1)
     if not t1 > t0:
@@ -198,13 +230,37 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
     if site is not None:
         lat, lon, *alt = site
         alt = alt[0] if alt else 0.0
+        km = _distance_km(lat, lon, weather.latitude, weather.longitude)
+        if km > MAX_SITE_DISTANCE_KM:  # the file's sky with another place's sun: a wrong file or a sign slip
+            raise InputError(f"{km:.0f} km from the site of {weather.path} ({weather.latitude:g},"
+                             f"{weather.longitude:g}); allowed: a site within {MAX_SITE_DISTANCE_KM:g} km of the "
+                             "weather's (its irradiance is that sky's)", parameter="site",
+                             value=",".join(f"{v:g}" for v in site))
     else:
         lat, lon, alt = weather.latitude, weather.longitude, weather.altitude
     if not (math.isfinite(lat) and math.isfinite(lon)):
         raise InputError(f"{weather.path} gives no latitude and longitude; give the site", parameter="site")
+    if temperature_model == "faiman":
+        from optim.weather import _FILE_NAMES
+
+        absent = [_FILE_NAMES[weather.format][c] for c in ("temp_air", "wind_speed")
+                  if c not in weather.data or bool(weather.data[c].isna().all())]
+        if absent:
+            raise InputError(f"{weather.path}: no column {', '.join(absent)}: the cell temperature (Faiman) needs "
+                             "them; allowed: a weather file with the air temperature and wind speed every hour")
     power = panel.charging_power(weather.data, solar.REFERENCE_IRRADIANCE, 1.0, lat, lon, alt, tilt=tilt,
                                  azimuth=azimuth, temperature_model=temperature_model)
-    return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True)
+    return solar.SeriesIrradiance(power.index, power["effective_irradiance"].to_numpy(float), hold=True,
+                                  source=weather.path)
+
+
+def _distance_km(lat1, lon1, lat2, lon2):
+    """Great-circle distance [km] (haversine, 6371 km sphere); 0 where the file gives no site."""
+    if not all(math.isfinite(v) for v in (lat2, lon2)):
+        return 0.0
+    p1, p2, dl = math.radians(lat1), math.radians(lat2), math.radians(lon2 - lon1)
+    h = math.sin((p2 - p1) / 2) ** 2 + math.cos(p1) * math.cos(p2) * math.sin(dl / 2) ** 2
+    return 2 * 6371.0 * math.asin(min(1.0, math.sqrt(h)))
 
 
 _WEATHER = {}

@@ -74,6 +74,8 @@ PROFILE_STEP = 60.0
 DAY = 86400.0
 #: Longest charge the lazily extended clear-sky profile searches before giving up [s].
 MAX_HORIZON = 400 * DAY
+#: End of the validity of the NREL SPA solar position, 6000-01-01 00:00 UTC [s since 1970].
+SPA_END = 127174492800.0
 #: Keys of one inverse from which the grid's index table is built (once built, it serves any
 #: 256 keys or more), and its levels per grid point [-].
 TABLE_KEYS, TABLE_BUCKETS = 20000, 2
@@ -263,6 +265,9 @@ class ClearSkyIrradiance(_GridIrradiance):
         self.site = site
         self.start = parse_time(start)
         self._unixtime = _unixtime(self.start)
+        if self._unixtime + MAX_HORIZON >= SPA_END:  # NREL SPA holds for the years -2000 to 6000
+            raise InputError(f"{self.start.isoformat()}: the sun's position (NREL SPA) holds until 6000, a charge "
+                             "is searched 400 days on; allowed: a start before 5998-11-27", parameter="start")
         self.step = float(step)
         self._days = 0
         self._set_grid(np.zeros(1))
@@ -351,17 +356,21 @@ class SeriesIrradiance(_GridIrradiance):
         True: each value is held over its step (the hourly rows of a weather file, labelled by
         the start of their hour); False (default): linear between samples (trapezoidal
         energy) [-].
+    source : str
+        What the series is (its file), for messages [-].
 
     Notes
     -----
     The series repeats with period ``len(times) x step`` (the step from the last sample back
-    to the first is part of the period), so a series of whole days describes any later day.
+    to the first is part of the period), so a series of whole days describes any later day; a
+    charge that would end outside a series of part of a day is refused.
     """
 
-    def __init__(self, times, values, start=None, hold=False):
+    def __init__(self, times, values, start=None, hold=False, source="irradiance series"):
         import pandas as pd
 
         self.hold = bool(hold)
+        self.source = str(source)
         times = pd.DatetimeIndex(times)
         values = np.asarray(values, dtype=float)
         if values.size < 2 or values.size != len(times):
@@ -412,10 +421,16 @@ class SeriesIrradiance(_GridIrradiance):
         if self.period_energy <= 0:
             raise InputError("values: zero energy over the whole irradiance series, no charge can finish")
         g = np.asarray(h, dtype=float) + self._h_offset
-        # remainder in (0, E_period]: an exact multiple is reached within the previous cycle
-        cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, 0.0)
+        # remainder in (0, E_period]: an exact multiple is reached within the previous cycle; not
+        # before the cycle of the start (an earlier start than the first sample: a negative cycle)
+        first = min(0.0, math.floor(self.offset / self.period))
+        cycles = np.maximum(np.ceil(g / self.period_energy) - 1.0, first)
         rem = g - cycles * self.period_energy
         u = cycles * self.period + self._inverse_on_grid(rem)
+        part_days = abs(self.period / DAY - round(self.period / DAY)) > 1e-9
+        if part_days and np.any((u > self.period * (1 + 1e-12)) | (u < 0)):
+            raise InputError(f"{self.source}: the journey runs past the series' {self.period / 3600:g} h, not whole "
+                             "days (repeated, day and night would shift); allowed: whole days or a series covering it")
         return u - self.offset
 
 

@@ -254,3 +254,32 @@ def test_pvgis_tmy_csv_reads_like_the_same_rows(tmp_path, sand_point):
     assert str(w.data.index.tz) == "UTC" and w.data.index[0].year == weather.TYPICAL_YEAR
     assert (w.data.index.tz_localize(None) == d.index.tz_localize(None)).all()
     assert np.array_equal(w.data.to_numpy(), d.to_numpy())
+
+
+def test_csv_time_not_iso_is_refused_not_guessed(tmp_path):
+    """``06/01/2026 01:00`` (1 June or 6 January?) is refused with its line, as ``--start`` is."""
+    path = _csv(tmp_path, CSV_OK.replace("2026-06-01T01:00Z", "06/01/2026 01:00"), "us.csv")
+    with pytest.raises(InputError) as err:
+        weather.read_weather(path)
+    text = str(err.value)
+    assert "\n" not in text and "us.csv:3: column time" in text and "ISO-8601" in text, text
+
+
+def test_csv_irradiance_beyond_the_sun_is_refused(tmp_path):
+    """GHI 30000 W/m2 (a unit slip) is no sunlight on Earth: refused with its line, not charged from."""
+    path = _csv(tmp_path, CSV_OK.replace(",300,", ",30000,"), "units.csv")
+    with pytest.raises(InputError) as err:
+        weather.read_weather(path)
+    text = str(err.value)
+    assert "\n" not in text and "units.csv:4: column ghi_W_m2: 30000" in text and "2000" in text, text
+
+
+def test_a_truncated_typical_year_says_so(tmp_path, sand_point_text):
+    """A TMY3 cut after 100 hours was refused as 'line 102: a gap: 2002-01-05 03:00 follows 2001-01-05
+    02:00' (pvlib moves the last row to the next year): the file is short, not gapped."""
+    path = tmp_path / "short.csv"
+    path.write_text("\n".join(sand_point_text.splitlines()[:102]) + "\n", encoding="utf-8")
+    with pytest.raises(InputError) as err:
+        weather.read_weather(path)
+    text = str(err.value)
+    assert "\n" not in text and text.startswith(f"{path}: 100 hourly rows") and "8760" in text, text

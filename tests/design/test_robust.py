@@ -124,6 +124,13 @@ def _bad(tmp_path):
                            "--start-window: 2026-06-01 00:00:00+00:00 to 2026-06-02 23:00:00+00:00: outside the dates"),
         "unknown format": (write("u.csv", "hello,world\n1,2\n"), ["--start", "2026-06-01T00:00Z"],
                            "unknown weather format"),
+        # the advice was "allowed: temperature model none", which no flag or keyword sets
+        "no temperature": (write("t.csv", "time,ghi_W_m2\n2026-06-01T00:00Z,0\n2026-06-01T01:00Z,100\n"),
+                           ["--start", "2026-06-01T00:00Z", "--site", "61,150"],
+                           "t.csv: no column temp_air_C, wind_speed_m_s: the cell temperature (Faiman) needs them"),
+        # Sand Point's Alaskan sky charged a panel at Cape Town without a word
+        "site far from the weather": ("sand-point", ["--start", "2025-06-21T06:00Z", "--site", "-33.9,18.4"],
+                                      "--site -33.9,18.4,0: 17632 km from the site of"),
         "quantile 0": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "0"],
                        "--quantile 0: allowed: a number in (0, 1]"),
         "quantile 1.5": ("sand-point", ["--start-window", "2025-09-01:2025-09-02", "--quantile", "1.5"],
@@ -133,7 +140,8 @@ def _bad(tmp_path):
     }
 
 
-CASES = ["missing column", "gap", "negative irradiance", "window outside", "unknown format", "quantile 0",
+CASES = ["missing column", "gap", "negative irradiance", "window outside", "unknown format", "no temperature",
+         "site far from the weather", "quantile 0",
          "quantile 1.5", "quantile text"]
 
 
@@ -218,3 +226,24 @@ def test_sweep_spec_bad_quantile_one_line(tmp_path, cli, quantile, message):
     status, out, err = cli("sweep", path, "--out", tmp_path / "out")
     assert status == 2 and out == "" and err.count("\n") == 1 and message in err, err
     assert not (tmp_path / "out").exists()
+
+
+def test_window_across_a_dst_change_with_two_offsets():
+    """Night of the spring change in Norway: FIRST at +01:00, LAST at +02:00, both as the clock shows."""
+    starts = robust.start_times("2025-03-30T00:00+01:00:2025-03-30T04:00+02:00")
+    assert len(starts) == 3  # 23:00, 00:00, 01:00 UTC: the clock skips 02:00
+    import pandas as pd
+
+    assert starts[0] == pd.Timestamp("2025-03-29T23:00Z") and starts[-1] == pd.Timestamp("2025-03-30T01:00Z")
+    assert (starts[1:] - starts[:-1]).total_seconds().tolist() == [3600.0, 3600.0]
+
+
+def test_a_site_near_the_weather_station_is_taken():
+    """Within :data:`robust.MAX_SITE_DISTANCE_KM` of the file's station a site refines the sun's geometry."""
+    from optim import weather as weather_io
+
+    w = weather_io.read_weather("sand-point")
+    near = robust.weather_irradiance(w, (w.latitude + 0.5, w.longitude), tilt=30.0)
+    assert near.period_energy > 0
+    with pytest.raises(InputError, match=r"^site -33\.9,18\.4: 1\d{4} km from the site of .*703165TY"):
+        robust.weather_irradiance(w, (-33.9, 18.4))

@@ -246,3 +246,107 @@ def test_lead_journey_time_beyond_horizon_is_inf():
     irr = solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "2025-06-01T00:00")
     tjt = charging.lead_journey_time(irr, 1e-3, [1e4, 1e9], 600.0, 3, 0.0, horizon=5 * 86400.0)
     assert np.isfinite(tjt[0]) and np.isposinf(tjt[1])
+
+
+def test_series_with_byte_order_mark_reads_as_without(tmp_path):
+    """A CSV saved by a spreadsheet starts with a UTF-8 byte order mark: the header is still ``time``."""
+    values = [0.0, 100.0, 200.0, 100.0]
+    plain = solar_io.read_irradiance_csv(write_series(tmp_path / "plain.csv", values))
+    path = write_series(tmp_path / "bom.csv", values)
+    path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes())
+    bom = solar_io.read_irradiance_csv(path)
+    np.testing.assert_array_equal(bom.values, plain.values)
+    assert bom.start == plain.start
+
+
+def test_series_not_utf8_is_one_line_naming_the_file(tmp_path):
+    path = write_series(tmp_path / "latin.csv", [0.0, 100.0, 200.0])
+    path.write_bytes(path.read_bytes() + b"# mesur\xe9 \xe0 Qu\xe9bec\n")
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "latin.csv" in message and "UTF-8" in message
+
+
+@pytest.mark.parametrize("stamp", ["06/21/2025 00:20", "21.06.2025 00:20", "June 21 2025 00:20"])
+def test_series_time_not_iso_is_refused_not_guessed(tmp_path, stamp):
+    """``06/07/2025`` is June or July: the series refuses it, as ``--start`` does, rather than guess."""
+    path = write_series(tmp_path / "us.csv", [0.0, 10.0, 20.0, 30.0])
+    lines = path.read_text().splitlines()
+    lines[3] = f"{stamp},20.0"
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "us.csv" in message and "row 4" in message and "ISO-8601" in message
+
+
+@pytest.mark.parametrize("value", [2500.0, 8.5e5, 1e9])
+def test_series_irradiance_beyond_the_sun_is_refused(tmp_path, value):
+    """A value above 2000 W/m2 is no sunlight on Earth (1361 W/m2 above the atmosphere): a unit slip
+    (mW/m2, W/m2 summed over a period) gave a journey of a few minutes without a word."""
+    path = write_series(tmp_path / "units.csv", [0.0, 400.0, value, 400.0, 0.0])
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "units.csv: row 4, column poa_W_m2" in message and "2000" in message
+
+
+def test_series_all_dark_names_the_file(tmp_path):
+    path = write_series(tmp_path / "night.csv", [0.0] * 6)
+    with pytest.raises(InputError) as info:
+        solar_io.read_irradiance_csv(path)
+    message = str(info.value)
+    assert "\n" not in message and "night.csv" in message and "0" in message
+
+
+@pytest.mark.parametrize("start", ["9999-06-21T00:00Z", "5999-06-21T00:00Z"])
+def test_clear_sky_start_beyond_the_solar_position_algorithm_is_refused(start):
+    """NREL SPA (Reda and Andreas 2004) holds for the years -2000 to 6000; a start in 9999 gave a TJT
+    from an extrapolated sun without a word (the charge may run 400 days on from the start)."""
+    with pytest.raises(InputError) as info:
+        solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), start)
+    message = str(info.value)
+    assert "\n" not in message and message.startswith("start: ") and "6000" in message
+    solar.ClearSkyIrradiance(solar.Site(45.0, 10.0), "5998-06-21T00:00Z")  # still inside
+
+
+@pytest.mark.parametrize("start", ["2020-06-21T12:00Z", "2025-06-20T12:00Z"])
+def test_series_start_before_its_first_sample_continues_periodically(tmp_path, start):
+    """A one-day series started whole days before its first sample is the same sun: the charge
+    ended five years late (inverse clamped to the series' first cycle), a TJT of inf in simulate."""
+    from optim.model import charging
+
+    values = [0.0] * 36 + [500.0] * 72 + [0.0] * 36  # one day of 10-min steps from 2025-06-21 00:00 UTC
+    path = write_series(tmp_path / "s.csv", values)
+    same = solar_io.read_irradiance_csv(path, start="2025-06-21T12:00Z")
+    early = solar_io.read_irradiance_csv(path, start=start)
+    profile = solar.PowerProfile(early, CELL25)
+    reference = solar.PowerProfile(same, CELL25)
+    day = float(reference.energy(0.0, 86400.0))
+    for energy in (0.1 * day, day, 2.5 * day):
+        np.testing.assert_allclose(solar.charge_end_time(energy, 0.0, profile),
+                                   solar.charge_end_time(energy, 0.0, reference), rtol=1e-9)
+    args = (CELL25 * 0.01 / 1000.0, 0.5 * day, 1800.0, 4)
+    np.testing.assert_allclose(charging.lead_journey_time(early, *args),
+                               charging.lead_journey_time(same, *args), rtol=1e-9)
+
+
+def test_series_of_part_of_a_day_is_not_repeated_as_if_it_were_days(tmp_path):
+    """A daylight-only file (06:00 to 18:00) repeated every 13 h gave a journey with no nights: 28.9 h
+    where the same sun with its nights takes 56.7 h. Past the end of a series that is not whole days
+    the journey is refused, naming the file; within it, it is computed."""
+    from optim.model import charging
+
+    values = [0.0, 200.0, 400.0, 600.0, 800.0, 600.0, 400.0, 200.0, 0.0]  # 06:00 to 14:00, hourly
+    path = write_series(tmp_path / "daylight.csv", values, step_min=60, start="2025-06-21T06:00:00+00:00")
+    sun = solar_io.read_irradiance_csv(path)
+    scale = CELL25 * 0.01 / 1000.0
+    inside = charging.lead_journey_time(sun, scale, 0.1 * sun.period_energy * scale, 600.0, 2)
+    assert np.isfinite(inside) and inside < 9 * 3600.0
+    with pytest.raises(InputError) as info:
+        charging.lead_journey_time(sun, scale, 0.6 * sun.period_energy * scale, 600.0, 3)
+    message = str(info.value)
+    assert "\n" not in message and message.startswith(f"{path}: ") and "not whole days" in message
+    with pytest.raises(InputError, match="not whole days"):
+        solar.charge_end_time(1.5 * sun.period_energy * scale, 0.0, solar.PowerProfile(sun, CELL25))
