@@ -76,6 +76,8 @@ SLOW_TESTS = {
     "test_bisection_agrees_with_ipopt_on_random_sets", "test_a_whole_sweep_runs_no_code",
     "test_every_sweep_output_is_inside_out", "test_any_chunk_equals_the_search_scenario_by_scenario",
     "test_any_chain_chunk_equals_the_chain_model_scenario_by_scenario",
+    "test_every_minute_of_a_year_matches_pvlib", "test_rotorcraft_design_optimum_is_the_battery_commands",
+    "test_random_values_over_twelve_decades", "test_sweep_scenarios_unchanged_from_the_recorded_answers",
 }
 
 
