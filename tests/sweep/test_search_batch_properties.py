@@ -111,15 +111,20 @@ def _check_every_chunk(spec):
         event("chunk statuses: " + " ".join(sorted(set(table.column("status").to_pylist()))))
 
 
-@settings(**SETTINGS)
-@given(text=search_specs())
-def test_any_chunk_equals_the_search_scenario_by_scenario(tmp_path_factory, text):
+def _loaded(tmp_path_factory, text):
+    """The spec of ``text``; an example the loader refuses is no example (correct behaviour, nothing to compare)."""
     path = tmp_path_factory.mktemp("spec") / "spec.toml"
     path.write_text(text)
     try:
-        spec = sweep.load_spec(path)
+        return sweep.load_spec(path)
     except InputError:
-        assume(False)  # the loader refuses it: correct behaviour, nothing to compare
+        assume(False)
+
+
+@settings(**SETTINGS)
+@given(text=search_specs())
+def test_any_chunk_equals_the_search_scenario_by_scenario(tmp_path_factory, text):
+    spec = _loaded(tmp_path_factory, text)
     _check_every_chunk(spec)
 
 
@@ -181,12 +186,7 @@ def test_any_chain_chunk_equals_the_chain_model_scenario_by_scenario(tmp_path_fa
     from optim.design.pareto import nondominated_mask
     from optim.sweep import chain_kernel
 
-    path = tmp_path_factory.mktemp("spec") / "spec.toml"
-    path.write_text(text)
-    try:
-        spec = sweep.load_spec(path)
-    except InputError:
-        assume(False)
+    spec = _loaded(tmp_path_factory, text)
     drones, cells = kernels.catalogs(spec)
     for index in range(spec.n_chunks):
         table, front = chain_kernel.run_chain_chunk(spec, index)
