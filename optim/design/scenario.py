@@ -22,6 +22,9 @@ OBJECTIVES = ("energy", "tjt", "cost")
 MAX_DESIGNS = 50_000_000
 #: Absolute tolerance on energies when checking that a hop closes [J].
 ENERGY_TOLERANCE = 1e-9
+#: Longest chain the search takes [m]: 1e9 km (25,000 times around the Earth), far below the lengths
+#: at which hop counts stop being exact integers (1e300 km gave -2^63 drones and a wrong reason).
+MAX_DISTANCE = 1e12
 #: Largest top of :attr:`Scenario.resize`, a fraction of the stock battery [-]: the battery solve
 #: halves [lo, hi] a fixed number of times, so a wider range (1e200) would stop far from the root.
 MAX_RESIZE = 1e6
@@ -217,6 +220,9 @@ class Scenario:
             if v not in allowed:
                 raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{v}'")
         pos("distance", self.distance)
+        if self.distance > MAX_DISTANCE:
+            raise InputError(f"got {self.distance:g}; allowed: at most {MAX_DISTANCE:g} m ({MAX_DISTANCE / 1e3:g} km)",
+                             parameter="distance")
         pos("payload", self.payload, zero=True)
         if self.max_tjt is not None:
             pos("max_tjt", self.max_tjt)

@@ -480,3 +480,14 @@ def test_hover_endurance_of_a_design_is_the_relays_tau_for_every_model_kind(dron
     p = float(node.calibrated_power(mantis["total_mass_kg"] / d["mass"], d["battery_energy"] / d["flight_time"], 1.0))
     assert mantis["hover_endurance_h"] == pytest.approx(mantis["e_a2g_J"] / (p + p_t) / 3600.0, rel=1e-12)
     assert best["hover_endurance_h"].notna().all()
+
+
+def test_a_chain_longer_than_the_search_takes_is_refused_not_counted_in_wrapped_integers():
+    """1e300 km listed every design with -2^63 drones and the reason 'hop too long'; the longest
+    chain taken (1e9 km) still has exact hop counts, ceil(D / hop) of every feasible design."""
+    with pytest.raises(InputError) as err:
+        optim.run_design(distance_km=1e300)
+    assert str(err.value) == "distance_km: got 1e+300; allowed: at most 1e+12 m (1e+09 km)"
+    far = optim.run_design(distance_km=1e9, top=1).best.iloc[0]
+    assert 0 < far["hops"] < 2 ** 53
+

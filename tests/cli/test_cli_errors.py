@@ -19,6 +19,9 @@ import pytest
     # the battery solve halves the range a fixed number of times: 1e200 x stock gave a 2.9e174 kg battery
     # ... and the value is echoed as typed (it was the Python tuple "(1.0, 1e+200)")
     (["design", "--resize-battery", "1:1e200"], "optim design: error: --resize-battery 1:1e200: allowed"),
+    # 1e300 km listed every design with -2^63 drones and the reason "hop too long"
+    (["design", "--distance", "1e300"], "optim design: error: --distance: got 1e+300; allowed: at most 1e+12 m "
+                                        "(1e+09 km)"),
     (["design", "--resize-battery", "0.25:2e6"], "optim design: error: --resize-battery 0.25:2e6: allowed"),
     # the hop counts of a 1e300 cm2 panel wrapped in int64: a numpy ValueError traceback
     # ... and the guard named --max-hops, which was not given: the top of the panel range bounds the hop count

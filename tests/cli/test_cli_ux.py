@@ -509,8 +509,8 @@ def test_numbers_in_the_select_steps_are_compact(cli):
 
 
 def test_the_limit_a_design_would_need_is_compact(cli):
-    status, out, _ = cli("design", "--distance", "1e12", "--budget", "1")
-    assert status == 1 and "at least 1.533e+13 USD" in out, out
+    status, out, _ = cli("design", "--distance", "1e9", "--budget", "1")
+    assert status == 1 and "at least 1.533e+10 USD" in out, out
 
 
 @pytest.mark.parametrize("site", ["-33.9,18.4", "-33.45,-70.66,570", "-90,0"])
