@@ -8,7 +8,7 @@ Lett.) for the rotor of Zeng et al. 2019, Table I, through :func:`optim.optimise
 
 from __future__ import annotations
 
-from optim.api_battery import MAX_DISTANCE_KM, MAX_HEIGHT_M, MAX_MASS_KG, SPEED_RANGE_M_S
+from optim.api_defaults import MAX_DISTANCE_KM, MAX_HEIGHT_M, MAX_MASS_KG, SPEED_RANGE_M_S
 from optim.api_defaults import DEFAULTS
 
 HELP = "optimum battery mass for E_A2G, hover time or throughput (battery-weight paper)"
