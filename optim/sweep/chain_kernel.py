@@ -101,6 +101,25 @@ def chain_options(spec):
     return fastchain.Options(**{k: v for k, v in spec.model.items() if k in keys})
 
 
+_CATALOGS = {}
+
+
+def _catalog(spec):
+    """The spec's catalogs as a :class:`optim.design.fastchain.Catalog`, built once per process for
+    the spec (keyed on ``spec.sha256``, which covers the catalog files' digests); its arrays are
+    read-only, so no chunk can change them for the next [-]."""
+    from optim.design import fastchain
+
+    cat = _CATALOGS.get(spec.sha256)
+    if cat is None:
+        cat = fastchain.Catalog.from_frames(*catalogs(spec))
+        for value in vars(cat).values():
+            value.setflags(write=False)
+        _CATALOGS.clear()
+        _CATALOGS[spec.sha256] = cat
+    return cat
+
+
 def run_chain_chunk(spec, chunk_index):
     """One chunk of a ``kernel = "chain"`` sweep: every design and the local fronts.
 
@@ -122,8 +141,7 @@ def run_chain_chunk(spec, chunk_index):
 
     from optim.design import fastchain
 
-    drones, cells = catalogs(spec)
-    cat = fastchain.Catalog.from_frames(drones, cells)
+    cat = _catalog(spec)
     first, stop = spec.chunk_range(chunk_index)
     sc, values = chain_scenarios(spec, first, stop)
     res = fastchain.evaluate(cat, sc, chain_options(spec))
@@ -150,9 +168,13 @@ def run_chain_chunk(spec, chunk_index):
 
 
 def _chain_front_frame(spec, cat, values, first, s, d, c, tjt_h, cost, hops):
+    import numpy as np
     import pandas as pd
 
     area = values["panel_area_cm2"][s]
+    # in the order of _sort_chain_front (scenario, tjt, cost, DESIGN_KEY; stable), so the frame needs no sort
+    order = np.lexsort((hops, area, cat.cell_id[c], cat.drone_id[d], cost, tjt_h, s))
+    s, d, c, tjt_h, cost, hops, area = (a[order] for a in (s, d, c, tjt_h, cost, hops, area))
     sid = s + first
     frame = pd.DataFrame({
         "front": pd.array(["tjt-cost"] * len(s), dtype="str"),
@@ -163,7 +185,7 @@ def _chain_front_frame(spec, cat, values, first, s, d, c, tjt_h, cost, hops):
         "drone_id": cat.drone_id[d].astype("int64"), "drone": pd.array(cat.drone[d].astype(str), dtype="str"),
         "cell_id": cat.cell_id[c].astype("int64"), "hops": hops.astype("int64"), "tjt_h": tjt_h, "cost_usd": cost,
     })
-    return _sort_chain_front(frame)
+    return frame
 
 
 def _chain_design_ids(sid, drone_id, cell_id, area, hops):

@@ -408,6 +408,13 @@ class ChainKernel(Kernel):
     def merge(self, fronts):
         return merge_chain(fronts)
 
+    def fresh_front(self, front):
+        """A chunk's front as :func:`run_chain_chunk` builds it, which is already its merged form:
+        per scenario every non-dominated design, ties kept, sorted as :func:`merge_chain` sorts
+        (:func:`optim.design.fastchain.front_designs` applies the same rule; tested), so the
+        pandas reduction is skipped [-]."""
+        return front
+
     def designs_schema(self):
         return _chain_schema()
 

@@ -15,6 +15,7 @@ import math
 import os
 
 import numpy as np
+import pandas as pd
 from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
@@ -213,3 +214,5 @@ def test_any_chain_chunk_equals_the_chain_model_scenario_by_scenario(tmp_path_fa
                 expected = set(zip(ok["drone_id"][mask], ok["cell_id"][mask]))
             mine = front[front["scenario_id"] == sid]
             assert set(zip(mine["drone_id"], mine["cell_id"])) == expected, sid
+        # already merged: the engines write it as it is (ChainKernel.fresh_front)
+        pd.testing.assert_frame_equal(kernels.merge_chain([front]), front, check_exact=True)

@@ -51,3 +51,22 @@ def test_large_spec_small_size_killed_and_resumed(tmp_path):
     assert done.returncode == 0, done.stderr
     assert (out / "pareto.csv").read_bytes() == (clean / "pareto.csv").read_bytes()
     assert len((clean / "pareto.csv").read_text().splitlines()) > 1
+
+
+def test_every_chunk_front_of_large_toml_is_already_merged():
+    """The engines write a chain chunk's front as run_chunk returns it (ChainKernel.fresh_front): for
+    each of large.toml's 53 chunks (10,560 scenarios, ties included) merging it alone changes
+    nothing, rows, order and dtypes."""
+    import pandas as pd
+
+    from optim.sweep import kernels
+
+    spec = sweep.load_spec(LARGE)
+    kernel = kernels.kernel_of(spec)
+    rows = 0
+    for index in range(spec.n_chunks):
+        front = sweep.run_chunk(spec, index)[1]
+        assert kernel.fresh_front(front) is front
+        pd.testing.assert_frame_equal(kernel.merge([front]), front, check_exact=True)
+        rows += len(front)
+    assert rows > 10_000
