@@ -101,7 +101,10 @@ def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=
     Returns
     -------
     pandas.DataFrame
-        One row per height with the columns of ``optim battery --format json`` [-].
+        One row per height with the columns of ``optim battery --format json`` [-];
+        ``attrs["warnings"]`` names the heights where the approximate mass of ``approx`` or ``qp``
+        delivers E_A2G < 0 although the exact optimum is feasible (status
+        ``"approximation-infeasible"``).
     """
     heights = [float(h) for h in ([height_m] if isinstance(height_m, (int, float)) else height_m)]
     if not heights:
@@ -129,7 +132,7 @@ def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=
     result = battery.optimise(mission, method=method, objective=objective, units=units)
     p_hover = propulsion.hover_power(airframe_mass_kg + result.battery_mass, mission.rotor)
     e = result.e_a2g
-    return pd.DataFrame({
+    frame = pd.DataFrame({
         "height_m": h,
         "battery_mass_kg": result.battery_mass,
         "e_a2g_J": e,
@@ -142,3 +145,10 @@ def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=
         "at_bound": result.at_bound.astype(str),
         "iterations": result.iterations,
     })
+    failed = h[result.status == battery.APPROXIMATION_INFEASIBLE]
+    frame.attrs["warnings"] = [
+        f"method {method}: at H = {', '.join(f'{x:g}' for x in failed)} m the mass of "
+        f"{'Eq. 14' if method == 'approx' else 'the Eq. 13 QP'} gives E_A2G < 0 while the exact optimum (method "
+        "bisection) is feasible: the approximation does not hold for these inputs (status "
+        f"{battery.APPROXIMATION_INFEASIBLE})"] if failed.size else []
+    return frame

@@ -54,7 +54,7 @@ def register(subparsers):
 
 def run(args):
     import optim
-    from optim.cli.tables import emit
+    from optim.cli.tables import emit, warn
 
     frame = optim.optimise_battery(
         height_m=args.height, airframe_mass_kg=args.airframe_mass, distance_km=args.distance, speed_m_s=args.speed,
@@ -62,5 +62,6 @@ def run(args):
         dc_efficiency=args.dc_efficiency, max_battery_mass_kg=args.max_battery_mass, objective=args.objective,
         method=args.method, units=args.units, profile=args.profile,
     )
+    warn("battery", [line.replace("method ", "--method ") for line in frame.attrs["warnings"]])
     emit(frame, args.format, floatfmt="{:.4g}")
     return 0

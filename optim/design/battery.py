@@ -30,7 +30,7 @@ P(0)'' = 0.75 P1/m^2, all analytic). On [m_lo, m_E*] (m_E* the energy optimum) N
 E < 0 (both terms are >= 0) and strictly decreasing where E > 0 (E concave, P(0) convex), so it
 changes sign once: the same bracketed bisection + Newton applies on that interval. When
 E_A2G(m_E*) <= 0 no mass delivers positive energy; the energy optimum is reported with status
-``"infeasible"``.
+``"infeasible"``; ``approx`` and ``qp`` say ``"approximation-infeasible"`` where only their mass fails.
 
 Every method returns a :class:`BatteryOptimum` whose arrays have the shape of the mission.
 
@@ -56,6 +56,8 @@ from optim.model.propulsion import GRAVITY, Rotor
 
 OBJECTIVES = ("energy", "hover-time", "throughput")
 METHODS = ("bisection", "approx", "ipopt", "qp")
+#: Status of an approximate (Eq. 13/14) mass whose exact E_A2G is < 0 while the exact optimum's is >= 0.
+APPROXIMATION_INFEASIBLE = "approximation-infeasible"
 
 _NUMERIC = ("height", "airframe_mass", "distance", "speed", "climb_speed", "acceleration",
             "energy_density", "efficiency", "min_battery_mass", "max_battery_mass")
@@ -171,7 +173,9 @@ class BatteryOptimum:
         [bit/Hz], or for the least-mass problems the battery mass [kg].
     status : numpy.ndarray of str
         ``"optimal"``, ``"infeasible"`` (E_A2G < 0 at the optimum, or no mass delivers the
-        required energy), ``"inaccurate"`` (solver flagged) or a solver failure status [-].
+        required energy), ``"approximation-infeasible"`` (``approx`` and ``qp``: the exact E_A2G
+        at the approximate mass is < 0, the exact optimum's is >= 0), ``"inaccurate"`` (solver
+        flagged) or a solver failure status [-].
     at_bound : numpy.ndarray of str
         ``"lower"``, ``"upper"`` or ``""`` (interior optimum) [-].
     iterations : numpy.ndarray of int
@@ -351,7 +355,7 @@ def _solve_model(mission, objective, link, units, tolerance, polish, method, qua
         mass[sl], at_bound[sl], iterations[sl], converged[sl], value[sl] = m, at, it, conv, val
         e_exact[sl] = exact.energy(m)
     return _result(mission, mass, e_exact, value, at_bound, iterations, method, objective,
-                   failed=np.where(converged, "", "not-converged"))
+                   failed=np.where(converged, "", "not-converged"), approximate=quadratic)
 
 
 def _exact_energy(mission, battery_mass):
@@ -365,14 +369,24 @@ def _exact_energy(mission, battery_mass):
     return e
 
 
+def _exactly_feasible(mission, index):
+    """Whether the exact energy optimum of the flat instances ``index`` delivers E_A2G >= 0 [-]."""
+    model = _ExactModel(_flat(mission), mission.rotor, mission.profile, mission.gravity).take(index)
+    lo, hi = mission.min_battery_mass.ravel()[index], mission.max_battery_mass.ravel()[index]
+    return model.energy(_energy_optimum(model, lo, hi, 1e-11, True)[0]) >= 0
+
+
 def _result(mission, battery_mass, e_a2g, value, at_bound, iterations, method, objective, failed=None,
-            sign_status=True):
+            sign_status=True, approximate=False):
     shape = mission.shape
     e = np.asarray(e_a2g, dtype=float).reshape(shape)
     if sign_status:
         status = np.where(e < 0, "infeasible", "optimal").astype(object)
     else:
         status = np.full(shape, "optimal", dtype=object)
+    if approximate and np.any(e < 0):  # the mass of Eq. 13/14 fails; say so where the exact optimum does not
+        index = np.flatnonzero(e.ravel() < 0)
+        status.flat[index[_exactly_feasible(mission, index)]] = APPROXIMATION_INFEASIBLE
     if failed is not None:
         failed = np.asarray(failed, dtype=object).reshape(shape)
         status = np.where(failed != "", failed, status)
@@ -447,12 +461,19 @@ def approx(mission, *, objective="energy", link=None, units="si", printed_second
     Returns
     -------
     BatteryOptimum
-        With ``method="approx"``; ``e_a2g`` is the exact E_A2G at the approximate mass.
+        With ``method="approx"``; ``e_a2g`` is the exact E_A2G at the approximate mass, and the
+        status is the exact model's verdict on that mass: ``"approximation-infeasible"`` where it
+        is < 0 although the exact optimum delivers E_A2G >= 0.
 
     Notes
     -----
     .. math:: m_b^* \\approx \\mathrm{clip}\\left(\\frac{\\rho_e\\eta_{DC-DC} - h'(0) - 2\\Phi m_0}
               {h''(0) + 2\\Phi}, L_m, R_m\\right)
+
+    The Taylor coefficient h''(0) of Eq. 12 holds the induced-power term
+    :math:`\\frac{3kgH}{4\\bar V_v}\\sqrt{2g/(m_0\\rho A)}`, which grows as :math:`m_0^{-1/2}`
+    (m^(3/2) has unbounded curvature at m = 0): as m0 -> 0, m_b* -> 0 (m0 = 1e-9 kg, H = 100 m:
+    0.147 kg, E_A2G = -6.8e5 J; the exact optimum is 20 kg with 4.5e6 J).
     """
     _check(objective, units)
     if objective != "energy":
@@ -465,7 +486,7 @@ def approx(mission, *, objective="energy", link=None, units="si", printed_second
     m = np.clip(star, lo, hi)
     at_bound = np.where(star >= hi, "upper", np.where(star <= lo, "lower", ""))
     return _result(mission, m, _exact_energy(mission, m), (c2 * m + c1) * m + c0, at_bound,
-                   np.zeros(mission.shape), "approx", objective)
+                   np.zeros(mission.shape), "approx", objective, approximate=True)
 
 
 def optimise(mission, *, method="bisection", objective="energy", link=None, units="si"):

@@ -199,7 +199,7 @@ def qp(mission):
     at_bound = np.where(star >= hi, "upper", np.where(star <= lo, "lower", ""))
     value = (c2 * mass + c1) * mass + c0
     return _result(mission, mass, _exact_energy(mission, mass), value, at_bound, iterations, "qp", "energy",
-                   failed=status)
+                   failed=status, approximate=True)
 
 
 class _GpProblem:

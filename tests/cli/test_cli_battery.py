@@ -52,6 +52,19 @@ def test_methods_objectives_and_formats(cli):
     assert status == 0 and "hover-time" in out
 
 
+def test_approx_near_zero_airframe_mass_says_the_approximation_fails(cli):
+    status, out, err = cli("battery", "--method", "approx", "--airframe-mass", "1e-9", "--format", "json")
+    assert status == 0
+    rows = json.loads(out)
+    assert all(r["status"] == "approximation-infeasible" and r["e_a2g_J"] < 0 for r in rows)
+    assert err.count("\n") == 1 and err.startswith("optim battery: warning: --method approx: at H = 100, 300, 500 m")
+    assert "(--method bisection) is feasible" in err
+    status, out, _ = cli("battery", "--method", "bisection", "--airframe-mass", "1e-9", "--format", "json")
+    assert all(r["status"] == "optimal" and r["e_a2g_J"] > 0 for r in json.loads(out))
+    status, out, err = cli("battery", "--method", "approx", "--format", "json")  # the paper's case: no warning
+    assert err == "" and all(r["status"] == "optimal" for r in json.loads(out))
+
+
 BAD = [
     (["--airframe-mass", "0"], "--airframe-mass"),
     (["--airframe-mass", "-1"], "--airframe-mass"),

@@ -151,6 +151,43 @@ def test_horizontal_speed_cases_of_fig3c():
     assert exact.at_bound[1] == "upper" and exact.battery_mass[1] == 20.0 and exact.status[1] == "optimal"
 
 
+def test_eq14_near_zero_airframe_mass_is_judged_by_the_exact_model():
+    """h''(0) of Eq. 12 grows as m0^(-1/2), so Eq. 14 gives m_b* -> 0 as m0 -> 0 (0.147 kg at
+    m0 = 1e-9 kg, H = 100 m). That mass delivers E_A2G < 0, yet the exact optimum (bisection and
+    IPOPT) is feasible: the verdict must say the approximation failed, not the mission."""
+    ms = b.Mission(height=np.array([100.0, 300.0, 500.0]), airframe_mass=1e-9)
+    _, _, h2 = en.vertical_energy_taylor(np.array([1e-12, 1e-9]), 100.0)
+    assert h2[0] / h2[1] == pytest.approx(np.sqrt(1e3), rel=1e-3)  # the m0^(-1/2) term dominates
+    exact, ref = b.bisection(ms), b.ipopt(ms)
+    assert np.all(exact.status == "optimal") and np.all(ref.status == "optimal")
+    np.testing.assert_allclose(exact.battery_mass, 20.0)
+    np.testing.assert_allclose(ref.battery_mass, 20.0, atol=1e-6)
+    for res in (b.approx(ms), b.qp(ms), b.approx(ms, objective="hover-time"), b.approx(ms, objective="throughput")):
+        assert np.all(res.battery_mass < 0.15), res.method
+        e = en.available_energy(res.battery_mass, **ms.energy_kwargs())  # the exact E_A2G at that mass
+        np.testing.assert_allclose(res.e_a2g, e, rtol=1e-12)
+        assert np.all(e < 0) and np.all(res.status == b.APPROXIMATION_INFEASIBLE), (res.method, res.status)
+
+
+@pytest.mark.parametrize("method", ["approx", "qp"])
+def test_approximate_verdicts_agree_with_the_exact_model_at_the_extremes(method):
+    """Over the allowed corners (m0 from 1e-9 kg to 10 t, H from the shortest climb to 10 km) the
+    status of the quadratic-model masses is the exact model's: "optimal" iff the exact E_A2G at
+    that mass is >= 0, "infeasible" iff the exact optimum (bisection) is infeasible too."""
+    m0, h = np.meshgrid(np.logspace(-9, 4, 27), np.array([8.0, 100.0, 500.0, 2e3, 1e4]))
+    ms = b.Mission(height=h, airframe_mass=m0)
+    res, exact = b.optimise(ms, method=method), b.bisection(ms)
+    e = en.available_energy(res.battery_mass, **ms.energy_kwargs())
+    assert np.all((res.status == "optimal") == (e >= 0))
+    assert np.all((res.status == "infeasible") == ((e < 0) & (exact.status == "infeasible")))
+    assert np.all((res.status == b.APPROXIMATION_INFEASIBLE) == ((e < 0) & (exact.status == "optimal")))
+    counts = {s: int(np.count_nonzero(res.status == s)) for s in ("optimal", "infeasible", b.APPROXIMATION_INFEASIBLE)}
+    assert min(counts.values()) >= 5, counts  # every verdict is exercised
+    # where both are feasible, Eq. 14 never beats the exact optimum
+    both = res.status == "optimal"
+    assert np.all(res.e_a2g[both] <= exact.e_a2g[both] * (1 + 1e-12))
+
+
 def test_gp_matches_quadratic_root_and_exact_root_within_approximation_error():
     ms = b.Mission(height=np.array([100.0, 300.0, 500.0])[:, None])
     req = np.linspace(0.0, 1.0e6, 6)[None, :]
