@@ -1,4 +1,5 @@
-"""Reading the sun's inputs: ISO-8601 instants, ``LAT,LON[,ALT]`` sites and measured irradiance CSVs.
+"""Reading the sun's inputs: ISO-8601 instants, local calendar days, ``LAT,LON[,ALT]`` sites and
+measured irradiance CSVs.
 
 Parsing and file reading, not physics: the profiles these feed are in :mod:`optim.model.solar`
 (which uses :func:`parse_time` for its ``start`` instants). Every error is one
@@ -97,6 +98,48 @@ def is_zoned(text):
         return dt.datetime.fromisoformat(str(text).strip()).tzinfo is not None
     except ValueError:
         return False
+
+
+def local_day(date, timezone="UTC", name="date"):
+    """Start instant and length of one calendar day in a time zone: 23 h or 25 h on a DST change.
+
+    The day runs from its first instant (local midnight; where the clock skips midnight, the
+    first time after the gap; where midnight comes twice, the first of the two) to the first
+    instant of the next day.
+
+    Parameters
+    ----------
+    date : str or datetime-like
+        The day, ISO 8601 (``2025-03-30``); a date-time with an offset (``2025-03-30T00:00+01:00``)
+        keeps that fixed offset, whose days are 24 h [-].
+    timezone : str
+        IANA time zone (``"Europe/Berlin"``) of a date without offset; UTC by default [-].
+    name : str
+        Parameter name the error message gives [-].
+
+    Returns
+    -------
+    tuple
+        (start, length): a timezone-aware :class:`pandas.Timestamp` [-] and the day's length [s].
+    """
+    import datetime as dt
+
+    import pandas as pd
+
+    try:
+        dt.datetime.fromisoformat(str(date).strip())  # 30/03/2025 is refused, not guessed
+        day = pd.Timestamp(str(date).strip())
+    except ValueError:
+        raise InputError(f"'{date}': not an ISO-8601 date", parameter=name) from None
+    zone = day.tz if day.tzinfo is not None else timezone
+    midnight = day.tz_localize(None).normalize()
+    try:
+        start, end = (m.tz_localize(zone, ambiguous=True, nonexistent="shift_forward")
+                      for m in (midnight, midnight + pd.Timedelta(days=1)))
+    except KeyError:  # zoneinfo's and pytz's unknown-zone errors
+        raise InputError(f"'{timezone}': not a known time zone; allowed e.g. UTC or Europe/Berlin",
+                         parameter="timezone") from None
+    return start, (end - start).total_seconds()
 
 
 def sun_event(site, date, kind="sunrise"):

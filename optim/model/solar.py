@@ -64,7 +64,7 @@ from optim.model.clear_sky import (  # noqa: F401 (re-exported)
     clear_sky_arrays,
     clear_sky_irradiance,
 )
-from optim.solar_io import parse_time
+from optim.solar_io import local_day, parse_time
 
 #: Irradiance at which cells are rated (standard test conditions) [W/m^2].
 REFERENCE_IRRADIANCE = 1000.0
@@ -559,7 +559,7 @@ def charge_end_time(energy, start, power_profile):
 
 def daily_energy(site, date, power_per_area, panel_area=0.01, charge_efficiency=1.0,
                  timezone="UTC", step=PROFILE_STEP):
-    """Clear-sky energy a panel collects over one calendar day at a site.
+    """Clear-sky energy a panel collects over one calendar day at a site (23 h or 25 h on a DST change).
 
     Parameters
     ----------
@@ -574,7 +574,8 @@ def daily_energy(site, date, power_per_area, panel_area=0.01, charge_efficiency=
     charge_efficiency : float
         Charge efficiency [-].
     timezone : str
-        Timezone whose midnight starts the day [-]; UTC by default.
+        Time zone of the calendar day [-]; UTC by default. The day runs from its local midnight
+        to the next (:func:`optim.solar_io.local_day`).
     step : float
         Grid step [s].
 
@@ -583,17 +584,11 @@ def daily_energy(site, date, power_per_area, panel_area=0.01, charge_efficiency=
     numpy.ndarray or float
         Energy over the day(s) [J] (trapezoidal integral on the grid).
     """
-    import pandas as pd
-
     dates = np.atleast_1d(np.asarray(date, dtype=object))
     out = np.empty(dates.size)
     for k, day in enumerate(dates):
-        try:
-            midnight = pd.Timestamp(str(day)).normalize()
-        except ValueError:
-            raise InputError(f"date '{day}': not an ISO-8601 date") from None
-        midnight = midnight.tz_localize(timezone) if midnight.tzinfo is None else midnight
-        profile = PowerProfile(ClearSkyIrradiance(site, midnight, step=step), power_per_area,
+        start, length = local_day(day, timezone)
+        profile = PowerProfile(ClearSkyIrradiance(site, start, step=step), power_per_area,
                                panel_area, charge_efficiency)
-        out[k] = float(profile.energy(0.0, DAY))
+        out[k] = float(profile.energy(0.0, length))
     return out if np.ndim(date) else float(out[0])

@@ -94,3 +94,16 @@ def test_tilt_needs_direct_and_diffuse():
     assert panel.plane_of_array(frame, 50.0, 10.0).tolist() == [0.0, 100.0]
     with pytest.raises(InputError, match="no dni and dhi"):
         panel.plane_of_array(frame, 50.0, 10.0, tilt=30.0)
+
+
+def test_daily_energy_of_an_hourly_series_counts_the_real_hours_of_dst_days():
+    """panel.daily_energy groups the hours by local date, so a 23-h or 25-h day of a DST zone sums
+    its own hours: 1 W held over every hour of Europe/Berlin, 2025-03-29 to 2025-03-31 and
+    2025-10-25 to 2025-10-27."""
+    import pandas as pd
+
+    for first, hours in (("2025-03-29", [24, 23, 24]), ("2025-10-25", [24, 25, 24])):
+        start = pd.Timestamp(first, tz="Europe/Berlin")
+        index = pd.date_range(start, start + pd.DateOffset(days=3), freq="h", inclusive="left")
+        energy = panel.daily_energy(pd.Series(1.0, index=index))
+        assert energy.tolist() == [3600.0 * h for h in hours]

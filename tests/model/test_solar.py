@@ -15,11 +15,14 @@ from optim.errors import InputError
 CELL25 = 0.25 / 15.21e-4  # W/m^2 at 1000 W/m^2 (seed note 1)
 
 
-def pvlib_daily_energy(lat, lon, day, ppa, area):
-    """Independent reference: pvlib clear-sky GHI on a 20-s grid, trapezoid over the UTC day."""
+def pvlib_daily_energy(lat, lon, day, ppa, area, tz="UTC"):
+    """Independent reference: pvlib clear-sky GHI on a 20-s grid, trapezoid over the local day of
+    ``tz`` from its midnight to the next (zoneinfo's wall clock: 23 h or 25 h on a DST change)."""
     import pvlib
 
-    times = pd.date_range(pd.Timestamp(day, tz="UTC"), periods=4321, freq="20s")
+    start = pd.Timestamp(day, tz=tz)
+    seconds = (pd.Timestamp(day, tz=tz) + pd.DateOffset(days=1) - start).total_seconds()
+    times = pd.date_range(start.tz_convert("UTC"), periods=int(seconds // 20) + 1, freq="20s")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", category=pd.errors.Pandas4Warning)
         ghi = pvlib.location.Location(lat, lon, altitude=0.0).get_clearsky(times, model="ineichen")["ghi"].to_numpy()
@@ -34,6 +37,58 @@ def test_daily_energy_matches_pvlib_at_52_4_north(day):
     assert reference > 0
     assert abs(ours - reference) / reference < 0.02
     assert abs(ours - reference) / reference < 1e-3  # the 1-min grid is far better than 2 %
+
+
+BERLIN = (52.52, 13.40)
+#: The two daylight-saving days of Europe/Berlin in 2025 and their real lengths [h].
+BERLIN_DST_DAYS = [("2025-03-30", 23.0), ("2025-10-26", 25.0)]
+
+
+@pytest.mark.parametrize("day, hours", BERLIN_DST_DAYS + [("2025-06-21", 24.0)])
+def test_berlin_calendar_days_match_pvlib_over_their_real_length(day, hours):
+    """The hour a DST day gains or loses is at night in Berlin (02:00-03:00): the energy is the
+    sun's over the day from local midnight to the next, whatever its length."""
+    start, length = solar_io.local_day(day, "Europe/Berlin")
+    assert length == hours * 3600.0 and start == pd.Timestamp(day, tz="Europe/Berlin")
+    ours = solar.daily_energy(solar.Site(*BERLIN), day, CELL25, 0.01, timezone="Europe/Berlin")
+    reference = pvlib_daily_energy(*BERLIN, day, CELL25, 0.01, tz="Europe/Berlin")
+    assert reference > 0 and abs(ours - reference) / reference < 1e-3
+
+
+@pytest.mark.parametrize("lat, day, tz", [
+    (90.0, "2025-03-30", "Europe/Berlin"),             # 23 h; the sun 4 deg up all day at the pole
+    (-90.0, "2025-10-26", "Europe/Berlin"),            # 25 h; 12 deg up all day at the pole
+    (-90.0, "2025-09-28", "Antarctica/South_Pole"),    # the station keeps New Zealand time: 23 h
+])
+def test_dst_day_under_a_sun_that_never_sets_integrates_its_real_length(lat, day, tz):
+    """Where the sun shines around local midnight the hour matters: 86,400 s gave 4.7 % too much on
+    the 23-h day and 4.1 % too little on the 25-h day."""
+    ours = solar.daily_energy(solar.Site(lat, 0.0), day, CELL25, 0.01, timezone=tz)
+    reference = pvlib_daily_energy(lat, 0.0, day, CELL25, 0.01, tz=tz)
+    assert reference > 0 and abs(ours - reference) / reference < 1e-3
+
+
+def test_a_day_without_dst_change_is_the_24_hours_from_local_midnight():
+    site = solar.Site(*BERLIN)
+    ours = solar.daily_energy(site, "2025-06-21", CELL25, 0.01, timezone="Europe/Berlin")
+    old = solar.PowerProfile(solar.ClearSkyIrradiance(site, "2025-06-20T22:00Z"), CELL25, 0.01).energy(0.0, 86400.0)
+    assert ours == float(old)
+    assert ours == pytest.approx(46232.014412960125, rel=1e-9)  # the value before the DST fix
+
+
+def test_local_day_where_the_clock_changes_at_midnight():
+    """Cuba moves its clocks at midnight: 2025-03-09 starts at 01:00 (00:00 is skipped), and on
+    2025-11-02 midnight comes twice; the day starts at the first."""
+    start, length = solar_io.local_day("2025-03-09", "America/Havana")
+    assert start == pd.Timestamp("2025-03-09T01:00-04:00") and length == 23 * 3600.0
+    start, length = solar_io.local_day("2025-11-02", "America/Havana")
+    assert start == pd.Timestamp("2025-11-02T00:00-04:00") and length == 25 * 3600.0
+    assert solar_io.local_day("2025-03-30T00:00+01:00", "Europe/Berlin")[1] == 86400.0  # a fixed offset
+    assert solar_io.local_day("2025-03-30")[1] == 86400.0  # UTC
+    with pytest.raises(InputError, match="timezone.*not a known time zone"):
+        solar_io.local_day("2025-03-30", "Europe/Atlantis")
+    with pytest.raises(InputError, match="date.*not an ISO-8601 date"):
+        solar.daily_energy(solar.Site(*BERLIN), "30/03/2025", CELL25)
 
 
 def test_june_day_beats_december_day():
