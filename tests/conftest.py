@@ -59,6 +59,47 @@ def small_sweep(tmp_path_factory):
     return out
 
 
+#: What a user catalog's drone names add in :func:`hostile_sweep`: markup plotly and HTML would read [-].
+HOSTILE_NAME = ' <b>& <i>x</i> <a href="x">y</a> <!--<script>'
+
+
+@pytest.fixture(scope="session")
+def hostile_name():
+    return HOSTILE_NAME
+
+
+@pytest.fixture(scope="session")
+def hostile_sweep(tmp_path_factory):
+    """A sweep whose user drone catalog names its drones ``<bundled name> HOSTILE_NAME`` (one scenario)."""
+    import re
+
+    from optim import sweep
+
+    folder = tmp_path_factory.mktemp("hostile-sweep")
+    text = (ROOT / "catalogs" / "drones.csv").read_text(encoding="utf-8")
+    text = re.sub(r"\n(\d+),([^,\n]*),", lambda m: f'\n{m[1]},"{m[2]}{HOSTILE_NAME.replace(chr(34), 2 * chr(34))}",', text)
+    (folder / "drones.csv").write_text(text, encoding="utf-8")
+    (folder / "spec.toml").write_text('[grid]\ndistance_km = [50]\npayload_kg = [0]\n[model]\nobjective = "tjt"\n'
+                                      'panel_model = "paper"\n[catalogs]\ndrones = "drones.csv"\n'
+                                      'drone_ids = [3, 6, 24]\ncell_ids = [25]\n')
+    out = folder / "out"
+    sweep.run_sweep(sweep.load_spec(folder / "spec.toml"), out, progress=False, figures=False)
+    return out
+
+
+@pytest.fixture(scope="session")
+def chain_sweep(tmp_path_factory):
+    """Output folder of a two-scenario sweep of the chain kernel (no E_A2G, no tjt-cost-energy front)."""
+    from optim import sweep
+
+    folder = tmp_path_factory.mktemp("chain-sweep")
+    (folder / "chain.toml").write_text('[grid]\ndistance_km = [50, 100]\npayload_kg = [0]\n[catalogs]\n'
+                                       'drone_ids = [3, 6, 24]\ncell_ids = [25]\n[run]\nkernel = "chain"\n')
+    out = folder / "out"
+    sweep.run_sweep(sweep.load_spec(folder / "chain.toml"), out, progress=False, figures=False)
+    return out
+
+
 
 #: Test files whose every test is slow (subprocess kills, clusters, wheels, studies, benchmarks at
 #: small size, the browser, the whole-catalog cross-command agreement): `make check` leaves them out.

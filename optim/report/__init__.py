@@ -11,6 +11,7 @@ the report computes no physics except the schedules, which it checks against the
 
 from __future__ import annotations
 
+import html
 import json
 import math
 from pathlib import Path
@@ -29,6 +30,8 @@ MAX_SCHEDULES = 500
 FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
                  "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
                  "binding", "ties")
+#: Axes (x, y) of each front's chart, by front name (:data:`optim.sweep.kernels` names the fronts) [-].
+FRONT_AXES = {"tjt-cost": ("tjt_h", "cost_usd"), "tjt-cost-energy": ("tjt_h", "e_a2g_J")}
 #: Grid columns that identify a scenario, as pareto.csv and designs.parquet name them [-].
 GRID_COLUMNS = ("distance_km", "payload_kg", "max_tjt_h", "budget_usd", "min_energy_kJ",
                 "scenario_panel_area_cm2")
@@ -306,7 +309,8 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
     Returns
     -------
     dict
-        ``facts``, ``scenarios``, ``fronts``, ``thinned``, ``paper``, ``gantt``, ``gantt_missing`` [-].
+        ``facts``, ``scenarios``, ``fronts``, ``thinned``, ``absent`` (front name -> the one line saying why
+        the sweep has no such front and the page no chart of it), ``paper``, ``gantt``, ``gantt_missing`` [-].
     """
     import pandas as pd
 
@@ -314,13 +318,20 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
     manifest = files["manifest"]
     pareto = pd.read_csv(files["pareto"], keep_default_na=True)
     scenarios = scenario_summary(files["designs"], manifest)
-    fronts, thinned = {}, {}
-    for name, axes in (("tjt-cost", ("tjt_h", "cost_usd")), ("tjt-cost-energy", ("tjt_h", "e_a2g_J"))):
+    fronts, thinned, absent = {}, {}, {}
+    written = manifest.get("fronts") or {}
+    for name, axes in FRONT_AXES.items():
+        lacking = [a for a in axes if a not in pareto.columns]
+        if (written and name not in written) or lacking:
+            kernel = ((manifest.get("spec") or {}).get("run") or {}).get("kernel", "search")
+            absent[name] = (f"no chart of the {name} front ({axes[1]} vs {axes[0]}): the {kernel} kernel writes "
+                            "no such front"
+                            + (f" (its pareto.csv has no {', '.join(lacking)} column)" if lacking else ""))
         f = pareto[pareto["front"] == name].sort_values(["scenario_id", "tjt_h"], kind="stable")
         cols = ["scenario_id"] + [c for c in FRONT_COLUMNS if c in f.columns]
         fronts[name] = {"n": len(f), **_columnar(f[cols].reset_index(drop=True))}
         thinned[name] = {}
-        if all(a in f.columns for a in axes):
+        if not lacking:
             offsets = f.reset_index(drop=True).groupby("scenario_id").indices
             for sid, idx in offsets.items():
                 if len(idx) > max_points:
@@ -341,7 +352,7 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
     facts["spec"] = manifest.get("spec")
     facts["out_dir"] = str(Path(out_dir))
     return {"facts": facts, "scenarios": _columnar(scenarios), "fronts": fronts, "thinned": thinned,
-            "paper": _columnar(paper) if len(paper) else {}, "gantt": gantt, "gantt_missing": missing,
+            "absent": absent, "paper": _columnar(paper) if len(paper) else {}, "gantt": gantt, "gantt_missing": missing,
             "grid_columns": list(GRID_COLUMNS), "max_points": max_points}
 
 
@@ -349,10 +360,12 @@ def render_html(data):
     """The report page for :func:`report_data`'s dict, scripts inlined [-]."""
     template = (ASSETS / "template.html").read_text(encoding="utf-8")
     plotly = (ASSETS / "plotly-basic.min.js").read_text(encoding="utf-8")
-    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    # every "<" of the data as \u003c (the same JSON): no text of it (a drone named "</script>" or
+    # "<!--<script>") can end or re-open the script element it sits in
+    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("<", "\\u003c")
     title = f"optim sweep report: {data['facts'].get('spec_file') or data['facts']['out_dir']}"
-    html = template.replace("{{TITLE}}", title.replace("&", "&amp;").replace("<", "&lt;"))
-    head, tail = html.split("/*{{PLOTLY}}*/", 1)
+    page = template.replace("{{TITLE}}", html.escape(title))
+    head, tail = page.split("/*{{PLOTLY}}*/", 1)
     tail_a, tail_b = tail.split("/*{{DATA}}*/", 1)
     return head + plotly + tail_a + payload + tail_b
 

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from optim.report import GANTT_MAX_HOPS, report_data, thin_front, write_report
+from optim.report import GANTT_MAX_HOPS, render_html, report_data, thin_front, write_report
 
 
 def _decode(block):
@@ -144,22 +144,44 @@ def test_cli_report_and_bad_folder(cli, small_sweep, tmp_path):
     assert status == 2 and "--max-points" in err
 
 
-def test_chain_kernel_sweep(tmp_path):
+def test_chain_kernel_sweep(chain_sweep):
     # the chain kernel's designs.parquet has no grid columns nor drone names: the report still works
-    from optim import sweep
-
-    spec = tmp_path / "chain.toml"
-    spec.write_text('[grid]\ndistance_km = [50, 100]\npayload_kg = [0]\n[catalogs]\ndrone_ids = [3, 6, 24]\n'
-                    'cell_ids = [25]\n[run]\nkernel = "chain"\n')
-    out = tmp_path / "out"
-    sweep.run_sweep(sweep.load_spec(spec), out, progress=False, figures=False)
+    out = chain_sweep
     data = report_data(out)
     scen = _decode(data["scenarios"])
     assert scen["distance_km"].tolist() == [50, 100]
     csv = pd.read_csv(out / "pareto.csv")
     assert data["fronts"]["tjt-cost"]["n"] == len(csv) > 0 and data["fronts"]["tjt-cost-energy"]["n"] == 0
     assert data["gantt"] == {} and set(data["gantt_missing"]) == set(csv["design_id"])
-    assert write_report(out).is_file()
+    assert write_report(out, out.parent / "chain.html").is_file()
+
+
+def test_chain_kernel_report_leaves_out_the_energy_chart_and_says_why(chain_sweep, report):
+    """The chain kernel computes no E_A2G: its page drew an empty 'E_A2G [J] vs TJT: 0 designs' chart."""
+    data = report_data(chain_sweep)
+    assert list(data["absent"]) == ["tjt-cost-energy"]
+    why = data["absent"]["tjt-cost-energy"]
+    assert "\n" not in why and "chain kernel" in why and "e_a2g_J" in why
+    assert report[2]["absent"] == {}  # the search kernel writes both fronts: both charts
+    page = render_html(data)
+    assert "absent[name]" in page and 'getElementById("absent-note")' in page
+
+
+def test_data_text_cannot_open_markup(hostile_sweep, hostile_name, tmp_path):
+    """Catalog text (a user's drone names) reaches the page as data only: every '<' of the embedded JSON is
+    \\u003c (a name with '<!--<script>' switched the script element into a state the page never left), the
+    names come back whole, and every place the page puts data text into markup or a plotly label escapes it."""
+    path = write_report(hostile_sweep, tmp_path / "r.html")
+    text, data = _embedded(path)
+    script = text[text.index("const DATA = "):text.index("const TABLE_ROWS")]
+    assert "<" not in script
+    names = set(_decode(data["fronts"]["tjt-cost"])["drone"])
+    assert names and all(n.endswith(hostile_name) for n in names)
+    assert "<!--" not in text.split("<body>", 1)[1].split("const DATA")[0]
+    template = text[text.index("const TABLE_ROWS"):]
+    for field in ("r.drone", "p.drone", "r.design_id"):  # each interpolation of a text field is escaped
+        assert not re.search(r"\$\{" + re.escape(field) + r"\}", template), field
+    assert "<b>${esc(fmt(r.drone))}</b>" in template and "<b>${esc(fmt(p.drone))}</b>" in template
 
 
 def test_schedule_budget(small_sweep):

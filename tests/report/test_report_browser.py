@@ -20,7 +20,7 @@ def _missing(reason):
 
 
 @pytest.fixture(scope="module")
-def page(request):
+def browser():
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if exe is None:
         _missing("no Chromium on PATH (apt-get install chromium)")
@@ -28,25 +28,37 @@ def page(request):
         from playwright.sync_api import sync_playwright
     except ImportError:
         _missing("the Playwright package is not installed (pip install playwright)")
+    with sync_playwright() as pw:
+        chromium = pw.chromium.launch(executable_path=exe, args=["--no-sandbox"])
+        try:
+            yield chromium
+        finally:
+            chromium.close()
+
+
+def _opened(browser, request, sweep_fixture, path=None):
+    """The report of a sweep fixture, open in a new tab (page.errors: console errors and network requests)."""
     from optim.report import write_report
 
-    path = write_report(request.getfixturevalue("small_sweep"))  # the sweep only once a browser is there
+    path = write_report(request.getfixturevalue(sweep_fixture), path)  # the sweep only once a browser is there
     errors = []
-    with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=exe, args=["--no-sandbox"])
-        try:
-            pg = browser.new_page(viewport={"width": 1300, "height": 1000})
-            pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-            pg.on("pageerror", lambda e: errors.append(str(e)))
-            # no network at view time: every request other than the file itself is refused
-            pg.route("**/*", lambda route: route.continue_() if route.request.url.startswith("file:")
-                     else (errors.append("network: " + route.request.url), route.abort()))
-            pg.goto(path.resolve().as_uri())
-            pg.wait_for_selector("#cost-chart .scatterlayer .point")
-            pg.errors = errors
-            yield pg
-        finally:
-            browser.close()
+    pg = browser.new_page(viewport={"width": 1300, "height": 1000})
+    pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    # no network at view time: every request other than the file itself is refused
+    pg.route("**/*", lambda route: route.continue_() if route.request.url.startswith("file:")
+             else (errors.append("network: " + route.request.url), route.abort()))
+    pg.goto(path.resolve().as_uri())
+    pg.wait_for_selector("#cost-chart .scatterlayer .point")
+    pg.errors = errors
+    return pg
+
+
+@pytest.fixture(scope="module")
+def page(browser, request):
+    pg = _opened(browser, request, "small_sweep")
+    yield pg
+    pg.close()
 
 
 @pytest.fixture(scope="module")
@@ -144,3 +156,36 @@ def test_table_sorts(page, pareto):
     energy = _column(page, "e_a2g_J")
     assert energy == sorted(energy)
     assert page.errors == []
+
+
+def _hover_first_point(page, chart):
+    box = page.locator(f"#{chart} .scatterlayer .trace").first.locator(".point").first.bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    label = page.locator(f"#{chart} .hoverlayer .hovertext").first
+    label.wait_for()
+    return label
+
+
+def test_catalog_markup_is_shown_as_text(browser, request, tmp_path, hostile_name):
+    """A user catalog's drone name '<b>& <i>x</i> <a ...>' was read by plotly as markup in the hover text (the tags
+    vanished, the label turned bold and a link appeared); the page shows it letter for letter, everywhere."""
+    pg = _opened(browser, request, "hostile_sweep", tmp_path / "r.html")
+    label = _hover_first_point(pg, "cost-chart")
+    assert hostile_name.strip() in label.text_content()
+    assert label.locator("a").count() == 0 and label.locator("tspan[style*=italic]").count() == 0
+    assert hostile_name.strip() in pg.text_content("#gantt-design")
+    assert hostile_name.strip() in pg.text_content("#front-table")
+    assert pg.locator("#front-table a, #gantt-design a").count() == 0
+    assert pg.errors == []
+    pg.close()
+
+
+def test_chain_kernel_page_has_no_energy_chart(browser, request, tmp_path):
+    """The chain kernel computes no E_A2G: the page drew an empty 'E_A2G [J] vs TJT: 0 designs' chart."""
+    pg = _opened(browser, request, "chain_sweep", tmp_path / "r.html")
+    assert not pg.is_visible("#energy-chart") and pg.locator("#energy-chart .scatterlayer").count() == 0
+    assert "no chart of the tjt-cost-energy front" in pg.text_content("#absent-note")
+    assert pg.eval_on_selector_all("#table-front option", "os => os.map(o => o.value)") == ["tjt-cost"]
+    assert _hover_first_point(pg, "cost-chart").text_content().count("E_A2G") == 0
+    assert pg.errors == []
+    pg.close()
