@@ -131,7 +131,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
 
     check_choice("clear_sky_model", clear_sky_model, CLEAR_SKY_MODELS)  # else parse_site blames the site
     if gantt_png:
-        from optim.io import FIGURE_FORMATS
+        from optim.io import FIGURE_FORMATS, check_output_file
 
         suffix = Path(gantt_png).suffix.lstrip(".").lower()
         if suffix not in FIGURE_FORMATS:  # checked before the simulation, not by matplotlib after it
@@ -139,12 +139,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
             raise InputError(f"{what}; allowed: a file name ending in "
                              f"{', '.join('.' + f for f in FIGURE_FORMATS)}", parameter="gantt_png",
                              value=str(gantt_png))
-        folder = Path(gantt_png).parent
-        if folder.exists() and not folder.is_dir():
-            raise InputError(f"{folder} is a file, not a folder", parameter="gantt_png", value=str(gantt_png))
-        if not folder.is_dir():
-            raise InputError(f"folder {folder} does not exist; create it first (no folder is made for you)",
-                             parameter="gantt_png", value=str(gantt_png))
+        check_output_file(gantt_png, "gantt_png")
     if not (math.isfinite(payload_kg) and payload_kg >= 0):
         raise InputError(f"got {payload_kg:g}, allowed: a finite number >= 0", parameter="payload_kg")
     drones, cells = load_catalogs(drones, cells)

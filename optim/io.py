@@ -39,14 +39,45 @@ def file_mode():
     return 0o666 & ~umask()
 
 
-@contextmanager
-def atomic_path(path):
-    """Yield a temporary path beside ``path``; rename it onto ``path`` only on success.
+def check_output_file(path, parameter):
+    """Refuse an output file a user named whose folder does not exist: the rule of every such option.
+
+    A file the user names (``optim report --output``, ``optim simulate --gantt``) is written into a
+    folder that exists; a missing one is refused, never made, so that a typo in a folder name is one
+    line instead of a new folder tree. An output *folder* (``optim sweep --out``, ``optim study
+    --out``) is made with its parents, as those options say. Call this before any long work.
 
     Parameters
     ----------
     path : str or Path
-        Final destination. Its folder must exist or be creatable.
+        The file to write [-].
+    parameter : str
+        The API keyword that names it (the command line shows its flag) [-].
+
+    Raises
+    ------
+    InputError
+        ``<path>: folder <folder> does not exist; ...`` or ``<path>: <folder> is a file, not a folder`` [-].
+    """
+    folder = Path(path).parent
+    if folder.is_dir():
+        return
+    reason = (f"{folder} is a file, not a folder" if folder.exists() else
+              f"folder {folder} does not exist; create it first (no folder is made for you)")
+    raise InputError(reason, parameter=parameter, value=str(path))
+
+
+@contextmanager
+def atomic_path(path):
+    """Yield a temporary path beside ``path``; rename it onto ``path`` only on success.
+
+    The folders of ``path`` are made if missing: the layouts the toolkit owns (a sweep's
+    ``chunks/``) rely on it. A file a user names is checked first by :func:`check_output_file`.
+
+    Parameters
+    ----------
+    path : str or Path
+        Final destination [-].
     """
     path = Path(path)
     try:

@@ -92,10 +92,12 @@ class Parser(argparse.ArgumentParser):
 
 
 def build_parser():
+    from optim.cli._common import OUTPUT_RULE
+
     parser = Parser(
         prog="optim",
         description="Design relay chains of small solar-recharging drones.",
-        epilog="Run 'optim COMMAND --help' for the options of one command.",
+        epilog="Run 'optim COMMAND --help' for the options of one command. " + OUTPUT_RULE,
     )
     parser.add_argument("--version", action="version", version=f"optim {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)

@@ -41,6 +41,15 @@ def fraction(text):
     return _number(text, low=0.0, high=1.0)
 
 
+#: The rule of every output path, as the help texts say it; :func:`optim.io.check_output_file` enforces the
+#: first (a file an option names), the sweep and the studies make their folders (not imported: io is not needed
+#: for --help).
+OUTPUT_FILE_HELP = "its folder must exist: a missing one is refused, never made"
+OUTPUT_FOLDER_HELP = "made if missing, with its parents"
+OUTPUT_RULE = ("Output paths: the folder of a file an option names (report --output, simulate --gantt) must "
+               "exist: a missing one is refused, never made; an output folder (sweep --out, study --out) is "
+               f"{OUTPUT_FOLDER_HELP}.")
+
 #: The cap on every price option, as optim.model.chain.MAX_PRICE_USD (not imported: it loads numpy).
 PRICE_CAP = "at most 1e+12: more than any chain could cost"
 

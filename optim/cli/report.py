@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from optim.cli._common import _number, add_format, positive_int
+from optim.cli._common import OUTPUT_FILE_HELP, _number, add_format, positive_int
 
 
 def non_negative_int(text):
@@ -20,7 +20,7 @@ def register(sub):
                     "chain-building schedule of a chosen design; the manifest's facts.",
     )
     p.add_argument("dir", metavar="DIR", help="output folder of 'optim sweep'")
-    p.add_argument("--output", metavar="HTML", help="file to write (default DIR/report.html)")
+    p.add_argument("--output", metavar="HTML", help=f"file to write (default DIR/report.html); {OUTPUT_FILE_HELP}")
     p.add_argument("--max-points", type=positive_int, default=2000, metavar="N",
                    help="most points drawn per chart; a larger front is thinned for display only, "
                         "the table keeps every row (default 2000)")

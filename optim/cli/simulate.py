@@ -6,7 +6,7 @@ Parses the flags, calls :func:`optim.simulate_chain` and prints.
 from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
-from optim.cli._common import (START_HELP, add_catalogs, add_format, add_weather, catalogs, fraction, non_negative,
+from optim.cli._common import (OUTPUT_FILE_HELP, START_HELP, add_catalogs, add_format, add_weather, catalogs, fraction, non_negative,
                                positive, positive_int, resolve_start)
 
 
@@ -48,7 +48,7 @@ def register(sub):
                    help="the panel has no mass, as the selection paper and 'optim rank' (default), or the cell "
                         "catalog's mass, as 'optim design' weighs it by default: simulates that design")
     p.add_argument("--charge-efficiency", type=fraction, default=1.0, metavar="F", help="charge efficiency (default 1)")
-    p.add_argument("--gantt", metavar="PNG", help="write a Gantt chart of the schedule (its folder must exist)")
+    p.add_argument("--gantt", metavar="PNG", help=f"write a Gantt chart of the schedule; {OUTPUT_FILE_HELP}")
     add_weather(p, orientation=False)
     add_catalogs(p)
     add_format(p)

@@ -7,7 +7,7 @@ Parses the flags and calls :func:`optim.run_study`; the studies are found by
 
 from __future__ import annotations
 
-from optim.cli._common import add_format
+from optim.cli._common import OUTPUT_FOLDER_HELP, add_format
 
 
 def register(sub):
@@ -17,7 +17,7 @@ def register(sub):
     p.add_argument("name", metavar="NAME|PATH|all", help="study name (see the error of an unknown name), a study "
                                                         "script path, or 'all'")
     p.add_argument("--out", metavar="DIR", help="output folder (default studies/output/NAME, under the working "
-                                                "directory when installed; with 'all': DIR/NAME)")
+                                                f"directory when installed; with 'all': DIR/NAME); {OUTPUT_FOLDER_HELP}")
     p.add_argument("--small", action="store_true", help="run at a small size (seconds)")
     add_format(p)
     p.set_defaults(run=run)

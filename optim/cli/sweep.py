@@ -4,6 +4,8 @@ from __future__ import annotations
 
 
 def register(sub):
+    from optim.cli._common import OUTPUT_FOLDER_HELP
+
     p = sub.add_parser(
         "sweep", help="sweep a grid of scenarios (TOML spec) into per-scenario Pareto fronts",
         description="Evaluate every scenario of a TOML spec (the product of its grids), chunk by chunk, and write "
@@ -14,7 +16,8 @@ def register(sub):
                     "--scheduler); the outputs are byte-identical to --engine local.",
     )
     p.add_argument("spec", metavar="SPEC.toml", help="sweep spec (see the optim.sweep module documentation)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or an earlier run with --resume)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or an earlier run with --resume); "
+                                                              f"{OUTPUT_FOLDER_HELP}")
     p.add_argument("--resume", action="store_true", help="continue an interrupted run: keep its valid chunks")
     p.add_argument("--quiet", action="store_true", help="no progress output")
     p.add_argument("--format", choices=("table", "csv", "json"), default="table",

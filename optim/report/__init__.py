@@ -391,7 +391,8 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX
     out_dir : str or Path
         Output folder of ``optim sweep`` [-].
     path : str or Path, optional
-        Destination (default ``out_dir/report.html``) [-].
+        Destination (default ``out_dir/report.html``); its folder must exist
+        (:func:`optim.io.check_output_file`) [-].
     max_points : int
         Most points drawn per chart and scenario; the table keeps every row [-].
     max_schedules : int
@@ -408,6 +409,8 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX
         raise InputError(f"max_points {max_points}: allowed: an integer >= 10")
     if int(max_schedules) < 0:
         raise InputError(f"max_schedules {max_schedules}: allowed: an integer >= 0")
+    if path is not None:
+        io.check_output_file(path, "output")
     path = Path(out_dir) / "report.html" if path is None else Path(path)
     data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules))
     _check_destination(Path(out_dir), path, data["facts"])
