@@ -15,6 +15,8 @@ connection whose file access is confined to the two inputs and locked, so ``COPY
 
 from __future__ import annotations
 
+import re
+
 from optim.errors import InputError
 
 #: Statement types a query may contain [-].
@@ -113,9 +115,39 @@ def _literal(text):
     return "'" + text.replace("'", "''") + "'"
 
 
+#: DuckDB's echo of the statement and the caret under the place at fault [-].
+_WHERE = re.compile(r"^LINE (\d+): (.*)\n( *)\^", re.M)
+
+
 def _one_line(exc):
-    lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
-    return " ".join(lines[:2]) if lines else type(exc).__name__
+    """A DuckDB error as one line that ends where a sentence ends.
+
+    The message's first paragraph is kept up to a line that introduces a list (``Candidate
+    functions:``, then indented signatures) or one that is no sentence (an echo of the input, a
+    caret); the echo of the statement and its caret become ``(line N, column C)``.
+    """
+    text = str(exc).replace("\r", "")
+    where = _WHERE.search(text)
+    kept = []
+    for line in text.split("\n\n", 1)[0].splitlines():
+        if kept and (line[:1].isspace() or line.rstrip().endswith(":") or " " not in line.strip()):
+            break  # a list follows, or an echo of the input: the sentence before it is the message
+        if line.strip():
+            kept.append(line.strip())
+    message = " ".join(kept).rstrip(":") or type(exc).__name__
+    if where:
+        column = len(where.group(3)) - len(f"LINE {where.group(1)}: ") + 1
+        message += f" (line {where.group(1)}, column {max(column, 1)})"
+    return message
+
+
+def _renamed(names, columns):
+    """The warning line for result columns pandas renamed apart (``a, a`` -> ``a, a_1``), or none [-]."""
+    pairs = [f"{n} -> {c}" for n, c in zip(names, columns) if n != c]
+    if not pairs:
+        return []
+    return [f"{len(pairs)} result column{'s' if len(pairs) > 1 else ''} named like an earlier one, renamed: "
+            f"{', '.join(pairs)} (give each its own name with AS)"]
 
 
 def run_query(out_dir, sql):
@@ -131,7 +163,8 @@ def run_query(out_dir, sql):
     Returns
     -------
     pandas.DataFrame
-        The result [-].
+        The result; columns named alike are renamed apart (``a``, ``a_1``) and
+        ``attrs["warnings"]`` says so in one line [-].
     """
     import duckdb
 
@@ -152,8 +185,12 @@ def run_query(out_dir, sql):
             raise InputError(f"SQL: {len(statements)} statements; allowed: one SELECT or EXPLAIN (run the others "
                              "one at a time)")
         try:
-            return con.execute(statements[0]).df()
+            result = con.execute(statements[0])
+            names = [d[0] for d in result.description or ()]
+            frame = result.df()
         except duckdb.Error as exc:
             raise InputError(f"SQL: {_one_line(exc)}") from None
+        frame.attrs["warnings"] = _renamed(names, [str(c) for c in frame.columns])
+        return frame
     finally:
         con.close()

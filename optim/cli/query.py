@@ -11,7 +11,9 @@ def register(sub):
         description="Run SQL (DuckDB dialect) over the output folder of 'optim sweep'. Tables: "
                     "designs (designs.parquet), pareto (pareto.csv) and scenarios (one row per "
                     "scenario: grid values, n_designs, n_feasible, n_unpriced, statuses, reason, not_evaluated). "
-                    "One SELECT or EXPLAIN statement runs (several are refused); nothing can be written.",
+                    "One SELECT or EXPLAIN statement runs (several are refused); nothing can be written. "
+                    "Result columns named alike are renamed apart (a, a_1) with a warning on stderr; list, "
+                    "struct and map values print as JSON text in every format.",
         epilog="example: optim query out \"SELECT drone, count(*) AS n FROM pareto "
                "WHERE front = 'tjt-cost' GROUP BY drone ORDER BY n DESC\"",
     )
@@ -26,5 +28,6 @@ def run(args):
     from optim.query import run_query
 
     frame = run_query(args.dir, args.sql)
+    tables.warn("query", frame.attrs.get("warnings", ()))
     tables.emit(frame, args.format, floatfmt="{:.6g}")
     return 0

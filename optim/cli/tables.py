@@ -48,12 +48,33 @@ def records(frame):
     return [_clean(r) for r in frame.to_dict(orient="records")]
 
 
+def _is_nested(value):
+    return isinstance(value, (list, tuple, dict)) or (hasattr(value, "ndim") and getattr(value, "ndim", 0) > 0)
+
+
+def nested_as_json(frame):
+    """``frame`` with each list, array, struct or map cell as its JSON text (``[1, 2, 3]``, ``{"a": 1.5}``).
+
+    CSV and table output would print numpy's text of an array (``[1 2 3]``, a nested one as
+    ``[array([1, 2], dtype=int32) ...]``) and Python's of a dict (``{'a': 1.5}``) [-].
+    """
+    out = None
+    for name in frame.columns[[dt == object for dt in frame.dtypes]]:
+        col = frame[name]
+        if any(_is_nested(v) for v in col):
+            out = frame.copy() if out is None else out
+            out[name] = [json.dumps(_clean(v), allow_nan=False) if _is_nested(v) else v for v in col]
+    return frame if out is None else out
+
+
 def emit(frame, fmt, *, stream=None, floatfmt="{:.2f}", title=None):
-    """Print a DataFrame as ``table``, ``csv`` or ``json``."""
+    """Print a DataFrame as ``table``, ``csv`` or ``json`` (nested values as JSON in all three)."""
     stream = stream or sys.stdout
     if fmt == "json":
         stream.write(to_json(records(frame)) + "\n")
-    elif fmt == "csv":
+        return
+    frame = nested_as_json(frame)
+    if fmt == "csv":
         frame.to_csv(stream, index=False, float_format="%.10g")
     else:
         if title:

@@ -162,3 +162,50 @@ def test_every_duckdb_type_prints_in_every_format(cli, small_sweep):
     assert row["l"] == [1, 2] and row["s"] == {"a": 1.5} and row["m"] == 1.25 and row["nd"] is None
     assert row["d"].startswith("2020-01-02") and row["t"].startswith("2020-01-02T03:04:05")
     assert row["sl"] == ["a", None] and isinstance(row["i"], str) and isinstance(row["b"], str)
+
+
+def test_columns_named_alike_are_renamed_with_a_warning(cli, small_sweep):
+    """`SELECT 1 AS a, 2 AS a` printed columns a and a_1 without a word."""
+    frame = run_query(small_sweep, "SELECT 1 AS a, 2 AS a, 3 AS b, 4 AS a")
+    assert list(frame.columns) == ["a", "a_1", "b", "a_2"]
+    assert frame.attrs["warnings"] == ["2 result columns named like an earlier one, renamed: a -> a_1, a -> a_2 "
+                                       "(give each its own name with AS)"]
+    for fmt in ("table", "csv", "json"):
+        status, out, err = cli("query", small_sweep, "SELECT 1 AS a, 2 AS a", "--format", fmt)
+        assert status == 0 and "a_1" in out
+        assert err == "optim query: warning: 1 result column named like an earlier one, renamed: a -> a_1 " \
+                      "(give each its own name with AS)\n"
+    assert run_query(small_sweep, "SELECT 1 AS a, 2 AS b").attrs["warnings"] == []
+
+
+def test_nested_values_print_as_json_in_csv_and_table(cli, small_sweep):
+    """A list column printed as numpy text in CSV ([1 2 3], a nested one as [array([1, 2], dtype=int32) ...])."""
+    import csv
+    import io
+
+    sql = ("SELECT [1, 2, 3] AS l, [[1, 2], [3]] AS ll, {'a': 1.5, 'b': 'x,y'} AS s, ['a', NULL] AS sl, "
+           "[1.5, NULL] AS fl, NULL::INT[] AS nl, 'a,b' AS txt")
+    want = {"l": [1, 2, 3], "ll": [[1, 2], [3]], "s": {"a": 1.5, "b": "x,y"}, "sl": ["a", None], "fl": [1.5, None]}
+    status, out, err = cli("query", small_sweep, sql, "--format", "csv")
+    assert status == 0 and err == ""
+    row = next(csv.DictReader(io.StringIO(out)))
+    assert {k: json.loads(row[k]) for k in want} == want
+    assert row["nl"] == "" and row["txt"] == "a,b"
+    status, out, _ = cli("query", small_sweep, sql)
+    assert status == 0 and "[[1, 2], [3]]" in out and '{"a": 1.5, "b": "x,y"}' in out and "array(" not in out
+
+
+@pytest.mark.parametrize("sql, named", [
+    ("SELECT sum(drone) FROM designs", "type casts. (line 1, column 8)"),  # ended '... Candidate functions:'
+    ("SELECT nope FROM pareto", 'Candidate bindings: "'),
+    ("SELEC 1", 'syntax error at or near "SELEC" (line 1, column 1)'),  # ended 'LINE 1: SELEC 1', no place
+    ("SELECT 1,\n  2 +\n  FROM designs", "(line 3, column 3)"),
+    ("SELECT CAST('x' AS INT)", "Could not convert string 'x' to INT32 (line 1, column 8)"),
+    ("SELECT strptime('x', '%Y')", 'format specifier "%Y"'),  # ended with the echo 'x ^'
+])
+def test_duckdb_errors_are_one_line_that_ends_a_sentence(cli, small_sweep, sql, named):
+    status, out, err = cli("query", small_sweep, sql)
+    assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith("optim query: error: SQL: ")
+    line = err.rstrip("\n")
+    assert named in line, line
+    assert not line.endswith(":") and "LINE 1:" not in line and "^" not in line, line
