@@ -187,8 +187,12 @@ def lead_schedule_tjt(hop_times, battery_energy, power_profile):
         (n - 1) E_0 / P, i.e. Eq. 3 of [1].
     """
     from optim.model.charging import lead_journey_time
+    from optim.model.solar import ConstantIrradiance
 
     hop_times = np.asarray(hop_times, dtype=float)
+    if isinstance(power_profile.irradiance, ConstantIrradiance):  # Eq. 3, whatever t_c: no horizon to search
+        t_c = chain.charge_time(battery_energy, power_profile.peak_power)
+        return float(hop_times.sum() + (hop_times.size - 1) * float(np.asarray(t_c).reshape(-1)[0]))
     tjt = lead_journey_time(power_profile.irradiance, power_profile.scale, battery_energy, hop_times,
                             hop_times.size, per_hop=True)
     return float(np.asarray(tjt).reshape(-1)[0])

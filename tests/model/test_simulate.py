@@ -197,3 +197,18 @@ def test_gantt_chart_is_written(tmp_path, setup):
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert list(tmp_path.iterdir()) == [path]
     assert isinstance(result.schedule, pd.DataFrame)
+
+
+def test_constant_sun_tjt_is_eq3_however_weak_the_sun(setup):
+    """A constant sun too weak to recharge within the real-sun search horizon (400 days) still has
+    Eq. 3 as its TJT, as ``rank`` and ``design`` report; it was ``inf`` (tjt_h null)."""
+    drones, power, _ = setup
+    d = catalog.find_drone(drones, 24)
+    weak = power * 1e-6  # t_c = 6.3e6 h, far beyond 400 days
+    result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], weak,
+                                     airborne_limit=None)
+    n = chain.hop_count(100e3, d["flight_range"], "ceil")
+    eq3 = float(chain.total_journey_time(100e3, d["speed"], n, chain.charge_time(d["battery_energy"], weak)))
+    assert np.isfinite(result.tjt)
+    assert result.tjt == pytest.approx(eq3, rel=1e-12)
+    assert result.makespan == pytest.approx(eq3, rel=1e-12)
