@@ -95,7 +95,7 @@ def run(args):
     cols = ["drone", "kind", "start_h", "end_h", "from_km", "to_km", "energy_start_J", "energy_end_J"]
     report.emit(sched[cols], "table", floatfmt="{:.3f}", title="Schedule")
     if args.radio_range_km is None:
-        print(report.radio_note(meta, sim.summary["slot_spacing_km"]))
+        print(report.radio_note(meta, sim.summary["slot_spacing_km"], link_budget=False))
     uneven = _uneven_note(sim.summary)
     if uneven:
         print(uneven)

@@ -160,16 +160,22 @@ def assumptions(meta):
                          break_on_hyphens=False)
 
 
-def radio_note(meta, longest_hop_km=None):
-    """One line under a table whose hops are not radio-bounded, pointing to ``--radio`` [-]."""
+def radio_note(meta, longest_hop_km=None, link_budget=True):
+    """One line under a table whose hops are not radio-bounded, pointing to ``--radio`` [-].
+
+    ``link_budget=False`` for a command without ``--radio`` (``optim simulate``): the note then
+    names ``--radio-range-km`` only, and where the link budget's range is read.
+    """
     if not meta or meta.get("radio_bound") != "none":
         return ""
     import textwrap
 
     apart = f" up to {longest_hop_km:.3g} km apart" if longest_hop_km else ""
+    add = ("add --radio default (the bundled XBee-PRO 900HP link budget) or --radio-range-km R." if link_budget else
+           "add --radio-range-km R ('optim rank --radio default' gives the bundled XBee-PRO 900HP link budget's R "
+           "as radio_range_km).")
     return textwrap.fill(f"Note: hops are bounded by the flight range only: two landed drones{apart} are assumed "
-                         "to hear each other; add --radio default (the bundled XBee-PRO 900HP link budget) or "
-                         "--radio-range-km R.", width=WIDTH, subsequent_indent="  ", break_on_hyphens=False)
+                         f"to hear each other; {add}", width=WIDTH, subsequent_indent="  ", break_on_hyphens=False)
 
 
 def with_meta(frame, meta):

@@ -189,3 +189,20 @@ def test_uneven_slots_say_how_to_simulate_designs_even_hops(cli):
     assert data["hops"] == n and data["makespan_h"] == pytest.approx(top["makespan_h"], rel=1e-9)
     status, out, err = cli(*sim, "--radio-range-km", str(even))
     assert "Note: slots every" not in out  # even slots: no note
+
+
+def test_every_option_a_note_suggests_is_an_option_of_simulate(cli):
+    """The radio note under the tables names only flags that ``optim simulate`` accepts (the radio note
+    suggested ``--radio default``, which simulate lacks: argparse read it as ``--radio-range-km default``)."""
+    import re
+
+    status, out, err = cli(*BASE)
+    assert status == 0, err
+    note = out[out.index("Note: hops are bounded"):]
+    note = note[:note.index("\nNote:", 1)] if "\nNote:" in note else note  # the radio note, not the next
+    own = re.sub(r"'optim [a-z]+ [^']*'", "", " ".join(note.split()))  # a quoted other command keeps its flags
+    flags = set(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", own))
+    assert "--radio-range-km" in flags
+    status, help_text, _ = cli("simulate", "--help")
+    for flag in flags:
+        assert re.search(rf"(?<![\w-]){flag}(?![\w-])", help_text), flag
