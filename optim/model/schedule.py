@@ -262,9 +262,11 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         raise InputError(f"got {radio:g}, allowed: a finite length > 0", parameter="radio_range")
     spacing = min(flight_range, radio)
     n = int(chain.hop_count(distance, spacing, hops))
-    if n > MAX_SIMULATED_DRONES:
-        raise InputError(f"the chain needs {n} drones (hops of {spacing:g} m over {distance:g} m); the simulator "
-                         f"builds at most {MAX_SIMULATED_DRONES}", parameter="distance", value=f"{distance:g}")
+    if n > MAX_SIMULATED_DRONES:  # blame the radio range where it, not the flight range, sets the hop
+        blamed, value = ("radio_range", radio) if radio < flight_range else ("distance", distance)
+        raise InputError(f"the chain needs {n if n < 1e6 else f'{n:.6g}'} drones (hops of {spacing:g} m over "
+                         f"{distance:g} m); the simulator builds at most {MAX_SIMULATED_DRONES}", parameter=blamed,
+                         value=f"{value:g}")
     if airborne_limit is None:
         limit = n
     else:

@@ -212,3 +212,20 @@ def test_constant_sun_tjt_is_eq3_however_weak_the_sun(setup):
     assert np.isfinite(result.tjt)
     assert result.tjt == pytest.approx(eq3, rel=1e-12)
     assert result.makespan == pytest.approx(eq3, rel=1e-12)
+
+
+def test_too_many_drones_is_one_short_line_naming_what_sets_the_hop(setup):
+    """1e300 km printed the drone count as a 300-digit integer; a radio range of 1 m blamed the distance."""
+    drones, power, _ = setup
+    d = catalog.find_drone(drones, 24)
+    args = (d["speed"], d["flight_time"], d["battery_energy"], power)
+    with pytest.raises(InputError) as huge:
+        simulate.simulate_chain(1e303, *args)
+    assert huge.value.parameter == "distance"
+    assert "2.52525e+298 drones" in str(huge.value) and len(str(huge.value)) < 200
+    with pytest.raises(InputError) as exact:
+        simulate.simulate_chain(1e9, *args)
+    assert "needs 25253 drones" in str(exact.value)  # ceil(1e9 / 39600) in full below a million
+    with pytest.raises(InputError) as radio:
+        simulate.simulate_chain(100e3, *args, radio_range=1.0)
+    assert radio.value.parameter == "radio_range" and "100000 drones" in str(radio.value)
