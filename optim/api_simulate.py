@@ -45,14 +45,15 @@ def _power_profile(cell, *, sun, irradiance_w_m2, site, start, clear_sky_model, 
     return solar.PowerProfile(irradiance, float(cell["power_per_area"]), area, charge_efficiency)
 
 
-def payload_flight(drone, payload_kg, payload_model="speed", panel_kg=0.0):
+def payload_flight(drone, payload_kg, payload_model="speed", panel_kg=0.0, panel_area_cm2=None):
     """Speed [m/s] and flight time [s] of a catalog drone carrying a payload (Eqs. 8-9 of [1]).
 
     Checks that the drone can carry it: a known mass, within the lift limit and the take-off
     mass limit of the catalog, the panel's mass ``panel_kg`` counted in the load (as the design
     search counts it under ``panel_model="catalog"``). With a panel mass the node is the design
     search's (:func:`optim.design.simulated.node_flight`): the payload sets the speed, the whole
-    mass the power.
+    mass the power. A load the payload alone would pass is refused naming the panel (its area,
+    or the panel model where the drone has no mass), not the payload.
 
     Parameters
     ----------
@@ -64,6 +65,8 @@ def payload_flight(drone, payload_kg, payload_model="speed", panel_kg=0.0):
         Which of speed or flight time the payload shortens [-].
     panel_kg : float
         Mass of the panel, 0 where it is not counted [kg].
+    panel_area_cm2 : float, optional
+        Area of that panel, named in the message when the panel makes the load too heavy [cm^2].
 
     Returns
     -------
@@ -77,6 +80,7 @@ def payload_flight(drone, payload_kg, payload_model="speed", panel_kg=0.0):
     limit, mtow = float(drone["max_payload"]), float(drone["max_takeoff_mass"])
     load = payload_kg + panel_kg
     masks = feasibility.catalog_masks(speed, mass, limit, mtow, load)
+    alone = feasibility.catalog_masks(speed, mass, limit, mtow, payload_kg)  # is the payload itself to blame?
     figures = {"over_lift": f"{limit:g} kg", "over_mtow": f"{mtow:g} kg, drone {mass:g} kg",
                "lift_unverified": f"no lift limit in the catalog; allowed: <= {feasibility.ASSUMED_LIFT:g} kg, or a "
                                   "catalog that gives max_payload_kg or max_takeoff_mass_kg"}
@@ -87,6 +91,10 @@ def payload_flight(drone, payload_kg, payload_model="speed", panel_kg=0.0):
                 raise InputError(f"{name} has no speed in the catalog: {reason}", parameter="drone",
                                  value=drone.get("_key", drone["drone_id"]))
             panel = f" with its {panel_kg:g} kg panel (panel_model catalog)" if panel_kg > 0 else ""
+            if panel and not alone[rule]:  # the payload alone passes: the panel's mass is the load to cut
+                blamed = ("panel_model", "catalog") if rule == "no_mass" or panel_area_cm2 is None else (
+                    "panel_area_cm2", f"{panel_area_cm2:g}")
+                raise InputError(f"{name}{panel}: {reason}", parameter=blamed[0], value=blamed[1])
             raise InputError(f"{name}{panel}: {reason}", parameter="payload_kg", value=f"{payload_kg:g}")
     if panel_kg > 0:
         from optim.design.simulated import node_flight
@@ -128,5 +136,5 @@ def drone_flight(drone, cell, payload_kg, payload_model, panel_model, panel_area
 
     check_choice("panel_model", panel_model, PANEL_MODELS)
     mass = panel_mass(cells, int(cell["cell_id"]), panel_area_cm2 * 1e-4, Scenario(panel_model=panel_model))
-    speed, flight_time = payload_flight(drone, payload_kg, payload_model, panel_kg=mass)
+    speed, flight_time = payload_flight(drone, payload_kg, payload_model, panel_kg=mass, panel_area_cm2=panel_area_cm2)
     return speed, flight_time, mass

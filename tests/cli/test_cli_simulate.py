@@ -206,3 +206,16 @@ def test_every_option_a_note_suggests_is_an_option_of_simulate(cli):
     status, help_text, _ = cli("simulate", "--help")
     for flag in flags:
         assert re.search(rf"(?<![\w-]){flag}(?![\w-])", help_text), flag
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--drone", "24", "--panel-area", "1e9"], "--panel-area 1e+09:"),   # a 360 t panel, no payload
+    (["--drone", "3", "--panel-area", "1000"], "--panel-area 1000:"),    # 0.36 kg of panel on drone 3
+    (["--drone", "10"], "--panel-model catalog:"),                        # no mass: the panel cannot be counted
+    (["--drone", "24", "--panel-area", "1e9", "--payload", "5"], "--payload 5:"),  # the payload alone is over too
+])
+def test_a_panel_too_heavy_names_the_panel_not_the_payload(cli, argv, flag):
+    """Under --panel-model catalog a load that the payload alone would pass was refused as '--payload 0'."""
+    status, out, err = cli("simulate", "--cell", "25", "--distance", "10", "--panel-model", "catalog", *argv)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith(f"optim simulate: error: {flag}"), err
