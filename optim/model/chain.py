@@ -497,9 +497,7 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     if radio is not None:
         radio = link.radio_module(radio)
         budget = link.link_range(radio, model, ht, hr, earth_radius_factor=earth_radius_factor)
-        if not float(budget.distance) > 0:
-            raise InputError(f"radio range 0 m: the link of {radio.name} ({model}, antennas at {ht:g} m and "
-                             f"{hr:g} m) closes at no hop distance")
+        link.require_range(budget.distance, radio, model, relay, antenna_height, hover_height)
         horizon_limited = np.asarray(budget.horizon_limited & (budget.distance < bound))
         bound = min(bound, float(budget.distance))
     nd, nc, nD, nP = len(drones), len(cells), distance.size, payload.size

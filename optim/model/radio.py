@@ -471,5 +471,38 @@ def radio_range_for(radio="default", relay="ground", antenna_height=0.3, hover_h
         Largest hop distance, capped by the radio horizon [m].
     """
     default_model, ht, hr = relay_geometry(relay, antenna_height, hover_height)
-    return largest_hop_distance(radio, model or default_model, ht, hr, earth_radius_factor=earth_radius_factor,
-                                environment=environment)
+    distance = largest_hop_distance(radio, model or default_model, ht, hr, earth_radius_factor=earth_radius_factor,
+                                    environment=environment)
+    require_range(distance, radio_module(radio), model or default_model, relay, antenna_height, hover_height)
+    return distance
+
+
+def require_range(distance, radio, model, relay, antenna_height, hover_height):
+    """Raise InputError naming the height that leaves a link no hop distance (a range of 0 m).
+
+    With a budget of >= 0 dB of path loss (:func:`link_range` refuses less) only a height closes
+    no distance: a 0 m antenna under two-ray, or a relay hovering so high that the air-to-ground
+    loss straight down exceeds the budget.
+
+    Parameters
+    ----------
+    distance : float
+        Largest hop distance of the link [m].
+    radio : RadioParameters
+        The radio [-].
+    model : str
+        Path-loss model of the hop [-].
+    relay : {"ground", "hover"}
+        Relay placement [-].
+    antenna_height, hover_height : float
+        Antenna height of a landed node and height of a hovering relay [m].
+    """
+    if np.all(np.asarray(distance, dtype=float) > 0):
+        return
+    from optim.errors import InputError
+
+    _, ht, hr = relay_geometry(relay, antenna_height, hover_height)
+    blamed, value = ("antenna_height", antenna_height) if not antenna_height > 0 else (
+        ("hover_height", hover_height) if relay == "hover" else (None, None))
+    raise InputError(f"radio range 0 m: the link of {radio.name} ({model}, antennas at {ht:g} m and {hr:g} m) "
+                     "closes at no hop distance", parameter=blamed, value=None if value is None else f"{value:g}")

@@ -127,6 +127,8 @@ def test_hover_endurance_and_rotor_power():
     (("--radio", "default", "--bandwidth-khz", "-200"), "--bandwidth-khz"),
     (("--radio", "default", "--required-snr-db", "200"), "not even at zero distance"),
     (("--radio", "default", "--antenna-height", "0"), "closes at no hop distance"),
+    (("--radio", "default", "--antenna-height", "0"), "error: --antenna-height 0: radio range 0 m"),
+    (("--radio", "default", "--relay", "hover", "--hover-height", "1e5"), "error: --hover-height 100000: radio range 0 m"),
     (("--radio", "nrf24"), "radio 'nrf24': unknown"),
     (("--antenna-height", "1"), "add --radio"),
     (("--radio", "default", "--relay-factor", "2"), "--relay-factor"),
@@ -135,6 +137,17 @@ def test_bad_radio_input_one_line_exit_2(cli, argv, needle):
     status, out, err = cli("rank", *argv)
     assert status == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and needle in err
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (("--antenna-height", "0"), "error: --antenna-height 0: radio range 0 m"),
+    (("--relay", "hover", "--hover-height", "1e5"), "error: --hover-height 100000: radio range 0 m"),
+])
+def test_design_names_the_height_that_leaves_no_radio_range(cli, argv, needle):
+    """design blamed '--radio-range-km: got 0', an option not given, for a link that closes at no distance."""
+    status, out, err = cli("design", "--radio", "default", *argv)
+    assert status == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert needle in err and "--radio-range-km" not in err
 
 
 def test_chain_grid_rejects_bad_radio_arguments(drones, cells):
