@@ -130,7 +130,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     from optim.model.clear_sky import CLEAR_SKY_MODELS
 
     check_choice("clear_sky_model", clear_sky_model, CLEAR_SKY_MODELS)  # else parse_site blames the site
-    if gantt_png:
+    if gantt_png is not None:
         from optim.io import FIGURE_FORMATS
 
         suffix = Path(gantt_png).suffix.lstrip(".").lower()
@@ -138,7 +138,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
             what = f"'.{suffix}' is no figure format" if suffix else "no file suffix"
             raise InputError(f"{what}; allowed: a file name ending in "
                              f"{', '.join('.' + f for f in FIGURE_FORMATS)}", parameter="gantt_png",
-                             value=str(gantt_png))
+                             value=str(gantt_png) or "''")
         folder = Path(gantt_png).parent
         if folder.exists() and not folder.is_dir():
             raise InputError(f"{folder} is a file, not a folder", parameter="gantt_png", value=str(gantt_png))
@@ -176,7 +176,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         distance_km * 1e3, speed, flight_time, float(row["battery_energy"]), profile, hops=hops,
         airborne_limit=airborne, radio_range=None if radio_range_km is None else radio_range_km * 1e3,
         departure_energy=departure_energy)
-    if gantt_png:
+    if gantt_png is not None:
         from optim.plots import gantt_chart
 
         gantt_chart(result, gantt_png, title=(

@@ -219,3 +219,10 @@ def test_a_panel_too_heavy_names_the_panel_not_the_payload(cli, argv, flag):
     status, out, err = cli("simulate", "--cell", "25", "--distance", "10", "--panel-model", "catalog", *argv)
     assert status == 2 and out == "" and err.count("\n") == 1
     assert err.startswith(f"optim simulate: error: {flag}"), err
+
+
+def test_an_empty_gantt_path_is_refused_not_ignored(cli):
+    """``--gantt ''`` ran and wrote no chart, silently."""
+    status, out, err = cli(*BASE, "--gantt", "")
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith("optim simulate: error: --gantt '': no file suffix")
