@@ -130,7 +130,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     from optim.model.clear_sky import CLEAR_SKY_MODELS
 
     check_choice("clear_sky_model", clear_sky_model, CLEAR_SKY_MODELS)  # else parse_site blames the site
-    if gantt_png:
+    if gantt_png is not None:
         from optim.io import FIGURE_FORMATS, check_output_file
 
         suffix = Path(gantt_png).suffix.lstrip(".").lower()
@@ -138,7 +138,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
             what = f"'.{suffix}' is no figure format" if suffix else "no file suffix"
             raise InputError(f"{what}; allowed: a file name ending in "
                              f"{', '.join('.' + f for f in FIGURE_FORMATS)}", parameter="gantt_png",
-                             value=str(gantt_png))
+                             value=str(gantt_png) or "''")
         check_output_file(gantt_png, "gantt_png")
     if not (math.isfinite(payload_kg) and payload_kg >= 0):
         raise InputError(f"got {payload_kg:g}, allowed: a finite number >= 0", parameter="payload_kg")
@@ -171,7 +171,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         distance_km * 1e3, speed, flight_time, float(row["battery_energy"]), profile, hops=hops,
         airborne_limit=airborne, radio_range=None if radio_range_km is None else radio_range_km * 1e3,
         departure_energy=departure_energy)
-    if gantt_png:
+    if gantt_png is not None:
         from optim.plots import gantt_chart
 
         gantt_chart(result, gantt_png, title=(

@@ -189,3 +189,40 @@ def test_uneven_slots_say_how_to_simulate_designs_even_hops(cli):
     assert data["hops"] == n and data["makespan_h"] == pytest.approx(top["makespan_h"], rel=1e-9)
     status, out, err = cli(*sim, "--radio-range-km", str(even))
     assert "Note: slots every" not in out  # even slots: no note
+
+
+def test_every_option_a_note_suggests_is_an_option_of_simulate(cli):
+    """The radio note under the tables names only flags that ``optim simulate`` accepts (the radio note
+    suggested ``--radio default``, which simulate lacks: argparse read it as ``--radio-range-km default``)."""
+    import re
+
+    status, out, err = cli(*BASE)
+    assert status == 0, err
+    note = out[out.index("Note: hops are bounded"):]
+    note = note[:note.index("\nNote:", 1)] if "\nNote:" in note else note  # the radio note, not the next
+    own = re.sub(r"'optim [a-z]+ [^']*'", "", " ".join(note.split()))  # a quoted other command keeps its flags
+    flags = set(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", own))
+    assert "--radio-range-km" in flags
+    status, help_text, _ = cli("simulate", "--help")
+    for flag in flags:
+        assert re.search(rf"(?<![\w-]){flag}(?![\w-])", help_text), flag
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--drone", "24", "--panel-area", "1e9"], "--panel-area 1e+09:"),   # a 360 t panel, no payload
+    (["--drone", "3", "--panel-area", "1000"], "--panel-area 1000:"),    # 0.36 kg of panel on drone 3
+    (["--drone", "10"], "--panel-model catalog:"),                        # no mass: the panel cannot be counted
+    (["--drone", "24", "--panel-area", "1e9", "--payload", "5"], "--payload 5:"),  # the payload alone is over too
+])
+def test_a_panel_too_heavy_names_the_panel_not_the_payload(cli, argv, flag):
+    """Under --panel-model catalog a load that the payload alone would pass was refused as '--payload 0'."""
+    status, out, err = cli("simulate", "--cell", "25", "--distance", "10", "--panel-model", "catalog", *argv)
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith(f"optim simulate: error: {flag}"), err
+
+
+def test_an_empty_gantt_path_is_refused_not_ignored(cli):
+    """``--gantt ''`` ran and wrote no chart, silently."""
+    status, out, err = cli(*BASE, "--gantt", "")
+    assert status == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith("optim simulate: error: --gantt '': no file suffix")

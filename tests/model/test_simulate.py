@@ -197,3 +197,35 @@ def test_gantt_chart_is_written(tmp_path, setup):
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert list(tmp_path.iterdir()) == [path]
     assert isinstance(result.schedule, pd.DataFrame)
+
+
+def test_constant_sun_tjt_is_eq3_however_weak_the_sun(setup):
+    """A constant sun too weak to recharge within the real-sun search horizon (400 days) still has
+    Eq. 3 as its TJT, as ``rank`` and ``design`` report; it was ``inf`` (tjt_h null)."""
+    drones, power, _ = setup
+    d = catalog.find_drone(drones, 24)
+    weak = power * 1e-6  # t_c = 6.3e6 h, far beyond 400 days
+    result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], weak,
+                                     airborne_limit=None)
+    n = chain.hop_count(100e3, d["flight_range"], "ceil")
+    eq3 = float(chain.total_journey_time(100e3, d["speed"], n, chain.charge_time(d["battery_energy"], weak)))
+    assert np.isfinite(result.tjt)
+    assert result.tjt == pytest.approx(eq3, rel=1e-12)
+    assert result.makespan == pytest.approx(eq3, rel=1e-12)
+
+
+def test_too_many_drones_is_one_short_line_naming_what_sets_the_hop(setup):
+    """1e300 km printed the drone count as a 300-digit integer; a radio range of 1 m blamed the distance."""
+    drones, power, _ = setup
+    d = catalog.find_drone(drones, 24)
+    args = (d["speed"], d["flight_time"], d["battery_energy"], power)
+    with pytest.raises(InputError) as huge:
+        simulate.simulate_chain(1e303, *args)
+    assert huge.value.parameter == "distance"
+    assert "2.52525e+298 drones" in str(huge.value) and len(str(huge.value)) < 200
+    with pytest.raises(InputError) as exact:
+        simulate.simulate_chain(1e9, *args)
+    assert "needs 25253 drones" in str(exact.value)  # ceil(1e9 / 39600) in full below a million
+    with pytest.raises(InputError) as radio:
+        simulate.simulate_chain(100e3, *args, radio_range=1.0)
+    assert radio.value.parameter == "radio_range" and "100000 drones" in str(radio.value)
