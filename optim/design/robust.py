@@ -332,7 +332,12 @@ def real_sun(scenario):
         key = ("clear-sky", site, origin)
         if key not in _IRRADIANCE:  # kept: one search builds the sun once, and its grid grows once
             _IRRADIANCE.clear()
-            _IRRADIANCE[key] = solar.ClearSkyIrradiance(site, origin)
+            try:
+                _IRRADIANCE[key] = solar.ClearSkyIrradiance(site, origin)
+            except InputError as exc:  # its origin is the window's first start: name the window
+                if window is None or exc.parameter != "start":
+                    raise
+                raise InputError(exc.reason, parameter="start_window") from None
         irradiance = _IRRADIANCE[key]
         offsets = (starts - origin).total_seconds().to_numpy(float)
         note = ""

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from optim.errors import InputError
+from optim.sweep import spec_sun
 
 #: Largest number of scenarios a spec may define [-].
 MAX_SCENARIOS = 10_000
@@ -77,45 +78,6 @@ _MESSAGE_NAMES = {
 }
 _LEADING_NAME = re.compile(r"^(--[a-z][a-z0-9/\-]*|[a-z_][a-z0-9_]*)(?=[ :])")
 _FLAG = re.compile(r"--[a-z][a-z0-9\-]*")
-
-
-def _real_sun_keys(ck, m, model, path):
-    """[model] weather, start_window, start_step, quantile, tilt_deg, azimuth_deg (optim.design.robust)."""
-    from optim import weather as weather_io
-    from optim.design import robust
-
-    if "weather" in m:
-        value = m["weather"]
-        if not isinstance(value, str) or not value:
-            ck.fail("model", "weather", f"got {value!r}; allowed: a weather file path relative to the spec or "
-                    + ", ".join(weather_io.BUNDLED))
-        file = Path(value)
-        model["weather"] = value if value in weather_io.BUNDLED else str(
-            file if file.is_absolute() else (path.parent / file))
-        try:
-            weather_io.read_weather(model["weather"])
-        except InputError as exc:
-            ck.fail("model", "weather", str(exc))
-    if "start_step" in m:
-        model["start_step"] = ck.choice("model", "start_step", m["start_step"], robust.START_STEPS)
-    if "start_window" in m:
-        try:
-            model["start_window"] = robust.parse_window(m["start_window"] if isinstance(m["start_window"], str)
-                                                        else tuple(m["start_window"]))
-            robust.start_times(model["start_window"], model.get("start_step", "hourly"))
-        except (InputError, TypeError) as exc:
-            ck.fail("model", "start_window", f"{str(exc).split(': ', 1)[-1]}")
-    if "quantile" in m:
-        try:
-            model["quantile"] = weather_io.check_quantile(m["quantile"])
-        except InputError:
-            ck.fail("model", "quantile", f"got {m['quantile']!r}; allowed: a number in (0, 1]")
-    for key, field in (("tilt_deg", "tilt"), ("azimuth_deg", "azimuth")):
-        if key in m:
-            value = ck.number("model", key, m[key], zero=True)
-            if value > (180.0 if key == "tilt_deg" else 360.0):
-                ck.fail("model", key, f"got {value:g}; allowed: 0 to {180 if key == 'tilt_deg' else 360} deg")
-            model[field] = value
 
 
 def spec_message(exc):
@@ -315,7 +277,8 @@ def load_spec(path):
     InputError
         One line naming the file, the line and the key: unreadable file, bad TOML, unknown
         table or key, wrong type, empty grid, out-of-range value, LO > HI, too many scenarios,
-        a missing catalog file, catalog ids not in the catalog.
+        a missing catalog file, catalog ids not in the catalog, and a sun ``optim design`` would
+        refuse for every scenario (:func:`optim.sweep.spec_sun.check_setup`).
     """
     from optim import catalog
     from optim.model import chain
@@ -464,7 +427,7 @@ def load_spec(path):
         model["charge_efficiency"] = eff
     if "radio_range_km" in m:
         model["radio_range"] = ck.number("model", "radio_range_km", m["radio_range_km"]) * 1e3
-    _real_sun_keys(ck, m, model, path)
+    spec_sun.model_keys(ck, m, model, path)
     timed = "start" in model or "start_window" in model
     if model.get("sun") == "clear-sky" and ("site" not in model or not timed):
         ck.fail("model", "sun", "clear-sky needs site = [lat, lon] and start = \"ISO-8601\" (or start_window)")
@@ -527,11 +490,11 @@ def load_spec(path):
     spec = Spec(path=path, grid=grid, model=model, drones_path=paths["drones"], cells_path=paths["cells"],
                 drone_ids=ids["drone_ids"], cell_ids=ids["cell_ids"], chunk_size=chunk_size,
                 canonical=canonical, sha256=digest, kernel=kernel)
-    for values in [dict(zip(grid, (v[0] for v in grid.values())))]:
-        try:
-            spec.scenario(values).check()
-        except InputError as exc:
-            raise InputError(f"{path}: {spec_message(exc)}") from None
+    try:
+        first = spec.scenario(dict(zip(grid, (v[0] for v in grid.values())))).check()
+    except InputError as exc:
+        raise InputError(f"{path}: {spec_message(exc)}") from None
+    spec_sun.check_setup(ck, first)  # the sun every scenario shares, checked once as optim design checks it
     return spec
 
 
