@@ -36,55 +36,64 @@ def _measured_csv(path, weather=True):
     path.write_text("\n".join(lines) + "\n")
 
 
-# (id, base spec, [(old, new)], the [model] key named, a part of the message)
+def _set(base, *pairs):
+    """The spec ``base`` with each (old, new) text replaced: (text, edits) [-]."""
+    return base, list(pairs)
+
+
+def _add(base, line):
+    """The spec ``base`` with one ``[model]`` line added after its start [-]."""
+    start = C_START if base is CLEAR else W_START
+    return _set(base, (start, f"{start}\n{line}"))
+
+
+def _measured(start, weather=MEASURED):
+    """weather.toml on the measured series, with this start (and any line after it) [-]."""
+    return _set(WEATHER, ('weather = "sand-point"', weather), (W_START, start))
+
+
+CONSTANT = ('sun = "clear-sky"\n', "")
+# (id, (base spec, [(old, new)]), the [model] key named, a part of the message)
 CASES = [
-    ("clear-sky start past the solar position's years", CLEAR, [(C_START, 'start = "5999-01-01T00:00:00+00:00"')],
+    ("clear-sky start past the solar position's years", _set(CLEAR, (C_START, 'start = "5999-01-01T00:00:00Z"')),
      "start", "allowed: a start before 5998-11-27"),
-    ("clear-sky window past the solar position's years", CLEAR,
-     [(C_START, 'start_window = "5999-01-01:5999-01-02"')], "start_window", "allowed: a start before 5998-11-27"),
-    ("site altitude out of range", CLEAR, [(C_SITE, "site = [69.65, 18.96, 1e7]")], "site",
+    ("clear-sky window past the solar position's years",
+     _set(CLEAR, (C_START, 'start_window = "5999-01-01:5999-01-02"')), "start_window",
+     "allowed: a start before 5998-11-27"),
+    ("site altitude out of range", _set(CLEAR, (C_SITE, "site = [69.65, 18.96, 1e7]")), "site",
      "allowed: a number in [-500, 9000]"),
-    ("quantile without a window", CLEAR, [(C_START, C_START + "\nquantile = 0.5")], "quantile",
+    ("quantile without a window", _add(CLEAR, "quantile = 0.5"), "quantile",
      "got 0.5; only with [model] start_window FIRST:LAST"),
-    ("start_step without a window", WEATHER, [(W_START, W_START + '\nstart_step = "daily"')], "start_step",
+    ("start_step without a window", _add(WEATHER, 'start_step = "daily"'), "start_step",
      "got daily; only with [model] start_window FIRST:LAST"),
-    ("start and a window", WEATHER, [(W_START, W_START + '\nstart_window = "1990-06-01:1990-06-02"')], "start",
+    ("start and a window", _add(WEATHER, 'start_window = "1990-06-01:1990-06-02"'), "start",
      "and [model] start_window: give one of them"),
-    ("weather under clear-sky", CLEAR, [(C_START, C_START + '\nweather = "sand-point"')], "weather",
-     "only with [model] sun weather"),
-    ("tilt under the constant sun", CLEAR, [('sun = "clear-sky"\n', ""), (C_SITE + "\n", ""),
-                                            (C_START, "tilt_deg = 30")], "tilt_deg",
-     "got 30; only with [model] sun clear-sky or weather: the constant sun is the panel's irradiance"),
-    ("site under the constant sun", CLEAR, [('sun = "clear-sky"\n', ""), (C_START + "\n", "")], "site",
+    ("weather under clear-sky", _add(CLEAR, 'weather = "sand-point"'), "weather", "only with [model] sun weather"),
+    ("tilt under the constant sun", _set(CLEAR, CONSTANT, (C_SITE + "\n", ""), (C_START, "tilt_deg = 30")),
+     "tilt_deg", "got 30; only with [model] sun clear-sky or weather: the constant sun is the panel's irradiance"),
+    ("site under the constant sun", _set(CLEAR, CONSTANT, (C_START + "\n", "")), "site",
      "only with [model] sun clear-sky"),
-    ("start under the constant sun", CLEAR, [('sun = "clear-sky"\n', ""), (C_SITE + "\n", "")], "start",
+    ("start under the constant sun", _set(CLEAR, CONSTANT, (C_SITE + "\n", "")), "start",
      "only with [model] sun clear-sky or weather"),
-    ("weather tilt above 90 deg", WEATHER, [(W_START, W_START + "\ntilt_deg = 120")], "tilt_deg",
+    ("weather tilt above 90 deg", _add(WEATHER, "tilt_deg = 120"), "tilt_deg",
      "got 120; allowed: [0, 90] deg from horizontal"),
-    ("weather azimuth 360 deg", WEATHER, [(W_START, W_START + "\nazimuth_deg = 360")], "azimuth_deg",
+    ("weather azimuth 360 deg", _add(WEATHER, "azimuth_deg = 360"), "azimuth_deg",
      "got 360; allowed: [0, 360) deg clockwise from north"),
-    ("site far from the weather's station", WEATHER, [(W_START, W_START + "\nsite = [0, 0]")], "site",
+    ("site far from the weather's station", _add(WEATHER, "site = [0, 0]"), "site",
      "allowed: a site within 200 km of the weather's"),
-    ("start before a measured file", WEATHER, [('weather = "sand-point"', MEASURED),
-                                               (W_START, 'start = "2025-05-01T12:00:00+00:00"')], "start",
+    ("start before a measured file", _measured('start = "2025-05-01T12:00:00+00:00"'), "start",
      "outside the dates of"),
-    ("start far past a measured file", WEATHER, [('weather = "sand-point"', MEASURED),
-                                                 (W_START, 'start = "5999-06-02T12:00:00+00:00"')], "start",
+    ("start far past a measured file", _measured('start = "5999-06-02T12:00:00+00:00"'), "start",
      "allowed: starts inside the file"),
-    ("window outside a measured file", WEATHER, [('weather = "sand-point"', MEASURED),
-                                                 (W_START, 'start_window = "2025-06-09:2025-06-12"')],
-     "start_window", "allowed: starts inside the file"),
-    ("measured file without a site", WEATHER, [('weather = "sand-point"', 'weather = "measured.csv"'),
-                                               (W_START, MEASURED_START)], "site",
+    ("window outside a measured file", _measured('start_window = "2025-06-09:2025-06-12"'), "start_window",
+     "allowed: starts inside the file"),
+    ("measured file without a site", _measured(MEASURED_START, 'weather = "measured.csv"'), "site",
      "gives no latitude and longitude; give the site"),
-    ("tilt with a GHI-only file", WEATHER, [('weather = "sand-point"', MEASURED),
-                                            (W_START, MEASURED_START + "\ntilt_deg = 30")], "tilt_deg",
+    ("tilt with a GHI-only file", _measured(MEASURED_START + "\ntilt_deg = 30"), "tilt_deg",
      "the weather has no dni and dhi; allowed: tilt 0"),
-    ("file without air temperature and wind", WEATHER, [('weather = "sand-point"', MEASURED.replace(
-        "measured.csv", "ghi_only.csv")), (W_START, MEASURED_START)], "weather",
-     "no column temp_air_C, wind_speed_m_s"),
-    ("unknown clear_sky_model", CLEAR, [(C_START, C_START + '\nclear_sky_model = "nope"')], "clear_sky_model",
-     "unknown key"),
+    ("file without air temperature and wind", _measured(MEASURED_START, MEASURED.replace("measured", "ghi_only")),
+     "weather", "no column temp_air_C, wind_speed_m_s"),
+    ("unknown clear_sky_model", _add(CLEAR, 'clear_sky_model = "nope"'), "clear_sky_model", "unknown key"),
 ]
 
 
@@ -102,7 +111,7 @@ def _write(tmp_path, base, edits):
 
 @pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
 def test_a_real_sun_every_scenario_would_refuse_is_one_line_at_load(case, tmp_path, cli):
-    _, base, edits, key, needle = case
+    _, (base, edits), key, needle = case
     path = _write(tmp_path, base, edits)
     status, out, err = cli("sweep", path, "--out", tmp_path / "out", "--quiet", "--no-report", "--no-figures")
     assert status == 2 and out == "" and err.count("\n") == 1, err
@@ -121,7 +130,7 @@ def test_the_shipped_specs_load(name):
 
 
 def test_a_measured_file_with_a_site_and_a_start_inside_it_loads(tmp_path):
-    path = _write(tmp_path, WEATHER, [('weather = "sand-point"', MEASURED), (W_START, MEASURED_START)])
+    path = _write(tmp_path, *_measured(MEASURED_START))
     spec = sweep.load_spec(path)
     assert spec.model["weather"] == str(tmp_path / "measured.csv") and spec.model["site"] == (55.3, -160.5, 0.0)
 
