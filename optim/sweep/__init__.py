@@ -45,6 +45,21 @@ executed)::
     chunk_size = 8              # scenarios per chunk (integer >= 1)
     kernel = "search"           # search | chain (see below)
 
+Checked at load. :func:`load_spec` refuses a bad spec in one line naming the file, the line and the
+key (``spec.toml:14: [model] start: ...``) before anything runs. The sun every scenario shares
+(``sun``, ``site``, ``start``, ``weather``, ``start_window``, ``start_step``, ``quantile``,
+``tilt_deg``, ``azimuth_deg``) is checked by the rules of ``optim design``
+(:mod:`~optim.sweep.spec_sun`): ``site``, ``start``, ``tilt_deg``, ``quantile`` or ``start_step``
+where they would do nothing (a constant sun, no start window), ``start`` and ``start_window``
+together, a site altitude outside [-500, 9000] m, a clear-sky start past the solar position's
+years (5998-11-27), a start or window outside a measured weather file, a site more than 200 km
+from the weather file's station (or none where the file gives none), a tilt or azimuth the
+weather's plane of array does not take ([0, 90] deg, [0, 360) deg; a tilt needs direct and
+diffuse irradiance), a weather file without the air temperature and wind speed. For these the
+weather file is read, and the sun built, once at load; an in-process sweep reuses both. What
+holds only for some grid points (a charge that does not finish, a journey past a series' end)
+stays a scenario's ``error`` row.
+
 Kernels. ``search`` (default) evaluates each scenario with :func:`optim.design.search.evaluate` (battery
 optimum, every hop count; the model options above). ``chain`` is the closed-form chain model of
 the selection paper, vectorised in :mod:`optim.design.fastchain`: stock batteries, one design per
@@ -61,7 +76,8 @@ function of (spec, chunk index), so chunks map to tasks: :func:`run_sweep` runs 
 (``engine="local"``) or on a Dask cluster (``engine="dask"``), and fronts combine as a reduction
 (:func:`merge`, the front of the union of fronts), so every engine writes the same bytes.
 
-Modules: :mod:`~optim.sweep.spec` (the TOML spec and its scenarios), :mod:`~optim.sweep.kernels`
+Modules: :mod:`~optim.sweep.spec` (the TOML spec and its scenarios), :mod:`~optim.sweep.spec_sun`
+(its real-sun keys), :mod:`~optim.sweep.kernels`
 (one :class:`~optim.sweep.kernels.Kernel` per ``[run] kernel``), :mod:`~optim.sweep.store` (the
 files), :mod:`~optim.sweep.engines` (local and dask), :mod:`~optim.sweep.progress` (what
 ``progress=`` receives) and :mod:`~optim.sweep.plots`.
