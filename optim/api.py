@@ -295,39 +295,6 @@ def select_drone(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["pa
 
 # ---- the design search -----------------------------------------------------------------------
 
-def _site(sun, site, start, weather=None, start_window=None, suns=("constant", "clear-sky", "weather")):
-    if sun not in suns:
-        raise InputError(f"allowed: {'|'.join(suns)}", parameter="sun", value=f"'{sun}'")
-    if sun == "constant":
-        if site is not None or start is not None:
-            raise InputError("only with {sun} clear-sky" + ("" if site is not None else " or weather"),
-                             parameter="site" if site is not None else "start", refs=("sun",))
-        for name, value in (("weather", weather), ("start_window", start_window)):
-            if value is not None:
-                raise InputError("only with {sun} clear-sky or weather", parameter=name, refs=("sun",))
-        return None, None
-    if sun == "weather" and weather is None:
-        raise InputError("{sun} weather needs {weather} FILE|sand-point", parameter="weather",
-                         refs=("sun", "weather"))
-    if sun == "clear-sky" and weather is not None:
-        raise InputError("only with {sun} weather", parameter="weather", refs=("sun",))
-    if (site is None and sun == "clear-sky") or (start is None and start_window is None):
-        raise InputError("{sun} " + sun + " needs " + ("{site} LAT,LON[,ALT] and " if sun == "clear-sky" else "")
-                         + "{start} ISO-DATETIME or {start_window} FIRST:LAST",
-                         parameter="site" if site is None and sun == "clear-sky" else "start",
-                         refs=("sun", "site", "start", "start_window"))
-    if start is not None and start_window is not None:
-        raise InputError("and {start_window}: give one of them", parameter="start", refs=("start_window",))
-    from optim.solar_io import parse_site, parse_time
-
-    if site is not None:  # "LAT,LON[,ALT]" or (lat, lon[, alt]), checked as --site is
-        s = parse_site(site)
-        site = (s.latitude, s.longitude) + ((s.altitude,) if isinstance(site, str) or len(site) == 3 else ())
-    if start is not None:
-        start = start.isoformat() if hasattr(start, "isoformat") else parse_time(start).isoformat()
-    return site, start
-
-
 def _robust(sun, weather, start_window, start_step, quantile):
     """Check the real-sun keywords: the weather file is read once here for its one-line errors."""
     from optim.design import robust
@@ -452,7 +419,9 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         radio_range = float(radio_model.radio_range_for(radio, relay, antenna_height_m, hover_height_m))
     if weather is not None and sun == "constant":
         sun = "weather"  # a weather file implies the weather sun (as in simulate_chain)
-    site, start = _site(sun, site, start, weather, start_window)
+    from optim.design.robust import check_sun
+
+    site, start = check_sun(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
     robust.check_meant(sun, start_window, start_step, quantile, tilt_deg)
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2)

@@ -35,12 +35,13 @@ def _real_sun(sun, site, start, weather, start_window, start_step, quantile, cle
     """The sun and starts of a simulation under weather or over a start window (optim.design.robust)."""
     from types import SimpleNamespace
 
-    from optim.api import _robust, _site
+    from optim.api import _robust
+    from optim.design.robust import check_sun
     from optim.design import robust
 
     if sun not in ("clear-sky", "weather"):
         raise InputError("only with {sun} clear-sky or weather", parameter="start_window", refs=("sun",))
-    site, start = _site(sun, site, start, weather, start_window)
+    site, start = check_sun(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
     return robust.real_sun(SimpleNamespace(sun=sun, site=site, start=start, weather=weather,
                                            start_window=start_window, start_step=start_step, quantile=quantile,

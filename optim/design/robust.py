@@ -400,3 +400,63 @@ def tjt_by_start(designs, scenario, drones, cells):
     sun = real_sun(scenario)
     return charging.lead_journey_time(sun.irradiance, scale, designs["battery_energy_Wh"].to_numpy(float) * 3600.0,
                                       scenario.distance / n / v, n, sun.offsets[:, None])
+
+
+def check_sun(sun, site, start, weather=None, start_window=None, suns=("constant", "clear-sky", "weather")):
+    """Check the sun keywords against each other, as every layer asks them (design, API, sweep spec).
+
+    Parameters
+    ----------
+    sun : str
+        ``constant``, ``clear-sky`` or ``weather`` (those of ``suns``) [-].
+    site : str or tuple or None
+        ``"LAT,LON[,ALT]"`` or (lat [deg], lon [deg][, alt [m]]) [-].
+    start : str or datetime or None
+        Departure instant, ISO 8601 [-].
+    weather : str or None
+        Weather file or bundled name [-].
+    start_window : object or None
+        ``FIRST:LAST`` of the starts [-].
+    suns : tuple of str
+        The suns allowed [-].
+
+    Returns
+    -------
+    tuple
+        (site as (lat, lon[, alt]) or None, start as ISO 8601 text or None) [-].
+
+    Raises
+    ------
+    InputError
+        One line naming the keyword at fault and the ones it needs or excludes [-].
+    """
+    if sun not in suns:
+        raise InputError(f"allowed: {'|'.join(suns)}", parameter="sun", value=f"'{sun}'")
+    if sun == "constant":
+        if site is not None or start is not None:
+            raise InputError("only with {sun} clear-sky" + ("" if site is not None else " or weather"),
+                             parameter="site" if site is not None else "start", refs=("sun",))
+        for name, value in (("weather", weather), ("start_window", start_window)):
+            if value is not None:
+                raise InputError("only with {sun} clear-sky or weather", parameter=name, refs=("sun",))
+        return None, None
+    if sun == "weather" and weather is None:
+        raise InputError("{sun} weather needs {weather} FILE|sand-point", parameter="weather",
+                         refs=("sun", "weather"))
+    if sun == "clear-sky" and weather is not None:
+        raise InputError("only with {sun} weather", parameter="weather", refs=("sun",))
+    if (site is None and sun == "clear-sky") or (start is None and start_window is None):
+        raise InputError("{sun} " + sun + " needs " + ("{site} LAT,LON[,ALT] and " if sun == "clear-sky" else "")
+                         + "{start} ISO-DATETIME or {start_window} FIRST:LAST",
+                         parameter="site" if site is None and sun == "clear-sky" else "start",
+                         refs=("sun", "site", "start", "start_window"))
+    if start is not None and start_window is not None:
+        raise InputError("and {start_window}: give one of them", parameter="start", refs=("start_window",))
+    from optim.solar_io import parse_site, parse_time
+
+    if site is not None:  # "LAT,LON[,ALT]" or (lat, lon[, alt]), checked as --site is
+        s = parse_site(site)
+        site = (s.latitude, s.longitude) + ((s.altitude,) if isinstance(site, str) or len(site) == 3 else ())
+    if start is not None:
+        start = start.isoformat() if hasattr(start, "isoformat") else parse_time(start).isoformat()
+    return site, start

@@ -3,7 +3,7 @@
 A sweep shares its sun (``sun``, ``site``, ``start``, ``weather``, ``start_window``,
 ``start_step``, ``quantile``, ``tilt_deg``, ``azimuth_deg``) among all its scenarios, so what
 ``optim design`` refuses about it would be refused by every scenario. :func:`check_setup` asks
-the same functions once at load (:func:`optim.api._site`, :func:`optim.design.robust.check_meant`
+the same functions once at load (:func:`optim.design.robust.check_sun`, :func:`optim.design.robust.check_meant`
 and :func:`optim.design.robust.real_sun`, which reads the weather file and builds the sun the
 sweep then reuses) and turns their refusal into one line naming the spec file, the line and the
 ``[model]`` key. No rule is written here a second time.
@@ -70,7 +70,7 @@ def model_keys(ck, m, model, path):
 def check_setup(ck, scenario):
     """Refuse, at load, a sun that ``optim design`` would refuse for every scenario of the spec.
 
-    The checks are the single-design path's: :func:`optim.api._site` (site, start, weather and
+    The checks are the single-design path's: :func:`optim.design.robust.check_sun` (site, start, weather and
     start_window against the sun; the site's altitude), :func:`optim.design.robust.check_meant`
     (a quantile or start_step without start_window, a tilt under a constant sun) and, under
     ``clear-sky`` or ``weather``, :func:`optim.design.robust.real_sun` (the weather file read and
@@ -90,12 +90,11 @@ def check_setup(ck, scenario):
     InputError
         ``SPEC:LINE: [model] KEY: got VALUE; REASON`` (what is allowed) [-].
     """
-    from optim.api import _site
     from optim.design import robust
 
     sc = scenario
     try:
-        _site(sc.sun, sc.site, sc.start, sc.weather, sc.start_window)
+        robust.check_sun(sc.sun, sc.site, sc.start, sc.weather, sc.start_window)
         robust.check_meant(sc.sun, sc.start_window, sc.start_step, sc.quantile, sc.tilt)
         if sc.sun != "constant":
             robust.real_sun(sc)
