@@ -1,0 +1,80 @@
+"""The layers point one way: model -> design/search -> sweep -> report/query -> API -> CLI.
+
+Every ``import`` in ``optim/`` (module level and inside functions, read with :mod:`ast`, so a
+lazy import counts too) is checked against the layer of the module that makes it. Support
+modules (catalogs, weather files, readers, errors, the API's defaults and keyword checks) share
+the model's rank: the physics reads them and they may use it, and neither names a layer above.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[2] / "optim"
+SUPPORT = {"catalog", "rotorcraft_catalog", "weather", "solar_io", "io", "errors", "fast_agg", "plots",
+           "api_defaults", "api_keywords"}
+# the rank of each layer
+LAYERS = {"model": 0, "support": 0, "design": 1, "sweep": 2, "report": 2.5, "query": 2.5, "api": 3, "cli": 4}
+
+
+def _layer(module):
+    """The layer of a dotted module name inside optim, or None (the package itself) [-]."""
+    parts = module.split(".")
+    if parts[0] != "optim" or len(parts) < 2 or parts[1] == "__main__":
+        return None
+    top = parts[1]
+    if top in SUPPORT:
+        return "support"
+    if top.startswith("api"):
+        return "api"
+    return top if top in LAYERS else None
+
+
+def _imports(path):
+    """(line, dotted name) of every optim import of a file; ``from optim import x`` names optim.x [-]."""
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            yield from ((node.lineno, a.name) for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            if node.module == "optim":
+                yield from ((node.lineno, f"optim.{a.name}") for a in node.names)
+            else:
+                yield node.lineno, node.module
+
+
+def _violations():
+    found = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        module = ".".join(("optim",) + path.relative_to(PACKAGE).with_suffix("").parts).removesuffix(".__init__")
+        own = _layer(module)
+        if own is None:
+            continue
+        for line, name in _imports(path):
+            other = _layer(name)
+            if other is not None and LAYERS[other] > LAYERS[own]:
+                found.append(f"{path.relative_to(PACKAGE.parent)}:{line}: {own} imports {name} ({other})")
+    return found
+
+
+def test_no_layer_imports_one_above_it():
+    assert _violations() == []
+
+
+@pytest.mark.parametrize("module, layer", [("optim.model.chain", "model"), ("optim.design.robust", "design"),
+                                           ("optim.sweep.spec_sun", "sweep"), ("optim.api_run", "api"),
+                                           ("optim.api_keywords", "support"), ("optim.cli.design", "cli"),
+                                           ("optim.report.manifest", "report"), ("optim", None)])
+def test_modules_are_placed_in_their_layer(module, layer):
+    assert _layer(module) == layer
+
+
+def test_the_check_sees_an_upward_import(tmp_path, monkeypatch):
+    """A model module importing the API, at module level or inside a function, is reported."""
+    fake = tmp_path / "optim"
+    (fake / "model").mkdir(parents=True)
+    (fake / "model" / "bad.py").write_text("def f():\n    from optim.api_run import run_design\n")
+    (fake / "model" / "worse.py").write_text("from optim import cli\n")
+    monkeypatch.setitem(globals(), "PACKAGE", fake)
+    assert _violations() == ["optim/model/bad.py:2: model imports optim.api_run (api)",
+                             "optim/model/worse.py:1: model imports optim.cli (cli)"]
