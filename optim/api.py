@@ -132,10 +132,17 @@ def _check_radio(antenna_height_m, hover_height_m, link_model=None, overrides=No
             raise InputError(f"got {value:g}, allowed: a finite number > 0", parameter=name)
 
 
+def _one_radio_bound(radio, radio_range_km):
+    """Refuse a fixed radio range beside a link budget: the hop has one radio bound, as the CLI says [-]."""
+    if radio_range_km is not None and radio:
+        raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
+
+
 def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor, overrides):
     """Keyword arguments of :func:`optim.design.ranking.rank_drones` for the radio [-]."""
     import dataclasses
 
+    _one_radio_bound(radio, radio_range_km)
     hover = DEFAULTS["hover_height_m"] if hover_height_m is None else hover_height_m
     hop = None if radio_range_km is None else radio_range_km * 1e3
     if radio is None:
@@ -409,8 +416,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     """
     from optim.design import robust, search
 
-    if radio_range_km is not None and radio:
-        raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
+    _one_radio_bound(radio, radio_range_km)
     radio_range = None if radio_range_km is None else radio_range_km * 1e3
     if radio:
         _check_radio(antenna_height_m, hover_height_m)

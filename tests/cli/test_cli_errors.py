@@ -14,6 +14,9 @@ import pytest
      "optim design: error: --start: --sun clear-sky needs --site LAT,LON[,ALT] and --start ISO-DATETIME"),
     (["design", "--radio", "default", "--radio-range-km", "5"],
      "optim design: error: --radio-range-km: and --radio: give one of them"),
+    # rank took the smaller of the two and its Assumed line named only the link budget's range
+    (["rank", "--radio", "default", "--radio-range-km", "5"],
+     "optim rank: error: --radio-range-km: and --radio: give one of them"),
     (["simulate", "--drone", "3", "--cell", "25", "--distance", "5", "--airborne", "0"],
      "optim simulate: error: --airborne 0: allowed: an integer >= 1"),
     # the battery solve halves the range a fixed number of times: 1e200 x stock gave a 2.9e174 kg battery
