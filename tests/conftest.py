@@ -78,6 +78,7 @@ SLOW_TESTS = {
     "test_any_chain_chunk_equals_the_chain_model_scenario_by_scenario",
     "test_every_minute_of_a_year_matches_pvlib", "test_rotorcraft_design_optimum_is_the_battery_commands",
     "test_random_values_over_twelve_decades", "test_sweep_scenarios_unchanged_from_the_recorded_answers",
+    "test_a_year_of_hourly_starts_is_refused_in_one_line",
 }
 
 

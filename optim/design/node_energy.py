@@ -267,6 +267,9 @@ class SunTJT:
     ``optim simulate`` on the same chain (slots D / n, ``radio_range`` = D / n) gives the same TJT.
     With several starts (a start window) the TJT of a design is the scenario's quantile over the
     starts (:mod:`optim.design.robust`); :meth:`summary` also gives the median, quantile and worst.
+    The (starts x designs) journeys are evaluated in blocks of whole designs, every start of a
+    design in one block (:data:`optim.design.robust.BLOCK_DESIGN_STARTS`), so each design's
+    quantiles are those of all its starts and the memory does not grow with the window.
     With a ``max_tjt`` the journeys are searched up to twice that limit: a longer one is ``inf``
     (it is over the limit either way).
     """
@@ -281,8 +284,14 @@ class SunTJT:
         self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
         self.horizon = 2.0 * scenario.max_tjt if scenario.max_tjt is not None else None
 
-    def matrix(self, mb, rows=None):
-        """TJT [s] of every start (rows of the result) for the designs ``rows`` at battery masses ``mb``."""
+    def stats(self, mb, rows=None):
+        """(TJT ranked on, (median, quantile, worst) or None) [s] of the designs ``rows`` (default
+        all) at battery masses ``mb`` [kg]: the one start's TJT, or the quantiles over the starts.
+
+        The designs are taken :data:`optim.design.robust.BLOCK_DESIGN_STARTS` // starts at a time
+        (at least one), each block with all its starts; the result equals one evaluation of all.
+        """
+        from optim.design import robust
         from optim.model import charging
 
         everyone = rows is None
@@ -294,37 +303,37 @@ class SunTJT:
         n = self.n[rows]
         e_b = self.em.battery_energy(mb)[rows]
         flight = self.D / n / self.p["travel_speed"][rows]
+        scale = self.scale[rows]
         horizon = charging.HORIZON if self.horizon is None else self.horizon
-        tjt = charging.lead_journey_time(self.sun.irradiance, self.scale[rows], e_b, flight, n,
-                                         self.sun.offsets[:, None], horizon=horizon)
+        starts = self.sun.offsets[:, None]
+        width = max(1, robust.BLOCK_DESIGN_STARTS // len(starts))
+        parts = []
+        for at in range(0, max(len(rows), 1), width):
+            cut = slice(at, at + width)
+            tjt = charging.lead_journey_time(self.sun.irradiance, scale[cut], e_b[cut], flight[cut], n[cut], starts,
+                                             horizon=horizon)
+            parts.append((tjt[0],) if self.sun.quantile is None else robust.tjt_quantiles(tjt, self.sun.quantile))
+        columns = [np.concatenate(c) for c in zip(*parts)]
+        out = (columns[0], None) if self.sun.quantile is None else (columns[1], tuple(columns))
         if everyone:
-            self._last = (mb, tjt)
-        return tjt
+            self._last = (mb, out)
+        return out
 
     def __call__(self, mb, rows=None):
-        """Real-sun TJT [s] at battery masses ``mb`` (of the designs ``rows``, default all): the
-        one start's, or the quantile over the window's starts."""
-        from optim.design import robust
-
+        """Real-sun TJT [s] at battery masses ``mb`` [kg] (of the designs ``rows``, default all): the
+        one start's, or the quantile over the window's starts; NaN outside ``rows``."""
         out = np.full(len(self.n), np.nan)
         everyone = rows is None
         rows = np.arange(len(self.n)) if everyone else np.asarray(rows)
         if rows.size == 0:
             return out
-        tjt = self.matrix(mb, None if everyone else rows)
-        out[rows] = tjt[0] if self.sun.quantile is None else robust.tjt_quantiles(tjt, self.sun.quantile)[1]
+        out[rows] = self.stats(mb, None if everyone else rows)[0]
         return out
 
     def summary(self, mb):
-        """(TJT ranked on, (median, quantile, worst) or None) [s] of every design at ``mb``, from
+        """(TJT ranked on, (median, quantile, worst) or None) [s] of every design at ``mb`` [kg], from
         one evaluation of all starts."""
-        from optim.design import robust
-
-        tjt = self.matrix(mb)
-        if self.sun.quantile is None:
-            return tjt[0], None
-        stats = robust.tjt_quantiles(tjt, self.sun.quantile)
-        return stats[1], stats
+        return self.stats(mb)
 
 
 def bisect(fun, lo, hi, iterations=80, groups=None):

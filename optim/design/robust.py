@@ -19,6 +19,13 @@ periodically past its end as :class:`optim.model.solar.SeriesIrradiance` documen
 Quantile. ``tjt_pQ`` is :func:`numpy.quantile` (linear interpolation) of the starts' TJTs; a
 journey that does not end within the search horizon counts as infinitely long.
 
+Size. The design search evaluates the journeys in blocks of whole designs
+(:data:`BLOCK_DESIGN_STARTS` design-starts, each design with all its starts, so its quantiles are
+exact), so its memory does not grow with the window; its time does, about 2e5 design-starts a second
+on a 2-core machine. A window whose starts x designs exceed :data:`MAX_DESIGN_STARTS` (2e7, about
+two minutes) is refused by :func:`check_design_starts` before the journeys are computed: a year of
+hourly starts (8760) with the bundled catalogs' ~6000 designs is 5e7.
+
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
@@ -41,6 +48,14 @@ DEFAULT_QUANTILE = 0.9
 MAX_SITE_DISTANCE_KM = 200.0
 #: The note a table over a typical year carries.
 TYPICAL_NOTE = "TMY: dates matched by month, day, hour"
+#: Most design-starts (starts x designs) whose journeys are evaluated at once [-]: the design
+#: search takes a window's designs in blocks of this many // starts (all starts of a design in one
+#: block, so its quantiles are exact); a journey takes about 160 bytes while evaluated.
+BLOCK_DESIGN_STARTS = 50_000
+#: Most design-starts (starts x designs) a search over a start window evaluates [-]; beyond it the
+#: search is refused before any journey is computed (:func:`check_design_starts`). About 2e5
+#: design-starts a second were measured on a 2-core machine: the limit is about 2 minutes.
+MAX_DESIGN_STARTS = 20_000_000
 
 
 def quantile_label(quantile):
@@ -149,6 +164,55 @@ def start_times(window, step="hourly", tz="UTC", name="start_window"):
     if not t1 > t0:
         raise InputError(f"{first}:{last}: the last start must come after the first", parameter=name)
     return pd.date_range(t0, t1, freq="h" if step == "hourly" else "D", inclusive="left")
+
+
+def start_count(scenario):
+    """Number of starts of a scenario's window, 1 without one; no sun is built [-].
+
+    Parameters
+    ----------
+    scenario : optim.design.scenario.Scenario
+        With ``sun``, ``start_window``, ``start_step`` and ``weather`` [-].
+
+    Returns
+    -------
+    int
+        The length of :func:`start_times` (in the weather file's time zone under ``weather``) [-].
+    """
+    if scenario.start_window is None:
+        return 1
+    tz = _read_cached(scenario.weather).data.index.tz if scenario.sun == "weather" else "UTC"
+    return len(start_times(scenario.start_window, scenario.start_step, tz))
+
+
+def check_design_starts(scenario, starts, designs, at_least=False):
+    """The refusal of a window whose starts x designs exceed :data:`MAX_DESIGN_STARTS`, or None.
+
+    Parameters
+    ----------
+    scenario : optim.design.scenario.Scenario
+        The question, with its ``start_window`` and ``start_step`` [-].
+    starts : int
+        Starts of the window (:func:`start_count`) [-].
+    designs : float
+        Designs to evaluate for every start, or a lower bound of their number [-].
+    at_least : bool
+        ``designs`` is a lower bound (the count is not known yet) [-].
+
+    Returns
+    -------
+    optim.errors.InputError or None
+        One line naming ``start_window``, the counts and the limit, and what to do [-].
+    """
+    total = float(starts) * float(designs)
+    if scenario.start_window is None or not total > MAX_DESIGN_STARTS:
+        return None
+    step = scenario.start_step
+    fix = ("give {start_step} daily or a shorter window" if step == "hourly" else "give a shorter window")
+    return InputError(f"{starts} {step} starts x {'at least ' if at_least else ''}{int(designs)} designs = "
+                      f"{total:.3g} design-starts, more than the limit {MAX_DESIGN_STARTS:.3g}; {fix}",
+                      parameter="start_window", value=":".join(str(w) for w in parse_window(scenario.start_window)),
+                      refs=("start_step",))
 
 
 @dataclass

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from optim.design import search_panel
+from optim.design import robust, search_panel
 from optim.design.node_energy import Energy, argmax, bisect, node_table
 from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
 from optim.errors import InputError
@@ -309,6 +309,46 @@ def _too_many(total, scenario):
                       parameter=given[0] if len(given) == 1 else None, refs=limits)
 
 
+def _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors):
+    """The starts of the scenario's window; groups whose designs x starts surely exceed the limit get
+    :func:`optim.design.robust.check_design_starts` in ``errors`` (group -> InputError).
+
+    Before any journey is computed the count is bounded below: a row with a finite largest hop count
+    has exactly that many designs, any other row that flies at least one (its smallest n). Rows without
+    a largest hop count get theirs from the real-sun TJT of their smallest n (:func:`_bound_unbounded`,
+    rows x starts journeys, within the limit), after which :func:`solve` checks the exact count.
+
+    Parameters
+    ----------
+    g : numpy.ndarray of int
+        Group of every row [-].
+    n_min, n_max : numpy.ndarray
+        Smallest and largest hop count of every row (inf: unbounded or cannot fly) [-].
+    scenario : optim.design.scenario.Scenario
+        The question [-].
+    n_groups : int
+        Number of groups [-].
+    errors : dict
+        Group -> InputError, added to [-].
+
+    Returns
+    -------
+    int
+        The starts of the window (:func:`optim.design.robust.start_count`), 0 without one [-].
+    """
+    if scenario.sun == "constant" or scenario.start_window is None:
+        return 0
+    starts = robust.start_count(scenario)
+    flies = np.isfinite(n_min)
+    known = np.where(flies & np.isfinite(n_max), np.maximum(n_max - n_min + 1, 1), flies)
+    at_least = np.bincount(g, weights=known, minlength=n_groups)
+    open_groups = np.bincount(g, weights=flies & np.isinf(n_max), minlength=n_groups) > 0
+    for group in np.flatnonzero(at_least * starts > robust.MAX_DESIGN_STARTS):
+        errors.setdefault(int(group), robust.check_design_starts(scenario, starts, at_least[group],
+                                                                 at_least=bool(open_groups[group])))
+    return starts
+
+
 def solve(p, bounds_p, scenario, n_groups=1):
     """Every hop count worth evaluating of every row, each with its optimal battery (and panel).
 
@@ -327,7 +367,8 @@ def solve(p, bounds_p, scenario, n_groups=1):
     tuple
         (q, sol, n, errors): the design rows, the solution of
         :func:`optim.design.search._solve_rows`, the hop counts [-] and group -> InputError of the
-        scenarios that have no answer (their rows are left out).
+        scenarios that have no answer (their rows are left out); (None, None, None, errors) when
+        a start window refuses every scenario (:func:`_refuse_long_window`).
     """
     from optim.design import search
 
@@ -336,6 +377,9 @@ def solve(p, bounds_p, scenario, n_groups=1):
     n_min, n_max = _hop_range(bounds_p, scenario, em)
     p["hop_limit"] = bounds_p["hop_limit"]
     errors = {}
+    starts = _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors)
+    if errors:  # refused before any journey: no probe of their rows
+        n_max = np.where(np.isin(g, list(errors)), 0.0, n_max)
     n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors)
     # the smallest n of every row is always evaluated, so a design over a limit is listed infeasible
     # with its reason (limits are constraints, optim.model.feasibility), never silently absent
@@ -345,6 +389,10 @@ def solve(p, bounds_p, scenario, n_groups=1):
     totals = np.bincount(g, weights=counts, minlength=n_groups)
     for group in np.flatnonzero(totals > MAX_DESIGNS):
         errors.setdefault(int(group), _too_many(totals[group], scenario))
+    for group in np.flatnonzero(totals * starts > robust.MAX_DESIGN_STARTS) if starts else ():
+        errors.setdefault(int(group), robust.check_design_starts(scenario, starts, totals[group]))
+    if starts and len(errors) == n_groups:  # a start window refused: no sun is built for no designs
+        return None, None, None, errors
     if errors:
         counts = np.where(np.isin(g, list(errors)), 0, counts)
     counts = counts.astype(np.int64)

@@ -491,3 +491,17 @@ def test_a_chain_longer_than_the_search_takes_is_refused_not_counted_in_wrapped_
     far = optim.run_design(distance_km=1e9, top=1).best.iloc[0]
     assert 0 < far["hops"] < 2 ** 53
 
+
+
+def test_a_year_of_hourly_starts_names_start_window_and_the_cli_its_flag():
+    """starts x designs over the limit: the project's InputError naming start_window, before any journey."""
+    from optim.cli._errors import describe
+
+    with pytest.raises(InputError) as info:
+        optim.run_design(sun="clear-sky", site="45,10", start_window="2025-01-01:2025-12-31", distance_km=40,
+                         payload_kg=0.15, max_hops=30)
+    assert info.value.parameter == "start_window"
+    assert str(info.value) == ("start_window 2025-01-01:2025-12-31: 8760 hourly starts x 3579 designs = 3.14e+07 "
+                               "design-starts, more than the limit 2e+07; give start_step daily or a shorter window")
+    assert describe(info.value).startswith("--start-window 2025-01-01:2025-12-31: ")
+    assert describe(info.value).endswith("give --start-step daily or a shorter window")

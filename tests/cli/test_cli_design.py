@@ -129,3 +129,17 @@ def test_a_real_sun_option_that_would_do_nothing_is_refused(cli, tmp_path, argv,
     argv = [str(tmp_path / a) if a == "s.csv" else a for a in argv]
     status, out, err = cli(*argv)
     assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
+
+
+def test_a_year_of_hourly_starts_is_refused_in_one_line(cli):
+    """The command of the report (a year of hourly starts, every design): still running after 5 min at
+    9.4 GB; now refused once the hops of every drone are bounded (its smallest n over the 8760 starts)."""
+    import time
+
+    began = time.perf_counter()
+    status, out, err = cli("design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-01-01:2025-12-31")
+    assert time.perf_counter() - began < 60.0
+    assert status == 2 and out == "" and err.count("\n") == 1, err
+    assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x "), err
+    assert err.endswith("design-starts, more than the limit 2e+07; give --start-step daily or a shorter window\n"), err
+    assert "Traceback" not in err and "at least" not in err

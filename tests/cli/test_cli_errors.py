@@ -29,6 +29,11 @@ import pytest
      "optim design: error: --panel-area-range 1:1e300: 1.07e+300 designs to evaluate"),
     (["design", "--panel-area-range", "1:1e8"], "optim design: error: --panel-area-range 1:1e8: 106770801 designs"),
     (["design", "--max-hops", "100000000"], "optim design: error: --max-hops: 2"),
+    # a year of hourly starts ran for minutes and took gigabytes: refused before any journey
+    (["design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-01-01:2025-12-31", "--distance", "40",
+      "--payload", "0.15", "--max-hops", "30"],
+     "optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x 3579 designs = 3.14e+07 "
+     "design-starts, more than the limit 2e+07; give --start-step daily or a shorter window\n"),
 ])
 def test_parameter_errors_are_reported_under_the_flag(cli, argv, line):
     status, out, err = cli(*argv)

@@ -247,3 +247,104 @@ def test_a_site_near_the_weather_station_is_taken():
     assert near.period_energy > 0
     with pytest.raises(InputError, match=r"^site -33\.9,18\.4: 1\d{4} km from the site of .*703165TY"):
         robust.weather_irradiance(w, (-33.9, 18.4))
+
+
+# ------------------------------------------------------------------------------------------
+# long windows: blocks of designs, and the limit on starts x designs
+# ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("sun, extra", [
+    ("weather", dict(weather="sand-point")),
+    ("clear-sky", dict(site=(45.0, 10.0))),
+    # the energy objective lowers late batteries to meet max_tjt: the TJT of subsets of designs
+    ("clear-sky", dict(site=(45.0, 10.0), objective="energy", max_tjt=100 * 3600.0, resize=(0.5, 2.0))),
+])
+def test_designs_in_blocks_equal_one_evaluation_of_all(catalogs, monkeypatch, sun, extra):
+    """Blocks of 7 designs x 48 starts give the table of one block of every design (the unblocked path)."""
+    sc = search.Scenario(sun=sun, start_window=WINDOW, quantile=0.9, **{**BASE, **extra})
+    monkeypatch.setattr(robust, "BLOCK_DESIGN_STARTS", 10**12)
+    whole = search.evaluate(*catalogs, sc).designs
+    monkeypatch.setattr(robust, "BLOCK_DESIGN_STARTS", 7 * 48 + 5)
+    blocked = search.evaluate(*catalogs, sc).designs
+    assert len(whole) > 300 and np.isfinite(whole["tjt_p90_h"]).sum() > 100
+    if "max_tjt" in extra:
+        assert (whole["binding"] == "max-tjt").sum() > 100
+    import pandas as pd
+
+    pd.testing.assert_frame_equal(blocked, whole, check_exact=True)
+
+
+def test_block_stats_equal_the_quantiles_of_the_whole_matrix(catalogs, monkeypatch):
+    """One design per block (fewer design-starts than starts) against lead_journey_time on the whole
+    (starts x designs) matrix and tjt_quantiles over it."""
+    from optim.design import node_energy
+    from optim.model import charging
+
+    seen = {}
+    summary = node_energy.SunTJT.summary
+
+    def keep(self, mb):
+        seen["sun"], seen["mb"] = self, mb
+        return summary(self, mb)
+    monkeypatch.setattr(node_energy.SunTJT, "summary", keep)
+    sc = search.Scenario(sun="clear-sky", site=(45.0, 10.0), start_window=WINDOW, **BASE)
+    search.evaluate(*catalogs, sc)
+    sun, mb = seen["sun"], seen["mb"]
+    matrix = charging.lead_journey_time(sun.sun.irradiance, sun.scale, sun.em.battery_energy(mb),
+                                        sun.D / sun.n / sun.p["travel_speed"], sun.n, sun.sun.offsets[:, None])
+    assert matrix.shape == (48, len(sun.n)) and len(sun.n) > 300
+    monkeypatch.setattr(robust, "BLOCK_DESIGN_STARTS", 1)
+    sun._last = None
+    ranked, stats = sun.stats(mb)
+    expected = robust.tjt_quantiles(matrix, 0.9)
+    for got, want in zip(stats, expected):
+        np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(ranked, expected[1])
+    rows = np.array([5, 0, 17])
+    np.testing.assert_array_equal(sun(mb, rows)[rows], expected[1][rows])
+
+
+LONG = dict(sun="clear-sky", site=(45.0, 10.0), start_window=("2025-01-01", "2025-12-31"), **{**BASE, "max_hops": 30})
+
+
+def test_a_year_of_hourly_starts_is_refused_before_any_journey(catalogs, monkeypatch):
+    """8760 starts x the 3579 designs of max_hops 30 (known from the hop range) exceed the limit:
+    refused without computing a journey, naming start_window, the counts, the limit and start_step daily."""
+    import time
+
+    from optim.model import charging
+
+    def no_journeys(*args, **kwargs):
+        raise AssertionError("a journey was computed before the refusal")
+    monkeypatch.setattr(charging, "lead_journey_time", no_journeys)
+    began = time.perf_counter()
+    with pytest.raises(InputError) as info:
+        search.evaluate(*catalogs, search.Scenario(**LONG))
+    assert time.perf_counter() - began < 5.0
+    exc = info.value
+    assert exc.parameter == "start_window" and exc.value == "2025-01-01:2025-12-31"
+    assert str(exc) == ("start_window 2025-01-01:2025-12-31: 8760 hourly starts x 3579 designs = 3.14e+07 "
+                        "design-starts, more than the limit 2e+07; give start_step daily or a shorter window")
+    assert robust.MAX_DESIGN_STARTS == 20_000_000
+
+
+def test_the_limit_counts_unbounded_designs_after_their_hop_bound(catalogs, monkeypatch):
+    """Without max_hops the count is known once the smallest n of every row has bounded its hops: the
+    message gives the exact count, the same as the table an accepted window lists."""
+    kw = {**LONG, "start_window": WINDOW}
+    del kw["max_hops"]  # unbounded rows: their hops bounded by the TJT of their smallest n
+    accepted = search.evaluate(*catalogs, search.Scenario(**kw)).designs
+    monkeypatch.setattr(robust, "MAX_DESIGN_STARTS", 48 * len(accepted) - 1)
+    with pytest.raises(InputError, match=rf"^start_window 2025-09-01:2025-09-02: 48 hourly starts x "
+                                         rf"{len(accepted)} designs = "):
+        search.evaluate(*catalogs, search.Scenario(**kw))
+    monkeypatch.setattr(robust, "MAX_DESIGN_STARTS", 48 * len(accepted))
+    assert len(search.evaluate(*catalogs, search.Scenario(**kw)).designs) == len(accepted)
+
+
+def test_the_refusal_of_daily_starts_asks_for_a_shorter_window():
+    daily = search.Scenario(**{**LONG, "start_step": "daily"})
+    exc = robust.check_design_starts(daily, 365, robust.MAX_DESIGN_STARTS / 365 + 1, at_least=True)
+    assert str(exc).startswith("start_window 2025-01-01:2025-12-31: 365 daily starts x at least ")
+    assert str(exc).endswith("; give a shorter window") and "start_step" not in str(exc)
+    assert robust.check_design_starts(daily, 365, robust.MAX_DESIGN_STARTS / 365) is None
+    assert robust.start_count(daily) == 365 and robust.start_count(search.Scenario(**LONG)) == 8760

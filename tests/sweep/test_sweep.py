@@ -460,3 +460,40 @@ def test_rejected_scenario_reason_names_spec_keys(tmp_path):
     assert sweep.spec_message(several) == ("[model] objective energy: unbounded; give [grid] max_tjt_h, "
                                            "[grid] budget_usd or [model] max_hops")
 
+
+
+YEAR = """[grid]
+distance_km = [40]
+payload_kg = [0.15]
+max_tjt_h = [1, 100000]
+
+[model]
+objective = "tjt"
+max_hops = 30
+sun = "clear-sky"
+site = [45, 10]
+start_window = "2025-01-01:2025-12-31"
+
+[run]
+chunk_size = 1
+"""
+
+
+def test_a_year_of_hourly_starts_is_an_error_row_in_its_spec_words(tmp_path, cli):
+    """The design count of a scenario is known only once its search starts (its limits bound the hops),
+    so the scenario whose 8760 starts x 3579 designs exceed the limit is one error row naming
+    [model] start_window and [model] start_step, refused before any journey; the other (a 1 h limit,
+    one design per drone and cell) is computed and the sweep goes on."""
+    path = tmp_path / "year.toml"
+    path.write_text(YEAR)
+    status, out, err = cli("sweep", path, "--out", tmp_path / "o", "--quiet", "--no-figures")
+    assert status == 0, err
+    designs = pd.read_parquet(tmp_path / "o" / "designs.parquet")
+    errors = designs[designs["status"] == "error"]
+    assert errors["scenario_id"].tolist() == [1]
+    assert errors["reason"].tolist() == [
+        "[model] start_window 2025-01-01:2025-12-31: 8760 hourly starts x 3579 designs = 3.14e+07 design-starts, "
+        "more than the limit 2e+07; give [model] start_step daily or a shorter window"]
+    computed = designs[designs["scenario_id"] == 0]
+    assert len(computed) > 100 and (computed["status"] != "error").all()
+    assert json.loads((tmp_path / "o" / "manifest.json").read_text())["counts"]["scenarios_not_evaluated"] == 1
