@@ -406,7 +406,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         ``sun="weather"`` [-].
     start_window : str or tuple, optional
         ``"FIRST:LAST"`` dates of the starts instead of ``start``: every design's TJT for every
-        start, ranked on ``quantile`` (:mod:`optim.design.robust`) [-].
+        start, ranked on ``quantile`` (:mod:`optim.design.robust`); starts x designs beyond
+        :data:`optim.design.robust.MAX_DESIGN_STARTS` (2e7) are refused [-].
     start_step : {"hourly", "daily"}
         Spacing of the window's starts [-].
     quantile : float, optional

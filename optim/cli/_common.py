@@ -142,7 +142,8 @@ def add_weather(parser, orientation=True):
     parser.add_argument("--start-window", metavar="FIRST:LAST",
                         help="starts from FIRST to LAST (ISO dates, e.g. 2025-09-01:2025-09-30; without a zone in the "
                              "weather file's zone, UTC under clear sky) instead of --start: "
-                             "the TJT of every start, ranked by --quantile (a TMY matches dates by month, day, hour)")
+                             "the TJT of every start, ranked by --quantile (a TMY matches dates by month, day, hour); "
+                             "at most 2e7 starts x designs (a year of hourly starts is refused: --start-step daily)")
     parser.add_argument("--start-step", choices=("hourly", "daily"), default="hourly",
                         help="spacing of the starts in --start-window (default hourly)")
     parser.add_argument("--quantile", metavar="Q",

@@ -28,7 +28,8 @@ executed)::
     site = [48.1, 11.6]         # [lat, lon] or [lat, lon, alt] [deg, deg, m]; needed by clear-sky
     start = "2026-06-21T06:00:00+00:00"  # ISO-8601 departure time; needed by clear-sky (or start_window)
     # sun = "weather" with weather = "sand-point" or a file (EPW, TMY3, PVGIS TMY, CSV; relative to the spec)
-    start_window = "2025-09-01:2025-09-30"  # instead of start: every start's TJT, ranked on quantile
+    start_window = "2025-09-01:2025-09-30"  # instead of start: every start's TJT, ranked on quantile;
+                                # a scenario with starts x designs > 2e7 is an error row
     start_step = "hourly"       # hourly | daily starts in start_window
     quantile = 0.9              # quantile of the starts' TJT, in (0, 1] (P90 by default)
     tilt_deg = 0                # panel tilt under a real sun (0: flat); azimuth_deg = 180 (south)
