@@ -120,6 +120,10 @@ SLOW_TESTS = {
     "test_every_minute_of_a_year_matches_pvlib", "test_rotorcraft_design_optimum_is_the_battery_commands",
     "test_random_values_over_twelve_decades", "test_sweep_scenarios_unchanged_from_the_recorded_answers",
     "test_a_year_of_hourly_starts_is_refused_in_one_line",
+    # the heaviest of the quick lane when it passed 60 s again (1.7-2.3 s each)
+    "test_failed_scenario_recorded_and_sweep_goes_on", "test_pareto_rows_nondominated_and_rest_dominated",
+    "test_every_row_of_the_bundled_chunks", "test_identical_picks_on_the_cost_vs_tjt_chunk",
+    "test_study_and_report_offer_every_format", "test_approx_agrees_with_qp",
 }
 
 
