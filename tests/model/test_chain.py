@@ -15,7 +15,8 @@ def _tjt_by_drone(drones, cells, payload=0.0, **kw):
 
 
 def test_table3_all_39_tjt_to_the_printed_digit_with_paper_rule(drones, cells, published):
-    printed = published[(published["table"] == "3")].set_index("drone")["value"].astype(float)
+    rows = published[(published["table"] == "3") & (published["quantity"] == "tjt_h")]
+    printed = rows.set_index("drone")["value"].astype(float)
     got = _tjt_by_drone(drones, cells, hops="paper")["tjt_h"]
     assert len(printed) == 39 and set(got.index) == set(printed.index)
     # Table 3 prints TJT to 0.01 h: the toolkit's value must round to the printed one.
