@@ -2,13 +2,16 @@
 
 Writes, under its output folder only (default ``studies/output/selection_paper/``):
 
-- ``table3.csv`` ... ``table9.csv``: the toolkit's values beside the printed ones;
+- ``table3.csv`` ... ``table9.csv``: the toolkit's values beside the printed ones (Table 3's
+  "No. by ..." ranks under a named tie rule, :data:`TIE_RULES`, default ``partner``: all 156
+  printed entries);
 - ``section4_payload.csv``: the payload-reduced distances of Section 4 beside the printed ones;
 - ``fig5_tjt_matrix.png``: TJT over cells x drones at D = 100 km (Figure 5 of [1]);
 - ``fig10_range_reduction.png``: the curve of Eq. (9) (Figure 10 of [1]);
 - ``summary.md``: which rule reproduces which table, and the paper's inconsistencies.
 
-Run ``python studies/selection_paper.py [--out DIR]`` or ``optim study selection-paper``.
+Run ``python studies/selection_paper.py [--out DIR] [--ties RULE]`` or ``optim study selection-paper``
+(the default rule).
 
 References
 ----------
@@ -38,8 +41,90 @@ def _printed(pub, table, quantity):
     return dict(zip(sel["drone"], sel["value"].astype(float)))
 
 
-def table3(drones, cell):
-    """Table 3: every drone with a speed, cell 25, D = 100 km, both hop rules."""
+#: Table 3's "No. by ..." columns [1]: the parameter each ranks and the column's name.
+PARAMETERS = (("flight_time_min", "no_by_flight_time"), ("battery_Wh", "no_by_battery"),
+              ("range_km", "no_by_range"), ("speed_kmh", "no_by_speed"))
+#: The partner of each parameter in the tie rule ``partner``: flight time <-> battery, range <-> speed.
+PARTNER = {"flight_time_min": "battery_Wh", "battery_Wh": "flight_time_min",
+           "range_km": "speed_kmh", "speed_kmh": "range_km"}
+#: Named rules for Table 3's "No. by ..." columns (Table 3 of [1] does not say how ties were ordered).
+TIE_RULES = {
+    "partner": "ascending; ties by the partner parameter ascending (flight time <-> battery capacity, "
+               "flight range <-> speed), then in Table 1 order (drone ID)",
+    "catalog": "ascending; ties in Table 1 order (drone ID)",
+    "tjt": "ascending; ties in TJT order (Table 3's row order)",
+    "alphabetical": "ascending; ties by model name",
+    "competition": "ascending; tied drones share the smallest rank (1, 2, 2, 4)",
+    "dense": "ascending; tied drones share a rank and the next value takes the next one (1, 2, 2, 3)",
+}
+#: The default: the only rule that reproduces all 156 printed "No. by ..." entries of Table 3.
+TIES = "partner"
+
+
+def parameter_ranks(frame, ties=TIES, decimals=6):
+    """Table 3's "No. by flight time / battery / range / speed" of each drone under one tie rule.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        One row per drone in TJT order, with ``drone``, ``drone_id`` and the columns of
+        :data:`PARAMETERS` (``flight_time_min`` [min], ``battery_Wh`` [Wh], ``range_km`` [km],
+        ``speed_kmh`` [km/h]) [-].
+    ties : str
+        A rule of :data:`TIE_RULES` [-].
+    decimals : int
+        Values are compared rounded to this many decimals: 6 keeps s = v t_f of equal products
+        (23.333... km twice) tied despite floating-point noise; 2 ranks the values as Table 3
+        prints them [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One column per name of :data:`PARAMETERS`, integer ranks from 1 [-], on ``frame``'s index.
+    """
+    import numpy as np
+    import pandas as pd
+
+    if ties not in TIE_RULES:
+        raise ValueError(f"ties={ties!r}: unknown; allowed: {', '.join(TIE_RULES)}")
+    values = {column: frame[column].round(decimals).to_numpy() for column, _ in PARAMETERS}
+    then = {"catalog": frame["drone_id"].to_numpy(), "tjt": np.arange(len(frame)),
+            "alphabetical": frame["drone"].str.lower().to_numpy()}
+    out = pd.DataFrame(index=frame.index)
+    for column, name in PARAMETERS:
+        if ties in ("competition", "dense"):
+            method = "min" if ties == "competition" else "dense"
+            out[name] = pd.Series(values[column]).rank(method=method).astype(int).to_numpy()
+            continue
+        if ties == "partner":
+            keys = (values[column], values[PARTNER[column]], then["catalog"])
+        else:
+            keys = (values[column], then[ties])
+        order = np.lexsort(keys[::-1])  # lexsort sorts by its last key first
+        ranks = np.empty(len(frame), dtype=int)
+        ranks[order] = np.arange(1, len(frame) + 1)
+        out[name] = ranks
+    return out
+
+
+def table3(drones, cell, ties=TIES):
+    """Table 3: every drone with a speed, cell 25, D = 100 km, both hop rules.
+
+    Parameters
+    ----------
+    drones : pandas.DataFrame
+        The drone catalog (:func:`optim.catalog.drones`) [-].
+    cell : pandas.Series
+        The solar cell, 25 in [1] (:func:`optim.design.ranking.best_cell`) [-].
+    ties : str
+        How the "No. by ..." columns order tied values, a rule of :data:`TIE_RULES` [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per drone in TJT order: the parameters, the "No. by ..." ranks under ``ties`` beside
+        the printed ones (``*_printed``), both hop rules and the TJT beside the printed one [-].
+    """
     import numpy as np
     import pandas as pd
 
@@ -56,21 +141,34 @@ def table3(drones, cell):
         "speed_kmh": paper["speed_kmh"],
         "no_by_tjt": np.arange(1, len(paper) + 1),
     })
-    # "No. by ..." columns: ascending order of each parameter, ties in TJT order.
-    for column, name in (("flight_time_min", "no_by_flight_time"), ("battery_Wh", "no_by_battery"),
-                         ("range_km", "no_by_range"), ("speed_kmh", "no_by_speed")):
-        order = np.lexsort((out["no_by_tjt"].to_numpy(), out[column].round(6).to_numpy()))
-        ranks = np.empty(len(out), dtype=int)
-        ranks[order] = np.arange(1, len(out) + 1)
-        out[name] = ranks
+    pub = published()
+    ranks = parameter_ranks(paper, ties)
+    for _, name in PARAMETERS:
+        out[name] = ranks[name]
+        out[f"{name}_printed"] = out["drone"].map(_printed(pub, "3", name)).astype("Int64")
     out["hops_paper_rule"] = paper["hops"].astype(int)
     out["hops_eq2"] = ceil.loc[paper["drone_id"], "hops"].to_numpy().astype(int)
     out["tjt_h"] = paper["tjt_h"]
     out["tjt_h_eq2"] = ceil.loc[paper["drone_id"], "tjt_h"].to_numpy()
-    printed = _printed(published(), "3", "tjt_h")
-    out["tjt_h_printed"] = out["drone"].map(printed)
+    out["tjt_h_printed"] = out["drone"].map(_printed(pub, "3", "tjt_h"))
     out["difference_h"] = out["tjt_h"] - out["tjt_h_printed"]
     return out
+
+
+def rank_matches(t3):
+    """How many of Table 3's printed "No. by ..." entries a :func:`table3` frame reproduces.
+
+    Parameters
+    ----------
+    t3 : pandas.DataFrame
+        :func:`table3`'s result [-].
+
+    Returns
+    -------
+    dict
+        Column name of :data:`PARAMETERS` -> number of drones whose rank equals the printed one [-].
+    """
+    return {name: int((t3[name] == t3[f"{name}_printed"]).sum()) for _, name in PARAMETERS}
 
 
 def _with_mass_rows(rank_frame, table, quantities):
@@ -223,7 +321,7 @@ def figure10(path):
     io.save_figure(path, fig, dpi=130)
 
 
-def main(out=None, small=False):
+def main(out=None, small=False, ties=TIES):
     """Write the tables, figures and summary; return the output folder.
 
     Parameters
@@ -231,7 +329,10 @@ def main(out=None, small=False):
     out : str or Path, optional
         Output folder [-]; ``studies/output/selection_paper`` by default.
     small : bool
-        Accepted for the common study interface; this study is small at any size.
+        Accepted for the common study interface; this study is small at any size [-].
+    ties : str
+        Tie rule of Table 3's "No. by ..." columns in ``table3.csv``, one of :data:`TIE_RULES` [-];
+        the summary counts the printed entries every rule reproduces.
 
     Returns
     -------
@@ -244,7 +345,10 @@ def main(out=None, small=False):
     out = Path(out) if out is not None else HERE / "output" / "selection_paper"
     drones, cells = catalog.drones(), catalog.cells()
     cell = best_cell(cells)
-    t3 = table3(drones, cell)
+    t3 = table3(drones, cell, ties)
+    matches = {rule: rank_matches(t3 if rule == ties else table3(drones, cell, rule)) for rule in TIE_RULES}
+    at_print = parameter_ranks(t3.assign(drone_id=t3["drone"].map(drones.set_index("model")["drone_id"])),
+                               ties, decimals=2)
     t4, t5, t6, t7 = tables_4_to_7(drones, cell)
     t8, t9 = tables_8_9(drones, cell)
     s4 = section4_examples(drones)
@@ -260,6 +364,12 @@ def main(out=None, small=False):
         f"- Table 3: {int((t3['difference_h'].abs() < 0.005).sum())} of {len(t3)} TJT values equal the printed "
         f"ones to the printed digit (max |difference| {t3['difference_h'].abs().max():.4f} h) with the hop rule "
         "`paper` (n = floor(D/s) + 1) and cell 25 at 0.25 W / 15.21 cm².",
+        f"- Table 3's \"No. by flight time / battery / range / speed\" columns with the tie rule `{ties}` "
+        f"({TIE_RULES[ties]}): {sum(matches[ties].values())} of {4 * len(t3)} printed entries reproduced ("
+        + ", ".join(f"{name} {n}" for name, n in matches[ties].items()) + "); the other rules: "
+        + ", ".join(f"`{rule}` {sum(m.values())}" for rule, m in matches.items() if rule != ties)
+        + ". Ranking the values as printed (two decimals) changes "
+        f"{int((at_print != t3[list(at_print.columns)]).to_numpy().sum())} of these ranks.",
         f"- With Eq. (2) (`ceil`) exactly {len(differs)} drones differ, those whose range divides 100 km: "
         + ", ".join(f"{r.drone} (s = {r.range_km:.2f} km, n {r.hops_paper_rule} -> {r.hops_eq2}, "
                     f"TJT {r.tjt_h:.2f} -> {r.tjt_h_eq2:.2f} h)" for r in differs.itertuples()) + ".",
@@ -290,5 +400,7 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", help="output folder")
     parser.add_argument("--small", action="store_true", help="small size (same as full for this study)")
+    parser.add_argument("--ties", choices=list(TIE_RULES), default=TIES,
+                        help=f"tie rule of Table 3's 'No. by ...' columns (default {TIES}: all 156 printed entries)")
     ns = parser.parse_args()
-    print(main(ns.out, ns.small))
+    print(main(ns.out, ns.small, ns.ties))

@@ -32,6 +32,17 @@ def published():
     return pd.read_csv(ROOT / "studies" / "data" / "selection_paper_published.csv", comment="#", dtype={"table": str})
 
 
+@pytest.fixture(scope="session")
+def selection_paper():
+    """The study script ``studies/selection_paper.py`` as a module."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("selection_paper", ROOT / "studies" / "selection_paper.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def run_cli(argv, capsys):
     """Run the optim CLI in-process; return (status, stdout, stderr)."""
     from optim.cli import main
