@@ -8,13 +8,17 @@ The library never prints unless asked. ``run_sweep(progress=...)`` takes
 - ``True``: :class:`Lines` on stderr (a line every few seconds and a summary line).
 
 The command line picks a terminal bar when stderr is a terminal and :class:`Lines` otherwise.
+:class:`Lines`, :func:`reporter` and the rate and time-left arithmetic are :mod:`optim.progress`'s,
+shared with the design search's progress (:mod:`optim.design.progress`).
 """
 
 from __future__ import annotations
 
-import sys
 import time
 from dataclasses import dataclass
+
+from optim import progress as _shared
+from optim.progress import Lines, reporter  # noqa: F401  (re-exported: the sweep's names)
 
 
 @dataclass(frozen=True)
@@ -50,15 +54,17 @@ class Progress:
     @property
     def designs_per_s(self):
         """Designs computed per second of this run [1/s] (NaN before the first) [-]."""
-        return self.designs_computed / self.elapsed_s if self.elapsed_s > 0 and self.designs_computed else float("nan")
+        return _shared.rate(self.designs_computed, self.elapsed_s)
 
     @property
     def time_left_s(self):
         """Estimated time to the last chunk, from this run's chunk rate [s] (NaN: unknown) [-]."""
-        computed = self.chunks_done - self.chunks_kept
-        if computed <= 0 or self.elapsed_s <= 0:
-            return float("nan")
-        return (self.chunks_total - self.chunks_done) * self.elapsed_s / computed
+        return _shared.time_left(self.chunks_done - self.chunks_kept, self.chunks_total - self.chunks_kept,
+                                 self.elapsed_s)
+
+    def describe(self):
+        """One line of text for this snapshot (no line end) [-]."""
+        return describe(self)
 
 
 def describe(p):
@@ -66,46 +72,8 @@ def describe(p):
     if p.final:
         return (f"sweep: {p.chunks_total} chunks ({p.chunks_kept} kept from an earlier run), {p.designs} designs, "
                 f"{p.elapsed_s:.1f} s")
-    rate = "" if p.designs_per_s != p.designs_per_s else f", {p.designs_per_s:,.0f} designs/s"
-    left = "" if p.time_left_s != p.time_left_s else f", {p.time_left_s:.0f} s left"
-    return f"sweep: {p.chunks_done}/{p.chunks_total} chunks, {p.designs} designs{rate}{left}"
-
-
-class Lines:
-    """Report progress as a line every ``every_s`` seconds and a summary line at the end.
-
-    Parameters
-    ----------
-    stream : file, optional
-        Where to write (default: stderr) [-].
-    every_s : float
-        Least time between two progress lines [s].
-    """
-
-    def __init__(self, stream=None, every_s=5.0):
-        self.stream, self.every_s = stream, every_s
-        self._last = time.perf_counter()
-
-    def __call__(self, p):
-        stream = self.stream or sys.stderr
-        now = time.perf_counter()
-        if p.final or now - self._last >= self.every_s:
-            self._last = now
-            stream.write(describe(p) + "\n")
-            stream.flush()
-
-
-def reporter(progress):
-    """The callable behind a ``progress`` argument (None: silent) [-]."""
-    if progress is None or progress is False:
-        return None
-    if progress is True:
-        return Lines()
-    if not callable(progress):
-        from optim.errors import InputError
-
-        raise InputError(f"progress: got {progress!r}; allowed: None, False, True or a callable")
-    return progress
+    tail = _shared.rate_and_left(p.designs_per_s, p.time_left_s, "designs")
+    return f"sweep: {p.chunks_done}/{p.chunks_total} chunks, {p.designs} designs{tail}"
 
 
 class Meter:

@@ -2,8 +2,9 @@
 
 Every ``import`` in ``optim/`` (module level and inside functions, read with :mod:`ast`, so a
 lazy import counts too) is checked against the layer of the module that makes it. Support
-modules (catalogs, weather files, readers, errors, the API's defaults and keyword checks) share
-the model's rank: the physics reads them and they may use it, and neither names a layer above.
+modules (catalogs, weather files, readers, errors, progress reporting, the API's defaults and
+keyword checks) share the model's rank: the physics reads them and they may use it, and neither
+names a layer above.
 """
 
 import ast
@@ -12,7 +13,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[2] / "optim"
-SUPPORT = {"catalog", "rotorcraft_catalog", "weather", "solar_io", "io", "errors", "fast_agg", "plots",
+SUPPORT = {"catalog", "rotorcraft_catalog", "weather", "solar_io", "io", "errors", "fast_agg", "plots", "progress",
            "api_defaults", "api_keywords"}
 # the rank of each layer
 LAYERS = {"model": 0, "support": 0, "design": 1, "sweep": 2, "report": 2.5, "query": 2.5, "api": 3, "cli": 4}
