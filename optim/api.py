@@ -473,7 +473,7 @@ def _keywords_in(line):
 
 @keyword_errors
 def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["airborne"], rotorcraft=False,
-               drones=None, cells=None, per="none", **scenario):
+               drones=None, cells=None, per="none", progress=None, **scenario):
     """The best designs for one scenario: drone x cell x panel x hops with the optimal battery mass.
 
     Parameters
@@ -491,6 +491,11 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     per : {"none", "drone", "cell"}
         Keep in ``best`` only the best design of each drone (or cell), so that the top designs
         are not one drone with ten cells; ``rank`` keeps the place among all feasible designs [-].
+    progress : None, bool or callable
+        None or False (default) is silent; True prints a line every few seconds on stderr; a
+        callable receives an :class:`optim.design.progress.DesignProgress` snapshot (design-starts
+        done and planned, their rate, the time left) after every block of real-sun journeys and a
+        final one; the designs are the same either way [-].
     **scenario
         Keywords of :func:`design_scenario`: ``distance_km`` [km], ``payload_kg`` [kg],
         ``max_tjt_h`` [h], ``budget_usd`` [USD], ``min_energy_kj`` [kJ], ``objective``
@@ -509,8 +514,10 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         ``best`` is empty when nothing is feasible; ``infeasible`` then says why [-].
     """
     from optim.design import search
+    from optim.design.progress import meter_for
 
     _known_keywords("run_design", scenario, design_scenario)
+    meter, _ = meter_for(progress)
     import numbers
 
     if isinstance(top, bool) or not isinstance(top, numbers.Integral) or top < 1:
@@ -526,7 +533,7 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         from optim.rotorcraft_catalog import load_rotorcraft
 
         rotor = load_rotorcraft()
-    result = search.evaluate(drones, cells, sc, rotor)
+    result = search.evaluate(drones, cells, sc, rotor, progress=meter)
     from optim.api_meta import catalog_name, meta
 
     out = DesignResult(best=result.best.head(0).copy(), feasible=result.best, designs=result.designs,
@@ -549,7 +556,11 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     out.warnings = implausible(distance_km=sc.distance / 1e3, payload_kg=sc.payload, masses_kg=drones["mass"],
                                ranges_km=drones["flight_range"] / 1e3)
     if len(result.best) == 0:
-        out.infeasible = [_keywords_in(line) for line in search.explain_infeasible(drones, cells, sc, rotor)]
+        why = search.explain_infeasible(drones, cells, sc, rotor, progress=meter)
+        out.infeasible = [_keywords_in(line) for line in why]
+    if meter is not None:
+        meter.close()
+    if len(result.best) == 0:
         return out
     candidates = result.best if per == "none" else result.best.drop_duplicates(
         "drone" if per == "drone" else "cell_id")

@@ -163,6 +163,20 @@ def register(sub):
     p.set_defaults(run=run)
 
 
+#: Least time between two progress lines on stderr, and before the first: a search that ends sooner
+#: writes none [s].
+PROGRESS_EVERY_S = 3.0
+
+
+def progress_for(stream):
+    """The design search's progress reporter: a line on ``stream`` every :data:`PROGRESS_EVERY_S`
+    seconds (design-starts done / planned, per second, time left) and a summary, nothing for a
+    search that ends within the first interval [-]."""
+    from optim.progress import Lines
+
+    return Lines(stream, every_s=PROGRESS_EVERY_S, quiet_if_short=True)
+
+
 #: API keyword (or Scenario field) -> the destination of the LO:HI option that sets it (a :class:`Range`).
 _RANGES = {"resize_battery": "resize_battery", "resize": "resize_battery",
            "panel_area_range_cm2": "panel_area_range", "panel_area_range": "panel_area_range"}
@@ -207,7 +221,7 @@ def _run(args):
         panel_area_range_cm2=args.panel_area_range, max_panel_area_cm2=args.max_panel_area,
         areal_density_kg_m2=args.areal_density, panel_price_usd_per_m2=args.panel_price,
         weather=args.weather, start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
-        tilt_deg=args.tilt, azimuth_deg=args.azimuth,
+        tilt_deg=args.tilt, azimuth_deg=args.azimuth, progress=progress_for(sys.stderr),
     )
     meta = dict(result.meta, per=args.per)
     if start_rule:

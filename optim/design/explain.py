@@ -18,26 +18,42 @@ def compact(value, decimals):
     return f"{value:.{decimals}f}" if abs(value) < 1e9 else f"{value:.4g}"
 
 
-def explain_infeasible(drones, cells, scenario, rotorcraft=None):
+def explain_infeasible(drones, cells, scenario, rotorcraft=None, *, progress=None):
     """When nothing is feasible: which limit excludes everything and how far it must move.
 
     Parameters
     ----------
     drones, cells : pandas.DataFrame
-        Catalogs.
+        Catalogs [-].
     scenario : Scenario
-        The infeasible question.
+        The infeasible question [-].
     rotorcraft : dict, optional
-        Rotor entries.
+        Rotor entries [-].
+    progress : None, callable or optim.design.progress.Meter
+        As :func:`optim.design.search.evaluate`'s: the searches' real-sun journeys are counted as
+        the ``explaining`` stage [-].
 
     Returns
     -------
     list of str
         One sentence per limit that, removed alone, makes some design feasible, with the value it
-        would have to take.
+        would have to take [-].
     """
+    from functools import partial
+
+    from optim.design.progress import meter_for, stage
     from optim.design.search import evaluate
 
+    meter, owned = meter_for(progress)
+    with stage(meter, "explaining"):
+        out = _explain(drones, cells, scenario, rotorcraft, partial(evaluate, progress=meter))
+    if owned:
+        meter.close()
+    return out
+
+
+def _explain(drones, cells, scenario, rotorcraft, evaluate):
+    """The sentences of :func:`explain_infeasible`, each search by ``evaluate`` [-]."""
     out = []
     relaxations = []
     if scenario.max_tjt is not None:

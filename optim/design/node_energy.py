@@ -271,10 +271,11 @@ class SunTJT:
     design in one block (:data:`optim.design.robust.BLOCK_DESIGN_STARTS`), so each design's
     quantiles are those of all its starts and the memory does not grow with the window.
     With a ``max_tjt`` the journeys are searched up to twice that limit: a longer one is ``inf``
-    (it is over the limit either way).
+    (it is over the limit either way). A ``meter`` (:class:`optim.design.progress.Meter`) is told
+    the design-starts of every evaluation and of every block as it ends.
     """
 
-    def __init__(self, p, n, scenario, em):
+    def __init__(self, p, n, scenario, em, meter=None):
         from optim.design import robust
         from optim.model import solar
 
@@ -283,6 +284,12 @@ class SunTJT:
                       / solar.REFERENCE_IRRADIANCE)
         self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
         self.horizon = 2.0 * scenario.max_tjt if scenario.max_tjt is not None else None
+        self.meter = meter
+
+    @property
+    def starts(self):
+        """Starts of the sun: the window's, or 1 [-]."""
+        return len(self.sun.offsets)
 
     def stats(self, mb, rows=None):
         """(TJT ranked on, (median, quantile, worst) or None) [s] of the designs ``rows`` (default
@@ -307,12 +314,17 @@ class SunTJT:
         horizon = charging.HORIZON if self.horizon is None else self.horizon
         starts = self.sun.offsets[:, None]
         width = max(1, robust.BLOCK_DESIGN_STARTS // len(starts))
+        meter = self.meter
+        if meter is not None:
+            meter.plan(len(rows) * len(starts))
         parts = []
         for at in range(0, max(len(rows), 1), width):
             cut = slice(at, at + width)
             tjt = charging.lead_journey_time(self.sun.irradiance, scale[cut], e_b[cut], flight[cut], n[cut], starts,
                                              horizon=horizon)
             parts.append((tjt[0],) if self.sun.quantile is None else robust.tjt_quantiles(tjt, self.sun.quantile))
+            if meter is not None:
+                meter.step(len(n[cut]) * len(starts))
         columns = [np.concatenate(c) for c in zip(*parts)]
         out = (columns[0], None) if self.sun.quantile is None else (columns[1], tuple(columns))
         if everyone:
@@ -378,6 +390,30 @@ def bisect(fun, lo, hi, iterations=80, groups=None):
             break
         live = open_groups[groups]
     return 0.5 * (lo + hi)
+
+
+def bisect_steps(lo, hi, iterations=80):
+    """Halvings :func:`bisect` (one group) takes until every bracket [lo, hi] converges, as
+    estimated from the brackets: exact for brackets within [-1, 1] (the tolerance is then
+    absolute); above, the test is read at the initial upper ends ``hi``, so a bracket whose upper
+    end comes down may take up to log2(max(1, hi)) more halvings, never fewer [-].
+
+    Parameters
+    ----------
+    lo, hi : numpy.ndarray
+        Brackets [-].
+    iterations : int
+        Most halvings [-].
+
+    Returns
+    -------
+    int
+        Estimated halvings, 1 to ``iterations`` [-].
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = (hi - lo) / (1e-13 * np.maximum(1.0, np.abs(hi)))
+        need = np.ceil(np.log2(ratio[ratio > 1]))
+    return int(min(iterations, max(1, need.max() if need.size else 1)))
 
 
 def argmax(em, lo, hi):

@@ -44,8 +44,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from optim.design import progress as _progress
 from optim.design import search_batch, search_panel
-from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
+from optim.design.node_energy import Energy, SunTJT, argmax, bisect, bisect_steps, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
 from optim.design.simulated import rank_simulated, simulate_design, simulated_lower_bound, simulated_makespan
@@ -197,36 +198,45 @@ def _designs(nodes, cells, scenario, areas=None, cache=None):
     return p
 
 
-def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None):
+def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None, progress=None):
     """Evaluate every discrete design with its optimal battery mass.
 
     Parameters
     ----------
     drones, cells : pandas.DataFrame
-        Catalogs (SI).
+        Catalogs (SI) [-].
     scenario : Scenario
-        The design question.
+        The design question [-].
     rotorcraft : dict, optional
-        Rotor entries to include (e.g. ``{"reference-uav": optim.model.propulsion.reference_uav()}``).
+        Rotor entries to include (e.g. ``{"reference-uav": optim.model.propulsion.reference_uav()}``) [-].
+    progress : None, callable or optim.design.progress.Meter
+        None (default): silent; a callable: called with an
+        :class:`optim.design.progress.DesignProgress` after every block of real-sun journeys and
+        once more at the end (``final=True``); a :class:`~optim.design.progress.Meter`: counted
+        on it, closed by its owner. The result is the same either way [-].
 
     Returns
     -------
     SearchResult
-        All evaluated designs, the feasible ones ranked, the skipped drones.
+        All evaluated designs, the feasible ones ranked, the skipped drones [-].
     """
     import pandas as pd
 
+    meter, owned = _progress.meter_for(progress)
     p, bounds_p, skipped = search_batch.scenario_rows(drones, cells, scenario, rotorcraft)
     if p is None:
-        return SearchResult(pd.DataFrame(columns=list(DESIGN_COLUMNS)), pd.DataFrame(columns=list(DESIGN_COLUMNS)),
-                            skipped, scenario, ["no drone has the data this question needs"])
-    q, sol, n, errors = search_batch.solve(p, bounds_p, scenario)
-    if errors:
-        raise errors[0]
-    designs = _frame(q, sol, n, scenario)
-    best = rank(designs, scenario.objective)
-    notes = [sol["robust"]["note"]] if sol["robust"].get("note") else []
-    return SearchResult(designs, best, skipped, scenario, notes)
+        result = SearchResult(pd.DataFrame(columns=list(DESIGN_COLUMNS)), pd.DataFrame(columns=list(DESIGN_COLUMNS)),
+                              skipped, scenario, ["no drone has the data this question needs"])
+    else:
+        q, sol, n, errors = search_batch.solve(p, bounds_p, scenario, meter=meter)
+        if errors:
+            raise errors[0]
+        designs = _frame(q, sol, n, scenario)
+        notes = [sol["robust"]["note"]] if sol["robust"].get("note") else []
+        result = SearchResult(designs, rank(designs, scenario.objective), skipped, scenario, notes)
+    if owned:
+        meter.close()
+    return result
 
 
 def _area_range(scenario):
@@ -243,19 +253,21 @@ def _panel_cap(p, scenario):
     return cap if scenario.max_panel_area is None else np.minimum(cap, scenario.max_panel_area)
 
 
-def _solve_rows(p, scenario, n):
+def _solve_rows(p, scenario, n, meter=None):
     """The designs of rows ``p`` at hop counts ``n``: (rows at their panel area, solution).
 
-    With a given panel area this is :func:`_solve`; with ``panel_area_range`` the exact joint
-    optimum of area and battery comes first (:func:`optim.design.search_panel.panel_optimum`),
-    then :func:`_solve` at that area computes every column and the reasons.
+    With a given panel area this is :func:`_solve` (its real-sun journeys counted on ``meter``,
+    an :class:`optim.design.progress.Meter`); with ``panel_area_range`` (a constant sun) the
+    exact joint optimum of area and battery comes first
+    (:func:`optim.design.search_panel.panel_optimum`), then :func:`_solve` at that area computes
+    every column and the reasons.
     """
     if scenario.panel_area_range is None:
-        return p, _solve(p, scenario, n)
+        return p, _solve(p, scenario, n, meter)
     lo, hi = _area_range(scenario)
     area, _, panel_binding = search_panel.panel_optimum(p, n, scenario, lo, np.minimum(hi, _panel_cap(p, scenario)))
     q = set_area(dict(p), area, scenario)
-    sol = _solve(q, scenario, n)
+    sol = _solve(q, scenario, n, meter)
     sol["panel_binding"] = np.where(sol["feasible"], panel_binding, feasibility.label(""))
     return q, sol
 
@@ -266,7 +278,7 @@ def _by_kind(kind, rotor, datasheet):
     return datasheet if not (kind == 1).any() else np.where(kind == 1, rotor, datasheet)
 
 
-def _solve(p, scenario, n):
+def _solve(p, scenario, n, meter=None):
     """Optimal battery mass of every design (flat arrays); returns a dict of arrays.
 
     The limits become bounds on m_b by the algebraic inverses of the chain equations of [1]
@@ -280,6 +292,7 @@ def _solve(p, scenario, n):
     The TJT and cost of the chosen battery are then computed forward by
     :func:`optim.model.chain.charge_time`, :func:`optim.model.chain.total_journey_time` and
     :func:`optim.model.chain.chain_cost`, and the reasons come from :mod:`optim.model.feasibility`.
+    Under a real sun the journeys are counted on ``meter`` (:class:`optim.design.progress.Meter`).
     """
     p = dict(p)
     D = p["s_distance"]
@@ -362,20 +375,13 @@ def _solve(p, scenario, n):
         binding = np.where(p["kind"] == 0, _BIND["stock"], binding)
     real_sun_late = np.zeros(len(n), dtype=bool)
     if scenario.sun != "constant":
-        sun = SunTJT(p, n, scenario, em)
+        sun = SunTJT(p, n, scenario, em, meter)
         if scenario.max_tjt is not None:
             # the real-sun TJT grows with the battery energy: lower the battery to meet the limit
             late = sun(mb) > scenario.max_tjt
             if scenario.objective == "energy":
-                floor_mb = np.where(np.isnan(a), lo, a)
-                can = late & (sun(floor_mb, np.flatnonzero(late)) <= scenario.max_tjt)
-                if can.any():
-                    rows = np.flatnonzero(can)
-                    fixed = bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0),
-                                    np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0), 60)
-                    mb = np.where(can, fixed, mb)
-                    binding = np.where(can, _BIND["max-tjt"], binding)
-                late = late & ~can
+                mb, binding, late = _meet_max_tjt(sun, scenario, mb, np.where(np.isnan(a), lo, a), late, binding,
+                                                  meter)
             real_sun_late = late
     e, _ = em(mb)
     e_b = em.battery_energy(mb)
@@ -436,6 +442,22 @@ BINDINGS = np.array(["", "stock", "interior", "battery-min", "battery-max", "max
 _BIND = {name: np.int8(code) for code, name in enumerate(BINDINGS)}
 #: Whether each rule code of :func:`optim.model.feasibility.rule_codes` leaves a design feasible (no reason) [-].
 _CODE_FEASIBLE = np.array([reason == "" for reason in feasibility.CODE_REASON])
+
+
+def _meet_max_tjt(sun, scenario, mb, floor_mb, late, binding, meter):
+    """Lower the batteries of the ``late`` designs (real-sun TJT over ``max_tjt``) that meet the limit
+    at their smallest battery ``floor_mb`` to the largest that does, by :func:`bisect`; returns
+    (mb [kg], binding, late: the designs still over the limit) [-]."""
+    with _progress.stage(meter, "max-tjt battery"):
+        can = late & (sun(floor_mb, np.flatnonzero(late)) <= scenario.max_tjt)
+        if can.any():
+            rows = np.flatnonzero(can)
+            lo, hi = np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0)
+            with _progress.stage(meter, "max-tjt battery", bisect_steps(lo, hi, 60) * rows.size * sun.starts):
+                fixed = bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0), lo, hi, 60)
+            mb = np.where(can, fixed, mb)
+            binding = np.where(can, _BIND["max-tjt"], binding)
+    return mb, binding, late & ~can
 
 
 def design_columns(p, sol, n):

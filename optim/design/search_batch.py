@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from optim.design import robust, search_panel
+from optim.design import progress, robust, search_panel
 from optim.design.node_energy import Energy, argmax, bisect, node_table
 from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
 from optim.errors import InputError
@@ -236,12 +236,13 @@ def _hop_range(p, scenario, energy_model):
     return n_min, n_max
 
 
-def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors):
+def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter=None):
     """Finite n_max for rows without one: no larger n beats the best design of the row's scenario.
 
     TJT and cost grow at least linearly in n, and E_A2G <= E_b <= (max_tjt - D/V) P_panel / (n - 1),
     so the incumbent at every row's smallest n bounds n. Rows of a scenario that stays unbounded get
-    its error in ``errors`` (group -> InputError). Returns the new n_max.
+    its error in ``errors`` (group -> InputError). Returns the new n_max. Under a real sun the
+    incumbents' journeys (rows x starts) are counted on ``meter`` as the ``hop bound`` stage.
     """
     from optim.design import search
 
@@ -254,7 +255,8 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors):
     sub = take(p, sel)
     gs = g[sel]
     first = np.where(np.isfinite(n_min), n_min, 1.0)[sel]
-    _, probe = search._solve_rows(sub, scenario, first)
+    with progress.stage(meter, "hop bound"):
+        _, probe = search._solve_rows(sub, scenario, first, meter)
     e_lo = em.battery_energy(p["battery_lo"])[sel]
     key = {"tjt": probe["tjt"], "cost": probe["cost"], "energy": -probe["e_a2g"]}[scenario.objective]
     good = probe["feasible"] & np.isfinite(key)
@@ -349,7 +351,7 @@ def _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors):
     return starts
 
 
-def solve(p, bounds_p, scenario, n_groups=1):
+def solve(p, bounds_p, scenario, n_groups=1, meter=None):
     """Every hop count worth evaluating of every row, each with its optimal battery (and panel).
 
     Parameters
@@ -361,6 +363,8 @@ def solve(p, bounds_p, scenario, n_groups=1):
         by all of them [-].
     n_groups : int
         Number of scenarios (groups) [-].
+    meter : optim.design.progress.Meter, optional
+        Counts the real-sun journeys (:mod:`optim.design.progress`) [-].
 
     Returns
     -------
@@ -380,7 +384,7 @@ def solve(p, bounds_p, scenario, n_groups=1):
     starts = _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors)
     if errors:  # refused before any journey: no probe of their rows
         n_max = np.where(np.isin(g, list(errors)), 0.0, n_max)
-    n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors)
+    n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter)
     # the smallest n of every row is always evaluated, so a design over a limit is listed infeasible
     # with its reason (limits are constraints, optim.model.feasibility), never silently absent
     n_max = np.where(np.isfinite(n_min), np.maximum(n_max, n_min), 0)
@@ -400,7 +404,7 @@ def solve(p, bounds_p, scenario, n_groups=1):
     row = np.repeat(np.arange(len(counts)), counts)
     offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n = n_min[row] + (np.arange(total) - offsets[row])
-    q, sol = search._solve_rows(repeat(p, counts), scenario, n)
+    q, sol = search._solve_rows(repeat(p, counts), scenario, n, meter)
     return q, sol, n, errors
 
 
