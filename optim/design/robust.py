@@ -26,6 +26,10 @@ on a 2-core machine. A window whose starts x designs exceed :data:`MAX_DESIGN_ST
 two minutes) is refused by :func:`check_design_starts` before the journeys are computed: a year of
 hourly starts (8760) with the bundled catalogs' ~6000 designs is 5e7.
 
+Progress. The blocks are counted as they end (:mod:`optim.design.progress`): ``evaluate(...,
+progress=callable)`` and ``optim.run_design(progress=...)`` hand out design-starts done and planned,
+their rate and the time left; ``optim design`` prints them on stderr every few seconds.
+
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.

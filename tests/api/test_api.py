@@ -505,3 +505,30 @@ def test_a_year_of_hourly_starts_names_start_window_and_the_cli_its_flag():
                                "design-starts, more than the limit 2e+07; give start_step daily or a shorter window")
     assert describe(info.value).startswith("--start-window 2025-01-01:2025-12-31: ")
     assert describe(info.value).endswith("give --start-step daily or a shorter window")
+
+
+# ---- progress of a real-sun search -----------------------------------------------------------------
+DAY_WINDOW = dict(sun="clear-sky", site="45,10", start_window="2025-09-01:2025-09-01", distance_km=40, max_hops=12)
+
+
+def test_run_design_reports_progress_and_answers_the_same():
+    """A callable gets design-starts snapshots, the last final at the total; the tables are the same."""
+    silent = optim.run_design(**DAY_WINDOW)
+    seen = []
+    reported = optim.run_design(**DAY_WINDOW, progress=seen.append)
+    assert seen[-1].final and seen[-1].done == seen[-1].total == 24 * len(reported.designs)
+    assert [p.done for p in seen] == sorted(p.done for p in seen)
+    pd.testing.assert_frame_equal(reported.designs, silent.designs, check_exact=True)
+    pd.testing.assert_frame_equal(reported.best, silent.best, check_exact=True)
+
+
+def test_run_design_progress_counts_the_explanation_and_refuses_a_non_callable():
+    """Nothing feasible: the searches that explain why are counted too (stage ``explaining``)."""
+    seen = []
+    res = optim.run_design(**DAY_WINDOW, max_tjt_h=1, progress=seen.append)
+    assert res.infeasible and "explaining" in {p.stage for p in seen}
+    assert seen[-1].final and seen[-1].done == seen[-1].total > 0
+    assert sum(p.final for p in seen) == 1
+    with pytest.raises(InputError) as info:
+        optim.run_design(**DAY_WINDOW, progress="yes")
+    assert info.value.parameter == "progress"

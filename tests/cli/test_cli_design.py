@@ -5,6 +5,7 @@ charging system); the design search counts the panel by default.
 """
 
 import json
+import re
 
 import pytest
 
@@ -143,3 +144,60 @@ def test_a_year_of_hourly_starts_is_refused_in_one_line(cli):
     assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x "), err
     assert err.endswith("design-starts, more than the limit 2e+07; give --start-step daily or a shorter window\n"), err
     assert "Traceback" not in err and "at least" not in err
+
+
+# ---- progress on stderr for a long real-sun search ---------------------------------------------------
+DAY_WINDOW = ["design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-09-01:2025-09-01",
+              "--distance", "40", "--max-hops", "12"]
+
+
+def test_a_long_search_writes_progress_lines_on_stderr_and_stdout_is_unchanged(cli, monkeypatch):
+    """Made "long" by a zero interval: a line per block of journeys and a summary, on stderr only; the
+    same search at the default interval (3 s, the catalogs and the sun already loaded) writes none."""
+    from optim.cli import design
+    from optim.design import robust
+
+    monkeypatch.setattr(robust, "BLOCK_DESIGN_STARTS", 24 * 200)
+    monkeypatch.setattr(design, "PROGRESS_EVERY_S", 0.0)
+    status, out, err = cli(*DAY_WINDOW)
+    monkeypatch.setattr(design, "PROGRESS_EVERY_S", 3.0)
+    status_quick, quick_out, quick_err = cli(*DAY_WINDOW)
+    assert status == status_quick == 0 and quick_err == "" and out == quick_out
+    lines = err.splitlines()
+    assert len(lines) >= 4 and all(line.startswith("design: ") for line in lines)
+    assert re.fullmatch(r"design: [\d,]+/[\d,]+ design-starts \(journeys\), [\d,]+ design-starts/s, \d+ s left",
+                        lines[0]), lines[0]
+    assert re.fullmatch(r"design: [\d,]+ design-starts in [\d.]+ s, [\d,]+ design-starts/s", lines[-1]), lines[-1]
+    total = lines[-1].split()[1]
+    assert lines[-2].startswith(f"design: {total}/{total} design-starts")
+    monkeypatch.setattr(design, "PROGRESS_EVERY_S", 0.0)
+    status, json_out, json_err = cli(*DAY_WINDOW, "--format", "json")
+    assert json.loads(json_out) and json_err.startswith("design: ")  # the JSON on stdout stays clean
+
+
+def test_no_progress_for_a_constant_sun_or_a_single_start(cli, monkeypatch):
+    from optim.cli import design
+
+    monkeypatch.setattr(design, "PROGRESS_EVERY_S", 3.0)
+    assert cli("design", "--distance", "40", "--max-hops", "12")[2] == ""
+    assert cli("design", "--sun", "clear-sky", "--site", "45,10", "--start", "2025-06-21T06:00Z", "--distance", "40",
+               "--max-hops", "12")[2] == ""
+
+
+def test_progress_lines_are_quiet_for_short_work():
+    """optim.progress.Lines with quiet_if_short: the summary only after a progress line."""
+    import io
+
+    from optim.design.progress import DesignProgress
+    from optim.progress import Lines
+
+    stream = io.StringIO()
+    short = Lines(stream, every_s=60.0, quiet_if_short=True)
+    short(DesignProgress(10, 20, 0.1))
+    short(DesignProgress(20, 20, 0.2, final=True))
+    assert stream.getvalue() == ""
+    long = Lines(stream, every_s=0.0, quiet_if_short=True)
+    long(DesignProgress(10, 20, 1.0))
+    long(DesignProgress(20, 20, 2.0, final=True))
+    assert stream.getvalue() == ("design: 10/20 design-starts (journeys), 10 design-starts/s, 1 s left\n"
+                                 "design: 20 design-starts in 2.0 s, 10 design-starts/s\n")

@@ -174,11 +174,11 @@ def _rows_of(p, distance, payload, max_tjt=None):
 def test_solver_failure_recorded_and_sweep_goes_on(failure, tmp_path, cli, monkeypatch):
     original = search._solve
 
-    def flaky(p, scenario, n):
+    def flaky(p, scenario, n, meter=None):
         # scenario 2 of small.toml (the sweep's scenarios carry its 300 h limit)
         if _rows_of(p, 100e3, 0.0, 300 * 3600.0):
             raise failure
-        return original(p, scenario, n)
+        return original(p, scenario, n, meter)
 
     monkeypatch.setattr(search, "_solve", flaky)
     status, out, err = cli("sweep", SMALL, "--out", tmp_path / "o", "--quiet")
@@ -209,10 +209,10 @@ def test_programming_error_in_the_kernel_stops_the_sweep(bug, tmp_path, monkeypa
     no scenario is recorded as 'failed' and no pareto.csv is written."""
     original = search._solve
 
-    def buggy(p, scenario, n):
+    def buggy(p, scenario, n, meter=None):
         if _rows_of(p, 100e3, 0.0):
             raise bug
-        return original(p, scenario, n)
+        return original(p, scenario, n, meter)
 
     monkeypatch.setattr(search, "_solve", buggy)
     out = tmp_path / "o"
@@ -240,10 +240,10 @@ def test_solver_failure_while_marking_the_paper_designs_does_not_abort(tmp_path,
     the sweep still completes (the marks are left out) instead of ending in a traceback."""
     original = search._solve
 
-    def flaky(p, scenario, n):
+    def flaky(p, scenario, n, meter=None):
         if _rows_of(p, 100e3, 0.0):
             raise SolverError("IPOPT: Maximum_Iterations_Exceeded")
-        return original(p, scenario, n)
+        return original(p, scenario, n, meter)
 
     monkeypatch.setattr(search, "_solve", flaky)
     status, out, err = cli("sweep", SMALL, "--out", tmp_path / "o", "--quiet")
@@ -257,8 +257,8 @@ def test_nonconverged_designs_are_not_counted_feasible(tmp_path, cli, monkeypatc
     """A solve that returns NaN (no convergence) for some designs: recorded, never on a front."""
     original = search._solve
 
-    def nan_for_some(p, scenario, n):
-        sol = original(p, scenario, n)
+    def nan_for_some(p, scenario, n, meter=None):
+        sol = original(p, scenario, n, meter)
         if np.all(p["s_distance"] == 50e3):
             for key, value in sol.items():
                 if hasattr(value, "dtype") and value.dtype.kind == "f":

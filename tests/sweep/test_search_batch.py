@@ -224,10 +224,10 @@ def test_a_solver_failure_marks_only_its_scenario(tmp_path, monkeypatch):
     clean, _ = search_kernel.run_search_chunk(spec, 0)
     original = search._solve
 
-    def flaky(p, scenario, n):
+    def flaky(p, scenario, n, meter=None):
         if np.any((p["s_distance"] == 100e3) & (p["s_payload"] == 0.2)):
             raise OptimError("bisection did not converge")
-        return original(p, scenario, n)
+        return original(p, scenario, n, meter)
 
     monkeypatch.setattr(search, "_solve", flaky)
     table, front = search_kernel.run_search_chunk(spec, 0)
