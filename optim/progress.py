@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import sys
 import time
+from collections import deque
 
 NAN = float("nan")
 
@@ -60,6 +61,33 @@ def time_left(done, total, elapsed_s):
     if done <= 0 or elapsed_s <= 0:
         return NAN
     return max(total - done, 0) * elapsed_s / done
+
+
+class RecentRate:
+    """The rate of the last ``window_s`` seconds of a running count, so a time left follows work
+    whose speed changes (a design search's stages differ several-fold).
+
+    Parameters
+    ----------
+    window_s : float
+        Time the rate looks back, at least [s].
+    start : float, optional
+        :func:`time.perf_counter` at which the count was 0 (default: now) [s].
+    """
+
+    def __init__(self, window_s=6.0, start=None):
+        self.window_s = window_s
+        self.marks = deque([(time.perf_counter() if start is None else start, 0)])
+
+    def add(self, now, count):
+        """The running ``count`` at ``now`` (:func:`time.perf_counter`) [s]; returns the rate over
+        the window, the oldest mark at least ``window_s`` back where there is one [1/s]."""
+        marks = self.marks
+        marks.append((now, count))
+        while len(marks) > 2 and now - marks[1][0] >= self.window_s:
+            marks.popleft()
+        then, before = marks[0]
+        return rate(count - before, now - then)
 
 
 def rate_and_left(per_s, left_s, unit):

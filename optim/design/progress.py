@@ -3,7 +3,8 @@
 With a start window the long part of :func:`optim.design.search.evaluate` is the journeys of
 every design for every start (:class:`optim.design.node_energy.SunTJT`, in blocks of
 :data:`optim.design.robust.BLOCK_DESIGN_STARTS` design-starts). A :class:`Meter` counts them and
-hands a :class:`DesignProgress` to a callable after every block, and a final one at the end.
+hands a :class:`DesignProgress` to a callable after every block, and a final one at the end;
+its time left is at the rate of the last :data:`RECENT_S` seconds.
 The work is not known in full beforehand, so ``total`` is what is planned so far; each stage adds
 its own when it begins:
 
@@ -34,6 +35,8 @@ from optim import progress as _shared
 
 #: The stages of a design search's progress (see the module documentation) [-].
 STAGES = ("hop bound", "journeys", "max-tjt battery", "explaining")
+#: The rate of a snapshot's time left looks back this far: the stages' speeds differ several-fold [s].
+RECENT_S = 6.0
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,8 @@ class DesignProgress:
         What is being evaluated, one of :data:`STAGES` [-].
     final : bool
         The search is complete [-].
+    recent_per_s : float
+        Design-starts per second over the last :data:`RECENT_S` seconds (NaN: unknown) [1/s].
     """
 
     done: int
@@ -59,23 +64,29 @@ class DesignProgress:
     elapsed_s: float
     stage: str = "journeys"
     final: bool = False
+    recent_per_s: float = float("nan")
 
     @property
     def design_starts_per_s(self):
-        """Design-starts per second of the search [1/s] (NaN before the first) [-]."""
+        """Design-starts per second of the whole search [1/s] (NaN before the first) [-]."""
         return _shared.rate(self.done, self.elapsed_s)
 
     @property
     def time_left_s(self):
-        """Estimated time to evaluate the design-starts planned so far [s] (NaN: unknown) [-]."""
+        """Estimated time to evaluate the design-starts planned so far, at the recent rate (else the
+        whole search's) [s] (NaN: unknown) [-]."""
+        if self.recent_per_s > 0:
+            return max(self.total - self.done, 0) / self.recent_per_s
         return _shared.time_left(self.done, self.total, self.elapsed_s)
 
     def describe(self):
-        """One line of text for this snapshot (no line end) [-]."""
+        """One line of text for this snapshot (no line end): the recent rate while running, the
+        whole search's at the end [-]."""
         if self.final:
             per_s = _shared.rate_and_left(self.design_starts_per_s, float("nan"), "design-starts")
             return f"design: {self.done:,} design-starts in {self.elapsed_s:.1f} s{per_s}"
-        tail = _shared.rate_and_left(self.design_starts_per_s, self.time_left_s, "design-starts")
+        per_s = self.recent_per_s if self.recent_per_s > 0 else self.design_starts_per_s
+        tail = _shared.rate_and_left(per_s, self.time_left_s, "design-starts")
         return f"design: {self.done:,}/{self.total:,} design-starts ({self.stage}){tail}"
 
 
@@ -95,6 +106,8 @@ class Meter:
         self.stage = "journeys"
         self.closed = False
         self.start = time.perf_counter()
+        self.recent = _shared.RecentRate(RECENT_S, self.start)
+        self.recent_per_s = float("nan")
 
     def plan(self, count):
         """``count`` design-starts about to be evaluated; drawn from a planned stage's budget first [-]."""
@@ -105,6 +118,8 @@ class Meter:
     def step(self, count):
         """``count`` planned design-starts evaluated [-]."""
         self.done += count
+        if self.report is not None:
+            self.recent_per_s = self.recent.add(time.perf_counter(), self.done)
         self._send(False)
 
     def close(self):
@@ -116,7 +131,8 @@ class Meter:
 
     def _send(self, final):
         if self.report is not None:
-            self.report(DesignProgress(self.done, self.total, time.perf_counter() - self.start, self.stage, final))
+            self.report(DesignProgress(self.done, self.total, time.perf_counter() - self.start, self.stage, final,
+                                       self.recent_per_s))
 
 
 @contextmanager

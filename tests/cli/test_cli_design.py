@@ -140,6 +140,8 @@ def test_a_year_of_hourly_starts_is_refused_in_one_line(cli):
     began = time.perf_counter()
     status, out, err = cli("design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-01-01:2025-12-31")
     assert time.perf_counter() - began < 60.0
+    *progress, err = err.splitlines(keepends=True)  # the hop bound takes seconds: its progress lines come first
+    assert all(line.startswith("design: ") and "(hop bound)" in line for line in progress), progress
     assert status == 2 and out == "" and err.count("\n") == 1, err
     assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x "), err
     assert err.endswith("design-starts, more than the limit 2e+07; give --start-step daily or a shorter window\n"), err

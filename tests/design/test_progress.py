@@ -67,7 +67,7 @@ def test_the_designs_are_bit_identical_with_and_without_progress(catalogs, monke
 def test_a_constant_sun_counts_nothing(catalogs):
     seen = []
     search.evaluate(*catalogs, search.Scenario(distance=40e3, max_hops=12), progress=seen.append)
-    assert seen == [DesignProgress(0, 0, seen[0].elapsed_s, "journeys", final=True)]
+    assert [(p.done, p.total, p.stage, p.final) for p in seen] == [(0, 0, "journeys", True)]
 
 
 def test_a_shared_meter_is_left_open_and_the_stage_restored():
@@ -107,3 +107,16 @@ def test_describe_names_counts_rate_and_time_left():
     assert DesignProgress(0, 10, 0.5).describe() == "design: 0/10 design-starts (journeys)"  # no rate yet
     final = DesignProgress(1_000_000, 1_000_000, 5.0, final=True)
     assert final.describe() == "design: 1,000,000 design-starts in 5.0 s, 200,000 design-starts/s"
+    recent = DesignProgress(400_000, 1_000_000, 2.0, recent_per_s=100_000.0)  # the work slowed down
+    assert recent.time_left_s == 6.0
+    assert recent.describe() == "design: 400,000/1,000,000 design-starts (journeys), 100,000 design-starts/s, 6 s left"
+
+
+def test_the_recent_rate_looks_back_its_window_and_no_further():
+    from optim.progress import RecentRate
+
+    recent = RecentRate(window_s=6.0, start=0.0)
+    assert recent.add(2.0, 2_000) == 1_000  # fast at first ...
+    assert recent.add(4.0, 4_000) == 1_000
+    assert recent.add(8.0, 4_400) == (4_400 - 2_000) / 6.0  # from the mark 6 s back, not the start
+    assert recent.add(12.0, 4_800) == (4_800 - 4_000) / 8.0  # ... slow now: the fast marks are gone
