@@ -342,6 +342,27 @@ class SunTJT:
         out[rows] = self.stats(mb, None if everyone else rows)[0]
         return out
 
+    def lower_to_limit(self, mb, floor_mb, late, limit):
+        """Lower the batteries of the ``late`` designs (TJT over ``limit`` [s] at ``mb`` [kg]) that
+        meet it at their smallest battery ``floor_mb`` [kg] to the largest that does, by
+        :func:`bisect` (60 halvings at most; counted as the ``max-tjt battery`` stage).
+
+        Returns
+        -------
+        tuple
+            (battery masses [kg], the designs lowered [-]).
+        """
+        from optim.design.progress import stage
+
+        with stage(self.meter, "max-tjt battery"):
+            can = late & (self(floor_mb, np.flatnonzero(late)) <= limit)
+            if can.any():
+                rows = np.flatnonzero(can)
+                lo, hi = np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0)
+                with stage(self.meter, "max-tjt battery", bisect_steps(lo, hi, 60) * rows.size * self.starts):
+                    mb = np.where(can, bisect(lambda m: np.where(can, limit - self(m, rows), -1.0), lo, hi, 60), mb)
+        return mb, can
+
     def summary(self, mb):
         """(TJT ranked on, (median, quantile, worst) or None) [s] of every design at ``mb`` [kg], from
         one evaluation of all starts."""

@@ -46,7 +46,7 @@ import numpy as np
 
 from optim.design import progress as _progress
 from optim.design import search_batch, search_panel
-from optim.design.node_energy import Energy, SunTJT, argmax, bisect, bisect_steps, node_table
+from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
 from optim.design.simulated import rank_simulated, simulate_design, simulated_lower_bound, simulated_makespan
@@ -380,8 +380,9 @@ def _solve(p, scenario, n, meter=None):
             # the real-sun TJT grows with the battery energy: lower the battery to meet the limit
             late = sun(mb) > scenario.max_tjt
             if scenario.objective == "energy":
-                mb, binding, late = _meet_max_tjt(sun, scenario, mb, np.where(np.isnan(a), lo, a), late, binding,
-                                                  meter)
+                mb, can = sun.lower_to_limit(mb, np.where(np.isnan(a), lo, a), late, scenario.max_tjt)
+                binding = np.where(can, _BIND["max-tjt"], binding)
+                late = late & ~can
             real_sun_late = late
     e, _ = em(mb)
     e_b = em.battery_energy(mb)
@@ -442,22 +443,6 @@ BINDINGS = np.array(["", "stock", "interior", "battery-min", "battery-max", "max
 _BIND = {name: np.int8(code) for code, name in enumerate(BINDINGS)}
 #: Whether each rule code of :func:`optim.model.feasibility.rule_codes` leaves a design feasible (no reason) [-].
 _CODE_FEASIBLE = np.array([reason == "" for reason in feasibility.CODE_REASON])
-
-
-def _meet_max_tjt(sun, scenario, mb, floor_mb, late, binding, meter):
-    """Lower the batteries of the ``late`` designs (real-sun TJT over ``max_tjt``) that meet the limit
-    at their smallest battery ``floor_mb`` to the largest that does, by :func:`bisect`; returns
-    (mb [kg], binding, late: the designs still over the limit) [-]."""
-    with _progress.stage(meter, "max-tjt battery"):
-        can = late & (sun(floor_mb, np.flatnonzero(late)) <= scenario.max_tjt)
-        if can.any():
-            rows = np.flatnonzero(can)
-            lo, hi = np.where(can, floor_mb, 0.0), np.where(can, mb, 1.0)
-            with _progress.stage(meter, "max-tjt battery", bisect_steps(lo, hi, 60) * rows.size * sun.starts):
-                fixed = bisect(lambda m: np.where(can, scenario.max_tjt - sun(m, rows), -1.0), lo, hi, 60)
-            mb = np.where(can, fixed, mb)
-            binding = np.where(can, _BIND["max-tjt"], binding)
-    return mb, binding, late & ~can
 
 
 def design_columns(p, sol, n):
