@@ -270,17 +270,27 @@ def _with_rule_probes(drones):
 
 
 @pytest.fixture(scope="module")
-def answers(drones, cells):
+def answer(drones, cells):
+    """``answer(case, path)``: the path's frame for the case, computed once per process when a test
+    first asks (under pytest-xdist each worker computes only the cases of its own tests; the
+    simulator's 26 cases are most of the module's time) [-]."""
     every = _with_rule_probes(drones)
-    return {case: {p.__name__: p(every, cells, *case) for p in PATHS} for case in CASES}
+    cache = {}
+
+    def get(case, path):
+        if (case, path.__name__) not in cache:
+            cache[case, path.__name__] = path(every, cells, *case)
+        return cache[case, path.__name__]
+
+    return get
 
 
 @pytest.mark.parametrize("case", CASES, ids=[f"{d / 1e3:g}km-{p:g}kg-{m}-{h}" + ("" if b is None else f"-{b:g}usd")
                                              for d, p, m, h, b in CASES])
 @pytest.mark.parametrize("path", PATHS[1:], ids=[p.__name__ for p in PATHS[1:]])
-def test_path_agrees_with_rank(answers, case, path):
-    ref = answers[case][PATHS[0].__name__]
-    got = answers[case][path.__name__]
+def test_path_agrees_with_rank(answer, case, path):
+    ref = answer(case, PATHS[0])
+    got = answer(case, path)
     # without payload: every drone with a speed (39 in Table 1 of [1]) and the 4 probes; with one, those
     # with a mass too (Tables 4-7 of [1] give 9; the probe without a mass is skipped)
     assert len(ref) == (43 if case[1] == 0 else 12)
@@ -296,22 +306,23 @@ def test_path_agrees_with_rank(answers, case, path):
         np.testing.assert_allclose(got["cost_usd"], ref["cost_usd"], rtol=1e-12, atol=0, equal_nan=True)
 
 
-def test_every_rule_is_exercised(answers):
+def test_every_rule_is_exercised(answer):
     """The cases reach the limit and the lift rules, so the status and reason comparison is not vacuous."""
     from optim.model import feasibility
 
     seen = set()
-    for per_path in answers.values():
-        seen |= set(per_path["path_rank"]["reason"])
+    for case in CASES:
+        seen |= set(answer(case, PATHS[0])["reason"])
     rules = ("over_max_tjt", "over_lift", "over_mtow", "over_budget", "price_unknown")
     assert {feasibility.REASONS[k] for k in rules} | {""} <= seen
 
 
-def test_the_paths_answer_the_papers_question(answers):
+def test_the_paths_answer_the_papers_question(answer):
     """The Mantis Q with 0.2 kg over 100 km: 4 drones, 20.88 h (Table 6 of [1]) on every path."""
-    for name, frame in answers[(100e3, 0.2, "speed", "ceil", None)].items():
-        assert frame.loc[24, "hops"] == 4, name
-        assert round(frame.loc[24, "tjt_s"] / 3600.0, 2) == 20.88, name
+    for path in PATHS:
+        frame = answer((100e3, 0.2, "speed", "ceil", None), path)
+        assert frame.loc[24, "hops"] == 4, path.__name__
+        assert round(frame.loc[24, "tjt_s"] / 3600.0, 2) == 20.88, path.__name__
 
 
 def test_real_sun_tjt_and_makespan_mean_the_same_in_design_and_simulate(drones, cells):
