@@ -93,6 +93,11 @@ WORKER_ENVIRON = {"MALLOC_TRIM_THRESHOLD_": None}
 def local_cluster(workers):
     """The LocalCluster the dask engine starts: ``workers`` processes of one thread, quiet, no fixed port.
 
+    Its processes log only CRITICAL records: a Ctrl-C reaches the workers with the rest of the
+    process group, and a worker whose scheduler has just closed logged a 30-line ERROR traceback
+    of its failed heartbeat over the sweep's one-line stop message. A failed task still reaches
+    the sweep as its exception (recorded with its reason), not as a log line.
+
     Parameters
     ----------
     workers : int
@@ -111,7 +116,7 @@ def local_cluster(workers):
     environ = {f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_ENVIRON.items()}
     with dask.config.set(environ):
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
-                            silence_logs=logging.ERROR)
+                            silence_logs=logging.CRITICAL)
 
 
 class _StopNoise:

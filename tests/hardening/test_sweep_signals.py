@@ -209,6 +209,23 @@ def test_library_stop_is_a_keyboard_interrupt_and_restores_handlers(tmp_path, mo
     assert json.loads((out / "manifest.json").read_text())["status"] == "interrupted"
 
 
+def test_the_dask_engines_workers_log_nothing_below_critical():
+    """The one stop line above was, now and then on a loaded machine, 31 lines more: a worker whose
+    scheduler had closed logged its failed heartbeat as an ERROR traceback. The LocalCluster of the
+    dask engine (engines.local_cluster) keeps its processes to CRITICAL records."""
+    code = ("import logging\n"
+            "from dask.distributed import Client\n"
+            "from optim.sweep.engines import local_cluster\n"
+            "if __name__ == '__main__':\n"
+            "    with local_cluster(1) as cluster, Client(cluster) as client:\n"
+            "        client.run(lambda: logging.getLogger('distributed.worker').error('an error in a worker'))\n"
+            "        client.run(lambda: logging.getLogger('distributed.worker').critical('a critical one'))\n")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "an error in a worker" not in done.stderr
+    assert "a critical one" in done.stderr  # the check sees the workers' log
+
+
 def test_ctrl_c_at_a_terminal_stops_a_dask_sweep_cleanly(spec_path, clean, tmp_path):
     """Ctrl-C reaches the whole process group, LocalCluster workers included: one line, no traceback."""
     out = tmp_path / "run"
