@@ -114,28 +114,60 @@ _RADIO_OVERRIDES = (("fade_margin_db", "fade_margin_dB", 1.0), ("required_snr_db
                     ("bandwidth_khz", "bandwidth", 1e3))
 
 
-def _check_radio(antenna_height_m, hover_height_m, link_model=None, overrides=None):
-    """Raise :class:`InputError` naming the keyword for a bad height or link-budget keyword [-]."""
+def _check_radio(antenna_height_m, hover_height_m, link_model=None, overrides=None, relay_factor=None):
+    """Raise :class:`InputError` naming the keyword for a bad height, link model, relay factor or link-budget
+    keyword, with the ranges of the command line's flags [-]."""
     import math
+
+    from optim.model import radio as radio_model
+
+    def check(name, value, low, high, low_open=False, unit=""):
+        if value is None:
+            return
+        if not (math.isfinite(value) and (value > low if low_open else value >= low) and value <= high):
+            raise InputError(f"got {value:g}{unit}, allowed: a finite number {'>' if low_open else '>='} {low:g} and "
+                             f"<= {high:g}{unit}", parameter=name)
 
     for name, value in (("antenna_height_m", antenna_height_m), ("hover_height_m", hover_height_m)):
         if value is not None and not (math.isfinite(value) and value >= 0):
             raise InputError(f"got {value:g}, allowed: a finite height >= 0", parameter=name)
+        check(name, value, 0.0, radio_model.MAX_RADIO_HEIGHT, unit=" m")
     if link_model is not None:
         from optim.model.propagation import LINK_MODELS
 
         if link_model not in LINK_MODELS:
             raise InputError(f"allowed: {'|'.join(LINK_MODELS)}", parameter="link_model", value=f"'{link_model}'")
-    for name in ("frequency_mhz", "bandwidth_khz"):
-        value = (overrides or {}).get(name)
-        if value is not None and not (math.isfinite(value) and value > 0):
-            raise InputError(f"got {value:g}, allowed: a finite number > 0", parameter=name)
+    check("relay_factor", relay_factor, 0.0, 1.0, low_open=True)
+    overrides = overrides or {}
+    db = radio_model.MAX_LINK_DB
+    for name, low in (("fade_margin_db", 0.0), ("noise_figure_db", 0.0), ("required_snr_db", -db)):
+        check(name, overrides.get(name), low, db, unit=" dB")
+    check("frequency_mhz", overrides.get("frequency_mhz"), radio_model.MIN_FREQUENCY / 1e6,
+          radio_model.MAX_FREQUENCY / 1e6, unit=" MHz")
+    check("bandwidth_khz", overrides.get("bandwidth_khz"), 0.0, radio_model.MAX_FREQUENCY / 1e3, low_open=True,
+          unit=" kHz")
+
+
+def _check_bandwidth(module, bandwidth_khz):
+    """Refuse a noise bandwidth whose Shannon SNR 2^(R/B) - 1 for the module's data rate R is infinite [-]."""
+    from optim.model.radio import MAX_RATE_PER_HZ
+
+    if module.data_rate > MAX_RATE_PER_HZ * module.bandwidth:
+        raise InputError(f"got {bandwidth_khz:g} kHz: the Shannon SNR 2^(R/B) - 1 of the {module.data_rate:g} bit/s "
+                         f"data rate overflows; allowed: >= {module.data_rate / MAX_RATE_PER_HZ / 1e3:g} kHz",
+                         parameter="bandwidth_khz")
 
 
 def _one_radio_bound(radio, radio_range_km):
-    """Refuse a fixed radio range beside a link budget: the hop has one radio bound, as the CLI says [-]."""
+    """Refuse a fixed radio range beside a link budget (the hop has one radio bound, as the CLI says) or one longer
+    than the longest chain (1e308 km overflowed to 'got inf') [-]."""
     if radio_range_km is not None and radio:
         raise InputError("and {radio}: give one of them", parameter="radio_range_km", refs=("radio",))
+    from optim.design.scenario import MAX_DISTANCE
+
+    if radio_range_km is not None and radio_range_km > MAX_DISTANCE / 1e3:
+        raise InputError(f"got {radio_range_km:g} km, allowed: a finite length > 0 and <= {MAX_DISTANCE / 1e3:g} km "
+                         "(the longest chain)", parameter="radio_range_km")
 
 
 def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_m, link_model, relay_factor, overrides):
@@ -155,13 +187,15 @@ def _radio_options(radio, radio_range_km, relay, antenna_height_m, hover_height_
             raise InputError("applies to the link budget: add {radio} MODULE|default", parameter=given[0],
                              refs=("radio",))
         return {"max_hop_length": hop, "relay": relay, "hover_height": hover}
-    _check_radio(antenna_height_m, hover_height_m, link_model, overrides)
+    _check_radio(antenna_height_m, hover_height_m, link_model, overrides, relay_factor)
     from optim.model import radio as radio_model
 
     module = radio_model.radio_module(radio)
     changes = {fld: overrides[name] * scale for name, fld, scale in _RADIO_OVERRIDES if overrides.get(name) is not None}
     if changes:
         module = dataclasses.replace(module, **changes)
+    if overrides.get("bandwidth_khz") is not None:
+        _check_bandwidth(module, overrides["bandwidth_khz"])
     return {"max_hop_length": hop, "radio": module, "relay": relay,
             "antenna_height": DEFAULTS["antenna_height_m"] if antenna_height_m is None else antenna_height_m,
             "hover_height": hover, "link_model": link_model,

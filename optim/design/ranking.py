@@ -16,6 +16,7 @@ import numpy as np
 
 from optim.model import chain, feasibility
 from optim.design.explain import compact
+from optim.design.scenario import check_longest
 from optim.errors import InputError, check_positive
 
 #: Columns of :func:`rank_drones` (units in the names; see the README).
@@ -59,7 +60,8 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     cell : pandas.Series
         One row of the cell catalog.
     distance : float
-        Chain length D [m].
+        Chain length D [m]: finite, > 0 and at most :data:`optim.design.scenario.MAX_DISTANCE` (1e9 km, as
+        the design search).
     payload : float
         Payload per drone [kg].
     max_tjt : float, optional
@@ -96,6 +98,8 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
 
     if sort not in ("tjt", "cost"):
         raise InputError("allowed: tjt|cost", parameter="sort", value=f"'{sort}'")
+    if np.isfinite(distance):  # NaN and inf are chain_grid's to name
+        check_longest(distance)
     for name, limit in (("max_tjt", max_tjt), ("budget", budget)):
         if limit is not None:
             check_positive(name, limit)

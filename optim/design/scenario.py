@@ -35,6 +35,19 @@ SUNS = ("constant", "clear-sky", "weather")
 #: cost: how [1] computes Tables 3-9).
 PANEL_MODELS = ("catalog", "paper")
 
+def check_longest(distance):
+    """Raise :class:`InputError` naming ``distance`` where a chain is longer than :data:`MAX_DISTANCE`.
+
+    Parameters
+    ----------
+    distance : float
+        Chain length D [m].
+    """
+    if distance > MAX_DISTANCE:
+        raise InputError(f"got {distance:g}; allowed: at most {MAX_DISTANCE:g} m ({MAX_DISTANCE / 1e3:g} km)",
+                         parameter="distance")
+
+
 #: Columns of the design table returned by :func:`evaluate` (units in the names).
 DESIGN_COLUMNS = {
     "drone_id": "[-] catalog id (-1 for rotorcraft entries)",
@@ -220,9 +233,7 @@ class Scenario:
             if v not in allowed:
                 raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{v}'")
         pos("distance", self.distance)
-        if self.distance > MAX_DISTANCE:
-            raise InputError(f"got {self.distance:g}; allowed: at most {MAX_DISTANCE:g} m ({MAX_DISTANCE / 1e3:g} km)",
-                             parameter="distance")
+        check_longest(self.distance)
         pos("payload", self.payload, zero=True)
         if self.max_tjt is not None:
             pos("max_tjt", self.max_tjt)

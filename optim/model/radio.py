@@ -56,6 +56,19 @@ from optim.model.propagation import (  # noqa: F401
 THERMAL_NOISE_DENSITY_dBm = -174.0
 #: Gain of a half-wave dipole ([7], section 4.6) [dBi].
 HALF_WAVE_DIPOLE_GAIN_dBi = 2.15
+#: Largest magnitude of a link-budget term a user sets (fade margin, noise figure, required SNR) [dB]: a
+#: budget spans about 200 dB (24 dBm transmitted, -174 dBm/Hz of thermal noise); a -1e308 dB required SNR
+#: overflowed the range 10^(PL/20) (OverflowError), 1e308 dB printed a 300-digit path loss.
+MAX_LINK_DB = 300.0
+#: Carrier frequencies of the radio spectrum (ITU: 3 Hz to 3 THz) [Hz]; the top also bounds the noise bandwidth.
+#: 1e308 MHz overflowed to inf Hz, 1e-300 MHz the free-space range (a RuntimeWarning, then a made-up hop).
+MIN_FREQUENCY, MAX_FREQUENCY = 3.0, 3e12
+#: Highest antenna of a landed node or hovering relay [m]: 100 km, the edge of space (Karman line); 1e308 m
+#: overflowed the radio horizon (RuntimeWarnings on stderr). A relay far below it already closes no link.
+MAX_RADIO_HEIGHT = 1e5
+#: Largest ratio R / B of data rate to noise bandwidth [-]: beyond about 1024 the Shannon SNR 2^(R/B) - 1
+#: overflows (inf dB), and the link closes at no distance for a reason no message could name.
+MAX_RATE_PER_HZ = 1000.0
 #: Bisection steps of :func:`link_range` (each halves the bracket) [-].
 _BISECTION_STEPS = 200
 #: Upper end of the bisection bracket for the air-to-ground model [m].

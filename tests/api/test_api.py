@@ -411,6 +411,10 @@ def test_radio_heights_name_their_keyword(function, kwargs, message):
 @pytest.mark.parametrize("kwargs, parameter", [
     ({"link_model": "flat-earth"}, "link_model"), ({"frequency_mhz": -1}, "frequency_mhz"),
     ({"bandwidth_khz": 0}, "bandwidth_khz"),
+    # parameter None ('relay_factor: got 2, ...'), 'fade margin [dB]', 'noise figure [dB]', 'radio required_snr_dB'
+    ({"relay_factor": 2}, "relay_factor"), ({"fade_margin_db": -5}, "fade_margin_db"),
+    ({"noise_figure_db": float("nan")}, "noise_figure_db"), ({"required_snr_db": float("inf")}, "required_snr_db"),
+    ({"required_snr_db": -1e308}, "required_snr_db"),  # an OverflowError
 ])
 def test_link_budget_keywords_name_themselves(kwargs, parameter):
     """Before: ``link model 'flat-earth': ...`` and ``radio frequency [Hz]: got -1e+06`` (Hz, not MHz)."""

@@ -90,12 +90,25 @@ def test_prices_up_to_the_cap_are_finite_and_the_help_states_the_cap(cli):
 
 
 def test_an_uncountable_chain_has_no_cost(cli):
-    """1e300 km at a 1e12 USD charging system: cost_usd = inf and an overflow RuntimeWarning."""
+    """1e300 km at a 1e12 USD charging system gave cost_usd = inf and an overflow RuntimeWarning; such a chain is
+    now refused (test_rank_and_select_refuse_a_chain_longer_than_the_search_takes), and the longest one over a
+    1e-8 km radio hop needs 1e20 drones, past the integers a float counts exactly: no count, so no cost."""
     import io
 
     import pandas as pd
 
-    status, out, err = cli("rank", "--distance", "1e300", "--charging-cost", "1e12", "--format", "csv")
+    status, out, err = cli("rank", "--distance", "1e9", "--radio-range-km", "1e-8", "--charging-cost", "1e12",
+                           "--format", "csv")
     assert status == 0 and err == "", err
     frame = pd.read_csv(io.StringIO(out))
     assert frame["hops"].isna().all() and frame["cost_usd"].isna().all()
+
+
+@pytest.mark.parametrize("command", ["rank", "select"])
+def test_rank_and_select_refuse_a_chain_longer_than_the_search_takes(cli, command):
+    """rank and select took 1e300 km (design refused it): every drone ranked 'ok' with no hop count and no cost."""
+    status, out, err = cli(command, "--distance", "1e300")
+    assert (status, out) == (2, "")
+    assert err == f"optim {command}: error: --distance: got 1e+300; allowed: at most 1e+12 m (1e+09 km)\n"
+    status, out, err = cli(command, "--distance", "1e9", "--format", "csv")  # the cap itself is a chain
+    assert status == 0 and err == "" and out

@@ -431,10 +431,11 @@ def test_help_names_only_options_of_its_command(command):
     assert mentioned <= own, sorted(mentioned - own)
 
 
-@pytest.mark.parametrize("argv", [["--distance", "1e300"], ["--radio", "default", "--frequency-mhz", "1e300"]])
+@pytest.mark.parametrize("argv", [["--distance", "1e9", "--radio-range-km", "1e-8"]])
 def test_a_hop_count_beyond_an_exact_integer_is_missing_not_wrapped(cli, argv):
-    """1e300 km (or a 1e300 MHz radio) needs more drones than int64 holds: rank printed -9223372036854775808
-    hops, a RuntimeWarning and 300-digit columns."""
+    """1e300 km (or a 1e300 MHz radio) needed more drones than int64 holds: rank printed -9223372036854775808
+    hops, a RuntimeWarning and 300-digit columns. Both are refused now; the longest chain over a 1e-8 km hop
+    still needs 1e20 drones, beyond 2^53."""
     status, out, err = cli("rank", *argv, "--format", "csv")
     assert status == 0 and err == ""
     frame = pd.read_csv(io.StringIO(out))
@@ -498,9 +499,13 @@ def test_a_negative_exponent_value_parses_in_every_command():
     assert ns.required_snr_db == -10.0
 
 
-def test_numbers_in_the_select_steps_are_compact(cli):
-    """--distance 1e300 printed a 300-digit TJT in step 2 ('best Yuneec Mantis Q 17305616161616...')."""
-    status, out, err = cli("select", "--distance", "1e300")
+def test_numbers_in_the_select_steps_are_compact(cli, tmp_path):
+    """--distance 1e300 printed a 300-digit TJT in step 2 ('best Yuneec Mantis Q 17305616161616...'); that chain
+    is refused now, and a 1e-9 W cell gives TJTs of 1e10 h over 100 km."""
+    weak = tmp_path / "weak.csv"
+    weak.write_text("# catalog: cells\n# version: 1\ncell_id,length_mm,width_mm,power_per_100cm2_W,source\n"
+                    "1,100,100,1e-9,a very weak cell\n", encoding="utf-8")
+    status, out, err = cli("select", "--cells", weak)
     assert status == 0 and err == ""
     step2 = next(line for line in out.splitlines() if line.startswith("Step 2:"))
     assert len(step2) < 200 and "e+" in step2, step2

@@ -132,11 +132,45 @@ def test_hover_endurance_and_rotor_power():
     (("--radio", "nrf24"), "radio 'nrf24': unknown"),
     (("--antenna-height", "1"), "add --radio"),
     (("--radio", "default", "--relay-factor", "2"), "--relay-factor"),
+    # an OverflowError traceback (10^(PL/20) of a 1e308 dB budget)
+    (("--radio", "default", "--required-snr-db", "-1e308"),
+     "error: --required-snr-db: got -1e+308 dB, allowed: a finite number >= -300 and <= 300 dB"),
+    # 'radio required_snr_dB: got nan': the model's field, not the flag
+    (("--radio", "default", "--required-snr-db", "nan"), "error: --required-snr-db: got nan dB, allowed"),
+    # a 300-digit path loss in a 'radio link: ...' message naming no flag
+    (("--radio", "default", "--fade-margin-db", "1e308"), "error: --fade-margin-db: got 1e+308 dB, allowed"),
+    (("--radio", "default", "--noise-figure-db", "1e308"), "error: --noise-figure-db: got 1e+308 dB, allowed"),
+    # 'radio frequency [Hz]: got inf' / 'radio bandwidth [Hz]: got inf'
+    (("--radio", "default", "--frequency-mhz", "1e308"), "error: --frequency-mhz: got 1e+308 MHz, allowed: "
+                                                         "a finite number >= 3e-06 and <= 3e+06 MHz"),
+    (("--radio", "default", "--bandwidth-khz", "1e308"), "error: --bandwidth-khz: got 1e+308 kHz, allowed"),
+    # a free-space range overflow (RuntimeWarning), then a made-up hop
+    (("--radio", "default", "--frequency-mhz", "1e-300"), "error: --frequency-mhz: got 1e-300 MHz, allowed"),
+    # 'radio link: ... leaves nan dB of path loss; ... the required SNR inf dB'
+    (("--radio", "default", "--bandwidth-khz", "1e-300"),
+     "error: --bandwidth-khz: got 1e-300 kHz: the Shannon SNR 2^(R/B) - 1 of the 200000 bit/s data rate overflows; "
+     "allowed: >= 0.2 kHz"),
+    # RuntimeWarnings (overflow in the radio horizon) on stderr
+    (("--radio", "default", "--antenna-height", "1e308"), "error: --antenna-height: got 1e+308 m, allowed: "
+                                                          "a finite number >= 0 and <= 100000 m"),
+    (("--radio", "default", "--relay", "hover", "--hover-height", "1e308"), "error: --hover-height: got 1e+308 m"),
+    # 'got inf' (the range in metres overflowed) for a value the user gave as 1e308
+    (("--radio-range-km", "1e308"), "error: --radio-range-km: got 1e+308 km, allowed: a finite length > 0 and "
+                                    "<= 1e+09 km"),
 ])
 def test_bad_radio_input_one_line_exit_2(cli, argv, needle):
     status, out, err = cli("rank", *argv)
     assert status == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and needle in err
+
+
+@pytest.mark.parametrize("model", ["free-space", "two-ray", "air-to-ground"])
+@pytest.mark.parametrize("argv", [("--frequency-mhz", "3e-6"), ("--frequency-mhz", "3e6"), ("--bandwidth-khz", "0.2"),
+                                  ("--required-snr-db", "-300"), ("--antenna-height", "1e5")])
+def test_radio_limits_themselves_are_taken_quietly(cli, argv, model):
+    """The ends of the ranges above give a ranking and nothing on stderr (no RuntimeWarning)."""
+    status, out, err = cli("rank", "--radio", "default", "--link-model", model, *argv, "--format", "csv")
+    assert status == 0 and err == "" and out.count("\n") == 55
 
 
 @pytest.mark.parametrize("argv,needle", [
