@@ -14,6 +14,7 @@ References
 from __future__ import annotations
 
 import math
+from numbers import Real
 
 from optim.api_defaults import (  # noqa: F401 (the caps re-exported)
     DEFAULTS, GRAVITY, MAX_DISTANCE_KM, MAX_HEIGHT_M, MAX_MASS_KG, SPEED_RANGE_M_S)
@@ -106,7 +107,7 @@ def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=
         delivers E_A2G < 0 although the exact optimum is feasible (status
         ``"approximation-infeasible"``).
     """
-    heights = [float(h) for h in ([height_m] if isinstance(height_m, (int, float)) else height_m)]
+    heights = [float(h) for h in ([height_m] if isinstance(height_m, Real) else height_m)]
     if not heights:
         raise InputError("allowed: at least one height", parameter="height_m")
     numbers = {"airframe_mass_kg": airframe_mass_kg, "distance_km": distance_km, "speed_m_s": speed_m_s,

@@ -9,6 +9,8 @@ radio bound, the battery and panel model and the catalogs. The command line prin
 
 from __future__ import annotations
 
+import numbers
+
 
 def catalog_name(frame):
     """``bundled`` for a bundled catalog, else the path(s) it was read from (for result metadata) [-]."""
@@ -76,7 +78,7 @@ def meta(*, payload_model="speed", hops_rule="ceil", sun="constant", irradiance_
         bound = "fixed"
     else:
         bound = "none"
-    areas = (panel_area_cm2,) if isinstance(panel_area_cm2, (int, float)) else tuple(panel_area_cm2 or ())
+    areas = (panel_area_cm2,) if isinstance(panel_area_cm2, numbers.Real) else tuple(panel_area_cm2 or ())
     out = {
         "sun": sun,
         "irradiance_w_m2": float(irradiance_w_m2) if sun == "constant" else None,

@@ -286,6 +286,26 @@ def _check_sources(path, columns, lines, pairs):
                                  "'derived: <the rule that gives the value>' or the value's source")
 
 
+#: Largest factor between the power per area of ``rated_power_W`` and the printed ``power_per_100cm2_W`` of a
+#: cell [-]: rounding to one significant digit moves a figure by at most 1.5 x (0.149 -> 0.1), a unit slip by 100
+#: (a size in cm) or 1000 (a rating in mW); a rated 250 (mW) on a 52 x 19 mm cell printed 1.64 W/100 cm2 was
+#: taken as 2530 W/100 cm2, past the column's own cap.
+RATED_POWER_FACTOR = 2.0
+
+
+def _check_rated(path, cols, lines, area):
+    """``rated_power_W`` (which takes precedence) must agree with ``power_per_100cm2_W`` and keep its cap [-]."""
+    cap = next(c.high for c in CELL_SCHEMA if c.name == "power_per_100cm2_W")
+    for rated, printed, a, lineno in zip(cols["rated_power_W"], cols["power_per_100cm2_W"], area, lines):
+        if not math.isfinite(rated):
+            continue
+        per_100 = rated / a / W_PER_100CM2_TO_W_PER_M2
+        if per_100 > cap or not 1.0 / RATED_POWER_FACTOR <= per_100 / printed <= RATED_POWER_FACTOR:
+            raise InputError(f"{path}:{lineno}: column rated_power_W: {rated:g} W over {a * 1e4:.4g} cm2 is "
+                             f"{per_100:.4g} W per 100 cm2, power_per_100cm2_W says {printed:g}; allowed: a "
+                             f"rating within a factor {RATED_POWER_FACTOR:g} of it (both in W, the cell's size in mm)")
+
+
 def load_drones(path=None, require_meta=True):
     """Load and check a drone catalog, converting it to SI units.
 
@@ -394,6 +414,7 @@ def load_cells(path=None, require_meta=True):
     width = f("width_mm") * MM_TO_M
     area = length * width
     rated = f("rated_power_W")
+    _check_rated(path, cols, lines, area)
     printed = f("power_per_100cm2_W") * W_PER_100CM2_TO_W_PER_M2
     power_per_area = np.where(np.isfinite(rated), rated / area, printed)
     density = f("areal_density_kg_m2")
@@ -456,11 +477,24 @@ def cells(path=None):
 
 
 def find_cell(cells_frame, cell_id):
-    """Row of ``cell_id`` in a cell catalog, or an :class:`InputError` listing the ids."""
+    """Row of ``cell_id`` in a cell catalog, or an :class:`InputError` listing the ids.
+
+    ``cell_id`` is an integer (a whole float such as 25.0, or its digits as text, count too); a
+    fraction, a bool or other text is refused: ``int()`` read 25.5 as cell 25, True as cell 1, and
+    raised a raw ValueError for ``"abc"``.
+    """
+    import numbers
+
+    ids = cells_frame["cell_id"].tolist()
+    allowed = f"{min(ids)}-{max(ids)}" if ids == list(range(min(ids), max(ids) + 1)) else ", ".join(map(str, ids))
+    text = cell_id.strip() if isinstance(cell_id, str) else None
+    if text is not None and text.isdigit():
+        cell_id = int(text)
+    whole = (isinstance(cell_id, numbers.Integral) or (isinstance(cell_id, numbers.Real) and float(cell_id).is_integer()))
+    if isinstance(cell_id, bool) or not whole:
+        raise InputError(f"not a cell id; allowed: an integer, one of {allowed}", parameter="cell", value=repr(cell_id))
     match = cells_frame[cells_frame["cell_id"] == int(cell_id)]
     if match.empty:
-        ids = cells_frame["cell_id"].tolist()
-        allowed = f"{min(ids)}-{max(ids)}" if ids == list(range(min(ids), max(ids) + 1)) else ", ".join(map(str, ids))
         raise InputError(f"no such cell; allowed: {allowed}", parameter="cell", value=cell_id)
     return match.iloc[0]
 

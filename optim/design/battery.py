@@ -102,7 +102,7 @@ efficiency, rotor, profile, gravity
         if self.rotor is None:
             object.__setattr__(self, "rotor", Rotor())
         if self.profile not in _energy.PROFILES:
-            raise InputError(f"profile: '{self.profile}' unknown; allowed: {', '.join(_energy.PROFILES)}")
+            raise InputError(f"'{self.profile}' unknown; allowed: {', '.join(_energy.PROFILES)}", parameter="profile")
         arrays = np.broadcast_arrays(*(np.asarray(getattr(self, n), dtype=float) for n in _NUMERIC))
         for name, arr in zip(_NUMERIC, arrays):
             object.__setattr__(self, name, np.array(arr, dtype=float))
@@ -312,9 +312,9 @@ def _objective_constants(mission, objective, link, units):
 
 def _check(objective, units="si"):
     if objective not in OBJECTIVES:
-        raise InputError(f"objective: '{objective}' unknown; allowed: {', '.join(OBJECTIVES)}")
+        raise InputError(f"'{objective}' unknown; allowed: {', '.join(OBJECTIVES)}", parameter="objective")
     if units not in ("si", "paper"):
-        raise InputError(f"units: '{units}' unknown; allowed: si, paper")
+        raise InputError(f"'{units}' unknown; allowed: si, paper", parameter="units")
 
 
 #: Instances processed together by the vectorised solvers (fits the CPU caches).
@@ -526,7 +526,7 @@ def optimise(mission, *, method="bisection", objective="energy", link=None, unit
             raise InputError(f"method: 'qp' solves the quadratic E_A2G model only; objective '{objective}' "
                              "needs bisection, approx or ipopt")
         return qp(mission)
-    raise InputError(f"method: '{method}' unknown; allowed: {', '.join(METHODS)}")
+    raise InputError(f"'{method}' unknown; allowed: {', '.join(METHODS)}", parameter="method")
 
 
 # --------------------------------------------------------------------------------------

@@ -71,7 +71,7 @@ INTEGER_TOLERANCE = 1e-9
 
 def _check_choice(name, value, allowed):
     if value not in allowed:
-        raise InputError(f"{name} '{value}': allowed: {'|'.join(allowed)}")
+        raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{value}'")
 
 
 def flight_range(speed, flight_time):

@@ -103,7 +103,7 @@ def profile_legs(profile):
     try:
         return PROFILES[profile]
     except KeyError:
-        raise InputError(f"profile: '{profile}' unknown; allowed: {', '.join(PROFILES)}") from None
+        raise InputError(f"'{profile}' unknown; allowed: {', '.join(PROFILES)}", parameter="profile") from None
 
 
 def _rotor(rotor):

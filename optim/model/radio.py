@@ -451,7 +451,7 @@ def relay_geometry(relay="ground", antenna_height=0.3, hover_height=100.0):
     if relay not in RELAY_PLACEMENTS:
         from optim.errors import InputError
 
-        raise InputError(f"relay '{relay}': allowed: {'|'.join(RELAY_PLACEMENTS)}")
+        raise InputError(f"allowed: {'|'.join(RELAY_PLACEMENTS)}", parameter="relay", value=f"'{relay}'")
     if relay == "ground":
         return "two-ray", antenna_height, antenna_height
     return "air-to-ground", hover_height, antenna_height

@@ -536,3 +536,33 @@ def test_run_design_progress_counts_the_explanation_and_refuses_a_non_callable()
     with pytest.raises(InputError) as info:
         optim.run_design(**DAY_WINDOW, progress="yes")
     assert info.value.parameter == "progress"
+
+
+@pytest.mark.parametrize("function, kwargs", [
+    ("rank_drones", {"hops": "round"}), ("rank_drones", {"payload_model": "mass"}), ("rank_drones", {"relay": "tree"}),
+    ("select_drone", {"hops": "round"}), ("select_drone", {"payload_model": "mass"}),
+    ("optimise_battery", {"objective": "range"}), ("optimise_battery", {"method": "newton"}),
+    ("optimise_battery", {"units": "imperial"}), ("optimise_battery", {"profile": "loop"}),
+])
+def test_a_choice_keyword_names_itself(function, kwargs):
+    """The message named the keyword but ``.parameter`` was None, so a script could not tell which one."""
+    (name, value), = kwargs.items()
+    with pytest.raises(InputError) as info:
+        getattr(optim, function)(**kwargs)
+    assert info.value.parameter == name and str(info.value).startswith(name) and f"'{value}'" in str(info.value)
+
+
+def test_a_numpy_integer_is_a_number_everywhere_a_number_is():
+    """``height_m=np.int64(100)`` raised ``TypeError: 'numpy.int64' object is not iterable`` (only int and float
+    were read as one height), as ``panel_area_cm2=np.int64(100)`` did in run_design."""
+    assert optim.optimise_battery(height_m=np.int64(100)).equals(optim.optimise_battery(height_m=100.0))
+    mine = optim.run_design(distance_km=42, top=3, panel_area_cm2=np.int64(100)).best
+    pd.testing.assert_frame_equal(mine, optim.run_design(distance_km=42, top=3, panel_area_cm2=100.0).best)
+
+
+@pytest.mark.parametrize("cell", ["abc", 25.5, True])
+def test_rank_drones_refuses_what_is_no_cell_id(cell):
+    """'abc' was a raw ValueError from int(); 25.5 ranked cell 25 and True cell 1, silently."""
+    with pytest.raises(InputError) as info:
+        optim.rank_drones(cell=cell)
+    assert info.value.parameter == "cell" and "allowed: an integer, one of 1-25" in str(info.value)

@@ -201,3 +201,43 @@ def test_every_bundled_value_has_its_source_and_every_derived_one_its_rule(cli, 
             assert len(given) == len(raw)  # every cell has both figures, derived
             assert given[source].str.match(r"derived: \S").all(), given.loc[~given[source].str.match(r"derived: \S"),
                                                                             "cell_id"].tolist()
+
+
+RATED_HEAD = "# catalog: cells\n# version: 1\ncell_id,length_mm,width_mm,power_per_100cm2_W,rated_power_W,source\n"
+
+
+@pytest.mark.parametrize("row, per_100cm2", [
+    ("25,39,39,1.64,250,x\n", 250 / 15.21 * 100),   # the rating in mW: 1644 W per 100 cm2, loaded as such
+    ("25,3.9,3.9,1.64,0.25,x\n", 0.25 / 0.1521 * 100),  # the size in cm: 164 W per 100 cm2, past the cap of 100
+    ("1,10,10,1.5,100,x\n", 1e4),
+])
+def test_a_rated_power_that_contradicts_the_printed_one_is_refused(tmp_path, row, per_100cm2):
+    """rated_power_W takes precedence over power_per_100cm2_W and was taken whatever it said."""
+    path = _write(tmp_path, RATED_HEAD + row, "c.csv")
+    with pytest.raises(InputError) as err:
+        catalog.load_cells(path)
+    assert str(err.value).startswith(f"{path}:4: column rated_power_W: ")
+    assert f"is {per_100cm2:.4g} W per 100 cm2, power_per_100cm2_W says 1." in str(err.value)
+
+
+def test_a_rated_power_that_the_printed_one_rounds_is_taken(tmp_path):
+    """Cell 25 of [1] (0.25 W on 39 x 39 mm, printed 1.64) and a rating printed to one digit (0.149 -> 0.1)."""
+    path = _write(tmp_path, RATED_HEAD + "25,39,39,1.64,0.25,x\n2,100,100,0.1,0.149,x\n", "c.csv")
+    frame = catalog.load_cells(path)
+    assert frame["power_per_area"].tolist() == pytest.approx([0.25 / 15.21e-4, 0.149 / 1e-2])
+
+
+@pytest.mark.parametrize("cell, allowed", [
+    (25.5, "not a cell id"), (True, "not a cell id"), ("abc", "not a cell id"), (float("nan"), "not a cell id"),
+    ([25], "not a cell id"), (26, "no such cell"),
+])
+def test_find_cell_refuses_what_is_no_cell_id(cells, cell, allowed):
+    """int() took 25.5 for cell 25 and True for cell 1, and raised a raw ValueError for 'abc'."""
+    with pytest.raises(InputError) as err:
+        catalog.find_cell(cells, cell)
+    assert err.value.parameter == "cell" and f": {allowed}; allowed: " in str(err.value) and "1-25" in str(err.value)
+
+
+@pytest.mark.parametrize("cell", [25, 25.0, np.int64(25), "25", " 25 "])
+def test_find_cell_takes_an_integer_in_any_spelling(cells, cell):
+    assert int(catalog.find_cell(cells, cell)["cell_id"]) == 25
