@@ -87,13 +87,20 @@ def load_catalogs(drones=None, cells=None):
     tuple of pandas.DataFrame
         ``(drones, cells)`` [-].
     """
-    def one(value, loader):
-        return value.copy() if hasattr(value, "columns") else loader(value)
+    import os
 
-    cells = one(cells, load_cells)
+    def one(value, loader, name):
+        if hasattr(value, "columns"):
+            return value.copy()
+        if value is not None and not isinstance(value, (str, os.PathLike)):  # drones=5: a raw TypeError of open()
+            raise InputError(f"got {type(value).__name__}; allowed: a catalog CSV path, a frame of load_{name}, or "
+                             "None (bundled)", parameter=name)
+        return loader(value)
+
+    cells = one(cells, load_cells, "cells")
     if len(cells) == 0:  # a file without rows is refused at load; a frame filtered to nothing here
         raise InputError("the cell catalog frame has no rows; expected at least one cell", parameter="cells")
-    return one(drones, load_drones), cells
+    return one(drones, load_drones, "drones"), cells
 
 
 def _cell_row(cells, cell):

@@ -67,6 +67,24 @@ def nested_as_json(frame):
     return frame if out is None else out
 
 
+def missing_as_dash(frame):
+    """``frame`` with the missing values of its text, integer and boolean columns as ``-``.
+
+    ``to_string(na_rep="-")`` dashes a float NaN only: a NULL of ``optim query`` printed as ``None`` in a text
+    column and ``<NA>`` in an integer one, beside ``-`` in a float one [-].
+    """
+    out = None
+    for i in range(frame.shape[1]):
+        column = frame.iloc[:, i]
+        if column.dtype.kind in "fcmM":  # floats: na_rep; dates and durations: their own NaT
+            continue
+        missing = column.isna().to_numpy(dtype=bool)
+        if missing.any():
+            out = frame.copy() if out is None else out
+            out.isetitem(i, column.astype(object).where(~missing, "-"))
+    return frame if out is None else out
+
+
 def emit(frame, fmt, *, stream=None, floatfmt="{:.2f}", title=None):
     """Print a DataFrame as ``table``, ``csv`` or ``json`` (nested values as JSON in all three)."""
     stream = stream or sys.stdout
@@ -82,7 +100,7 @@ def emit(frame, fmt, *, stream=None, floatfmt="{:.2f}", title=None):
         if frame.empty:
             stream.write("(no rows)\n")
             return
-        text = frame.to_string(
+        text = missing_as_dash(frame).to_string(
             index=False,
             na_rep="-",
             # fixed-point of 1e300 is a 300-digit column: huge values in exponent form

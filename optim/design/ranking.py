@@ -180,7 +180,8 @@ class Selection:
     Attributes
     ----------
     inputs : dict
-        distance_km, payload_kg, max_tjt_h, budget_usd and the catalog versions.
+        distance_km, payload_kg, max_tjt_h, budget_usd, hops, payload_model, charging_cost_usd and the
+        catalog versions.
     best_cell : dict
         Step 1: cell_id and power_per_100cm2_W [W].
     no_payload : pandas.DataFrame
@@ -285,6 +286,7 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
         msgs.append("Step 7: no drone satisfies both the time limit and the budget.")
     inputs = {"distance_km": distance / 1e3, "payload_kg": payload, "max_tjt_h": max_tjt / 3600,
               "budget_usd": budget, "hops": hops, "payload_model": payload_model,
+              "charging_cost_usd": charging_system_cost,
               "drones_catalog": drones.attrs.get("catalog", {}), "cells_catalog": cells.attrs.get("catalog", {})}
     return Selection(inputs, {"cell_id": int(cell["cell_id"]), "power_per_100cm2_W": float(cell["power_per_area"] / 100)},
                      r0, within0, r1, within1, costs, rec, msgs)

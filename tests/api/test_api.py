@@ -566,3 +566,11 @@ def test_rank_drones_refuses_what_is_no_cell_id(cell):
     with pytest.raises(InputError) as info:
         optim.rank_drones(cell=cell)
     assert info.value.parameter == "cell" and "allowed: an integer, one of 1-25" in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, name", [({"drones": 5}, "drones"), ({"cells": ["cells.csv"]}, "cells")])
+def test_a_catalog_keyword_that_is_no_path_nor_frame_names_itself(kwargs, name):
+    """Before: ``TypeError: expected str, bytes or os.PathLike object, not int`` from open(), naming nothing."""
+    with pytest.raises(InputError) as info:
+        optim.rank_drones(**kwargs)
+    assert info.value.parameter == name and "allowed: a catalog CSV path" in str(info.value)

@@ -75,6 +75,17 @@ def test_select_paper_flow(cli):
     assert steps[7]["recommendation"]["drone"] == "Yuneec Mantis Q"
 
 
+def test_select_json_records_the_charging_cost_it_used(cli):
+    """Its "inputs" listed every option but --charging-cost: a JSON of a 0 USD charging system read as the paper's."""
+    status, out, _ = cli("select", "--charging-cost", "0", "--format", "json")
+    doc = json.loads(out)
+    assert status == 0 and doc["inputs"]["charging_cost_usd"] == 0
+    # Table 8's chains without their ~100 USD charging systems: 3 Mantis Q 1800 - 300, 25 OV-X-Bee 2.4 3750 - 2500
+    costs = {c["drone"]: c["cost_usd"] for c in doc["steps"][5]["costs"]}
+    assert costs["Yuneec Mantis Q"] == 1800 - 3 * 100 and costs["Overmax OV-X-Bee Drone 2.4"] == 3750 - 25 * 100
+    assert doc["steps"][6]["recommendation"]["drone"] == "Overmax OV-X-Bee Drone 2.4"
+
+
 def test_select_table_output(cli):
     status, out, _ = cli("select", "--budget", "1000")
     assert status == 0 and "Step 7: no drone satisfies both the time limit and the budget." in out

@@ -209,3 +209,17 @@ def test_duckdb_errors_are_one_line_that_ends_a_sentence(cli, small_sweep, sql, 
     line = err.rstrip("\n")
     assert named in line, line
     assert not line.endswith(":") and "LINE 1:" not in line and "^" not in line, line
+
+
+def test_a_null_prints_as_a_dash_in_every_column_of_the_table(cli, small_sweep):
+    """A NULL printed as 'None' (text), '<NA>' (integer, boolean) and '-' (float) side by side; a text 'None' is
+    kept, and CSV keeps an empty field."""
+    sql = ("SELECT NULL::VARCHAR AS v, NULL::BIGINT AS i, NULL::BOOLEAN AS b, NULL::DOUBLE AS d, 'None' AS s "
+           "UNION ALL SELECT 'x', 7, true, 1.5, 'y'")
+    status, out, err = cli("query", small_sweep, sql)
+    assert status == 0 and err == ""
+    rows = [line.split() for line in out.splitlines()]
+    assert rows[0] == ["v", "i", "b", "d", "s"] and sorted(rows[1:]) == [["-", "-", "-", "-", "None"],
+                                                                        ["x", "7", "True", "1.5", "y"]]
+    status, out, _ = cli("query", small_sweep, sql, "--format", "csv")
+    assert sorted(out.splitlines()[1:]) == [",,,,None", "x,7,True,1.5,y"]
