@@ -41,9 +41,10 @@ Names are loaded on first use (PEP 562), so ``import optim`` and ``optim --help`
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
-   Range Data Acquisition Chain", Sensors 21 (2021) 2772.
+   Range Data Acquisition Chain", Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 .. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing
    Available Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+   (its DOI is not recorded in the seed text).
 """
 
 from optim.errors import InputError, OptimError

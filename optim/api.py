@@ -21,8 +21,9 @@ Examples
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
-.. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, IEEE Wireless Commun. Lett.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
+.. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, IEEE Wireless Commun. Lett. (full entry in
+   :mod:`optim.model.link`).
 """
 
 from __future__ import annotations

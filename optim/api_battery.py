@@ -1,13 +1,14 @@
-"""The public API of the battery paper [2]: the battery mass that maximises E_A2G, hover time or throughput.
+"""The public API of the battery paper [1]: the battery mass that maximises E_A2G, hover time or throughput.
 
 Part of :mod:`optim.api` (re-exported there and as ``optim.optimise_battery``); keywords carry their
 unit as the command line's JSON columns do. Only the standard library is imported at start-up.
 
 References
 ----------
-.. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing Available
+.. [1] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing Available
    Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
-.. [3] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With Rotary-Wing UAV",
+   (its DOI is not recorded in the seed text).
+.. [2] Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication With Rotary-Wing UAV",
    IEEE Trans. Wireless Commun. 18(4), 2329-2345, 2019, :doi:`10.1109/TWC.2019.2902559`.
 """
 
@@ -22,7 +23,7 @@ from optim.errors import InputError
 
 
 
-# ---- battery optimum ([2]) -----------------------------------------------------------------
+# ---- battery optimum ([1]) -----------------------------------------------------------------
 
 def _check_battery(heights, numbers, accel_m_s2, energy_density_wh_kg, dc_efficiency, climb_speed_m_s, objective,
                    method):
@@ -67,7 +68,7 @@ def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=
                      energy_density_wh_kg=DEFAULTS["energy_density_wh_kg"], dc_efficiency=DEFAULTS["dc_efficiency"],
                      max_battery_mass_kg=DEFAULTS["max_battery_mass_kg"], objective="energy", method="bisection",
                      units="si", profile="round-trip"):
-    """The battery mass that maximises E_A2G, hover time or throughput ([2], Eqs. 5-14).
+    """The battery mass that maximises E_A2G, hover time or throughput ([1], Eqs. 5-14).
 
     Parameters
     ----------

@@ -7,9 +7,10 @@ lead's schedule under a real sun.
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 .. [2] H. Yan, S.-H. Yang, Y. Chen, S. A. Fahmy, "Optimum Battery Weight for Maximizing Available
    Energy in UAV-Enabled Wireless Communications", IEEE Wireless Commun. Lett.
+   (its DOI is not recorded in the seed text).
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ the loop is compiled on the first call and cached on disk (``cache=True``).
 References
 ----------
 .. [1] H. T. Kung, F. Luccio, F. P. Preparata, "On finding the maxima of a set of vectors",
-   J. ACM 22(4) (1975) 469-476.
+   J. ACM 22(4) (1975) 469-476, :doi:`10.1145/321906.321910`.
 """
 
 from __future__ import annotations

@@ -32,7 +32,7 @@ their rate and the time left; ``optim design`` prints them on stderr every few s
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

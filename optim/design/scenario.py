@@ -5,7 +5,7 @@ flags; the command line maps field names to its flags (:mod:`optim.cli.design`).
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

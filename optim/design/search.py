@@ -36,7 +36,7 @@ closes or E_A2G = min_e_a2g), ``battery-min``, ``battery-max`` (the user's range
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

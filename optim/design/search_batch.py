@@ -17,7 +17,7 @@ scenario's rows and are reported for it alone.
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

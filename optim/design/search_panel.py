@@ -35,7 +35,7 @@ search's lexicographic order (objective, then TJT, cost, E_A2G).
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

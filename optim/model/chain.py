@@ -44,7 +44,7 @@ min(flight range, radio range), Eq. (3) keeps its form with that hop count, and 
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
-   Range Data Acquisition Chain", Sensors 21 (2021) 2772.
+   Range Data Acquisition Chain", Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

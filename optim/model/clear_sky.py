@@ -10,10 +10,11 @@ plane-of-array irradiance (isotropic-sky transposition) at given instants.
 
 References
 ----------
-.. [1] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, J. Open Source Softw. 3(29) (2018) 884.
-.. [2] P. Ineichen, R. Perez, Solar Energy 73 (2002) 151-157.
+.. [1] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, J. Open Source Softw. 3(29) (2018) 884,
+   :doi:`10.21105/joss.00884`.
+.. [2] P. Ineichen, R. Perez, Solar Energy 73 (2002) 151-157, :doi:`10.1016/S0038-092X(02)00045-2`.
 .. [3] I. Reda, A. Andreas, "Solar position algorithm for solar radiation applications",
-   Solar Energy 76 (2004) 577-589.
+   Solar Energy 76 (2004) 577-589, :doi:`10.1016/j.solener.2003.12.003`.
 """
 
 from __future__ import annotations

@@ -31,11 +31,12 @@ Time convention: the rows of an hourly weather frame are labelled by the start o
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
-.. [2] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, J. Open Source Softw. 3(29) (2018) 884.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
+.. [2] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, J. Open Source Softw. 3(29) (2018) 884,
+   :doi:`10.21105/joss.00884`.
 .. [3] D. Faiman, "Assessing the outdoor operating temperature of photovoltaic modules",
-   Progress in Photovoltaics 16 (2008) 307-315.
-.. [4] A. P. Dobos, "PVWatts Version 5 Manual", NREL/TP-6A20-62641 (2014).
+   Progress in Photovoltaics 16 (2008) 307-315, :doi:`10.1002/pip.813`.
+.. [4] A. P. Dobos, "PVWatts Version 5 Manual", NREL/TP-6A20-62641 (2014), :doi:`10.2172/1158421`.
 """
 
 from __future__ import annotations

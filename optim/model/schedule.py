@@ -63,7 +63,7 @@ step).
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
-   Range Data Acquisition Chain", Sensors 21 (2021) 2772.
+   Range Data Acquisition Chain", Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations

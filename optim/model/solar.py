@@ -43,11 +43,11 @@ instant is an ISO-8601 string or timestamp; without a timezone it is taken as UT
 References
 ----------
 .. [1] W. Woźniak, M. Jessa, "Selection of Solar Powered Unmanned Aerial Vehicles for a Long
-   Range Data Acquisition Chain", Sensors 21 (2021) 2772.
+   Range Data Acquisition Chain", Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 .. [2] W. F. Holmgren, C. W. Hansen, M. A. Mikofski, "pvlib python: a python package for
-   modeling solar energy systems", J. Open Source Softw. 3(29) (2018) 884.
+   modeling solar energy systems", J. Open Source Softw. 3(29) (2018) 884, :doi:`10.21105/joss.00884`.
 .. [3] P. Ineichen, R. Perez, "A new airmass independent formulation for the Linke turbidity
-   coefficient", Solar Energy 73 (2002) 151-157.
+   coefficient", Solar Energy 73 (2002) 151-157, :doi:`10.1016/S0038-092X(02)00045-2`.
 """
 
 from __future__ import annotations
