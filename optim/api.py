@@ -226,8 +226,9 @@ def rank_drones(*, distance_km=DEFAULTS["distance_km"], cell=None, payload_kg=DE
     pandas.DataFrame
         The ranking with the columns of ``optim rank --format json``: feasible chains first, ranked
         1, 2, ...; infeasible and skipped drones have no rank (NA) and say why in ``reason``.
-        ``attrs["cell"]`` holds the cell id, ``attrs["cell_W_per_100cm2"]`` its power
-        [W/100 cm^2], ``attrs["meta"]`` what was assumed and ``attrs["warnings"]`` likely unit slips.
+        ``attrs["cell"]`` holds the cell id, ``attrs["meta"]`` what was assumed,
+        ``attrs["warnings"]`` likely unit slips and ``attrs["cell_W_per_100cm2"]`` the cell's power
+        [W/100 cm^2].
     """
     from optim.design import ranking
 
@@ -372,8 +373,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     sun : {"constant", "clear-sky", "weather"}
         The paper's endless sunshine, the clear-sky sun of ``site``, or the ``weather`` file [-].
     site : str or tuple, optional
-        ``"LAT,LON[,ALT]"`` or (lat, lon, alt) [deg], [deg], [m]; under weather the file's own
-        site by default.
+        Under weather the file's own site by default; ``"LAT,LON[,ALT]"`` or (lat, lon, alt):
+        latitude [deg], longitude [deg] and optional altitude [m].
     start : str or datetime, optional
         Departure of the first drone, ISO-8601 (UTC if no zone; under weather, the file's zone) [-].
     weather : str or Path, optional
@@ -499,15 +500,15 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         final one; the designs are the same either way [-].
     **scenario
         Keywords of :func:`design_scenario`: ``distance_km`` [km], ``payload_kg`` [kg],
-        ``max_tjt_h`` [h], ``budget_usd`` [USD], ``min_energy_kj`` [kJ], ``objective``
-        (``"tjt"`` by default, or ``"cost"``, ``"energy"``), ``resize_battery`` (LO, HI) [-],
-        ``max_hops``, ``panel_area_cm2`` [cm^2], ``panel_tiles``, ``exponent``, ``profile``,
-        ``height_m`` [m], ``reserve`` [-], ``charging_cost_usd`` [USD],
-        ``battery_cost_usd_per_wh`` [USD/Wh], ``sun``, ``site``, ``start``, ``weather``,
-        ``start_window``, ``start_step``, ``quantile`` [-], ``tilt_deg``, ``azimuth_deg`` [deg],
-        ``charge_efficiency`` [-], ``radio_range_km`` [km], ``radio``, ``relay``,
-        ``antenna_height_m`` [m], ``hover_height_m`` [m], ``hops`` (``"ceil"`` or ``"paper"``),
-        ``payload_model`` (``"speed"``, the default, or ``"time"``).
+        ``max_tjt_h`` [h], ``budget_usd`` [USD], ``min_energy_kj`` [kJ], ``objective`` (``"tjt"`` by
+        default, or ``"cost"``, ``"energy"``), ``hops`` (``"ceil"`` or ``"paper"``),
+        ``payload_model`` (``"speed"``, the default, or ``"time"``), ``resize_battery`` (LO, HI)
+        [-], ``max_hops``, ``panel_area_cm2`` [cm^2], ``panel_tiles``, ``exponent``, ``profile``,
+        ``height_m`` [m], ``reserve`` [-], ``charging_cost_usd`` [USD], ``battery_cost_usd_per_wh``
+        [USD/Wh], ``sun``, ``site``, ``start``, ``weather``, ``start_window``, ``start_step``,
+        ``quantile`` [-], ``tilt_deg``, ``azimuth_deg`` [deg], ``charge_efficiency`` [-],
+        ``radio_range_km`` [km], ``radio``, ``relay``, ``antenna_height_m`` [m], ``hover_height_m``
+        [m].
 
     Returns
     -------

@@ -102,10 +102,10 @@ def optimise_battery(*, height_m=DEFAULTS["battery_height_m"], airframe_mass_kg=
     Returns
     -------
     pandas.DataFrame
-        One row per height with the columns of ``optim battery --format json`` [-];
+        One row per height with the columns of ``optim battery --format json``;
         ``attrs["warnings"]`` names the heights where the approximate mass of ``approx`` or ``qp``
         delivers E_A2G < 0 although the exact optimum is feasible (status
-        ``"approximation-infeasible"``).
+        ``"approximation-infeasible"``) [-].
     """
     heights = [float(h) for h in ([height_m] if isinstance(height_m, (int, float)) else height_m)]
     if not heights:

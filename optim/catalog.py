@@ -111,7 +111,7 @@ def catalog_dir():
     Returns
     -------
     pathlib.Path
-        ``optim/catalogs`` inside an installed wheel, else ``catalogs/`` of the checkout.
+        ``optim/catalogs`` inside an installed wheel, else ``catalogs/`` of the checkout [-].
     """
     packaged = resources.files("optim") / "catalogs"
     if packaged.is_dir():
@@ -292,7 +292,7 @@ def load_drones(path=None, require_meta=True):
     Parameters
     ----------
     path : str or Path, optional
-        CSV file; the bundled ``catalogs/drones.csv`` (Table 1 of [1]) by default.
+        CSV file; the bundled ``catalogs/drones.csv`` (Table 1 of [1]) by default [-].
     require_meta : bool
         Whether the ``# catalog:`` and ``# version:`` lines are required; a catalog added to the
         bundled one may omit them (defaults ``catalog: drones``, ``version: user``) [-].
@@ -300,7 +300,8 @@ def load_drones(path=None, require_meta=True):
     Returns
     -------
     pandas.DataFrame
-        One row per drone, in file order, with columns
+        One row per drone, in file order; ``frame.attrs["catalog"]`` holds the file's metadata
+        (name, version, date, path). Columns:
 
         ``drone_id`` [-], ``model`` [-], ``battery_capacity_mAh`` [mAh],
         ``battery_voltage`` [V], ``battery_energy`` [J] (E_0 = C_b U_b, [1] Eq. 4),
@@ -308,8 +309,6 @@ def load_drones(path=None, require_meta=True):
         ``flight_range`` [m] (s = v t_f, [1] Table 1; NaN where the speed is unknown),
         ``mass`` [kg], ``price_usd`` [USD], ``max_takeoff_mass`` [kg], ``max_payload`` [kg], ``max_panel_area`` [m^2],
         ``battery_mass`` [kg] (NaN where unknown), ``source`` [-].
-
-        ``frame.attrs["catalog"]`` holds the file's metadata (name, version, date, path).
     """
     import numpy as np
     import pandas as pd
@@ -353,7 +352,7 @@ def load_cells(path=None, require_meta=True):
     Parameters
     ----------
     path : str or Path, optional
-        CSV file; the bundled ``catalogs/cells.csv`` (Table 2 of [1]) by default.
+        CSV file; the bundled ``catalogs/cells.csv`` (Table 2 of [1]) by default [-].
     require_meta : bool
         As in :func:`load_drones` (defaults ``catalog: cells``, ``version: user``) [-].
 

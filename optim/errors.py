@@ -22,8 +22,8 @@ class InputError(OptimError, ValueError):
     Parameters
     ----------
     reason : str
-        What is wrong and what is allowed [-]. With ``refs``, a template naming other
-        parameters as ``{name}`` (``"add {radio} MODULE|default"``).
+        What is wrong and what is allowed; with ``refs``, a template naming other parameters as
+        ``{name}`` (``"add {radio} MODULE|default"``) [-].
     parameter : str, optional
         Name of the offending parameter (a keyword of :mod:`optim.api` or a field of a model
         or design object, e.g. ``"max_tjt_h"``) [-].

@@ -153,7 +153,7 @@ def sun_event(site, date, kind="sunrise"):
     Parameters
     ----------
     site : optim.model.solar.Site or tuple
-        Site, or (latitude [deg], longitude [deg], altitude [m]).
+        Site, or (latitude, longitude, altitude): latitude [deg], longitude [deg] and altitude [m].
     date : str or datetime.date
         Calendar day, ISO 8601 ``YYYY-MM-DD`` [-].
     kind : {"sunrise", "dawn"}
@@ -197,12 +197,12 @@ def parse_site(text, name="site", **kwargs):
     Parameters
     ----------
     text : str or sequence of float
-        Latitude [deg], longitude [deg] and optional altitude [m], comma separated (or the two
-        or three numbers).
+        Comma separated (or the two or three numbers): latitude [deg], longitude [deg] and optional
+        altitude [m].
     name : str
         Parameter name the error message gives [-].
     **kwargs
-        Further :class:`Site` fields (model, tilt, azimuth, albedo).
+        Further :class:`Site` fields: model [-], tilt [deg], azimuth [deg] and albedo [-].
 
     Returns
     -------

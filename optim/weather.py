@@ -346,9 +346,9 @@ def match_window(weather, start, end):
     Returns
     -------
     tuple
-        (frame indexed by the window's hours [-], note [-]): for a typical year each hour takes
-        the file's row of the same month, day and hour (29 February reads 28 February) and the
-        note says so; for a measured series the note is empty.
+        (frame indexed by the window's hours, note): for a typical year each hour takes the file's
+        row of the same month, day and hour (29 February reads 28 February) and the note says so;
+        for a measured series the note is empty [-].
     """
     import numpy as np
     import pandas as pd

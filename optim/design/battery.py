@@ -201,9 +201,9 @@ class BatteryOptimum:
         Returns
         -------
         pandas.DataFrame
-            Columns ``battery_mass`` [kg], ``e_a2g`` [J], ``objective_value`` [objective
-            unit], ``status`` [-], ``at_bound`` [-], ``iterations`` [-], ``method`` [-],
-            ``objective`` [-]; one row per instance (flattened).
+            One row per instance (flattened), columns ``battery_mass`` [kg], ``e_a2g`` [J],
+            ``objective_value`` [objective unit], ``status`` [-], ``at_bound`` [-], ``iterations``
+            [-], ``method`` [-], ``objective`` [-].
         """
         import pandas as pd
 
@@ -427,7 +427,7 @@ def bisection(mission, *, objective="energy", link=None, units="si", tolerance=1
     Returns
     -------
     BatteryOptimum
-        With ``method="bisection"``.
+        With ``method="bisection"`` [-].
 
     Notes
     -----
@@ -461,9 +461,9 @@ def approx(mission, *, objective="energy", link=None, units="si", printed_second
     Returns
     -------
     BatteryOptimum
-        With ``method="approx"``; ``e_a2g`` is the exact E_A2G at the approximate mass, and the
-        status is the exact model's verdict on that mass: ``"approximation-infeasible"`` where it
-        is < 0 although the exact optimum delivers E_A2G >= 0.
+        With ``method="approx"``; the status is the exact model's verdict on the approximate mass
+        (``"approximation-infeasible"`` where it is < 0 although the exact optimum delivers
+        E_A2G >= 0), and ``e_a2g`` is the exact E_A2G at that mass [J].
 
     Notes
     -----
@@ -508,7 +508,7 @@ def optimise(mission, *, method="bisection", objective="energy", link=None, unit
     Returns
     -------
     BatteryOptimum
-        The result of the chosen method.
+        The result of the chosen method [-].
     """
     _check(objective, units)
     if method == "bisection":
@@ -547,9 +547,9 @@ def minimum_battery_mass(required_energy, mission, *, tolerance=1e-11):
     Returns
     -------
     BatteryOptimum
-        With ``method="root"``, ``objective="least-mass"``; status ``"infeasible"`` and NaN
-        mass where even the energy optimum falls short; ``at_bound="lower"`` where L_m
-        already suffices.
+        With ``method="root"``, ``objective="least-mass"``; ``at_bound="lower"`` where L_m already
+        suffices; status ``"infeasible"`` where even the energy optimum falls short, with a NaN mass
+        [kg].
 
     Notes
     -----

@@ -75,8 +75,8 @@ def ipopt(mission, *, objective="energy", link=None, units="si", tolerance=1e-12
     Returns
     -------
     BatteryOptimum
-        With ``method="ipopt"``; a failed solve gives NaN and IPOPT's return status.
-        ``at_bound`` marks solutions within 1e-7 kg of a bound.
+        With ``method="ipopt"``; a failed solve gives NaN and IPOPT's return status; ``at_bound``
+        marks solutions within 1e-7 kg of a bound [-].
     """
     from optim.design.solvers import solve_nlp
 

@@ -41,7 +41,7 @@ def travel_speed(speed, drone_mass, payload, payload_model="speed"):
     speed : array_like
         Datasheet speed v_0 [m/s].
     drone_mass : array_like
-        Datasheet take-off mass m_d [kg] (any value without payload).
+        Datasheet take-off mass m_d (any value without payload) [kg].
     payload : float
         Payload per node m_p [kg].
     payload_model : {"speed", "time"}
@@ -67,16 +67,16 @@ def node_table(drones, scenario, rotorcraft=None):
     Parameters
     ----------
     drones : pandas.DataFrame
-        Drone catalog (SI).
+        Drone catalog (SI) [-].
     scenario : Scenario
-        The question (payload, height, resizing decide which data are needed).
+        The question (payload, height, resizing decide which data are needed) [-].
     rotorcraft : dict, optional
-        Entries of :func:`optim.model.propulsion.load_rotorcraft` to add as ``rotor`` nodes.
+        Entries of :func:`optim.model.propulsion.load_rotorcraft` to add as ``rotor`` nodes [-].
 
     Returns
     -------
     tuple
-        (nodes: dict of numpy arrays, skipped: pandas.DataFrame)
+        (nodes: dict of numpy arrays, skipped: pandas.DataFrame) [-].
     """
     import pandas as pd
 
@@ -351,7 +351,7 @@ class SunTJT:
         Returns
         -------
         tuple
-            (battery masses [kg], the designs lowered [-]).
+            (battery masses, the designs lowered) [kg], [-].
         """
         from optim.design.progress import stage
 
@@ -382,9 +382,9 @@ def bisect(fun, lo, hi, iterations=80, groups=None):
     iterations : int
         Most halvings [-].
     groups : numpy.ndarray of int, optional
-        Group of every row (the scenario of a chunk, :mod:`optim.design.search_batch`): a group
-        stops halving once all its rows have converged, so each group's rows take exactly the
-        steps they take when bisected alone [-]. Default: one group.
+        Group of every row (the scenario of a chunk, :mod:`optim.design.search_batch`), one group by
+        default: a group stops halving once all its rows have converged, so each group's rows take
+        exactly the steps they take when bisected alone [-].
 
     Returns
     -------

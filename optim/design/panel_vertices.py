@@ -195,8 +195,8 @@ def best_vertices(a, b, c, terms, pair_index, objective, tolerance, check_order=
     Parameters
     ----------
     a, b, c : numpy.ndarray
-        (limits, rows) coefficients of the limits a x + b y <= c (c = inf: no such limit)
-        [-, -, -] (units of each limit).
+        (limits, rows) coefficients of the limits a x + b y <= c (c = inf: no such limit), in the
+        units of each limit [-, -, -].
     terms : numpy.ndarray
         (7, rows): E_A2G = t0 x + t1 y + t2, TJT = t3 x / (t4 y), cost = t5 x + t6 y [-].
     pair_index : numpy.ndarray
@@ -206,14 +206,14 @@ def best_vertices(a, b, c, terms, pair_index, objective, tolerance, check_order=
     tolerance : float
         Relative tolerance of a vertex on a limit line [-].
     check_order : numpy.ndarray of int, optional
-        The limits in the order they are checked at a vertex (those that cut most vertices
-        first; any order gives the same verdict) [-]. Default: their column order.
+        The limits in the order they are checked at a vertex (those that cut most vertices first;
+        any order gives the same verdict), their column order by default [-].
 
     Returns
     -------
     tuple of numpy.ndarray
-        (pick [-]: index into ``pair_index``, -1 where no vertex is feasible; battery mass x [kg];
-        area y [m^2]; x and y NaN where pick is -1).
+        (pick, battery mass x, area y), where pick is an index into ``pair_index``, -1 where no
+        vertex is feasible, and x and y are NaN where pick is -1 [-], [kg], [m^2].
     """
     rows = a.shape[1]
     pick = np.full(rows, -1, dtype=np.int64)

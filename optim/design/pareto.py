@@ -432,7 +432,7 @@ def nondominated_mask(objectives, sense=None, *, keep_duplicates=True):
     Parameters
     ----------
     objectives : array_like, shape (N, k)
-        One row per point, one column per objective [-]. Converted to float64.
+        One row per point, one column per objective, converted to float64 [-].
     sense : sequence of str, optional
         ``"min"`` or ``"max"`` per column; all ``"min"`` when omitted [-].
     keep_duplicates : bool, optional
@@ -442,7 +442,7 @@ def nondominated_mask(objectives, sense=None, *, keep_duplicates=True):
     Returns
     -------
     numpy.ndarray of bool, shape (N,)
-        ``True`` for the rows on the front [-]. Rows with a NaN objective are ``False``.
+        ``True`` for the rows on the front (rows with a NaN objective are ``False``) [-].
 
     Raises
     ------
@@ -506,8 +506,8 @@ def pareto_front(frame, objectives, *, keep_duplicates=True):
     frame : pandas.DataFrame
         One row per design [-].
     objectives : dict of str to str
-        Column name to ``"min"`` or ``"max"``, e.g. ``{"tjt_h": "min", "cost_usd": "min"}`` [-].
-        The order of the keys is the sort order of the result.
+        Column name to ``"min"`` or ``"max"``, e.g. ``{"tjt_h": "min", "cost_usd": "min"}``; the
+        order of the keys is the sort order of the result [-].
     keep_duplicates : bool, optional
         Keep every row of a non-dominated objective vector, or only the first by position [-].
 
@@ -549,8 +549,8 @@ def merge_fronts(fronts, objectives, *, key=None, keep_duplicates=True):
     objectives : dict of str to str
         Column name to ``"min"`` or ``"max"`` [-].
     key : str, optional
-        Column that breaks ties between rows with equal objectives, e.g. ``"design_id"`` [-].
-        Without it, ties are broken by the index values.
+        Column that breaks ties between rows with equal objectives, e.g. ``"design_id"``; without
+        it, ties are broken by the index values [-].
     keep_duplicates : bool, optional
         Keep every row of a non-dominated objective vector, or only the first in the result
         order (smallest ``key``, else smallest index value) [-].
@@ -558,10 +558,10 @@ def merge_fronts(fronts, objectives, *, key=None, keep_duplicates=True):
     Returns
     -------
     pandas.DataFrame
-        The front rows with their original index, sorted best first by each objective in turn,
-        then by ``key`` (or the index) ascending [-]. The result does not depend on the order of
-        ``fronts`` nor on the row order within them whenever the tie-breaker (``key``, else the
-        index) is unique among rows with equal objectives.
+        The front rows with their original index, sorted best first by each objective in turn, then
+        by ``key`` (or the index) ascending; the result does not depend on the order of ``fronts``
+        nor on the row order within them whenever the tie-breaker (``key``, else the index) is
+        unique among rows with equal objectives [-].
 
     Raises
     ------

@@ -21,7 +21,7 @@ def grouped_nondominated_mask(objectives, starts, sense=None, *, keep_duplicates
     Parameters
     ----------
     objectives : array_like, shape (N, k)
-        One row per point, one column per objective [-]. Converted to float64.
+        One row per point, one column per objective, converted to float64 [-].
     starts : array_like of int
         First row of every group, ascending, the first 0; a group ends where the next starts [-].
     sense : sequence of str, optional

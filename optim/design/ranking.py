@@ -35,12 +35,12 @@ def best_cell(cells):
     Parameters
     ----------
     cells : pandas.DataFrame
-        Cell catalog (SI).
+        Cell catalog (SI) [-].
 
     Returns
     -------
     pandas.Series
-        The chosen row.
+        The chosen row [-].
     """
     order = np.lexsort((cells["cell_id"].to_numpy(), -cells["power_per_area"].to_numpy()))
     return cells.iloc[order[0]]
@@ -55,22 +55,22 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     Parameters
     ----------
     drones : pandas.DataFrame
-        Drone catalog (SI), from :func:`optim.catalog.load_drones`.
+        Drone catalog (SI), from :func:`optim.catalog.load_drones` [-].
     cell : pandas.Series
-        One row of the cell catalog.
+        One row of the cell catalog [-].
     distance : float
         Chain length D [m].
     payload : float
         Payload per drone [kg].
     max_tjt : float, optional
-        Time limit on the TJT [s]: a constraint, as everywhere (:mod:`optim.model.feasibility`):
-        drones over it stay listed, ``infeasible`` with the reason.
+        Time limit on the TJT, a constraint as everywhere (:mod:`optim.model.feasibility`): drones
+        over it stay listed, ``infeasible`` with the reason [s].
     budget : float, optional
-        Limit on the chain cost [USD] (a constraint, like ``max_tjt``).
+        Limit on the chain cost, a constraint like ``max_tjt`` [USD].
     sort : {"tjt", "cost"}
-        Ranking key; feasible drones first, drones with an unknown key last.
+        Ranking key; feasible drones first, drones with an unknown key last [-].
     hops, payload_model : str
-        Named rules of :mod:`optim.model.chain`.
+        Named rules of :mod:`optim.model.chain` [-].
     panel_area : float
         Panel area [m^2].
     charging_system_cost : float
@@ -80,17 +80,17 @@ def rank_drones(drones, cell, distance, payload=0.0, *, max_tjt=None, budget=Non
     radio : optim.model.link.RadioParameters or str, optional
         Radio whose link budget bounds the hop length; None (default) for none [-].
     relay, antenna_height, hover_height, relay_factor, link_model
-        Relay placement ``"ground"``/``"hover"`` [-], antenna height of landed nodes [m],
-        height of hovering relays [m], half-duplex relay factor [-] and path-loss model [-]
-        (see :func:`optim.model.chain.chain_grid`).
+        As in :func:`optim.model.chain.chain_grid`: relay placement ``"ground"``/``"hover"`` [-],
+        antenna height of landed nodes [m], height of hovering relays [m], half-duplex relay factor
+        [-] and path-loss model [-].
 
     Returns
     -------
     pandas.DataFrame
-        Columns :data:`RANK_COLUMNS` (``hop_limit`` is ``flight`` when no radio bound is on),
-        then :data:`RADIO_RANK_COLUMNS` with a radio bound and :data:`HOVER_RANK_COLUMNS` for
-        hovering relays; ``rank`` is 1.. for evaluated drones and missing (``<NA>``) for
-        skipped ones, which are listed last with their reason.
+        Columns :data:`RANK_COLUMNS` (``hop_limit`` is ``flight`` when no radio bound is on), then
+        :data:`RADIO_RANK_COLUMNS` with a radio bound and :data:`HOVER_RANK_COLUMNS` for hovering
+        relays; ``rank`` is 1.. for evaluated drones and missing (``<NA>``) for skipped ones, which
+        are listed last with their reason [-].
     """
     import pandas as pd
 
@@ -213,24 +213,24 @@ def select(drones, cells, distance, payload=0.0, *, max_tjt=30 * 3600.0, budget=
     Parameters
     ----------
     drones, cells : pandas.DataFrame
-        Catalogs (SI).
+        Catalogs (SI) [-].
     distance : float
         Chain length D [m].
     payload : float
         Payload per drone [kg].
     max_tjt : float
-        Time limit on the TJT [s]; the paper's arbitrary 30 h by default (Section 3).
+        Time limit on the TJT; the paper's arbitrary 30 h by default (Section 3) [s].
     budget : float, optional
         Budget for the chain [USD].
     hops, payload_model : str
-        Named rules of :mod:`optim.model.chain`.
+        Named rules of :mod:`optim.model.chain` [-].
     charging_system_cost : float
         Charging system per drone [USD].
 
     Returns
     -------
     Selection
-        Every step's outcome.
+        Every step's outcome [-].
     """
     if budget is not None:
         check_positive("budget", budget)
@@ -292,14 +292,14 @@ def rank_costs(frame, budget=None):
     Parameters
     ----------
     frame : pandas.DataFrame
-        Rows of :func:`rank_drones`.
+        Rows of :func:`rank_drones` [-].
     budget : float, optional
         Budget [USD].
 
     Returns
     -------
     pandas.DataFrame
-        The rows re-ranked (``cost_rank``) with a boolean ``within_budget`` column.
+        The rows re-ranked (``cost_rank``) with a boolean ``within_budget`` column [-].
     """
     order = np.lexsort((frame["drone_id"].to_numpy(), frame["tjt_h"].to_numpy(),
                         np.nan_to_num(frame["cost_usd"].to_numpy(dtype=float), nan=np.inf)))

@@ -111,7 +111,7 @@ def check_meant(sun, start_window, start_step, quantile, tilt):
     quantile : float or None
         Quantile over the window's starts [-].
     tilt : float
-        Panel tilt [deg]: a constant sun or a series is already the panel's irradiance.
+        Panel tilt (a constant sun or a series is already the panel's irradiance) [deg].
     """
     if start_window is None and quantile is not None:
         raise InputError("only with {start_window} FIRST:LAST (a quantile of its starts' TJT)",
@@ -282,7 +282,8 @@ def weather_irradiance(weather, site=None, tilt=0.0, azimuth=180.0, temperature_
     weather : optim.weather.Weather
         The file read [-].
     site : tuple, optional
-        (latitude [deg], longitude [deg][, altitude [m]]); the file's own by default.
+        The file's own site by default, or (latitude, longitude[, altitude]): latitude [deg],
+        longitude [deg] and optional altitude [m].
     tilt, azimuth : float
         Panel orientation, flat by default [deg].
     temperature_model : str
@@ -419,15 +420,15 @@ def tjt_quantiles(tjt, quantile):
     Parameters
     ----------
     tjt : numpy.ndarray
-        TJT of every start (rows) and design (columns) [s]; ``inf`` for a journey not over.
+        TJT of every start (rows) and design (columns), ``inf`` for a journey not over [s].
     quantile : float
         Quantile in (0, 1] [-].
 
     Returns
     -------
     tuple of numpy.ndarray
-        (median, quantile, worst) per design [s]; :func:`numpy.quantile` with linear
-        interpolation, ``inf`` wherever the interpolation reaches an endless journey.
+        (median, quantile, worst) per design, by :func:`numpy.quantile` with linear interpolation,
+        ``inf`` wherever the interpolation reaches an endless journey [s].
     """
     big = np.finfo(float).max / 4
     finite = np.where(np.isposinf(tjt), big, tjt)
@@ -453,7 +454,7 @@ def tjt_by_start(designs, scenario, drones, cells):
     Returns
     -------
     numpy.ndarray
-        TJT [s], shape (starts, rows): the matrix whose quantiles are the table's columns.
+        TJT, shape (starts, rows): the matrix whose quantiles are the table's columns [s].
     """
     from optim.design.node_energy import travel_speed
     from optim.model import chain, charging, solar

@@ -557,14 +557,14 @@ def rank(designs, objective):
     Parameters
     ----------
     designs : pandas.DataFrame
-        Output of :func:`evaluate` (:data:`DESIGN_COLUMNS`).
+        Output of :func:`evaluate` (:data:`DESIGN_COLUMNS`) [-].
     objective : {"energy", "tjt", "cost"}
-        Ranking objective.
+        Ranking objective [-].
 
     Returns
     -------
     pandas.DataFrame
-        The feasible rows, best first, with a ``rank`` column.
+        The feasible rows, best first, with a ``rank`` column [-].
     """
     ok = designs[designs["feasible"]]
     if objective == "cost":

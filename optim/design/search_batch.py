@@ -371,8 +371,8 @@ def solve(p, bounds_p, scenario, n_groups=1, meter=None):
     tuple
         (q, sol, n, errors): the design rows, the solution of
         :func:`optim.design.search._solve_rows`, the hop counts [-] and group -> InputError of the
-        scenarios that have no answer (their rows are left out); (None, None, None, errors) when
-        a start window refuses every scenario (:func:`_refuse_long_window`).
+        scenarios that have no answer (their rows are left out); (None, None, None, errors) when a
+        start window refuses every scenario (:func:`_refuse_long_window`) [-].
     """
     from optim.design import search
 

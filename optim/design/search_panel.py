@@ -152,9 +152,9 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=8_192):
     Returns
     -------
     tuple of numpy.ndarray
-        (area [m^2], battery mass [kg], binding [-]): the optimal vertex; where no (m_b, A) meets
-        every limit, area ``area_lo``, battery NaN and binding '' (the search then lists the
-        design infeasible at its smallest panel, with its reason).
+        The optimal vertex, (area, battery mass, binding); where no (m_b, A) meets every limit, area
+        ``area_lo``, battery NaN and binding '' (the search then lists the design infeasible at its
+        smallest panel, with its reason) [m^2], [kg], [-].
 
     Notes
     -----

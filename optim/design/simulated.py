@@ -52,11 +52,11 @@ def simulate_design(row, drones, cells, scenario, airborne):
     Parameters
     ----------
     row : namedtuple
-        One row of a design table (:data:`DESIGN_COLUMNS`).
+        One row of a design table (:data:`DESIGN_COLUMNS`) [-].
     drones, cells : pandas.DataFrame
-        Catalogs.
+        Catalogs [-].
     scenario : Scenario
-        The question (sun, distance, exponent).
+        The question (sun, distance, exponent) [-].
     airborne : int
         Most drones airborne at once K [-].
 
@@ -155,11 +155,11 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
     Parameters
     ----------
     best : pandas.DataFrame
-        Feasible designs ranked by :func:`rank`.
+        Feasible designs ranked by :func:`rank` [-].
     drones, cells : pandas.DataFrame
-        Catalogs.
+        Catalogs [-].
     scenario : Scenario
-        The question; profile ``chain-hop`` only.
+        The question; profile ``chain-hop`` only [-].
     airborne : int
         Most drones airborne at once K [-].
     top : int
@@ -168,7 +168,8 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
     Returns
     -------
     tuple
-        (designs with a ``makespan_h`` column [h], ranked; number of designs simulated [-]).
+        (designs, number of designs simulated) [-], [-]: the designs ranked, with a ``makespan_h``
+        column [h].
     """
     if scenario.profile != "chain-hop":
         raise InputError("profile: the simulated TJT needs profile chain-hop (the simulator builds a one-way chain)")

@@ -94,7 +94,7 @@ def ipopt_solver(x, objective, *, parameters=None, constraints=None, name="nlp",
     Returns
     -------
     casadi.Function
-        The nlpsol function.
+        The nlpsol function [-].
     """
     import casadi
 
@@ -125,7 +125,7 @@ def solve_nlp(solver, *, x0, lbx=None, ubx=None, p=None, lbg=None, ubg=None):
     Returns
     -------
     NlpResult
-        Solution, or NaN with the solver's status when it failed.
+        Solution, or NaN with the solver's status when it failed [-].
     """
     args = {"x0": x0}
     for key, value in (("lbx", lbx), ("ubx", ubx), ("p", p), ("lbg", lbg), ("ubg", ubg)):
@@ -161,8 +161,8 @@ def solve_cvxpy(problem, *, gp=False, settings=None):
     Returns
     -------
     ConvexResult
-        ``status`` ``"optimal"`` or ``"inaccurate"`` with a value, else the failure status and
-        NaN.
+        ``status`` ``"optimal"`` or ``"inaccurate"`` with a value, else the failure status and NaN
+        [-].
     """
     import warnings
 

@@ -124,12 +124,12 @@ def hop_count(distance, hop_length, rule="ceil"):
         Length of one hop, the flight range s = v t_f [m].
     rule : {"ceil", "paper"}
         ``"ceil"``: n = ceil(D / s) (Eq. 2). ``"paper"``: n = floor(D / s) + 1, the rule that
-        reproduces Table 3 of [1] where s divides D exactly (seed note 2).
+        reproduces Table 3 of [1] where s divides D exactly (seed note 2) [-].
 
     Returns
     -------
     numpy.ndarray
-        Hop count n [-] (float array; NaN where the hop length is NaN).
+        Hop count n (float array; NaN where the hop length is NaN) [-].
 
     Notes
     -----
@@ -153,12 +153,12 @@ def panel_power(power_per_area, panel_area=PAPER_PANEL_AREA, irradiance_ratio=1.
     Parameters
     ----------
     power_per_area : array_like
-        Cell power per area at the 1000 W/m^2 reference [W/m^2] (Table 2 of [1] gives it per
-        100 cm^2; the catalog loader converts).
+        Cell power per area at the 1000 W/m^2 reference (Table 2 of [1] gives it per 100 cm^2; the
+        catalog loader converts) [W/m^2].
     panel_area : array_like
-        Panel area [m^2]; the paper's 100 cm^2 (0.01 m^2) by default.
+        Panel area; the paper's 100 cm^2 (0.01 m^2) by default [m^2].
     irradiance_ratio : array_like
-        Irradiance relative to the reference [-]; 1 is the paper's endless sunshine.
+        Irradiance relative to the reference; 1 is the paper's endless sunshine [-].
 
     Returns
     -------
@@ -256,7 +256,7 @@ def range_reduction(drone_mass, payload_mass):
     Returns
     -------
     numpy.ndarray
-        R_d as a fraction [-] (the paper prints it in percent).
+        R_d as a fraction (the paper prints it in percent) [-].
 
     Notes
     -----
@@ -277,12 +277,12 @@ def payload_flight(speed, flight_time, ratio, model="speed"):
     ratio : array_like
         s_1 / s_0 from :func:`payload_range_ratio` [-].
     model : {"speed", "time"}
-        Which factor the ratio shortens (see the module docstring).
+        Which factor the ratio shortens (see the module docstring) [-].
 
     Returns
     -------
     tuple of numpy.ndarray
-        (speed v_1 [m/s], flight time t_1 [s]) with v_1 t_1 = ratio v_0 t_0 ([1] Eq. 7).
+        (speed v_1, flight time t_1) with v_1 t_1 = ratio v_0 t_0 ([1] Eq. 7) [m/s], [s].
     """
     _check_choice("payload_model", model, PAYLOAD_MODELS)
     v0 = np.asarray(speed, dtype=float)
@@ -301,14 +301,14 @@ def chain_cost(hops, drone_price, charging_system_cost=PAPER_CHARGING_SYSTEM_COS
     hops : array_like
         Number of drones n [-].
     drone_price : array_like
-        Price of one drone without charging system [USD]; NaN where unknown.
+        Price of one drone without charging system, NaN where unknown [USD].
     charging_system_cost : array_like
-        Cost of one charging system incl. its solar cells [USD]; 100 USD in [1].
+        Cost of one charging system incl. its solar cells (100 USD in [1]) [USD].
 
     Returns
     -------
     numpy.ndarray
-        Chain cost c [USD] (NaN where the price is unknown).
+        Chain cost c, NaN where the price is unknown [USD].
 
     Notes
     -----
@@ -336,7 +336,7 @@ def chain_terms(distance, speed, flight_time, drone_mass, payload, *, payload_mo
     flight_time : array_like
         Datasheet flight time without payload t_0 [s].
     drone_mass : array_like
-        Take-off mass without payload m_d [kg] (NaN where unknown; unused without payload).
+        Take-off mass without payload m_d (NaN where unknown; unused without payload) [kg].
     payload : array_like
         Payload per drone m_p [kg].
     payload_model : {"speed", "time"}
@@ -350,7 +350,7 @@ def chain_terms(distance, speed, flight_time, drone_mass, payload, *, payload_mo
     charging_system_cost : float
         Charging system per drone [USD].
     battery_energy : array_like, optional
-        Battery energy E_0 [J]; with ``charging_power`` the charge time and TJT are computed.
+        Battery energy E_0 (with ``charging_power`` the charge time and TJT are computed) [J].
     charging_power : array_like, optional
         Panel power P_c [W].
 
@@ -360,7 +360,7 @@ def chain_terms(distance, speed, flight_time, drone_mass, payload, *, payload_mo
         ``range_ratio`` [-] (1 without payload), ``speed`` [m/s] and ``flight_time`` [s] with the
         payload, ``flight_range`` [m] (v t_f), ``hop_length`` [m] (bounded), ``hops`` [-],
         ``flight_s`` D / v [s], ``cost`` [USD]; with the battery energy and charging power also
-        ``charging_power`` [W], ``charge_time`` [s] and ``tjt`` [s] (Eq. 3).
+        ``charging_power`` [W], ``charge_time`` [s] and ``tjt`` (Eq. 3) [s].
     """
     m_p = np.asarray(payload, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -423,23 +423,23 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     Parameters
     ----------
     drones : pandas.DataFrame
-        Drone catalog from :func:`optim.catalog.load_drones` (SI columns).
+        Drone catalog from :func:`optim.catalog.load_drones` (SI columns) [-].
     cells : pandas.DataFrame
-        Cell catalog from :func:`optim.catalog.load_cells`.
+        Cell catalog from :func:`optim.catalog.load_cells` [-].
     distance : float or array_like
         Chain length(s) D [m].
     payload : float or array_like
         Payload mass(es) m_p per drone [kg].
     hops : {"ceil", "paper"}
-        Hop-count rule, see :func:`hop_count`.
+        Hop-count rule, see :func:`hop_count` [-].
     payload_model : {"speed", "time"}
-        Reading of Section 4 of [1], see :func:`payload_flight`.
+        Reading of Section 4 of [1], see :func:`payload_flight` [-].
     panel_area : float
-        Panel area per drone [m^2]; 100 cm^2 as in [1] by default.
+        Panel area per drone; 100 cm^2 as in [1] by default [m^2].
     charging_system_cost : float
         Charging-system cost per drone [USD].
     max_hop_length : float, optional
-        Fixed radio range, an upper bound on the hop length [m]; None for none.
+        Fixed radio range, an upper bound on the hop length; None for none [m].
     radio : optim.model.link.RadioParameters or str, optional
         Radio (or module name, ``"default"``) whose link budget bounds the hop length
         (:func:`optim.model.link.radio_range_for`); None (default) for no link budget [-].
@@ -462,10 +462,10 @@ def chain_grid(drones, cells, distance, payload=0.0, *, hops="ceil", payload_mod
     -------
     pandas.DataFrame
         One row per (drone, cell, distance, payload), drone-major, with the columns of
-        :data:`CHAIN_COLUMNS`; with a radio bound also :data:`RADIO_CHAIN_COLUMNS`, and for
-        hovering relays :data:`HOVER_CHAIN_COLUMNS`. Drones without a speed are ``skipped``
-        (Table 1 has gaps); with a payload, drones without a mass are ``skipped`` (Eq. 8 needs
-        it); a payload above a known lift limit or take-off mass limit is ``infeasible``.
+        :data:`CHAIN_COLUMNS`; with a radio bound also :data:`RADIO_CHAIN_COLUMNS`, and for hovering
+        relays :data:`HOVER_CHAIN_COLUMNS`. Drones without a speed are ``skipped`` (Table 1 has
+        gaps); with a payload, drones without a mass are ``skipped`` (Eq. 8 needs it); a payload
+        above a known lift limit or take-off mass limit is ``infeasible`` [-].
 
     Notes
     -----

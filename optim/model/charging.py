@@ -59,7 +59,7 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
         Departure from the base station, seconds since the profile's start [s]; broadcast with
         the design arrays (e.g. shape (starts, 1) against (designs,)) [s].
     horizon : float
-        Longest journey searched [s]; a journey not over by then is ``inf``.
+        Longest journey searched; a journey not over by then is ``inf`` [s].
     per_hop : bool
         True: ``flight_time[..., k]`` is the (k + 1)-th flight and ``hops`` must equal the length
         of that axis [-].
@@ -67,8 +67,8 @@ def lead_journey_time(irradiance, scale, battery_energy, flight_time, hops, star
     Returns
     -------
     numpy.ndarray
-        Total journey time TJT = arrival at D - start [s], broadcast over the inputs; NaN where
-        an input is NaN, ``inf`` where the journey does not end within ``horizon``.
+        Total journey time TJT = arrival at D - start, broadcast over the inputs; NaN where an input
+        is NaN, ``inf`` where the journey does not end within ``horizon`` [s].
     """
     flights = np.asarray(flight_time, dtype=float)
     first = flights[..., 0] if per_hop else flights

@@ -206,8 +206,8 @@ def clear_sky_arrays(site, unixtime, poa_only=False):
     Returns
     -------
     dict of numpy.ndarray
-        ``zenith`` [deg] (apparent), ``azimuth`` [deg], ``ghi``, ``dni``, ``dhi`` and ``poa``
-        [W/m^2] (or ``poa`` alone); irradiance is zero while the sun is down.
+        ``zenith`` [deg] (apparent), ``azimuth`` [deg], ``ghi``, ``dni``, ``dhi`` and ``poa`` (or
+        ``poa`` alone), the irradiance zero while the sun is down [W/m^2].
     """
     import pvlib
 

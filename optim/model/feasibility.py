@@ -251,8 +251,8 @@ def classify(masks, shape=None):
     Returns
     -------
     tuple of numpy.ndarray
-        (status: object array of ``ok``/``infeasible``/``skipped``, reason: object array,
-        '' where ok) [-]; :func:`rule_codes` gives the rule as an index.
+        (status: object array of ``ok``/``infeasible``/``skipped``, reason: object array, '' where
+        ok); :func:`rule_codes` gives the rule as an index [-].
     """
     return code_labels(rule_codes(masks, shape))
 

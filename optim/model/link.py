@@ -86,8 +86,8 @@ def free_space_path_loss_dB(distance, frequency):
     Returns
     -------
     numpy.ndarray
-        PL = 20 lg(4 pi d f / c) [dB] (negative below d = lambda / 4 pi, where the
-        far-field formula no longer holds; -inf at d = 0).
+        PL = 20 lg(4 pi d f / c), negative below d = lambda / 4 pi, where the far-field formula no
+        longer holds, and -inf at d = 0 [dB].
 
     Notes
     -----
@@ -189,7 +189,8 @@ def transmit_power_term(transmit_power_dBm=40.0, units="si"):
     Returns
     -------
     numpy.ndarray
-        Term added to the hovering power [W] (``"si"``) or the literal number (``"paper"``).
+        Term added to the hovering power: the literal number with ``"paper"``, the power with
+        ``"si"`` [W].
     """
     p = np.asarray(transmit_power_dBm, dtype=float)
     if units == "si":
@@ -232,7 +233,7 @@ def achievable_rate(available_energy, hover_power, height, link=None, units="si"
     Parameters
     ----------
     available_energy, hover_power : array_like
-        E_A2G [J] and hovering power P(0) [W], as in :func:`transmission_time`.
+        As in :func:`transmission_time`: E_A2G [J] and hovering power P(0) [W].
     height : array_like
         Flight height H [m].
     link : LinkParameters, optional

@@ -61,7 +61,7 @@ def calibrated_power(mass_ratio, reference_power, exponent=1.0):
     reference_power : array_like
         Datasheet power P_ref = E_0 / t_f [W].
     exponent : float
-        Mass exponent alpha [-]: 1 ([1] Eq. 8) or 1.5 (momentum theory).
+        Mass exponent alpha: 1 ([1] Eq. 8) or 1.5 (momentum theory) [-].
 
     Returns
     -------
@@ -89,8 +89,8 @@ def datasheet_available_energy(battery_mass, *, stock_battery_mass, stock_energy
     stock_energy : array_like
         Stock battery energy E_0 [J].
     reference_mass : array_like
-        Datasheet take-off mass m_ref (with the stock battery) [kg]; any positive value when
-        neither the extra mass, the battery mass nor the height differ from the datasheet.
+        Datasheet take-off mass m_ref (with the stock battery); any positive value when neither the
+        extra mass, the battery mass nor the height differ from the datasheet [kg].
     reference_power : array_like
         P_ref = E_0 / t_f [W].
     extra_mass : array_like
@@ -100,7 +100,7 @@ def datasheet_available_energy(battery_mass, *, stock_battery_mass, stock_energy
     speed : array_like
         Flight speed V (the datasheet's) [m/s].
     height : array_like
-        Climb height H [m] (0: no climb, as in [1]).
+        Climb height H (0: no climb, as in [1]) [m].
     climb_speed : array_like
         Vertical speed V_v [m/s].
     exponent : float

@@ -211,15 +211,15 @@ def panel_properties(cell, areal_density=None, price_per_area=None):
     cell : mapping
         One row of :func:`optim.catalog.load_cells` [-].
     areal_density : float, optional
-        Override [kg/m^2]; the catalog's value (published or derived) by default.
+        Override; the catalog's value (published or derived) by default [kg/m^2].
     price_per_area : float, optional
-        Override [USD/m^2]; the catalog's value by default.
+        Override; the catalog's value by default [USD/m^2].
 
     Returns
     -------
     dict
-        ``areal_density`` [kg/m^2], ``price_per_area`` [USD/m^2] and their ``*_source`` [-]
-        ("option", or the catalog's source column).
+        ``areal_density`` [kg/m^2], ``price_per_area`` [USD/m^2] and their ``*_source`` ("option",
+        or the catalog's source column) [-].
     """
     out = {}
     for key, override, unit in (("areal_density", areal_density, "kg/m2"),
@@ -263,7 +263,7 @@ def plane_of_array(weather, latitude, longitude, altitude=0.0, tilt=0.0, azimuth
     Returns
     -------
     pandas.Series
-        Plane-of-array irradiance [W/m^2]; exactly ``ghi`` for a flat panel.
+        Plane-of-array irradiance, exactly ``ghi`` for a flat panel [W/m^2].
     """
     import pandas as pd
 
@@ -337,7 +337,7 @@ def cell_power(poa, temp_cell, power_per_area, area, gamma=TEMPERATURE_COEFFICIE
     Parameters
     ----------
     poa, temp_cell : array_like
-        Plane-of-array irradiance [W/m^2] and cell temperature [C] (:func:`cell_temperature`).
+        Plane-of-array irradiance [W/m^2] and cell temperature (:func:`cell_temperature`) [C].
     power_per_area : array_like
         Rated power per area at 1000 W/m^2 and 25 C ([1] Table 2) [W/m^2].
     area : array_like
@@ -393,10 +393,10 @@ def charging_power(weather, power_per_area, area, latitude, longitude, altitude=
     Returns
     -------
     pandas.DataFrame
-        Same index; ``poa`` [W/m^2], ``temp_cell`` [C], ``power`` [W] (charging power, held
-        over the hour), ``effective_irradiance`` [W/m^2] (``power`` = power_per_area x area x
-        charge_efficiency x effective_irradiance / 1000, so that
-        ``SeriesIrradiance(index, effective_irradiance)`` in a ``PowerProfile`` reproduces it).
+        Same index; ``poa`` [W/m^2], ``temp_cell`` [C], ``power`` [W] (charging power, held over the
+        hour), ``effective_irradiance`` (``power`` = power_per_area x area x charge_efficiency x
+        effective_irradiance / 1000, so that ``SeriesIrradiance(index, effective_irradiance)`` in a
+        ``PowerProfile`` reproduces it) [W/m^2].
     """
     import pandas as pd
 
@@ -428,6 +428,6 @@ def daily_energy(power):
     Returns
     -------
     pandas.Series
-        Energy per local calendar day [J], indexed by date.
+        Energy per local calendar day, indexed by date [J].
     """
     return (power * 3600.0).groupby(power.index.date).sum()

@@ -112,7 +112,7 @@ def two_ray_path_loss_dB(distance, tx_height, rx_height, frequency):
     Returns
     -------
     numpy.ndarray
-        PL [dB]; continuous at d_c = 4 pi h_t h_r / lambda.
+        PL, continuous at d_c = 4 pi h_t h_r / lambda [dB].
 
     Notes
     -----
@@ -177,8 +177,8 @@ def radio_horizon(tx_height, rx_height, earth_radius_factor=STANDARD_EARTH_FACTO
     Returns
     -------
     numpy.ndarray
-        Sum of the two tangent lengths sqrt(2 k R h + h^2) [m]; about 4.12 (sqrt h1 + sqrt h2)
-        km for k = 4/3 and heights in metres.
+        Sum of the two tangent lengths sqrt(2 k R h + h^2), about 4.12 (sqrt h1 + sqrt h2) km for
+        k = 4/3 and heights in metres [m].
 
     Notes
     -----
@@ -211,8 +211,8 @@ def air_to_ground_link_path_loss_dB(horizontal_distance, tx_height, rx_height, f
     Returns
     -------
     numpy.ndarray
-        PL [dB] with the elevation angle theta = atan((H - h_r) / r) in degrees and the slant
-        distance sqrt(r^2 + (H - h_r)^2).
+        PL with the elevation angle theta = atan((H - h_r) / r) in degrees and the slant distance
+        sqrt(r^2 + (H - h_r)^2) [dB].
     """
     e = LinkParameters() if environment is None else environment
     r = np.asarray(horizontal_distance, dtype=float)

@@ -207,8 +207,8 @@ def forward_induced_power_derivatives(speed, mass, rotor=None, gravity=GRAVITY, 
     Returns
     -------
     tuple
-        First [W/kg] and second [W/kg^2] derivative of P1 varsigma_1 in m (the term itself is
-        evaluated by :func:`level_flight_power`).
+        First and second derivative of P1 varsigma_1 in m (the term itself is evaluated by
+        :func:`level_flight_power`) [W/kg], [W/kg^2].
 
     Notes
     -----

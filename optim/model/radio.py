@@ -181,7 +181,7 @@ def shannon_required_snr_dB(data_rate, bandwidth):
     Returns
     -------
     numpy.ndarray
-        10 lg(2^(R/B) - 1) [dB] (inf where 2^(R/B) overflows).
+        10 lg(2^(R/B) - 1), inf where 2^(R/B) overflows [dB].
     """
     q = np.asarray(data_rate, dtype=float) / np.asarray(bandwidth, dtype=float)
     with np.errstate(over="ignore"):
@@ -199,7 +199,7 @@ def required_snr_dB(radio=None):
     Returns
     -------
     float
-        SNR_req [dB]: 10 lg(2^(R/B) - 1) unless the radio sets it.
+        SNR_req: 10 lg(2^(R/B) - 1) unless the radio sets it [dB].
     """
     r = radio_module(radio)
     if r.required_snr_dB is not None:
@@ -237,7 +237,7 @@ def max_path_loss_dB(radio=None):
     Returns
     -------
     float
-        PL_max [dB]; -inf if the required SNR is infinite.
+        PL_max; -inf if the required SNR is infinite [dB].
     """
     r = radio_module(radio)
     return float(r.transmit_power_dBm + r.tx_gain_dBi + r.rx_gain_dBi
@@ -276,12 +276,12 @@ def shannon_rate(distance, radio=None, model="two-ray", tx_height=0.3, rx_height
     Parameters
     ----------
     distance, radio, model, tx_height, rx_height, environment
-        The hop, as in :func:`received_snr_dB` (distance [m], heights [m], the rest [-]).
+        The hop, as in :func:`received_snr_dB`: distance [m], heights [m], the rest [-].
 
     Returns
     -------
     numpy.ndarray
-        Capacity [bit/s] (an upper bound on what the module carries).
+        Capacity, an upper bound on what the module carries [bit/s].
     """
     r = radio_module(radio)
     snr = received_snr_dB(distance, r, model, tx_height, rx_height, environment)
@@ -334,7 +334,7 @@ def link_range(radio=None, model="two-ray", tx_height=0.3, rx_height=0.3, *,
     radio : RadioParameters or str, optional
         Radio and requirement; the default module [6] if None [-].
     model : {"free-space", "two-ray", "air-to-ground"}
-        Path-loss model [-]; for ``"air-to-ground"`` ``tx_height`` is the hovering node.
+        Path-loss model; for ``"air-to-ground"`` ``tx_height`` is the hovering node [-].
     tx_height, rx_height : array_like
         Antenna heights above the ground [m].
     earth_radius_factor : float
@@ -400,12 +400,12 @@ def largest_hop_distance(radio=None, model="two-ray", tx_height=0.3, rx_height=0
     Parameters
     ----------
     radio, model, tx_height, rx_height, earth_radius_factor, horizon, environment
-        As in :func:`link_range` (heights [m], the rest [-]).
+        As in :func:`link_range`: heights [m], the rest [-].
 
     Returns
     -------
     numpy.ndarray
-        :attr:`LinkRange.distance` [m]; :func:`link_range` also gives the flag and the SNR.
+        :attr:`LinkRange.distance` (:func:`link_range` also gives the flag and the SNR) [m].
     """
     return link_range(radio, model, tx_height, rx_height, earth_radius_factor=earth_radius_factor,
                       horizon=horizon, environment=environment).distance
@@ -433,7 +433,7 @@ def relay_geometry(relay="ground", antenna_height=0.3, hover_height=100.0):
     Returns
     -------
     tuple
-        (model [-], tx_height [m], rx_height [m]).
+        ``(model, tx_height, rx_height)`` [-], [m], [m].
     """
     if relay not in RELAY_PLACEMENTS:
         from optim.errors import InputError

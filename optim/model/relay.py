@@ -104,7 +104,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     hop_distance : array_like
         Longest hop of the chain, min(hop length, D) [m].
     hops : array_like
-        Number of links n [-]; the relay factor applies where n >= 2 (a node forwards).
+        Number of links n; the relay factor applies where n >= 2 (a node forwards) [-].
     radio : RadioParameters or str, optional
         Radio [-].
     relay : {"ground", "hover"}
@@ -122,7 +122,7 @@ def chain_throughput(hop_distance, hops, radio=None, relay="ground", antenna_hei
     Returns
     -------
     numpy.ndarray
-        Throughput [bit/s] (NaN where the hop distance is NaN).
+        Throughput, NaN where the hop distance is NaN [bit/s].
     """
     from optim.model import radio as radiolink
     from optim.errors import check_positive

@@ -183,8 +183,8 @@ def lead_schedule_tjt(hop_times, battery_energy, power_profile):
     Returns
     -------
     float
-        Time the lead lands at D [s]; under a constant power P it is sum(hop_times) +
-        (n - 1) E_0 / P, i.e. Eq. 3 of [1].
+        Time the lead lands at D (under a constant power P it is sum(hop_times) + (n - 1) E_0 / P,
+        i.e. Eq. 3 of [1]) [s].
     """
     from optim.model.charging import lead_journey_time
     from optim.model.solar import ConstantIrradiance
@@ -226,13 +226,13 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         Usable battery energy E_0 [J].
     power_profile : PowerProfile or float
         Charging power: a :class:`optim.model.solar.PowerProfile` with a scalar scale, or a constant
-        power [W] (the paper's endless sunshine).
+        power (the paper's endless sunshine) [W].
     hops : {"ceil", "paper"}
         Hop-count rule of :func:`optim.model.chain.hop_count` [-].
     airborne_limit : int, optional
-        Most drones airborne at once K >= 1 [-]; None for no limit (K = n).
+        Most drones airborne at once K >= 1; None for no limit (K = n) [-].
     radio_range : float, optional
-        Radio range R [m]; the flight range s by default.
+        Radio range R; the flight range s by default [m].
     departure_energy : {"full", "hop"}
         Energy a drone needs to start a hop: a full battery or the hop's own energy [-].
 
@@ -421,7 +421,7 @@ def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ce
     Parameters
     ----------
     distance, speed, flight_time : array_like
-        Chain length D [m], flight speed v [m/s] and flight time t_f [s] of the drones.
+        Chain length D [m], and the drones' flight speed v [m/s] and flight time t_f [s].
     charge_time : array_like
         Full recharge t_c under constant sun ([1] Eq. 4) [s].
     hops : {"ceil", "paper"}
@@ -430,9 +430,8 @@ def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ce
     Returns
     -------
     numpy.ndarray
-        The makespan [s]: L_n + f_last with L_1 = 0 and
-        L_{k+1} = max(L_k + f + t_c, (k + k (k + 1) / 2) f), f = s / v the full-hop flight time
-        and f_last the last hop's (module docstring).
+        The makespan L_n + f_last with L_1 = 0 and L_{k+1} = max(L_k + f + t_c, (k + k (k + 1) / 2)
+        f), f = s / v the full-hop flight time and f_last the last hop's (module docstring) [s].
     """
     D = np.asarray(distance, dtype=float)
     v = np.asarray(speed, dtype=float)
@@ -473,14 +472,14 @@ def journey_time(distance, speed, flight_time, battery_energy, power_profile, *,
     hops : {"ceil", "paper"}
         Hop-count rule [-].
     radio_range : array_like, optional
-        Radio range R [m]; the flight range by default.
+        Radio range R; the flight range by default [m].
     start : array_like
         Time the first drone leaves the base station, seconds since the profile start [s].
 
     Returns
     -------
     numpy.ndarray
-        Total journey time TJT [s], NaN where a design input is NaN.
+        Total journey time TJT, NaN where a design input is NaN [s].
     """
     D, v, tf, e0, scale, t0 = np.broadcast_arrays(
         *(np.asarray(x, dtype=float) for x in (distance, speed, flight_time, battery_energy,

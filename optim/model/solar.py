@@ -130,7 +130,7 @@ class ConstantIrradiance(IrradianceProfile):
     Parameters
     ----------
     irradiance : float
-        Plane-of-array irradiance G > 0 [W/m^2]; 1000 W/m^2 (the rating reference) by default.
+        Plane-of-array irradiance G > 0; 1000 W/m^2 (the rating reference) by default [W/m^2].
     """
 
     def __init__(self, irradiance=REFERENCE_IRRADIANCE):
@@ -249,7 +249,7 @@ class ClearSkyIrradiance(_GridIrradiance):
     start : str or pandas.Timestamp
         Time origin t = 0 (ISO-8601; UTC if no timezone) [-].
     step : float
-        Sampling step of the grid [s]; 60 s by default.
+        Sampling step of the grid; 60 s by default [s].
 
     Notes
     -----
@@ -457,7 +457,7 @@ class PowerProfile:
     power_per_area : array_like
         Cell power per area at 1000 W/m^2 (catalog column ``power_per_area``) [W/m^2].
     panel_area : array_like
-        Panel area [m^2]; the paper's 100 cm^2 by default.
+        Panel area; the paper's 100 cm^2 by default [m^2].
     charge_efficiency : array_like
         Fraction of the panel power stored in the battery, in (0, 1] [-].
 
@@ -536,8 +536,8 @@ def charge_end_time(energy, start, power_profile):
     Returns
     -------
     numpy.ndarray
-        End of the charge [s] (same time origin), broadcast over the three inputs. Under constant
-        sun it is start + energy / P ([1] Eq. 4); under a real sun charging pauses at night.
+        End of the charge (same time origin), broadcast over the three inputs; under constant sun it
+        is start + energy / P ([1] Eq. 4), and under a real sun charging pauses at night [s].
 
     Notes
     -----
@@ -574,15 +574,15 @@ def daily_energy(site, date, power_per_area, panel_area=0.01, charge_efficiency=
     charge_efficiency : float
         Charge efficiency [-].
     timezone : str
-        Time zone of the calendar day [-]; UTC by default. The day runs from its local midnight
-        to the next (:func:`optim.solar_io.local_day`).
+        Time zone of the calendar day, UTC by default: the day runs from its local midnight to the
+        next (:func:`optim.solar_io.local_day`) [-].
     step : float
         Grid step [s].
 
     Returns
     -------
     numpy.ndarray or float
-        Energy over the day(s) [J] (trapezoidal integral on the grid).
+        Energy over the day(s), a trapezoidal integral on the grid [J].
     """
     dates = np.atleast_1d(np.asarray(date, dtype=object))
     out = np.empty(dates.size)
