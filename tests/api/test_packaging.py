@@ -1,25 +1,15 @@
-"""Start-up cost of the command line, and the catalogs, studies and examples of a built, installed wheel."""
+"""What a built wheel and sdist hold, and a wheel installed into a fresh environment, run from elsewhere.
+
+The start-up cost of ``optim --help`` is checked by ``tests/cli/test_cli_startup.py``.
+"""
 
 import subprocess
 import sys
+import tarfile
 import zipfile
 from pathlib import Path
 
 import pytest
-
-
-def test_help_imports_nothing_heavy():
-    code = ("import sys, optim.cli; optim.cli.build_parser().format_help(); "
-            "heavy = {'numpy', 'pandas', 'scipy', 'cvxpy', 'casadi', 'matplotlib', 'pvlib', 'dask', 'numba'}; "
-            "print(sorted(heavy & set(sys.modules)))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip() == "[]"
-
-
-def test_help_lists_commands():
-    out = subprocess.run([sys.executable, "-m", "optim", "--help"], capture_output=True, text=True, check=True).stdout
-    for command in ("rank", "select", "study"):
-        assert command in out
 
 
 def test_wheel_contains_catalogs_and_finds_them(root, tmp_path):
@@ -33,6 +23,57 @@ def test_wheel_contains_catalogs_and_finds_them(root, tmp_path):
                          cwd=tmp_path, env={"PYTHONPATH": str(target), "PATH": ""}).stdout
     folder, n_drones, n_cells = out.split()
     assert folder == str(target / "optim" / "catalogs") and (n_drones, n_cells) == ("54", "25")
+
+
+def test_wheel_metadata_has_the_package_version_and_the_license(root, tmp_path):
+    """The version was written twice (pyproject.toml and optim/__init__.py), free to drift apart, and the
+    MIT license had no text in the repository, the sdist or the wheel."""
+    import optim
+
+    wheel = _build_wheel(root, tmp_path)
+    assert wheel.name == f"optim-{optim.__version__}-py3-none-any.whl"
+    info = f"optim-{optim.__version__}.dist-info"
+    with zipfile.ZipFile(wheel) as archive:
+        metadata = archive.read(f"{info}/METADATA").decode()
+        names = set(archive.namelist())
+    assert f"\nVersion: {optim.__version__}\n" in metadata and "\nLicense: MIT\n" in metadata
+    assert f"{info}/licenses/LICENSE" in names and "MIT License" in (root / "LICENSE").read_text(encoding="utf-8")
+    assert {f"optim/studies/specs/{p.name}" for p in (root / "studies" / "specs").glob("*.toml")} <= names
+
+
+def test_sdist_holds_every_tracked_file(root, tmp_path):
+    """An sdist is a checkout for someone without git: it lacked docs/ (the README links it) and
+    benchmarks/ (tests/benchmarks runs it), so its own test suite failed."""
+    import optim
+
+    tracked = subprocess.run(["git", "-C", str(root), "ls-files"], capture_output=True, text=True)
+    if tracked.returncode != 0:
+        pytest.skip(f"not a git checkout: {tracked.stderr.strip()}")
+    expected = {n for n in tracked.stdout.splitlines() if not n.startswith(".ci/")}  # CI's entry point only
+    sdist = _build_sdist(root, tmp_path)
+    prefix = f"optim-{optim.__version__}/"
+    assert sdist.name == f"optim-{optim.__version__}.tar.gz"
+    with tarfile.open(sdist) as archive:
+        members = {m.name.removeprefix(prefix) for m in archive.getmembers() if m.isfile()}
+        info = archive.extractfile(prefix + "PKG-INFO").read().decode()
+    assert sorted(expected - members) == []
+    assert not [n for n in members if n.startswith(("studies/output/", "benchmarks/results/"))]
+    assert f"\nVersion: {optim.__version__}\n" in info
+
+
+def _build_sdist(root, folder):
+    """The sdist as hatchling (the build backend) writes it; hatchling installed into FOLDER if missing."""
+    env = None
+    if subprocess.run([sys.executable, "-c", "import hatchling"], capture_output=True).returncode != 0:
+        target = folder / "hatchling"
+        install = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--target", str(target),
+                                  "hatchling>=1.25"], capture_output=True, text=True)
+        assert install.returncode == 0, install.stderr
+        env = {"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"}
+    build = subprocess.run([sys.executable, "-m", "hatchling", "build", "-t", "sdist", "-d", str(folder / "dist")],
+                           cwd=root, env=env, capture_output=True, text=True)
+    assert build.returncode == 0, build.stderr
+    return next((folder / "dist").glob("optim-*.tar.gz"))
 
 
 def _build_wheel(root, folder):
