@@ -324,6 +324,9 @@ def load_sweep_spec(spec):
     from optim import sweep
 
     if isinstance(spec, (str, Path)):
+        bundled = bundled_instead(spec, studies_dir() / "specs")
+        if bundled is not None:
+            raise InputError(f"{spec}: no such spec file; a spec of that name is bundled: {bundled}")
         return sweep.load_spec(spec)
     if not isinstance(spec, dict):
         return spec
@@ -480,6 +483,19 @@ def studies_dir():
     return Path(__file__).resolve().parents[1] / "studies"
 
 
+def bundled_instead(path, folder):
+    """The file of FOLDER named as PATH, where PATH does not exist and that file does, else None [-].
+
+    A command of the README run outside the checkout (``optim sweep studies/specs/small.toml``
+    after a ``pip install``) names a file that ships inside the package; the error says where.
+    """
+    path = Path(path)
+    if path.exists():
+        return None
+    bundled = Path(folder) / path.name
+    return bundled if bundled.is_file() and bundled.resolve() != path.resolve() else None
+
+
 def installed_studies():
     """True when the studies come from the installed package, not a checkout [-]."""
     return studies_dir().parent.name == "optim"
@@ -514,7 +530,9 @@ def study_targets(name):
     candidate = Path(name)
     if candidate.suffix == ".py":
         if not candidate.is_file():
-            raise InputError(f"{candidate}: no such study script")
+            bundled = bundled_instead(candidate, folder)
+            also = "" if bundled is None else f"; a study of that name is bundled: {bundled.stem.replace('_', '-')}"
+            raise InputError(f"{candidate}: no such study script{also}")
         return [(candidate.stem.replace("_", "-"), candidate)]
     key = str(name).replace("_", "-")
     if key in names:

@@ -11,10 +11,12 @@ from optim.cli._common import OUTPUT_FOLDER_HELP, add_format
 
 
 def register(sub):
+    from optim.api_run import study_names
+
     p = sub.add_parser("study", help="run a batch study (reproductions of the papers, cost-vs-tjt, ...)",
                        description="Run one bundled study by name or a study script by path, or all of them. "
                                    "Each writes only under its own output folder.")
-    p.add_argument("name", metavar="NAME|PATH|all", help="study name (see the error of an unknown name), a study "
+    p.add_argument("name", metavar="NAME|PATH|all", help=f"a bundled study ({', '.join(study_names())}), a study "
                                                         "script path, or 'all'")
     p.add_argument("--out", metavar="DIR", help="output folder (default studies/output/NAME, under the working "
                                                 f"directory when installed; with 'all': DIR/NAME); {OUTPUT_FOLDER_HELP}")

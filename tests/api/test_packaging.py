@@ -131,4 +131,19 @@ def test_installed_wheel_runs_the_studies_and_an_example(root, tmp_path):
     for name in (p.stem.replace("_", "-") for p in (root / "studies").glob("*.py")):
         assert f"{name}: wrote" in out and (work / "all" / name).is_dir()
     run(python, root / "examples" / "battery_study.py", work / "example")
+    # the README's spec path names the checkout; elsewhere the error names the spec inside the installation
+    missing = subprocess.run([str(optim_exe), "sweep", "studies/specs/small.toml", "--out", "s"], cwd=work, env=env,
+                             capture_output=True, text=True)
+    bundled = Path(site) / "optim" / "studies" / "specs" / "small.toml"
+    assert missing.returncode == 2 and missing.stderr.endswith(f"a spec of that name is bundled: {bundled}\n")
+    run(optim_exe, "sweep", bundled, "--out", work / "small", "--no-report", "--no-figures", "--quiet")
+    assert (work / "small" / "pareto.csv").read_bytes() == _checkout_sweep(root, tmp_path / "checkout")
+
+
+def _checkout_sweep(root, out):
+    """pareto.csv of studies/specs/small.toml swept from the checkout in this process [bytes]."""
+    import optim
+
+    optim.run_sweep(root / "studies" / "specs" / "small.toml", out, figures=False)
+    return (out / "pareto.csv").read_bytes()
     assert (work / "example" / "battery_study.csv").is_file()
