@@ -484,10 +484,22 @@ def studies_dir():
 
 
 def bundled_instead(path, folder):
-    """The file of FOLDER named as PATH, where PATH does not exist and that file does, else None [-].
+    """The file of ``folder`` named as ``path``, where ``path`` does not exist and that file does.
 
     A command of the README run outside the checkout (``optim sweep studies/specs/small.toml``
     after a ``pip install``) names a file that ships inside the package; the error says where.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file asked for [-].
+    folder : Path
+        A folder of bundled files (:func:`studies_dir` or its ``specs``) [-].
+
+    Returns
+    -------
+    Path or None
+        The bundled file of that name, or None where ``path`` exists or nothing of its name is bundled [-].
     """
     path = Path(path)
     if path.exists():
