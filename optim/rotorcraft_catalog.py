@@ -36,7 +36,7 @@ class Rotorcraft:
     airframe_mass : float
         Mass without battery m0 [kg].
     max_battery_mass : float
-        Largest battery mass the rotors can lift m_b,max [kg] (NaN where unknown).
+        Largest battery mass the rotors can lift m_b,max (NaN where unknown) [kg].
     rotor : Rotor
         Rotor parameters [-].
     source : str

@@ -83,9 +83,9 @@ class Weather:
     typical : bool
         True for a typical meteorological year (dates matched by month, day and hour) [-].
     latitude, longitude : float
-        Site [deg] (NaN where the file gives none).
+        Site (NaN where the file gives none) [deg].
     altitude : float
-        Site altitude [m] (0 where the file gives none).
+        Site altitude (0 where the file gives none) [m].
     name : str
         Station name or the file name [-].
     """

@@ -71,8 +71,8 @@ class Mission:
     ----------
     height, airframe_mass, distance, speed, climb_speed, acceleration, energy_density, \
 efficiency, rotor, profile, gravity
-        The common parameters of :mod:`optim.model.energy`
-        [m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2]; the efficiency lies in (0, 1].
+        The common parameters of :mod:`optim.model.energy`; the efficiency lies in (0, 1]
+        [m, kg, m, m/s, m/s, m/s^2, J/kg, -, -, -, m/s^2].
     min_battery_mass : array_like
         Lower bound L_m of m_b (0 in [1]) [kg].
     max_battery_mass : array_like
@@ -165,7 +165,7 @@ class BatteryOptimum:
     Attributes
     ----------
     battery_mass : numpy.ndarray
-        Optimum m_b* [kg] (NaN where the solver failed).
+        Optimum m_b* (NaN where the solver failed) [kg].
     e_a2g : numpy.ndarray
         Exact E_A2G ([1], Eq. 7) at ``battery_mass`` [J].
     objective_value : numpy.ndarray

@@ -75,8 +75,8 @@ class Catalog:
     drone : numpy.ndarray
         Drone models (object) [-].
     speed, flight_time, mass, energy, price, lift, mtow : numpy.ndarray
-        Per drone: v_0 [m/s], t_0 [s], m_d [kg], E_b [J], price [USD], max payload [kg],
-        max take-off mass [kg]; NaN where unknown.
+        Per drone, NaN where unknown: v_0 [m/s], t_0 [s], m_d [kg], E_b [J], price [USD],
+        max payload [kg], max take-off mass [kg].
     power_per_area : numpy.ndarray
         Per cell, at the reference irradiance [W/m^2].
     """

@@ -176,23 +176,23 @@ class Selection:
     Attributes
     ----------
     inputs : dict
-        distance_km, payload_kg, max_tjt_h, budget_usd and the catalog versions.
+        distance_km, payload_kg, max_tjt_h, budget_usd and the catalog versions [-].
     best_cell : dict
         Step 1: cell_id and power_per_100cm2_W [W].
     no_payload : pandas.DataFrame
-        Step 2: the ranking without payload (:data:`RANK_COLUMNS`).
+        Step 2: the ranking without payload (:data:`RANK_COLUMNS`) [-].
     within_limit_no_payload : list of str
-        Step 3: drones whose TJT without payload is within the limit.
+        Step 3: drones whose TJT without payload is within the limit [-].
     with_payload : pandas.DataFrame
-        Step 4: the ranking with the payload.
+        Step 4: the ranking with the payload [-].
     within_limit_with_payload : list of str
-        Step 5: drones whose TJT with payload is within the limit.
+        Step 5: drones whose TJT with payload is within the limit [-].
     costs : pandas.DataFrame
-        Step 6: cost ranking of the drones of step 5 (drones with unknown price listed apart).
+        Step 6: cost ranking of the drones of step 5 (drones with unknown price listed apart) [-].
     recommendation : dict or None
-        Step 7: the cheapest drone within the budget (ties: shorter TJT), or None.
+        Step 7: the cheapest drone within the budget (ties: shorter TJT), or None [-].
     messages : list of str
-        What each step concluded, in words.
+        What each step concluded, in words [-].
     """
 
     inputs: dict

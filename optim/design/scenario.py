@@ -79,21 +79,22 @@ class Scenario:
     budget : float or None
         Cost limit [USD].
     min_e_a2g : float
-        Least energy left for communication per node [J] (0: the hop must close).
+        Least energy left for communication per node (0: the hop must close) [J].
     objective : str
-        ``energy`` (maximise E_A2G), ``tjt`` or ``cost`` (minimise).
+        ``energy`` (maximise E_A2G), ``tjt`` or ``cost`` (minimise) [-].
     resize : tuple of float or None
-        Battery mass range as fractions (lo, hi) of the stock battery; None keeps the stock battery.
+        Battery mass range as fractions (lo, hi) of the stock battery; None keeps the stock
+        battery [-].
     max_hops : int or None
         Upper bound on n [-].
     panel_areas : tuple of float
-        Panel areas to enumerate [m^2] (default the paper's 100 cm^2).
+        Panel areas to enumerate (default the paper's 100 cm^2) [m^2].
     panel_tiles : tuple of int or None
-        Alternatively numbers of cells per panel [-] (area = tiles x cell area).
+        Alternatively numbers of cells per panel (area = tiles x cell area) [-].
     exponent : float
         Mass exponent alpha of the datasheet model [-].
     profile : str
-        ``chain-hop`` or ``round-trip``.
+        ``chain-hop`` or ``round-trip`` [-].
     height : float
         Climb height H [m].
     climb_speed : float
@@ -105,7 +106,7 @@ class Scenario:
     charging_system_cost : float
         Charging system per node [USD].
     battery_cost_per_Wh : float
-        Battery cost [USD/Wh] (0: the battery comes with the drone).
+        Battery cost (0: the battery comes with the drone) [USD/Wh].
     panel_model : str
         ``catalog`` (default): the panel weighs rho_A A and its cells cost p_A A, rho_A and p_A
         from the cell catalog (``panel_areal_density`` / ``panel_price_per_area`` of
@@ -125,30 +126,31 @@ class Scenario:
         Largest panel a drone may carry, a user's lift limit on the panel [m^2].
     energy_density : float
         Battery specific energy used to estimate an unknown stock battery mass and for rotor
-        entries [J/kg] (150 Wh/kg, [2]).
+        entries (150 Wh/kg, [2]) [J/kg].
     dc_efficiency : float
         DC-DC efficiency of rotor entries [-].
     rotor_speed : float
-        Cruise speed of rotor entries [m/s] (25 m/s, [2]).
+        Cruise speed of rotor entries (25 m/s, [2]) [m/s].
     irradiance_ratio : float
-        Irradiance over the 1000 W/m^2 reference [-] (1: the paper's endless sunshine).
+        Irradiance over the 1000 W/m^2 reference (1: the paper's endless sunshine) [-].
     hops_rule : str
-        ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.model.chain`).
+        ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.model.chain`) [-].
     sun : str
-        ``constant`` (the paper's endless sunshine at ``irradiance_ratio`` x 1000 W/m^2) or
-        ``clear-sky`` (pvlib clear sky at ``site`` from ``start``; charging pauses at night).
+        ``constant`` (the paper's endless sunshine at ``irradiance_ratio`` x 1000 W/m^2),
+        ``clear-sky`` (pvlib clear sky at ``site`` from ``start``; charging pauses at night) or
+        ``weather`` (the irradiance of the ``weather`` file from ``start``) [-].
     site : tuple or None
-        (latitude [deg], longitude [deg], altitude [m]) for ``clear-sky``.
+        (latitude, longitude, altitude) for ``clear-sky`` [deg], [deg], [m].
     start : str or None
-        ISO-8601 time the first drone leaves the base station, for ``clear-sky`` or ``weather``.
+        ISO-8601 time the first drone leaves the base station, for ``clear-sky`` or ``weather`` [-].
     weather : str or None
         Weather file (EPW, TMY3, PVGIS TMY, the toolkit's CSV) or ``sand-point``, for
-        ``sun="weather"`` (:mod:`optim.weather`).
+        ``sun="weather"`` (:mod:`optim.weather`) [-].
     start_window : tuple or None
         (first, last) dates of the starts (instead of ``start``): the TJT of every start is
-        computed and designs are ranked on a quantile of it (:mod:`optim.design.robust`).
+        computed and designs are ranked on a quantile of it (:mod:`optim.design.robust`) [-].
     start_step : str
-        ``hourly`` or ``daily`` starts in the window.
+        ``hourly`` or ``daily`` starts in the window [-].
     quantile : float or None
         Quantile of the starts' TJT ranked on, in (0, 1] (P90 by default) [-].
     tilt, azimuth : float
@@ -156,7 +158,7 @@ class Scenario:
     charge_efficiency : float
         Fraction of the panel power stored in the battery [-].
     radio_range : float or None
-        Longest hop the radio link closes [m] (None: flight range only, as in the papers).
+        Longest hop the radio link closes (None: flight range only, as in the papers) [m].
     payload_model : str
         ``speed`` (default, as ``rank``: the reading that reproduces Tables 6-7 of [1]) or
         ``time``: how the node model reads a payload, see
@@ -299,13 +301,13 @@ class SearchResult:
     Attributes
     ----------
     designs : pandas.DataFrame
-        Every evaluated design (:data:`DESIGN_COLUMNS`).
+        Every evaluated design (:data:`DESIGN_COLUMNS`) [-].
     best : pandas.DataFrame
-        The feasible designs ordered by the objective (best first).
+        The feasible designs ordered by the objective (best first) [-].
     skipped : pandas.DataFrame
-        Catalog drones left out, with the reason (columns drone_id, drone, reason).
+        Catalog drones left out, with the reason (columns drone_id, drone, reason) [-].
     scenario : Scenario
-        The question asked.
+        The question asked [-].
     """
 
     designs: object

@@ -74,11 +74,11 @@ class Rotor:
     profile_drag_coefficient : float
         Profile drag coefficient delta [-].
     number_of_blades : int
-        Number of blades b [-] (informative).
+        Number of blades b (informative) [-].
     blade_chord : float
-        Blade or aerofoil chord length c [m] (informative).
+        Blade or aerofoil chord length c (informative) [m].
     fuselage_flat_plate_area : float
-        Fuselage equivalent flat plate area S_FP [m^2] (informative).
+        Fuselage equivalent flat plate area S_FP (informative) [m^2].
     """
 
     air_density: float = 1.225

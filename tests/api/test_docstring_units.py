@@ -1,8 +1,10 @@
-"""Every documented parameter and return value of the package ends in its unit (the project's standards).
+"""Every documented parameter, return value and attribute of the package ends in its unit (the project's
+standards).
 
-numpydoc ``Parameters`` and ``Returns`` entries end in a bracketed unit, optionally followed by a
-full stop: ``Chain length D [m].``, ``[-]`` for a dimensionless or non-physical thing (a table, a
-flag, a name, an option), ``[m/s], [s]`` for a tuple. A citation such as ``[1]`` is not a unit.
+numpydoc ``Parameters``, ``Returns`` and ``Attributes`` entries end in a bracketed unit, optionally
+followed by a full stop: ``Chain length D [m].``, ``[-]`` for a dimensionless or non-physical thing
+(a table, a flag, a name, an option), ``[m/s], [s]`` for a tuple. A citation such as ``[1]`` is not
+a unit.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import re
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[2] / "optim"
-SECTIONS = ("Parameters", "Returns")
+SECTIONS = ("Parameters", "Returns", "Attributes")
 UNIT = re.compile(r"\[(?!\d+\])[^\[\]]+\]\.?$")
 HEADER = re.compile(r"^(\S.*)\n(-+)$", re.M)
 DOCUMENTED = (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)
@@ -54,7 +56,7 @@ def _documented(node, name="<module>"):
 
 
 def problems(path):
-    """Every Parameters or Returns entry of one module file that does not end in a unit [-]: a
+    """Every Parameters, Returns or Attributes entry of one module file that does not end in a unit [-]: a
     list of one-line messages naming the file, the function and the entry."""
     rel = path.relative_to(PACKAGE.parent) if path.is_relative_to(PACKAGE.parent) else path.name
     out = []
@@ -72,6 +74,14 @@ def problems(path):
 
 BAD = '''
 class Chain:
+    """A chain.
+
+    Attributes
+    ----------
+    site : tuple
+        (latitude [deg], longitude [deg], altitude [m]) for ``clear-sky``.
+    """
+
     def hop(self, distance, drones, rule):
         """Hop.
 
@@ -99,6 +109,16 @@ x
 """
 
 
+class Chain:
+    """A chain.
+
+    Attributes
+    ----------
+    site : tuple
+        (latitude, longitude, altitude) for ``clear-sky`` [deg], [deg], [m].
+    """
+
+
 def hop(distance, speed, flight_time):
     """Hop.
 
@@ -122,7 +142,7 @@ def hop(distance, speed, flight_time):
 '''
 
 
-def test_every_parameter_and_return_value_ends_in_its_unit():
+def test_every_parameter_return_value_and_attribute_ends_in_its_unit():
     found = [message for path in _modules() for message in problems(path)]
     assert not found, "\n".join(found)
 
@@ -131,8 +151,9 @@ def test_the_check_catches_an_entry_without_a_unit_and_accepts_one_with_it(tmp_p
     (tmp_path / "bad.py").write_text(BAD)
     (tmp_path / "good.py").write_text(GOOD)
     found = problems(tmp_path / "bad.py")
-    assert len(found) == 4, found
-    assert found[0].startswith("bad.py: Chain.hop: Parameters entry 'distance : float'")
+    assert len(found) == 5, found
+    assert found[0].startswith("bad.py: Chain: Attributes entry 'site : tuple'")
+    assert found[1].startswith("bad.py: Chain.hop: Parameters entry 'distance : float'")
     assert any("'drones : pandas.DataFrame'" in p for p in found)
     assert any("'rule : str'" in p for p in found)
     assert any("Returns entry 'float'" in p for p in found)
