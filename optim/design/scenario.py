@@ -308,6 +308,8 @@ class SearchResult:
         Catalog drones left out, with the reason (columns drone_id, drone, reason) [-].
     scenario : Scenario
         The question asked [-].
+    notes : list of str
+        Remarks of the search, one line each (what was assumed, bounded or left out) [-].
     """
 
     designs: object
