@@ -309,7 +309,7 @@ class SearchResult:
     scenario : Scenario
         The question asked [-].
     notes : list of str
-        Remarks of the search, one line each (what was assumed, bounded or left out) [-].
+        Remarks of the search, one line each (today the note a typical-year weather file carries) [-].
     """
 
     designs: object
