@@ -83,9 +83,9 @@ class Weather:
     typical : bool
         True for a typical meteorological year (dates matched by month, day and hour) [-].
     latitude, longitude : float
-        Site [deg] (NaN where the file gives none).
+        Site (NaN where the file gives none) [deg].
     altitude : float
-        Site altitude [m] (0 where the file gives none).
+        Site altitude (0 where the file gives none) [m].
     name : str
         Station name or the file name [-].
     """
@@ -346,9 +346,9 @@ def match_window(weather, start, end):
     Returns
     -------
     tuple
-        (frame indexed by the window's hours [-], note [-]): for a typical year each hour takes
-        the file's row of the same month, day and hour (29 February reads 28 February) and the
-        note says so; for a measured series the note is empty.
+        (frame indexed by the window's hours, note): for a typical year each hour takes the file's
+        row of the same month, day and hour (29 February reads 28 February) and the note says so;
+        for a measured series the note is empty [-].
     """
     import numpy as np
     import pandas as pd

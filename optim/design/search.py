@@ -36,7 +36,7 @@ closes or E_A2G = min_e_a2g), ``battery-min``, ``battery-max`` (the user's range
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations
@@ -557,14 +557,14 @@ def rank(designs, objective):
     Parameters
     ----------
     designs : pandas.DataFrame
-        Output of :func:`evaluate` (:data:`DESIGN_COLUMNS`).
+        Output of :func:`evaluate` (:data:`DESIGN_COLUMNS`) [-].
     objective : {"energy", "tjt", "cost"}
-        Ranking objective.
+        Ranking objective [-].
 
     Returns
     -------
     pandas.DataFrame
-        The feasible rows, best first, with a ``rank`` column.
+        The feasible rows, best first, with a ``rank`` column [-].
     """
     ok = designs[designs["feasible"]]
     if objective == "cost":

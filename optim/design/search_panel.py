@@ -35,7 +35,7 @@ search's lexicographic order (objective, then TJT, cost, E_A2G).
 
 References
 ----------
-.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772.
+.. [1] W. Woźniak, M. Jessa, Sensors 21 (2021) 2772, :doi:`10.3390/s21082772`.
 """
 
 from __future__ import annotations
@@ -152,9 +152,9 @@ def panel_optimum(p, n, scenario, area_lo, area_hi, block=8_192):
     Returns
     -------
     tuple of numpy.ndarray
-        (area [m^2], battery mass [kg], binding [-]): the optimal vertex; where no (m_b, A) meets
-        every limit, area ``area_lo``, battery NaN and binding '' (the search then lists the
-        design infeasible at its smallest panel, with its reason).
+        The optimal vertex, (area, battery mass, binding); where no (m_b, A) meets every limit, area
+        ``area_lo``, battery NaN and binding '' (the search then lists the design infeasible at its
+        smallest panel, with its reason) [m^2], [kg], [-].
 
     Notes
     -----
