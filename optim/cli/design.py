@@ -158,6 +158,9 @@ def register(sub):
     p.add_argument("--per", choices=("drone", "cell", "none"), default="none",
                    help="list only the best design of each drone (or cell), so the top K are not one drone with K "
                         "cells (default none: every design)")
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress lines on stderr (a long real-sun search writes one every few seconds); the "
+                        "result on stdout is the same")
     add_catalogs(p)
     add_format(p)
     p.set_defaults(run=run)
@@ -221,7 +224,7 @@ def _run(args):
         panel_area_range_cm2=args.panel_area_range, max_panel_area_cm2=args.max_panel_area,
         areal_density_kg_m2=args.areal_density, panel_price_usd_per_m2=args.panel_price,
         weather=args.weather, start_window=args.start_window, start_step=args.start_step, quantile=args.quantile,
-        tilt_deg=args.tilt, azimuth_deg=args.azimuth, progress=progress_for(sys.stderr),
+        tilt_deg=args.tilt, azimuth_deg=args.azimuth, progress=None if args.quiet else progress_for(sys.stderr),
     )
     meta = dict(result.meta, per=args.per)
     if start_rule:

@@ -177,6 +177,29 @@ def test_a_long_search_writes_progress_lines_on_stderr_and_stdout_is_unchanged(c
     assert json.loads(json_out) and json_err.startswith("design: ")  # the JSON on stdout stays clean
 
 
+def test_quiet_turns_the_progress_lines_off_and_leaves_stdout_as_it_was(cli, monkeypatch):
+    """The search that writes progress lines at a zero interval writes none with --quiet; stdout is the same
+    in table and JSON; the API's default (progress=None) is as silent as --quiet."""
+    import optim
+    from optim.cli import design
+    from optim.design import robust
+
+    monkeypatch.setattr(robust, "BLOCK_DESIGN_STARTS", 24 * 200)
+    monkeypatch.setattr(design, "PROGRESS_EVERY_S", 0.0)
+    for fmt in ("table", "json"):
+        status, out, err = cli(*DAY_WINDOW, "--format", fmt)
+        status_quiet, quiet_out, quiet_err = cli(*DAY_WINDOW, "--format", fmt, "--quiet")
+        assert status == status_quiet == 0 and out == quiet_out
+        assert err.startswith("design: ") and quiet_err == ""
+    seen = []
+    optim.run_design(sun="clear-sky", site="45,10", start_window="2025-09-01:2025-09-01", distance_km=40, max_hops=12,
+                     progress=seen.append)
+    assert seen and seen[-1].final  # the API reports when asked ...
+    import inspect
+
+    assert inspect.signature(optim.run_design).parameters["progress"].default is None  # ... and is silent by default
+
+
 def test_no_progress_for_a_constant_sun_or_a_single_start(cli, monkeypatch):
     from optim.cli import design
 
