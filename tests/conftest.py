@@ -60,6 +60,24 @@ def cli(capsys):
     return lambda *argv: run_cli(list(map(str, argv)), capsys)
 
 
+@pytest.fixture
+def journeys(monkeypatch):
+    """A one-item list counting the design-starts whose real-sun journeys are computed
+    (:func:`optim.model.charging.lead_journey_time`, which the search calls through its module) [-]."""
+    import numpy as np
+
+    from optim.model import charging
+
+    done, real = [0], charging.lead_journey_time
+
+    def counted(*args, **kwargs):
+        tjt = real(*args, **kwargs)
+        done[0] += np.size(tjt)
+        return tjt
+    monkeypatch.setattr(charging, "lead_journey_time", counted)
+    return done
+
+
 @pytest.fixture(scope="session")
 def small_sweep(tmp_path_factory):
     """Output folder of studies/specs/small.toml (4 scenarios), run once per test session."""
@@ -130,7 +148,8 @@ SLOW_TESTS = {
     "test_any_chain_chunk_equals_the_chain_model_scenario_by_scenario",
     "test_every_minute_of_a_year_matches_pvlib", "test_rotorcraft_design_optimum_is_the_battery_commands",
     "test_random_values_over_twelve_decades", "test_sweep_scenarios_unchanged_from_the_recorded_answers",
-    "test_a_year_of_hourly_starts_is_refused_in_one_line",
+    "test_a_year_of_hourly_starts_is_refused_in_one_line", "test_the_year_refused_from_the_bound_is_refused_by_the_hop_bound_too",
+    "test_the_lower_bound_never_exceeds_the_count_under_clear_sky_and_for_cost",
     # the heaviest of the quick lane when it passed 60 s again (1.7-2.3 s each)
     "test_failed_scenario_recorded_and_sweep_goes_on", "test_pareto_rows_nondominated_and_rest_dominated",
     "test_every_row_of_the_bundled_chunks", "test_identical_picks_on_the_cost_vs_tjt_chunk",

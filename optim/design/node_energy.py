@@ -257,6 +257,26 @@ def _rotor_energy(mb, p, idx, s, rotor, legs):
     return rate * mb - legs * (ev + eh), rate - legs * (dev + deh)
 
 
+def sun_scale(p, scenario):
+    """Power scale of every row under a real sun: charging power / plane-of-array irradiance [m^2].
+
+    Parameters
+    ----------
+    p : dict of numpy.ndarray
+        Design rows with ``charging_power`` (at ``scenario.irradiance_ratio`` x 1000 W/m^2) [W].
+    scenario : optim.design.scenario.Scenario
+        With ``irradiance_ratio`` [-] and ``charge_efficiency`` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The scale :func:`optim.model.charging.lead_journey_time` takes [m^2].
+    """
+    from optim.model import solar
+
+    return p["charging_power"] / scenario.irradiance_ratio * scenario.charge_efficiency / solar.REFERENCE_IRRADIANCE
+
+
 class SunTJT:
     """TJT under a real sun: the lead's schedule of n flights and n-1 full recharges.
 
@@ -277,11 +297,9 @@ class SunTJT:
 
     def __init__(self, p, n, scenario, em, meter=None):
         from optim.design import robust
-        from optim.model import solar
 
         self.sun = robust.real_sun(scenario)
-        self.scale = (p["charging_power"] / scenario.irradiance_ratio * scenario.charge_efficiency
-                      / solar.REFERENCE_IRRADIANCE)
+        self.scale = sun_scale(p, scenario)
         self.p, self.n, self.em, self.D = p, np.asarray(n, dtype=float), em, scenario.distance
         self.horizon = 2.0 * scenario.max_tjt if scenario.max_tjt is not None else None
         self.meter = meter

@@ -23,8 +23,9 @@ Size. The design search evaluates the journeys in blocks of whole designs
 (:data:`BLOCK_DESIGN_STARTS` design-starts, each design with all its starts, so its quantiles are
 exact), so its memory does not grow with the window; its time does, about 2e5 design-starts a second
 on a 2-core machine. A window whose starts x designs exceed :data:`MAX_DESIGN_STARTS` (2e7, about
-two minutes) is refused by :func:`check_design_starts` before the journeys are computed: a year of
-hourly starts (8760) with the bundled catalogs' ~6000 designs is 5e7.
+two minutes) is refused by :func:`check_design_starts` before the journeys are computed (without a
+hop limit, from a lower bound of the designs: :mod:`optim.design.hop_bound`): a year of hourly
+starts (8760) with the bundled catalogs' ~6000 designs is 5e7.
 
 Progress. The blocks are counted as they end (:mod:`optim.design.progress`): ``evaluate(...,
 progress=callable)`` and ``optim.run_design(progress=...)`` hand out design-starts done and planned,

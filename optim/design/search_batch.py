@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from optim.design import progress, robust, search_panel
+from optim.design.hop_bound import hop_bound, refuse_before_probe
 from optim.design.node_energy import Energy, argmax, bisect, node_table
 from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
 from optim.errors import InputError
@@ -264,21 +265,14 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, 
     incumbent = np.full(n_groups, np.inf)
     np.minimum.at(incumbent, gs[good], key[good])
     incumbent = np.where(any_good, incumbent, np.nan)
-    inc = incumbent[gs]
-    D, speed, power = sub["s_distance"], sub["travel_speed"], bounds_p["charging_power"][sel]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        if scenario.objective == "energy":
-            with np.errstate(invalid="ignore"):
-                stuck = np.full(n_groups, True) if scenario.max_tjt is None else ~(incumbent < 0)
-            for group in np.flatnonzero(open_groups & stuck):
-                errors.setdefault(int(group), InputError(
-                    "unbounded in the number of drones with this battery range; give {max_hops}",
-                    parameter="objective", value="energy", refs=("max_hops",)))
-            bound = 1.0 + np.floor((sub["s_max_tjt"] - D / speed) * power / -inc * (1 + 1e-12))
-        elif scenario.objective == "tjt":
-            bound = 1.0 + np.floor((inc - D / speed) * power / e_lo * (1 + 1e-12))
-        else:
-            bound = np.floor(inc / (sub["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0) * (1 + 1e-12))
+    if scenario.objective == "energy":
+        with np.errstate(invalid="ignore"):
+            stuck = np.full(n_groups, True) if scenario.max_tjt is None else ~(incumbent < 0)
+        for group in np.flatnonzero(open_groups & stuck):
+            errors.setdefault(int(group), InputError(
+                "unbounded in the number of drones with this battery range; give {max_hops}",
+                parameter="objective", value="energy", refs=("max_hops",)))
+    bound = hop_bound(scenario.objective, incumbent[gs], sub, bounds_p["charging_power"][sel], e_lo, scenario)
     bound = np.where(any_good[gs], bound, first)  # nothing flies at its smallest n: more hops cannot help
     still = np.bincount(gs, weights=np.isinf(bound) & unbounded[sel], minlength=n_groups) > 0
     for group in np.flatnonzero(still):
@@ -317,8 +311,9 @@ def _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors):
 
     Before any journey is computed the count is bounded below: a row with a finite largest hop count
     has exactly that many designs, any other row that flies at least one (its smallest n). Rows without
-    a largest hop count get theirs from the real-sun TJT of their smallest n (:func:`_bound_unbounded`,
-    rows x starts journeys, within the limit), after which :func:`solve` checks the exact count.
+    a largest hop count are then bounded below by :func:`optim.design.hop_bound.refuse_before_probe`
+    and get theirs from the real-sun TJT of their smallest n (:func:`_bound_unbounded`, rows x starts
+    journeys, within the limit), after which :func:`solve` checks the exact count.
 
     Parameters
     ----------
@@ -382,6 +377,9 @@ def solve(p, bounds_p, scenario, n_groups=1, meter=None):
     p["hop_limit"] = bounds_p["hop_limit"]
     errors = {}
     starts = _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors)
+    if starts:  # unbounded rows: a lower bound of their hop bounds, before the rows x starts journeys
+        refuse_before_probe(p, bounds_p, scenario, em.battery_energy(p["battery_lo"]), n_min, n_max, starts,
+                            n_groups, errors, meter)
     if errors:  # refused before any journey: no probe of their rows
         n_max = np.where(np.isin(g, list(errors)), 0.0, n_max)
     n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter)

@@ -132,20 +132,20 @@ def test_a_real_sun_option_that_would_do_nothing_is_refused(cli, tmp_path, argv,
     assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
 
 
-def test_a_year_of_hourly_starts_is_refused_in_one_line(cli):
+def test_a_year_of_hourly_starts_is_refused_in_one_line(cli, journeys):
     """The command of the report (a year of hourly starts, every design): still running after 5 min at
-    9.4 GB; now refused once the hops of every drone are bounded (its smallest n over the 8760 starts)."""
-    import time
+    9.4 GB; then refused once the hops of every drone were bounded (its smallest n over the 8760 starts,
+    225 x 8760 journeys); now refused from a lower bound of the count, after the journeys of a few rows."""
+    from optim.design import hop_bound
 
-    began = time.perf_counter()
     status, out, err = cli("design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-01-01:2025-12-31")
-    assert time.perf_counter() - began < 60.0
-    *progress, err = err.splitlines(keepends=True)  # the hop bound takes seconds: its progress lines come first
+    assert 0 < journeys[0] <= hop_bound.PROBE_ROWS * 8760
+    *progress, err = err.splitlines(keepends=True)  # a progress line only on a busy machine (over 3 s)
     assert all(line.startswith("design: ") and "(hop bound)" in line for line in progress), progress
     assert status == 2 and out == "" and err.count("\n") == 1, err
-    assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x "), err
+    assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x at least "), err
     assert err.endswith("design-starts, more than the limit 2e+07; give --start-step daily or a shorter window\n"), err
-    assert "Traceback" not in err and "at least" not in err
+    assert "Traceback" not in err
 
 
 # ---- progress on stderr for a long real-sun search ---------------------------------------------------

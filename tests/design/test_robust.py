@@ -348,3 +348,101 @@ def test_the_refusal_of_daily_starts_asks_for_a_shorter_window():
     assert str(exc).endswith("; give a shorter window") and "start_step" not in str(exc)
     assert robust.check_design_starts(daily, 365, robust.MAX_DESIGN_STARTS / 365) is None
     assert robust.start_count(daily) == 365 and robust.start_count(search.Scenario(**LONG)) == 8760
+
+
+# ---- the refusal before the hop bound: a lower bound of the design count ---------------------------------
+def _lower_bound_refusal(catalogs, sc):
+    """The refusal the lower bound alone gives (a zero limit), from the rows of the search [-]."""
+    from optim.design import hop_bound, search_batch
+    from optim.design.node_energy import Energy
+
+    p, bounds_p, _ = search_batch.scenario_rows(*catalogs, sc)
+    em = Energy(p, sc)
+    n_min, n_max = search_batch._hop_range(bounds_p, sc, em)
+    errors, limit = {}, robust.MAX_DESIGN_STARTS
+    robust.MAX_DESIGN_STARTS = 0
+    try:
+        hop_bound.refuse_before_probe(p, bounds_p, sc, em.battery_energy(p["battery_lo"]), n_min, n_max,
+                                      robust.start_count(sc), 1, errors)
+    finally:
+        robust.MAX_DESIGN_STARTS = limit
+    return errors[0]
+
+
+UNBOUNDED = [dict(sun="clear-sky", site=(45.0, 10.0), distance=40e3, payload=0.15, objective="tjt"),
+             dict(sun="clear-sky", site=(-33.9, 18.4), distance=60e3, objective="tjt", tilt=30.0, azimuth=0.0),
+             dict(sun="clear-sky", site=(45.0, 10.0), distance=100e3, objective="cost"),
+             dict(sun="weather", weather="sand-point", distance=40e3, payload=0.15, objective="tjt")]
+
+
+def test_the_lower_bound_never_exceeds_the_count_the_hop_bound_gives_and_refuses_at_it(catalogs, monkeypatch, journeys):
+    """Second path: the designs of the accepted search (its hops bounded by the rows x starts journeys). The
+    bound is at most their count (so no accepted window is refused) and within 10 % of it; at the limit
+    starts x bound - 1 the search is refused from the bound, with the journeys of at most PROBE_ROWS rows;
+    at starts x bound it goes on to the journeys of every row."""
+    _check_lower_bound(catalogs, monkeypatch, journeys, UNBOUNDED[-1])
+
+
+@pytest.mark.parametrize("kw", UNBOUNDED[:-1], ids=["clear-sky", "tilted-south", "cost"])
+def test_the_lower_bound_never_exceeds_the_count_under_clear_sky_and_for_cost(catalogs, monkeypatch, journeys, kw):
+    """As for the weather file, under clear sky (flat, tilted in the southern hemisphere) and for cost."""
+    _check_lower_bound(catalogs, monkeypatch, journeys, kw)
+
+
+def _check_lower_bound(catalogs, monkeypatch, done, kw):
+    from optim.design import hop_bound
+
+    sc = search.Scenario(start_window=WINDOW, **kw)
+    exact = len(search.evaluate(*catalogs, sc).designs)
+    exc = _lower_bound_refusal(catalogs, sc)
+    assert exc.parameter == "start_window" and "48 hourly starts x at least " in str(exc)
+    bound = int(str(exc).split("at least ")[1].split(" designs")[0])
+    assert 0.9 * exact <= bound <= exact
+    done[0] = 0
+    monkeypatch.setattr(robust, "MAX_DESIGN_STARTS", 48 * bound - 1)
+    with pytest.raises(InputError, match=rf"^start_window 2025-09-01:2025-09-02: 48 hourly starts x at least {bound} "
+                                         "designs = "):
+        search.evaluate(*catalogs, sc)
+    assert done[0] <= hop_bound.PROBE_ROWS * 48  # none when the known count already exceeds the limit (cost)
+    done[0] = 0
+    monkeypatch.setattr(robust, "MAX_DESIGN_STARTS", 48 * bound)
+    if bound == exact:
+        assert len(search.evaluate(*catalogs, sc).designs) == exact
+    else:
+        with pytest.raises(InputError, match=rf"^start_window 2025-09-01:2025-09-02: 48 hourly starts x {exact} designs"):
+            search.evaluate(*catalogs, sc)
+    assert done[0] > 200 * 48  # the smallest n of every row over every start
+
+
+#: The command of the report: ``optim design --sun clear-sky --site 45,10 --start-window 2025-01-01:2025-12-31``.
+YEAR = dict(sun="clear-sky", site=(45.0, 10.0), start_window=("2025-01-01", "2025-12-31"), distance=100e3, objective="tjt")
+
+
+def test_a_year_without_a_hop_limit_is_refused_before_the_rows_journeys(catalogs, journeys):
+    """The report's command (a year of hourly starts, every design, no hop limit) computed 225 rows x 8760
+    starts of journeys before its refusal; now at most PROBE_ROWS x 8760."""
+    from optim.design import hop_bound
+
+    with pytest.raises(InputError) as info:
+        search.evaluate(*catalogs, search.Scenario(**YEAR))
+    assert 0 < journeys[0] <= hop_bound.PROBE_ROWS * 8760
+    exc = info.value
+    assert exc.parameter == "start_window" and str(exc).startswith(
+        "start_window 2025-01-01:2025-12-31: 8760 hourly starts x at least ")
+    assert str(exc).endswith("design-starts, more than the limit 2e+07; give start_step daily or a shorter window")
+
+
+def test_the_year_refused_from_the_bound_is_refused_by_the_hop_bound_too(catalogs, monkeypatch):
+    """Second path for the year: without the bound the search computes every row's journeys and refuses
+    with the exact count, at least the bound and within 10 % of it."""
+    from optim.design import search_batch
+
+    sc = search.Scenario(**YEAR)
+    with pytest.raises(InputError) as quick:
+        search.evaluate(*catalogs, sc)
+    bound = int(str(quick.value).split("at least ")[1].split(" designs")[0])
+    monkeypatch.setattr(search_batch, "refuse_before_probe", lambda *args, **kwargs: None)
+    with pytest.raises(InputError) as full:
+        search.evaluate(*catalogs, sc)
+    exact = int(str(full.value).split("starts x ")[1].split(" designs")[0])
+    assert 0.9 * exact <= bound <= exact and bound * 8760 > robust.MAX_DESIGN_STARTS
