@@ -527,6 +527,8 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     if per not in ("none", "drone", "cell"):
         raise InputError(f"'{per}': allowed: none, drone, cell", parameter="per")
     sc = design_scenario(**scenario)
+    if tjt == "simulated":  # before the search, which may take minutes
+        search.check_one_start(sc)
     drones, cells = load_catalogs(drones, cells)
     rotor = None
     if rotorcraft:

@@ -19,28 +19,63 @@ from optim.design.node_energy import travel_speed
 from optim.model import node
 
 
-def _power_profile(cells, cell_id, area, scenario):
+def check_one_start(scenario):
+    """Refuse a start window: the simulator schedules one departure (the scenario's ``start``).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The question [-].
+    """
+    if scenario.start_window is not None:
+        raise InputError("only with {start} (one departure): the simulator schedules one journey, not the "
+                         "starts of {start_window}", parameter="tjt", value="simulated", refs=("start", "start_window"))
+
+
+def sun_profile(scenario):
+    """The irradiance the simulator charges from, t = 0 at the departure [-].
+
+    Under a real sun it is the search's own (:func:`optim.design.robust.real_sun`, built once and
+    kept): the clear sky of the site with the panel's tilt, azimuth and clear-sky model, or the
+    weather file's effective irradiance from ``start``; otherwise the constant sun.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The question (one start, :func:`check_one_start`) [-].
+
+    Returns
+    -------
+    optim.model.solar.IrradianceProfile
+        The profile [-].
+    """
+    from optim.design import robust
+    from optim.model import solar
+
+    if scenario.sun == "constant":
+        return solar.ConstantIrradiance(solar.REFERENCE_IRRADIANCE * scenario.irradiance_ratio)
+    check_one_start(scenario)
+    return robust.real_sun(scenario).from_start(0)
+
+
+def _power_profile(cells, cell_id, area, scenario, irradiance=None):
     from optim.model import solar
 
     cell = cells[cells["cell_id"] == cell_id].iloc[0]
-    if scenario.sun == "clear-sky":
-        lat, lon, alt = scenario.site
-        irradiance = solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start)
-    else:
-        irradiance = solar.ConstantIrradiance(1000.0 * scenario.irradiance_ratio)
+    irradiance = sun_profile(scenario) if irradiance is None else irradiance
     return solar.PowerProfile(irradiance, cell["power_per_area"], area, scenario.charge_efficiency)
 
 
-def simulated_makespan(row, drones, cells, scenario, airborne):
+def simulated_makespan(row, drones, cells, scenario, airborne, irradiance=None):
     """Makespan of the Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
 
     The makespan of :func:`simulate_design` [s] (NaN for rotor entries).
     """
-    result = simulate_design(row, drones, cells, scenario, airborne)
+    result = simulate_design(row, drones, cells, scenario, airborne, irradiance)
     return np.nan if result is None else result.makespan
 
 
-def simulate_design(row, drones, cells, scenario, airborne):
+def simulate_design(row, drones, cells, scenario, airborne, irradiance=None):
     """The Fig. 2 protocol for one design row, at most ``airborne`` drones in the air.
 
     The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
@@ -59,6 +94,8 @@ def simulate_design(row, drones, cells, scenario, airborne):
         The question (sun, distance, exponent).
     airborne : int
         Most drones airborne at once K [-].
+    irradiance : optim.model.solar.IrradianceProfile, optional
+        The sun, t = 0 at the departure (:func:`sun_profile`, the default) [-].
 
     Returns
     -------
@@ -72,7 +109,7 @@ def simulate_design(row, drones, cells, scenario, airborne):
     d = drones.set_index("model").loc[row.drone]
     e_b = row.battery_energy_Wh * 3600.0
     v, endurance = node_flight(d, row.total_mass_kg, e_b, scenario.payload, scenario.payload_model, scenario.exponent)
-    profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario)
+    profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario, irradiance)
     return simulate.simulate_chain(scenario.distance, v, endurance, e_b, profile,
                                    airborne_limit=airborne, radio_range=scenario.distance / row.hops)
 
@@ -111,13 +148,14 @@ def node_flight(drone, total_mass, battery_energy, payload, payload_model="speed
     return v, float(battery_energy / (power * v / drone["speed"]))
 
 
-def simulated_lower_bound(designs, cells, scenario):
+def simulated_lower_bound(designs, cells, scenario, irradiance=None):
     """A lower bound on the simulated makespan of each design [s].
 
     The lead drone alone flies D and, between its n flights, recharges at least the energy one
     hop uses, E_hop = (1 - r) E_b - E_A2G; under constant sun that takes E_hop / P_panel each,
     so the makespan is at least D / V + (n - 1) E_hop / P_panel. Under a real sun each recharge
-    is integrated over the clear-sky profile from the time the lead lands.
+    is integrated over the simulator's profile (``irradiance``, :func:`sun_profile` by default)
+    from the time the lead lands.
     """
     from optim.model import solar
 
@@ -128,11 +166,10 @@ def simulated_lower_bound(designs, cells, scenario):
     hop_time = designs["hop_length_km"].to_numpy(float) * 1e3 / designs["_speed"].to_numpy(float)
     ppa = cells.set_index("cell_id").loc[designs["cell_id"], "power_per_area"].to_numpy(float)
     area = designs["panel_area_cm2"].to_numpy(float) * 1e-4
-    if scenario.sun != "clear-sky":
+    if scenario.sun == "constant":
         power = ppa * area * scenario.charge_efficiency * scenario.irradiance_ratio
         return n * hop_time + (n - 1) * e_hop / power
-    lat, lon, alt = scenario.site
-    profile = solar.PowerProfile(solar.ClearSkyIrradiance(solar.Site(lat, lon, alt), scenario.start), ppa, area,
+    profile = solar.PowerProfile(sun_profile(scenario) if irradiance is None else irradiance, ppa, area,
                                  scenario.charge_efficiency)
     t = np.zeros(len(n))
     for k in range(1, int(n.max()) + 1 if len(n) else 1):
@@ -172,6 +209,7 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
     """
     if scenario.profile != "chain-hop":
         raise InputError("profile: the simulated TJT needs profile chain-hop (the simulator builds a one-way chain)")
+    irradiance = sun_profile(scenario)  # one sun for the bound and every design simulated
     rows = best[best["model_kind"] == "datasheet"].copy()
     by_model = drones.set_index("model")
     rows["_speed"] = travel_speed(by_model["speed"].loc[rows["drone"]].to_numpy(float),
@@ -179,14 +217,14 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
                                   scenario.payload_model)
     sims = []
     if scenario.objective == "tjt":
-        bound = simulated_lower_bound(rows, cells, scenario)
+        bound = simulated_lower_bound(rows, cells, scenario, irradiance)
         order = np.argsort(bound, kind="stable")
         kth = np.inf
         for i in order:
             if bound[i] > kth * (1 + 1e-12):
                 break
             row = rows.iloc[i]
-            makespan = simulated_makespan(row, drones, cells, scenario, airborne)
+            makespan = simulated_makespan(row, drones, cells, scenario, airborne, irradiance)
             sims.append((i, makespan))
             done = sorted(m for _, m in sims)
             if len(done) >= top:
@@ -196,7 +234,7 @@ def rank_simulated(best, drones, cells, scenario, airborne, top):
         picked = []
         for i in range(len(rows)):
             row = rows.iloc[i]
-            makespan = simulated_makespan(row, drones, cells, scenario, airborne)
+            makespan = simulated_makespan(row, drones, cells, scenario, airborne, irradiance)
             sims.append((i, makespan))
             if scenario.max_tjt is None or makespan <= scenario.max_tjt * (1 + 1e-12):
                 picked.append((i, makespan))
