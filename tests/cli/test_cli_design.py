@@ -132,20 +132,20 @@ def test_a_real_sun_option_that_would_do_nothing_is_refused(cli, tmp_path, argv,
     assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
 
 
-def test_a_year_of_hourly_starts_is_refused_in_one_line(cli):
+def test_a_year_of_hourly_starts_is_refused_in_one_line(cli, journeys):
     """The command of the report (a year of hourly starts, every design): still running after 5 min at
-    9.4 GB; now refused once the hops of every drone are bounded (its smallest n over the 8760 starts)."""
-    import time
+    9.4 GB; then refused once the hops of every drone were bounded (its smallest n over the 8760 starts,
+    225 x 8760 journeys); now refused from a lower bound of the count, after the journeys of a few rows."""
+    from optim.design import hop_bound
 
-    began = time.perf_counter()
     status, out, err = cli("design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-01-01:2025-12-31")
-    assert time.perf_counter() - began < 60.0
-    *progress, err = err.splitlines(keepends=True)  # the hop bound takes seconds: its progress lines come first
+    assert 0 < journeys[0] <= hop_bound.PROBE_ROWS * 8760
+    *progress, err = err.splitlines(keepends=True)  # a progress line only on a busy machine (over 3 s)
     assert all(line.startswith("design: ") and "(hop bound)" in line for line in progress), progress
     assert status == 2 and out == "" and err.count("\n") == 1, err
-    assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x "), err
+    assert err.startswith("optim design: error: --start-window 2025-01-01:2025-12-31: 8760 hourly starts x at least "), err
     assert err.endswith("design-starts, more than the limit 2e+07; give --start-step daily or a shorter window\n"), err
-    assert "Traceback" not in err and "at least" not in err
+    assert "Traceback" not in err
 
 
 # ---- progress on stderr for a long real-sun search ---------------------------------------------------
@@ -175,6 +175,29 @@ def test_a_long_search_writes_progress_lines_on_stderr_and_stdout_is_unchanged(c
     monkeypatch.setattr(design, "PROGRESS_EVERY_S", 0.0)
     status, json_out, json_err = cli(*DAY_WINDOW, "--format", "json")
     assert json.loads(json_out) and json_err.startswith("design: ")  # the JSON on stdout stays clean
+
+
+def test_quiet_turns_the_progress_lines_off_and_leaves_stdout_as_it_was(cli, monkeypatch):
+    """The search that writes progress lines at a zero interval writes none with --quiet; stdout is the same
+    in table and JSON; the API's default (progress=None) is as silent as --quiet."""
+    import optim
+    from optim.cli import design
+    from optim.design import robust
+
+    monkeypatch.setattr(robust, "BLOCK_DESIGN_STARTS", 24 * 200)
+    monkeypatch.setattr(design, "PROGRESS_EVERY_S", 0.0)
+    for fmt in ("table", "json"):
+        status, out, err = cli(*DAY_WINDOW, "--format", fmt)
+        status_quiet, quiet_out, quiet_err = cli(*DAY_WINDOW, "--format", fmt, "--quiet")
+        assert status == status_quiet == 0 and out == quiet_out
+        assert err.startswith("design: ") and quiet_err == ""
+    seen = []
+    optim.run_design(sun="clear-sky", site="45,10", start_window="2025-09-01:2025-09-01", distance_km=40, max_hops=12,
+                     progress=seen.append)
+    assert seen and seen[-1].final  # the API reports when asked ...
+    import inspect
+
+    assert inspect.signature(optim.run_design).parameters["progress"].default is None  # ... and is silent by default
 
 
 def test_no_progress_for_a_constant_sun_or_a_single_start(cli, monkeypatch):
