@@ -10,7 +10,8 @@ are DataFrames with the JSON columns (or a result object where more comes back):
     result.best[["drone", "cell_id", "hops", "tjt_h", "cost_usd"]]
 
 Catalogs
-    load_drones, load_cells, load_catalogs
+    load_drones, load_cells (``add=`` your rows), load_catalogs, catalog_paths (where the bundled
+    files are), catalog_table (a catalog as its file has it), validate_catalog
 Selection paper [1]
     rank_drones (Table 3 ranking), select_drone (the 7-step method)
 Battery paper [2]
@@ -19,8 +20,11 @@ Design search
     run_design -> DesignResult, hover_endurance
 Simulator (Fig. 2 of [1])
     simulate_chain -> SimulationResult
+Real sun
+    resolve_start (``sunrise[:DATE]`` / ``dawn[:DATE]`` at a site as an ISO-8601 instant)
 Sweeps and fronts
-    run_sweep -> SweepResult (spec file or dict), pareto_front, best_per_scenario
+    run_sweep -> SweepResult (spec file or dict), pareto_front, best_per_scenario,
+    query_sweep (read-only SQL over a sweep's folder), write_report (its report.html)
 Studies
     run_study, study_names
 Errors
@@ -33,7 +37,8 @@ The package reads bottom-up, one layer importing only the layers below it:
 - :mod:`optim.design`  design questions over the catalogs: ranking, selection, battery solvers, the
   joint search, Pareto fronts
 - :mod:`optim.sweep`   chunked, resumable design-space sweeps
-- :mod:`optim.api`     the public API above (unit-suffixed keywords, DataFrames)
+- :mod:`optim.report`, :mod:`optim.query`  a sweep folder's HTML page and read-only SQL over it
+- :mod:`optim.api`     the public API above (unit-suffixed keywords, DataFrames; also ``optim.api_*``)
 - :mod:`optim.cli`     the command line (the only place that speaks in flags and tables); it calls the API
 
 Names are loaded on first use (PEP 562), so ``import optim`` and ``optim --help`` stay instant.
@@ -53,7 +58,7 @@ __version__ = "0.1.0"
 
 __all__ = (
     # catalogs
-    "load_drones", "load_cells", "load_catalogs",
+    "load_drones", "load_cells", "load_catalogs", "catalog_paths", "catalog_table", "validate_catalog",
     # selection paper [1]
     "rank_drones", "select_drone",
     # battery paper [2]
@@ -62,8 +67,10 @@ __all__ = (
     "run_design", "DesignResult", "hover_endurance",
     # simulator
     "simulate_chain", "SimulationResult",
-    # sweeps, fronts
-    "run_sweep", "SweepResult", "pareto_front", "best_per_scenario",
+    # real sun
+    "resolve_start",
+    # sweeps, fronts, a sweep's folder
+    "run_sweep", "SweepResult", "pareto_front", "best_per_scenario", "query_sweep", "write_report",
     # studies
     "run_study", "study_names",
     # constants
@@ -75,8 +82,11 @@ __all__ = (
 
 #: Public name -> module that defines it, imported on first access.
 _LAZY = {
-    **dict.fromkeys(("load_drones", "load_cells", "load_catalogs", "rank_drones", "select_drone", "optimise_battery",
-                     "run_design", "hover_endurance"), "optim.api"),
+    **dict.fromkeys(("load_drones", "load_cells", "load_catalogs", "catalog_paths", "catalog_table",
+                     "validate_catalog"), "optim.api_catalog"),
+    **dict.fromkeys(("rank_drones", "select_drone", "optimise_battery", "run_design", "hover_endurance"), "optim.api"),
+    "resolve_start": "optim.api_sun",
+    **dict.fromkeys(("query_sweep", "write_report"), "optim.api_folder"),
     "DEFAULTS": "optim.api_defaults",
     **dict.fromkeys(("DesignResult", "SimulationResult", "SweepResult"), "optim.api_results"),
     **dict.fromkeys(("simulate_chain", "run_sweep", "pareto_front", "best_per_scenario", "run_study", "study_names"),

@@ -34,75 +34,11 @@ from optim.errors import InputError
 
 from optim.api_defaults import DEFAULTS, DESIGN_COLUMNS, GRAVITY  # noqa: F401  (re-exported)
 from optim.api_keywords import FIELD_KEYWORDS, keyword_errors
+from optim.api_catalog import load_catalogs, load_cells, load_drones  # noqa: F401  (re-exported)
 from optim.api_results import DesignResult  # noqa: F401  (re-exported)
 
 
-# ---- catalogs ------------------------------------------------------------------------------
-
-def load_drones(path=None):
-    """The drone catalog in SI units (bundled Table 1 of [1] by default).
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        A drone catalog CSV (see ``catalogs/drones.csv`` for the format) [-].
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per drone (SI columns: ``speed`` [m/s], ``flight_time`` [s], ``mass`` [kg], ...) [-].
-    """
-    from optim import catalog
-
-    return catalog.drones(path)
-
-
-def load_cells(path=None):
-    """The solar-cell catalog in SI units (bundled Table 2 of [1] by default).
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        A cell catalog CSV [-].
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per cell (``power_per_area`` [W/m^2], ...) [-].
-    """
-    from optim import catalog
-
-    return catalog.cells(path)
-
-
-def load_catalogs(drones=None, cells=None):
-    """Both catalogs: ``(drones, cells)``; each a path, an already loaded frame, or None (bundled).
-
-    Parameters
-    ----------
-    drones, cells : str, Path, pandas.DataFrame or None
-        Catalog file, frame from :func:`load_drones` / :func:`load_cells`, or the bundled one [-].
-
-    Returns
-    -------
-    tuple of pandas.DataFrame
-        ``(drones, cells)`` [-].
-    """
-    import os
-
-    def one(value, loader, name):
-        if hasattr(value, "columns"):
-            return value.copy()
-        if value is not None and not isinstance(value, (str, os.PathLike)):  # drones=5: a raw TypeError of open()
-            raise InputError(f"got {type(value).__name__}; allowed: a catalog CSV path, a frame of load_{name}, or "
-                             "None (bundled)", parameter=name)
-        return loader(value)
-
-    cells = one(cells, load_cells, "cells")
-    if len(cells) == 0:  # a file without rows is refused at load; a frame filtered to nothing here
-        raise InputError("the cell catalog frame has no rows; expected at least one cell", parameter="cells")
-    return one(drones, load_drones, "drones"), cells
-
+# ---- catalogs (defined in optim.api_catalog) --------------------------------------------------
 
 def _cell_row(cells, cell):
     from optim import catalog
@@ -138,10 +74,12 @@ def _check_radio(antenna_height_m, hover_height_m, link_model=None, overrides=No
             raise InputError(f"got {value:g}{unit}, allowed: a finite number {'>' if low_open else '>='} {low:g} and "
                              f"<= {high:g}{unit}", parameter=name)
 
-    for name, value in (("antenna_height_m", antenna_height_m), ("hover_height_m", hover_height_m)):
-        if value is not None and not (math.isfinite(value) and value >= 0):
-            raise InputError(f"got {value:g}, allowed: a finite height >= 0", parameter=name)
-        check(name, value, 0.0, radio_model.MAX_RADIO_HEIGHT, unit=" m")
+    # a landed antenna may sit on the ground (0 m: a two-ray link then closes at no distance, which
+    # require_range says); a relay hovering at 0 m is landed, with hover power paid: refused, as --hover-height is
+    for name, value, above in (("antenna_height_m", antenna_height_m, False), ("hover_height_m", hover_height_m, True)):
+        if value is not None and not (math.isfinite(value) and (value > 0 if above else value >= 0)):
+            raise InputError(f"got {value:g}, allowed: a finite height {'>' if above else '>='} 0", parameter=name)
+        check(name, value, 0.0, radio_model.MAX_RADIO_HEIGHT, low_open=above, unit=" m")
     if link_model is not None:
         from optim.model.propagation import LINK_MODELS
 

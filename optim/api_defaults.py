@@ -25,6 +25,9 @@ DEFAULTS = {
     "energy_density_wh_kg": 150.0,
     "dc_efficiency": 0.9,
     "max_battery_mass_kg": 20.0,
+    # optim report / write_report: most points drawn per chart, most chain-building schedules embedded
+    "report_max_points": 2000,
+    "report_max_schedules": 500,
 }
 
 GRAVITY = 9.8  # [m/s^2], as in the battery paper [2]

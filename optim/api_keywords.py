@@ -30,7 +30,7 @@ FIELD_KEYWORDS = {
     "panel_price_per_area": ("panel_price_usd_per_m2", 1.0), "hops_rule": ("hops", 1.0),
     "radio_range": ("radio_range_km", 1e3), "max_hop_length": ("radio_range_km", 1e3),
     "irradiance": ("irradiance_w_m2", 1.0), "tilt": ("tilt_deg", 1.0), "azimuth": ("azimuth_deg", 1.0),
-    "airborne_limit": ("airborne", 1.0),
+    "airborne_limit": ("airborne", 1.0), "out_dir": ("folder", 1.0),
 }
 
 #: Keywords that take a number; one whose default is a tuple (``height_m`` of ``optimise_battery``,

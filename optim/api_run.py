@@ -279,7 +279,23 @@ def hover_endurance(designs, drones, exponent=1.0, rotorcraft=None, transmit_pow
 
 # ---- sweeps --------------------------------------------------------------------------------------
 
+def _plain(value):
+    """A numpy scalar as its Python number or bool, a 1-D numpy array as a list; anything else as it is.
+
+    A spec built with numpy (``np.arange(20, 60, 20)``) is then the spec of the same Python list: the
+    same TOML, so the same hash, and a resumed run is the same sweep. numpy is not imported here.
+    """
+    if type(value).__module__ != "numpy":
+        return value
+    if getattr(value, "ndim", None) == 0 and type(value).__name__ != "ndarray" and value.dtype.kind in "biuf":
+        return value.item()
+    if type(value).__name__ == "ndarray" and value.ndim == 1:
+        return value.tolist()
+    return value
+
+
 def _toml_value(value, where):
+    value = _plain(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, (int, float)):
@@ -288,7 +304,9 @@ def _toml_value(value, where):
         return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_toml_value(v, where) for v in value) + "]"
-    raise InputError(f"got {type(value).__name__}; allowed: a number, string, bool or list", parameter=where)
+    shape = f"{value.ndim}-D " if type(value).__name__ == "ndarray" else ""
+    raise InputError(f"got {shape}{type(value).__name__}; allowed: a number, string, bool or list (numpy scalars and "
+                     "1-D arrays too)", parameter=where)
 
 
 #: (table, key) of a spec whose value is a file path [-].

@@ -173,23 +173,23 @@ def run_query(out_dir, sql):
         try:
             statements = con.extract_statements(sql)
         except duckdb.Error as exc:
-            raise InputError(f"SQL: {_one_line(exc)}") from None
+            raise InputError(_one_line(exc), parameter="sql") from None
         if not statements:
-            raise InputError("SQL: empty query; allowed: a SELECT over designs, pareto, scenarios")
+            raise InputError("empty query; allowed: a SELECT over designs, pareto, scenarios", parameter="sql")
         for st in statements:
             kind = st.type.name
             if kind not in ALLOWED_STATEMENTS:
-                raise InputError(f"SQL: {kind} statements are refused (read-only); allowed: "
-                                 + ", ".join(ALLOWED_STATEMENTS))
+                raise InputError(f"{kind} statements are refused (read-only); allowed: "
+                                 + ", ".join(ALLOWED_STATEMENTS), parameter="sql")
         if len(statements) > 1:  # the last one's result alone would be shown, silently
-            raise InputError(f"SQL: {len(statements)} statements; allowed: one SELECT or EXPLAIN (run the others "
-                             "one at a time)")
+            raise InputError(f"{len(statements)} statements; allowed: one SELECT or EXPLAIN (run the others "
+                             "one at a time)", parameter="sql")
         try:
             result = con.execute(statements[0])
             names = [d[0] for d in result.description or ()]
             frame = result.df()
         except duckdb.Error as exc:
-            raise InputError(f"SQL: {_one_line(exc)}") from None
+            raise InputError(_one_line(exc), parameter="sql") from None
         frame.attrs["warnings"] = _renamed(names, [str(c) for c in frame.columns])
         return frame
     finally:

@@ -60,10 +60,13 @@ class Parser(argparse.ArgumentParser):
     reported by that sub-command with the closest option it has (``did you mean --distance?``).
     A negative number in exponent form (``-1e3``, ``-2.5E-4``) is a value, as ``-1000`` is
     (argparse's own pattern knows only ``-1000`` and ``-0.5`` and took ``-1e3`` for an option), and
-    so is a comma list starting with one (``--site -33.9,18.4``).
+    so is a comma list starting with one (``--site -33.9,18.4``). An option is spelt in full
+    (``--distanc`` is refused, with the option meant): a shortened name that works today would
+    stop working, or change meaning, when an option of the same start is added.
     """
 
     def __init__(self, *args, **kwargs):
+        kwargs["allow_abbrev"] = False  # every parser: the top level and each sub-command's (parser_class)
         super().__init__(*args, **kwargs)
         self._negative_number_matcher = _NEGATIVE_NUMBER
         self.register("action", None, _StoreOnce)

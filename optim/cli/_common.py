@@ -76,63 +76,18 @@ def catalogs(args):
     """The ``drones=``, ``cells=`` arguments of the API for ``--drones/--cells/--add-drones/--add-cells``.
 
     Paths are passed as they are (the API caches them); with an addition, the merged frame
-    (:func:`optim.catalog.add_rows`).
+    (:func:`optim.load_drones` / :func:`optim.load_cells` with ``add=``).
     """
     drones, cells = args.drones, args.cells
     if getattr(args, "add_drones", None):
-        from optim import catalog
+        import optim
 
-        drones = catalog.add_rows(catalog.drones(drones), args.add_drones, "drones")
+        drones = optim.load_drones(drones, add=args.add_drones)
     if getattr(args, "add_cells", None):
-        from optim import catalog
+        import optim
 
-        cells = catalog.add_rows(catalog.cells(cells), args.add_cells, "cells")
+        cells = optim.load_cells(cells, add=args.add_cells)
     return {"drones": drones, "cells": cells}
-
-
-def resolve_start(site, start):
-    """The ``--start`` text as an ISO-8601 instant with zone: ``sunrise|dawn[:DATE]`` computed for ``--site``.
-
-    A date-time must name its zone (``Z`` or ``+03:00``): a bare time would silently be read as UTC
-    while the user meant the site's clock. ``--site`` is checked first, so its error comes first.
-
-    Parameters
-    ----------
-    site : str or None
-        ``--site`` text, ``LAT,LON[,ALT]`` [deg], [deg], [m].
-    start : str or None
-        ``--start`` text: ISO 8601 with zone, or ``sunrise[:YYYY-MM-DD]`` / ``dawn[:YYYY-MM-DD]`` [-].
-
-    Returns
-    -------
-    str or None
-        The instant, ISO 8601 with zone [-].
-    """
-    from optim.errors import InputError
-
-    if start is None:
-        return None
-    text = str(start).strip()
-    word, _, date = text.partition(":")
-    if word in ("sunrise", "dawn"):
-        import datetime as dt
-
-        from optim import solar_io
-
-        if site is None:
-            raise InputError(f"'{text}' needs {{site}} LAT,LON[,ALT]", parameter="start", refs=("site",))
-        where = solar_io.parse_site(site)
-        day = date or dt.datetime.now(dt.timezone.utc).date().isoformat()
-        return solar_io.sun_event(where, day, word).isoformat()
-    from optim import solar_io
-
-    if site is not None:
-        solar_io.parse_site(site)
-    solar_io.parse_time(text)  # refuses what is not ISO 8601
-    if not solar_io.is_zoned(text):
-        raise InputError(f"'{text}' has no time zone; add one (e.g. {text}Z for UTC, {text}+03:00) or use "
-                         "sunrise[:DATE] / dawn[:DATE]", parameter="start")
-    return text
 
 
 START_HELP = ("departure of the first drone: ISO-8601 with zone (2025-09-21T06:00+03:00, ...Z), or "

@@ -30,7 +30,12 @@ FLAG_FOR = {
     "gantt_png": "--gantt", "hops_rule": "--hops", "sort": "--sort", "radio_range": "--radio-range-km",
     "panel_tiles": "--panel-tiles", "panel_area_range_cm2": "--panel-area-range", "max_panel_area_cm2": "--max-panel-area",
     "panel_price_usd_per_m2": "--panel-price", "areal_density_kg_m2": "--areal-density",
+    "sql": "SQL",  # optim query's SQL argument
 }
+
+#: API keywords set by a positional argument whose value the message already names (``optim query DIR``,
+#: ``optim report DIR``): the message is shown without them.
+POSITIONAL = frozenset(("folder",))
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
@@ -49,4 +54,4 @@ def describe(exc):
     if not hasattr(exc, "render"):
         return str(exc)
     parameter = exc.parameter
-    return exc.render(None if parameter is None else flag_for(parameter), flag_for)
+    return exc.render(None if parameter is None or parameter in POSITIONAL else flag_for(parameter), flag_for)

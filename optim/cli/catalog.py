@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-KINDS = ("drones", "cells")
+from optim.api_catalog import KINDS
 
 
 def register(sub):
@@ -45,72 +45,34 @@ def run(args):
     return {"show": _show, "path": _path, "validate": _validate}[args.verb](args)
 
 
-def _bundled(kind):
-    from optim import catalog
-
-    return catalog.catalog_dir() / f"{kind}.csv"
-
-
-def _rows(rows, fmt):
-    """Print rows (dicts) as csv or json through the one table writer [-]."""
-    import pandas as pd
-
+def _rows(frame, fmt):
+    """Print a frame as csv or json through the one table writer [-]."""
     from optim.cli import tables
 
-    tables.emit(pd.DataFrame(rows), fmt)
+    tables.emit(frame, fmt)
 
 
 def _path(args):
-    kinds = (args.kind,) if args.kind else KINDS
+    import optim
+
+    paths = optim.catalog_paths(args.kind)
     if args.format != "table":
-        _rows([{"kind": kind, "path": str(_bundled(kind))} for kind in kinds], args.format)
+        _rows(paths, args.format)
         return 0
-    for kind in kinds:
-        print(_bundled(kind))
+    for path in paths["path"]:
+        print(path)
     return 0
 
 
-def _kind_of(path):
-    """``drones`` or ``cells`` from the file's ``# catalog:`` line or its id column [-]."""
-    from optim.errors import InputError
-
-    try:
-        lines = Path(path).read_text(encoding="utf-8-sig").splitlines()
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
-    except UnicodeDecodeError as exc:  # worded as the loader words it
-        raise InputError(f"{path}: not UTF-8 text (byte {exc.start}); save the catalog as UTF-8 CSV") from None
-    for line in lines:
-        text = line.strip()
-        if text.startswith("#"):
-            key, _, value = text.lstrip("#").partition(":")
-            if key.strip() == "catalog" and value.strip() in KINDS:
-                return value.strip()
-            continue
-        if text:
-            first = text.split(",")[0].strip()
-            if first in ("drone_id", "cell_id"):
-                return "drones" if first == "drone_id" else "cells"
-            break
-    raise InputError(f"{path}: cannot tell drones from cells (no '# catalog:' line, header not starting with "
-                     "drone_id or cell_id); give --kind drones|cells", parameter="kind")
-
-
 def _show(args):
-    import pandas as pd
-
+    import optim
     from optim.cli import tables as report
 
-    path = args.file or _bundled(args.kind)
-    from optim import catalog
-
-    (catalog.load_drones if args.kind == "drones" else catalog.load_cells)(path)  # check it first
+    frame = optim.catalog_table(args.kind, args.file)  # checked as the other commands read it
+    path = args.file or optim.catalog_paths(args.kind)["path"].iloc[0]
     if args.format == "csv":
         print(Path(path).read_text(encoding="utf-8-sig"), end="")
         return 0
-    # only an empty cell is missing, as the loader reads it: a model 'NA' or a source 'n/a' stays text
-    frame = pd.read_csv(path, comment=None, skiprows=_meta_lines(path), encoding="utf-8-sig",
-                        keep_default_na=False, na_values=[""])
     if args.format == "json":
         print(report.to_json(report.records(frame)))
         return 0
@@ -121,34 +83,18 @@ def _show(args):
     return 0
 
 
-def _meta_lines(path):
-    n = 0
-    for line in Path(path).read_text(encoding="utf-8-sig").splitlines():
-        if line.strip() and not line.strip().startswith("#"):
-            break
-        n += 1
-    return n
-
-
 def _validate(args):
-    from optim import catalog
+    import optim
 
-    kind = args.kind or _kind_of(args.file)
-    if args.added:
-        base = catalog.drones() if kind == "drones" else catalog.cells()
-        frame = catalog.add_rows(base, args.file, kind)
-        if args.format != "table":
-            _rows([{"file": args.file, "kind": kind, "valid": True, "new_rows": len(frame) - len(base),
-                    "merged_rows": len(frame)}], args.format)
-            return 0
-        print(f"{args.file}: valid {kind} catalog to add: {len(frame) - len(base)} new rows, "
-              f"{len(frame)} {kind} in the merged catalog")
-        return 0
-    frame = (catalog.load_drones if kind == "drones" else catalog.load_cells)(args.file)
-    meta = frame.attrs.get("catalog", {})
+    row = optim.validate_catalog(args.file, args.kind, added=args.added)
     if args.format != "table":
-        _rows([{"file": args.file, "kind": kind, "valid": True, "rows": len(frame),
-                "version": meta.get("version")}], args.format)
+        _rows(row, args.format)
         return 0
-    print(f"{args.file}: valid {kind} catalog, {len(frame)} rows (version {meta.get('version', '?')})")
+    verdict = row.iloc[0]
+    if args.added:
+        print(f"{args.file}: valid {verdict['kind']} catalog to add: {verdict['new_rows']} new rows, "
+              f"{verdict['merged_rows']} {verdict['kind']} in the merged catalog")
+        return 0
+    version = "?" if verdict["version"] is None else verdict["version"]
+    print(f"{args.file}: valid {verdict['kind']} catalog, {verdict['rows']} rows (version {version})")
     return 0

@@ -9,7 +9,7 @@ import argparse
 
 from optim.api_defaults import DEFAULTS
 from optim.cli._common import (PRICE_CAP, START_HELP, add_catalogs, add_format, add_weather, catalogs, non_negative, positive,
-                               positive_int, resolve_start)
+                               positive_int)
 
 
 class Range(tuple):
@@ -205,7 +205,7 @@ def _run(args):
 
     start, start_rule = args.start, None
     if args.start is not None:
-        start = resolve_start(args.site, args.start)
+        start = optim.resolve_start(args.start, site=args.site)
         start_rule = args.start.split(":")[0] + " at the site" if start != args.start else None
     result = optim.run_design(
         distance_km=args.distance, payload_kg=args.payload, max_tjt_h=args.max_tjt, budget_usd=args.budget,

@@ -24,10 +24,10 @@ def register(sub):
 
 
 def run(args):
+    import optim
     from optim.cli import tables
-    from optim.query import run_query
 
-    frame = run_query(args.dir, args.sql)
+    frame = optim.query_sweep(args.dir, args.sql)
     tables.warn("query", frame.attrs.get("warnings", ()))
     tables.emit(frame, args.format, floatfmt="{:.6g}")
     return 0

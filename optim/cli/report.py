@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from optim.api_defaults import DEFAULTS
 from optim.cli._common import OUTPUT_FILE_HELP, _number, add_format, positive_int
 
 
@@ -21,12 +22,12 @@ def register(sub):
     )
     p.add_argument("dir", metavar="DIR", help="output folder of 'optim sweep'")
     p.add_argument("--output", metavar="HTML", help=f"file to write (default DIR/report.html); {OUTPUT_FILE_HELP}")
-    p.add_argument("--max-points", type=positive_int, default=2000, metavar="N",
+    p.add_argument("--max-points", type=positive_int, default=DEFAULTS["report_max_points"], metavar="N",
                    help="most points drawn per chart; a larger front is thinned for display only, "
-                        "the table keeps every row (default 2000)")
-    p.add_argument("--max-schedules", type=non_negative_int, default=500, metavar="N",
+                        f"the table keeps every row (default {DEFAULTS['report_max_points']})")
+    p.add_argument("--max-schedules", type=non_negative_int, default=DEFAULTS["report_max_schedules"], metavar="N",
                    help="most chain-building schedules embedded, cost-front designs in scenario order "
-                        "(default 500; 0: none)")
+                        f"(default {DEFAULTS['report_max_schedules']}; 0: none)")
     add_format(p)
     p.set_defaults(run=run)
 
@@ -35,13 +36,10 @@ def run(args):
     import os
     import time
 
-    from optim.errors import InputError
-    from optim.report import write_report
+    import optim
 
-    if args.max_points < 10:
-        raise InputError(f"--max-points {args.max_points}: allowed: an integer >= 10")
     t0 = time.perf_counter()
-    path = write_report(args.dir, args.output, max_points=args.max_points, max_schedules=args.max_schedules)
+    path = optim.write_report(args.dir, args.output, max_points=args.max_points, max_schedules=args.max_schedules)
     size, seconds = os.path.getsize(path), time.perf_counter() - t0
     if args.format == "table":
         print(f"wrote {path} ({size / 1e6:.2f} MB, {seconds:.1f} s)")

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from optim.api_defaults import DEFAULTS
 from optim.cli._common import (OUTPUT_FILE_HELP, START_HELP, add_catalogs, add_format, add_weather, catalogs, fraction, non_negative,
-                               positive, positive_int, resolve_start)
+                               positive, positive_int)
 
 
 def register(sub):
@@ -59,7 +59,7 @@ def run(args):
     import optim
     from optim.cli import tables as report
 
-    start = resolve_start(args.site, args.start)
+    start = optim.resolve_start(args.start, site=args.site)
     sim = optim.simulate_chain(
         drone=args.drone, cell=args.cell, distance_km=args.distance, payload_kg=args.payload,
         payload_model=args.payload_model, hops=args.hops, airborne=args.airborne, radio_range_km=args.radio_range_km,

@@ -97,10 +97,8 @@ def run(args):
         return exc.exit_code
     counts = result.manifest["counts"]
     if args.report:
-        from optim.report import write_report
-
         try:
-            write_report(args.out)
+            optim.write_report(args.out)
         except KeyboardInterrupt:
             print(f"\noptim sweep: the sweep is complete in {args.out}; report.html not written (optim report "
                   f"{args.out} writes it)", file=sys.stderr)

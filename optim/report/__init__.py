@@ -14,18 +14,20 @@ from __future__ import annotations
 import html
 import json
 import math
+import numbers
 from pathlib import Path
 
+from optim.api_defaults import DEFAULTS
 from optim.errors import InputError, OptimError
 
 #: Folder of the template and the inlined plotly.js bundle (plotly.js-basic-dist-min 4.1.1, MIT).
 ASSETS = Path(__file__).with_name("assets")
 #: Most points drawn per chart and scenario; a larger front is thinned for display only [-].
-MAX_POINTS = 2000
+MAX_POINTS = DEFAULTS["report_max_points"]
 #: Longest chain whose schedule is embedded (n (n + 1) / 2 flights) [-].
 GANTT_MAX_HOPS = 40
 #: Most schedules embedded in one report (each costs a simulation and up to ~2 n^2 intervals) [-].
-MAX_SCHEDULES = 500
+MAX_SCHEDULES = DEFAULTS["report_max_schedules"]
 #: Columns of a front carried into the report (those pareto.csv has) [-].
 FRONT_COLUMNS = ("design_id", "drone", "drone_id", "cell_id", "panel_area_cm2", "hops", "hop_length_km",
                  "battery_mass_kg", "battery_energy_Wh", "charge_time_h", "tjt_h", "cost_usd", "e_a2g_J",
@@ -79,7 +81,8 @@ def sweep_files(out_dir):
     """
     out_dir = Path(out_dir)
     if not out_dir.is_dir():
-        raise InputError(f"{out_dir}: not a folder; allowed: the output folder of 'optim sweep'")
+        what = "not a folder" if out_dir.exists() else "no such folder"
+        raise InputError(f"{out_dir}: {what}; allowed: the output folder of 'optim sweep'", parameter="out_dir")
     manifest = _read_manifest(out_dir)
     files = {"manifest": manifest}
     for name, file in (("designs", "designs.parquet"), ("pareto", "pareto.csv")):
@@ -405,10 +408,10 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX
     """
     from optim import io
 
-    if int(max_points) < 10:
-        raise InputError(f"max_points {max_points}: allowed: an integer >= 10")
-    if int(max_schedules) < 0:
-        raise InputError(f"max_schedules {max_schedules}: allowed: an integer >= 0")
+    for name, value, low in (("max_points", max_points, 10), ("max_schedules", max_schedules, 0)):
+        if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
+            raise InputError(f"allowed: an integer >= {low}", parameter=name,
+                             value=value if isinstance(value, numbers.Real) else repr(value))
     if path is not None:
         io.check_output_file(path, "output")
     path = Path(out_dir) / "report.html" if path is None else Path(path)

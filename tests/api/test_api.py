@@ -15,12 +15,13 @@ from optim.errors import InputError
 
 #: The public names, frozen: a change here is a change of the API (update the README with it).
 PUBLIC = (
-    "load_drones", "load_cells", "load_catalogs",
+    "load_drones", "load_cells", "load_catalogs", "catalog_paths", "catalog_table", "validate_catalog",
     "rank_drones", "select_drone",
     "optimise_battery",
     "run_design", "DesignResult", "hover_endurance",
     "simulate_chain", "SimulationResult",
-    "run_sweep", "SweepResult", "pareto_front", "best_per_scenario",
+    "resolve_start",
+    "run_sweep", "SweepResult", "pareto_front", "best_per_scenario", "query_sweep", "write_report",
     "run_study", "study_names",
     "DEFAULTS",
     "OptimError", "InputError",
@@ -399,7 +400,10 @@ def test_fronts_name_a_bad_sense_or_a_missing_scenario_column(call, parameter):
 @pytest.mark.parametrize("function", ["rank_drones", "run_design"])
 @pytest.mark.parametrize("kwargs, message", [
     ({"antenna_height_m": -1}, "antenna_height_m: got -1, allowed: a finite height >= 0"),
-    ({"relay": "hover", "hover_height_m": float("nan")}, "hover_height_m: got nan, allowed: a finite height >= 0"),
+    ({"relay": "hover", "hover_height_m": float("nan")}, "hover_height_m: got nan, allowed: a finite height > 0"),
+    # a relay hovering at 0 m is landed (the CLI's --hover-height refused 0; the API ranked it, hover power paid)
+    ({"relay": "hover", "hover_height_m": 0}, "hover_height_m: got 0, allowed: a finite height > 0"),
+    ({"hover_height_m": 0.0}, "hover_height_m: got 0, allowed: a finite height > 0"),
 ])
 def test_radio_heights_name_their_keyword(function, kwargs, message):
     """Before: ``antenna_height: got -1 m, ...`` (rank) or ``tx_height: ...`` (design), no parameter."""

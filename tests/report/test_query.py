@@ -97,7 +97,7 @@ def test_read_only(small_sweep, sql):
     before = _digest(small_sweep)
     with pytest.raises(InputError) as err:
         run_query(small_sweep, sql.format(dir=small_sweep))
-    assert "\n" not in str(err.value) and str(err.value).startswith("SQL:")
+    assert "\n" not in str(err.value) and str(err.value).startswith("sql: ") and err.value.parameter == "sql"
     assert _digest(small_sweep) == before
 
 
