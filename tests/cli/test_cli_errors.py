@@ -112,3 +112,37 @@ def test_rank_and_select_refuse_a_chain_longer_than_the_search_takes(cli, comman
     assert err == f"optim {command}: error: --distance: got 1e+300; allowed: at most 1e+12 m (1e+09 km)\n"
     status, out, err = cli(command, "--distance", "1e9", "--format", "csv")  # the cap itself is a chain
     assert status == 0 and err == "" and out
+
+
+@pytest.mark.parametrize("argv, line", [
+    (["design", "--distanc", "40"], "optim design: error: unrecognized arguments: --distanc 40 (--distanc: did you mean "
+                                    "--distance?) (see 'optim design --help')\n"),
+    (["rank", "--dist=40"], "optim rank: error: unrecognized arguments: --dist=40 (--dist: did you mean --distance?) "
+                            "(see 'optim rank --help')\n"),
+    (["catalog", "validate", "catalogs/drones.csv", "--kin", "drones"],
+     "optim catalog validate: error: unrecognized arguments: --kin drones (--kin: did you mean --kind?) (see 'optim "
+     "catalog validate --help')\n"),
+    (["--versio"], "optim: error: unrecognized arguments: --versio (see 'optim --help')\n"),
+])
+def test_a_shortened_option_is_refused_in_one_line(cli, root, monkeypatch, argv, line):
+    """Before: argparse took ``--distanc 40`` for ``--distance 40`` (and ``--versio`` for ``--version``), so a
+    command line that works today would break, or change meaning, when an option of that start is added."""
+    monkeypatch.chdir(root)
+    status, out, err = cli(*argv)
+    assert (status, out, err) == (2, "", line)
+
+
+def test_every_parser_refuses_abbreviations():
+    """The top level and every sub-command (and sub-sub-command) parser: ``allow_abbrev`` is off."""
+    import argparse
+
+    from optim.cli import build_parser
+
+    seen, todo = [], [build_parser()]
+    while todo:
+        parser = todo.pop()
+        seen.append(parser)
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                todo.extend(action.choices.values())
+    assert len(seen) > 10 and all(p.allow_abbrev is False for p in seen), [p.prog for p in seen if p.allow_abbrev]
