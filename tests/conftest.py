@@ -135,6 +135,7 @@ SLOW_TESTS = {
     "test_failed_scenario_recorded_and_sweep_goes_on", "test_pareto_rows_nondominated_and_rest_dominated",
     "test_every_row_of_the_bundled_chunks", "test_identical_picks_on_the_cost_vs_tjt_chunk",
     "test_study_and_report_offer_every_format", "test_approx_agrees_with_qp",
+    "test_a_numpy_sweep_resumes_as_the_list_sweep",  # two sweeps, 1-2 s
 }
 
 
