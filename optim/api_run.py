@@ -287,7 +287,8 @@ def _plain(value):
     """
     if type(value).__module__ != "numpy":
         return value
-    if getattr(value, "ndim", None) == 0 and type(value).__name__ != "ndarray" and value.dtype.kind in "biuf":
+    kind = getattr(getattr(value, "dtype", None), "kind", None)
+    if getattr(value, "ndim", None) == 0 and kind is not None and kind in "biuf":  # np.int64(20), np.array(0.5)
         return value.item()
     if type(value).__name__ == "ndarray" and value.ndim == 1:
         return value.tolist()

@@ -23,6 +23,8 @@ def test_a_numpy_spec_is_the_list_spec_its_toml_and_its_hash():
     assert spec_to_toml(NUMPY) == spec_to_toml(LISTS)
     a, b = load_sweep_spec(NUMPY), load_sweep_spec(LISTS)
     assert a.sha256 == b.sha256 and a.canonical == b.canonical
+    for value, plain in ((np.array(20), 20), (np.float32(0.5), 0.5), (np.bool_(True), True), (np.str_("tjt"), "tjt")):
+        assert spec_to_toml({"model": {"k": value}}) == spec_to_toml({"model": {"k": plain}})
 
 
 def test_a_numpy_sweep_resumes_as_the_list_sweep(tmp_path):
