@@ -60,7 +60,7 @@ def hop_bound(objective, incumbent, sub, power, e_lo, scenario):
     Returns
     -------
     numpy.ndarray
-        The bound [-] (float; inf or NaN where the incumbent gives none).
+        The bound (float; inf or NaN where the incumbent gives none) [-].
     """
     D, speed = sub["s_distance"], sub["travel_speed"]
     with np.errstate(divide="ignore", invalid="ignore"):
