@@ -89,6 +89,14 @@ def _dask_client(workers, scheduler, stack):
 #: (measured in ``benchmarks/bench_scaling.py``). None leaves the variable unset (glibc's default).
 WORKER_ENVIRON = {"MALLOC_TRIM_THRESHOLD_": None}
 
+#: Dask settings of :func:`local_cluster`'s processes (its scheduler and nannies run in this
+#: process, beside the sweep's own work, on the cores the workers compute on). Each server checks
+#: its event loop's health every 20 ms by default, only to log a warning when the loop stalls;
+#: these processes log only CRITICAL records, so the check is kept at 1 s. The system monitor
+#: feeds the dashboard's plots. With the defaults an idle 2-worker cluster cost this process
+#: 0.05 s of CPU a second, 0.014 s with these.
+CLUSTER_CONFIG = {"distributed.admin.tick.interval": "1s", "distributed.admin.system-monitor.interval": "2s"}
+
 
 def local_cluster(workers):
     """The LocalCluster the dask engine starts: ``workers`` processes of one thread, quiet, no fixed port.
@@ -114,7 +122,7 @@ def local_cluster(workers):
     from dask.distributed import LocalCluster
 
     environ = {f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_ENVIRON.items()}
-    with dask.config.set(environ):
+    with dask.config.set({**environ, **CLUSTER_CONFIG}):  # the nannies pass it on to their workers
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                             silence_logs=logging.CRITICAL)
 

@@ -64,6 +64,27 @@ def test_dask_two_workers_byte_identical_to_local(which, chain_spec, cluster, tm
     assert remote["counts"] == local["counts"]
 
 
+def test_local_cluster_settings_reach_its_scheduler_and_workers():
+    """engines.CLUSTER_CONFIG (and WORKER_ENVIRON) hold in the dask engine's scheduler and in each
+    worker process (the nannies pass them on), not in this process's own dask config."""
+    import os
+
+    import dask
+    from dask.distributed import Client
+    from dask.utils import parse_timedelta
+
+    from optim.sweep.engines import CLUSTER_CONFIG, local_cluster
+
+    key = "distributed.admin.tick.interval"
+    before = dask.config.get(key)
+    with local_cluster(1) as c, Client(c) as client:
+        workers = client.run(lambda dask_worker: (dask_worker._tick_interval, os.environ.get("MALLOC_TRIM_THRESHOLD_")))
+        scheduler = client.run_on_scheduler(lambda dask_scheduler: dask_scheduler._tick_interval)
+    assert list(workers.values()) == [(parse_timedelta(CLUSTER_CONFIG[key]), None)]
+    assert scheduler == parse_timedelta(CLUSTER_CONFIG[key]) != parse_timedelta(before)
+    assert dask.config.get(key) == before
+
+
 def test_dask_resume_after_losing_chunks(chain_spec, cluster, tmp_path):
     out = tmp_path / "run"
     sweep.run_sweep(chain_spec, out, progress=False)
