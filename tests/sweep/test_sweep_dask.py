@@ -65,10 +65,8 @@ def test_dask_two_workers_byte_identical_to_local(which, chain_spec, cluster, tm
 
 
 def test_local_cluster_settings_reach_its_scheduler_and_workers():
-    """engines.CLUSTER_CONFIG (and WORKER_ENVIRON) hold in the dask engine's scheduler and in each
-    worker process (the nannies pass them on), not in this process's own dask config."""
-    import os
-
+    """engines.CLUSTER_CONFIG holds in the dask engine's scheduler and in each worker process (the
+    nannies pass it on), not in this process's own dask config."""
     import dask
     from dask.distributed import Client
     from dask.utils import parse_timedelta
@@ -78,9 +76,9 @@ def test_local_cluster_settings_reach_its_scheduler_and_workers():
     key = "distributed.admin.tick.interval"
     before = dask.config.get(key)
     with local_cluster(1) as c, Client(c) as client:
-        workers = client.run(lambda dask_worker: (dask_worker._tick_interval, os.environ.get("MALLOC_TRIM_THRESHOLD_")))
+        workers = client.run(lambda dask_worker: dask_worker._tick_interval)
         scheduler = client.run_on_scheduler(lambda dask_scheduler: dask_scheduler._tick_interval)
-    assert list(workers.values()) == [(parse_timedelta(CLUSTER_CONFIG[key]), None)]
+    assert list(workers.values()) == [parse_timedelta(CLUSTER_CONFIG[key])]
     assert scheduler == parse_timedelta(CLUSTER_CONFIG[key]) != parse_timedelta(before)
     assert dask.config.get(key) == before
 
