@@ -4,7 +4,8 @@
 engine. The local engine streams each chunk into designs.parquet and pareto.csv as it is
 computed, encoding its chunk files on two background threads while it computes the next ones;
 the dask engine runs chunk tasks on the workers and, as they complete, appends each chunk in
-chunk order: its file's row group to designs.parquet, the front its task returned to pareto.csv.
+chunk order: its file's row group to designs.parquet (laid out by its task:
+:class:`~optim.sweep.parquet_splice.Layout`), the front its task returned to pareto.csv.
 Chunks split the scenarios cleanly and a front is per scenario, so the union of the chunks'
 fronts is their concatenation in chunk order, and both engines write the same bytes.
 """
@@ -40,19 +41,25 @@ def chunk_task(spec, out_dir, index):
     tuple
         (index, the chunk's designs as a pyarrow.Table, its local front as a pandas.DataFrame) [-].
     """
+    return (index, *_computed(spec, out_dir, index)[1:3])
+
+
+def _computed(spec, out_dir, index):
+    """(kernel, designs table, front, designs file bytes) of chunk ``index``, its two files written [-]."""
     kernel = kernel_of(spec)
     designs, front = run_chunk(spec, index)
     designs = kernel.designs_table(designs)
-    _write_checkpoint(spec, out_dir, kernel, index, designs, front)
-    return index, designs, front
+    return kernel, designs, front, _write_checkpoint(spec, out_dir, kernel, index, designs, front)
 
 
 def _remote_chunk(spec, out_dir, index):
-    """:func:`chunk_task` on a worker: (index, :func:`_summary` of its designs, merged front); the
-    designs stay in their file."""
-    index, designs, front = chunk_task(spec, out_dir, index)
-    kernel = kernel_of(spec)
-    return index, _summary(kernel, designs), kernel.fresh_front(front)
+    """:func:`chunk_task` on a worker: (index, :func:`_summary` of its designs, merged front, the
+    :class:`~optim.sweep.parquet_splice.Layout` of its designs file); the designs stay in their
+    file, and the driver decodes no footer to copy its row group."""
+    from optim.sweep.parquet_splice import Layout
+
+    kernel, designs, front, data = _computed(spec, out_dir, index)
+    return index, _summary(kernel, designs), kernel.fresh_front(front), Layout(data)
 
 
 def _summary(kernel, designs):
@@ -163,10 +170,11 @@ class _StopNoise:
 
 
 def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
-    """Chunks ``todo`` as tasks on a Dask cluster; ``on_done(index, summary, front)`` as each completes.
+    """Chunks ``todo`` as tasks on a Dask cluster; ``on_done(*result)`` with each :func:`_remote_chunk`
+    result as it completes.
 
-    Each task returns its chunk's :func:`_summary` and merged front, so nothing is transferred
-    or computed after the tasks.
+    Each task returns its chunk's :func:`_summary`, merged front and designs file layout, so nothing
+    is transferred or computed after the tasks.
     """
     import contextlib
 
@@ -299,18 +307,22 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
             meter.keep(rows)
     todo = [i for i in range(spec.n_chunks) if i not in chunks]  # kept files that went bad are computed again
     written = [0]  # chunks appended to both files, in order
-    computed = {}  # chunk index -> (_summary, front), as its task returned them
+    computed = {}  # chunk index -> (_summary, front, designs file layout), as its task returned them
 
     def append_ready():
         while written[0] < spec.n_chunks and written[0] in chunks:
             index = written[0]
             designs_path, front_path = store.chunk_paths(out, index)
+            layout = None
             if index in computed:
-                summary, front = computed.pop(index)
-                try:  # its footer's tags checked, no column read
-                    data = designs_path.read_bytes() if store.chunk_rows(designs_path, spec, index) == summary[0] else None
+                summary, front, layout = computed.pop(index)
+                try:
+                    data = designs_path.read_bytes()
                 except OSError:
                     data = None
+                if data is not None and not layout.matches(data):  # not the bytes its task wrote
+                    layout = None  # kept when of this sweep and chunk (its footer's tags checked, no column read)
+                    data = data if store.chunk_rows(designs_path, spec, index) == summary[0] else None
             else:
                 data, summary = _read_designs(spec, out, kernel, index) or (None, None)
                 front = store.read_chunk_table(front_path, spec, index)
@@ -320,14 +332,14 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
 
                 raise InputError(f"{designs_path}: missing or incomplete after the run; the "
                                  "output folder must be on a file system every worker shares")
-            writer.append(data, summary[1], designs_path)
+            writer.append(data, summary[1], designs_path, layout)
             pareto.write(front)
             not_evaluated.extend(summary[2])
             written[0] += 1
 
-    def done(index, summary, front):
+    def done(index, summary, front, layout):
         chunks[index] = (summary[0], False)
-        computed[index] = (summary, front)
+        computed[index] = (summary, front, layout)
         meter.step(summary[0])
         append_ready()
 

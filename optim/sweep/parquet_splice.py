@@ -9,6 +9,8 @@ groups are the chunks' own with their file offsets moved by where their bytes no
 The footer is a Thrift compact-protocol ``FileMetaData`` ([2]_, [3]_). :func:`decode` reads any
 Thrift struct into nested ``[field id, type, value]`` lists and :func:`encode` writes it back
 byte for byte (tested on the footers pyarrow writes); only the offset fields below are changed.
+:class:`Layout` does that decoding once, where a file is written (a Dask worker), and keeps each
+row group encoded around its offsets, so the process that splices only fills those in.
 The file this writes is byte-identical to the one ``pyarrow.parquet.ParquetWriter`` writes from
 the same tables, one ``write_table`` per chunk (tested), so readers see no difference.
 
@@ -158,6 +160,9 @@ def _put_varint(out, value):
 
 def _put_value(out, kind, value):
     if kind in _INTS:
+        if type(value) is _Hole:  # left out: filled in where the row group is placed (:class:`Layout`)
+            out.holes.append((len(out), value))
+            return
         _put_varint(out, (value << 1) ^ (value >> 63))
     elif kind == _BINARY:
         _put_varint(out, len(value))
@@ -254,38 +259,113 @@ def _field(fields, fid):
     return None
 
 
-def _shift(fields, fid, by):
-    """Move an offset; 0 is "not given" (the magic holds bytes 0-3), as pyarrow writes the
-    deprecated ``ColumnChunk.file_offset``, and stays 0."""
+def _shift(fields, fid, move):
+    """Move an offset (``move(offset)``); 0 is "not given" (the magic holds bytes 0-3), as pyarrow
+    writes the deprecated ``ColumnChunk.file_offset``, and stays 0."""
     field = _field(fields, fid)
     if field is not None and field[2] > 0:
-        field[2] += by
+        field[2] = move(field[2])
 
 
-def _moved_row_groups(meta, by, first_ordinal):
-    """The footer's row groups with every file offset moved by ``by`` bytes and renumbered [-]."""
+def _moved_row_groups(meta, move, number):
+    """The footer's row groups with every file offset moved (``move(offset)``) and the k-th
+    numbered ``number(k)`` [-]."""
     for fid in _FMD_ENCRYPTED:
         if _field(meta, fid) is not None:
             raise SpliceError("an encrypted footer")
     groups = _field(meta, _FMD_ROW_GROUPS)[2][1]
     for k, group in enumerate(groups):
-        _shift(group, _RG_FILE_OFFSET, by)
+        _shift(group, _RG_FILE_OFFSET, move)
         ordinal = _field(group, _RG_ORDINAL)
         if ordinal is not None:
-            ordinal[2] = first_ordinal + k
+            ordinal[2] = number(k)
         for chunk in _field(group, _RG_COLUMNS)[2][1]:
             if _field(chunk, _CC_FILE_PATH) is not None:
                 raise SpliceError("a column chunk stored in another file")
             for fid, what in _CC_REFUSED.items():
                 if _field(chunk, fid) is not None:
                     raise SpliceError(f"a footer with {what}")
-            _shift(chunk, _CC_FILE_OFFSET, by)
+            _shift(chunk, _CC_FILE_OFFSET, move)
             column = _field(chunk, _CC_META)[2]
             if _field(column, _CMD_BLOOM) is not None:
                 raise SpliceError("a footer with a bloom filter")
             for fid in _CMD_OFFSETS:
-                _shift(column, fid, by)
+                _shift(column, fid, move)
     return groups
+
+
+class _Hole:
+    """An integer of a row group that depends on where it is placed: a file offset (``ordinal``
+    False: the file's own offset) or the ordinal (``value``: its place among the file's row groups)."""
+
+    __slots__ = ("value", "ordinal")
+
+    def __init__(self, value, ordinal=False):
+        self.value, self.ordinal = value, ordinal
+
+
+class _Holed(bytearray):
+    """Encoder output that skips each :class:`_Hole` and records (position, hole) in ``holes``."""
+
+    def __init__(self):
+        super().__init__()
+        self.holes = []
+
+
+class Layout:
+    """What :meth:`Splicer.append` needs of one whole Parquet file, computed from its bytes once
+    (where it was written: a Dask worker), so the process that splices decodes no footer.
+
+    Each row group is kept encoded as pieces of bytes between the integers that depend on where
+    it lands (file offsets, ordinal), which :meth:`row_groups` fills in: the bytes ``encode`` writes
+    for the moved row groups. ``tail`` (the file's footer, length and magic) ties the layout to its
+    file: :meth:`Splicer.append` refuses a file whose size or tail differs.
+
+    Parameters
+    ----------
+    data : bytes-like
+        The whole file [-].
+
+    Raises
+    ------
+    SpliceError
+        What :meth:`Splicer.append` refuses.
+    """
+
+    def __init__(self, data):
+        body, meta = split(data)
+        self.groups = []  # per row group: (the bytes between its holes, [(value, ordinal) of each hole])
+        try:
+            for group in _moved_row_groups(meta, _Hole, lambda k: _Hole(k, True)):
+                out = _Holed()
+                _put_struct(out, group)
+                cuts = [0, *(at for at, _ in out.holes), len(out)]
+                self.groups.append(([bytes(out[a:b]) for a, b in zip(cuts, cuts[1:])],
+                                    [(hole.value, hole.ordinal) for _, hole in out.holes]))
+            self.rows = _field(meta, _FMD_NUM_ROWS)[2]
+            self.schema = encode([_field(meta, _FMD_SCHEMA)])
+        except (TypeError, IndexError):  # a required field missing or of another type
+            raise SpliceError("a footer without the fields of a Parquet FileMetaData") from None
+        self.size, self.body = len(data), len(body)
+        self.tail = bytes(memoryview(data).cast("B")[len(MAGIC) + len(body):])
+
+    def row_groups(self, by, first_ordinal):
+        """The encoded row groups, file offsets moved by ``by`` bytes, numbered from ``first_ordinal`` [-]."""
+        out = []
+        for pieces, holes in self.groups:
+            group = bytearray(pieces[0])
+            for (value, ordinal), piece in zip(holes, pieces[1:]):
+                value = first_ordinal + value if ordinal else value + by
+                _put_varint(group, (value << 1) ^ (value >> 63))
+                group += piece
+            out.append(bytes(group))
+        return out
+
+    def matches(self, data):
+        """Whether ``data`` (bytes-like) is the file this layout was computed from (its size and
+        footer) [-]."""
+        view = memoryview(data).cast("B")
+        return len(view) == self.size and view[:len(MAGIC)] == MAGIC and view[len(view) - len(self.tail):] == self.tail
 
 
 class Splicer:
@@ -303,27 +383,33 @@ class Splicer:
 
     def __init__(self, sink, template):
         _, self._meta = split(template)
-        self._schema = _field(self._meta, _FMD_SCHEMA)
+        self._schema = encode([_field(self._meta, _FMD_SCHEMA)])
         self._groups = Encoded()  # encoded at once: a decoded row group holds ~40x its bytes in objects
         self._rows = 0
         self._sink = sink
         self._position = len(MAGIC)
         sink.write(MAGIC)
 
-    def append(self, data):
-        """Append the row groups of one whole Parquet file (bytes-like) [-]."""
-        body, meta = split(data)
-        if _field(meta, _FMD_SCHEMA) != self._schema:
+    def append(self, data, layout=None):
+        """Append the row groups of one whole Parquet file.
+
+        Parameters
+        ----------
+        data : bytes-like
+            The file [-].
+        layout : Layout, optional
+            Its :class:`Layout`, computed beforehand (default: computed here) [-].
+        """
+        if layout is None:
+            layout = Layout(data)
+        elif not layout.matches(data):
+            raise SpliceError("not the file its layout was computed from")
+        if layout.schema != self._schema:
             raise SpliceError("its Parquet schema differs from the file's")
-        try:
-            groups = list(map(encode, _moved_row_groups(meta, self._position - len(MAGIC), len(self._groups))))
-            rows = _field(meta, _FMD_NUM_ROWS)[2]
-        except (TypeError, IndexError):  # a required field missing or of another type
-            raise SpliceError("a footer without the fields of a Parquet FileMetaData") from None
-        self._groups += groups
-        self._rows += rows
-        self._sink.write(body)
-        self._position += len(body)
+        self._groups += layout.row_groups(self._position - len(MAGIC), len(self._groups))
+        self._rows += layout.rows
+        self._sink.write(memoryview(data).cast("B")[len(MAGIC):len(MAGIC) + layout.body])
+        self._position += layout.body
 
     def close(self):
         """Write the footer and the closing magic (the file is complete after this) [-]."""

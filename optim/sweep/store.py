@@ -198,7 +198,7 @@ class DesignsWriter:
         if not self._failed:
             self._splicer.close()
 
-    def append(self, data, counts, source):
+    def append(self, data, counts, source, layout=None):
         """Append a chunk file's row group.
 
         Parameters
@@ -209,11 +209,13 @@ class DesignsWriter:
             Its rows by status (:func:`status_counts`), added to :attr:`status_counts` [-].
         source : Path
             The chunk file, named in the error when its row group cannot be copied [-].
+        layout : optim.sweep.parquet_splice.Layout, optional
+            Its layout, computed where it was written (default: computed here) [-].
         """
         from optim.sweep.parquet_splice import SpliceError
 
         try:
-            self._splicer.append(data)
+            self._splicer.append(data, layout)
         except SpliceError as exc:  # e.g. written by a worker with another Parquet writer
             raise InputError(f"{source}: cannot be copied into designs.parquet ({exc}); delete it and run the sweep "
                              "again with --resume") from None

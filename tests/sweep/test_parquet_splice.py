@@ -67,9 +67,14 @@ def test_pre_encoded_list_items_encode_as_the_structs_they_hold():
     assert parquet_splice.encode(meta) == _footer(data)
 
 
+@pytest.mark.parametrize("laid_out", [False, True])
 @pytest.mark.parametrize("sizes", [[5000, 1, 2500], [0, 300], [7], [120] * 20])
-def test_spliced_file_equals_parquet_writer_output(sizes):
-    """Chunk files spliced give the bytes ParquetWriter writes from the same tables, one write_table each."""
+def test_spliced_file_equals_parquet_writer_output(sizes, laid_out):
+    """Chunk files spliced give the bytes ParquetWriter writes from the same tables, one write_table
+    each; also with each file's Layout computed beforehand and passed through pickle (as a Dask
+    worker returns it)."""
+    import pickle
+
     tables = [_table(n, k) for k, n in enumerate(sizes)]
     schema = tables[0].schema.with_metadata({b"optim_sweep_sha256": b"abc"})
     want = io.BytesIO()
@@ -82,7 +87,8 @@ def test_spliced_file_equals_parquet_writer_output(sizes):
     got = io.BytesIO()
     splicer = parquet_splice.Splicer(got, template.getvalue())
     for k, t in enumerate(tables):  # each chunk file with its own footer tags, as the sweep writes them
-        splicer.append(_file(t.replace_schema_metadata({b"optim_chunk": str(k).encode()}), **OPTIONS))
+        data = _file(t.replace_schema_metadata({b"optim_chunk": str(k).encode()}), **OPTIONS)
+        splicer.append(data, pickle.loads(pickle.dumps(parquet_splice.Layout(data))) if laid_out else None)
     splicer.close()
     assert got.getvalue() == want.getvalue()
     back = pq.read_table(io.BytesIO(got.getvalue())).to_pandas()
@@ -93,7 +99,8 @@ def test_spliced_file_equals_parquet_writer_output(sizes):
 def test_what_cannot_be_spliced_is_refused():
     table = _table(100, 1)
     template = _file(table.slice(0, 0), **OPTIONS)
-    splicer = parquet_splice.Splicer(io.BytesIO(), template)
+    sink = io.BytesIO()
+    splicer = parquet_splice.Splicer(sink, template)
     with pytest.raises(parquet_splice.SpliceError, match="offset index|column index"):
         splicer.append(_file(table, write_page_index=True, **OPTIONS))
     with pytest.raises(parquet_splice.SpliceError, match="schema differs"):
@@ -112,6 +119,14 @@ def test_what_cannot_be_spliced_is_refused():
         noise = rng.integers(0, 256, rng.integers(1, 300), dtype=np.uint8).tobytes()
         with pytest.raises(parquet_splice.SpliceError):
             splicer.append(b"PAR1" + noise + len(noise).to_bytes(4, "little") + b"PAR1")
+    other = _file(_table(100, 2), **OPTIONS)  # same schema and size class, other values
+    for data in (other, whole[:-1], whole + b"x", b"PAR2" + whole[4:]):
+        with pytest.raises(parquet_splice.SpliceError, match="not the file its layout"):
+            splicer.append(data, parquet_splice.Layout(whole))
+    splicer.append(whole, parquet_splice.Layout(whole))  # refusals left the file as it was: it takes this one
+    splicer.close()
+    got, want = (pq.read_table(io.BytesIO(d)).to_pandas() for d in (sink.getvalue(), whole))
+    pd.testing.assert_frame_equal(got, want, check_exact=True)
 
 
 def test_designs_parquet_is_parquet_writer_output_of_the_chunks(tmp_path, root):
@@ -171,7 +186,7 @@ def _chunks(draw):
 @given(_chunks())
 def test_property_splice_equals_parquet_writer(chunks):
     """Any schema, sizes and writer options (several pages per chunk included): splicing the
-    chunk files gives ParquetWriter's bytes."""
+    chunk files (with or without a Layout computed beforehand) gives ParquetWriter's bytes."""
     tables, options = chunks
     schema = tables[0].schema
     want, template, got = io.BytesIO(), io.BytesIO(), io.BytesIO()
@@ -181,7 +196,8 @@ def test_property_splice_equals_parquet_writer(chunks):
     with pq.ParquetWriter(template, schema, **options):
         pass
     splicer = parquet_splice.Splicer(got, template.getvalue())
-    for t in tables:
-        splicer.append(_file(t, **options))
+    for k, t in enumerate(tables):  # every other file with its Layout computed beforehand
+        data = _file(t, **options)
+        splicer.append(data, parquet_splice.Layout(data) if k % 2 else None)
     splicer.close()
     assert got.getvalue() == want.getvalue()

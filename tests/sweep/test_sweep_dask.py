@@ -83,6 +83,46 @@ def test_local_cluster_settings_reach_its_scheduler_and_workers():
     assert dask.config.get(key) == before
 
 
+@pytest.mark.parametrize("seen", ["missing", "another chunk's", "encoded otherwise"])
+def test_chunk_file_not_as_its_task_wrote_it(seen, tmp_path, monkeypatch):
+    """The driver copies a chunk file's row group only when the file is the one its task wrote
+    (the layout the task returned) or, failing that, of this sweep and chunk (its footer's tags);
+    else one line names the file (e.g. an output folder the workers do not share)."""
+    from dask.distributed import Client, LocalCluster
+
+    from optim.sweep import engines, store
+
+    spec = sweep.load_spec(SMALL)
+    write = engines._write_checkpoint
+
+    def worker_writes(spec, out, kernel, index, designs, front):  # what the driver then finds
+        data = write(spec, out, kernel, index, designs, front)
+        path = store.chunk_paths(out, index)[0]
+        if index == 1 and seen == "missing":
+            path.unlink()
+        elif index == 1 and seen == "another chunk's":
+            path.write_bytes(store.encode_chunk(designs, spec, 0, kernel.dictionary_columns))
+        elif index == 1:
+            path.write_bytes(store.encode_chunk(designs, spec, index))  # tags right, no dictionary pages
+        return data
+
+    monkeypatch.setattr(engines, "_write_checkpoint", worker_writes)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0",
+                      silence_logs=logging.CRITICAL) as c, Client(c):
+        run = lambda: sweep.run_sweep(spec, tmp_path / "dask", progress=False, figures=False, engine="dask",
+                                      scheduler=c.scheduler_address)
+        if seen == "encoded otherwise":
+            run()
+        else:
+            with pytest.raises(InputError, match=r"chunk-00001\.parquet: missing or incomplete after the run; "
+                                                 "the output folder must be on a file system every worker shares"):
+                run()
+    if seen == "encoded otherwise":
+        sweep.run_sweep(spec, tmp_path / "local", progress=False, figures=False)
+        pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "dask" / "designs.parquet"),
+                                      pd.read_parquet(tmp_path / "local" / "designs.parquet"))
+
+
 def test_dask_resume_after_losing_chunks(chain_spec, cluster, tmp_path):
     out = tmp_path / "run"
     sweep.run_sweep(chain_spec, out, progress=False)
