@@ -77,7 +77,7 @@ def _dask_client(workers, scheduler, stack):
     from dask.distributed import Client
 
     if scheduler is not None:
-        return stack.enter_context(Client(scheduler, timeout="30s"))
+        return _running_client(scheduler) or stack.enter_context(Client(scheduler, timeout="30s"))
     # The workers are started with SIGINT ignored (they keep it): Ctrl-C at a terminal reaches the
     # whole process group, and only this process should answer it, by stopping the sweep cleanly.
     main = threading.current_thread() is threading.main_thread()
@@ -88,6 +88,22 @@ def _dask_client(workers, scheduler, stack):
         if main:
             signal.signal(signal.SIGINT, previous)
     return stack.enter_context(Client(cluster))
+
+
+def _running_client(address):
+    """This process's default Client when it is running, synchronous and connected to the scheduler
+    at ``address``, else None: a sweep then uses it (and leaves it open) rather than connecting a
+    Client of its own, with its own event loop thread, for every run."""
+    from distributed import default_client
+
+    try:
+        client = default_client()
+    except ValueError:  # no Client in this process
+        return None
+    scheduler = getattr(client, "scheduler", None)
+    if client.status != "running" or client.asynchronous or getattr(scheduler, "address", None) != address:
+        return None
+    return client
 
 
 #: Worker environment of :func:`local_cluster`: dask sets ``MALLOC_TRIM_THRESHOLD_=65536`` in the
@@ -181,12 +197,18 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
     if not todo:
         return
     with contextlib.ExitStack() as stack:
+        import uuid
+
         from dask.distributed import as_completed
 
         noise = stack.enter_context(_StopNoise())  # entered first: it stays until the cluster is closed
         client = _dask_client(workers, scheduler, stack)
-        futures = [client.submit(_remote_chunk, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
-                                 pure=False) for index in todo]
+        # Keys of this run only: a scheduler takes a key it holds for the task it already has, so
+        # another run of the same sweep (another output folder) would get this run's results and
+        # find its own chunk files missing. Zero-padded: the tasks start in chunk order.
+        run = uuid.uuid4().hex[:12]
+        keys = [f"optim-chunk-{spec.sha256[:12]}-{run}-{index:05d}" for index in todo]
+        futures = client.map(_remote_chunk, [spec] * len(todo), [str(out)] * len(todo), todo, key=keys, pure=False)
         try:
             for future in as_completed(futures):
                 on_done(*future.result())
@@ -374,7 +396,9 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
     workers : int, optional
         Worker processes of the LocalCluster the dask engine starts (default: the CPU count) [-].
     scheduler : str, optional
-        Address of a running Dask scheduler (e.g. ``tcp://host:8786``) to use instead [-].
+        Address of a running Dask scheduler (e.g. ``tcp://host:8786``) to use instead, through
+        this process's default Client when it is connected there (left open), else a Client of
+        the sweep's own [-].
 
     Returns
     -------

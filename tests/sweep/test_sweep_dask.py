@@ -123,6 +123,49 @@ def test_chunk_file_not_as_its_task_wrote_it(seen, tmp_path, monkeypatch):
                                       pd.read_parquet(tmp_path / "local" / "designs.parquet"))
 
 
+def test_a_sweep_uses_the_running_client_of_its_scheduler(cluster, tmp_path, monkeypatch):
+    """With a Client of this process connected to the scheduler, the sweep submits through it
+    (no Client of its own, with its own event loop thread, per run) and leaves it open."""
+    import distributed
+
+    made = []
+    init = distributed.Client.__init__
+
+    def counted(self, *args, **kwargs):
+        made.append(args)
+        init(self, *args, **kwargs)
+
+    monkeypatch.setattr(distributed.Client, "__init__", counted)
+    manifest = sweep.run_sweep(sweep.load_spec(SMALL), tmp_path / "run", progress=False, figures=False,
+                               engine="dask", scheduler=cluster[0].scheduler_address)
+    assert manifest["status"] == "complete" and made == [] and cluster[1].status == "running"
+
+
+def test_two_sweeps_of_one_spec_at_once_on_one_cluster(cluster, tmp_path):
+    """Two runs of the same sweep into two folders at the same time, through this process's Client:
+    each task computes its own run's chunk (the task keys are per run), so both complete."""
+    import threading
+
+    spec = sweep.load_spec(SMALL)
+    results = {}
+
+    def run(name):
+        try:
+            results[name] = sweep.run_sweep(spec, tmp_path / name, progress=False, figures=False, engine="dask",
+                                            scheduler=cluster[0].scheduler_address)
+        except BaseException as exc:  # reported below
+            results[name] = exc
+
+    threads = [threading.Thread(target=run, args=(name,)) for name in ("a", "b")]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=300)
+    assert all(isinstance(results.get(name), dict) for name in "ab"), results
+    assert (tmp_path / "a" / "pareto.csv").read_bytes() == (tmp_path / "b" / "pareto.csv").read_bytes()
+    assert (tmp_path / "a" / "designs.parquet").read_bytes() == (tmp_path / "b" / "designs.parquet").read_bytes()
+
+
 def test_dask_resume_after_losing_chunks(chain_spec, cluster, tmp_path):
     out = tmp_path / "run"
     sweep.run_sweep(chain_spec, out, progress=False)
