@@ -185,9 +185,20 @@ class _StopNoise:
             logging.getLogger(name).removeFilter(self)
 
 
+#: Results the dask engine gathers in one round trip, at most, while tasks finish less than
+#: :data:`GATHER_WAIT_S` apart: each gather costs the driver (and the scheduler beside it) a
+#: request, a fetch from each worker and a reply; gathered one by one, 32 results cost a 2-worker
+#: sweep about 0.06 s more of the driver's CPU (the sweep of ``benchmarks/bench_scaling.py``).
+GATHER_BATCH = 8
+#: Seconds between two tasks finishing above which the finished results are gathered at once [s].
+GATHER_WAIT_S = 0.25
+
+
 def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
     """Chunks ``todo`` as tasks on a Dask cluster; ``on_done(*result)`` with each :func:`_remote_chunk`
-    result as it completes.
+    result, in completion order, gathered in batches of up to :data:`GATHER_BATCH` while tasks
+    finish quickly (a result waits at most about GATHER_BATCH x GATHER_WAIT_S), at once after a
+    failed task or a slow one.
 
     Each task returns its chunk's :func:`_summary`, merged front and designs file layout, so nothing
     is transferred or computed after the tasks.
@@ -210,8 +221,17 @@ def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
         keys = [f"optim-chunk-{spec.sha256[:12]}-{run}-{index:05d}" for index in todo]
         futures = client.map(_remote_chunk, [spec] * len(todo), [str(out)] * len(todo), todo, key=keys, pure=False)
         try:
+            batch, left, last = [], len(futures), time.perf_counter()
             for future in as_completed(futures):
-                on_done(*future.result())
+                batch.append(future)
+                left -= 1
+                now, previous = time.perf_counter(), last
+                last = now
+                if (len(batch) >= GATHER_BATCH or not left or future.status != "finished"
+                        or now - previous > GATHER_WAIT_S):  # tasks finishing slowly: no batch to wait for
+                    for result in client.gather(batch):
+                        on_done(*result)
+                    batch = []
         except BaseException:  # a stop or a failed task: no task keeps writing into the folder
             noise.stopping = True
             client.cancel(futures)

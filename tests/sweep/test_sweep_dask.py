@@ -123,6 +123,48 @@ def test_chunk_file_not_as_its_task_wrote_it(seen, tmp_path, monkeypatch):
                                       pd.read_parquet(tmp_path / "local" / "designs.parquet"))
 
 
+def test_rejected_scenarios_recorded_with_their_reasons_as_locally(cluster, tmp_path):
+    """Scenarios the search rejects reach the dask engine's manifest with their status and reason
+    (from each task's summary), as the local engine records them, and the files are the same."""
+    text = SMALL.read_text().replace("max_tjt_h = [300]", "max_tjt_h = [2, 300]").replace(
+        'objective = "tjt"', 'objective = "energy"\nresize = [0, 2]')
+    path = tmp_path / "unbounded.toml"
+    path.write_text(text)
+    spec = sweep.load_spec(path)
+    local = sweep.run_sweep(spec, tmp_path / "local", progress=False, figures=False)
+    remote = sweep.run_sweep(spec, tmp_path / "dask", progress=False, figures=False, engine="dask",
+                             scheduler=cluster[0].scheduler_address)
+    failed = remote["scenarios_not_evaluated"]
+    assert failed and failed == local["scenarios_not_evaluated"]
+    assert all("unbounded in the number of drones" in row["reason"] for row in failed.values())
+    assert (tmp_path / "dask" / "pareto.csv").read_bytes() == (tmp_path / "local" / "pareto.csv").read_bytes()
+    assert (tmp_path / "dask" / "designs.parquet").read_bytes() == (tmp_path / "local" / "designs.parquet").read_bytes()
+
+
+def test_a_task_that_raises_stops_the_sweep_with_its_error(tmp_path, monkeypatch):
+    """A chunk task's exception reaches the caller as itself, and no task is left running."""
+    from dask.distributed import Client, LocalCluster
+
+    from optim.sweep import engines
+
+    run_chunk = engines.run_chunk
+
+    def failing(spec, index):
+        if index == 2:
+            raise RuntimeError("chunk 2 cannot be computed")
+        return run_chunk(spec, index)
+
+    monkeypatch.setattr(engines, "run_chunk", failing)
+    spec = sweep.load_spec(SMALL)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0",
+                      silence_logs=logging.CRITICAL) as c, Client(c) as client:
+        with pytest.raises(RuntimeError, match="chunk 2 cannot be computed"):
+            sweep.run_sweep(spec, tmp_path / "dask", progress=False, figures=False, engine="dask",
+                            scheduler=c.scheduler_address)
+        assert client.run_on_scheduler(lambda dask_scheduler: [
+            k for k, t in dask_scheduler.tasks.items() if t.state in ("processing", "queued", "no-worker")]) == []
+
+
 def test_a_sweep_uses_the_running_client_of_its_scheduler(cluster, tmp_path, monkeypatch):
     """With a Client of this process connected to the scheduler, the sweep submits through it
     (no Client of its own, with its own event loop thread, per run) and leaves it open."""
