@@ -400,16 +400,27 @@ class Splicer:
         layout : Layout, optional
             Its :class:`Layout`, computed beforehand (default: computed here) [-].
         """
-        if layout is None:
-            layout = Layout(data)
-        elif not layout.matches(data):
-            raise SpliceError("not the file its layout was computed from")
-        if layout.schema != self._schema:
-            raise SpliceError("its Parquet schema differs from the file's")
-        self._groups += layout.row_groups(self._position - len(MAGIC), len(self._groups))
-        self._rows += layout.rows
-        self._sink.write(memoryview(data).cast("B")[len(MAGIC):len(MAGIC) + layout.body])
-        self._position += layout.body
+        by, first = self._position - len(MAGIC), len(self._groups)
+        if layout is None:  # decoded here, the offsets moved in place (what a Layout defers)
+            body, meta = split(data)
+            try:
+                if encode([_field(meta, _FMD_SCHEMA)]) != self._schema:
+                    raise SpliceError("its Parquet schema differs from the file's")
+                groups = list(map(encode, _moved_row_groups(meta, lambda offset: offset + by, lambda k: first + k)))
+                rows = _field(meta, _FMD_NUM_ROWS)[2]
+            except (TypeError, IndexError):  # a required field missing or of another type
+                raise SpliceError("a footer without the fields of a Parquet FileMetaData") from None
+        else:
+            if not layout.matches(data):
+                raise SpliceError("not the file its layout was computed from")
+            if layout.schema != self._schema:
+                raise SpliceError("its Parquet schema differs from the file's")
+            body = memoryview(data).cast("B")[len(MAGIC):len(MAGIC) + layout.body]
+            groups, rows = layout.row_groups(by, first), layout.rows
+        self._groups += groups
+        self._rows += rows
+        self._sink.write(body)
+        self._position += len(body)
 
     def close(self):
         """Write the footer and the closing magic (the file is complete after this) [-]."""
