@@ -4,7 +4,8 @@
 engine. The local engine streams each chunk into designs.parquet and pareto.csv as it is
 computed, encoding its chunk files on two background threads while it computes the next ones;
 the dask engine runs chunk tasks on the workers and, as they complete, appends each chunk in
-chunk order: its file's row group to designs.parquet, the front its task returned to pareto.csv.
+chunk order: its file's row group to designs.parquet (laid out by its task:
+:class:`~optim.sweep.parquet_splice.Layout`), the front its task returned to pareto.csv.
 Chunks split the scenarios cleanly and a front is per scenario, so the union of the chunks'
 fronts is their concatenation in chunk order, and both engines write the same bytes.
 """
@@ -40,19 +41,25 @@ def chunk_task(spec, out_dir, index):
     tuple
         (index, the chunk's designs as a pyarrow.Table, its local front as a pandas.DataFrame) [-].
     """
+    return (index, *_computed(spec, out_dir, index)[1:3])
+
+
+def _computed(spec, out_dir, index):
+    """(kernel, designs table, front, designs file bytes) of chunk ``index``, its two files written [-]."""
     kernel = kernel_of(spec)
     designs, front = run_chunk(spec, index)
     designs = kernel.designs_table(designs)
-    _write_checkpoint(spec, out_dir, kernel, index, designs, front)
-    return index, designs, front
+    return kernel, designs, front, _write_checkpoint(spec, out_dir, kernel, index, designs, front)
 
 
 def _remote_chunk(spec, out_dir, index):
-    """:func:`chunk_task` on a worker: (index, :func:`_summary` of its designs, merged front); the
-    designs stay in their file."""
-    index, designs, front = chunk_task(spec, out_dir, index)
-    kernel = kernel_of(spec)
-    return index, _summary(kernel, designs), kernel.fresh_front(front)
+    """:func:`chunk_task` on a worker: (index, :func:`_summary` of its designs, merged front, the
+    :class:`~optim.sweep.parquet_splice.Layout` of its designs file); the designs stay in their
+    file, and the driver decodes no footer to copy its row group."""
+    from optim.sweep.parquet_splice import Layout
+
+    kernel, designs, front, data = _computed(spec, out_dir, index)
+    return index, _summary(kernel, designs), kernel.fresh_front(front), Layout(data)
 
 
 def _summary(kernel, designs):
@@ -70,7 +77,7 @@ def _dask_client(workers, scheduler, stack):
     from dask.distributed import Client
 
     if scheduler is not None:
-        return stack.enter_context(Client(scheduler, timeout="30s"))
+        return _running_client(scheduler) or stack.enter_context(Client(scheduler, timeout="30s"))
     # The workers are started with SIGINT ignored (they keep it): Ctrl-C at a terminal reaches the
     # whole process group, and only this process should answer it, by stopping the sweep cleanly.
     main = threading.current_thread() is threading.main_thread()
@@ -83,11 +90,35 @@ def _dask_client(workers, scheduler, stack):
     return stack.enter_context(Client(cluster))
 
 
+def _running_client(address):
+    """This process's default Client when it is running, synchronous and connected to the scheduler
+    at ``address``, else None: a sweep then uses it (and leaves it open) rather than connecting a
+    Client of its own, with its own event loop thread, for every run."""
+    from distributed import default_client
+
+    try:
+        client = default_client()
+    except ValueError:  # no Client in this process
+        return None
+    scheduler = getattr(client, "scheduler", None)
+    if client.status != "running" or client.asynchronous or getattr(scheduler, "address", None) != address:
+        return None
+    return client
+
+
 #: Worker environment of :func:`local_cluster`: dask sets ``MALLOC_TRIM_THRESHOLD_=65536`` in the
 #: workers it spawns, which turns off glibc's dynamic mmap threshold, so every large temporary
 #: array is mapped and faulted in anew; the search kernel then runs about 1.3x slower per chunk
 #: (measured in ``benchmarks/bench_scaling.py``). None leaves the variable unset (glibc's default).
 WORKER_ENVIRON = {"MALLOC_TRIM_THRESHOLD_": None}
+
+#: Dask settings of :func:`local_cluster`'s processes (its scheduler and nannies run in this
+#: process, beside the sweep's own work, on the cores the workers compute on). Each server checks
+#: its event loop's health every 20 ms by default, only to log a warning when the loop stalls;
+#: these processes log only CRITICAL records, so the check is kept at 1 s. The system monitor
+#: feeds the dashboard's plots. With the defaults an idle 2-worker cluster cost this process
+#: 0.05 s of CPU a second, 0.014 s with these.
+CLUSTER_CONFIG = {"distributed.admin.tick.interval": "1s", "distributed.admin.system-monitor.interval": "2s"}
 
 
 def local_cluster(workers):
@@ -114,7 +145,7 @@ def local_cluster(workers):
     from dask.distributed import LocalCluster
 
     environ = {f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_ENVIRON.items()}
-    with dask.config.set(environ):
+    with dask.config.set({**environ, **CLUSTER_CONFIG}):  # the nannies pass it on to their workers
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                             silence_logs=logging.CRITICAL)
 
@@ -154,26 +185,53 @@ class _StopNoise:
             logging.getLogger(name).removeFilter(self)
 
 
-def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
-    """Chunks ``todo`` as tasks on a Dask cluster; ``on_done(index, summary, front)`` as each completes.
+#: Results the dask engine gathers in one round trip, at most, while tasks finish less than
+#: :data:`GATHER_WAIT_S` apart: each gather costs the driver (and the scheduler beside it) a
+#: request, a fetch from each worker and a reply; gathered one by one, 32 results cost a 2-worker
+#: sweep about 0.06 s more of the driver's CPU (the sweep of ``benchmarks/bench_scaling.py``).
+GATHER_BATCH = 8
+#: Seconds between two tasks finishing above which the finished results are gathered at once [s].
+GATHER_WAIT_S = 0.25
 
-    Each task returns its chunk's :func:`_summary` and merged front, so nothing is transferred
-    or computed after the tasks.
+
+def _run_chunks_dask(spec, out, todo, workers, scheduler, on_done):
+    """Chunks ``todo`` as tasks on a Dask cluster; ``on_done(*result)`` with each :func:`_remote_chunk`
+    result, in completion order, gathered in batches of up to :data:`GATHER_BATCH` while tasks
+    finish quickly (a result waits at most about GATHER_BATCH x GATHER_WAIT_S), at once after a
+    failed task or a slow one.
+
+    Each task returns its chunk's :func:`_summary`, merged front and designs file layout, so nothing
+    is transferred or computed after the tasks.
     """
     import contextlib
 
     if not todo:
         return
     with contextlib.ExitStack() as stack:
+        import uuid
+
         from dask.distributed import as_completed
 
         noise = stack.enter_context(_StopNoise())  # entered first: it stays until the cluster is closed
         client = _dask_client(workers, scheduler, stack)
-        futures = [client.submit(_remote_chunk, spec, str(out), index, key=f"optim-chunk-{spec.sha256[:12]}-{index}",
-                                 pure=False) for index in todo]
+        # Keys of this run only: a scheduler takes a key it holds for the task it already has, so
+        # another run of the same sweep (another output folder) would get this run's results and
+        # find its own chunk files missing. Zero-padded: the tasks start in chunk order.
+        run = uuid.uuid4().hex[:12]
+        keys = [f"optim-chunk-{spec.sha256[:12]}-{run}-{index:05d}" for index in todo]
+        futures = client.map(_remote_chunk, [spec] * len(todo), [str(out)] * len(todo), todo, key=keys, pure=False)
         try:
+            batch, left, last = [], len(futures), time.perf_counter()
             for future in as_completed(futures):
-                on_done(*future.result())
+                batch.append(future)
+                left -= 1
+                now, previous = time.perf_counter(), last
+                last = now
+                if (len(batch) >= GATHER_BATCH or not left or future.status != "finished"
+                        or now - previous > GATHER_WAIT_S):  # tasks finishing slowly: no batch to wait for
+                    for result in client.gather(batch):
+                        on_done(*result)
+                    batch = []
         except BaseException:  # a stop or a failed task: no task keeps writing into the folder
             noise.stopping = True
             client.cancel(futures)
@@ -291,18 +349,22 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
             meter.keep(rows)
     todo = [i for i in range(spec.n_chunks) if i not in chunks]  # kept files that went bad are computed again
     written = [0]  # chunks appended to both files, in order
-    computed = {}  # chunk index -> (_summary, front), as its task returned them
+    computed = {}  # chunk index -> (_summary, front, designs file layout), as its task returned them
 
     def append_ready():
         while written[0] < spec.n_chunks and written[0] in chunks:
             index = written[0]
             designs_path, front_path = store.chunk_paths(out, index)
+            layout = None
             if index in computed:
-                summary, front = computed.pop(index)
-                try:  # its footer's tags checked, no column read
-                    data = designs_path.read_bytes() if store.chunk_rows(designs_path, spec, index) == summary[0] else None
+                summary, front, layout = computed.pop(index)
+                try:
+                    data = designs_path.read_bytes()
                 except OSError:
                     data = None
+                if data is not None and not layout.matches(data):  # not the bytes its task wrote
+                    layout = None  # kept when of this sweep and chunk (its footer's tags checked, no column read)
+                    data = data if store.chunk_rows(designs_path, spec, index) == summary[0] else None
             else:
                 data, summary = _read_designs(spec, out, kernel, index) or (None, None)
                 front = store.read_chunk_table(front_path, spec, index)
@@ -312,14 +374,14 @@ def _run_dask(spec, out, kernel, kept, meter, writer, pareto, not_evaluated, wor
 
                 raise InputError(f"{designs_path}: missing or incomplete after the run; the "
                                  "output folder must be on a file system every worker shares")
-            writer.append(data, summary[1], designs_path)
+            writer.append(data, summary[1], designs_path, layout)
             pareto.write(front)
             not_evaluated.extend(summary[2])
             written[0] += 1
 
-    def done(index, summary, front):
+    def done(index, summary, front, layout):
         chunks[index] = (summary[0], False)
-        computed[index] = (summary, front)
+        computed[index] = (summary, front, layout)
         meter.step(summary[0])
         append_ready()
 
@@ -354,7 +416,9 @@ def run_sweep(spec, out_dir, resume=False, progress=None, figures=True, engine="
     workers : int, optional
         Worker processes of the LocalCluster the dask engine starts (default: the CPU count) [-].
     scheduler : str, optional
-        Address of a running Dask scheduler (e.g. ``tcp://host:8786``) to use instead [-].
+        Address of a running Dask scheduler (e.g. ``tcp://host:8786``) to use instead, through
+        this process's default Client when it is connected there (left open), else a Client of
+        the sweep's own [-].
 
     Returns
     -------

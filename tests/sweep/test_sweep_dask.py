@@ -64,6 +64,150 @@ def test_dask_two_workers_byte_identical_to_local(which, chain_spec, cluster, tm
     assert remote["counts"] == local["counts"]
 
 
+def test_local_cluster_settings_reach_its_scheduler_and_workers():
+    """engines.CLUSTER_CONFIG holds in the dask engine's scheduler and in each worker process (the
+    nannies pass it on), not in this process's own dask config."""
+    import dask
+    from dask.distributed import Client
+    from dask.utils import parse_timedelta
+
+    from optim.sweep.engines import CLUSTER_CONFIG, local_cluster
+
+    key = "distributed.admin.tick.interval"
+    before = dask.config.get(key)
+    with local_cluster(1) as c, Client(c) as client:
+        workers = client.run(lambda dask_worker: dask_worker._tick_interval)
+        scheduler = client.run_on_scheduler(lambda dask_scheduler: dask_scheduler._tick_interval)
+    assert list(workers.values()) == [parse_timedelta(CLUSTER_CONFIG[key])]
+    assert scheduler == parse_timedelta(CLUSTER_CONFIG[key]) != parse_timedelta(before)
+    assert dask.config.get(key) == before
+
+
+@pytest.mark.parametrize("seen", ["missing", "another chunk's", "encoded otherwise"])
+def test_chunk_file_not_as_its_task_wrote_it(seen, tmp_path, monkeypatch):
+    """The driver copies a chunk file's row group only when the file is the one its task wrote
+    (the layout the task returned) or, failing that, of this sweep and chunk (its footer's tags);
+    else one line names the file (e.g. an output folder the workers do not share)."""
+    from dask.distributed import Client, LocalCluster
+
+    from optim.sweep import engines, store
+
+    spec = sweep.load_spec(SMALL)
+    write = engines._write_checkpoint
+
+    def worker_writes(spec, out, kernel, index, designs, front):  # what the driver then finds
+        data = write(spec, out, kernel, index, designs, front)
+        path = store.chunk_paths(out, index)[0]
+        if index == 1 and seen == "missing":
+            path.unlink()
+        elif index == 1 and seen == "another chunk's":
+            path.write_bytes(store.encode_chunk(designs, spec, 0, kernel.dictionary_columns))
+        elif index == 1:
+            path.write_bytes(store.encode_chunk(designs, spec, index))  # tags right, no dictionary pages
+        return data
+
+    monkeypatch.setattr(engines, "_write_checkpoint", worker_writes)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0",
+                      silence_logs=logging.CRITICAL) as c, Client(c):
+        run = lambda: sweep.run_sweep(spec, tmp_path / "dask", progress=False, figures=False, engine="dask",
+                                      scheduler=c.scheduler_address)
+        if seen == "encoded otherwise":
+            run()
+        else:
+            with pytest.raises(InputError, match=r"chunk-00001\.parquet: missing or incomplete after the run; "
+                                                 "the output folder must be on a file system every worker shares"):
+                run()
+    if seen == "encoded otherwise":
+        sweep.run_sweep(spec, tmp_path / "local", progress=False, figures=False)
+        pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "dask" / "designs.parquet"),
+                                      pd.read_parquet(tmp_path / "local" / "designs.parquet"))
+
+
+def test_rejected_scenarios_recorded_with_their_reasons_as_locally(cluster, tmp_path):
+    """Scenarios the search rejects reach the dask engine's manifest with their status and reason
+    (from each task's summary), as the local engine records them, and the files are the same."""
+    text = SMALL.read_text().replace("max_tjt_h = [300]", "max_tjt_h = [2, 300]").replace(
+        'objective = "tjt"', 'objective = "energy"\nresize = [0, 2]')
+    path = tmp_path / "unbounded.toml"
+    path.write_text(text)
+    spec = sweep.load_spec(path)
+    local = sweep.run_sweep(spec, tmp_path / "local", progress=False, figures=False)
+    remote = sweep.run_sweep(spec, tmp_path / "dask", progress=False, figures=False, engine="dask",
+                             scheduler=cluster[0].scheduler_address)
+    failed = remote["scenarios_not_evaluated"]
+    assert failed and failed == local["scenarios_not_evaluated"]
+    assert all("unbounded in the number of drones" in row["reason"] for row in failed.values())
+    assert (tmp_path / "dask" / "pareto.csv").read_bytes() == (tmp_path / "local" / "pareto.csv").read_bytes()
+    assert (tmp_path / "dask" / "designs.parquet").read_bytes() == (tmp_path / "local" / "designs.parquet").read_bytes()
+
+
+def test_a_task_that_raises_stops_the_sweep_with_its_error(tmp_path, monkeypatch):
+    """A chunk task's exception reaches the caller as itself, and no task is left running."""
+    from dask.distributed import Client, LocalCluster
+
+    from optim.sweep import engines
+
+    run_chunk = engines.run_chunk
+
+    def failing(spec, index):
+        if index == 2:
+            raise RuntimeError("chunk 2 cannot be computed")
+        return run_chunk(spec, index)
+
+    monkeypatch.setattr(engines, "run_chunk", failing)
+    spec = sweep.load_spec(SMALL)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0",
+                      silence_logs=logging.CRITICAL) as c, Client(c) as client:
+        with pytest.raises(RuntimeError, match="chunk 2 cannot be computed"):
+            sweep.run_sweep(spec, tmp_path / "dask", progress=False, figures=False, engine="dask",
+                            scheduler=c.scheduler_address)
+        assert client.run_on_scheduler(lambda dask_scheduler: [
+            k for k, t in dask_scheduler.tasks.items() if t.state in ("processing", "queued", "no-worker")]) == []
+
+
+def test_a_sweep_uses_the_running_client_of_its_scheduler(cluster, tmp_path, monkeypatch):
+    """With a Client of this process connected to the scheduler, the sweep submits through it
+    (no Client of its own, with its own event loop thread, per run) and leaves it open."""
+    import distributed
+
+    made = []
+    init = distributed.Client.__init__
+
+    def counted(self, *args, **kwargs):
+        made.append(args)
+        init(self, *args, **kwargs)
+
+    monkeypatch.setattr(distributed.Client, "__init__", counted)
+    manifest = sweep.run_sweep(sweep.load_spec(SMALL), tmp_path / "run", progress=False, figures=False,
+                               engine="dask", scheduler=cluster[0].scheduler_address)
+    assert manifest["status"] == "complete" and made == [] and cluster[1].status == "running"
+
+
+def test_two_sweeps_of_one_spec_at_once_on_one_cluster(cluster, tmp_path):
+    """Two runs of the same sweep into two folders at the same time, through this process's Client:
+    each task computes its own run's chunk (the task keys are per run), so both complete."""
+    import threading
+
+    spec = sweep.load_spec(SMALL)
+    results = {}
+
+    def run(name):
+        try:
+            results[name] = sweep.run_sweep(spec, tmp_path / name, progress=False, figures=False, engine="dask",
+                                            scheduler=cluster[0].scheduler_address)
+        except BaseException as exc:  # reported below
+            results[name] = exc
+
+    threads = [threading.Thread(target=run, args=(name,)) for name in ("a", "b")]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=300)
+    assert all(isinstance(results.get(name), dict) for name in "ab"), results
+    assert (tmp_path / "a" / "pareto.csv").read_bytes() == (tmp_path / "b" / "pareto.csv").read_bytes()
+    assert (tmp_path / "a" / "designs.parquet").read_bytes() == (tmp_path / "b" / "designs.parquet").read_bytes()
+
+
 def test_dask_resume_after_losing_chunks(chain_spec, cluster, tmp_path):
     out = tmp_path / "run"
     sweep.run_sweep(chain_spec, out, progress=False)
