@@ -526,7 +526,9 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     top : int
         Designs kept in :attr:`DesignResult.best` [-].
     tjt : {"closed-form", "simulated"}
-        Rank by Eq. 3 of [1], or also simulate the top designs by the Fig. 2 protocol [-].
+        Rank by Eq. 3 of [1], or also simulate the top designs by the Fig. 2 protocol, each on its
+        own chain of n hops of D / n (``slots="even"``, the default of :func:`simulate_chain`;
+        ``meta["slots"]``) [-].
     airborne : int
         Drones airborne at once for ``tjt="simulated"`` [-].
     rotorcraft : bool
@@ -613,6 +615,7 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         "drone" if per == "drone" else "cell_id")
     if tjt == "simulated":
         out.best, out.simulated = search.rank_simulated(candidates, drones, cells, sc, airborne, top)
+        out.meta["slots"] = search.SIMULATED_SLOTS  # the question makespan_h answers, as simulate_chain's slots
     else:
         out.best = candidates.head(top).copy()
     if scenario.get("radio") and scenario.get("relay", "ground") == "hover" and len(out.best):

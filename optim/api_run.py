@@ -58,7 +58,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
                    tilt_deg=0.0, azimuth_deg=_DEF["azimuth_deg"], irradiance_csv=None,
                    panel_area_cm2=_DEF["panel_area_cm2"], charge_efficiency=1.0, gantt_png=None, drones=None,
                    cells=None, weather=None, start_window=None, start_step="hourly", quantile=None,
-                   panel_model="paper"):
+                   panel_model="paper", slots="even"):
     """Simulate building one chain by the protocol of Fig. 2 of [1]; real sun optional.
 
     Parameters
@@ -81,6 +81,11 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         Radio range (default: the flight range) [km].
     departure_energy : {"full", "hop"}
         Energy a drone needs to leave [-].
+    slots : {"even", "range"}
+        Where the relays sit (:data:`optim.model.schedule.SLOT_RULES`): ``even`` (default, as
+        :func:`run_design` with ``tjt="simulated"``), n hops of D / n, the design's chain;
+        ``range``, a hop (flight or radio range) apart with the rest in the last hop, the chain
+        Eq. 3 of [1] implies (with ``airborne`` >= n its makespan is Eq. 3) [-].
     sun : {"constant", "clear-sky", "series", "weather"}
         Constant sun, pvlib clear sky at ``site``, the ``irradiance_csv`` series, or the
         ``weather`` file [-].
@@ -131,6 +136,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     from optim.model.clear_sky import CLEAR_SKY_MODELS
 
     check_choice("clear_sky_model", clear_sky_model, CLEAR_SKY_MODELS)  # else parse_site blames the site
+    check_choice("slots", slots, schedule.SLOT_RULES)
     if gantt_png is not None:
         from optim.io import FIGURE_FORMATS, check_output_file
 
@@ -171,7 +177,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
     result = schedule.simulate_chain(
         distance_km * 1e3, speed, flight_time, float(row["battery_energy"]), profile, hops=hops,
         airborne_limit=airborne, radio_range=None if radio_range_km is None else radio_range_km * 1e3,
-        departure_energy=departure_energy)
+        departure_energy=departure_energy, slots=slots)
     if gantt_png is not None:
         from optim.plots import gantt_chart
 
@@ -182,7 +188,8 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         "drone_id": int(row["drone_id"]), "model": str(row["model"]), "cell_id": int(cell_row["cell_id"]),
         "distance_km": distance_km, "payload_kg": payload_kg, "panel_mass_kg": panel_kg, "hops": result.hops,
         "flights": result.flights, "airborne_limit": result.airborne_limit,
-        "slot_spacing_km": result.slot_spacing / 1e3, "radio_range_km": result.radio_range / 1e3,
+        "slots": result.slot_rule, "slot_spacing_km": result.slot_spacing / 1e3,
+        "radio_range_km": result.radio_range / 1e3,
         "sun": sun, "start": None if result.start is None else result.start.isoformat(),
         "makespan_h": result.makespan_h, "tjt_h": result.tjt_h, "peak_sun_tjt_h": result.peak_sun_tjt_h,
         "difference_h": result.makespan_h - result.tjt_h,
@@ -211,7 +218,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
                  weather=None if weather is None else str(weather),
                  start_window=None if start_window is None else str(start_window).split(":", 1),
                  start_step=start_step if start_window is not None else None, quantile=quantile,
-                 tilt_deg=tilt_deg, azimuth_deg=azimuth_deg)
+                 tilt_deg=tilt_deg, azimuth_deg=azimuth_deg, slots=slots)
     if sun == "clear-sky":
         facts["clear_sky_model"] = clear_sky_model
     warnings = implausible(distance_km=distance_km, payload_kg=payload_kg, masses_kg=[row["mass"]],

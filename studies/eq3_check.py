@@ -25,6 +25,9 @@ import pathlib
 OUT = pathlib.Path(__file__).resolve().parent / "output" / "eq3_check"
 NORWAY = (69.65, 18.96)
 NORWAY_DAY = "2025-03-15"
+#: The study asks whether the protocol reproduces Eq. 3, so it simulates Eq. 3's chain: relays a flight
+#: range apart (:data:`optim.model.schedule.SLOT_RULES`; the simulator's default is the design's even hops).
+SLOTS = "range"
 
 
 def _dawn(site, day):
@@ -81,10 +84,11 @@ def main(out=None, small=False):
     for _, d in drones.iterrows():
         t_c = float(d["battery_energy"]) / power
         for rule in ("ceil", "paper"):
-            free = simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, hops=rule)
+            free = simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, hops=rule,
+                                  slots=SLOTS)
             one = simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, hops=rule,
-                                 airborne_limit=1)
-            bound = float(single_airborne_makespan(100e3, d["speed"], d["flight_time"], t_c, rule))
+                                 airborne_limit=1, slots=SLOTS)
+            bound = float(single_airborne_makespan(100e3, d["speed"], d["flight_time"], t_c, rule, SLOTS))
             rows.append({
                 "drone_id": int(d["drone_id"]), "model": d["model"], "hops_rule": rule, "hops": free.hops,
                 "flights": free.flights, "flight_min": d["flight_time"] / 60.0, "charge_min": t_c / 60.0,
@@ -105,8 +109,9 @@ def main(out=None, small=False):
         d = catalog.find_drone(drones, drone_id)
         t_c = float(d["battery_energy"]) / power
         for D in distances_km:
-            one = simulate_chain(D * 1e3, d["speed"], d["flight_time"], d["battery_energy"], power, airborne_limit=1)
-            bound = float(single_airborne_makespan(D * 1e3, d["speed"], d["flight_time"], t_c))
+            one = simulate_chain(D * 1e3, d["speed"], d["flight_time"], d["battery_energy"], power, airborne_limit=1,
+                                 slots=SLOTS)
+            bound = float(single_airborne_makespan(D * 1e3, d["speed"], d["flight_time"], t_c, slots=SLOTS))
             grid.append({"drone_id": drone_id, "model": d["model"], "distance_km": D, "hops": one.hops,
                          "eq3_h": one.tjt_h, "makespan_k1_h": one.makespan_h,
                          "k1_minus_eq3_h": one.makespan_h - one.tjt_h,
@@ -138,7 +143,8 @@ def main(out=None, small=False):
 
     worst = ceil.loc[ceil["k1_minus_eq3_h"].idxmax()]
     d = catalog.find_drone(drones, int(worst["drone_id"]))
-    gantt_chart(simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, airborne_limit=1),
+    gantt_chart(simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, airborne_limit=1,
+                               slots=SLOTS),
                 out / "gantt_k1.png",
                 title=f"{d['model']}, D = 100 km, cell 25, K = 1 (largest excess over Eq. 3)")
 
@@ -148,7 +154,7 @@ def main(out=None, small=False):
     sun = solar.PowerProfile(solar.ClearSkyIrradiance(site, dawn), float(cell["power_per_area"]))
     all_drones = drones
     tjt = journey_time(100e3, all_drones["speed"].to_numpy(), all_drones["flight_time"].to_numpy(),
-                       all_drones["battery_energy"].to_numpy(), sun)
+                       all_drones["battery_energy"].to_numpy(), sun, slots=SLOTS)
     norway = pd.DataFrame({
         "drone_id": all_drones["drone_id"], "model": all_drones["model"],
         "hops": chain.hop_count(100e3, all_drones["flight_range"].to_numpy()),
@@ -160,7 +166,7 @@ def main(out=None, small=False):
     norway["rank_eq3"] = norway["eq3_h"].rank(method="min").astype(int)
     best = norway.iloc[0]
     b = catalog.find_drone(drones, int(best["drone_id"]))
-    best_sim = simulate_chain(100e3, b["speed"], b["flight_time"], b["battery_energy"], sun)
+    best_sim = simulate_chain(100e3, b["speed"], b["flight_time"], b["battery_energy"], sun, slots=SLOTS)
     norway["simulated_h"] = np.nan
     norway.loc[0, "simulated_h"] = best_sim.makespan_h
     write_csv(out / "norway_march.csv", norway, float_format="%.9g")

@@ -273,10 +273,14 @@ def _run(args):
     if note:
         print(note)
     if args.tjt == "simulated":
-        print(f"makespan_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne "
-              f"({result.simulated} designs simulated); the simulator recharges the energy each hop used, Eq. 3 a full "
-              "battery" + ("; ranked by makespan_h" if args.objective == "tjt" else
-                           "; designs whose simulated makespan exceeds --max-tjt are dropped"))
+        print(textwrap.fill(
+            f"makespan_h: makespan of the Fig. 2 protocol with at most {args.airborne} drone(s) airborne on the "
+            f"design's chain ({result.simulated} designs simulated; slots even: n hops of D / n, as optim simulate "
+            "by default); each recharge refills what a hop used, Eq. 3 (tjt_h) a full battery, so makespan_h can be "
+            "below tjt_h (optim simulate --slots range: Eq. 3's chain)" + (
+                "; ranked by makespan_h" if args.objective == "tjt" else
+                "; designs whose simulated makespan exceeds --max-tjt are dropped"),
+            width=report.WIDTH, subsequent_indent="  ", break_on_hyphens=False))
     return 0
 
 

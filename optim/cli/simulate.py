@@ -15,8 +15,10 @@ def register(sub):
         "simulate", help="simulate building one chain: schedule, makespan vs Eq. 3, Gantt chart",
         description="Simulate the chain-building protocol of Fig. 2 of the selection paper for one "
                     "drone and cell: drones leapfrog from the base station, land and recharge from "
-                    "their panels; at most K are airborne. Under constant sun with K large the "
-                    "makespan equals Eq. 3; clear sky (pvlib) or a measured irradiance series "
+                    "their panels; at most K are airborne. The relays sit D / n apart (--slots even, "
+                    "the chain optim design designs and simulates) or a flight range "
+                    "apart (--slots range, the chain of Eq. 3: under constant sun with K large the "
+                    "makespan equals Eq. 3); clear sky (pvlib) or a measured irradiance series "
                     "adds nights.",
     )
     p.add_argument("--drone", required=True, metavar="ID|NAME", help="drone id or model name")
@@ -29,6 +31,10 @@ def register(sub):
     p.add_argument("--airborne", type=int, default=DEFAULTS["airborne"], metavar="K",
                    help="most drones airborne at once (default 1, as in the paper; K >= the hop count removes the limit)")
     p.add_argument("--radio-range-km", type=positive, metavar="R", help="radio range (default: the flight range)")
+    p.add_argument("--slots", choices=("even", "range"), default="even",
+                   help="where the relays sit: n hops of D / n (default, the design's chain, as optim design "
+                        "simulates it) or a "
+                        "hop (flight or radio range) apart with the rest in the last hop (Eq. 3's chain)")
     p.add_argument("--departure-energy", choices=("full", "hop"), default="full",
                    help="a drone leaves with a full battery (default) or the hop's energy")
     p.add_argument("--sun", choices=("constant", "clear-sky", "series", "weather"), default="constant",
@@ -63,7 +69,7 @@ def run(args):
     sim = optim.simulate_chain(
         drone=args.drone, cell=args.cell, distance_km=args.distance, payload_kg=args.payload,
         payload_model=args.payload_model, hops=args.hops, airborne=args.airborne, radio_range_km=args.radio_range_km,
-        departure_energy=args.departure_energy, sun=args.sun, irradiance_w_m2=args.irradiance, site=args.site,
+        departure_energy=args.departure_energy, slots=args.slots, sun=args.sun, irradiance_w_m2=args.irradiance, site=args.site,
         start=start, clear_sky_model=args.clear_sky_model, tilt_deg=args.tilt, azimuth_deg=args.azimuth,
         irradiance_csv=args.irradiance_csv, panel_area_cm2=args.panel_area, charge_efficiency=args.charge_efficiency,
         panel_model=args.panel_model,
@@ -103,19 +109,16 @@ def run(args):
 
 
 def _uneven_note(summary):
-    """A note when the slots leave a shorter last hop: ``design --tjt simulated`` spaces its hops evenly [-]."""
+    """A note when ``--slots range`` leaves a shorter last hop: the design's chain is ``--slots even`` [-]."""
     import textwrap
 
     from optim.cli import tables as report
 
     n, spacing, distance = summary["hops"], summary["slot_spacing_km"], summary["distance_km"]
     last = distance - (n - 1) * spacing
-    if n < 2 or abs(last - spacing) <= 1e-6 * spacing:  # even to display precision: no note
+    if summary["slots"] != "range" or n < 2 or abs(last - spacing) <= 1e-6 * spacing:  # even: no note
         return ""
-    even = f"{distance / n:.9g}"
-    if float(even) < distance / n:  # never below D / n, or ceil(D / range) would be n + 1
-        even = f"{distance / n * (1 + 1e-9):.9g}"
     return textwrap.fill(
-        f"Note: slots every {spacing:.4g} km, the last hop {last:.4g} km; optim design --tjt simulated spaces its {n} "
-        f"hops evenly ({distance / n:.4g} km each): --radio-range-km {even} simulates that chain.",
-        width=report.WIDTH, subsequent_indent="  ", break_on_hyphens=False)
+        f"Note: slots every {spacing:.4g} km, the last hop {last:.4g} km (--slots range, Eq. 3's chain); optim design "
+        f"--tjt simulated spaces its {n} hops evenly ({distance / n:.4g} km each): --slots even, the default, "
+        "simulates that chain.", width=report.WIDTH, subsequent_indent="  ", break_on_hyphens=False)

@@ -162,6 +162,12 @@ def _radio(meta):
     return "radio: none (any hop the drone can fly is assumed to close)"
 
 
+#: The Assumed line's words for each slot convention of a simulated chain
+#: (:data:`optim.model.schedule.SLOT_RULES`) [-].
+SLOTS = {"even": "slots: even, n hops of D / n (the design's chain; --slots range: Eq. 3's chain)",
+         "range": "slots: range, a hop apart and the rest in the last hop (Eq. 3's chain; --slots even: the design's)"}
+
+
 def assumptions(meta):
     """The "Assumed:" header line(s) of a table, from a result's metadata dict [-]."""
     import textwrap
@@ -175,6 +181,8 @@ def assumptions(meta):
     parts.append(_HOPS.get(meta.get("hops_rule"), f"hops: {meta.get('hops_rule')}"))
     if "radio_bound" in meta:
         parts.append(_radio(meta))
+    if meta.get("slots") in SLOTS:
+        parts.append(SLOTS[meta["slots"]])
     if "battery_model" in meta:
         exponent = meta.get("power_exponent", 1.0)
         power = "power ~ mass (Eq. 8 of [1])" if exponent == 1.0 else f"power ~ mass^{exponent:g} (momentum theory)"

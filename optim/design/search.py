@@ -49,6 +49,7 @@ from optim.design import search_batch, search_panel
 from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
+from optim.design.simulated import SLOTS as SIMULATED_SLOTS
 from optim.design.simulated import (check_one_start, rank_simulated, simulate_design, simulated_lower_bound,
                                     simulated_makespan)
 from optim.errors import InputError
@@ -56,7 +57,7 @@ from optim.model import chain, feasibility
 
 __all__ = ["check_one_start", "DESIGN_COLUMNS", "ENERGY_TOLERANCE", "MAX_DESIGNS", "OBJECTIVES", "Scenario", "SearchResult", "evaluate",
            "explain_infeasible", "node_table", "panel_mass", "rank", "rank_order", "rank_simulated", "search",
-           "simulate_design", "simulated_lower_bound", "simulated_makespan"]
+           "SIMULATED_SLOTS", "simulate_design", "simulated_lower_bound", "simulated_makespan"]
 
 # ------------------------------------------------------------------------------------------
 # the search

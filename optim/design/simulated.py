@@ -18,6 +18,10 @@ from optim.errors import InputError
 from optim.design.node_energy import travel_speed
 from optim.model import node
 
+#: The slot convention of the design's simulated chain (:data:`optim.model.schedule.SLOT_RULES`): its n
+#: hops of D / n, the default of ``optim simulate`` too, so both answer the same question [-].
+SLOTS = "even"
+
 
 def check_one_start(scenario):
     """Refuse a start window: the simulator schedules one departure (the scenario's ``start``).
@@ -81,8 +85,9 @@ def simulate_design(row, drones, cells, scenario, airborne, irradiance=None):
     The design is simulated (:func:`optim.model.schedule.simulate_chain`) with its battery energy
     E_b, its travel speed v (:func:`optim.design.node_energy.travel_speed`, the scenario's
     ``payload_model``), its endurance E_b / P_v with P_v = P(m) v / v_0 (so a hop of D / n uses
-    the node model's hop energy P(m) L / v_0 under either reading) and hops of D / n (the
-    simulator's radio range set to the hop length).
+    the node model's hop energy P(m) L / v_0 under either reading) and hops of D / n (slots
+    :data:`SLOTS`, ``"even"``, the default of ``optim simulate``; the simulator's radio range set to
+    the hop length, so its n is the design's whatever the design's hop limit).
 
     Parameters
     ----------
@@ -110,8 +115,8 @@ def simulate_design(row, drones, cells, scenario, airborne, irradiance=None):
     e_b = row.battery_energy_Wh * 3600.0
     v, endurance = node_flight(d, row.total_mass_kg, e_b, scenario.payload, scenario.payload_model, scenario.exponent)
     profile = _power_profile(cells, row.cell_id, row.panel_area_cm2 * 1e-4, scenario, irradiance)
-    return simulate.simulate_chain(scenario.distance, v, endurance, e_b, profile,
-                                   airborne_limit=airborne, radio_range=scenario.distance / row.hops)
+    return simulate.simulate_chain(scenario.distance, v, endurance, e_b, profile, airborne_limit=airborne,
+                                   radio_range=scenario.distance / row.hops, slots=SLOTS)
 
 
 def node_flight(drone, total_mass, battery_energy, payload, payload_model="speed", exponent=1.0):

@@ -3,13 +3,20 @@
 Geometry
 --------
 A drone of range s = v t_f ([1] Table 1) builds a chain of length D with n drones (n from
-:func:`optim.model.chain.hop_count`, Eq. 2 of [1] or Table 3's rule). The relay slots are at
-p_k = min(k a, D), k = 0..n, with a = min(s, R) the slot spacing (R the radio range, by default
-the range s) and p_0 = 0 the base station (BS): the final chain has nodes at a, 2a, ..., (n-1) a
-and the lead at D. Slots at k s, not at k D / n, are what Eq. 3 of [1] implies: every hop but the
-last uses the whole battery, so every charge of the lead takes the full t_c = E_0 / P_c (Eq. 4);
-with equal hops D / n a hop would use only (D / n) / s of the battery and its recharge would be
-shorter than the t_c Eq. 3 counts.
+:func:`optim.model.chain.hop_count`, Eq. 2 of [1] or Table 3's rule, on the hop a = min(s, R), R
+the radio range, by default the range s). Where the relays sit is a named convention,
+``slots`` (:data:`SLOT_RULES`), and the makespan answers a different question under each:
+
+- ``"even"`` (the default, here and in ``optim design --tjt simulated``): slots p_k = k D / n,
+  k = 0..n, n equal hops. This is the chain the design search designs (its ``hop_length_km``
+  D / n, its E_A2G after a hop of D / n). A hop uses E_0 (D / n) / s, so under the ``"full"``
+  departure rule each recharge of the lead is t_c (D / n) / s, not Eq. 3's t_c.
+- ``"range"``: slots p_k = min(k a, D): the final chain has nodes at a, 2a, ..., (n-1) a and the
+  lead at D. This is the chain Eq. 3 of [1] implies: every hop but the last uses the whole
+  battery, so every charge of the lead takes the full t_c = E_0 / P_c (Eq. 4).
+
+p_0 = 0 is the base station (BS). Both give the same n; they differ only where D is not a
+multiple of a.
 
 Protocol (Fig. 2 of [1])
 ------------------------
@@ -33,8 +40,8 @@ Policy: event-driven and greedy. At every landing or charge completion, eligible
 order of priority - the frontmost first, then the lowest number - until none is eligible or K
 are airborne. A drone that has finished charging but may not start waits.
 
-Why Eq. 3 holds
----------------
+Why Eq. 3 holds (``slots="range"``)
+-----------------------------------
 The lead makes n flights of total length D (time D / v) and, between them, n - 1 full recharges
 (each t_c, since every hop but the last empties the battery). Its own sequence therefore takes
 exactly TJT = D / v + (n - 1) t_c (Eq. 3 of [1]) and the chain is complete when the lead lands
@@ -44,21 +51,27 @@ that are to pass slot k move together, land together with empty batteries and ar
 together, so the drone that is to stay at p_k is always there when the others leave. Under any
 constraint the makespan is >= Eq. 3 (the lead's own sequence is a lower bound).
 
+Under ``slots="even"`` the same argument gives the lead's own sequence D / v + (n - 1) t_h with
+t_h = t_c (D / n) / s the recharge of one hop's energy: the makespan with K >= n, a lower bound
+of the makespan under any K, and at most Eq. 3 (equal to it when D / n = s). ``tjt`` (Eq. 3, full
+recharges) is then no lower bound of the makespan: the two answer different questions.
+
 With K = 1 the n (n + 1) / 2 flights share one airspace. Before the lead leaves p_k for the
 (k + 1)-th time every slot p_1..p_k must hold a grounded follower, which took at least
 c_k = k + k (k + 1) / 2 flights of duration f = a / v (the lead's k and the followers'
-1 + ... + k). With L_k the lead's k-th departure, L_1 = 0 and
+1 + ... + k; a = D / n under ``"even"``). With L_k the lead's k-th departure, L_1 = 0 and t_h
+the lead's recharge (t_c under ``"range"``)
 
-    L_{k+1} >= max(L_k + f + t_c, c_k f),    makespan >= L_n + f_last,
+    L_{k+1} >= max(L_k + f + t_h, c_k f),    makespan >= L_n + f_last,
 
-where f_last = (D - p_{n-1}) / v (:func:`single_airborne_makespan`). The bound equals Eq. 3 when
-t_c >= (n - 1) f: then all n entry flights are over before the lead is charged, every later wave
-of flights fits into the lead's charging and the greedy schedule attains Eq. 3 exactly. When many
-short hops meet a short charge (t_c < (n - 1) f) the airspace serialises the flights and the K = 1
-makespan exceeds Eq. 3. The greedy policy attains the bound in most such cases; it can exceed it
-because a flight is never interrupted: when the airspace is saturated, flights start on a grid of
-f and a lead charged in the middle of a follower's flight waits for it to land (up to f per lead
-step).
+where f_last = (D - p_{n-1}) / v (:func:`single_airborne_makespan`). The bound equals the lead's
+own sequence when t_h >= (n - 1) f: then all n entry flights are over before the lead is charged,
+every later wave of flights fits into the lead's charging and the greedy schedule attains it
+exactly. When many short hops meet a short charge (t_h < (n - 1) f) the airspace serialises the
+flights and the K = 1 makespan exceeds it. The greedy policy attains the bound in most such cases;
+it can exceed it because a flight is never interrupted: when the airspace is saturated, flights
+start on a grid of f and a lead charged in the middle of a follower's flight waits for it to land
+(up to f per lead step).
 
 References
 ----------
@@ -79,6 +92,9 @@ from optim.errors import InputError, SolverError
 from optim.model.solar import PowerProfile, charge_end_time
 
 DEPARTURE_RULES = ("full", "hop")
+#: Where the relays sit (module docstring): n equal hops of D / n (the design search's chain, the
+#: default) or slots a hop a = min(s, R) apart with the rest in the last hop (Eq. 3's chain) [-].
+SLOT_RULES = ("even", "range")
 
 #: Columns of :attr:`SimulationResult.schedule`, in order, with units.
 SCHEDULE_COLUMNS = {
@@ -113,8 +129,10 @@ class SimulationResult:
         TJT of the chain, the same quantity as ``tjt_h`` of ``optim rank`` and ``optim design``:
         the lead's own schedule of n flights (on this chain's slots) and n - 1 full recharges
         under the power profile (:func:`lead_schedule_tjt`); under a constant sun it is Eq. 3 of
-        [1], D / v + (n - 1) t_c. With the default slots (every hop but the last empties the
-        battery) it is a lower bound on the makespan, equal to it when the lead never waits [s].
+        [1], D / v + (n - 1) t_c. Under ``slots="range"`` (every hop but the last empties the
+        battery) it is a lower bound on the makespan, equal to it when the lead never waits; under
+        ``"even"`` the lead recharges only what a hop of D / n used, so the makespan can be
+        shorter [s].
     peak_sun_tjt : float
         Eq. 3 of [1] with t_c = E_0 / P at the profile's peak power: the TJT under endless
         sunshine at the best irradiance of the profile (equal to ``tjt`` under a constant sun;
@@ -122,7 +140,8 @@ class SimulationResult:
     hops : int
         Number of drones n [-].
     slot_spacing : float
-        Distance a between relay slots, min(range, radio range) [m].
+        Distance between relay slots: D / n under ``slots="even"``, min(range, radio range)
+        under ``"range"`` [m].
     slots : numpy.ndarray
         Slot positions p_0 = 0 .. p_n = D [m].
     airborne_limit : int
@@ -133,6 +152,8 @@ class SimulationResult:
         Number of flights, n (n + 1) / 2 [-].
     start : pandas.Timestamp or None
         Calendar instant of t = 0 (real sun), None under constant sun [-].
+    slot_rule : {"even", "range"}
+        Where the relays sit (:data:`SLOT_RULES`) [-].
     """
 
     schedule: object
@@ -146,6 +167,7 @@ class SimulationResult:
     radio_range: float
     flights: int
     start: object = None
+    slot_rule: str = "even"
     power_profile: object = field(default=None, repr=False, compare=False)
 
     @property
@@ -198,11 +220,17 @@ def lead_schedule_tjt(hop_times, battery_energy, power_profile):
     return float(np.asarray(tjt).reshape(-1)[0])
 
 
-def _slots(distance, spacing, n):
+def _slots(distance, spacing, n, rule):
     k = np.arange(n + 1, dtype=float)
-    slots = np.minimum(k * spacing, distance)
+    slots = k * (distance / n) if rule == "even" else np.minimum(k * spacing, distance)
     slots[-1] = distance
     return slots
+
+
+def check_slots(slots):
+    """Refuse a slot convention that is not one of :data:`SLOT_RULES` [-]."""
+    if slots not in SLOT_RULES:
+        raise InputError(f"allowed: {'|'.join(SLOT_RULES)}", parameter="slots", value=slots)
 
 
 def _check_design(distance, speed, flight_time, battery_energy):
@@ -213,7 +241,7 @@ def _check_design(distance, speed, flight_time, battery_energy):
 
 
 def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, *, hops="ceil",
-                   airborne_limit=None, radio_range=None, departure_energy="full"):
+                   airborne_limit=None, radio_range=None, departure_energy="full", slots="even"):
     """Simulate building the chain by the protocol of Fig. 2 of [1] (module docstring).
 
     Parameters
@@ -235,6 +263,9 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         Radio range R; the flight range s by default [m].
     departure_energy : {"full", "hop"}
         Energy a drone needs to start a hop: a full battery or the hop's own energy [-].
+    slots : {"even", "range"}
+        Where the relays sit: n hops of D / n (the design search's chain) or a hop
+        min(range, radio range) apart, the last hop the rest (Eq. 3's chain) [-].
 
     Returns
     -------
@@ -247,6 +278,7 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     _check_design(distance, speed, flight_time, battery_energy)
     if departure_energy not in DEPARTURE_RULES:
         raise InputError(f"departure_energy '{departure_energy}': allowed: {'|'.join(DEPARTURE_RULES)}")
+    check_slots(slots)
     if not isinstance(power_profile, PowerProfile):
         from optim.model.solar import ConstantIrradiance
 
@@ -273,7 +305,10 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         if not (math.isfinite(airborne_limit) and airborne_limit >= 1 and int(airborne_limit) == airborne_limit):
             raise InputError("allowed: an integer >= 1", parameter="airborne_limit", value=airborne_limit)
         limit = int(airborne_limit)
-    slots = _slots(distance, spacing, n)
+    positions = _slots(distance, spacing, n, slots)
+    if slots == "even":
+        spacing = distance / n
+    slot_rule, slots = slots, positions
     hop_energy = battery_energy * np.diff(slots) / flight_range  # energy of hop k -> k+1
     hop_time = np.diff(slots) / speed
     final = np.array([n] + [n - j + 1 for j in range(2, n + 1)], dtype=np.int64)
@@ -412,11 +447,12 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
     tjt = lead_schedule_tjt(hop_time, battery_energy, profile)
     return SimulationResult(schedule=schedule, makespan=makespan, tjt=tjt, peak_sun_tjt=peak_tjt, hops=n,
                             slot_spacing=spacing, slots=slots, airborne_limit=limit, radio_range=radio,
-                            flights=n * (n + 1) // 2, start=profile.start, power_profile=profile)
+                            flights=n * (n + 1) // 2, start=profile.start, slot_rule=slot_rule,
+                            power_profile=profile)
 
 
-def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ceil"):
-    """Closed-form makespan of the Fig. 2 protocol with one drone airborne (K = 1).
+def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ceil", slots="even"):
+    """Closed-form makespan bound of the Fig. 2 protocol with one drone airborne (K = 1).
 
     Parameters
     ----------
@@ -426,13 +462,17 @@ def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ce
         Full recharge t_c under constant sun ([1] Eq. 4) [s].
     hops : {"ceil", "paper"}
         Hop-count rule [-].
+    slots : {"even", "range"}
+        Where the relays sit (:data:`SLOT_RULES`) [-].
 
     Returns
     -------
     numpy.ndarray
-        The makespan L_n + f_last with L_1 = 0 and L_{k+1} = max(L_k + f + t_c, (k + k (k + 1) / 2)
-        f), f = s / v the full-hop flight time and f_last the last hop's (module docstring) [s].
+        L_n + f_last with L_1 = 0 and L_{k+1} = max(L_k + f + t_h, (k + k (k + 1) / 2) f): f = a / v
+        the flight time of a hop a (D / n under ``"even"``, s = v t_f under ``"range"``), t_h =
+        t_c a / s the lead's recharge of it and f_last the last hop's (module docstring) [s].
     """
+    check_slots(slots)
     D = np.asarray(distance, dtype=float)
     v = np.asarray(speed, dtype=float)
     tf = np.asarray(flight_time, dtype=float)
@@ -440,24 +480,27 @@ def single_airborne_makespan(distance, speed, flight_time, charge_time, hops="ce
     D, v, tf, tc = np.broadcast_arrays(D, v, tf, tc)
     s = v * tf
     n = chain.hop_count(D, s, hops)
-    f = s / v
-    last = (D - np.minimum((n - 1) * s, D)) / v
+    a = D / n if slots == "even" else s
+    f = a / v
+    t_h = tc * a / s
+    last = (D - np.minimum((n - 1) * a, D)) / v
     lead = np.zeros(D.shape)
     for k in range(1, int(np.nanmax(n)) if n.size else 1):
         active = k < n
         c_k = k + k * (k + 1) / 2.0
-        lead = np.where(active, np.maximum(lead + f + tc, c_k * f), lead)
+        lead = np.where(active, np.maximum(lead + f + t_h, c_k * f), lead)
     return lead + last
 
 
 def journey_time(distance, speed, flight_time, battery_energy, power_profile, *, hops="ceil",
-                 radio_range=None, start=0.0):
+                 radio_range=None, start=0.0, slots="even"):
     """Time to build the chain with no airspace limit, for arrays of designs (real or constant sun).
 
     The lead's own sequence (module docstring): n flights of total length D and, between them,
     recharges of the energy each hop used, each from the time the lead lands, under the power
-    profile. Under constant sun this is Eq. 3 of [1]; under a real sun charging pauses at night.
-    It equals the makespan of :func:`simulate_chain` with K = n.
+    profile. Under constant sun and ``slots="range"`` this is Eq. 3 of [1]; under a real sun
+    charging pauses at night. It equals the makespan of :func:`simulate_chain` with K = n and the
+    same ``slots``.
 
     Parameters
     ----------
@@ -475,12 +518,15 @@ def journey_time(distance, speed, flight_time, battery_energy, power_profile, *,
         Radio range R; the flight range by default [m].
     start : array_like
         Time the first drone leaves the base station, seconds since the profile start [s].
+    slots : {"even", "range"}
+        Where the relays sit (:data:`SLOT_RULES`) [-].
 
     Returns
     -------
     numpy.ndarray
         Total journey time TJT, NaN where a design input is NaN [s].
     """
+    check_slots(slots)
     D, v, tf, e0, scale, t0 = np.broadcast_arrays(
         *(np.asarray(x, dtype=float) for x in (distance, speed, flight_time, battery_energy,
                                                power_profile.scale, start)))
@@ -490,6 +536,8 @@ def journey_time(distance, speed, flight_time, battery_energy, power_profile, *,
     ok = np.isfinite(n) & np.isfinite(e0) & np.isfinite(scale) & np.isfinite(t0)
     n_safe = np.where(ok, n, 1.0)
     spacing = np.where(ok, spacing, 1.0)
+    if slots == "even":
+        spacing = np.where(ok, D / n_safe, 1.0)
     v_safe = np.where(ok, v, 1.0)
     s_safe = np.where(ok, s, 1.0)
     e_safe = np.where(ok, e0, 0.0)

@@ -173,8 +173,9 @@ def test_unknown_cell_and_drone_name_the_keyword():
 
 
 def test_simulator_matches_eq3_of_the_ranking():
-    """Constant sun, no airborne limit: the makespan of Fig. 2 equals Eq. 3, as the ranking computes it."""
-    sim = optim.simulate_chain(drone=3, cell=25, distance_km=10, airborne=1000)
+    """Constant sun, no airborne limit, Eq. 3's chain: the makespan of Fig. 2 equals Eq. 3, as the ranking
+    computes it."""
+    sim = optim.simulate_chain(drone=3, cell=25, distance_km=10, airborne=1000, slots="range")
     ranked = optim.rank_drones(distance_km=10, cell=25).set_index("drone_id")
     assert sim.summary["makespan_h"] == pytest.approx(sim.summary["tjt_h"], rel=1e-9)
     assert sim.summary["tjt_h"] == pytest.approx(ranked.loc[3, "tjt_h"], rel=1e-9)
@@ -448,11 +449,12 @@ def test_best_per_scenario_breaks_ties_as_run_design(objective):
 
 def test_simulate_chain_panel_model_catalog_is_run_designs_design():
     """simulate_chain(panel_model="catalog") weighs the panel as run_design's default does: the
-    makespan with no airborne limit is the design's closed-form TJT; "paper" (default) is rank's."""
+    makespan with no airborne limit on Eq. 3's chain is the design's closed-form TJT; "paper" (default) is
+    rank's."""
     design = optim.run_design(distance_km=100, payload_kg=0.15, per="drone", top=100).best
     row = design[design["drone"] == "Hubsan X4 H107D"].iloc[0]
     kw = dict(drone="Hubsan X4 H107D", cell=int(row["cell_id"]), distance_km=100, payload_kg=0.15, airborne=10_000)
-    sim = optim.simulate_chain(panel_model="catalog", **kw)
+    sim = optim.simulate_chain(panel_model="catalog", slots="range", **kw)
     assert sim.summary["hops"] == row["hops"] and sim.summary["makespan_h"] == pytest.approx(row["tjt_h"], rel=1e-9)
     ranked = optim.rank_drones(distance_km=100, payload_kg=0.15, cell=int(row["cell_id"]))
     ranked = ranked[ranked["drone"] == "Hubsan X4 H107D"].iloc[0]

@@ -11,16 +11,16 @@ BASE = ["simulate", "--drone", "Yuneec Mantis Q", "--cell", "25", "--distance", 
 
 
 def test_json_has_makespan_eq3_hops_and_schedule(cli, tmp_path):
-    status, out, err = cli(*BASE, "--format", "json", "--gantt", tmp_path / "g.png")
+    status, out, err = cli(*BASE, "--slots", "range", "--format", "json", "--gantt", tmp_path / "g.png")
     assert status == 0, err
     data = json.loads(out)
-    assert data["hops"] == 3
+    assert data["hops"] == 3 and data["slots"] == "range"
     assert data["makespan_h"] == pytest.approx(data["tjt_h"], abs=1e-9)
     assert {"drone", "kind", "start_s", "end_s", "from_m", "to_m"} <= set(data["schedule"][0])
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
 
 
-K1_CLEAR_SKY = ["simulate", "--drone", "3", "--cell", "25", "--distance", "40", "--airborne", "1",
+K1_CLEAR_SKY = ["simulate", "--drone", "3", "--cell", "25", "--distance", "40", "--airborne", "1", "--slots", "range",
                 "--sun", "clear-sky", "--site", "69.65,18.96,10", "--start", "2025-03-15T05:09+00:00"]
 
 
@@ -58,7 +58,7 @@ def test_series_sun(cli, tmp_path):
     rows = ["time,ghi_W_m2"] + [f"{(t0 + pd.Timedelta(hours=k)).isoformat()},{800 if 6 <= k < 18 else 0}"
                                 for k in range(24)]
     (tmp_path / "sun.csv").write_text("\n".join(rows) + "\n")
-    status, out, err = cli(*BASE, "--irradiance-csv", tmp_path / "sun.csv", "--format", "json")
+    status, out, err = cli(*BASE, "--slots", "range", "--irradiance-csv", tmp_path / "sun.csv", "--format", "json")
     assert status == 0, err
     doc = json.loads(out)
     assert doc["makespan_h"] > doc["peak_sun_tjt_h"]  # nights: longer than Eq. 3 at the peak power
@@ -144,7 +144,8 @@ def test_gantt_path_is_checked_before_the_simulation(cli, tmp_path, name, messag
 @pytest.mark.parametrize("distance, payload", [(42, 0.15), (100, 0.15), (100, 0.0)])
 def test_panel_model_catalog_simulates_the_design_of_optim_design(cli, distance, payload):
     """`optim design` weighs the panel by default; `optim simulate --panel-model catalog` simulates
-    that same design (same hops, makespan = the design's closed-form TJT with no airborne limit),
+    that same design (same hops, makespan = the design's closed-form TJT with no airborne limit on Eq. 3's
+    chain, --slots range),
     and the default (`paper`, no panel mass, as rank) says so in its Assumed line."""
     drone = "Overmax OV-X-Bee Drone 2.4"
     status, out, err = cli("design", "--distance", str(distance), "--payload", str(payload), "--per", "drone",
@@ -153,7 +154,7 @@ def test_panel_model_catalog_simulates_the_design_of_optim_design(cli, distance,
     top = next(r for r in json.loads(out) if r["drone"] == drone)
     sim = ["simulate", "--drone", drone, "--cell", str(int(top["cell_id"])), "--distance", str(distance),
            "--payload", str(payload), "--airborne", "1000", "--format", "json"]
-    status, out, err = cli(*sim, "--panel-model", "catalog")
+    status, out, err = cli(*sim, "--panel-model", "catalog", "--slots", "range")
     assert status == 0, err
     data = json.loads(out)
     assert data["hops"] == top["hops"]
@@ -167,28 +168,35 @@ def test_panel_model_catalog_simulates_the_design_of_optim_design(cli, distance,
     assert "no panel mass" in out and "--panel-model catalog" in out
 
 
-def test_uneven_slots_say_how_to_simulate_designs_even_hops(cli):
-    """The simulator's slots are a flight range apart, leaving a short last hop; `design --tjt
-    simulated` spaces its n hops evenly. The note under the table gives the range that simulates
-    the design's chain, and with it the makespan is the design's own."""
+def test_simulate_by_default_simulates_the_design_of_design_tjt_simulated(cli):
+    """`design --tjt simulated` spaces its n hops evenly and `optim simulate` does too by default
+    (--slots even): the same choices give the same makespan (it was 3.9 h against 6.9 h for the
+    Mantis Q at 42 km: the simulator put its relays a flight range apart, Eq. 3's chain). --slots
+    range is Eq. 3's chain; its short last hop gets a note pointing back to --slots even."""
     drone, common = "Overmax OV-X-Bee Drone 2.4", ["--distance", "42", "--payload", "0.15", "--airborne", "1000"]
     status, out, err = cli("design", *common, "--tjt", "simulated", "--per", "drone", "--top", "10", "--format", "json")
     assert status == 0, err
     top = next(r for r in json.loads(out) if r["drone"] == drone)
+    assert top["assumed_slots"] == "even"
     sim = ["simulate", "--drone", drone, "--cell", str(int(top["cell_id"])), *common, "--panel-model", "catalog"]
-    status, out, err = cli(*sim)
-    assert status == 0, err
-    note = " ".join(out[out.index("Note: slots every"):].split())
-    n = int(top["hops"])
-    assert f"spaces its {n} hops evenly" in note
-    even = float(note.split("--radio-range-km ")[1].split()[0])
-    assert 42 / n <= even <= 42 / n * (1 + 1e-8)
-    status, out, err = cli(*sim, "--radio-range-km", str(even), "--format", "json")
+    status, out, err = cli(*sim, "--format", "json")
     assert status == 0, err
     data = json.loads(out)
-    assert data["hops"] == n and data["makespan_h"] == pytest.approx(top["makespan_h"], rel=1e-9)
-    status, out, err = cli(*sim, "--radio-range-km", str(even))
-    assert "Note: slots every" not in out  # even slots: no note
+    n = int(top["hops"])
+    assert data["hops"] == n and data["slots"] == data["meta"]["slots"] == "even"
+    assert data["slot_spacing_km"] == pytest.approx(42 / n, rel=1e-12)
+    assert data["makespan_h"] == pytest.approx(top["makespan_h"], rel=1e-12)
+    status, out, err = cli(*sim)
+    assert "slots: even" in " ".join(out.split()) and "Note: slots every" not in out
+    status, out, err = cli(*sim, "--slots", "range")
+    assert status == 0, err
+    note = " ".join(out[out.index("Note: slots every"):].split())
+    assert f"spaces its {n} hops evenly" in note and "--slots even, the default, simulates that chain" in note
+    status, out, err = cli(*sim, "--slots", "range", "--format", "json")
+    ranged = json.loads(out)
+    # Eq. 3's chain with no airspace limit: every recharge a full one, the makespan is the closed-form TJT
+    assert ranged["makespan_h"] == pytest.approx(top["tjt_h"], rel=1e-9)
+    assert ranged["makespan_h"] > top["makespan_h"]
 
 
 def test_every_option_a_note_suggests_is_an_option_of_simulate(cli):

@@ -103,7 +103,8 @@ def path_simulate(drones, cells, D, payload, model, hops, budget):
             continue
         ratio = chain.payload_range_ratio(row.mass, payload) if payload > 0 else 1.0
         v, t_f = chain.payload_flight(row.speed, row.flight_time, ratio, model)
-        result = simulate_chain(D, float(v), float(t_f), row.battery_energy, power, hops=hops)
+        result = simulate_chain(D, float(v), float(t_f), row.battery_energy, power, hops=hops,
+                                slots="range")  # Eq. 3's chain: with no airspace limit its makespan is Eq. 3
         ids.append(row.drone_id)
         n.append(result.hops)
         tjt.append(result.makespan)
@@ -397,3 +398,29 @@ def test_real_sun_tjt_agrees_between_design_and_simulate(drones, cells, sun):
             np.testing.assert_allclose(sim[col], design[col], rtol=1e-12)
     else:
         np.testing.assert_allclose(sim["tjt_h"], design["tjt_h"], rtol=1e-12)
+
+
+# ------------------------------------------------------------------------------------------
+# simulated makespan: design --tjt simulated and simulate ask the same question by default
+# ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("distance_km, payload_kg, airborne", [
+    (42.0, 0.0, 1), (42.0, 0.15, 1), (100.0, 0.0, 1), (20.0, 0.05, 1000),
+    pytest.param(100.0, 0.15, 3, marks=pytest.mark.slow)])
+def test_simulated_makespan_agrees_between_design_and_simulate(drones, cells, distance_km, payload_kg, airborne):
+    """Every design ``run_design(tjt="simulated")`` ranks is simulated by ``simulate_chain`` with its own
+    choices (drone, cell, panel area, payload, the catalog panel, stock battery, K) and the defaults of
+    both (slots ``even``, the design's hops of D / n): the same hops and makespan to rounding. Before,
+    the simulator put its relays a flight range apart (the Mantis Q at 42 km: 6.89 h, the design 4.18 h)."""
+    import optim
+
+    res = optim.run_design(distance_km=distance_km, payload_kg=payload_kg, tjt="simulated", airborne=airborne,
+                           per="drone", top=4, drones=drones, cells=cells)
+    assert len(res.best) >= 3 and res.meta["slots"] == "even"
+    for row in res.best.itertuples():
+        sim = optim.simulate_chain(drone=int(row.drone_id), cell=int(row.cell_id), distance_km=distance_km,
+                                   payload_kg=payload_kg, panel_area_cm2=row.panel_area_cm2, panel_model="catalog",
+                                   airborne=airborne, drones=drones, cells=cells)
+        assert sim.summary["hops"] == row.hops and sim.summary["slots"] == "even"
+        assert sim.summary["slot_spacing_km"] == pytest.approx(row.hop_length_km, rel=1e-12)
+        assert sim.summary["makespan_h"] == pytest.approx(row.makespan_h, rel=1e-12), row.drone
+        assert sim.summary["tjt_h"] == pytest.approx(row.tjt_h, rel=1e-12)

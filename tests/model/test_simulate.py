@@ -26,7 +26,8 @@ def test_unlimited_airspace_reproduces_eq3_for_every_catalog_drone(setup, rule):
     drones, power, _ = setup
     assert len(drones) == 39
     for _, d in drones.iterrows():
-        result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, hops=rule)
+        result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power, hops=rule,
+                                         slots="range")  # Eq. 3's chain
         n = chain.hop_count(100e3, d["flight_range"], rule)
         eq3 = float(chain.total_journey_time(100e3, d["speed"], n, chain.charge_time(d["battery_energy"], power)))
         assert result.hops == int(n)
@@ -43,8 +44,8 @@ def test_one_airborne_is_never_faster_and_matches_the_regime_rule(setup, rule):
     for _, d in drones.iterrows():
         t_c = d["battery_energy"] / power
         one = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], power,
-                                      hops=rule, airborne_limit=1)
-        bound = float(simulate.single_airborne_makespan(100e3, d["speed"], d["flight_time"], t_c, rule))
+                                      hops=rule, airborne_limit=1, slots="range")
+        bound = float(simulate.single_airborne_makespan(100e3, d["speed"], d["flight_time"], t_c, rule, "range"))
         diff = one.makespan - one.tjt
         excess.append(diff)
         assert diff >= -1e-9 * 3600
@@ -66,8 +67,9 @@ def test_single_airborne_closed_form_is_attained_on_known_cases(setup):
     for k in range(1, 25):
         lead = max(lead + f + t_c, (k + k * (k + 1) / 2) * f)
     by_hand = lead + (100e3 - 24 * d["flight_range"]) / d["speed"]
-    one = simulate.simulate_chain(100e3, d["speed"], f, d["battery_energy"], power, airborne_limit=1)
-    assert by_hand == pytest.approx(float(simulate.single_airborne_makespan(100e3, d["speed"], f, t_c)), rel=1e-12)
+    one = simulate.simulate_chain(100e3, d["speed"], f, d["battery_energy"], power, airborne_limit=1, slots="range")
+    assert by_hand == pytest.approx(float(simulate.single_airborne_makespan(100e3, d["speed"], f, t_c,
+                                                                            slots="range")), rel=1e-12)
     assert one.makespan == pytest.approx(by_hand, rel=1e-12)
     # the last lead steps are airspace-bound: every flight but the lead's last before it
     assert by_hand == pytest.approx((25 * 26 / 2 - 1) * f + (100e3 - 24 * d["flight_range"]) / d["speed"], rel=1e-12)
@@ -149,7 +151,7 @@ def test_journey_time_vectorised_equals_simulation_under_real_sun(setup):
         sim = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], profile)
         assert value == pytest.approx(sim.makespan, rel=1e-9)
     constant = simulate.journey_time(100e3, drones["speed"], drones["flight_time"], drones["battery_energy"],
-                                     solar.constant_power_profile(ppa))
+                                     solar.constant_power_profile(ppa), slots="range")  # Eq. 3's chain
     n = chain.hop_count(100e3, drones["flight_range"])
     np.testing.assert_allclose(constant, chain.total_journey_time(100e3, drones["speed"], n,
                                                                   drones["battery_energy"] / power), rtol=1e-12)
@@ -206,7 +208,7 @@ def test_constant_sun_tjt_is_eq3_however_weak_the_sun(setup):
     d = catalog.find_drone(drones, 24)
     weak = power * 1e-6  # t_c = 6.3e6 h, far beyond 400 days
     result = simulate.simulate_chain(100e3, d["speed"], d["flight_time"], d["battery_energy"], weak,
-                                     airborne_limit=None)
+                                     airborne_limit=None, slots="range")
     n = chain.hop_count(100e3, d["flight_range"], "ceil")
     eq3 = float(chain.total_journey_time(100e3, d["speed"], n, chain.charge_time(d["battery_energy"], weak)))
     assert np.isfinite(result.tjt)
@@ -229,3 +231,46 @@ def test_too_many_drones_is_one_short_line_naming_what_sets_the_hop(setup):
     with pytest.raises(InputError) as radio:
         simulate.simulate_chain(100e3, *args, radio_range=1.0)
     assert radio.value.parameter == "radio_range" and "100000 drones" in str(radio.value)
+
+
+def test_three_hop_makespans_derived_by_hand_under_both_slot_conventions():
+    """D = 3 km, v = 10 m/s, t_f = 120 s (s = 1.2 km, n = ceil(3 / 1.2) = 3), E_0 = 1200 J,
+    P = 20/3 W (t_c = E_0 / P = 180 s), departure with a full battery.
+
+    ``slots="even"``: hops of 1 km, f = 100 s, each uses 1000 J, recharged in t_h = 150 s.
+    K = 1: lead 0->p1 [0, 100], ready 250; drone 2 BS->p1 [100, 200]; drone 3 BS->p1 [200, 300]
+    (it takes the free airspace at 200, before the lead is charged); the lead waits for it and flies
+    p1->p2 [300, 400], ready 550; drone 2 p1->p2 [400, 500] (ready at 350, airspace free at 400);
+    the lead p2->D [550, 650]: makespan 650 s. K = 3: the lead never waits,
+    3 f + 2 t_h = 600 s.
+
+    ``slots="range"``: hops 1.2, 1.2, 0.6 km (f = 120 s, last 60 s), the first two empty the
+    battery (t_c = 180 s). K = 1: lead [0, 120], ready 300; drone 2 [120, 240]; drone 3 [240, 360];
+    lead p1->p2 [360, 480], ready 660; drone 2 p1->p2 [480, 600]; lead p2->D [660, 720]: 720 s.
+    K = 3: Eq. 3, D / v + 2 t_c = 660 s.
+
+    Eq. 3 (``tjt``, the lead's full recharges) is 660 s under both: only ``range`` has it as a
+    lower bound of the makespan."""
+    args = (3000.0, 10.0, 120.0, 1200.0, 20.0 / 3.0)
+    expected = {("even", 1): 650.0, ("even", 3): 600.0, ("range", 1): 720.0, ("range", 3): 660.0}
+    for (slots, k), makespan in expected.items():
+        result = simulate.simulate_chain(*args, airborne_limit=k, slots=slots)
+        assert result.hops == 3 and result.slot_rule == slots
+        assert result.makespan == pytest.approx(makespan, rel=1e-12), (slots, k)
+        assert result.tjt == pytest.approx(660.0, rel=1e-12)
+        check_consistent(result, 1200.0, 1200.0)
+    even = simulate.simulate_chain(*args, airborne_limit=1)  # the default is the design's even chain
+    np.testing.assert_allclose(even.slots, [0.0, 1000.0, 2000.0, 3000.0])
+    lead = even.schedule[(even.schedule["drone"] == 1) & (even.schedule["kind"] == "fly")]
+    np.testing.assert_allclose(lead[["start_s", "end_s"]].to_numpy(), [[0, 100], [300, 400], [550, 650]])
+    # the K = 1 bound L_{k+1} >= max(L_k + f + t_h, c_k f): even 100 + max(250, 200) -> 250, max(500, 500)
+    # -> 500, + 100 = 600 (the greedy schedule loses 50 s to drone 3's uninterrupted flight); range 720 >= 660
+    assert float(simulate.single_airborne_makespan(3000.0, 10.0, 120.0, 180.0)) == pytest.approx(600.0)
+    assert float(simulate.single_airborne_makespan(3000.0, 10.0, 120.0, 180.0, slots="range")) == pytest.approx(660.0)
+    power = solar.PowerProfile(solar.ConstantIrradiance(1000.0), 20.0 / 3.0, 1.0)  # as simulate_chain takes a float
+    for slots in simulate.SLOT_RULES:  # the vectorised lead journey is the K = n makespan
+        journey = simulate.journey_time(3000.0, 10.0, 120.0, 1200.0, power, slots=slots)
+        assert float(journey) == pytest.approx(expected[(slots, 3)], rel=1e-12)
+    with pytest.raises(InputError) as err:
+        simulate.simulate_chain(*args, slots="uneven")
+    assert err.value.parameter == "slots"
