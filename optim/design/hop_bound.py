@@ -31,6 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from optim.design import progress, robust
+from optim.design.node_energy import bound_power
 
 #: Rows solved over all the starts to show that a scenario has a feasible design at its smallest n
 #: (the cheapest by the constant-sun bound first) before a refusal from the lower bound [-].
@@ -51,7 +52,8 @@ def hop_bound(objective, incumbent, sub, power, e_lo, scenario):
     sub : dict of numpy.ndarray
         The rows (``s_distance`` [m], ``travel_speed`` [m/s], ``node_cost`` [USD], ``s_max_tjt`` [s]) [-].
     power : numpy.ndarray
-        Charging power the bound takes [W].
+        Charging power the bound takes, at least the largest of the sun the TJT is under
+        (:func:`optim.design.node_energy.bound_power`) [W].
     e_lo : numpy.ndarray
         Battery energy at the lightest battery of each row [J].
     scenario : optim.design.scenario.Scenario
@@ -60,7 +62,7 @@ def hop_bound(objective, incumbent, sub, power, e_lo, scenario):
     Returns
     -------
     numpy.ndarray
-        The bound [-] (float; inf or NaN where the incumbent gives none).
+        The bound, a float: inf or NaN where the incumbent gives none [-].
     """
     D, speed = sub["s_distance"], sub["travel_speed"]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -150,7 +152,8 @@ def refuse_before_probe(p, bounds_p, scenario, e_lo, n_min, n_max, starts, n_gro
         if not np.isfinite(least):
             continue
         sub = {k: p[k][rows] for k in ("s_distance", "travel_speed", "node_cost", "s_max_tjt")}
-        power = bounds_p["charging_power"][rows]
+        power = bound_power(bounds_p["charging_power"][rows], scenario,
+                            least if scenario.objective == "tjt" else sub["s_max_tjt"])
         bound = hop_bound(scenario.objective, least, sub, power, e_lo[rows], scenario)
         top = np.where(np.isinf(n_max[rows]), np.where(np.isnan(bound), first, bound), n_max[rows])
         at_least = float(np.sum(np.maximum(top, first) - first + 1))

@@ -278,6 +278,46 @@ def sun_scale(p, scenario):
     return p["charging_power"] / scenario.irradiance_ratio * scenario.charge_efficiency / solar.REFERENCE_IRRADIANCE
 
 
+def bound_power(power, scenario, within):
+    """Charging power [W] that no real-sun recharge of a journey of at most ``within`` exceeds.
+
+    The hop-count, battery and TJT bounds taken before the real-sun journeys (a TJT of at least
+    D / v + (n - 1) E / P) are safe only with P at least the largest power of the sun they bound:
+    the constant sun's ``power`` (``irradiance_ratio`` x 1000 W/m^2) does not bound a tilted clear
+    sky at altitude (1440 W/m^2 in the Atacama) or a cold weather hour. So ``power`` is scaled by
+    the peak of the search's own sun (:func:`optim.design.robust.real_sun`) on [0, latest start +
+    ``within``] times the charge efficiency, where that exceeds the constant sun's; where it does
+    not, ``power`` is returned as it is (the bounds stay what they were).
+
+    Parameters
+    ----------
+    power : numpy.ndarray
+        Charging power of each row under the constant sun (``charging_power``) [W].
+    scenario : optim.design.scenario.Scenario
+        The question (sun, charge efficiency, irradiance ratio) [-].
+    within : float or numpy.ndarray
+        Longest journey the bound speaks about (a ``max_tjt``, an incumbent's TJT); the largest
+        finite value is taken, the search's horizon where none is finite [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The power a bound may take [W].
+    """
+    if scenario.sun == "constant":
+        return power
+    from optim.design import robust
+    from optim.model import charging, solar
+
+    within = np.asarray(within, dtype=float)
+    within = within[np.isfinite(within)]
+    span = min(float(within.max()), charging.HORIZON) if within.size else charging.HORIZON
+    sun = robust.real_sun(scenario)
+    peak = sun.irradiance.peak_until(float(np.max(sun.offsets)) + span * (1 + 1e-9) + 1.0)
+    ratio = scenario.charge_efficiency * peak / (solar.REFERENCE_IRRADIANCE * scenario.irradiance_ratio)
+    return power * max(1.0, ratio)
+
+
 class SunTJT:
     """TJT under a real sun: the lead's schedule of n flights and n-1 full recharges.
 

@@ -46,7 +46,7 @@ import numpy as np
 
 from optim.design import progress as _progress
 from optim.design import search_batch, search_panel
-from optim.design.node_energy import Energy, SunTJT, argmax, bisect, node_table
+from optim.design.node_energy import Energy, SunTJT, argmax, bisect, bound_power, node_table
 from optim.design.scenario import (DESIGN_COLUMNS, ENERGY_TOLERANCE, MAX_DESIGNS, OBJECTIVES, Scenario,
                                    SearchResult)
 from optim.design.simulated import SLOTS as SIMULATED_SLOTS
@@ -320,7 +320,8 @@ def _solve(p, scenario, n, meter=None):
     with np.errstate(divide="ignore", invalid="ignore"):
         if scenario.max_tjt is not None:
             slack = p["s_max_tjt"] - D / p["travel_speed"]
-            m_t = np.where(n > 1, slack * p["charging_power"] / ((n - 1) * e_per_kg), np.where(slack >= 0, np.inf, -np.inf))
+            power = bound_power(p["charging_power"], scenario, p["s_max_tjt"])  # safe under a real sun too
+            m_t = np.where(n > 1, slack * power / ((n - 1) * e_per_kg), np.where(slack >= 0, np.inf, -np.inf))
             tighten(m_t * (1 + 1e-12), "max-tjt")
         if scenario.budget is not None:
             c_kg = scenario.battery_cost_per_Wh * e_per_kg / 3600.0

@@ -26,7 +26,7 @@ import numpy as np
 
 from optim.design import progress, robust, search_panel
 from optim.design.hop_bound import hop_bound, refuse_before_probe
-from optim.design.node_energy import Energy, argmax, bisect, node_table
+from optim.design.node_energy import Energy, argmax, bisect, bound_power, node_table
 from optim.design.scenario import ENERGY_TOLERANCE, MAX_DESIGNS
 from optim.errors import InputError
 from optim.model import chain, feasibility
@@ -228,7 +228,8 @@ def _hop_range(p, scenario, energy_model):
     if scenario.max_tjt is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
             slack = p["s_max_tjt"] - D / speed
-            n_t = np.where(e_lo > 0, 1.0 + np.floor(slack * p["charging_power"] / e_lo * (1 + 1e-12)), np.inf)
+            power = bound_power(p["charging_power"], scenario, p["s_max_tjt"])  # the real sun's peak, if above
+            n_t = np.where(e_lo > 0, 1.0 + np.floor(slack * power / e_lo * (1 + 1e-12)), np.inf)
         n_max = np.minimum(n_max, np.where(slack < 0, 0.0, n_t))
     if scenario.budget is not None:
         c_lo = p["node_cost"] + scenario.battery_cost_per_Wh * e_lo / 3600.0
@@ -272,7 +273,9 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, 
             errors.setdefault(int(group), InputError(
                 "unbounded in the number of drones with this battery range; give {max_hops}",
                 parameter="objective", value="energy", refs=("max_hops",)))
-    bound = hop_bound(scenario.objective, incumbent[gs], sub, bounds_p["charging_power"][sel], e_lo, scenario)
+    within = incumbent if scenario.objective == "tjt" else sub["s_max_tjt"]  # the journeys the bound is about
+    power = bound_power(bounds_p["charging_power"][sel], scenario, within)
+    bound = hop_bound(scenario.objective, incumbent[gs], sub, power, e_lo, scenario)
     bound = np.where(any_good[gs], bound, first)  # nothing flies at its smallest n: more hops cannot help
     still = np.bincount(gs, weights=np.isinf(bound) & unbounded[sel], minlength=n_groups) > 0
     for group in np.flatnonzero(still):

@@ -123,6 +123,27 @@ class IrradianceProfile(abc.ABC):
         """
         return self.cumulative, self.inverse_cumulative
 
+    def peak_until(self, t_end):
+        """Largest irradiance on [0, ``t_end``] [W/m^2], at least what any interval of it gathers per second.
+
+        The profile's own samples bound its cumulative H: between two times H rises by at most
+        this peak times their distance (a grid holds or averages its samples). A bound that must
+        hold for every charge of a journey takes this (not the rating's 1000 W/m^2, which a tilted
+        clear sky or a cold weather hour exceeds). The base class gives :attr:`peak`, the
+        profile's whole peak (a periodic series: every period alike).
+
+        Parameters
+        ----------
+        t_end : float
+            End of the interval, seconds since start [s].
+
+        Returns
+        -------
+        float
+            The peak [W/m^2].
+        """
+        return float(self.peak)
+
 
 class ConstantIrradiance(IrradianceProfile):
     """Endless sunshine of [1] (Section 3): a constant irradiance.
@@ -295,6 +316,12 @@ class ClearSkyIrradiance(_GridIrradiance):
         if t.size:
             self._ensure(float(np.max(t)))
         return self._cumulative_on_grid(t)
+
+    def peak_until(self, t_end):
+        """Largest sample on [0, ``t_end``] (the grid extended that far, at most 400 days) [W/m^2]."""
+        t_end = min(float(t_end), MAX_HORIZON)
+        self._ensure(t_end)
+        return float(self.values[:int(math.floor(t_end / self.step)) + 2].max())
 
     def curve(self, t_end):
         """H and its inverse on [0, t_end]; the grid is extended (whole days) only as far as asked."""
