@@ -89,8 +89,8 @@ _LAZY = {
     **dict.fromkeys(("query_sweep", "write_report"), "optim.api_folder"),
     "DEFAULTS": "optim.api_defaults",
     **dict.fromkeys(("DesignResult", "SimulationResult", "SweepResult"), "optim.api_results"),
-    **dict.fromkeys(("simulate_chain", "run_sweep", "pareto_front", "best_per_scenario", "run_study", "study_names"),
-                    "optim.api_run"),
+    **dict.fromkeys(("simulate_chain", "run_sweep", "pareto_front", "best_per_scenario"), "optim.api_run"),
+    **dict.fromkeys(("run_study", "study_names"), "optim.api_study"),
 }
 
 

@@ -5,7 +5,8 @@ line's JSON columns do (``distance_km=42``, ``max_tjt_h=48``, ``payload_kg=0.15`
 defaults as the command line (:data:`DEFAULTS`, read by both) and returns a
 :class:`pandas.DataFrame` with the columns of the command line's JSON, or a dataclass where more
 than one table comes back. Conversion to SI happens here, once; the model and design layers
-below stay in SI. The simulator, sweeps, Pareto fronts and studies live in :mod:`optim.api_run`.
+below stay in SI. The simulator, sweeps and Pareto fronts live in :mod:`optim.api_run`, the studies
+in :mod:`optim.api_study`.
 
 Errors are :class:`optim.errors.InputError` whose ``parameter`` is the keyword at fault
 (``payload_kg``), so a script can react to it and the command line can name its own flag.

@@ -1,7 +1,7 @@
 """``optim study NAME|PATH|all``: run the batch studies (bundled in the package, or a script path).
 
 Parses the flags and calls :func:`optim.run_study`; the studies are found by
-:func:`optim.api_run.studies_dir` (``optim/studies`` of an installed wheel, else the checkout's
+:func:`optim.api_study.studies_dir` (``optim/studies`` of an installed wheel, else the checkout's
 ``studies/``).
 """
 
@@ -11,7 +11,7 @@ from optim.cli._common import OUTPUT_FOLDER_HELP, add_format
 
 
 def register(sub):
-    from optim.api_run import study_names
+    from optim.api_study import study_names
 
     p = sub.add_parser("study", help="run a batch study (reproductions of the papers, cost-vs-tjt, ...)",
                        description="Run one bundled study by name or a study script by path, or all of them. "
