@@ -47,6 +47,8 @@ class Options:
         Charging system per node [USD].
     irradiance_ratio : float
         Irradiance over the 1000 W/m^2 reference [-].
+    charge_efficiency : float
+        Fraction of the panel power stored, in (0, 1] [-].
     max_hops : int or None
         Upper bound on n (None: none) [-].
     radio_range : float or None
@@ -59,6 +61,7 @@ class Options:
     hops_rule: str = "ceil"
     charging_system_cost: float = chain.PAPER_CHARGING_SYSTEM_COST
     irradiance_ratio: float = 1.0
+    charge_efficiency: float = 1.0
     max_hops: int | None = None
     radio_range: float | None = None
     payload_model: str = "speed"
@@ -184,8 +187,9 @@ def drone_terms(cat, sc, opts):
 
 
 def charging_power(cat, sc, opts):
-    """Panel power P_c of every (scenario, cell), :func:`optim.model.chain.panel_power` [W]."""
-    return chain.panel_power(cat.power_per_area[None, :], sc.panel_area[:, None], opts.irradiance_ratio)
+    """Stored panel power P_c of every (scenario, cell), :func:`optim.model.chain.panel_power` [W]."""
+    return chain.panel_power(cat.power_per_area[None, :], sc.panel_area[:, None], opts.irradiance_ratio,
+                             opts.charge_efficiency)
 
 
 def evaluate(cat, sc, opts, tjt=None, feasible=None):

@@ -152,8 +152,7 @@ def refuse_before_probe(p, bounds_p, scenario, e_lo, n_min, n_max, starts, n_gro
         if not np.isfinite(least):
             continue
         sub = {k: p[k][rows] for k in ("s_distance", "travel_speed", "node_cost", "s_max_tjt")}
-        power = bound_power(bounds_p["charging_power"][rows], scenario,
-                            least if scenario.objective == "tjt" else sub["s_max_tjt"])
+        power = bound_power(bounds_p, scenario, least if scenario.objective == "tjt" else sub["s_max_tjt"], rows)
         bound = hop_bound(scenario.objective, least, sub, power, e_lo[rows], scenario)
         top = np.where(np.isinf(n_max[rows]), np.where(np.isnan(bound), first, bound), n_max[rows])
         at_least = float(np.sum(np.maximum(top, first) - first + 1))

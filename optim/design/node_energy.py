@@ -259,14 +259,14 @@ def _rotor_energy(mb, p, idx, s, rotor, legs):
 
 
 def sun_scale(p, scenario):
-    """Power scale of every row under a real sun: charging power / plane-of-array irradiance [m^2].
+    """Power scale of every row under a real sun: stored charging power / plane-of-array irradiance [m^2].
 
     Parameters
     ----------
     p : dict of numpy.ndarray
-        Design rows with ``charging_power`` (at ``scenario.irradiance_ratio`` x 1000 W/m^2) [W].
+        Design rows with ``power_density`` [W/m^2] and ``panel_area`` [m^2] [-].
     scenario : optim.design.scenario.Scenario
-        With ``irradiance_ratio`` [-] and ``charge_efficiency`` [-].
+        With ``charge_efficiency`` [-].
 
     Returns
     -------
@@ -275,29 +275,36 @@ def sun_scale(p, scenario):
     """
     from optim.model import solar
 
-    return p["charging_power"] / scenario.irradiance_ratio * scenario.charge_efficiency / solar.REFERENCE_IRRADIANCE
+    return solar.power_scale(p["power_density"], p["panel_area"], scenario.charge_efficiency)
 
 
-def bound_power(power, scenario, within):
-    """Charging power [W] that no real-sun recharge of a journey of at most ``within`` exceeds.
+def bound_power(p, scenario, within, rows=slice(None)):
+    """Charging power [W] that no recharge of a journey of at most ``within`` exceeds.
 
     The hop-count, battery and TJT bounds taken before the real-sun journeys (a TJT of at least
-    D / v + (n - 1) E / P) are safe only with P at least the largest power of the sun they bound:
-    the constant sun's ``power`` (``irradiance_ratio`` x 1000 W/m^2) does not bound a tilted clear
-    sky at altitude (1440 W/m^2 in the Atacama) or a cold weather hour. So ``power`` is scaled by
-    the peak of the search's own sun (:func:`optim.design.robust.real_sun`) on [0, latest start +
-    ``within``] times the charge efficiency, where that exceeds the constant sun's; where it does
-    not, ``power`` is returned as it is (the bounds stay what they were).
+    D / v + (n - 1) E / P) are safe only with P at least the largest power of the sun they bound.
+    Under the constant sun that is the stored power ``charging_power`` itself
+    (:func:`optim.model.chain.panel_power`, charge efficiency included). Under a real sun the
+    constant sun's power (``irradiance_ratio`` x 1000 W/m^2) does not bound a tilted clear sky at
+    altitude (1440 W/m^2 in the Atacama) or a cold weather hour: the panel's constant-sun power
+    before storage, ppa A ``irradiance_ratio``, is scaled by the charge efficiency times the peak of
+    the search's own sun (:func:`optim.design.robust.real_sun`) on [0, latest start + ``within``]
+    over the constant sun's irradiance, where that is above 1 (as the search has always bounded a
+    real sun: the stored power would be tighter, and would move the battery bounds, hence the
+    real-sun designs, by float noise).
 
     Parameters
     ----------
-    power : numpy.ndarray
-        Charging power of each row under the constant sun (``charging_power``) [W].
+    p : dict of numpy.ndarray
+        Design rows with ``charging_power`` [W]; under a real sun ``power_density`` [W/m^2] and
+        ``panel_area`` [m^2] (a real sun takes no panel area range, so these are the bounds' rows) [-].
     scenario : optim.design.scenario.Scenario
         The question (sun, charge efficiency, irradiance ratio) [-].
     within : float or numpy.ndarray
         Longest journey the bound speaks about (a ``max_tjt``, an incumbent's TJT); the largest
         finite value is taken, the search's horizon where none is finite [s].
+    rows : slice or numpy.ndarray
+        The rows of ``p`` wanted (all by default) [-].
 
     Returns
     -------
@@ -305,9 +312,9 @@ def bound_power(power, scenario, within):
         The power a bound may take [W].
     """
     if scenario.sun == "constant":
-        return power
+        return p["charging_power"][rows]
     from optim.design import robust
-    from optim.model import charging, solar
+    from optim.model import chain, charging, solar
 
     within = np.asarray(within, dtype=float)
     within = within[np.isfinite(within)]
@@ -315,7 +322,8 @@ def bound_power(power, scenario, within):
     sun = robust.real_sun(scenario)
     peak = sun.irradiance.peak_until(float(np.max(sun.offsets)) + span * (1 + 1e-9) + 1.0)
     ratio = scenario.charge_efficiency * peak / (solar.REFERENCE_IRRADIANCE * scenario.irradiance_ratio)
-    return power * max(1.0, ratio)
+    panel = chain.panel_power(p["power_density"][rows], p["panel_area"][rows], scenario.irradiance_ratio)
+    return panel * max(1.0, ratio)
 
 
 class SunTJT:

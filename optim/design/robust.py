@@ -458,14 +458,14 @@ def tjt_by_start(designs, scenario, drones, cells):
         TJT, shape (starts, rows): the matrix whose quantiles are the table's columns [s].
     """
     from optim.design.node_energy import travel_speed
-    from optim.model import chain, charging, solar
+    from optim.model import charging, solar
 
     d = drones.set_index("drone_id").loc[designs["drone_id"].to_numpy()]
     v = travel_speed(d["speed"].to_numpy(float), d["mass"].to_numpy(float), scenario.payload,
                      scenario.payload_model)
     ppa = cells.set_index("cell_id").loc[designs["cell_id"].to_numpy(), "power_per_area"].to_numpy(float)
     area = designs["panel_area_cm2"].to_numpy(float) * 1e-4
-    scale = chain.panel_power(ppa, area) * scenario.charge_efficiency / solar.REFERENCE_IRRADIANCE
+    scale = solar.power_scale(ppa, area, scenario.charge_efficiency)
     n = designs["hops"].to_numpy(float)
     sun = real_sun(scenario)
     return charging.lead_journey_time(sun.irradiance, scale, designs["battery_energy_Wh"].to_numpy(float) * 3600.0,

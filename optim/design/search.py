@@ -107,11 +107,13 @@ def set_area(p, area, scenario):
 
     Panel mass rho_A A joins the payload as extra mass (it shortens the hop through the node
     model, Eq. 8 of [1] for alpha = 1); the cells' price p_A A joins the drone's price; the
-    charging power is the cell's power per area times A (Eq. 4 of [1] at ``irradiance_ratio``).
+    charging power is the stored part of the cell's power per area times A (Eq. 4 of [1] at
+    ``irradiance_ratio`` and ``charge_efficiency``, :func:`optim.model.chain.panel_power`).
     """
     area = np.asarray(area, dtype=float)
     p["panel_area"] = area
-    p["charging_power"] = chain.panel_power(p["power_density"], area, scenario.irradiance_ratio)
+    p["charging_power"] = chain.panel_power(p["power_density"], area, scenario.irradiance_ratio,
+                                           scenario.charge_efficiency)
     p["panel_mass"] = p["areal_density"] * area
     p["extra_mass"] = p["s_payload"] + p["panel_mass"]
     p["unit_price"] = p["price"] + p["panel_price"] * area  # drone and cells, without the fixed charging part
@@ -320,7 +322,7 @@ def _solve(p, scenario, n, meter=None):
     with np.errstate(divide="ignore", invalid="ignore"):
         if scenario.max_tjt is not None:
             slack = p["s_max_tjt"] - D / p["travel_speed"]
-            power = bound_power(p["charging_power"], scenario, p["s_max_tjt"])  # safe under a real sun too
+            power = bound_power(p, scenario, p["s_max_tjt"])  # safe under a real sun too
             m_t = np.where(n > 1, slack * power / ((n - 1) * e_per_kg), np.where(slack >= 0, np.inf, -np.inf))
             tighten(m_t * (1 + 1e-12), "max-tjt")
         if scenario.budget is not None:

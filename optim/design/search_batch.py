@@ -144,7 +144,7 @@ def scenario_rows(drones, cells, scenario, rotorcraft=None, group=0, nodes=None,
         area_lo, area_hi = search._area_range(scenario)
         p = search._designs(nodes, cells, scenario, areas=(area_lo,), cache=cache)
         bounds_p = dict(p, charging_power=chain.panel_power(p["power_density"], max(area_hi, area_lo),
-                                                             scenario.irradiance_ratio))
+                                                             scenario.irradiance_ratio, scenario.charge_efficiency))
     p["group"][:] = group
     p["hop_length"] = p["s_distance"].copy()
     return p, bounds_p, skipped
@@ -228,7 +228,7 @@ def _hop_range(p, scenario, energy_model):
     if scenario.max_tjt is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
             slack = p["s_max_tjt"] - D / speed
-            power = bound_power(p["charging_power"], scenario, p["s_max_tjt"])  # the real sun's peak, if above
+            power = bound_power(p, scenario, p["s_max_tjt"])  # the real sun's peak, if above
             n_t = np.where(e_lo > 0, 1.0 + np.floor(slack * power / e_lo * (1 + 1e-12)), np.inf)
         n_max = np.minimum(n_max, np.where(slack < 0, 0.0, n_t))
     if scenario.budget is not None:
@@ -274,7 +274,7 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, 
                 "unbounded in the number of drones with this battery range; give {max_hops}",
                 parameter="objective", value="energy", refs=("max_hops",)))
     within = incumbent if scenario.objective == "tjt" else sub["s_max_tjt"]  # the journeys the bound is about
-    power = bound_power(bounds_p["charging_power"][sel], scenario, within)
+    power = bound_power(bounds_p, scenario, within, sel)
     bound = hop_bound(scenario.objective, incumbent[gs], sub, power, e_lo, scenario)
     bound = np.where(any_good[gs], bound, first)  # nothing flies at its smallest n: more hops cannot help
     still = np.bincount(gs, weights=np.isinf(bound) & unbounded[sel], minlength=n_groups) > 0

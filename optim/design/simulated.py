@@ -16,7 +16,7 @@ import numpy as np
 
 from optim.errors import InputError
 from optim.design.node_energy import travel_speed
-from optim.model import node
+from optim.model import chain, node
 
 #: The slot convention of the design's simulated chain (:data:`optim.model.schedule.SLOT_RULES`): its n
 #: hops of D / n, the default of ``optim simulate`` too, so both answer the same question [-].
@@ -172,7 +172,7 @@ def simulated_lower_bound(designs, cells, scenario, irradiance=None):
     ppa = cells.set_index("cell_id").loc[designs["cell_id"], "power_per_area"].to_numpy(float)
     area = designs["panel_area_cm2"].to_numpy(float) * 1e-4
     if scenario.sun == "constant":
-        power = ppa * area * scenario.charge_efficiency * scenario.irradiance_ratio
+        power = chain.panel_power(ppa, area, scenario.irradiance_ratio, scenario.charge_efficiency)
         return n * hop_time + (n - 1) * e_hop / power
     profile = solar.PowerProfile(sun_profile(scenario) if irradiance is None else irradiance, ppa, area,
                                  scenario.charge_efficiency)

@@ -147,8 +147,11 @@ def hop_count(distance, hop_length, rule="ceil"):
     return np.where(near, nearest, np.floor(q)) + 1.0
 
 
-def panel_power(power_per_area, panel_area=PAPER_PANEL_AREA, irradiance_ratio=1.0):
-    """Charging power of a panel, P_c ([1] Eq. 4 with Table 2's normalisation).
+def panel_power(power_per_area, panel_area=PAPER_PANEL_AREA, irradiance_ratio=1.0, charge_efficiency=1.0):
+    """Charging power of a panel, P_c: the power its battery stores ([1] Eq. 4 with Table 2's normalisation).
+
+    The one place the constant sun's stored power is computed: the design search, its sweeps
+    and chain kernel, the real sun's power scale and the simulator all take it from here.
 
     Parameters
     ----------
@@ -159,13 +162,15 @@ def panel_power(power_per_area, panel_area=PAPER_PANEL_AREA, irradiance_ratio=1.
         Panel area; the paper's 100 cm^2 (0.01 m^2) by default [m^2].
     irradiance_ratio : array_like
         Irradiance relative to the reference; 1 is the paper's endless sunshine [-].
+    charge_efficiency : array_like
+        Fraction of the panel's power stored in the battery, in (0, 1]; 1 is the paper's [-].
 
     Returns
     -------
     numpy.ndarray
-        Panel power [W].
+        Stored charging power [W].
     """
-    return np.asarray(power_per_area, dtype=float) * panel_area * irradiance_ratio
+    return np.asarray(power_per_area, dtype=float) * panel_area * irradiance_ratio * charge_efficiency
 
 
 def charge_time(battery_energy, charging_power):

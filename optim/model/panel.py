@@ -400,6 +400,8 @@ def charging_power(weather, power_per_area, area, latitude, longitude, altitude=
     """
     import pandas as pd
 
+    from optim.model import solar
+
     if not (math.isfinite(charge_efficiency) and 0 < charge_efficiency <= 1):
         raise InputError(f"charge efficiency {charge_efficiency:g}: allowed: a number in (0, 1]")
     if temperature_model == "faiman":
@@ -411,7 +413,7 @@ def charging_power(weather, power_per_area, area, latitude, longitude, altitude=
     temp = cell_temperature(poa.to_numpy(), weather["temp_air"].to_numpy(float),
                             weather["wind_speed"].to_numpy(float), temperature_model)
     power = cell_power(poa.to_numpy(), temp, power_per_area, area, gamma) * charge_efficiency
-    scale = float(power_per_area) * float(area) * charge_efficiency / REFERENCE_IRRADIANCE
+    scale = float(solar.power_scale(float(power_per_area), float(area), charge_efficiency))
     return pd.DataFrame({"poa": poa.to_numpy(), "temp_cell": temp, "power": power,
                          "effective_irradiance": power / scale if scale > 0 else np.zeros_like(power)},
                         index=weather.index)

@@ -481,4 +481,5 @@ from optim.model.solar_power import (  # noqa: E402, F401
     charge_end_time,
     constant_power_profile,
     daily_energy,
+    power_scale,
 )

@@ -1,7 +1,7 @@
 """Charging power and energy of a panel under an irradiance profile of :mod:`optim.model.solar`.
 
 A :class:`PowerProfile` is an irradiance profile times a constant "power scale" [m^2] =
-power_per_area x area x charge efficiency / 1000 (Eq. 4 of [1] under the constant sun); the scale
+power_per_area x area x charge efficiency / 1000 (:func:`power_scale`, Eq. 4 of [1] under the constant sun); the scale
 may be an array, so one irradiance profile serves a whole array of designs.
 :func:`charge_end_time` inverts the cumulative energy, vectorised over energies, start times and
 scales; :func:`daily_energy` is the clear-sky energy of a calendar day. Split from
@@ -25,6 +25,31 @@ from optim.model.solar import (
     ConstantIrradiance,
 )
 from optim.solar_io import local_day
+
+
+def power_scale(power_per_area, panel_area=0.01, charge_efficiency=1.0):
+    """Stored charging power per unit plane-of-array irradiance, P / POA ([1] Eq. 4 with Table 2's rating).
+
+    :func:`optim.model.chain.panel_power` at 1 W/m^2: the scale every real-sun recharge takes
+    (:class:`PowerProfile`, the design search's journeys).
+
+    Parameters
+    ----------
+    power_per_area : array_like
+        Cell power per area at 1000 W/m^2 (catalog column ``power_per_area``) [W/m^2].
+    panel_area : array_like
+        Panel area [m^2].
+    charge_efficiency : array_like
+        Fraction of the panel power stored in the battery, in (0, 1] [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The scale [m^2].
+    """
+    from optim.model import chain
+
+    return chain.panel_power(power_per_area, panel_area, 1.0, charge_efficiency) / REFERENCE_IRRADIANCE
 
 
 class PowerProfile:
@@ -57,7 +82,7 @@ class PowerProfile:
                 raise InputError("allowed: a finite number > 0", parameter=name)
         if np.any(~np.isfinite(eff) | (eff <= 0) | (eff > 1)):
             raise InputError("allowed: a number in (0, 1]", parameter="charge_efficiency")
-        self.scale = ppa * area * eff / REFERENCE_IRRADIANCE
+        self.scale = power_scale(ppa, area, eff)
 
     @property
     def start(self):

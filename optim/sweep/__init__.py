@@ -65,7 +65,7 @@ Kernels. ``search`` (default) evaluates each scenario with :func:`optim.design.s
 optimum, every hop count; the model options above). ``chain`` is the closed-form chain model of
 the selection paper, vectorised in :mod:`optim.design.fastchain`: stock batteries, one design per
 (scenario, drone, cell) with the smallest hop count, model options ``hops``,
-``charging_cost_usd``, ``irradiance_ratio``, ``max_hops`` and ``radio_range_km`` only, no
+``charging_cost_usd``, ``irradiance_ratio``, ``charge_efficiency``, ``max_hops`` and ``radio_range_km`` only, no
 ``min_energy_kJ`` axis, up to :data:`MAX_CHAIN_SCENARIOS` scenarios. Its ``designs.parquet``
 holds :data:`CHAIN_COLUMNS`, its ``pareto.csv`` the ``tjt-cost`` front (:data:`CHAIN_FRONT_COLUMNS`)
 and it draws no figures.

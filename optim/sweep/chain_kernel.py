@@ -97,7 +97,8 @@ def chain_options(spec):
     """:class:`optim.design.fastchain.Options` of a spec's model [-]."""
     from optim.design import fastchain
 
-    keys = {"hops_rule", "payload_model", "charging_system_cost", "irradiance_ratio", "max_hops", "radio_range"}
+    keys = {"hops_rule", "payload_model", "charging_system_cost", "irradiance_ratio", "charge_efficiency", "max_hops",
+            "radio_range"}
     return fastchain.Options(**{k: v for k, v in spec.model.items() if k in keys})
 
 

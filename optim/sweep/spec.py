@@ -25,7 +25,8 @@ MAX_CHAIN_SCENARIOS = 1_000_000
 #: Sweep kernels (``[run] kernel``).
 KERNELS = ("search", "chain")
 #: Model keys the chain kernel uses (the others belong to the search model).
-CHAIN_MODEL_KEYS = ("hops", "payload_model", "charging_cost_usd", "irradiance_ratio", "max_hops", "radio_range_km")
+CHAIN_MODEL_KEYS = ("hops", "payload_model", "charging_cost_usd", "irradiance_ratio", "charge_efficiency", "max_hops",
+                    "radio_range_km")
 #: Sun models of ``[model] sun``.
 SUNS = ("constant", "clear-sky", "weather")
 #: Largest chunk size [-].
