@@ -145,7 +145,8 @@ class Scenario:
     rotor_speed : float
         Cruise speed of rotor entries (25 m/s, [2]) [m/s].
     irradiance_ratio : float
-        Irradiance over the 1000 W/m^2 reference (1: the paper's endless sunshine) [-].
+        Irradiance over the 1000 W/m^2 reference (1: the paper's endless sunshine); the constant
+        sun's only, 1 with a real sun (which brings its own irradiance) [-].
     hops_rule : str
         ``ceil`` or ``paper`` for the smallest hop count (see :mod:`optim.model.chain`) [-].
     sun : str
@@ -287,6 +288,9 @@ class Scenario:
         if self.sun == "weather" and (self.weather is None or not timed):
             raise InputError("needs weather (a file or sand-point) and start or start_window", parameter="sun",
                              value="weather")
+        if self.sun != "constant" and self.irradiance_ratio != 1:
+            raise InputError(f"scales the constant sun only; a real sun ({self.sun}) brings its own irradiance; "
+                             "allowed: 1 with a real sun", parameter="irradiance_ratio", value=self.irradiance_ratio)
         if self.sun == "constant" and (self.weather is not None or self.start_window is not None):
             raise InputError("weather and start_window need a real sun (clear-sky or weather)", parameter="sun",
                              value="constant")

@@ -23,7 +23,7 @@ executed)::
     hops = "ceil"               # ceil | paper
     payload_model = "speed"     # speed | time: what a payload shortens (see optim.model.chain)
     reserve = 0                 # battery fraction kept in reserve, 0 <= reserve < 1
-    irradiance_ratio = 1        # (> 0)
+    irradiance_ratio = 1        # (> 0) the constant sun's; 1 with a real sun
     sun = "constant"            # constant | clear-sky (pvlib clear sky at site from start)
     site = [48.1, 11.6]         # [lat, lon] or [lat, lon, alt] [deg, deg, m]; needed by clear-sky
     start = "2026-06-21T06:00:00+00:00"  # ISO-8601 departure time; needed by clear-sky (or start_window)

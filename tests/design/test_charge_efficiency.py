@@ -139,3 +139,19 @@ def test_real_sun_counts_the_charge_efficiency_once(rows):
     assert row["tjt_h"] * 3600.0 == pytest.approx(float(np.ravel(tjt)[0]), rel=1e-9)
     full = optim.run_design(charge_efficiency=1.0, **kw).best.iloc[0]
     assert row["tjt_h"] > full["tjt_h"]  # half the stored power: the recharges take longer
+
+
+def test_a_real_sun_refuses_an_irradiance_ratio(tmp_path):
+    """``irradiance_ratio`` scales the constant sun only: a spec giving it with a clear sky is refused in one
+    line naming the key (it was silently dropped: the real-sun scale divided it out)."""
+    from optim import sweep
+    from optim.errors import InputError
+
+    path = tmp_path / "spec.toml"
+    path.write_text('[grid]\ndistance_km = [25]\n[model]\nobjective = "tjt"\nsun = "clear-sky"\nsite = [69.65, 18.96]\n'
+                    'start = "2025-03-15T05:09:00+00:00"\nirradiance_ratio = 0.5\n')
+    with pytest.raises(InputError) as err:
+        sweep.load_spec(path)
+    message = str(err.value)
+    assert "[model] irradiance_ratio" in message and "allowed: 1 with a real sun" in message
+    assert "\n" not in message

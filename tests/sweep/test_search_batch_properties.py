@@ -83,7 +83,8 @@ def search_specs(draw):
         model["panel_area_range_cm2"] = [lo, hi]
     for key, values in (("charging_cost_usd", [0, 10, 100, 1000]), ("battery_cost_per_Wh", [0, 0.5, 5]),
                         ("reserve", [0, 0.1, 0.5]), ("irradiance_ratio", [0.1, 0.5, 1, 2]),
-                        ("height_m", [0, 30, 200]), ("max_panel_area_cm2", [5, 100, 600]),
+                        ("charge_efficiency", [0.25, 0.5, 1]), ("height_m", [0, 30, 200]),
+                        ("max_panel_area_cm2", [5, 100, 600]),
                         ("areal_density_kg_m2", [0, 2.5, 20]), ("panel_price_usd_per_m2", [0, 300, 5000])):
         if draw(st.floats(0, 1)) < 0.15:
             model[key] = draw(st.sampled_from(values))
@@ -144,7 +145,8 @@ def chain_specs(draw):
     model = {}
     for key, values in (("hops", ["ceil", "paper"]), ("payload_model", ["speed", "time"]),
                         ("charging_cost_usd", [0, 10, 100, 1000]), ("irradiance_ratio", [0.1, 0.5, 1, 2]),
-                        ("max_hops", [1, 2, 5, 20, 200]), ("radio_range_km", [0.5, 2, 4, 10])):
+                        ("charge_efficiency", [0.25, 0.5, 1]), ("max_hops", [1, 2, 5, 20, 200]),
+                        ("radio_range_km", [0.5, 2, 4, 10])):
         if draw(st.booleans()):
             model[key] = draw(st.sampled_from(values))
     lines = ["[grid]"] + [f"{k} = [{', '.join(_number(v) for v in vs)}]" for k, vs in grid.items()]
@@ -166,7 +168,8 @@ def _chain_reference(spec, scenario_id, drones, cells):
     m = spec.model
     grid = chain.chain_grid(drones, cells, values["distance_km"] * 1e3, values["payload_kg"],
                             hops=m.get("hops_rule", "ceil"), payload_model=m.get("payload_model", "speed"),
-                            panel_area=values["panel_area_cm2"] * 1e-4 * m.get("irradiance_ratio", 1.0),
+                            panel_area=values["panel_area_cm2"] * 1e-4 * m.get("irradiance_ratio", 1.0)
+                            * m.get("charge_efficiency", 1.0),
                             charging_system_cost=m.get("charging_system_cost", chain.PAPER_CHARGING_SYSTEM_COST),
                             max_hop_length=m.get("radio_range"))
     tjt_h, cost, hops = grid["tjt"].to_numpy() / 3600.0, grid["cost_usd"].to_numpy(), grid["hops"].to_numpy()
