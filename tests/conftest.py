@@ -155,6 +155,10 @@ SLOW_TESTS = {
     "test_every_row_of_the_bundled_chunks", "test_identical_picks_on_the_cost_vs_tjt_chunk",
     "test_study_and_report_offer_every_format", "test_approx_agrees_with_qp",
     "test_a_numpy_sweep_resumes_as_the_list_sweep",  # two sweeps, 1-2 s
+    # the heaviest when the quick lane reached 55 s with 1368 tests (1.1-1.9 s each on a quiet machine)
+    "test_fronts_of_the_bundled_chunk_equal_the_scenario_fronts", "test_identical_bits",
+    "test_simulate_chain_panel_model_catalog_is_run_designs_design", "test_cli_formats_and_bad_sql",
+    "test_simulator_says_why_the_lead_tjt_is_infinite",
 }
 
 
