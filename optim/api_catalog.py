@@ -12,32 +12,25 @@ References
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
-from optim.api_keywords import check_choice
+from optim.api_keywords import check_choice, check_path
 from optim.errors import InputError
 
 #: The two catalogs [-].
 KINDS = ("drones", "cells")
 
 
-def _check_path(value, name, allowed="a catalog CSV path"):
-    """Raise :class:`InputError` naming ``name`` unless ``value`` is a path (str or os.PathLike) [-]."""
-    if not isinstance(value, (str, os.PathLike)):
-        raise InputError(f"got {type(value).__name__}; allowed: {allowed}", parameter=name)
-
-
 def _load(kind, path, add, cached=True):
     from optim import catalog
 
     if path is not None:
-        _check_path(path, "path", "a catalog CSV path or None (bundled)")
+        check_path("path", path, "a catalog CSV path or None (bundled)")
     loaded = ((catalog.drones if kind == "drones" else catalog.cells) if cached else
               (catalog.load_drones if kind == "drones" else catalog.load_cells))(path)
     if add is None:
         return loaded
-    _check_path(add, "add", "a catalog CSV path (rows to add) or None")
+    check_path("add", add, "a catalog CSV path (rows to add) or None")
     return catalog.add_rows(loaded, add, kind)
 
 
@@ -95,9 +88,8 @@ def load_catalogs(drones=None, cells=None):
     def one(value, loader, name):
         if hasattr(value, "columns"):
             return value.copy()
-        if value is not None and not isinstance(value, (str, os.PathLike)):  # drones=5: a raw TypeError of open()
-            raise InputError(f"got {type(value).__name__}; allowed: a catalog CSV path, a frame of load_{name}, or "
-                             "None (bundled)", parameter=name)
+        if value is not None:  # drones=5: a raw TypeError of open()
+            check_path(name, value, f"a catalog CSV path, a frame of load_{name}, or None (bundled)")
         return loader(value)
 
     cells = one(cells, load_cells, "cells")
@@ -180,7 +172,7 @@ def catalog_kind(path):
     str
         ``"drones"`` or ``"cells"`` [-].
     """
-    _check_path(path, "path")
+    check_path("path", path, "a catalog CSV path")
     try:
         lines = Path(path).read_text(encoding="utf-8-sig").splitlines()
     except OSError as exc:
@@ -230,7 +222,7 @@ def validate_catalog(path, kind=None, *, added=False):
     """
     import pandas as pd
 
-    _check_path(path, "path")
+    check_path("path", path, "a catalog CSV path")
     if kind is not None:
         check_choice("kind", kind, KINDS)
     if not isinstance(added, bool):

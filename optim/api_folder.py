@@ -9,17 +9,12 @@ start-up.
 
 from __future__ import annotations
 
-import os
-
 from optim.api_defaults import DEFAULTS
-from optim.api_keywords import keyword_errors
+from optim.api_keywords import check_path, keyword_errors
 from optim.errors import InputError
 
-
-def _check_folder(folder):
-    if not isinstance(folder, (str, os.PathLike)):
-        raise InputError(f"got {type(folder).__name__}; allowed: the output folder of 'optim sweep' (a path)",
-                         parameter="folder")
+#: What the ``folder`` keyword takes [-].
+_FOLDER = "the output folder of 'optim sweep' (a path)"
 
 
 @keyword_errors
@@ -51,7 +46,7 @@ def query_sweep(folder, sql):
     """
     from optim.query import run_query
 
-    _check_folder(folder)
+    check_path("folder", folder, _FOLDER)
     if not isinstance(sql, str):
         raise InputError(f"got {type(sql).__name__}; allowed: one SQL statement as text", parameter="sql")
     return run_query(folder, sql)
@@ -86,7 +81,7 @@ def write_report(folder, output=None, *, max_points=DEFAULTS["report_max_points"
     """
     from optim import report
 
-    _check_folder(folder)
-    if output is not None and not isinstance(output, (str, os.PathLike)):
-        raise InputError(f"got {type(output).__name__}; allowed: a path to a .html file", parameter="output")
+    check_path("folder", folder, _FOLDER)
+    if output is not None:
+        check_path("output", output, "a path to a .html file")
     return report.write_report(folder, output, max_points=max_points, max_schedules=max_schedules)

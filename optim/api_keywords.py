@@ -15,6 +15,7 @@ from __future__ import annotations
 import functools
 import inspect
 import numbers
+import os
 import re
 
 from optim.errors import InputError
@@ -122,6 +123,16 @@ def check_choice(name, value, allowed):
     """Raise :class:`InputError` naming keyword ``name`` unless ``value`` is one of ``allowed`` [-]."""
     if value not in allowed:
         raise InputError(f"allowed: {'|'.join(allowed)}", parameter=name, value=f"'{value}'")
+
+
+def check_path(name, value, allowed):
+    """Raise :class:`InputError` naming keyword ``name`` unless ``value`` is a path (str or os.PathLike) [-].
+
+    ``allowed`` says what the keyword takes (``"a catalog CSV path"``): the message reads ``got int;
+    allowed: ...``, where the file functions would raise a raw TypeError.
+    """
+    if not isinstance(value, (str, os.PathLike)):
+        raise InputError(f"got {type(value).__name__}; allowed: {allowed}", parameter=name)
 
 
 def check_objectives(frame, objectives):
