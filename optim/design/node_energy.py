@@ -284,14 +284,14 @@ def bound_power(p, scenario, within, rows=slice(None)):
     The hop-count, battery and TJT bounds taken before the real-sun journeys (a TJT of at least
     D / v + (n - 1) E / P) are safe only with P at least the largest power of the sun they bound.
     Under the constant sun that is the stored power ``charging_power`` itself
-    (:func:`optim.model.chain.panel_power`, charge efficiency included). Under a real sun the
-    constant sun's power (``irradiance_ratio`` x 1000 W/m^2) does not bound a tilted clear sky at
-    altitude (1440 W/m^2 in the Atacama) or a cold weather hour: the panel's constant-sun power
-    before storage, ppa A ``irradiance_ratio``, is scaled by the charge efficiency times the peak of
-    the search's own sun (:func:`optim.design.robust.real_sun`) on [0, latest start + ``within``]
-    over the constant sun's irradiance, where that is above 1 (as the search has always bounded a
-    real sun: the stored power would be tighter, and would move the battery bounds, hence the
-    real-sun designs, by float noise).
+    (:func:`optim.model.chain.panel_power`, charge efficiency included). Under a real sun (whose
+    ``irradiance_ratio`` is 1: :class:`optim.design.scenario.Scenario` refuses another) the rating's
+    1000 W/m^2 does not bound a tilted clear sky at altitude (1440 W/m^2 in the Atacama) or a cold
+    weather hour: the panel's power before storage at 1000 W/m^2, ppa A, is scaled by the charge
+    efficiency times the peak of the search's own sun (:func:`optim.design.robust.real_sun`) on
+    [0, latest start + ``within``] over 1000 W/m^2, where that is above 1 (as the search has always
+    bounded a real sun: the stored power would be tighter, and would move the battery bounds, hence
+    the real-sun designs, by float noise).
 
     Parameters
     ----------
@@ -299,7 +299,7 @@ def bound_power(p, scenario, within, rows=slice(None)):
         Design rows with ``charging_power`` [W]; under a real sun ``power_density`` [W/m^2] and
         ``panel_area`` [m^2] (a real sun takes no panel area range, so these are the bounds' rows) [-].
     scenario : optim.design.scenario.Scenario
-        The question (sun, charge efficiency, irradiance ratio) [-].
+        The question (sun, charge efficiency) [-].
     within : float or numpy.ndarray
         Longest journey the bound speaks about (a ``max_tjt``, an incumbent's TJT); the largest
         finite value is taken, the search's horizon where none is finite [s].
@@ -314,16 +314,15 @@ def bound_power(p, scenario, within, rows=slice(None)):
     if scenario.sun == "constant":
         return p["charging_power"][rows]
     from optim.design import robust
-    from optim.model import chain, charging, solar
+    from optim.model import charging, solar
 
     within = np.asarray(within, dtype=float)
     within = within[np.isfinite(within)]
     span = min(float(within.max()), charging.HORIZON) if within.size else charging.HORIZON
     sun = robust.real_sun(scenario)
     peak = sun.irradiance.peak_until(float(np.max(sun.offsets)) + span * (1 + 1e-9) + 1.0)
-    ratio = scenario.charge_efficiency * peak / (solar.REFERENCE_IRRADIANCE * scenario.irradiance_ratio)
-    panel = chain.panel_power(p["power_density"][rows], p["panel_area"][rows], scenario.irradiance_ratio)
-    return panel * max(1.0, ratio)
+    panel = chain.panel_power(p["power_density"][rows], p["panel_area"][rows])
+    return panel * max(1.0, scenario.charge_efficiency * peak / solar.REFERENCE_IRRADIANCE)
 
 
 class SunTJT:
