@@ -220,9 +220,9 @@ def lead_schedule_tjt(hop_times, battery_energy, power_profile):
     return float(np.asarray(tjt).reshape(-1)[0])
 
 
-def _slots(distance, spacing, n, rule):
+def _slots(distance, spacing, n):
     k = np.arange(n + 1, dtype=float)
-    slots = k * (distance / n) if rule == "even" else np.minimum(k * spacing, distance)
+    slots = np.minimum(k * spacing, distance)
     slots[-1] = distance
     return slots
 
@@ -305,10 +305,9 @@ def simulate_chain(distance, speed, flight_time, battery_energy, power_profile, 
         if not (math.isfinite(airborne_limit) and airborne_limit >= 1 and int(airborne_limit) == airborne_limit):
             raise InputError("allowed: an integer >= 1", parameter="airborne_limit", value=airborne_limit)
         limit = int(airborne_limit)
-    positions = _slots(distance, spacing, n, slots)
-    if slots == "even":
+    if slots == "even":  # n hops of D / n; else a hop of min(range, radio range), the rest in the last
         spacing = distance / n
-    slot_rule, slots = slots, positions
+    slot_rule, slots = slots, _slots(distance, spacing, n)
     hop_energy = battery_energy * np.diff(slots) / flight_range  # energy of hop k -> k+1
     hop_time = np.diff(slots) / speed
     final = np.array([n] + [n - j + 1 for j in range(2, n + 1)], dtype=np.int64)
