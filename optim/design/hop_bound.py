@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from optim.design import progress, robust
-from optim.design.node_energy import bound_power
+from optim.design.node_energy import bound_power, sun_scale
 
 #: Rows solved over all the starts to show that a scenario has a feasible design at its smallest n
 #: (the cheapest by the constant-sun bound first) before a refusal from the lower bound [-].
@@ -75,7 +75,6 @@ def hop_bound(objective, incumbent, sub, power, e_lo, scenario):
 
 def _least_tjt(p, rows, first, e_lo, scenario):
     """A lower bound of the real-sun TJT (the window's quantile) of every row ``rows`` at n = ``first`` [s]."""
-    from optim.design.node_energy import sun_scale
     from optim.model import charging
 
     D = scenario.distance

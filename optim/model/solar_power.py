@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from optim.errors import InputError
+from optim.model import chain
 from optim.model.solar import (
     PROFILE_STEP,
     REFERENCE_IRRADIANCE,
@@ -47,8 +48,6 @@ def power_scale(power_per_area, panel_area=0.01, charge_efficiency=1.0):
     numpy.ndarray
         The scale [m^2].
     """
-    from optim.model import chain
-
     return chain.panel_power(power_per_area, panel_area, 1.0, charge_efficiency) / REFERENCE_IRRADIANCE
 
 
