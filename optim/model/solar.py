@@ -475,11 +475,18 @@ def _timedelta(seconds):
     return pd.Timedelta(seconds=float(seconds))
 
 
-# The charging power of a panel under these profiles: optim.model.solar_power, re-exported here.
-from optim.model.solar_power import (  # noqa: E402, F401
-    PowerProfile,
-    charge_end_time,
-    constant_power_profile,
-    daily_energy,
-    power_scale,
-)
+#: The charging power of a panel under these profiles: names of :mod:`optim.model.solar_power`,
+#: re-exported here on first use (PEP 562). An import at the end of this module made
+#: ``import optim.model.solar_power`` fail in a fresh process: this module, run from its import,
+#: asked the half-initialised solar_power for names it had yet to define.
+POWER_NAMES = ("PowerProfile", "charge_end_time", "constant_power_profile", "daily_energy", "power_scale")
+
+
+def __getattr__(name):
+    """A name of :data:`POWER_NAMES`, from :mod:`optim.model.solar_power` (kept once loaded) [-]."""
+    if name in POWER_NAMES:
+        from optim.model import solar_power
+
+        value = globals()[name] = getattr(solar_power, name)
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

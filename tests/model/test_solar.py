@@ -405,3 +405,19 @@ def test_series_of_part_of_a_day_is_not_repeated_as_if_it_were_days(tmp_path):
     assert "\n" not in message and message.startswith(f"{path}: ") and "not whole days" in message
     with pytest.raises(InputError, match="not whole days"):
         solar.charge_end_time(1.5 * sun.period_energy * scale, 0.0, solar.PowerProfile(sun, CELL25))
+
+
+@pytest.mark.parametrize("first", ["optim.model.solar_power", "optim.model.solar"])
+def test_either_solar_module_imports_first_in_a_fresh_process(first):
+    """solar re-exports solar_power's names; importing solar_power first was a circular ImportError."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = (f"import {first}\nfrom optim.model.solar import PowerProfile, power_scale\n"
+            "from optim.model import chain, solar_power\n"
+            "assert PowerProfile is solar_power.PowerProfile\n"
+            "assert float(power_scale(150.0, 0.01, 0.5)) == float(chain.panel_power(150.0, 0.01, 1.0, 0.5)) / 1000\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=Path(__file__).resolve().parents[2])
+    assert done.returncode == 0, done.stderr
