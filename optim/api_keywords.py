@@ -13,7 +13,6 @@ which the layers below would turn into a raw TypeError or a silently wrong numbe
 from __future__ import annotations
 
 import functools
-import inspect
 import numbers
 import os
 import re
@@ -210,6 +209,8 @@ def check_numbers(defaults, given):
 def keyword_errors(function):
     """Decorate an API function so that every :class:`InputError` it raises names API keywords (:func:`in_keywords`)
     and a numeric keyword given as no number is refused before the call (:func:`check_numbers`)."""
+    import inspect  # here: optim --help imports this module (optim.cli.catalog -> api_catalog) and decorates nothing
+
     defaults = {name: p.default for name, p in inspect.signature(function).parameters.items()
                 if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)}
 
