@@ -34,7 +34,7 @@ import numbers
 from optim.errors import InputError
 
 from optim.api_defaults import DEFAULTS, DESIGN_COLUMNS, GRAVITY  # noqa: F401  (re-exported)
-from optim.api_keywords import FIELD_KEYWORDS, keyword_errors
+from optim.api_keywords import FIELD_KEYWORDS, keyword_errors, known_keywords
 from optim.api_catalog import load_catalogs, load_cells, load_drones  # noqa: F401  (re-exported)
 from optim.api_results import DesignResult  # noqa: F401  (re-exported)
 
@@ -434,19 +434,6 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     ).check()
 
 
-def _known_keywords(name, given, target):
-    """Raise TypeError, as Python does, for a keyword ``target`` does not take, with the closest one [-]."""
-    import difflib
-    import inspect
-
-    known = inspect.signature(target).parameters
-    for key in given:
-        if key not in known:
-            close = difflib.get_close_matches(key, list(known), n=1)
-            hint = f" (did you mean '{close[0]}'?)" if close else ""
-            raise TypeError(f"{name}() got an unexpected keyword argument '{key}'{hint}")
-
-
 def _keywords_in(line):
     """A line of the search's explanation with the limits it names spelt as keywords (``max_tjt`` ->
     ``max_tjt_h``) [-]."""
@@ -502,7 +489,9 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
     from optim.design import search
     from optim.design.progress import meter_for
 
-    _known_keywords("run_design", scenario, design_scenario)
+    import inspect
+
+    known_keywords("run_design", scenario, inspect.signature(design_scenario).parameters)
     meter, _ = meter_for(progress)
     import numbers
 

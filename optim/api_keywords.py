@@ -206,16 +206,43 @@ def check_numbers(defaults, given):
         raise InputError(f"allowed: {allowed}{' or None' if none else ''}", parameter=name, value=repr(value))
 
 
+def known_keywords(name, given, known):
+    """Raise TypeError, as Python does, for a keyword of ``given`` not in ``known``, naming the closest one.
+
+    Python 3.11 names no close match ("did you mean") for a misspelt keyword; the API does.
+
+    Parameters
+    ----------
+    name : str
+        The function's name, as the message gives it [-].
+    given : iterable of str
+        The keywords of the call [-].
+    known : collection of str
+        The keywords the function takes [-].
+    """
+    import difflib
+
+    for key in given:
+        if key not in known:
+            close = difflib.get_close_matches(key, list(known), n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise TypeError(f"{name}() got an unexpected keyword argument '{key}'{hint}")
+
+
 def keyword_errors(function):
     """Decorate an API function so that every :class:`InputError` it raises names API keywords (:func:`in_keywords`)
     and a numeric keyword given as no number is refused before the call (:func:`check_numbers`)."""
     import inspect  # here: optim --help imports this module (optim.cli.catalog -> api_catalog) and decorates nothing
 
-    defaults = {name: p.default for name, p in inspect.signature(function).parameters.items()
+    parameters = inspect.signature(function).parameters
+    defaults = {name: p.default for name, p in parameters.items()
                 if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)}
+    closed = not any(p.kind == p.VAR_KEYWORD for p in parameters.values())
 
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
+        if closed:
+            known_keywords(function.__name__, kwargs, defaults)
         check_numbers(defaults, kwargs)
         try:
             return function(*args, **kwargs)

@@ -92,6 +92,27 @@ def test_run_design_refuses_a_misspelt_keyword_and_a_top_below_one():
     assert len(optim.run_design(top=np.int64(3)).best) == 3
 
 
+@pytest.mark.parametrize("name, call, closest", [
+    ("rank_drones", {"distanc_km": 42}, "distance_km"),
+    ("select_drone", {"payload_gk": 0.2}, "payload_kg"),
+    ("optimise_battery", {"heigth_m": 100}, "height_m"),
+    ("simulate_chain", {"drone": 24, "cell": 25, "distanc_km": 4}, "distance_km"),
+    ("query_sweep", {"folder": "x", "sqll": "select 1"}, "sql"),
+    ("write_report", {"folder": "x", "max_point": 5}, "max_points"),
+])
+def test_a_misspelt_keyword_names_the_closest_one(name, call, closest):
+    """Python 3.11's TypeError names no close match; every keyword-checked API function does, as run_design did."""
+    misspelt = next(k for k in call if k not in ("drone", "cell", "folder"))
+    with pytest.raises(TypeError, match=rf"^{name}\(\) got an unexpected keyword argument '{misspelt}' "
+                                        rf"\(did you mean '{closest}'\?\)$"):
+        getattr(optim, name)(**call)
+
+
+def test_a_keyword_far_from_every_one_is_named_alone():
+    with pytest.raises(TypeError, match=r"^rank_drones\(\) got an unexpected keyword argument 'zzz'$"):
+        optim.rank_drones(zzz=1)
+
+
 @pytest.mark.parametrize("kwargs, message, flags", [
     ({"objective": "energy"}, "objective energy: unbounded in the number of drones (shorter hops always leave more "
      "energy); give max_tjt_h, budget_usd or max_hops", "give --max-tjt, --budget or --max-hops"),
