@@ -18,8 +18,9 @@ def _run(root, name, out):
     return out
 
 
-def test_examples_folder_holds_the_three_scripts(root):
-    assert {p.stem for p in (root / "examples").glob("*.py")} >= {"distance_sweep", "user_catalog", "battery_study"}
+def test_examples_folder_holds_the_four_scripts(root):
+    assert {p.stem for p in (root / "examples").glob("*.py")} >= {"distance_sweep", "user_catalog", "battery_study",
+                                                                 "sweep_and_query"}
 
 
 def test_distance_sweep(root, tmp_path):
@@ -57,3 +58,17 @@ def test_examples_default_to_a_temporary_folder(root, tmp_path, name):
                          timeout=600, cwd=tmp_path)
     assert run.returncode == 0, run.stderr
     assert list(tmp_path.iterdir()) == []  # nothing in the working directory
+
+
+def test_sweep_and_query(root, tmp_path):
+    out = _run(root, "sweep_and_query", tmp_path / "sq")
+    cheapest, pareto = pd.read_csv(out / "cheapest.csv"), pd.read_csv(out / "sweep" / "pareto.csv")
+    # the SQL answer re-derived with pandas from pareto.csv: the cheapest cost-front design per scenario
+    front = pareto[pareto["front"] == "tjt-cost"].sort_values(["cost_usd", "tjt_h"], kind="stable")
+    expected = front.groupby(["distance_km", "max_tjt_h"], sort=True).head(1).sort_values(["distance_km", "max_tjt_h"])
+    assert len(cheapest) == 6 * 3  # every grid point of the script's numpy grid has a feasible chain
+    assert cheapest["distance_km"].tolist() == expected["distance_km"].tolist()
+    assert cheapest["drone"].tolist() == expected["drone"].tolist()
+    assert np.array_equal(cheapest["cost_usd"].to_numpy(), expected["cost_usd"].to_numpy())
+    assert (cheapest["tjt_h"] <= cheapest["max_tjt_h"] + 0.005).all()  # tjt_h is rounded to 0.01 h in the query
+    assert (out / "report.html").read_text(encoding="utf-8").lstrip().lower().startswith("<!doctype html")
