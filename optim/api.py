@@ -308,11 +308,11 @@ def _robust(sun, weather, start_window, start_step, quantile):
 @keyword_errors
 def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS["payload_kg"], max_tjt_h=None,
                     budget_usd=None, min_energy_kj=0.0, objective=DEFAULTS["design_objective"], resize_battery=None,
-                    max_hops=None, panel_area_cm2=(DEFAULTS["panel_area_cm2"],), panel_tiles=None, exponent=1.0,
+                    max_hops=None, panel_area_cm2=None, panel_tiles=None, exponent=1.0,
                     profile="chain-hop", height_m=0.0, reserve=0.0, charging_cost_usd=DEFAULTS["charging_cost_usd"],
                     battery_cost_usd_per_wh=0.0, sun="constant", site=None, start=None, charge_efficiency=1.0,
-                    radio_range_km=None, radio=None, relay="ground", antenna_height_m=DEFAULTS["antenna_height_m"],
-                    hover_height_m=DEFAULTS["hover_height_m"], hops="ceil", payload_model="speed",
+                    radio_range_km=None, radio=None, relay="ground", antenna_height_m=None,
+                    hover_height_m=None, hops="ceil", payload_model="speed",
                     panel_model="catalog", panel_area_range_cm2=None, max_panel_area_cm2=None,
                     areal_density_kg_m2=None, panel_price_usd_per_m2=None, weather=None,
                     start_window=None, start_step="hourly", quantile=None, tilt_deg=0.0, azimuth_deg=180.0):
@@ -336,8 +336,9 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         (LO, HI) battery mass range as fractions of the stock battery [-].
     max_hops : int, optional
         Upper bound on the number of drones [-].
-    panel_area_cm2 : float or sequence of float
-        Panel areas to try [cm^2].
+    panel_area_cm2 : float or sequence of float, optional
+        Panel areas to try, 100 cm^2 by default; not with ``panel_tiles`` or
+        ``panel_area_range_cm2``, which replace them [cm^2].
     panel_tiles : sequence of int, optional
         Alternatively: numbers of cells per panel [-].
     exponent : {1.0, 1.5}
@@ -380,8 +381,9 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         Bound the hop by this radio module's link budget (``"default"``) [-].
     relay : {"ground", "hover"}
         With ``radio``: relays landed or hovering at ``hover_height_m`` [-].
-    antenna_height_m, hover_height_m : float
-        Antenna height of a landed node, height of a hovering relay [m].
+    antenna_height_m, hover_height_m : float, optional
+        With ``radio``: antenna height of a landed node (0.3) and height of a hovering relay
+        (100) [m].
     panel_model : {"catalog", "paper"}
         The panel has the cell catalog's mass and price per area (default), or none, as [1]'s
         Tables 3-9 assume (:class:`optim.design.search.Scenario`) [-].
@@ -390,9 +392,11 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     max_panel_area_cm2 : float, optional
         Largest panel a drone may carry [cm^2].
     areal_density_kg_m2 : float, optional
-        Panel mass per area for every cell, overriding the catalog [kg/m^2].
+        Panel mass per area for every cell, overriding the catalog; not with ``panel_model="paper"``,
+        whose panel has no mass [kg/m^2].
     panel_price_usd_per_m2 : float, optional
-        Cell price per area for every cell, overriding the catalog [USD/m^2].
+        Cell price per area for every cell, overriding the catalog; not with
+        ``panel_model="paper"``, whose panel has no price [USD/m^2].
 
     Returns
     -------
@@ -407,7 +411,11 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         _check_radio(antenna_height_m, hover_height_m)
         from optim.model import radio as radio_model
 
-        radio_range = float(radio_model.radio_range_for(radio, relay, antenna_height_m, hover_height_m))
+        radio_range = float(radio_model.radio_range_for(
+            radio, relay, DEFAULTS["antenna_height_m"] if antenna_height_m is None else antenna_height_m,
+            DEFAULTS["hover_height_m"] if hover_height_m is None else hover_height_m))
+    else:
+        _link_budget_only(relay, antenna_height_m, hover_height_m)
     if weather is not None and sun == "constant":
         sun = "weather"  # a weather file implies the weather sun (as in simulate_chain)
     from optim.design.robust import check_sun
@@ -415,7 +423,8 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
     site, start = check_sun(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
     robust.check_meant(sun, start_window, start_step, quantile, tilt_deg)
-    areas = (panel_area_cm2,) if isinstance(panel_area_cm2, numbers.Real) else tuple(panel_area_cm2)
+    areas = _panel_areas(panel_area_cm2, panel_tiles, panel_area_range_cm2, panel_model, areal_density_kg_m2,
+                         panel_price_usd_per_m2)
     return search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,
         min_e_a2g=min_energy_kj * 1e3, objective=objective,
@@ -432,6 +441,40 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
         weather=weather, start_window=start_window, start_step=start_step, quantile=quantile, tilt=tilt_deg,
         azimuth=azimuth_deg,
     ).check()
+
+
+def _link_budget_only(relay, antenna_height_m, hover_height_m):
+    """Refuse the keywords of the link budget without ``radio``: the design search would ignore them [-]."""
+    budget_only = {"relay": None if relay == "ground" else relay, "antenna_height_m": antenna_height_m,
+                   "hover_height_m": hover_height_m}
+    for name, value in budget_only.items():
+        if value is not None:
+            raise InputError("applies to the link budget: add {radio} MODULE|default", parameter=name,
+                             value=value, refs=("radio",))
+
+
+def _panel_areas(panel_area_cm2, panel_tiles, panel_area_range_cm2, panel_model, areal_density_kg_m2,
+                 panel_price_usd_per_m2):
+    """The panel areas to try [cm^2] (100 by default); refuses a keyword another one makes void, which the
+    search would silently ignore: areas beside tiles or a range, a panel mass or price beside the paper's
+    massless, free panel [-]."""
+    import numbers
+
+    if panel_area_cm2 is not None:
+        for name, other in (("panel_tiles", panel_tiles), ("panel_area_range_cm2", panel_area_range_cm2)):
+            if other is not None:
+                raise InputError("replaces {panel_area_cm2}: give one of them", parameter=name,
+                                 refs=("panel_area_cm2",))
+    if panel_model == "paper":
+        for name, value in (("areal_density_kg_m2", areal_density_kg_m2),
+                            ("panel_price_usd_per_m2", panel_price_usd_per_m2)):
+            if value is not None:
+                raise InputError("applies to the catalog panel; {panel_model} paper's panel has no mass and no "
+                                 "price; allowed: with {panel_model} catalog", parameter=name, value=value,
+                                 refs=("panel_model",))
+    if panel_area_cm2 is None:
+        return (DEFAULTS["panel_area_cm2"],)
+    return (panel_area_cm2,) if isinstance(panel_area_cm2, numbers.Real) else tuple(panel_area_cm2)
 
 
 def _keywords_in(line):

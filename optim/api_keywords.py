@@ -48,6 +48,9 @@ INTEGER_KEYWORDS = frozenset(("top", "airborne", "max_hops"))
 #: Keywords that take a sequence of numbers only -> what they allow [-].
 SEQUENCE_KEYWORDS = {"resize_battery": "(lo, hi), two numbers", "panel_area_range_cm2": "(lo, hi), two numbers",
                      "panel_tiles": "a list of integers >= 1"}
+#: Keywords that take a number or a sequence of numbers where their default is None (``panel_area_cm2`` of
+#: ``design_scenario``, None standing for 100 cm^2 so that a range or tiles beside areas can be refused) [-].
+LIST_KEYWORDS = frozenset(("panel_area_cm2",))
 #: Keywords whose None means "no limit" although their default is a number [-].
 NONE_KEYWORDS = frozenset(("airborne",))
 
@@ -194,7 +197,8 @@ def check_numbers(defaults, given):
         none = defaults[name] is None or name in NONE_KEYWORDS
         if value is None and none:
             continue
-        many = name in SEQUENCE_KEYWORDS or isinstance(defaults[name], (tuple, list))
+        many = (name in SEQUENCE_KEYWORDS or isinstance(defaults[name], (tuple, list))
+                or (defaults[name] is None and name in LIST_KEYWORDS))
         one = name not in SEQUENCE_KEYWORDS
         if one and _is_number(value):
             continue

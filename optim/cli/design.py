@@ -95,10 +95,10 @@ def register(sub):
     p.add_argument("--resize-battery", type=resize_range, metavar="LO:HI",
                    help="battery mass range as fractions of the stock battery (default: stock battery)")
     p.add_argument("--max-hops", type=positive_int, metavar="N", help="upper bound on the number of drones")
-    p.add_argument("--panel-area", type=positive, nargs="+", default=[DEFAULTS["panel_area_cm2"]], metavar="CM2",
-                   help="panel areas to try (default 100 cm2)")
+    p.add_argument("--panel-area", type=positive, nargs="+", metavar="CM2",
+                   help=f"panel areas to try (default {DEFAULTS['panel_area_cm2']:g} cm2)")
     p.add_argument("--panel-tiles", type=positive_int, nargs="+", metavar="N",
-                   help="alternatively: numbers of cells per panel to try")
+                   help="instead of --panel-area: numbers of cells per panel to try")
     p.add_argument("--exponent", type=float, choices=(1.0, 1.5), default=1.0,
                    help="mass exponent of the datasheet power model (1 = Eq. 8 of the selection paper, default; 1.5 = momentum "
                         "theory)")
@@ -136,10 +136,11 @@ def register(sub):
                    help="bound the hop by the link budget of a radio module ('default': Digi XBee-PRO 900HP)")
     p.add_argument("--relay", choices=("ground", "hover"), default="ground",
                    help="with --radio: relays landed (antenna near the ground, default) or hovering at --hover-height")
-    p.add_argument("--antenna-height", type=non_negative, default=DEFAULTS["antenna_height_m"], metavar="M",
-                   help=f"antenna height of a landed node (default {DEFAULTS['antenna_height_m']:g} m)")
-    p.add_argument("--hover-height", type=positive, default=DEFAULTS["hover_height_m"], metavar="M",
-                   help=f"height of a hovering relay (default {DEFAULTS['hover_height_m']:g} m)")
+    p.add_argument("--antenna-height", type=non_negative, metavar="M",
+                   help=f"with --radio: antenna height of a landed node (default {DEFAULTS['antenna_height_m']:g} m)")
+    p.add_argument("--hover-height", type=positive, metavar="M",
+                   help=f"with --radio --relay hover: height of a hovering relay (default "
+                        f"{DEFAULTS['hover_height_m']:g} m)")
     p.add_argument("--hops", choices=("ceil", "paper"), default="ceil",
                    help="smallest hop count: ceil = Eq. 2 (default); paper = Table 3's floor(D/s)+1")
     p.add_argument("--payload-model", choices=("speed", "time"), default="speed",
@@ -148,12 +149,14 @@ def register(sub):
                    help="the panel has the cell catalog's mass and price per area (default), or none, as the "
                         "selection paper's tables")
     p.add_argument("--panel-area-range", type=area_range, metavar="LO:HI",
-                   help="solve the panel area exactly in LO..HI cm2 (replaces --panel-area)")
+                   help="solve the panel area exactly in LO..HI cm2 (instead of --panel-area)")
     p.add_argument("--max-panel-area", type=positive, metavar="CM2", help="largest panel a drone may carry")
     p.add_argument("--areal-density", type=non_negative, metavar="KG_M2",
-                   help="panel mass per area for every cell (default: the cell catalog's)")
+                   help="panel mass per area for every cell (default: the cell catalog's; not with --panel-model "
+                        "paper)")
     p.add_argument("--panel-price", type=non_negative, metavar="USD_M2",
-                   help=f"cell price per area for every cell (default: the cell catalog's; {PRICE_CAP})")
+                   help=f"cell price per area for every cell (default: the cell catalog's; {PRICE_CAP}; not with "
+                        "--panel-model paper)")
     p.add_argument("--top", type=positive_int, default=DEFAULTS["top"], metavar="K", help="designs to print (default 10)")
     p.add_argument("--per", choices=("drone", "cell", "none"), default="none",
                    help="list only the best design of each drone (or cell), so the top K are not one drone with K "

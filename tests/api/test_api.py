@@ -135,6 +135,16 @@ def test_errors_name_the_keyword_and_the_cli_its_flag(kwargs, parameter, flag):
     ({"panel_area_range_cm2": (50, 10)}, "panel_area_range_cm2 (50, 10): allowed: (lo, hi) with 0 < lo <= hi",
      "--panel-area-range"),
     ({"hops": "round"}, "hops 'round': allowed: ceil|paper", "--hops"),
+    # keywords another one makes void were silently ignored
+    ({"panel_area_cm2": 300, "panel_area_range_cm2": (50, 200)},
+     "panel_area_range_cm2: replaces panel_area_cm2: give one of them", "--panel-area-range"),
+    ({"panel_area_cm2": [300], "panel_tiles": [4]}, "panel_tiles: replaces panel_area_cm2: give one of them",
+     "--panel-tiles"),
+    ({"panel_model": "paper", "areal_density_kg_m2": 3}, "areal_density_kg_m2 3: applies to the catalog panel; "
+     "panel_model paper's panel has no mass and no price; allowed: with panel_model catalog", "--areal-density"),
+    ({"relay": "hover"}, "relay hover: applies to the link budget: add radio MODULE|default", "--relay"),
+    ({"hover_height_m": 50}, "hover_height_m 50: applies to the link budget: add radio MODULE|default",
+     "--hover-height"),
 ])
 def test_design_errors_name_the_keyword_in_its_unit(kwargs, message, flag):
     """The scenario's own check speaks in SI fields (max_tjt in s); run_design reports the keyword the

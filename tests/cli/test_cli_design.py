@@ -124,12 +124,43 @@ CLEAR_START = ["--sun", "clear-sky", "--site", "45,10", "--start", "2025-06-21T0
     (SIM + [*CLEAR_START, "--quantile", "0.5"], "optim simulate: error: --quantile 0.5: only with --start-window"),
     (["design", *CLEAR_START, "--start-step", "daily"],
      "optim design: error: --start-step daily: only with --start-window"),
+    # the areas beside a range or tiles, a panel mass or price beside the paper's massless free panel,
+    # the link budget's options without a radio: each answered as if it had not been given
+    (["design", "--panel-area-range", "50:200", "--panel-area", "300"],
+     "optim design: error: --panel-area-range 50:200: replaces --panel-area: give one of them"),
+    (["design", "--panel-tiles", "4", "--panel-area", "300"],
+     "optim design: error: --panel-tiles: replaces --panel-area: give one of them"),
+    (["design", "--panel-model", "paper", "--areal-density", "3"],
+     "optim design: error: --areal-density 3.0: applies to the catalog panel"),
+    (["design", "--panel-model", "paper", "--panel-price", "0"],
+     "optim design: error: --panel-price 0.0: applies to the catalog panel"),
+    (["design", "--relay", "hover"], "optim design: error: --relay hover: applies to the link budget: add --radio"),
+    (["design", "--hover-height", "50"], "optim design: error: --hover-height 50.0: applies to the link budget"),
+    (["design", "--antenna-height", "1"], "optim design: error: --antenna-height 1.0: applies to the link budget"),
 ])
 def test_a_real_sun_option_that_would_do_nothing_is_refused(cli, tmp_path, argv, line):
     (tmp_path / "s.csv").write_text("time,ghi_W_m2\n2025-06-21T00:00Z,0\n2025-06-21T12:00Z,800\n")
     argv = [str(tmp_path / a) if a == "s.csv" else a for a in argv]
     status, out, err = cli(*argv)
     assert status == 2 and out == "" and err.count("\n") == 1 and err.startswith(line), err
+
+
+def test_the_options_refused_alone_still_count_where_they_apply(cli):
+    """--antenna-height and --hover-height change the radio's reach, --panel-area the areas tried: each is
+    read where it applies (the refusals above are not a blanket one)."""
+    from optim.model import radio as link
+
+    def best(*argv):
+        status, out, _ = cli("design", *argv, "--format", "json", "--top", "1")
+        assert status == 0
+        return json.loads(out)[0]
+
+    for argv, relay, antenna, hover in (
+            (["--antenna-height", "2"], "ground", 2.0, 100.0), (["--relay", "hover", "--hover-height", "50"], "hover", 0.3, 50.0)):
+        row = best("--radio", "default", *argv)
+        reach = float(link.radio_range_for("default", relay, antenna, hover))
+        assert row["hops"] == int(-(-100e3 // reach)), argv
+    assert best("--panel-area", "300")["panel_area_cm2"] == 300
 
 
 def test_a_year_of_hourly_starts_is_refused_in_one_line(cli, journeys):
