@@ -553,7 +553,7 @@ def run_design(*, top=DEFAULTS["top"], tjt="closed-form", airborne=DEFAULTS["air
         from optim.rotorcraft_catalog import load_rotorcraft
 
         rotor = load_rotorcraft()
-    result = search.evaluate(drones, cells, sc, rotor, progress=meter)
+    result = search.evaluate(drones, cells, sc, rotor, progress=meter, keep=top, per=per)
     from optim.api_meta import catalog_name, meta
 
     out = DesignResult(best=result.best.head(0).copy(), feasible=result.best, designs=result.designs,

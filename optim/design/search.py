@@ -202,7 +202,8 @@ def _designs(nodes, cells, scenario, areas=None, cache=None):
     return p
 
 
-def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None, progress=None):
+def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=None, progress=None, keep=1,
+             per="none"):
     """Evaluate every discrete design with its optimal battery mass.
 
     Parameters
@@ -218,6 +219,11 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
         :class:`optim.design.progress.DesignProgress` after every block of real-sun journeys and
         once more at the end (``final=True``); a :class:`~optim.design.progress.Meter`: counted
         on it, closed by its owner. The result is the same either way [-].
+    keep : int
+        Designs the caller lists (``optim design --top``): without a limit on n every design that
+        can beat or tie the ``keep``-th best is evaluated, not only those that can beat the best [-].
+    per : {"none", "drone", "cell"}
+        The caller lists the best design per drone or cell (``--per``) [-].
 
     Returns
     -------
@@ -232,7 +238,7 @@ def evaluate(drones, cells, scenario, rotorcraft=None, *, n_limit_for_unbounded=
         result = SearchResult(pd.DataFrame(columns=list(DESIGN_COLUMNS)), pd.DataFrame(columns=list(DESIGN_COLUMNS)),
                               skipped, scenario, ["no drone has the data this question needs"])
     else:
-        q, sol, n, errors = search_batch.solve(p, bounds_p, scenario, meter=meter)
+        q, sol, n, errors = search_batch.solve(p, bounds_p, scenario, meter=meter, keep=keep, per=per)
         if errors:
             raise errors[0]
         designs = _frame(q, sol, n, scenario)

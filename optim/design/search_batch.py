@@ -238,13 +238,19 @@ def _hop_range(p, scenario, energy_model):
     return n_min, n_max
 
 
-def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter=None):
+def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter=None, keep=1, per="none"):
     """Finite n_max for rows without one: no larger n beats the best design of the row's scenario.
 
     TJT and cost grow at least linearly in n, and E_A2G <= E_b <= (max_tjt - D/V) P_panel / (n - 1),
     so the incumbent at every row's smallest n bounds n. Rows of a scenario that stays unbounded get
     its error in ``errors`` (group -> InputError). Returns the new n_max. Under a real sun the
     incumbents' journeys (rows x starts) are counted on ``meter`` as the ``hop bound`` stage.
+
+    A list of the ``keep`` best designs (``per`` none) needs every design that beats or ties the
+    ``keep``-th best, so its incumbent is the ``keep``-th best design at the smallest n (any ``keep``
+    designs bound the ``keep``-th best from above; with fewer feasible rows, the worst of them); a
+    list of the best design per drone or cell, each row's drone's or cell's best (:func:`_kept_incumbent`).
+    A sweep keeps the default: the best design of its scenario.
     """
     from optim.design import search
 
@@ -273,9 +279,10 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, 
             errors.setdefault(int(group), InputError(
                 "unbounded in the number of drones with this battery range; give {max_hops}",
                 parameter="objective", value="energy", refs=("max_hops",)))
-    within = incumbent if scenario.objective == "tjt" else sub["s_max_tjt"]  # the journeys the bound is about
+    kept = _kept_incumbent(key, good, gs, incumbent, keep, None if per == "none" else sub[f"{per}_id"])
+    within = kept if scenario.objective == "tjt" else sub["s_max_tjt"]  # the journeys the bound is about
     power = bound_power(bounds_p, scenario, within, sel)
-    bound = hop_bound(scenario.objective, incumbent[gs], sub, power, e_lo, scenario)
+    bound = hop_bound(scenario.objective, kept, sub, power, e_lo, scenario)
     bound = np.where(any_good[gs], bound, first)  # nothing flies at its smallest n: more hops cannot help
     still = np.bincount(gs, weights=np.isinf(bound) & unbounded[sel], minlength=n_groups) > 0
     for group in np.flatnonzero(still):
@@ -286,6 +293,56 @@ def _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, 
     n_max = n_max.copy()
     n_max[sel] = np.where(unbounded[sel], np.maximum(bound, first), n_max[sel])  # every row keeps its smallest n
     return n_max
+
+
+def _kept_incumbent(key, good, gs, incumbent, keep, ids):
+    """Per row, the value a design must beat or tie to be listed (:func:`_bound_unbounded`).
+
+    Parameters
+    ----------
+    key : numpy.ndarray
+        The objective of every row at its smallest n, smaller is better [s], [USD] or [-J].
+    good : numpy.ndarray of bool
+        Rows feasible there, with a finite ``key`` [-].
+    gs : numpy.ndarray of int
+        Scenario (group) of every row [-].
+    incumbent : numpy.ndarray
+        Best ``key`` of every group (NaN where none is good) [s], [USD] or [-J].
+    keep : int
+        Designs listed per scenario [-].
+    ids : numpy.ndarray, optional
+        Drone or cell id of every row, where one design per drone or cell is listed [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Per row: the ``keep``-th best of its group (the worst good one where fewer are good); with
+        ``ids``, the better of its drone's (cell's) best and the ``keep``-th best of the drones'
+        (cells') bests [s], [USD] or [-J].
+    """
+    if ids is None:
+        return _kth(key, good, gs, incumbent, keep)[gs]
+    # one design per drone (cell): the best of each, and of those the `keep` best are listed
+    pairs, first, combo = np.unique(np.stack([gs, np.asarray(ids, dtype=float)]), axis=1, return_index=True,
+                                    return_inverse=True)
+    combo = combo.ravel()
+    best = np.full(pairs.shape[1], np.inf)
+    np.minimum.at(best, combo[good], key[good])
+    listed = _kth(best, np.isfinite(best), gs[first], incumbent, keep)  # the keep-th best of the bests
+    own = best[combo]
+    return np.where(np.isfinite(own), np.minimum(own, listed[gs]), listed[gs])
+
+
+def _kth(key, good, gs, incumbent, keep):
+    """Per group, the ``keep``-th smallest ``key`` of its good rows (the largest where fewer are good;
+    ``incumbent``, the smallest, where ``keep`` is 1) [s], [USD] or [-J]."""
+    if keep <= 1:
+        return incumbent
+    kth = incumbent.copy()
+    for group in np.unique(gs[good]):
+        values = np.sort(key[good & (gs == group)])
+        kth[group] = values[min(keep, values.size) - 1]
+    return kth
 
 
 def _too_many(total, scenario):
@@ -349,7 +406,7 @@ def _refuse_long_window(g, n_min, n_max, scenario, n_groups, errors):
     return starts
 
 
-def solve(p, bounds_p, scenario, n_groups=1, meter=None):
+def solve(p, bounds_p, scenario, n_groups=1, meter=None, keep=1, per="none"):
     """Every hop count worth evaluating of every row, each with its optimal battery (and panel).
 
     Parameters
@@ -363,6 +420,11 @@ def solve(p, bounds_p, scenario, n_groups=1, meter=None):
         Number of scenarios (groups) [-].
     meter : optim.design.progress.Meter, optional
         Counts the real-sun journeys (:mod:`optim.design.progress`) [-].
+    keep : int
+        Designs the caller lists per scenario, for the bound of rows without a limit on n
+        (:func:`_bound_unbounded`); a sweep keeps 1 [-].
+    per : {"none", "drone", "cell"}
+        One design per drone or cell is listed [-].
 
     Returns
     -------
@@ -385,7 +447,7 @@ def solve(p, bounds_p, scenario, n_groups=1, meter=None):
                             n_groups, errors, meter)
     if errors:  # refused before any journey: no probe of their rows
         n_max = np.where(np.isin(g, list(errors)), 0.0, n_max)
-    n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter)
+    n_max = _bound_unbounded(p, bounds_p, scenario, em, n_min, n_max, n_groups, errors, meter, keep, per)
     # the smallest n of every row is always evaluated, so a design over a limit is listed infeasible
     # with its reason (limits are constraints, optim.model.feasibility), never silently absent
     n_max = np.where(np.isfinite(n_min), np.maximum(n_max, n_min), 0)

@@ -29,8 +29,8 @@ import pytest
     # the hop counts of a 1e300 cm2 panel wrapped in int64: a numpy ValueError traceback
     # ... and the guard named --max-hops, which was not given: the top of the panel range bounds the hop count
     (["design", "--panel-area-range", "1:1e300"],
-     "optim design: error: --panel-area-range 1:1e300: 1.07e+300 designs to evaluate"),
-    (["design", "--panel-area-range", "1:1e8"], "optim design: error: --panel-area-range 1:1e8: 106770801 designs"),
+     "optim design: error: --panel-area-range 1:1e300: 2.27e+300 designs to evaluate"),
+    (["design", "--panel-area-range", "1:1e8"], "optim design: error: --panel-area-range 1:1e8: 226883500 designs"),
     (["design", "--max-hops", "100000000"], "optim design: error: --max-hops: 2"),
     # a year of hourly starts ran for minutes and took gigabytes: refused before any journey
     (["design", "--sun", "clear-sky", "--site", "45,10", "--start-window", "2025-01-01:2025-12-31", "--distance", "40",

@@ -429,3 +429,18 @@ def test_rotor_entries_refuse_a_climb_without_cruise_phase_as_optim_battery_does
         sc = paper_scenario(distance=40e3, objective="energy", max_hops=1, height=ok, profile="round-trip")
         assert len(search.evaluate(drones.iloc[:0], cells[cells["cell_id"] == 25], sc,
                                    {"reference-uav": reference_uav()}).best) == 1
+
+
+@pytest.mark.parametrize("per, objective", [("none", "tjt"), ("drone", "tjt"), ("cell", "tjt"), ("none", "cost")])
+def test_the_top_designs_without_a_limit_are_those_of_an_exhaustive_hop_range(per, objective):
+    """With no limit on n the search bounds each row's n by an incumbent at the smallest n. Against
+    the best design only, `optim design --top 20` left out the Mantis Q with cell 25 at 4 hops
+    (100/72 + 3 x 6.303 h = 20.30 h), which `--max-hops 50` lists 13th: a list of K needs the K-th
+    best as its incumbent. max_hops 60 enumerates every n the listed designs could use (theirs are below 60)."""
+    import optim
+
+    key = ["drone_id", "cell_id", "hops", "tjt_h", "cost_usd"]
+    bounded = optim.run_design(top=20, per=per, objective=objective).best[key].reset_index(drop=True)
+    exhaustive = optim.run_design(top=20, per=per, objective=objective, max_hops=60).best[key].reset_index(drop=True)
+    assert len(bounded) >= 9 and exhaustive["hops"].max() < 60
+    pd.testing.assert_frame_equal(bounded, exhaustive)
