@@ -17,7 +17,7 @@ import numbers
 import os
 import re
 
-from optim.errors import InputError
+from optim.errors import InputError, did_you_mean
 
 #: Field of the model/design layers -> (API keyword that sets it, SI units per keyword unit) [-].
 FIELD_KEYWORDS = {
@@ -220,13 +220,9 @@ def known_keywords(name, given, known):
     known : collection of str
         The keywords the function takes [-].
     """
-    import difflib
-
     for key in given:
         if key not in known:
-            close = difflib.get_close_matches(key, list(known), n=1)
-            hint = f" (did you mean '{close[0]}'?)" if close else ""
-            raise TypeError(f"{name}() got an unexpected keyword argument '{key}'{hint}")
+            raise TypeError(f"{name}() got an unexpected keyword argument '{key}'{did_you_mean(key, known)}")
 
 
 def keyword_errors(function):

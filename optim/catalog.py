@@ -29,7 +29,7 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-from optim.errors import InputError
+from optim.errors import InputError, did_you_mean
 
 # --- unit conversions (applied once, at load) -------------------------------------------
 MAH_TO_COULOMB = 3.6  # 1 mAh = 3.6 C
@@ -185,9 +185,7 @@ def _read_catalog(path, schema, kind, require_meta=True):
             raise InputError(f"{path}:{header_line}: column '{_shown(name)}' appears twice; allowed: each column once")
         seen.add(name)
         if name not in known:
-            hint = _closest(name, known)
-            raise InputError(f"{path}:{header_line}: unknown column '{_shown(name)}'"
-                             + (f" (did you mean '{hint}'?)" if hint else "")
+            raise InputError(f"{path}:{header_line}: unknown column '{_shown(name)}'" + did_you_mean(name, known)
                              + "; allowed: " + ", ".join(known))
     missing = [c.name for c in schema if c.required and c.name not in header]
     if missing:
@@ -215,13 +213,6 @@ def _read_catalog(path, schema, kind, require_meta=True):
     if data_rows == 0:
         raise InputError(f"{path}: the {kind} catalog has a header but no rows; expected at least one data row")
     return columns, meta, line_numbers
-
-
-def _closest(name, known):
-    import difflib
-
-    match = difflib.get_close_matches(name, list(known), n=1, cutoff=0.6)
-    return match[0] if match else None
 
 
 def _shown(cell, limit=40):

@@ -88,3 +88,34 @@ def check_positive(name, value, *, allow_zero=False, high=None):
             allowed += f" and <= {high:g}"
         raise InputError(f"got {first:g}, allowed: {allowed}", parameter=name)
     return value
+
+
+def did_you_mean(name, known):
+    """`` (did you mean 'X'?)`` for the entry of ``known`` closest to a misspelt ``name``, else ``""``.
+
+    The one "did you mean" of the toolkit's messages (a catalog column, a spec table or key, an
+    API keyword); difflib's closeness, cutoff 0.6.
+
+    Parameters
+    ----------
+    name : str
+        The unknown name [-].
+    known : iterable of str
+        The names allowed [-].
+
+    Returns
+    -------
+    str
+        The hint, with its leading space, or an empty string when nothing is close [-].
+
+    Examples
+    --------
+    >>> did_you_mean("paylod_kg", ["distance_km", "payload_kg"])
+    " (did you mean 'payload_kg'?)"
+    >>> did_you_mean("colour", ["distance_km"])
+    ''
+    """
+    import difflib
+
+    close = difflib.get_close_matches(str(name), [str(k) for k in known], n=1, cutoff=0.6)
+    return f" (did you mean '{close[0]}'?)" if close else ""

@@ -15,7 +15,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from optim.errors import InputError
+from optim.errors import InputError, did_you_mean
 from optim.sweep import spec_sun
 
 #: Largest number of scenarios a spec may define [-].
@@ -250,13 +250,19 @@ class _Checker:
             self.fail(table, key, f"got {v!r}; allowed: {' | '.join(allowed)}")
         return v
 
+    def once(self, table, key, values):
+        seen = set()
+        for v in values:
+            if v in seen:
+                self.fail(table, key, f"a value is repeated ({v:g}); allowed: each value once")
+            seen.add(v)
+
     def id_list(self, table, key, v):
         if not isinstance(v, list) or not v:
             self.fail(table, key, f"got {v!r}; allowed: a non-empty list of integers")
         for item in v:
             self.number(table, key, item, integer=True, low=0)
-        if len(set(v)) != len(v):
-            self.fail(table, key, "a value is repeated")
+        self.once(table, key, v)
         return tuple(int(i) for i in v)
 
 
@@ -302,12 +308,15 @@ def load_spec(path):
     for table, content in raw.items():
         if table not in TABLES:
             line = _line_of(text, table, None)
-            raise InputError(f"{path}:{line}: [{table}]: unknown table; allowed: {', '.join(TABLES)}")
+            raise InputError(f"{path}:{line}: [{table}]: unknown table{did_you_mean(table, TABLES)}; "
+                             f"allowed: {', '.join(TABLES)}")
         if not isinstance(content, dict):
             ck.fail(table, None, "must be a table [" + table + "]")
         for key in content:
             if key not in TABLES[table]:
-                ck.fail(table, key, f"unknown key; allowed: {', '.join(TABLES[table])}")
+                home = [t for t, keys in TABLES.items() if key in keys]
+                hint = f" here (it belongs in [{home[0]}])" if home else did_you_mean(key, TABLES[table])
+                ck.fail(table, key, f"unknown key{hint}; allowed: {', '.join(TABLES[table])}")
     if "grid" not in raw or "distance_km" not in raw["grid"]:
         raise InputError(f"{path}:1: [grid] distance_km: missing; a sweep needs at least one chain length")
 
@@ -322,8 +331,7 @@ def load_spec(path):
         if not values:
             ck.fail("grid", axis, "empty grid; give at least one value (omit the key for its default)")
         checked = tuple(ck.number("grid", axis, v, zero=zero) for v in values)
-        if len(set(checked)) != len(checked):
-            ck.fail("grid", axis, "a value is repeated")
+        ck.once("grid", axis, checked)
         grid[axis] = checked
     kernel = "search"
     if "kernel" in raw.get("run", {}):

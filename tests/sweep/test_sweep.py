@@ -315,6 +315,40 @@ def test_bad_specs_one_line_exit_2_nothing_written(case, tmp_path, cli):
     assert out == ""
 
 
+TYPOS = [
+    ("table", ("[run]", "[rnu]"), "[rnu]: unknown table (did you mean 'run'?); allowed: grid, model, catalogs, run"),
+    ("grid key", ("payload_kg = [0, 0.2]", "paylod_kg = [0, 0.2]"), "[grid] paylod_kg: unknown key (did you mean "
+     "'payload_kg'?); allowed: distance_km, payload_kg,"),
+    ("model key", ('objective = "tjt"', 'objectve = "tjt"'), "[model] objectve: unknown key (did you mean 'objective'?)"),
+    ("key in the wrong table", ("max_tjt_h = [300]", "max_tjt_h = [300]\nobjective = \"cost\""),
+     "[grid] objective: unknown key here (it belongs in [model]); allowed: distance_km,"),
+    ("nothing close", ("chunk_size = 1", "chunk_size = 1\ncolour = 3"), "[run] colour: unknown key; allowed: chunk_size, kernel"),
+    ("repeated grid value", ("distance_km = [50, 100]", "distance_km = [50, 100, 50.0]"),
+     "[grid] distance_km: a value is repeated (50); allowed: each value once"),
+    ("repeated id", ("cell_ids = [1, 25]", "cell_ids = [1, 25, 1]"),
+     "[catalogs] cell_ids: a value is repeated (1); allowed: each value once"),
+]
+
+
+@pytest.mark.parametrize("case", TYPOS, ids=[c[0] for c in TYPOS])
+def test_a_misspelt_or_misplaced_spec_key_names_the_one_meant(case, tmp_path):
+    """A typo in a table or key name was 'unknown key; allowed: <28 names>', with no hint of the one meant;
+    a key in the wrong table gave the same line; a repeated grid value did not say which."""
+    _, (old, new), needle = case
+    path = tmp_path / "typo.toml"
+    path.write_text(SMALL.read_text().replace(old, new, 1))
+    with pytest.raises(InputError) as info:
+        sweep.load_spec(path)
+    assert needle in str(info.value) and str(info.value).startswith(f"{path}:"), info.value
+    import tomllib
+
+    from optim.api_run import load_sweep_spec
+
+    with pytest.raises(InputError) as info:  # the dict spec's message is the same, without the file
+        load_sweep_spec(tomllib.loads(path.read_text()))
+    assert str(info.value).startswith("spec: ") and needle in str(info.value), info.value
+
+
 def test_refuses_a_folder_with_a_different_sweep(clean, tmp_path, cli):
     out, _ = clean
     other = tmp_path / "other.toml"
