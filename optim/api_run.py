@@ -16,10 +16,11 @@ References
 from __future__ import annotations
 
 import math
+import numbers
 from pathlib import Path
 
 from optim.api_defaults import DEFAULTS as _DEF
-from optim.api_keywords import check_choice, check_objectives, keyword_errors
+from optim.api_keywords import check_choice, check_objectives, check_path, keyword_errors
 from optim.api_results import SimulationResult, SweepResult  # noqa: F401  (re-exported)
 from optim.api_study import (  # noqa: F401  (re-exported)
     bundled_instead, installed_studies, run_study, studies_dir, study_names, study_targets,
@@ -333,17 +334,26 @@ def _bundled(key):
     return tuple(weather.BUNDLED)
 
 
+def _toml_key(name):
+    """A table or key name as TOML: bare when it can be, else quoted, so that a name like ``"distance km"`` is the
+    spec's unknown key (with its closest name), not 'not valid TOML' about a file the user never wrote [-]."""
+    import re
+
+    name = str(name)
+    return name if re.fullmatch(r"[A-Za-z0-9_-]+", name) else _toml_value(name, "")
+
+
 def spec_to_toml(spec):
     """The TOML text of a sweep spec given as a dict of tables (``{"grid": {...}, "model": {...}}``) [-]."""
     lines = []
     for table, content in spec.items():
         if not isinstance(content, dict):
             raise InputError("must be a dict (a TOML table)", parameter=f"spec[{table!r}]")
-        lines.append(f"[{table}]")
+        lines.append(f"[{_toml_key(table)}]")
         for key, value in content.items():
             if (table, key) in _PATH_KEYS and isinstance(value, (str, Path)) and str(value) not in _bundled(key):
                 value = str(Path(value).expanduser().resolve())  # relative to the working folder, not the TOML's
-            lines.append(f"{key} = {_toml_value(value, f'spec[{table!r}][{key!r}]')}")
+            lines.append(f"{_toml_key(key)} = {_toml_value(value, f'spec[{table!r}][{key!r}]')}")
         lines.append("")
     return "\n".join(lines)
 
@@ -357,8 +367,11 @@ def load_sweep_spec(spec):
         if bundled is not None:
             raise InputError(f"{spec}: no such spec file; a spec of that name is bundled: {bundled}")
         return sweep.load_spec(spec)
-    if not isinstance(spec, dict):
+    if isinstance(spec, sweep.Spec):
         return spec
+    if not isinstance(spec, dict):  # an int or a list reached the engine as AttributeError: 'int' object has no 'kernel'
+        raise InputError(f"got {type(spec).__name__}; allowed: a TOML spec file (a path), its tables as a dict or an "
+                         "optim.sweep.Spec", parameter="spec")
     import dataclasses
     import re
     import tempfile
@@ -373,6 +386,7 @@ def load_sweep_spec(spec):
     return dataclasses.replace(loaded, path=None)  # no file: the manifest's spec_file is null
 
 
+@keyword_errors
 def run_sweep(spec, out, *, resume=False, progress=False, engine="local", workers=None, scheduler=None,
               figures=True):
     """Sweep a grid of scenarios into per-scenario Pareto fronts (``optim sweep``).
@@ -406,10 +420,15 @@ def run_sweep(spec, out, *, resume=False, progress=False, engine="local", worker
     """
     from optim import sweep
 
+    check_path("out", out, "an output folder (a path)")
+    for name, value in (("resume", resume), ("figures", figures)):
+        if type(value).__name__ not in ("bool", "bool_"):  # figures="no" drew the figures
+            raise InputError(f"got {value!r}; allowed: True or False", parameter=name)
     if engine != "dask" and (workers is not None or scheduler is not None):
         raise InputError("allowed only with {engine} dask", parameter="workers", refs=("engine",))
-    if workers is not None and workers < 1:
-        raise InputError("allowed: an integer >= 1", parameter="workers", value=workers)
+    if workers is not None and (type(workers).__name__ == "bool" or not isinstance(workers, numbers.Integral)
+                                or workers < 1):  # workers="2" was TypeError: '<' not supported
+        raise InputError("allowed: an integer >= 1", parameter="workers", value=repr(workers))
     spec = load_sweep_spec(spec)
     sweep.check_out_dir(spec, out, resume)
     manifest = sweep.run_sweep(spec, out, resume=resume, progress=progress, engine=engine, workers=workers,

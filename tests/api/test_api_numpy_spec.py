@@ -47,3 +47,38 @@ def test_other_values_are_refused_in_one_line(tmp_path, value, got):
     assert str(info.value) == (f"spec['grid']['distance_km']: got {got}; allowed: a number, string, bool or list "
                                "(numpy scalars and 1-D arrays too)")
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("call, parameter, message", [
+    (lambda out: optim.run_sweep(5, out), "spec",
+     "spec: got int; allowed: a TOML spec file (a path), its tables as a dict or an optim.sweep.Spec"),
+    (lambda out: optim.run_sweep(LISTS, None), "out", "out: got NoneType; allowed: an output folder (a path)"),
+    (lambda out: optim.run_sweep(LISTS, out, figures="no"), "figures", "figures: got 'no'; allowed: True or False"),
+    (lambda out: optim.run_sweep(LISTS, out, resume=1), "resume", "resume: got 1; allowed: True or False"),
+    (lambda out: optim.run_sweep(LISTS, out, engine="dask", workers="2"), "workers",
+     "workers '2': allowed: an integer >= 1"),
+])
+def test_run_sweep_refuses_what_it_cannot_take_in_one_line(tmp_path, call, parameter, message):
+    """Before: AttributeError: 'int' object has no attribute 'kernel' (spec=5), TypeError: expected str ... not
+    NoneType (out=None), '<' not supported between 'str' and 'int' (workers="2"); figures="no" drew the figures."""
+    with pytest.raises(InputError) as info:
+        call(tmp_path / "out")
+    assert (info.value.parameter, str(info.value)) == (parameter, message)
+    assert not (tmp_path / "out").exists()
+
+
+def test_run_sweep_names_the_keyword_meant():
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'resum' \(did you mean 'resume'\?\)"):
+        optim.run_sweep(LISTS, "never", resum=True)
+
+
+@pytest.mark.parametrize("spec, needle", [
+    ({"grid": {"distance km": [50]}}, "spec: [grid] distance km: unknown key (did you mean 'distance_km'?)"),
+    ({"grid a": {"distance_km": [50]}}, "spec: [grid a]: unknown table (did you mean 'grid'?)"),
+    ({"grid": {"distance_km": [50], 'pay"load': [0]}}, "spec: [grid] pay\"load: unknown key (did you mean 'payload_kg'?)"),
+])
+def test_a_dict_key_toml_cannot_spell_bare_is_an_unknown_key(tmp_path, spec, needle):
+    """Before: 'spec: not valid TOML: Expected '=' after a key' (about a file the user never wrote)."""
+    with pytest.raises(InputError) as info:
+        optim.run_sweep(spec, tmp_path / "out")
+    assert str(info.value).startswith(needle), info.value
