@@ -18,6 +18,10 @@ from optim.errors import InputError
 #: What to do about a manifest that is not the sweep's own [-].
 REMEDY = "allowed: the manifest.json 'optim sweep' wrote beside these files (run the sweep again)"
 
+#: A manifest's status before the sweep is complete -> what it means [-].
+UNFINISHED = {"interrupted": "the sweep was stopped before its last chunk",
+              "running": "the sweep is still running, or was killed before its last chunk"}
+
 
 def _fail(path, what):
     raise InputError(f"{path}: {what}; {REMEDY}")
@@ -68,6 +72,10 @@ def check_manifest(path, manifest):
             if isinstance(want, dict) and entry.get("version") != want.get("version"):
                 _fail(path, f"catalogs.{kind}.version {entry.get('version')!r} is not the spec's "
                             f"{want.get('version')!r}")
+    status = manifest.get("status")
+    if status in UNFINISHED:  # was 'counts: missing or not an object; ... (run the sweep again)': nothing is wrong
+        raise InputError(f"{path}: status '{status}': {UNFINISHED[status]}; allowed: a complete sweep (resume this one "
+                         "to finish it: its chunks are kept)")
     counts = manifest.get("counts")
     if not isinstance(counts, dict):
         _fail(path, "counts: missing or not an object")

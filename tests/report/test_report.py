@@ -2,12 +2,16 @@
 
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from optim.errors import InputError
 from optim.report import GANTT_MAX_HOPS, render_html, report_data, thin_front, write_report
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _decode(block):
@@ -309,3 +313,34 @@ def test_output_onto_a_file_of_the_sweep_is_refused(cli, small_sweep, tmp_path, 
     status, _, err = cli("report", out, "--output", out / name)
     assert status == 2 and err.count("\n") == 1 and "--output" in err and name.split("/")[-1] in err, err
     assert (out / name).read_bytes() == before
+
+
+def test_an_unfinished_sweep_says_so_not_that_its_manifest_is_wrong(cli, small_sweep, tmp_path, monkeypatch):
+    """A sweep stopped by Ctrl-C (or still running) was 'manifest.json: counts: missing or not an object;
+    allowed: the manifest.json optim sweep wrote ... (run the sweep again)': as if the file were damaged, and
+    advice that threw its chunks away. Now the line says the sweep is unfinished and to resume it."""
+    import optim
+    from optim import sweep
+
+    original = sweep.engines.run_chunk
+
+    def dying(spec, index):
+        if index == 2:
+            raise KeyboardInterrupt
+        return original(spec, index)
+
+    monkeypatch.setattr(sweep.engines, "run_chunk", dying)
+    stopped = tmp_path / "stopped"
+    with pytest.raises(KeyboardInterrupt):
+        sweep.run_sweep(sweep.load_spec(ROOT / "studies" / "specs" / "small.toml"), stopped, progress=False,
+                        figures=False)
+    running = _tampered(small_sweep, tmp_path, lambda m: m.__setitem__("status", "running"))
+    for out, status in ((stopped, "interrupted"), (running, "running")):
+        needle = f"{out / 'manifest.json'}: status '{status}': the sweep "
+        for command in (("report", out), ("query", out, "SELECT 1")):
+            code, stdout, err = cli(*command)
+            assert code == 2 and err.count("\n") == 1 and needle in err and "resume this one" in err, err
+        for call in (lambda: optim.write_report(out), lambda: optim.query_sweep(out, "SELECT 1")):
+            with pytest.raises(InputError, match="allowed: a complete sweep"):
+                call()
+        assert not (out / "report.html").exists()
