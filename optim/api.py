@@ -414,7 +414,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
 
     site, start = check_sun(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
-    robust.check_meant(sun, start_window, start_step, quantile, tilt_deg)
+    robust.check_meant(sun, start_window, start_step, quantile, tilt_deg, azimuth_deg)
     areas = (panel_area_cm2,) if isinstance(panel_area_cm2, numbers.Real) else tuple(panel_area_cm2)
     return search.Scenario(
         distance=distance_km * 1e3, payload=payload_kg, max_tjt=_h(max_tjt_h), budget=budget_usd,

@@ -169,7 +169,7 @@ def simulate_chain(*, drone, cell, distance_km, payload_kg=0.0, payload_model="s
         sun = "weather"  # a weather file implies the weather sun, as a CSV implies the series
     from optim.design.robust import check_meant
 
-    check_meant(sun, start_window, start_step, quantile, tilt_deg)
+    check_meant(sun, start_window, start_step, quantile, tilt_deg, azimuth_deg)
     real = None
     if sun == "weather" or start_window is not None:
         real = _real_sun(sun, site, start, weather, start_window, start_step, quantile, clear_sky_model,

@@ -98,7 +98,7 @@ def parse_window(window, name="start_window"):
     return tuple(str(w).strip() for w in window)
 
 
-def check_meant(sun, start_window, start_step, quantile, tilt):
+def check_meant(sun, start_window, start_step, quantile, tilt, azimuth=180.0):
     """Refuse a real-sun option that would do nothing (the answer would ignore it).
 
     Parameters
@@ -113,6 +113,8 @@ def check_meant(sun, start_window, start_step, quantile, tilt):
         Quantile over the window's starts [-].
     tilt : float
         Panel tilt (a constant sun or a series is already the panel's irradiance) [deg].
+    azimuth : float
+        Panel azimuth; 180 (south) is the default, another one turns only a tilted panel [deg].
     """
     if start_window is None and quantile is not None:
         raise InputError("only with {start_window} FIRST:LAST (a quantile of its starts' TJT)",
@@ -125,6 +127,10 @@ def check_meant(sun, start_window, start_step, quantile, tilt):
             "the constant sun is the panel's irradiance" if sun == "constant" else
             "the series is the panel's irradiance (poa_W_m2) or a flat one's (ghi_W_m2)"),
             parameter="tilt", value=f"{tilt:g}", refs=("sun",))
+    if azimuth != 180.0 and 0.0 <= azimuth < 360.0 and not tilt:  # a flat panel faces no azimuth: it was silently
+        # the same answer (one outside [0, 360) is the plane-of-array model's to refuse, with its range)
+        raise InputError("only with {tilt} > 0 (a flat panel faces no direction)", parameter="azimuth",
+                         value=f"{azimuth:g}", refs=("tilt",))
 
 
 def start_times(window, step="hourly", tz="UTC", name="start_window"):

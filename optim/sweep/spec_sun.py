@@ -95,7 +95,7 @@ def check_setup(ck, scenario):
     sc = scenario
     try:
         robust.check_sun(sc.sun, sc.site, sc.start, sc.weather, sc.start_window)
-        robust.check_meant(sc.sun, sc.start_window, sc.start_step, sc.quantile, sc.tilt)
+        robust.check_meant(sc.sun, sc.start_window, sc.start_step, sc.quantile, sc.tilt, sc.azimuth)
         if sc.sun != "constant":
             robust.real_sun(sc)
     except InputError as exc:

@@ -446,3 +446,22 @@ def test_the_year_refused_from_the_bound_is_refused_by_the_hop_bound_too(catalog
         search.evaluate(*catalogs, sc)
     exact = int(str(full.value).split("starts x ")[1].split(" designs")[0])
     assert 0.9 * exact <= bound <= exact and bound * 8760 > robust.MAX_DESIGN_STARTS
+
+
+def test_a_flat_panels_azimuth_is_refused_as_it_changes_nothing():
+    """The azimuth turns a tilted panel only: flat, the clear sky's plane-of-array irradiance is the horizontal
+    one whatever the azimuth, so azimuth_deg=90 gave azimuth 180's answer without a word (the design search,
+    optim design --azimuth, a sweep's [model] azimuth_deg, under a clear sky and under the constant sun)."""
+    import optim
+    from optim.model import solar
+
+    start = "2026-06-21T06:00:00+00:00"
+    flat = [solar.ClearSkyIrradiance(solar.Site(40.0, -3.7, 0.0, tilt=0.0, azimuth=a), start) for a in (90.0, 180.0)]
+    t = np.linspace(0.0, 86400.0, 97)
+    np.testing.assert_array_equal(flat[0].cumulative(t), flat[1].cumulative(t))  # the premise
+    for sun in ("clear-sky", "constant"):
+        where = {"site": "40,-3.7", "start": start} if sun == "clear-sky" else {}
+        with pytest.raises(InputError, match=r"^azimuth_deg 90: only with tilt_deg > 0 \(a flat panel faces no"):
+            optim.run_design(distance_km=42, sun=sun, azimuth_deg=90, **where)
+    robust.check_meant("clear-sky", None, "hourly", None, 30.0, 90.0)  # tilted: the azimuth is meant
+    robust.check_meant("constant", None, "hourly", None, 0.0, 180.0)  # the default, flat
