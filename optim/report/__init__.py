@@ -297,7 +297,7 @@ def _schedules(front, manifest, max_schedules=MAX_SCHEDULES):
     return done, why
 
 
-def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
+def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES, files=None):
     """Everything the report page shows, as one JSON-ready dict.
 
     Parameters
@@ -308,6 +308,8 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
         Most points drawn per chart and scenario [-].
     max_schedules : int
         Most chain-building schedules embedded (cost-front designs in scenario order) [-].
+    files : dict, optional
+        :func:`sweep_files` of ``out_dir``, when read already [-].
 
     Returns
     -------
@@ -317,7 +319,7 @@ def report_data(out_dir, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
     """
     import pandas as pd
 
-    files = sweep_files(out_dir)
+    files = sweep_files(out_dir) if files is None else files
     manifest = files["manifest"]
     pareto = pd.read_csv(files["pareto"], keep_default_na=True)
     scenarios = scenario_summary(files["designs"], manifest)
@@ -373,17 +375,29 @@ def render_html(data):
     return head + plotly + tail_a + payload + tail_b
 
 
-def _check_destination(out_dir, path, facts):
+def _check_destination(out_dir, path, manifest):
     """Refuse to write the page over one of the sweep's own files (its data, manifest, figures, chunks)."""
     if not path.exists():
         return
     target = path.resolve()
     own = {(out_dir / n).resolve() for n in ("manifest.json", "designs.parquet", "pareto.csv")}
-    own |= {(out_dir / str(n)).resolve() for n in (facts.get("files") or [])}
+    own |= {(out_dir / str(n)).resolve() for n in (manifest.get("files") or [])}
     chunks = (out_dir / "chunks").resolve()
-    if target in own or chunks in target.parents or target.is_dir():
-        raise InputError(f"{path}: is {'a folder' if target.is_dir() else 'a file of the sweep'}; allowed: "
-                         "a new .html file or an earlier report (default DIR/report.html)", parameter="output")
+    what = ("a folder" if target.is_dir() else "a file of the sweep" if target in own or chunks in target.parents
+            else None if _is_report(target) else "a file that is no optim report")  # a user's notes.txt was replaced
+    if what is not None:
+        raise InputError(f"{path}: is {what}; allowed: a new .html file or an earlier report (default DIR/report.html)",
+                         parameter="output")
+
+
+def _is_report(path):
+    """Whether the file begins as :func:`render_html`'s pages do (so it may be written over) [-]."""
+    head = (ASSETS / "template.html").read_text(encoding="utf-8").split("{{TITLE}}", 1)[0] + "optim sweep report: "
+    try:
+        with open(path, "rb") as f:
+            return f.read(len(head.encode()) + 1).startswith(head.encode())
+    except OSError:
+        return False
 
 
 def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX_SCHEDULES):
@@ -415,7 +429,8 @@ def write_report(out_dir, path=None, *, max_points=MAX_POINTS, max_schedules=MAX
     if path is not None:
         io.check_output_file(path, "output")
     path = Path(out_dir) / "report.html" if path is None else Path(path)
-    data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules))
-    _check_destination(Path(out_dir), path, data["facts"])
+    files = sweep_files(out_dir)
+    _check_destination(Path(out_dir), path, files["manifest"])  # before the page's work
+    data = report_data(out_dir, max_points=int(max_points), max_schedules=int(max_schedules), files=files)
     io.write_text(path, render_html(data))
     return path

@@ -344,3 +344,22 @@ def test_an_unfinished_sweep_says_so_not_that_its_manifest_is_wrong(cli, small_s
             with pytest.raises(InputError, match="allowed: a complete sweep"):
                 call()
         assert not (out / "report.html").exists()
+
+
+def test_output_onto_a_file_that_is_no_report_is_refused_and_an_earlier_report_replaced(cli, small_sweep, tmp_path):
+    """--output notes.txt (or someone's own page) replaced that file with the report, though the line for a
+    refused destination says 'allowed: a new .html file or an earlier report'."""
+    import optim
+
+    for name, text in (("notes.txt", "my notes\n"), ("mine.html", "<!DOCTYPE html>\n<html><title>mine</title>\n")):
+        (tmp_path / name).write_text(text)
+        status, _, err = cli("report", small_sweep, "--output", tmp_path / name)
+        assert status == 2 and err.count("\n") == 1 and f"{tmp_path / name}: is a file that is no optim report" in err
+        with pytest.raises(InputError, match="is a file that is no optim report; allowed: a new .html file or an "
+                                             "earlier report"):
+            optim.write_report(small_sweep, tmp_path / name)
+        assert (tmp_path / name).read_text() == text
+    earlier = tmp_path / "earlier.html"
+    earlier.write_text(render_html(report_data(small_sweep, max_points=20, max_schedules=0)))
+    assert optim.write_report(small_sweep, earlier, max_points=10, max_schedules=0) == earlier
+    assert earlier.read_text(encoding="utf-8") == render_html(report_data(small_sweep, max_points=10, max_schedules=0))
