@@ -512,9 +512,9 @@ def check_sun(sun, site, start, weather=None, start_window=None, suns=("constant
         if site is not None or start is not None:
             raise InputError("only with {sun} clear-sky" + ("" if site is not None else " or weather"),
                              parameter="site" if site is not None else "start", refs=("sun",))
-        for name, value in (("weather", weather), ("start_window", start_window)):
-            if value is not None:
-                raise InputError("only with {sun} clear-sky or weather", parameter=name, refs=("sun",))
+        for name, value, suns in (("weather", weather, "weather"), ("start_window", start_window, "clear-sky or weather")):
+            if value is not None:  # a weather file under clear-sky is refused too (below): it needs sun weather
+                raise InputError("only with {sun} " + suns, parameter=name, refs=("sun",))
         return None, None
     if sun == "weather" and weather is None:
         raise InputError("{sun} weather needs {weather} FILE|sand-point", parameter="weather",

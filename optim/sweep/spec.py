@@ -499,11 +499,8 @@ def load_spec(path):
     spec = Spec(path=path, grid=grid, model=model, drones_path=paths["drones"], cells_path=paths["cells"],
                 drone_ids=ids["drone_ids"], cell_ids=ids["cell_ids"], chunk_size=chunk_size,
                 canonical=canonical, sha256=digest, kernel=kernel)
-    try:
-        first = spec.scenario(dict(zip(grid, (v[0] for v in grid.values())))).check()
-    except InputError as exc:
-        raise InputError(f"{path}: {spec_message(exc)}") from None
-    spec_sun.check_setup(ck, first)  # the sun every scenario shares, checked once as optim design checks it
+    # the first scenario checked, and the sun every scenario shares, once, as optim design checks it
+    spec_sun.check_setup(ck, spec.scenario(dict(zip(grid, (v[0] for v in grid.values())))))
     return spec
 
 

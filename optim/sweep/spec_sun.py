@@ -83,7 +83,13 @@ def check_setup(ck, scenario):
     ck : optim.sweep.spec._Checker
         The spec's checker (``ck.fail(table, key, message)``) [-].
     scenario : optim.design.scenario.Scenario
-        A checked scenario of the spec (its first grid point; the sun does not depend on the grid) [-].
+        A scenario of the spec (its first grid point; the sun does not depend on the grid), checked
+        here (:meth:`~optim.design.scenario.Scenario.check`) after its sun keys [-].
+
+    Returns
+    -------
+    optim.design.scenario.Scenario
+        The checked scenario [-].
 
     Raises
     ------
@@ -91,15 +97,24 @@ def check_setup(ck, scenario):
         ``SPEC:LINE: [model] KEY: got VALUE; REASON`` (what is allowed) [-].
     """
     from optim.design import robust
+    from optim.sweep.spec import spec_message
 
     sc = scenario
+    try:  # before the scenario's check, whose 'sun constant: weather and start_window need a real sun' names
+        robust.check_sun(sc.sun, sc.site, sc.start, sc.weather, sc.start_window)  # no key the spec gave
+    except InputError as exc:
+        _refuse(ck, exc, "weather" if sc.sun == "weather" else "sun")
     try:
-        robust.check_sun(sc.sun, sc.site, sc.start, sc.weather, sc.start_window)
+        sc = sc.check()
+    except InputError as exc:
+        raise InputError(f"{ck.path}: {spec_message(exc)}") from None
+    try:
         robust.check_meant(sc.sun, sc.start_window, sc.start_step, sc.quantile, sc.tilt, sc.azimuth)
         if sc.sun != "constant":
             robust.real_sun(sc)
     except InputError as exc:
         _refuse(ck, exc, "weather" if sc.sun == "weather" else "sun")
+    return sc
 
 
 def _refuse(ck, exc, default):

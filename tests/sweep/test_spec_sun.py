@@ -94,6 +94,12 @@ CASES = [
     ("file without air temperature and wind", _measured(MEASURED_START, MEASURED.replace("measured", "ghi_only")),
      "weather", "no column temp_air_C, wind_speed_m_s"),
     ("unknown clear_sky_model", _add(CLEAR, 'clear_sky_model = "nope"'), "clear_sky_model", "unknown key"),
+    # both were 'SPEC: [model] sun constant: weather and start_window need a real sun' (no line, a key not given)
+    ("start_window under the constant sun", _set(CLEAR, CONSTANT, (C_SITE + "\n", ""),
+                                                (C_START, 'start_window = "2026-06-01:2026-06-02"')),
+     "start_window", "only with [model] sun clear-sky or weather"),
+    ("weather under the constant sun", _set(CLEAR, CONSTANT, (C_SITE + "\n", ""), (C_START, 'weather = "sand-point"')),
+     "weather", "only with [model] sun weather"),
     # a flat panel's azimuth turned nothing: the designs of azimuth 90 were those of 180, silently
     ("azimuth of a flat panel", _add(CLEAR, "azimuth_deg = 90"), "azimuth_deg",
      "got 90; only with [model] tilt_deg > 0 (a flat panel faces no direction)"),
