@@ -422,7 +422,7 @@ def design_scenario(*, distance_km=DEFAULTS["distance_km"], payload_kg=DEFAULTS[
 
     site, start = check_sun(sun, site, start, weather, start_window)
     weather, start_window, quantile = _robust(sun, weather, start_window, start_step, quantile)
-    robust.check_meant(sun, start_window, start_step, quantile, tilt_deg)
+    robust.check_meant(sun, start_window, start_step, quantile, tilt_deg, azimuth_deg)
     areas = _panel_areas(panel_area_cm2, panel_tiles, panel_area_range_cm2, panel_model, areal_density_kg_m2,
                          panel_price_usd_per_m2)
     return search.Scenario(

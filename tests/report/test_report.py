@@ -2,12 +2,16 @@
 
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from optim.errors import InputError
 from optim.report import GANTT_MAX_HOPS, render_html, report_data, thin_front, write_report
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _decode(block):
@@ -309,3 +313,53 @@ def test_output_onto_a_file_of_the_sweep_is_refused(cli, small_sweep, tmp_path, 
     status, _, err = cli("report", out, "--output", out / name)
     assert status == 2 and err.count("\n") == 1 and "--output" in err and name.split("/")[-1] in err, err
     assert (out / name).read_bytes() == before
+
+
+def test_an_unfinished_sweep_says_so_not_that_its_manifest_is_wrong(cli, small_sweep, tmp_path, monkeypatch):
+    """A sweep stopped by Ctrl-C (or still running) was 'manifest.json: counts: missing or not an object;
+    allowed: the manifest.json optim sweep wrote ... (run the sweep again)': as if the file were damaged, and
+    advice that threw its chunks away. Now the line says the sweep is unfinished and to resume it."""
+    import optim
+    from optim import sweep
+
+    original = sweep.engines.run_chunk
+
+    def dying(spec, index):
+        if index == 2:
+            raise KeyboardInterrupt
+        return original(spec, index)
+
+    monkeypatch.setattr(sweep.engines, "run_chunk", dying)
+    stopped = tmp_path / "stopped"
+    with pytest.raises(KeyboardInterrupt):
+        sweep.run_sweep(sweep.load_spec(ROOT / "studies" / "specs" / "small.toml"), stopped, progress=False,
+                        figures=False)
+    running = _tampered(small_sweep, tmp_path, lambda m: m.__setitem__("status", "running"))
+    for out, status in ((stopped, "interrupted"), (running, "running")):
+        needle = f"{out / 'manifest.json'}: status '{status}': the sweep "
+        for command in (("report", out), ("query", out, "SELECT 1")):
+            code, stdout, err = cli(*command)
+            assert code == 2 and err.count("\n") == 1 and needle in err and "resume this one" in err, err
+        for call in (lambda: optim.write_report(out), lambda: optim.query_sweep(out, "SELECT 1")):
+            with pytest.raises(InputError, match="allowed: a complete sweep"):
+                call()
+        assert not (out / "report.html").exists()
+
+
+def test_output_onto_a_file_that_is_no_report_is_refused_and_an_earlier_report_replaced(cli, small_sweep, tmp_path):
+    """--output notes.txt (or someone's own page) replaced that file with the report, though the line for a
+    refused destination says 'allowed: a new .html file or an earlier report'."""
+    import optim
+
+    for name, text in (("notes.txt", "my notes\n"), ("mine.html", "<!DOCTYPE html>\n<html><title>mine</title>\n")):
+        (tmp_path / name).write_text(text)
+        status, _, err = cli("report", small_sweep, "--output", tmp_path / name)
+        assert status == 2 and err.count("\n") == 1 and f"{tmp_path / name}: is a file that is no optim report" in err
+        with pytest.raises(InputError, match="is a file that is no optim report; allowed: a new .html file or an "
+                                             "earlier report"):
+            optim.write_report(small_sweep, tmp_path / name)
+        assert (tmp_path / name).read_text() == text
+    earlier = tmp_path / "earlier.html"
+    earlier.write_text(render_html(report_data(small_sweep, max_points=20, max_schedules=0)))
+    assert optim.write_report(small_sweep, earlier, max_points=10, max_schedules=0) == earlier
+    assert earlier.read_text(encoding="utf-8") == render_html(report_data(small_sweep, max_points=10, max_schedules=0))
