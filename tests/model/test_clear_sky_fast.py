@@ -121,9 +121,16 @@ def _sampled(designs, case):
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_designs_unchanged_from_the_recorded_answers(case):
-    designs = api.run_design(**CASES[case]).designs
+    # top=1: the hop counts of rows without a limit as recorded, bounded by the best design (a longer
+    # list, the default top 10, bounds them by its 10th best and evaluates more: the same rows and more)
+    designs = api.run_design(top=1, **CASES[case]).designs
     want = _recorded()[case]
     _assert_recorded(designs, want)
+    listed = api.run_design(**CASES[case]).designs
+    key = ["drone_id", "cell_id", "panel_area_cm2", "hops"]
+    common = listed.merge(designs[key + ["tjt_h"]], on=key, suffixes=("", "_top1"))
+    assert len(common) == len(designs)  # every design of the shorter bound is still evaluated, the same
+    np.testing.assert_allclose(common["tjt_h"], common["tjt_h_top1"], rtol=0, atol=0, equal_nan=True)
 
 
 #: Three scenarios of a Tromsø sweep as first recorded (``[model]`` sun clear-sky, site and start as in
